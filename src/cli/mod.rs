@@ -1,0 +1,31 @@
+//! Command-line interface: parses arguments, calls the library, prints results.
+//!
+//! Every capability is a library function first; this layer only parses and
+//! prints. Errors caused by input exit with code 2 and a message naming the file,
+//! line or simplex at fault.
+
+use clap::{Parser, Subcommand};
+
+/// reebcat — the catalogue of local Reeb space structures of bivariate PL maps.
+#[derive(Parser, Debug)]
+#[command(name = "reebcat", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {}
+
+/// Runs the CLI and returns the process exit code.
+pub fn run() -> i32 {
+    let cli = Cli::parse();
+    let result: reebcat::Result<()> = match cli.command {};
+    match result {
+        Ok(()) => 0,
+        Err(e) => {
+            eprintln!("error: {e}");
+            e.exit_code()
+        }
+    }
+}

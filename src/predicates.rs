@@ -1,0 +1,202 @@
+//! Exact geometric predicates in the range plane, with simulation of simplicity.
+//!
+//! THEORY §1: every predicate is exact and every tie is broken symbolically. Vertex
+//! `i` is moved to `(x_i + ε^(2^(2i)), y_i + ε^(2^(2i+1)))` for an infinitesimal
+//! `ε > 0` (Edelsbrunner & Mücke 1990), so lower indices move more and `x` before
+//! `y`. The perturbed map is generic in the sense of thesis Def. 6.1: no two
+//! vertex images coincide, no three are collinear, no vertex lies on another edge's
+//! image, and no three edge images pass through one point.
+//!
+//! `orient2d` on raw `f64` coordinates uses Shewchuk's adaptive predicate from the
+//! `robust` crate, which returns the exact sign of the determinant of its inputs.
+
+use std::cmp::Ordering;
+
+/// A point of the range plane `R^2`, `(f, g)`.
+pub type Point = [f64; 2];
+
+/// The sign of a determinant.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Sign {
+    Negative = -1,
+    Zero = 0,
+    Positive = 1,
+}
+
+impl Sign {
+    /// The sign of an `f64` (which must not be NaN).
+    pub fn of(x: f64) -> Sign {
+        if x > 0.0 {
+            Sign::Positive
+        } else if x < 0.0 {
+            Sign::Negative
+        } else {
+            Sign::Zero
+        }
+    }
+
+    /// The sign of an ordering: `Less` is negative.
+    pub fn of_ordering(o: Ordering) -> Sign {
+        match o {
+            Ordering::Less => Sign::Negative,
+            Ordering::Equal => Sign::Zero,
+            Ordering::Greater => Sign::Positive,
+        }
+    }
+
+    /// The opposite sign.
+    pub fn flip(self) -> Sign {
+        match self {
+            Sign::Negative => Sign::Positive,
+            Sign::Zero => Sign::Zero,
+            Sign::Positive => Sign::Negative,
+        }
+    }
+
+    /// `self` if `keep`, else the opposite.
+    pub fn flip_if(self, flip: bool) -> Sign {
+        if flip {
+            self.flip()
+        } else {
+            self
+        }
+    }
+
+    /// As `-1`, `0` or `1`.
+    pub fn as_i32(self) -> i32 {
+        self as i32
+    }
+}
+
+/// Exact sign of `orient2d(a, b, c)`: positive when `a, b, c` turn counterclockwise.
+///
+/// Complexity: O(1); adaptive, so exact arithmetic is used only near degeneracy.
+pub fn orient2d(a: Point, b: Point, c: Point) -> Sign {
+    let d = robust::orient2d(
+        robust::Coord { x: a[0], y: a[1] },
+        robust::Coord { x: b[0], y: b[1] },
+        robust::Coord { x: c[0], y: c[1] },
+    );
+    Sign::of(d)
+}
+
+/// Exact sign of the cross product `u × v` of two direction vectors.
+pub fn cross_sign(u: Point, v: Point) -> Sign {
+    orient2d([0.0, 0.0], u, v)
+}
+
+/// `orient2d` of the images of vertices `i, j, k` under simulation of simplicity.
+///
+/// Never returns [`Sign::Zero`] for three distinct indices. Antisymmetric in its
+/// arguments and consistent for every input, including data full of ties.
+///
+/// Derivation: sort the indices (tracking the permutation's parity) to `i < j < k`.
+/// Expanding the perturbed determinant, the monomials in order of decreasing
+/// magnitude with nonzero coefficient are `1, ε_ix, ε_iy, ε_jx, ε_iy·ε_jx`, with
+/// coefficients `D, y_j − y_k, x_k − x_j, y_k − y_i, −1`: the first nonzero one
+/// decides (see `proofs/sos-orient2d.md`).
+///
+/// # Panics
+/// If two indices are equal (a caller bug: a triangle with a repeated vertex).
+pub fn orient2d_sos(points: &[Point], i: u32, j: u32, k: u32) -> Sign {
+    assert!(i != j && j != k && i != k, "orient2d_sos needs three distinct vertices");
+    let mut idx = [i, j, k];
+    let mut odd = false;
+    // Three-element sort network, counting transpositions.
+    if idx[0] > idx[1] {
+        idx.swap(0, 1);
+        odd = !odd;
+    }
+    if idx[1] > idx[2] {
+        idx.swap(1, 2);
+        odd = !odd;
+    }
+    if idx[0] > idx[1] {
+        idx.swap(0, 1);
+        odd = !odd;
+    }
+    let [pi, pj, pk] = idx.map(|v| points[v as usize]);
+    sos_sorted(pi, pj, pk).flip_if(odd)
+}
+
+/// SoS orientation for points whose vertex indices are increasing.
+fn sos_sorted(pi: Point, pj: Point, pk: Point) -> Sign {
+    let d = orient2d(pi, pj, pk);
+    if d != Sign::Zero {
+        return d;
+    }
+    // Coefficient of ε_ix: y_j − y_k.
+    let s = cmp(pj[1], pk[1]);
+    if s != Sign::Zero {
+        return s;
+    }
+    // Coefficient of ε_iy: x_k − x_j.
+    let s = cmp(pk[0], pj[0]);
+    if s != Sign::Zero {
+        return s;
+    }
+    // Coefficient of ε_jx: y_k − y_i.
+    let s = cmp(pk[1], pi[1]);
+    if s != Sign::Zero {
+        return s;
+    }
+    // Coefficient of ε_iy·ε_jx is −1.
+    Sign::Negative
+}
+
+/// Sign of `a − b`, exactly.
+fn cmp(a: f64, b: f64) -> Sign {
+    Sign::of_ordering(a.partial_cmp(&b).expect("coordinates are never NaN"))
+}
+
+/// Compares the perturbed coordinate `axis` (0 = f, 1 = g) of vertices `i` and `j`.
+///
+/// The symbolic term of the lower index dominates, so on a tie the vertex with the
+/// *smaller* index has the larger perturbed value. Returns the sign of `v_i − v_j`.
+pub fn compare_sos(points: &[Point], axis: usize, i: u32, j: u32) -> Sign {
+    if i == j {
+        return Sign::Zero;
+    }
+    let s = cmp(points[i as usize][axis], points[j as usize][axis]);
+    if s != Sign::Zero {
+        s
+    } else if i < j {
+        Sign::Positive
+    } else {
+        Sign::Negative
+    }
+}
+
+/// Whether the images of the segments `ab` and `cd` cross, under simulation of
+/// simplicity. Segments sharing an endpoint never cross.
+pub fn segments_cross_sos(points: &[Point], a: u32, b: u32, c: u32, d: u32) -> bool {
+    if a == c || a == d || b == c || b == d {
+        return false;
+    }
+    orient2d_sos(points, a, b, c) != orient2d_sos(points, a, b, d)
+        && orient2d_sos(points, c, d, a) != orient2d_sos(points, c, d, b)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn exact_orientation_of_nearly_collinear_points() {
+        // The classic failure of naive floating point: these are exactly collinear.
+        let a = [0.5, 0.5];
+        let b = [12.0, 12.0];
+        let c = [24.0, 24.0];
+        assert_eq!(orient2d(a, b, c), Sign::Zero);
+        let c2 = [24.0, 24.000000000000004];
+        assert_eq!(orient2d(a, b, c2), Sign::Positive);
+    }
+
+    #[test]
+    fn sos_breaks_coincident_points() {
+        let pts = vec![[0.0, 0.0]; 3];
+        let s = orient2d_sos(&pts, 0, 1, 2);
+        assert_ne!(s, Sign::Zero);
+        assert_eq!(orient2d_sos(&pts, 1, 0, 2), s.flip());
+    }
+}
