@@ -12,9 +12,13 @@
 //! | closed 3-manifold meshes, links, orientation | [`mesh`] |
 //! | vertex links: triangulated spheres | [`sphere`] |
 //! | range arrangements: dihedral top permutations, sector rule | [`dtp`] |
+//! | bivariate PL maps | [`map`] |
+//! | mesh file formats | [`io`] |
 
 pub mod dtp;
 pub mod error;
+pub mod io;
+pub mod map;
 pub mod mesh;
 pub mod predicates;
 pub mod sphere;
