@@ -16,11 +16,15 @@
 //! | mesh file formats | [`io`] |
 
 pub mod dtp;
+pub mod enumerate;
 pub mod error;
+pub mod fiber;
 pub mod io;
 pub mod map;
 pub mod mesh;
+pub mod pairing;
 pub mod predicates;
+pub mod signature;
 pub mod sphere;
 
 pub use error::{Error, Result};

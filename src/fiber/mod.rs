@@ -1,0 +1,10 @@
+//! Local fibers: the fiber of `F` inside the star of a singular simplex, per
+//! region of the walk (thesis chapter 7, THEORY §2, §4.4–4.5).
+//!
+//! * [`edge`]: inner pairings of an edge's exit points (pair swap, Lemma 7.3).
+//! * [`star`]: the combinatorial fiber of a vertex star `C * L` at every walk
+//!   direction, tracked with union-find, reduced to what the outer pairing acts on.
+
+pub mod edge;
+pub mod star;
+pub mod union_find;
