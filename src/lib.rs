@@ -12,14 +12,18 @@
 //! | closed 3-manifold meshes, links, orientation | [`mesh`] |
 //! | vertex links: triangulated spheres | [`sphere`] |
 //! | range arrangements: dihedral top permutations, sector rule | [`dtp`] |
+//! | Jacobi types of the edges at a vertex (Lemma 7.4) | [`jacobi`] |
+//! | regular-like DTP expressions (Lemma 7.5) | [`pattern`] |
 //! | bivariate PL maps | [`map`] |
 //! | mesh file formats | [`io`] |
 
 pub mod dtp;
 pub mod error;
 pub mod io;
+pub mod jacobi;
 pub mod map;
 pub mod mesh;
+pub mod pattern;
 pub mod predicates;
 pub mod sphere;
 

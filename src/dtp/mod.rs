@@ -10,7 +10,15 @@
 //! first (`pos[0] = 0`); of the two mirror images keep the one in which `v1` is
 //! unbarred in the first half (`pos[1] < n`).
 
+pub mod active;
+pub mod enumerate;
+pub mod orbit;
+pub mod realise;
 pub mod sector;
+
+pub use enumerate::{all_canonical, canonical_count, for_each_canonical};
+pub use orbit::{orbits, DtpOrbit};
+pub use realise::realise;
 
 use std::fmt;
 use std::str::FromStr;

@@ -4,7 +4,11 @@
 //! coherent orientation. Its rotation system (the counterclockwise cyclic order of
 //! neighbours around each vertex) determines it.
 
+pub mod text;
+
 use std::collections::HashMap;
+
+pub use text::parse_triangles;
 
 use crate::error::{Error, Result};
 

@@ -1,0 +1,152 @@
+//! Jacobi types of the edges at a central vertex, and the vertex Jacobi type
+//! (thesis Lemma 7.4, THEORY §4.3).
+//!
+//! For the central edge `C v_i`, its link in the star `C * L` is the cycle of
+//! neighbours of `v_i` in `L`. The line through `c` and `F(v_i)` splits them: `v_j`
+//! is on the clockwise side when `r_j` lies in the half-turn starting at `r_i`
+//! ([`Dtp::clockwise_of`]). Counting the link edges whose ends are on different
+//! sides gives `2k`: `k = 0` definite, `k = 1` regular, `k >= 2` indefinite of type `k`.
+//!
+//! The vertex Jacobi type lists the types of the non-regular edges in clockwise ray
+//! order, up to rotation and reversal; it prints as `(0,2)`, `(2,2,2,2)` or `()`.
+
+use std::fmt;
+
+use crate::dtp::Dtp;
+use crate::sphere::Sphere;
+
+/// The Jacobi type of an edge of the star (thesis §7.2, Lemmas 7.1–7.3).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum EdgeType {
+    /// No sign change: the fiber on one side is a circle around the edge.
+    Definite,
+    /// Two sign changes: not a Jacobi edge.
+    Regular,
+    /// `2k` sign changes, `k >= 2`.
+    Indefinite(u8),
+}
+
+impl EdgeType {
+    /// From half the number of sign changes `k`.
+    pub fn from_half_changes(k: usize) -> EdgeType {
+        match k {
+            0 => EdgeType::Definite,
+            1 => EdgeType::Regular,
+            k => EdgeType::Indefinite(u8::try_from(k).unwrap_or(u8::MAX)),
+        }
+    }
+    /// The number `k` (0 definite, 1 regular, `k` indefinite of type `k`).
+    pub fn k(self) -> u8 {
+        match self {
+            EdgeType::Definite => 0,
+            EdgeType::Regular => 1,
+            EdgeType::Indefinite(k) => k,
+        }
+    }
+    /// Whether this is a Jacobi edge (definite or indefinite).
+    pub fn is_jacobi(self) -> bool {
+        self != EdgeType::Regular
+    }
+}
+
+impl fmt::Display for EdgeType {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            EdgeType::Definite => write!(f, "definite"),
+            EdgeType::Regular => write!(f, "regular"),
+            EdgeType::Indefinite(k) => write!(f, "indefinite type {k}"),
+        }
+    }
+}
+
+/// Number of sign changes around the link cycle of `C v_i` (always even).
+///
+/// Complexity: `O(deg v_i)`.
+pub fn sign_changes(s: &Sphere, d: &Dtp, i: u32) -> usize {
+    let cyc = s.neighbours(i);
+    let m = cyc.len();
+    (0..m).filter(|&k| d.clockwise_of(i, cyc[k]) != d.clockwise_of(i, cyc[(k + 1) % m])).count()
+}
+
+/// The Jacobi type of every central edge `C v_i`, indexed by `i`.
+///
+/// Complexity: `O(n)` overall (the degrees sum to `6n - 12`).
+pub fn edge_types(s: &Sphere, d: &Dtp) -> Vec<EdgeType> {
+    assert_eq!(s.n(), d.n(), "sphere and DTP must have the same vertices");
+    (0..s.n() as u32).map(|i| EdgeType::from_half_changes(sign_changes(s, d, i) / 2)).collect()
+}
+
+/// A vertex Jacobi type: the `k`s of the Jacobi edges in clockwise ray order,
+/// canonical under rotation and reversal (the lexicographically smallest of them).
+#[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct VertexType(pub Vec<u8>);
+
+impl VertexType {
+    /// Canonical form of a cyclic list: smallest of its `2m` rotations and reflections.
+    ///
+    /// Complexity: `O(m^2)`.
+    pub fn canonical(cyc: &[u8]) -> VertexType {
+        let m = cyc.len();
+        let mut best: Vec<u8> = cyc.to_vec();
+        let rev: Vec<u8> = cyc.iter().rev().copied().collect();
+        for r in 0..m {
+            for src in [cyc, rev.as_slice()] {
+                let cand: Vec<u8> = (0..m).map(|k| src[(r + k) % m]).collect();
+                if cand < best {
+                    best = cand;
+                }
+            }
+        }
+        VertexType(best)
+    }
+}
+
+impl fmt::Display for VertexType {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "(")?;
+        for (i, k) in self.0.iter().enumerate() {
+            if i > 0 {
+                write!(f, ",")?;
+            }
+            write!(f, "{k}")?;
+        }
+        write!(f, ")")
+    }
+}
+
+/// The vertex Jacobi type of `C` for link `s` and DTP `d`.
+///
+/// Complexity: `O(n log n + j^2)` for `j` Jacobi edges.
+pub fn vertex_type(s: &Sphere, d: &Dtp) -> VertexType {
+    let types = edge_types(s, d);
+    let cyc: Vec<u8> =
+        d.rays_clockwise().iter().map(|&(_, v)| types[v as usize]).filter(|t| t.is_jacobi()).map(EdgeType::k).collect();
+    VertexType::canonical(&cyc)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn canonical_cyclic_lists() {
+        assert_eq!(VertexType::canonical(&[2, 0]).to_string(), "(0,2)");
+        assert_eq!(VertexType::canonical(&[2, 0, 3, 2]).0, vec![0, 2, 2, 3]);
+        assert_eq!(VertexType::canonical(&[2, 0, 2, 3]), VertexType::canonical(&[3, 2, 0, 2]));
+        assert_eq!(VertexType::canonical(&[]).to_string(), "()");
+    }
+
+    #[test]
+    fn octahedron_example_of_the_thesis_figure() {
+        // Octahedron: 0-5, 1-3, 2-4 are the non-edges (antipodal pairs).
+        let tris = [[0, 1, 2], [0, 2, 3], [0, 3, 4], [0, 4, 1], [5, 2, 1], [5, 3, 2], [5, 4, 3], [5, 1, 4]];
+        let s = Sphere::from_triangles(6, &tris).unwrap();
+        // Every vertex on one side of all others' lines only if rays fit in a
+        // half-plane; here the word v0 v1 v2 v3 v4 v5 puts them all in one half-plane.
+        let d = Dtp::from_positions(vec![0, 1, 2, 3, 4, 5]).unwrap();
+        let t = edge_types(&s, &d);
+        // v0's neighbours 1,2,3,4 are all clockwise of v0 within the half-turn.
+        assert_eq!(t[0], EdgeType::Definite);
+        assert_eq!(t[5], EdgeType::Definite);
+    }
+}
