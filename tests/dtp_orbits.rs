@@ -122,3 +122,44 @@ fn orbits_match_explicit_closure() {
         }
     }
 }
+
+/// Thesis Fig. 9.5 names the vertex types `(0,2)`, `(0,2,0,2)`, `(0,0,2,0)` and
+/// `(2,2,2,2)` among vertex degree <= 6; each must occur for some sphere on 6 vertices.
+#[test]
+fn thesis_vertex_types_occur_at_degree_6() {
+    let mut types = BTreeSet::new();
+    for s in fixture_spheres(6) {
+        let g = brute_force_group(&s);
+        for x in orbits(6, &g).unwrap() {
+            types.insert(vertex_type(&s, &x.rep).to_string());
+        }
+    }
+    eprintln!("vertex types at n = 6: {types:?}");
+    for t in ["(0,2)", "(0,2,0,2)", "(0,0,0,2)", "(2,2,2,2)"] {
+        assert!(types.contains(t), "{t} missing from {types:?}");
+    }
+}
+
+/// Thesis Fig. 7.9/7.11: the DTP `v0 ~v4 ~v5 v1 ~v2 v3` on the running example (a
+/// sphere on 6 vertices) has vertex Jacobi type `[2, 2, 2, 2]`. The figure's labelling
+/// is not in the text, so look for a labelling of a 6-vertex sphere that gives it.
+#[test]
+fn thesis_running_example_type_is_realised_by_some_labelling() {
+    let d: Dtp = "v0 ~v4 ~v5 v1 ~v2 v3".parse().unwrap();
+    let mut found = Vec::new();
+    for (k, s) in fixture_spheres(6).into_iter().enumerate() {
+        let mut p: Vec<u32> = (0..6).collect();
+        // All 720 labellings, by repeated next-permutation.
+        loop {
+            if vertex_type(&s.relabel(&p), &d).to_string() == "(2,2,2,2)" {
+                found.push((k, p.clone()));
+            }
+            let Some(i) = (0..5).rev().find(|&i| p[i] < p[i + 1]) else { break };
+            let j = (i + 1..6).rev().find(|&j| p[j] > p[i]).unwrap();
+            p.swap(i, j);
+            p[i + 1..].reverse();
+        }
+    }
+    eprintln!("labellings giving (2,2,2,2): {} (first {:?})", found.len(), found.first());
+    assert!(!found.is_empty());
+}

@@ -77,13 +77,19 @@ fn count(n: usize, sphere: Option<&str>) -> Result<()> {
         return Err(Error::Input(format!("--vertices {n} out of range 4..={MAX_COUNT}")));
     }
     let labelled = canonical_count(n).ok_or_else(|| Error::Internal(format!("count overflow at n = {n}")))?;
+    let s = match sphere {
+        Some(text) => {
+            let s = sphere_arg(text)?;
+            if s.n() != n {
+                return Err(Error::Input(format!("--sphere has {} vertices but --vertices is {n}", s.n())));
+            }
+            Some(s)
+        }
+        None => None,
+    };
     println!("vertices: {n}");
     println!("labelled canonical DTPs ((n-1)! * 2^(n-2)): {labelled}");
-    let Some(text) = sphere else { return Ok(()) };
-    let s = sphere_arg(text)?;
-    if s.n() != n {
-        return Err(Error::Input(format!("--sphere has {} vertices but --vertices is {n}", s.n())));
-    }
+    let Some(s) = s else { return Ok(()) };
     let g = sphere_group_by_search(&s);
     let o = orbits(n, &g)?;
     let total: u64 = o.iter().map(|x| x.orbit_size).sum();
