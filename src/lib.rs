@@ -12,6 +12,8 @@
 //! | closed 3-manifold meshes, links, orientation | [`mesh`] |
 //! | vertex links: triangulated spheres | [`sphere`] |
 //! | range arrangements: dihedral top permutations, sector rule | [`dtp`] |
+//! | Jacobi types of the edges at a vertex (Lemma 7.4) | [`jacobi`] |
+//! | regular-like DTP expressions (Lemma 7.5) | [`pattern`] |
 //! | bivariate PL maps | [`map`] |
 //! | mesh file formats | [`io`] |
 
@@ -20,9 +22,11 @@ pub mod enumerate;
 pub mod error;
 pub mod fiber;
 pub mod io;
+pub mod jacobi;
 pub mod map;
 pub mod mesh;
 pub mod pairing;
+pub mod pattern;
 pub mod predicates;
 pub mod signature;
 pub mod sphere;

@@ -1,0 +1,268 @@
+//! Entries from the enumeration's tallies: stable ids, readable names, sorting,
+//! and the merge of split runs.
+
+use std::collections::BTreeMap;
+
+use super::json::{seal, sha256_hex};
+use super::model::*;
+use crate::enumerate::edge::edge_signature;
+use crate::enumerate::tally::{ClassCount, Example, Tally};
+use crate::error::{Error, Result};
+use crate::signature::RawSignature;
+
+/// Which tally an entry belongs to: `(kind, a, b)` = edge `(k, 0)`, crossing
+/// `(k, m)`, vertex `(n, 0)`.
+pub type GroupKey = (Kind, u32, u32);
+
+/// Degree-independent class id of a canonical signature.
+pub fn class_id(sig: &RawSignature) -> String {
+    format!("S-{}", &sha256_hex(sig.to_text().as_bytes())[..10])
+}
+
+/// Stable entry id: derived from the kind, its parameters and the canonical form.
+pub fn entry_id(key: GroupKey, sig: &RawSignature) -> String {
+    let h = &sha256_hex(format!("{}|{}|{}|{}", key.0.as_str(), key.1, key.2, sig.to_text()).as_bytes())[..10];
+    match key.0 {
+        Kind::Edge => format!("E{}-{h}", key.1),
+        Kind::Crossing => format!("X{}.{}-{h}", key.1, key.2),
+        Kind::Vertex => format!("V{}-{h}", key.1),
+    }
+}
+
+/// The Jacobi labels read cyclically, canonical up to rotation and reversal, as
+/// `(a,b,…)`.
+pub fn jacobi_type(labels: &[u8]) -> String {
+    let m = labels.len();
+    let mut best: Option<Vec<u8>> = None;
+    for rev in [false, true] {
+        for s in 0..m {
+            let v: Vec<u8> =
+                (0..m).map(|i| if rev { labels[(s + m - i) % m] } else { labels[(s + i) % m] }).collect();
+            if best.as_ref().is_none_or(|b| v < *b) {
+                best = Some(v);
+            }
+        }
+    }
+    let v = best.unwrap_or_default();
+    format!("({})", v.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(","))
+}
+
+/// If a vertex class has the neighbourhood of a point on a Jacobi edge, the
+/// edge's (key, canonical signature).
+fn edge_equivalent(sig: &RawSignature) -> Option<(GroupKey, RawSignature)> {
+    if sig.m() != 2 || sig.jacobi[0].label != sig.jacobi[1].label {
+        return None;
+    }
+    let k = sig.jacobi[0].label;
+    let (a, b) = (sig.regular[0].nodes(), sig.regular[1].nodes());
+    let e = edge_signature(k, a, b).canonical();
+    (e == *sig).then_some(((Kind::Edge, k as u32, 0), e))
+}
+
+/// Letters `a, b, …, z, aa, ab, …`.
+fn letter(i: usize) -> String {
+    let mut s = String::new();
+    let mut i = i + 1;
+    while i > 0 {
+        i -= 1;
+        s.insert(0, (b'a' + (i % 26) as u8) as char);
+        i /= 26;
+    }
+    s
+}
+
+fn base_name(key: GroupKey, sig: &RawSignature) -> String {
+    let sheets = sig.sheets();
+    match key.0 {
+        Kind::Edge => {
+            if key.1 == 0 {
+                "k=0: definite".to_string()
+            } else {
+                let (a, b) = (sheets[0].min(sheets[2]), sheets[0].max(sheets[2]));
+                format!("k={}: {a}-{b}", key.1)
+            }
+        }
+        Kind::Crossing => {
+            let q: Vec<String> = (0..4).map(|i| sheets[2 * i].to_string()).collect();
+            format!("({},{}): {}", key.1, key.2, q.join("-"))
+        }
+        Kind::Vertex => jacobi_type(&sig.labels()),
+    }
+}
+
+/// Builds the sealed catalogue from tallies and certificates.
+pub fn build(
+    bounds: Bounds,
+    part: Option<String>,
+    tallies: &BTreeMap<GroupKey, Tally>,
+    certificates: Certificates,
+) -> Catalogue {
+    let mut entries = Vec::new();
+    for (&key, tally) in tallies {
+        // Group by base name to assign letters in canonical order.
+        let mut by_name: BTreeMap<String, Vec<(&RawSignature, &ClassCount)>> = BTreeMap::new();
+        for (sig, count) in tally.sorted() {
+            by_name.entry(base_name(key, sig)).or_default().push((sig, count));
+        }
+        for (name, list) in by_name {
+            let several = list.len() > 1;
+            for (i, (sig, count)) in list.into_iter().enumerate() {
+                let name = if several { format!("{name} {}", letter(i)) } else { name.clone() };
+                entries.push(entry(key, name, sig, count));
+            }
+        }
+    }
+    entries.sort_by(|a, b| {
+        (a.kind, a.k.or(a.n), a.m, &a.name, &a.signature.text).cmp(&(b.kind, b.k.or(b.n), b.m, &b.name, &b.signature.text))
+    });
+    let mut cat = Catalogue {
+        schema_version: SCHEMA_VERSION,
+        generator: Generator { name: "reebcat".into(), version: env!("CARGO_PKG_VERSION").into() },
+        bounds,
+        part,
+        conventions: conventions(),
+        certificates,
+        entries,
+        content_sha256: String::new(),
+    };
+    seal(&mut cat);
+    cat
+}
+
+/// The conventions recorded in every file.
+pub fn conventions() -> Vec<String> {
+    [
+        "walk: clockwise around the singular point; regions R0, J0, R1, J1, ...; J_i lies between R_i and R_{i+1}",
+        "signature text: each regular region as R[l-r,...] listing every regular node's partner in the Jacobi region before (l) and after (r) it; each Jacobi region as J<label>:<nodes>",
+        "labels: Jacobi type of the edge crossed, 0 definite, k>=2 indefinite of type k",
+        "equivalence: rotation by whole R-J steps, reversal of the walk, permutation of nodes within a region; the canonical form is the minimum over the 2m rotations/reversals of a colour-refinement/individualisation labelling",
+        "edges: R0 above, J0 the edge towards b, R1 below, J1 the edge towards a; classes by {cycles(A+O), cycles(B+O)} (pair swap, Lemma 7.3)",
+        "crossings: e1 horizontal, e2 vertical; R0=(above,above), J0 on e1, R1=(below,above), J1 on e2, R2=(below,below), J2 on e1, R3=(above,below), J3 on e2; only crossings where some outer arc joins e1 to e2 are entries (otherwise the two singular fibers are separate Reeb space points), the others are counted as 'separated' in the certificates",
+        "vertices: classes per vertex degree n; a vertex whose signature is that of a point on a Jacobi edge records the edge entry in equivalent_to",
+        "multiplicity: raw configurations (labelled link sphere types x labelled canonical DTPs x outer pairings for vertices; outer pairings for edges and crossings), split by orientability of the outer pairing",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect()
+}
+
+fn entry(key: GroupKey, name: String, sig: &RawSignature, count: &ClassCount) -> Entry {
+    let (k, m, n) = match key.0 {
+        Kind::Edge => (Some(key.1), None, None),
+        Kind::Crossing => (Some(key.1), Some(key.2), None),
+        Kind::Vertex => (None, None, Some(key.1)),
+    };
+    let equivalent_to =
+        if key.0 == Kind::Vertex { edge_equivalent(sig).map(|(ek, es)| entry_id(ek, &es)) } else { None };
+    Entry {
+        id: entry_id(key, sig),
+        name,
+        kind: key.0,
+        k,
+        m,
+        n,
+        jacobi_type: jacobi_type(&sig.labels()),
+        sheets: sig.sheets(),
+        orientable: count.orientable > 0,
+        multiplicity: Multiplicity { orientable: count.orientable, non_orientable: count.non_orientable },
+        class: class_id(sig),
+        equivalent_to,
+        signature: Signature { text: sig.to_text(), graph: sig.clone() },
+        representative: Representative {
+            domain: count.example.domain.clone(),
+            dtp: count.example.range.clone(),
+            pairing: count.example.pairing.clone(),
+        },
+    }
+}
+
+fn group_key(e: &Entry) -> GroupKey {
+    match e.kind {
+        Kind::Edge => (Kind::Edge, e.k.unwrap_or(0), 0),
+        Kind::Crossing => (Kind::Crossing, e.k.unwrap_or(0), e.m.unwrap_or(0)),
+        Kind::Vertex => (Kind::Vertex, e.n.unwrap_or(0), 0),
+    }
+}
+
+/// The tallies a catalogue was built from.
+pub fn tallies_of(cat: &Catalogue) -> BTreeMap<GroupKey, Tally> {
+    let mut t: BTreeMap<GroupKey, Tally> = BTreeMap::new();
+    for e in &cat.entries {
+        let tally = t.entry(group_key(e)).or_default();
+        let ex = Example {
+            domain: e.representative.domain.clone(),
+            range: e.representative.dtp.clone(),
+            pairing: e.representative.pairing.clone(),
+        };
+        tally.add_canonical(e.signature.graph.clone(), e.multiplicity.orientable, true, || ex.clone());
+        tally.add_canonical(e.signature.graph.clone(), e.multiplicity.non_orientable, false, || ex);
+    }
+    t
+}
+
+/// Merges the parts of a split run into the catalogue a single run would write.
+pub fn merge(parts: &[Catalogue]) -> Result<Catalogue> {
+    let first = parts.first().ok_or_else(|| Error::Input("nothing to merge".into()))?;
+    let mut tallies: BTreeMap<GroupKey, Tally> = BTreeMap::new();
+    let mut certs = Certificates::default();
+    let mut seen_parts = Vec::new();
+    for p in parts {
+        if p.bounds != first.bounds {
+            return Err(Error::Input("the parts were run with different bounds".into()));
+        }
+        seen_parts.push(p.part.clone().unwrap_or_else(|| "1/1".into()));
+        for (k, t) in tallies_of(p) {
+            tallies.entry(k).or_default().merge(t);
+        }
+        certs.edges.extend(p.certificates.edges.iter().cloned());
+        certs.crossings.extend(p.certificates.crossings.iter().cloned());
+        for v in &p.certificates.vertices {
+            match certs.vertices.iter_mut().find(|x| x.n == v.n) {
+                Some(x) => merge_vertex_cert(x, v),
+                None => certs.vertices.push(v.clone()),
+            }
+        }
+    }
+    check_parts(&seen_parts)?;
+    // Classes with zero weight are artefacts of the split bookkeeping.
+    for t in tallies.values_mut() {
+        t.classes.retain(|_, c| c.orientable + c.non_orientable > 0);
+    }
+    certs.edges.sort_by_key(|c| c.k);
+    certs.crossings.sort_by_key(|c| (c.k, c.m));
+    certs.vertices.sort_by_key(|c| c.n);
+    Ok(build(first.bounds, None, &tallies, certs))
+}
+
+fn merge_vertex_cert(x: &mut VertexCert, v: &VertexCert) {
+    x.raw_configurations += v.raw_configurations;
+    x.jacobi_free += v.jacobi_free;
+    x.jacobi_free_multi_component += v.jacobi_free_multi_component;
+    x.regular_ray_violations += v.regular_ray_violations;
+    for s in &v.per_sphere {
+        match x.per_sphere.iter_mut().find(|y| y.sphere == s.sphere) {
+            Some(y) => {
+                y.dtp_orbits += s.dtp_orbits;
+                y.dtp_orbit_sum += s.dtp_orbit_sum;
+                y.raw_configurations += s.raw_configurations;
+            }
+            None => x.per_sphere.push(s.clone()),
+        }
+    }
+    x.per_sphere.sort_by(|a, b| a.sphere.cmp(&b.sphere));
+}
+
+/// The parts must be exactly `1/N … N/N`.
+fn check_parts(parts: &[String]) -> Result<()> {
+    let parsed: Vec<(u32, u32)> = parts
+        .iter()
+        .map(|p| crate::enumerate::parse_part(p))
+        .collect::<Result<_>>()?;
+    let n = parsed[0].1;
+    let mut got: Vec<u32> = parsed.iter().map(|&(i, nn)| if nn == n { i } else { 0 }).collect();
+    got.sort_unstable();
+    if got != (1..=n).collect::<Vec<_>>() {
+        return Err(Error::Input(format!("merge needs parts 1/{n} … {n}/{n} exactly once each; got {}", parts.join(", "))));
+    }
+    Ok(())
+}

@@ -1,0 +1,193 @@
+//! Data types of the catalogue file, schema version [`SCHEMA_VERSION`].
+//!
+//! Every field is always present (no skipped fields) so the binary codec, which
+//! is positional, reads exactly what the JSON says.
+
+use serde::{Deserialize, Serialize};
+
+use crate::signature::RawSignature;
+
+/// The schema version this build reads and writes.
+pub const SCHEMA_VERSION: u32 = 1;
+
+/// A whole catalogue file.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Catalogue {
+    /// Always [`SCHEMA_VERSION`].
+    pub schema_version: u32,
+    /// The program that wrote it.
+    pub generator: Generator,
+    /// The enumeration bounds.
+    pub bounds: Bounds,
+    /// `"I/N"` when this is one part of a split run, else `null`.
+    pub part: Option<String>,
+    /// Conventions a reader needs to interpret the entries.
+    pub conventions: Vec<String>,
+    /// Counting certificates (THEORY §6).
+    pub certificates: Certificates,
+    /// The entries, sorted by kind, parameters and canonical signature.
+    pub entries: Vec<Entry>,
+    /// SHA-256 (hex) of the canonical JSON of every other field.
+    pub content_sha256: String,
+}
+
+/// Who wrote the file.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Generator {
+    pub name: String,
+    pub version: String,
+}
+
+/// Enumeration bounds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Bounds {
+    /// Vertices of degree `4..=vertex_degree`.
+    pub vertex_degree: u32,
+    /// Edges of degree `<= edge_degree`, i.e. types `k <= edge_degree / 2`.
+    pub edge_degree: u32,
+    /// Crossings of edge types `2 <= k <= m <= crossing_type`.
+    pub crossing_type: u32,
+}
+
+/// Kind of neighbourhood.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Kind {
+    Edge,
+    Crossing,
+    Vertex,
+}
+
+impl Kind {
+    /// The kind's name in the file.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Kind::Edge => "edge",
+            Kind::Crossing => "crossing",
+            Kind::Vertex => "vertex",
+        }
+    }
+}
+
+/// Raw configurations that give a class, by orientability of their outer pairing.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub struct Multiplicity {
+    pub orientable: u64,
+    pub non_orientable: u64,
+}
+
+/// The canonical signature graph, in text and structured form.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Signature {
+    /// [`RawSignature::to_text`] of the canonical form.
+    pub text: String,
+    /// The canonical form itself.
+    pub graph: RawSignature,
+}
+
+/// One representative input that produces the class.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Representative {
+    /// Vertex: the link sphere as sorted triangles `a b c;…`; edges, crossings: a description.
+    pub domain: String,
+    /// Vertex: the DTP half word; otherwise empty.
+    pub dtp: String,
+    /// The outer pairing as pairs of exit-point indices.
+    pub pairing: Vec<[u8; 2]>,
+}
+
+/// One catalogue entry: a class of local neighbourhood.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Entry {
+    /// Stable id derived from kind, parameters and canonical signature.
+    pub id: String,
+    /// Readable name in the thesis's style.
+    pub name: String,
+    pub kind: Kind,
+    /// Edge type (edges); type of the first edge (crossings).
+    pub k: Option<u32>,
+    /// Type of the second edge (crossings).
+    pub m: Option<u32>,
+    /// Vertex degree (vertices).
+    pub n: Option<u32>,
+    /// Vertex Jacobi type, e.g. `(0,2)`; for edges and crossings the labels too.
+    pub jacobi_type: String,
+    /// Component counts per region of the walk, in walk order `R0, J0, R1, J1, …`.
+    pub sheets: Vec<u32>,
+    /// Whether some orientable outer pairing realises it.
+    pub orientable: bool,
+    pub multiplicity: Multiplicity,
+    /// Id of the degree-independent class: equal signature graphs share it.
+    pub class: String,
+    /// For a vertex whose neighbourhood is that of a point on a Jacobi edge (a
+    /// Jacobi curve passing through the vertex), the edge entry's id.
+    pub equivalent_to: Option<String>,
+    pub signature: Signature,
+    pub representative: Representative,
+}
+
+/// Certificates of one edge type.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct EdgeCert {
+    pub k: u32,
+    /// `(2k − 1)!!`.
+    pub pairings: u64,
+    /// Orbits of the dihedral group of order `4k`, and Σ orbit sizes (= pairings).
+    pub dihedral_orbits: Option<u64>,
+    pub orbit_sum: Option<u64>,
+}
+
+/// Certificates of one crossing type pair.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct CrossingCert {
+    pub k: u32,
+    pub m: u32,
+    /// `(2k + 2m − 1)!!`.
+    pub pairings: u64,
+    /// Pairings with no outer arc between the edges (no Reeb space singularity).
+    pub separated: u64,
+    pub group_order: Option<u64>,
+    pub orbits: Option<u64>,
+    pub orbit_sum: Option<u64>,
+}
+
+/// Certificates of one sphere type.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct SphereCert {
+    /// The sphere as sorted triangles.
+    pub sphere: String,
+    /// Order of its automorphism group (orientation-reversing included).
+    pub automorphisms: u64,
+    /// DTP orbits under the automorphism group, and Σ orbit sizes
+    /// (must be `(n − 1)! 2^(n − 2)`).
+    pub dtp_orbits: u64,
+    pub dtp_orbit_sum: u64,
+    /// Raw (labelled DTP, outer pairing) configurations: Σ (e − 1)!! over labelled DTPs.
+    pub raw_configurations: u64,
+}
+
+/// Certificates of one vertex degree.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct VertexCert {
+    pub n: u32,
+    /// Sphere types on `n` vertices (OEIS A000109).
+    pub spheres: u64,
+    /// `(n − 1)! 2^(n − 2)`, labelled canonical DTPs per labelled sphere.
+    pub dtps_per_sphere: u64,
+    pub per_sphere: Vec<SphereCert>,
+    /// Raw configurations in total, and those whose vertex has no Jacobi edge.
+    pub raw_configurations: u64,
+    pub jacobi_free: u64,
+    /// Jacobi-free configurations with more than one fiber component nearby.
+    pub jacobi_free_multi_component: u64,
+    /// Regular-edge directions where components did not map one-to-one (must be 0).
+    pub regular_ray_violations: u64,
+}
+
+/// All certificates.
+#[derive(Clone, Debug, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub struct Certificates {
+    pub edges: Vec<EdgeCert>,
+    pub crossings: Vec<CrossingCert>,
+    pub vertices: Vec<VertexCert>,
+}
