@@ -6,6 +6,8 @@
 
 use clap::{Parser, Subcommand};
 
+mod spheres;
+
 /// reebcat — the catalogue of local Reeb space structures of bivariate PL maps.
 #[derive(Parser, Debug)]
 #[command(name = "reebcat", version, about, long_about = None)]
@@ -15,12 +17,17 @@ struct Cli {
 }
 
 #[derive(Subcommand, Debug)]
-enum Command {}
+enum Command {
+    /// Every triangulated 2-sphere on N vertices, once per type (THEORY §4.1).
+    Spheres(spheres::SpheresArgs),
+}
 
 /// Runs the CLI and returns the process exit code.
 pub fn run() -> i32 {
     let cli = Cli::parse();
-    let result: reebcat::Result<()> = match cli.command {};
+    let result: reebcat::Result<()> = match cli.command {
+        Command::Spheres(a) => spheres::run(a),
+    };
     match result {
         Ok(()) => 0,
         Err(e) => {

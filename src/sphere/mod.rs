@@ -3,10 +3,22 @@
 //! A [`Sphere`] is a labelled triangulation of `S^2` on vertices `0..n` with a
 //! coherent orientation. Its rotation system (the counterclockwise cyclic order of
 //! neighbours around each vertex) determines it.
+//!
+//! Submodules: [`canonical`] (canonical codes and forms, the `n:lists` text form),
+//! [`automorphism`] (automorphism groups), [`generate`] (every type on `n`
+//! vertices exactly once), [`planar_code`] (plantri's binary format).
 
 use std::collections::HashMap;
 
 use crate::error::{Error, Result};
+
+pub mod automorphism;
+pub mod canonical;
+pub mod generate;
+pub mod planar_code;
+
+pub use automorphism::Automorphism;
+pub use canonical::SphereCode;
 
 /// A labelled, coherently oriented triangulated 2-sphere.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]

@@ -1,0 +1,91 @@
+//! `reebcat spheres`: every triangulated 2-sphere on N vertices (THEORY §4.1).
+
+use std::io::Write;
+use std::path::PathBuf;
+
+use clap::{Args, ValueEnum};
+use reebcat::sphere::generate::{self, Part, MAX_VERTICES};
+use reebcat::sphere::{planar_code, Sphere};
+use reebcat::{Error, Result};
+
+/// Largest N accepted without `--force` (N = 16 already has 17,490,241 types).
+const SOFT_MAX: usize = 16;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum SphereFormat {
+    /// One sphere per line: sorted vertex triples `a b c` separated by `;`.
+    Triangles,
+    /// plantri's binary planar_code (with header).
+    PlanarCode,
+    /// One canonical code per line (`n:lists`, see `Sphere::canonical_code`).
+    Code,
+}
+
+/// Arguments of `reebcat spheres`.
+#[derive(Args, Debug)]
+pub struct SpheresArgs {
+    /// Number of vertices N (4 <= N <= 16, or up to 32 with --force).
+    #[arg(long, short = 'n')]
+    vertices: usize,
+    /// Print only the number of types.
+    #[arg(long)]
+    count: bool,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "triangles")]
+    format: SphereFormat,
+    /// Only part I of N (0 <= I < N); the parts are disjoint and cover everything.
+    #[arg(long)]
+    part: Option<String>,
+    /// Write to this file (atomically) instead of standard output.
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Allow N above 16.
+    #[arg(long)]
+    force: bool,
+}
+
+/// The `triangles` line of a sphere: sorted triples, sorted, `;`-separated.
+pub fn triangles_line(s: &Sphere) -> String {
+    let t: Vec<String> = s.sorted_triangles().iter().map(|t| format!("{} {} {}", t[0], t[1], t[2])).collect();
+    t.join(";")
+}
+
+pub fn run(a: SpheresArgs) -> Result<()> {
+    let n = a.vertices;
+    if n < 4 {
+        return Err(Error::Input(format!("--vertices {n}: a triangulated sphere has at least 4 vertices")));
+    }
+    if n > MAX_VERTICES || (n > SOFT_MAX && !a.force) {
+        return Err(Error::Input(format!(
+            "--vertices {n}: above {SOFT_MAX} the enumeration is huge (about 9x more per vertex); \
+             pass --force to try up to {MAX_VERTICES}"
+        )));
+    }
+    let part = match &a.part {
+        Some(p) => p.parse::<Part>()?,
+        None => Part::WHOLE,
+    };
+    let mut buf: Vec<u8> = Vec::new();
+    if a.count {
+        writeln!(buf, "{}", generate::count_spheres(n, part)?).map_err(|e| Error::io("<buffer>", e))?;
+    } else {
+        let spheres = generate::spheres_in_part(n, part)?;
+        match a.format {
+            SphereFormat::PlanarCode => buf = planar_code::write_all(&spheres)?,
+            SphereFormat::Triangles | SphereFormat::Code => {
+                for s in &spheres {
+                    let line = if a.format == SphereFormat::Code { s.canonical_code().to_string() } else { triangles_line(s) };
+                    buf.extend_from_slice(line.as_bytes());
+                    buf.push(b'\n');
+                }
+            }
+        }
+    }
+    match &a.out {
+        Some(path) => reebcat::io::write_atomic(path, &buf),
+        None => {
+            let mut out = std::io::stdout().lock();
+            out.write_all(&buf).and_then(|_| out.flush()).map_err(|e| Error::io("<stdout>", e))
+        }
+    }
+}
