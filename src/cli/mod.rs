@@ -5,6 +5,7 @@
 //! line or simplex at fault.
 
 mod dtp;
+mod spheres;
 
 use clap::{Parser, Subcommand};
 
@@ -18,6 +19,8 @@ struct Cli {
 
 #[derive(Subcommand, Debug)]
 enum Command {
+    /// Every triangulated 2-sphere on N vertices, once per type (THEORY §4.1).
+    Spheres(spheres::SpheresArgs),
     /// Dihedral top permutations of a vertex link: count, list orbits, show one.
     Dtp(dtp::DtpArgs),
 }
@@ -26,6 +29,7 @@ enum Command {
 pub fn run() -> i32 {
     let cli = Cli::parse();
     let result: reebcat::Result<()> = match cli.command {
+        Command::Spheres(a) => spheres::run(a),
         Command::Dtp(a) => dtp::run(a),
     };
     match result {
