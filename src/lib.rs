@@ -17,6 +17,7 @@
 //! | bivariate PL maps | [`map`] |
 //! | mesh file formats | [`io`] |
 
+pub mod catalog;
 pub mod dtp;
 pub mod enumerate;
 pub mod error;

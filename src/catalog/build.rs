@@ -30,21 +30,9 @@ pub fn entry_id(key: GroupKey, sig: &RawSignature) -> String {
 }
 
 /// The Jacobi labels read cyclically, canonical up to rotation and reversal, as
-/// `(a,b,…)`.
+/// `(a,b,…)` (the vertex Jacobi type of THEORY §4.3 for vertices).
 pub fn jacobi_type(labels: &[u8]) -> String {
-    let m = labels.len();
-    let mut best: Option<Vec<u8>> = None;
-    for rev in [false, true] {
-        for s in 0..m {
-            let v: Vec<u8> =
-                (0..m).map(|i| if rev { labels[(s + m - i) % m] } else { labels[(s + i) % m] }).collect();
-            if best.as_ref().is_none_or(|b| v < *b) {
-                best = Some(v);
-            }
-        }
-    }
-    let v = best.unwrap_or_default();
-    format!("({})", v.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(","))
+    crate::jacobi::VertexType::canonical(labels).to_string()
 }
 
 /// If a vertex class has the neighbourhood of a point on a Jacobi edge, the

@@ -5,6 +5,7 @@
 //! line or simplex at fault.
 
 mod dtp;
+mod enumerate;
 mod spheres;
 
 use clap::{Parser, Subcommand};
@@ -19,6 +20,10 @@ struct Cli {
 
 #[derive(Subcommand, Debug)]
 enum Command {
+    /// Enumerate every local neighbourhood up to the given degrees and write the catalogue.
+    Enumerate(enumerate::EnumerateArgs),
+    /// Work with catalogue files: merge parts of a split run, print a summary.
+    Catalog(enumerate::CatalogArgs),
     /// Every triangulated 2-sphere on N vertices, once per type (THEORY §4.1).
     Spheres(spheres::SpheresArgs),
     /// Dihedral top permutations of a vertex link: count, list orbits, show one.
@@ -29,6 +34,8 @@ enum Command {
 pub fn run() -> i32 {
     let cli = Cli::parse();
     let result: reebcat::Result<()> = match cli.command {
+        Command::Enumerate(a) => enumerate::run_enumerate(a),
+        Command::Catalog(a) => enumerate::run_catalog(a),
         Command::Spheres(a) => spheres::run(a),
         Command::Dtp(a) => dtp::run(a),
     };

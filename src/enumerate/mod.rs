@@ -1,10 +1,306 @@
 //! The enumeration engine: every local Reeb space neighbourhood up to given
 //! degrees (thesis §8.2; THEORY §2–§6).
+//!
+//! * [`edge`]: edges of type `k` (pair swap, dihedral orbits of outer pairings).
+//! * [`crossing`]: crossings of two Jacobi edges.
+//! * [`vertex`]: vertex stars — sphere types × DTP orbits × outer pairings.
+//! * [`run`] drives all three (in parallel with rayon, optionally one part of a
+//!   split run) and returns the catalogue with its counting certificates.
 
+pub mod crossing;
+pub mod cycle_dfs;
+pub mod edge;
 pub mod tally;
 pub mod vertex;
 
+use std::collections::BTreeMap;
+
+use rayon::prelude::*;
+
 pub use tally::{ClassCount, Example, Tally};
-pub mod cycle_dfs;
-pub mod edge;
-pub mod crossing;
+
+use crate::catalog::build::{build, GroupKey};
+use crate::catalog::{Bounds, Catalogue, Certificates, CrossingCert, EdgeCert, Kind, SphereCert, VertexCert};
+use crate::dtp::orbit::orbits;
+use crate::error::{Error, Result};
+use crate::fiber::star::StarFiber;
+use crate::pairing::matchings_count;
+use crate::sphere::Sphere;
+
+/// What to enumerate.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Config {
+    pub bounds: Bounds,
+    /// `(i, n)`: run only part `i` of `n` (1-based), for split runs.
+    pub part: Option<(u32, u32)>,
+    /// Run even when the estimated cost is huge.
+    pub force: bool,
+}
+
+/// Parses `I/N` with `1 <= I <= N`.
+pub fn parse_part(s: &str) -> Result<(u32, u32)> {
+    let bad = || Error::Input(format!("bad part '{s}': expected I/N with 1 <= I <= N"));
+    let (i, n) = s.split_once('/').ok_or_else(bad)?;
+    let (i, n): (u32, u32) = (i.trim().parse().map_err(|_| bad())?, n.trim().parse().map_err(|_| bad())?);
+    if i == 0 || n == 0 || i > n {
+        return Err(bad());
+    }
+    Ok((i, n))
+}
+
+/// Work items, numbered globally so that parts can take every `n`-th one.
+#[derive(Clone, Debug)]
+enum Item {
+    Edge(usize),
+    Crossing(usize, usize),
+    /// Vertex degree, sphere index, DTP orbit index.
+    Vertex(usize, usize, usize),
+}
+
+/// Progress reporting: called with (items done, items total).
+pub type Progress<'a> = &'a (dyn Fn(u64, u64) + Sync);
+
+/// Estimated raw configurations of vertex degree `n` (measured for `n <= 9`,
+/// extrapolated by the last ratio beyond): the basis of the cost refusal.
+pub fn estimated_vertex_configurations(n: u32) -> f64 {
+    const MEASURED: [f64; 6] = [12.0 + 12.0, 228.0, 6864.0, 3.0e5, 2.3e7, 2.7e9];
+    if n < 4 {
+        return 0.0;
+    }
+    let i = (n - 4) as usize;
+    if i < MEASURED.len() {
+        MEASURED[i]
+    } else {
+        MEASURED[5] * 120f64.powi(i as i32 - 5)
+    }
+}
+
+/// A rough running time estimate in seconds on this 2-core class of machine,
+/// from the raw configurations and measured throughput; used to refuse runs
+/// that would take hours unless `--force`.
+pub fn estimated_seconds(b: &Bounds) -> f64 {
+    let vertex: f64 = (4..=b.vertex_degree).map(estimated_vertex_configurations).sum::<f64>() / 5.0e6;
+    let edge = matchings_count(2 * (b.edge_degree as usize / 2)) as f64 / 1.0e8;
+    let k = b.crossing_type as usize;
+    let crossing = if k >= 2 { matchings_count(4 * k) as f64 / 3.0e7 } else { 0.0 };
+    vertex + edge + crossing
+}
+
+/// Largest bounds accepted at all (beyond them the counts overflow the encodings).
+pub const MAX_VERTEX_DEGREE: u32 = 12;
+/// Largest edge degree accepted.
+pub const MAX_EDGE_DEGREE: u32 = 26;
+/// Largest crossing type accepted.
+pub const MAX_CROSSING_TYPE: u32 = 7;
+
+/// Runs the enumeration and builds the (sealed) catalogue.
+///
+/// Output is independent of the number of threads: tallies are merged by
+/// canonical signature and examples are chosen by a total order.
+pub fn run(cfg: &Config, progress: Progress) -> Result<Catalogue> {
+    let b = cfg.bounds;
+    if b.vertex_degree > MAX_VERTEX_DEGREE || b.edge_degree > MAX_EDGE_DEGREE || b.crossing_type > MAX_CROSSING_TYPE {
+        return Err(Error::Input(format!(
+            "bounds beyond what reebcat supports (vertex degree <= {MAX_VERTEX_DEGREE}, edge degree <= {MAX_EDGE_DEGREE}, crossing type <= {MAX_CROSSING_TYPE})"
+        )));
+    }
+    let est = estimated_seconds(&b);
+    if est > 3600.0 && !cfg.force {
+        return Err(Error::Input(format!(
+            "estimated cost is about {:.1e} s ({:.1} h) on 2 cores; split it with --part I/N or pass --force",
+            est,
+            est / 3600.0
+        )));
+    }
+    let (part_i, part_n) = cfg.part.unwrap_or((1, 1));
+    let mine = |idx: usize| idx % part_n as usize == (part_i - 1) as usize;
+
+    // Vertex inputs: sphere types with their groups, and DTP orbits per sphere.
+    let mut spheres: BTreeMap<usize, Vec<(Sphere, u64, Vec<crate::dtp::orbit::DtpOrbit>)>> = BTreeMap::new();
+    for n in 4..=b.vertex_degree as usize {
+        let list = crate::sphere::generate::all_spheres(n);
+        let with_orbits: Vec<_> = list
+            .into_par_iter()
+            .map(|s| {
+                let group: Vec<Vec<u32>> = s.automorphisms().into_iter().map(|a| a.perm).collect();
+                let order = group.len() as u64;
+                let orb = orbits(n, &group).expect("automorphism groups are groups");
+                (s, order, orb)
+            })
+            .collect();
+        spheres.insert(n, with_orbits);
+    }
+    let mut items = Vec::new();
+    for k in std::iter::once(0).chain(2..=b.edge_degree as usize / 2) {
+        items.push(Item::Edge(k));
+    }
+    for k in 2..=b.crossing_type as usize {
+        for m in k..=b.crossing_type as usize {
+            items.push(Item::Crossing(k, m));
+        }
+    }
+    for (&n, list) in &spheres {
+        for (si, (_, _, orb)) in list.iter().enumerate() {
+            for oi in 0..orb.len() {
+                items.push(Item::Vertex(n, si, oi));
+            }
+        }
+    }
+    let total = items.len() as u64;
+    let mine_items: Vec<&Item> = items.iter().enumerate().filter(|(i, _)| mine(*i)).map(|(_, it)| it).collect();
+    let done = std::sync::atomic::AtomicU64::new(0);
+
+    // Each item yields its group key, tally and certificate fragment.
+    enum Frag {
+        Edge(EdgeCert),
+        Crossing(CrossingCert),
+        Vertex { n: usize, si: usize, weight: u64, raw: u64, free: u64, multi: u64, viol: u64 },
+    }
+    let results: Vec<Result<(GroupKey, Tally, Frag)>> = mine_items
+        .par_iter()
+        .map(|item| {
+            let mut tally = Tally::new();
+            let out = match **item {
+                Item::Edge(k) => {
+                    let c = edge::tally_edges(k, &mut tally)?;
+                    let cert = EdgeCert {
+                        k: k as u32,
+                        pairings: c.pairings,
+                        dihedral_orbits: c.orbits.map(|o| o.0),
+                        orbit_sum: c.orbits.map(|o| o.1),
+                    };
+                    ((Kind::Edge, k as u32, 0), tally, Frag::Edge(cert))
+                }
+                Item::Crossing(k, m) => {
+                    let c = crossing::tally_crossings(k, m, &mut tally)?;
+                    let cert = CrossingCert {
+                        k: k as u32,
+                        m: m as u32,
+                        pairings: c.pairings,
+                        separated: c.separated,
+                        group_order: c.orbits.map(|o| o.0),
+                        orbits: c.orbits.map(|o| o.1),
+                        orbit_sum: c.orbits.map(|o| o.2),
+                    };
+                    ((Kind::Crossing, k as u32, m as u32), tally, Frag::Crossing(cert))
+                }
+                Item::Vertex(n, si, oi) => {
+                    let (s, _, orb) = &spheres[&n][si];
+                    let o = &orb[oi];
+                    let sf = StarFiber::new(s, &o.rep);
+                    let mut reg = vertex::RegularVertexStats::default();
+                    let domain = sphere_text(s);
+                    vertex::tally_star(&sf, o.orbit_size, &domain, &o.rep.to_string(), &mut tally, &mut reg);
+                    let raw = o.orbit_size * matchings_count(sf.n_exits());
+                    let frag = Frag::Vertex {
+                        n,
+                        si,
+                        weight: o.orbit_size,
+                        raw,
+                        free: reg.configurations,
+                        multi: reg.multi_component,
+                        viol: (sf.regular_ray_violations + sf.sector_violations) as u64,
+                    };
+                    ((Kind::Vertex, n as u32, 0), tally, frag)
+                }
+            };
+            let d = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+            progress(d, mine_items.len() as u64);
+            Ok(out)
+        })
+        .collect();
+    let _ = total;
+
+    let mut tallies: BTreeMap<GroupKey, Tally> = BTreeMap::new();
+    let mut certs = Certificates::default();
+    let mut vcerts: BTreeMap<usize, VertexCert> = BTreeMap::new();
+    for (&n, list) in &spheres {
+        vcerts.insert(
+            n,
+            VertexCert {
+                n: n as u32,
+                spheres: list.len() as u64,
+                dtps_per_sphere: crate::dtp::enumerate::canonical_count(n).unwrap_or(0),
+                per_sphere: list
+                    .iter()
+                    .map(|(s, order, _)| SphereCert {
+                        sphere: sphere_text(s),
+                        automorphisms: *order,
+                        dtp_orbits: 0,
+                        dtp_orbit_sum: 0,
+                        raw_configurations: 0,
+                    })
+                    .collect(),
+                raw_configurations: 0,
+                jacobi_free: 0,
+                jacobi_free_multi_component: 0,
+                regular_ray_violations: 0,
+            },
+        );
+    }
+    for r in results {
+        let (key, tally, frag) = r?;
+        tallies.entry(key).or_default().merge(tally);
+        match frag {
+            Frag::Edge(c) => certs.edges.push(c),
+            Frag::Crossing(c) => certs.crossings.push(c),
+            Frag::Vertex { n, si, weight, raw, free, multi, viol } => {
+                let vc = vcerts.get_mut(&n).expect("degree present");
+                let sc = &mut vc.per_sphere[si];
+                sc.dtp_orbits += 1;
+                sc.dtp_orbit_sum += weight;
+                sc.raw_configurations += raw;
+                vc.raw_configurations += raw;
+                vc.jacobi_free += free;
+                vc.jacobi_free_multi_component += multi;
+                vc.regular_ray_violations += viol;
+            }
+        }
+    }
+    for vc in vcerts.values_mut() {
+        vc.per_sphere.sort_by(|a, b| a.sphere.cmp(&b.sphere));
+    }
+    certs.edges.sort_by_key(|c| c.k);
+    certs.crossings.sort_by_key(|c| (c.k, c.m));
+    certs.vertices = vcerts.into_values().collect();
+    if cfg.part.is_none() {
+        check_certificates(&certs)?;
+    }
+    let part = cfg.part.map(|(i, n)| format!("{i}/{n}"));
+    Ok(build(b, part, &tallies, certs))
+}
+
+/// A sphere as its sorted triangles `a b c;d e f;…` (the fixtures' format).
+pub fn sphere_text(s: &Sphere) -> String {
+    s.sorted_triangles().iter().map(|t| format!("{} {} {}", t[0], t[1], t[2])).collect::<Vec<_>>().join(";")
+}
+
+/// Checks the orbit–stabiliser sums of a complete run (THEORY §6).
+pub fn check_certificates(c: &Certificates) -> Result<()> {
+    for e in &c.edges {
+        let want = matchings_count(2 * e.k as usize);
+        if e.pairings != want || e.orbit_sum.is_some_and(|s| s != want) {
+            return Err(Error::Internal(format!("edge k={}: pairing certificate fails", e.k)));
+        }
+    }
+    for x in &c.crossings {
+        let want = matchings_count(2 * (x.k + x.m) as usize);
+        if x.pairings != want || x.orbit_sum.is_some_and(|s| s != want) {
+            return Err(Error::Internal(format!("crossing ({},{}): pairing certificate fails", x.k, x.m)));
+        }
+    }
+    for v in &c.vertices {
+        for s in &v.per_sphere {
+            if s.dtp_orbit_sum != v.dtps_per_sphere {
+                return Err(Error::Internal(format!(
+                    "n={}: DTP orbit sum {} != {} for sphere {}",
+                    v.n, s.dtp_orbit_sum, v.dtps_per_sphere, s.sphere
+                )));
+            }
+        }
+        if v.regular_ray_violations != 0 {
+            return Err(Error::Internal(format!("n={}: {} regular-direction violations", v.n, v.regular_ray_violations)));
+        }
+    }
+    Ok(())
+}

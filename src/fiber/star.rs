@@ -23,19 +23,6 @@ use crate::dtp::sector::Dir;
 use crate::dtp::Dtp;
 use crate::sphere::Sphere;
 
-/// Jacobi type of a central edge (thesis Lemma 7.4): 0 definite, 1 regular, `k`
-/// indefinite of type `k`.
-///
-/// The link of `C v_a` is the cycle of neighbours of `v_a` in `L`; each lies on one
-/// side of the line through `c` and `F(v_a)`. Half the number of side changes
-/// around the cycle is the type (0 changes: definite).
-pub fn central_edge_type(sphere: &Sphere, dtp: &Dtp, a: u32) -> u8 {
-    let nb = sphere.neighbours(a);
-    let side: Vec<bool> = nb.iter().map(|&w| dtp.clockwise_of(a, w)).collect();
-    let changes = (0..side.len()).filter(|&i| side[i] != side[(i + 1) % side.len()]).count();
-    (changes / 2) as u8
-}
-
 /// What one regular region contributes.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct RegularPart {
@@ -171,7 +158,7 @@ impl StarFiber {
             .iter()
             .map(|&t| dtp.exit_sign(sphere.triangles()[t as usize]) == crate::predicates::Sign::Positive)
             .collect();
-        let edge_types: Vec<u8> = (0..n as u32).map(|a| central_edge_type(sphere, dtp, a)).collect();
+        let edge_types: Vec<u8> = crate::jacobi::edge_types(sphere, dtp).into_iter().map(|t| t.k()).collect();
         let rays = dtp.rays_clockwise();
         let sector_dir = |s: usize| rays[s % n].0 + 1;
         let jac: Vec<usize> = (0..n).filter(|&r| edge_types[rays[r].1 as usize] != 1).collect();
@@ -181,7 +168,6 @@ impl StarFiber {
         let mut regular_ray_violations = 0;
 
         // Inner matching of a sector, and its circle components.
-        let nf = sphere.triangles().len();
         let inner_of = |f: &Fiber, viol: &mut u32| -> (Vec<u8>, Vec<u32>) {
             let mut by_comp: Vec<Vec<u8>> = vec![Vec::new(); f.n_comps as usize];
             for (i, &t) in exits.iter().enumerate() {
@@ -211,7 +197,6 @@ impl StarFiber {
             }
             r
         };
-        let _ = nf;
 
         // Map sector-s components to sector-(s+1) components across ray s+1.
         // Every node active in a sector is active on both bounding rays (closed cones).
@@ -246,10 +231,9 @@ impl StarFiber {
             }
             regular.push(RegularPart { inner, circles: circles.iter().map(|_| (0, 0)).collect() });
         } else {
-            for (i, &jr) in jac.iter().enumerate() {
+            for &jr in &jac {
                 let f = &ray_fibers[jr];
                 let v = rays[jr].1;
-                let _ = i;
                 jacobi.push(JacobiPart {
                     vertex: v,
                     label: edge_types[v as usize],
@@ -269,10 +253,9 @@ impl StarFiber {
                 for t in 0..len - 1 {
                     let s = (first + t) % n;
                     let map = step(s, &mut regular_ray_violations);
-                    let (mut other, _) = inner_of(&sectors[(s + 1) % n], &mut sector_violations);
-                    if other != inner {
+                    // Arcs keep their exit points across a regular edge direction.
+                    if inner_of(&sectors[(s + 1) % n], &mut sector_violations).0 != inner {
                         regular_ray_violations += 1;
-                        other.clear();
                     }
                     track = track.iter().map(|&c| if c == u32::MAX { c } else { map[c as usize] }).collect();
                 }

@@ -1,0 +1,177 @@
+//! `reebcat enumerate` and `reebcat catalog …`.
+
+use std::path::PathBuf;
+
+use clap::{Args, Subcommand};
+use indicatif::{ProgressBar, ProgressStyle};
+
+use reebcat::catalog::{self, Bounds, Catalogue, Kind};
+use reebcat::enumerate::{self, Config};
+use reebcat::{Error, Result};
+
+/// Arguments of `reebcat enumerate`.
+#[derive(Args, Debug)]
+pub struct EnumerateArgs {
+    /// Largest vertex degree (link sphere size), from 4.
+    #[arg(long, default_value_t = 6)]
+    vertex_degree: u32,
+    /// Largest edge degree (edges of type k <= D/2); default: the vertex degree.
+    #[arg(long)]
+    edge_degree: Option<u32>,
+    /// Largest Jacobi type of crossing edges; default: half the vertex degree.
+    #[arg(long)]
+    crossing_type: Option<u32>,
+    /// Output JSON file [default: catalog/local/catalogue-v<N>-e<D>-x<K>.json].
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Also write the binary (bincode) form next to the JSON, as .bin.
+    #[arg(long)]
+    binary: bool,
+    /// Worker threads [default: all cores].
+    #[arg(long)]
+    threads: Option<usize>,
+    /// Run only part I of N (e.g. 2/8), to be combined with `reebcat catalog merge`.
+    #[arg(long)]
+    part: Option<String>,
+    /// Run even when the estimated cost is huge.
+    #[arg(long)]
+    force: bool,
+    /// Print no summary table.
+    #[arg(long, short)]
+    quiet: bool,
+}
+
+/// `reebcat catalog …`.
+#[derive(Args, Debug)]
+pub struct CatalogArgs {
+    #[command(subcommand)]
+    command: CatalogCommand,
+}
+
+#[derive(Subcommand, Debug)]
+enum CatalogCommand {
+    /// Merge the parts of a split run into the catalogue a single run writes.
+    Merge {
+        /// The part files (JSON or binary).
+        parts: Vec<PathBuf>,
+        /// Output JSON file.
+        #[arg(long)]
+        out: PathBuf,
+        /// Also write the binary form (.bin).
+        #[arg(long)]
+        binary: bool,
+    },
+    /// Print the summary table of a catalogue file.
+    Summary {
+        /// The catalogue (JSON or binary).
+        file: PathBuf,
+    },
+}
+
+fn with_threads<T: Send>(threads: Option<usize>, f: impl FnOnce() -> T + Send) -> Result<T> {
+    match threads {
+        None => Ok(f()),
+        Some(0) => Err(Error::Input("--threads must be at least 1".into())),
+        Some(t) => {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(t)
+                .build()
+                .map_err(|e| Error::Internal(format!("thread pool: {e}")))?;
+            Ok(pool.install(f))
+        }
+    }
+}
+
+/// Runs `reebcat enumerate`.
+pub fn run_enumerate(a: EnumerateArgs) -> Result<()> {
+    if a.vertex_degree < 4 {
+        return Err(Error::Input(format!("--vertex-degree must be at least 4 (a sphere has 4 vertices), got {}", a.vertex_degree)));
+    }
+    let bounds = Bounds {
+        vertex_degree: a.vertex_degree,
+        edge_degree: a.edge_degree.unwrap_or(a.vertex_degree),
+        crossing_type: a.crossing_type.unwrap_or(a.vertex_degree / 2),
+    };
+    let part = a.part.as_deref().map(enumerate::parse_part).transpose()?;
+    let cfg = Config { bounds, part, force: a.force };
+    let out = a.out.unwrap_or_else(|| {
+        let mut name = format!("catalogue-v{}-e{}-x{}", bounds.vertex_degree, bounds.edge_degree, bounds.crossing_type);
+        if let Some((i, n)) = part {
+            name.push_str(&format!("-part{i}of{n}"));
+        }
+        PathBuf::from("catalog/local").join(format!("{name}.json"))
+    });
+    let bar = ProgressBar::hidden();
+    bar.set_draw_target(indicatif::ProgressDrawTarget::stderr());
+    bar.set_style(
+        ProgressStyle::with_template("{spinner} {bar:40} {pos}/{len} work items  {per_sec}  ETA {eta}")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    let progress = |done: u64, total: u64| {
+        if bar.length() != Some(total) {
+            bar.set_length(total);
+        }
+        bar.set_position(done);
+    };
+    let start = std::time::Instant::now();
+    let cat = with_threads(a.threads, || enumerate::run(&cfg, &progress))??;
+    bar.finish_and_clear();
+    let secs = start.elapsed().as_secs_f64();
+    catalog::json::save(&out, &cat)?;
+    if a.binary {
+        catalog::codec::save(&out.with_extension("bin"), &cat)?;
+    }
+    if !a.quiet {
+        print_summary(&cat);
+        println!("wrote {} ({} entries) in {:.2} s", out.display(), cat.entries.len(), secs);
+    }
+    Ok(())
+}
+
+/// Runs `reebcat catalog …`.
+pub fn run_catalog(a: CatalogArgs) -> Result<()> {
+    match a.command {
+        CatalogCommand::Merge { parts, out, binary } => {
+            let cats: Vec<Catalogue> = parts.iter().map(|p| catalog::json::load(p)).collect::<Result<_>>()?;
+            let merged = catalog::build::merge(&cats)?;
+            enumerate::check_certificates(&merged.certificates)?;
+            catalog::json::save(&out, &merged)?;
+            if binary {
+                catalog::codec::save(&out.with_extension("bin"), &merged)?;
+            }
+            print_summary(&merged);
+            println!("wrote {} ({} entries) from {} parts", out.display(), merged.entries.len(), cats.len());
+            Ok(())
+        }
+        CatalogCommand::Summary { file } => {
+            let cat = catalog::json::load(&file)?;
+            print_summary(&cat);
+            Ok(())
+        }
+    }
+}
+
+/// The summary table: kind, parameters, classes, orientable, non-orientable-only, raw.
+pub fn print_summary(cat: &Catalogue) {
+    println!("{:<9} {:<12} {:>8} {:>11} {:>21} {:>16}", "kind", "parameters", "classes", "orientable", "non-orientable-only", "raw configs");
+    let mut groups: std::collections::BTreeMap<(Kind, u32, u32), (u64, u64, u64, u64)> = Default::default();
+    for e in &cat.entries {
+        let key = (e.kind, e.k.or(e.n).unwrap_or(0), e.m.unwrap_or(0));
+        let g = groups.entry(key).or_default();
+        g.0 += 1;
+        if e.orientable {
+            g.1 += 1;
+        } else {
+            g.2 += 1;
+        }
+        g.3 += e.multiplicity.orientable + e.multiplicity.non_orientable;
+    }
+    for ((kind, a, b), (classes, o, no, raw)) in groups {
+        let params = match kind {
+            Kind::Edge => format!("k={a}"),
+            Kind::Crossing => format!("k={a},m={b}"),
+            Kind::Vertex => format!("n={a}"),
+        };
+        println!("{:<9} {:<12} {:>8} {:>11} {:>21} {:>16}", kind.as_str(), params, classes, o, no, raw);
+    }
+}

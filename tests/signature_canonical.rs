@@ -1,0 +1,163 @@
+//! Canonical form of signature graphs (THEORY §4.5): invariant under every
+//! symmetry, and equal exactly when a brute-force search finds an isomorphism.
+
+use itertools::Itertools;
+use proptest::prelude::*;
+use reebcat::signature::{JacobiRegion, RawSignature, RegularRegion};
+
+fn arb_signature(max_m: usize, max_j: u32, max_r: usize) -> impl Strategy<Value = RawSignature> {
+    (1..=max_m)
+        .prop_flat_map(move |m| (prop::collection::vec((0u8..3, 1..=max_j), m), Just(m)))
+        .prop_flat_map(move |(js, m)| {
+            let regs: Vec<_> = (0..m)
+                .map(|i| {
+                    let before = js[(i + m - 1) % m].1;
+                    let after = js[i].1;
+                    prop::collection::vec((0..before, 0..after), 0..=max_r)
+                })
+                .collect();
+            (Just(js), regs)
+        })
+        .prop_map(|(js, regs)| RawSignature {
+            regular: regs
+                .into_iter()
+                .map(|nodes| RegularRegion {
+                    left: nodes.iter().map(|p| p.0).collect(),
+                    right: nodes.iter().map(|p| p.1).collect(),
+                })
+                .collect(),
+            jacobi: js.into_iter().map(|(label, nodes)| JacobiRegion { label, nodes }).collect(),
+        })
+}
+
+/// Multiset of regular nodes per region: the graph with region order fixed and
+/// node names fixed, up to the order of regular nodes.
+fn normal(s: &RawSignature) -> Vec<Vec<(u32, u32)>> {
+    s.regular
+        .iter()
+        .map(|r| {
+            let mut v: Vec<(u32, u32)> = r.left.iter().copied().zip(r.right.iter().copied()).collect();
+            v.sort_unstable();
+            v
+        })
+        .collect()
+}
+
+/// Isomorphism by brute force: every rotation, reversal and permutation of the
+/// Jacobi nodes of every region.
+fn isomorphic(a: &RawSignature, b: &RawSignature) -> bool {
+    if a.m() != b.m() {
+        return false;
+    }
+    let m = a.m();
+    let target = normal(b);
+    let rev = a.reversed();
+    for base in [a.clone(), rev] {
+        for s in 0..m {
+            let t = base.rotated(s);
+            if t.jacobi != b.jacobi || t.sheets() != b.sheets() {
+                continue;
+            }
+            let perms: Vec<Vec<Vec<u32>>> = t
+                .jacobi
+                .iter()
+                .map(|j| (0..j.nodes).permutations(j.nodes as usize).collect())
+                .collect();
+            for choice in perms.iter().multi_cartesian_product() {
+                let jperm: Vec<Vec<u32>> = choice.into_iter().cloned().collect();
+                let rperm: Vec<Vec<u32>> = t.regular.iter().map(|r| (0..r.nodes()).collect()).collect();
+                if normal(&t.permuted(&jperm, &rperm)) == target {
+                    return true;
+                }
+            }
+        }
+    }
+    false
+}
+
+fn random_symmetry(s: &RawSignature, seed: u64) -> RawSignature {
+    let mut x = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+    let mut next = |n: u64| {
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        x % n.max(1)
+    };
+    let mut t = if next(2) == 1 { s.reversed() } else { s.clone() };
+    t = t.rotated(next(t.m() as u64) as usize);
+    let shuffle = |n: u32, next: &mut dyn FnMut(u64) -> u64| {
+        let mut p: Vec<u32> = (0..n).collect();
+        for i in (1..p.len()).rev() {
+            p.swap(i, next(i as u64 + 1) as usize);
+        }
+        p
+    };
+    let jperm: Vec<Vec<u32>> = t.jacobi.iter().map(|j| shuffle(j.nodes, &mut next)).collect();
+    let rperm: Vec<Vec<u32>> = t.regular.iter().map(|r| shuffle(r.nodes(), &mut next)).collect();
+    t.permuted(&jperm, &rperm)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(400))]
+
+    #[test]
+    fn canonical_form_is_invariant(s in arb_signature(4, 3, 4), seed in any::<u64>()) {
+        let t = random_symmetry(&s, seed);
+        prop_assert!(isomorphic(&s, &t));
+        prop_assert_eq!(s.canonical(), t.canonical());
+    }
+
+    #[test]
+    fn canonical_form_is_an_isomorph(s in arb_signature(4, 3, 4)) {
+        let c = s.canonical();
+        prop_assert!(c.validate().is_ok());
+        prop_assert!(isomorphic(&s, &c));
+        prop_assert_eq!(c.canonical(), c.clone());
+    }
+
+    #[test]
+    fn equal_canonical_forms_iff_isomorphic(a in arb_signature(3, 3, 3), b in arb_signature(3, 3, 3)) {
+        prop_assert_eq!(a.canonical() == b.canonical(), isomorphic(&a, &b));
+    }
+}
+
+/// Exhaustive check on tiny graphs: two Jacobi regions of at most 2 nodes, label
+/// fixed, at most 2 regular nodes each — every pair compared.
+#[test]
+fn exhaustive_small_graphs() {
+    let mut all = Vec::new();
+    for j0 in 1..=2u32 {
+        for j1 in 1..=2u32 {
+            let nodes0: Vec<(u32, u32)> = (0..j1).cartesian_product(0..j0).collect();
+            let nodes1: Vec<(u32, u32)> = (0..j0).cartesian_product(0..j1).collect();
+            for r0 in 0..=2usize {
+                for r1 in 0..=2usize {
+                    for a in nodes0.iter().combinations_with_replacement(r0) {
+                        for b in nodes1.iter().combinations_with_replacement(r1) {
+                            all.push(RawSignature {
+                                regular: vec![
+                                    RegularRegion { left: a.iter().map(|p| p.0).collect(), right: a.iter().map(|p| p.1).collect() },
+                                    RegularRegion { left: b.iter().map(|p| p.0).collect(), right: b.iter().map(|p| p.1).collect() },
+                                ],
+                                jacobi: vec![JacobiRegion { label: 2, nodes: j0 }, JacobiRegion { label: 2, nodes: j1 }],
+                            });
+                        }
+                    }
+                }
+            }
+        }
+    }
+    let canon: Vec<RawSignature> = all.iter().map(|s| s.canonical()).collect();
+    for i in 0..all.len() {
+        for j in i..all.len() {
+            assert_eq!(canon[i] == canon[j], isomorphic(&all[i], &all[j]), "{} vs {}", all[i].to_text(), all[j].to_text());
+        }
+    }
+}
+
+#[test]
+fn text_round_trip() {
+    let s = RawSignature::from_text("R[0-0,0-1] J2:1 R[0-0] J0:2").unwrap();
+    assert_eq!(RawSignature::from_text(&s.to_text()).unwrap(), s);
+    assert!(RawSignature::from_text("R[0-5] J2:1").is_err());
+}
