@@ -65,7 +65,9 @@ impl fmt::Display for EdgeType {
 pub fn sign_changes(s: &Sphere, d: &Dtp, i: u32) -> usize {
     let cyc = s.neighbours(i);
     let m = cyc.len();
-    (0..m).filter(|&k| d.clockwise_of(i, cyc[k]) != d.clockwise_of(i, cyc[(k + 1) % m])).count()
+    (0..m)
+        .filter(|&k| d.clockwise_of(i, cyc[k]) != d.clockwise_of(i, cyc[(k + 1) % m]))
+        .count()
 }
 
 /// The Jacobi type of every central edge `C v_i`, indexed by `i`.
@@ -73,7 +75,9 @@ pub fn sign_changes(s: &Sphere, d: &Dtp, i: u32) -> usize {
 /// Complexity: `O(n)` overall (the degrees sum to `6n - 12`).
 pub fn edge_types(s: &Sphere, d: &Dtp) -> Vec<EdgeType> {
     assert_eq!(s.n(), d.n(), "sphere and DTP must have the same vertices");
-    (0..s.n() as u32).map(|i| EdgeType::from_half_changes(sign_changes(s, d, i) / 2)).collect()
+    (0..s.n() as u32)
+        .map(|i| EdgeType::from_half_changes(sign_changes(s, d, i) / 2))
+        .collect()
 }
 
 /// A vertex Jacobi type: the `k`s of the Jacobi edges in clockwise ray order,
@@ -119,8 +123,13 @@ impl fmt::Display for VertexType {
 /// Complexity: `O(n log n + j^2)` for `j` Jacobi edges.
 pub fn vertex_type(s: &Sphere, d: &Dtp) -> VertexType {
     let types = edge_types(s, d);
-    let cyc: Vec<u8> =
-        d.rays_clockwise().iter().map(|&(_, v)| types[v as usize]).filter(|t| t.is_jacobi()).map(EdgeType::k).collect();
+    let cyc: Vec<u8> = d
+        .rays_clockwise()
+        .iter()
+        .map(|&(_, v)| types[v as usize])
+        .filter(|t| t.is_jacobi())
+        .map(EdgeType::k)
+        .collect();
     VertexType::canonical(&cyc)
 }
 
@@ -132,14 +141,26 @@ mod tests {
     fn canonical_cyclic_lists() {
         assert_eq!(VertexType::canonical(&[2, 0]).to_string(), "(0,2)");
         assert_eq!(VertexType::canonical(&[2, 0, 3, 2]).0, vec![0, 2, 2, 3]);
-        assert_eq!(VertexType::canonical(&[2, 0, 2, 3]), VertexType::canonical(&[3, 2, 0, 2]));
+        assert_eq!(
+            VertexType::canonical(&[2, 0, 2, 3]),
+            VertexType::canonical(&[3, 2, 0, 2])
+        );
         assert_eq!(VertexType::canonical(&[]).to_string(), "()");
     }
 
     #[test]
     fn octahedron_example_of_the_thesis_figure() {
         // Octahedron: 0-5, 1-3, 2-4 are the non-edges (antipodal pairs).
-        let tris = [[0, 1, 2], [0, 2, 3], [0, 3, 4], [0, 4, 1], [5, 2, 1], [5, 3, 2], [5, 4, 3], [5, 1, 4]];
+        let tris = [
+            [0, 1, 2],
+            [0, 2, 3],
+            [0, 3, 4],
+            [0, 4, 1],
+            [5, 2, 1],
+            [5, 3, 2],
+            [5, 4, 3],
+            [5, 1, 4],
+        ];
         let s = Sphere::from_triangles(6, &tris).unwrap();
         // Every vertex on one side of all others' lines only if rays fit in a
         // half-plane; here the word v0 v1 v2 v3 v4 v5 puts them all in one half-plane.

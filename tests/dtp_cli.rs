@@ -6,7 +6,10 @@ const TET: &str = "0 1 2;0 1 3;0 2 3;1 2 3";
 const OCTA: &str = "0 1 2;0 1 4;0 2 3;0 3 4;1 2 5;1 4 5;2 3 5;3 4 5";
 
 fn run(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_reebcat")).args(args).output().unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_reebcat"))
+        .args(args)
+        .output()
+        .unwrap();
     (
         out.status.code().unwrap_or(-1),
         String::from_utf8_lossy(&out.stdout).into_owned(),
@@ -18,11 +21,17 @@ fn run(args: &[&str]) -> (i32, String, String) {
 fn count_prints_labelled_count_and_certificates() {
     let (code, out, _) = run(&["dtp", "count", "--vertices", "7"]);
     assert_eq!(code, 0);
-    assert!(out.contains(&format!(": {}", 6 * 5 * 4 * 3 * 2 * 32)), "{out}");
+    assert!(
+        out.contains(&format!(": {}", 6 * 5 * 4 * 3 * 2 * 32)),
+        "{out}"
+    );
     let (code, out, err) = run(&["dtp", "count", "--vertices", "6", "--sphere", OCTA]);
     assert_eq!(code, 0, "{err}");
     // The octahedron's full symmetry group has order 48.
-    assert!(out.contains("automorphisms (incl. orientation-reversing): 48"), "{out}");
+    assert!(
+        out.contains("automorphisms (incl. orientation-reversing): 48"),
+        "{out}"
+    );
     assert!(out.contains("certificates: ok"));
 }
 
@@ -31,7 +40,10 @@ fn list_gives_one_line_per_orbit_summing_to_the_count() {
     let (code, out, _) = run(&["dtp", "list", "--sphere", TET]);
     assert_eq!(code, 0);
     let rows: Vec<&str> = out.lines().filter(|l| !l.starts_with('#')).collect();
-    let total: u64 = rows.iter().map(|r| r.split('\t').nth(1).unwrap().parse::<u64>().unwrap()).sum();
+    let total: u64 = rows
+        .iter()
+        .map(|r| r.split('\t').nth(1).unwrap().parse::<u64>().unwrap())
+        .sum();
     assert_eq!(total, 24);
     // Every representative parses back as a canonical DTP.
     for r in rows {
@@ -45,9 +57,24 @@ fn show_prints_types_exits_and_regions() {
     let (code, out, err) = run(&["dtp", "show", "--sphere", OCTA, "v0 ~v4 ~v5 v1 ~v2 v3"]);
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("vertex Jacobi type: ("));
-    assert_eq!(out.lines().filter(|l| l.trim_start().starts_with("C v")).count(), 6);
-    assert_eq!(out.lines().filter(|l| l.trim_start().starts_with("ray v")).count(), 6);
-    assert_eq!(out.lines().filter(|l| l.trim_start().starts_with("sector v")).count(), 6);
+    assert_eq!(
+        out.lines()
+            .filter(|l| l.trim_start().starts_with("C v"))
+            .count(),
+        6
+    );
+    assert_eq!(
+        out.lines()
+            .filter(|l| l.trim_start().starts_with("ray v"))
+            .count(),
+        6
+    );
+    assert_eq!(
+        out.lines()
+            .filter(|l| l.trim_start().starts_with("sector v"))
+            .count(),
+        6
+    );
 }
 
 #[test]

@@ -105,7 +105,10 @@ fn orbits_match_explicit_closure() {
             }
             closure.sort();
             let o = orbits(n, &g).unwrap();
-            let got: Vec<(Dtp, usize)> = o.iter().map(|x| (x.rep.clone(), x.orbit_size as usize)).collect();
+            let got: Vec<(Dtp, usize)> = o
+                .iter()
+                .map(|x| (x.rep.clone(), x.orbit_size as usize))
+                .collect();
             assert_eq!(got, closure);
             // The vertex Jacobi type is an invariant of the orbit.
             let mut by_rep = BTreeMap::new();
@@ -154,12 +157,18 @@ fn thesis_running_example_type_is_realised_by_some_labelling() {
             if vertex_type(&s.relabel(&p), &d).to_string() == "(2,2,2,2)" {
                 found.push((k, p.clone()));
             }
-            let Some(i) = (0..5).rev().find(|&i| p[i] < p[i + 1]) else { break };
+            let Some(i) = (0..5).rev().find(|&i| p[i] < p[i + 1]) else {
+                break;
+            };
             let j = (i + 1..6).rev().find(|&j| p[j] > p[i]).unwrap();
             p.swap(i, j);
             p[i + 1..].reverse();
         }
     }
-    eprintln!("labellings giving (2,2,2,2): {} (first {:?})", found.len(), found.first());
+    eprintln!(
+        "labellings giving (2,2,2,2): {} (first {:?})",
+        found.len(),
+        found.first()
+    );
     assert!(!found.is_empty());
 }

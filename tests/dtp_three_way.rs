@@ -49,7 +49,10 @@ impl Geo {
     fn exit(&self, t: [u32; 3]) -> bool {
         let [a, b, d] = t.map(|v| self.pts[v as usize]);
         let s = [orient2d(a, b, C), orient2d(b, d, C), orient2d(d, a, C)];
-        assert!(!s.contains(&Sign::Zero), "c on a line through two link images");
+        assert!(
+            !s.contains(&Sign::Zero),
+            "c on a line through two link images"
+        );
         s[0] == s[1] && s[1] == s[2]
     }
     fn active(&self, s: &Sphere, u: Point) -> ActiveSet {
@@ -59,7 +62,11 @@ impl Geo {
                 orient_q(C, p(v), u) == Sign::Zero && p(v)[0] * u[0] + p(v)[1] * u[1] > 0.0
             })
             .collect();
-        let inner_triangles = s.edges().into_iter().filter(|&[a, b]| q_in_triangle(C, p(a), p(b), u)).collect();
+        let inner_triangles = s
+            .edges()
+            .into_iter()
+            .filter(|&[a, b]| q_in_triangle(C, p(a), p(b), u))
+            .collect();
         let tets = s
             .sorted_triangles()
             .into_iter()
@@ -69,11 +76,18 @@ impl Geo {
                     || q_in_triangle(C, b, d, u)
                     || q_in_triangle(C, a, d, u)
                     || q_in_triangle(a, b, d, u);
-                assert!(!self.exit(t) || in_hull, "an exit tetrahedron must be active everywhere");
+                assert!(
+                    !self.exit(t) || in_hull,
+                    "an exit tetrahedron must be active everywhere"
+                );
                 in_hull && !self.exit(t)
             })
             .collect();
-        ActiveSet { inner_edges, inner_triangles, tets }
+        ActiveSet {
+            inner_edges,
+            inner_triangles,
+            tets,
+        }
     }
 }
 
@@ -94,9 +108,21 @@ fn check_case(s: &Sphere, d: &Dtp) {
     assert_eq!(regions.len(), 2 * n);
     for r in &regions {
         let g = geo.active(s, direction(n, r.dir));
-        assert_eq!(r.active, g, "sector rule vs geometry in {:?} for {d} on {:?}", r.region, s.triangles());
+        assert_eq!(
+            r.active,
+            g,
+            "sector rule vs geometry in {:?} for {d} on {:?}",
+            r.region,
+            s.triangles()
+        );
         let p = families::active_in_region(s, &m, r.region);
-        assert_eq!(p, g, "patterns vs geometry in {:?} for {d} on {:?}", r.region, s.triangles());
+        assert_eq!(
+            p,
+            g,
+            "patterns vs geometry in {:?} for {d} on {:?}",
+            r.region,
+            s.triangles()
+        );
     }
     // Jacobi types: sides by exact orient2d of (c, F(v_i), F(v_j)).
     let types = edge_types(s, d);
@@ -108,9 +134,15 @@ fn check_case(s: &Sphere, d: &Dtp) {
             // Clockwise of r_i within a half-turn is the right side of c -> F(v_i).
             assert_eq!(d.clockwise_of(i, j), side(j) == Sign::Negative);
         }
-        let changes = (0..cyc.len()).filter(|&k| side(cyc[k]) != side(cyc[(k + 1) % cyc.len()])).count();
+        let changes = (0..cyc.len())
+            .filter(|&k| side(cyc[k]) != side(cyc[(k + 1) % cyc.len()]))
+            .count();
         assert_eq!(changes % 2, 0);
-        assert_eq!(types[i as usize], EdgeType::from_half_changes(changes / 2), "edge C v{i} for {d}");
+        assert_eq!(
+            types[i as usize],
+            EdgeType::from_half_changes(changes / 2),
+            "edge C v{i} for {d}"
+        );
     }
 }
 
@@ -155,7 +187,11 @@ fn sector_disagreements(alt: impl Fn(&Matcher, [u32; 2], u32, u32) -> bool) -> u
             let m = Matcher::new(&d);
             for r in active::active_per_region(&s, &d) {
                 if let Region::Sector { start, end } = r.region {
-                    let got: Vec<[u32; 2]> = s.edges().into_iter().filter(|&e| alt(&m, e, start, end)).collect();
+                    let got: Vec<[u32; 2]> = s
+                        .edges()
+                        .into_iter()
+                        .filter(|&e| alt(&m, e, start, end))
+                        .collect();
                     if got != r.active.inner_triangles {
                         bad += 1;
                     }
@@ -172,12 +208,18 @@ fn sector_family_needs_clockwise_reading_and_coincident_bindings() {
     // Reference (the chosen semantics) agrees everywhere.
     assert_eq!(sector_disagreements(families::inner_triangle_in_sector), 0);
     // Reading in both directions with the same binding gives false positives.
-    let both = |m: &Matcher, e: [u32; 2], a: u32, b: u32| pats.iter().any(|p| m.matches(p, &[a, b, e[0], e[1]]));
+    let both = |m: &Matcher, e: [u32; 2], a: u32, b: u32| {
+        pats.iter().any(|p| m.matches(p, &[a, b, e[0], e[1]]))
+    };
     assert!(sector_disagreements(both) > 0);
     // The thesis's literal reading, v2 and v3 distinct from v0 and v1, misses the
     // triangles incident to the sector's bounding edges.
     let distinct = |m: &Matcher, e: [u32; 2], a: u32, b: u32| {
-        !e.contains(&a) && !e.contains(&b) && pats.iter().any(|p| m.matches_in(p, &[a, b, e[0], e[1]], Reading::Clockwise))
+        !e.contains(&a)
+            && !e.contains(&b)
+            && pats
+                .iter()
+                .any(|p| m.matches_in(p, &[a, b, e[0], e[1]], Reading::Clockwise))
     };
     assert!(sector_disagreements(distinct) > 0);
     // An open half-turn (the antipode of the first symbol excluded) misses `C v0 x`.
@@ -213,13 +255,18 @@ fn exit_pattern_needs_all_bindings_or_both_readings() {
                     .any(|bind| m.matches_in(&p, bind, Reading::Clockwise));
                 cyclic_cw_only_wrong += (cw != truth) as usize;
                 // The three rotations with both readings are already complete.
-                let both = [[a, b, c], [b, c, a], [c, a, b]].iter().any(|bind| m.matches(&p, bind));
+                let both = [[a, b, c], [b, c, a], [c, a, b]]
+                    .iter()
+                    .any(|bind| m.matches(&p, bind));
                 assert_eq!(both, truth);
             }
         }
     }
     assert!(total_exit > 0);
-    assert!(cyclic_cw_only_wrong > 0, "the clockwise-only reading should miss mirrored exit triangles");
+    assert!(
+        cyclic_cw_only_wrong > 0,
+        "the clockwise-only reading should miss mirrored exit triangles"
+    );
 }
 
 #[test]
@@ -235,7 +282,10 @@ fn pattern_questions_are_mirror_invariant() {
                 for r in active::regions(&d) {
                     let mirrored = match r.0 {
                         Region::Ray { vertex } => Region::Ray { vertex },
-                        Region::Sector { start, end } => Region::Sector { start: end, end: start },
+                        Region::Sector { start, end } => Region::Sector {
+                            start: end,
+                            end: start,
+                        },
                     };
                     assert_eq!(
                         families::inner_triangle_active(&m, e, r.0),

@@ -74,14 +74,20 @@ fn sphere_arg(text: &str) -> Result<Sphere> {
 
 fn count(n: usize, sphere: Option<&str>) -> Result<()> {
     if !(4..=MAX_COUNT).contains(&n) {
-        return Err(Error::Input(format!("--vertices {n} out of range 4..={MAX_COUNT}")));
+        return Err(Error::Input(format!(
+            "--vertices {n} out of range 4..={MAX_COUNT}"
+        )));
     }
-    let labelled = canonical_count(n).ok_or_else(|| Error::Internal(format!("count overflow at n = {n}")))?;
+    let labelled =
+        canonical_count(n).ok_or_else(|| Error::Internal(format!("count overflow at n = {n}")))?;
     let s = match sphere {
         Some(text) => {
             let s = sphere_arg(text)?;
             if s.n() != n {
-                return Err(Error::Input(format!("--sphere has {} vertices but --vertices is {n}", s.n())));
+                return Err(Error::Input(format!(
+                    "--sphere has {} vertices but --vertices is {n}",
+                    s.n()
+                )));
             }
             Some(s)
         }
@@ -97,7 +103,10 @@ fn count(n: usize, sphere: Option<&str>) -> Result<()> {
     println!("automorphisms (incl. orientation-reversing): {order}");
     println!("orbits under Aut x mirror: {}", o.len());
     println!("certificate: sum of orbit sizes = {total} (labelled {labelled})");
-    println!("certificate: Burnside sum of fixed points / |G| = {fix} / {order} = {}", fix as f64 / order as f64);
+    println!(
+        "certificate: Burnside sum of fixed points / |G| = {fix} / {order} = {}",
+        fix as f64 / order as f64
+    );
     if total != labelled || fix % order != 0 || fix / order != o.len() as u64 {
         return Err(Error::Internal("orbit certificates disagree".into()));
     }
@@ -109,20 +118,50 @@ fn list(text: &str) -> Result<()> {
     let s = sphere_arg(text)?;
     let g = sphere_group_by_search(&s);
     let o = orbits(s.n(), &g)?;
-    println!("# vertices {} automorphisms {} orbits {}", s.n(), g.len(), o.len());
+    println!(
+        "# vertices {} automorphisms {} orbits {}",
+        s.n(),
+        g.len(),
+        o.len()
+    );
     println!("# dtp\torbit_size\tstabiliser\tvertex_type");
     for x in &o {
-        println!("{}\t{}\t{}\t{}", x.rep, x.orbit_size, x.stabiliser.len(), vertex_type(&s, &x.rep));
+        println!(
+            "{}\t{}\t{}\t{}",
+            x.rep,
+            x.orbit_size,
+            x.stabiliser.len(),
+            vertex_type(&s, &x.rep)
+        );
     }
     Ok(())
 }
 
 fn fmt_set(a: &ActiveSet) -> String {
     let e: Vec<String> = a.inner_edges.iter().map(|v| format!("C{v}")).collect();
-    let t: Vec<String> = a.inner_triangles.iter().map(|[x, y]| format!("C{x}{}{y}", sep(*x, *y))).collect();
-    let k: Vec<String> = a.tets.iter().map(|[x, y, z]| format!("C{x}.{y}.{z}")).collect();
-    let list = |v: Vec<String>| if v.is_empty() { "-".to_string() } else { v.join(" ") };
-    format!("edges {} | triangles {} | tets {}", list(e), list(t), list(k))
+    let t: Vec<String> = a
+        .inner_triangles
+        .iter()
+        .map(|[x, y]| format!("C{x}{}{y}", sep(*x, *y)))
+        .collect();
+    let k: Vec<String> = a
+        .tets
+        .iter()
+        .map(|[x, y, z]| format!("C{x}.{y}.{z}"))
+        .collect();
+    let list = |v: Vec<String>| {
+        if v.is_empty() {
+            "-".to_string()
+        } else {
+            v.join(" ")
+        }
+    };
+    format!(
+        "edges {} | triangles {} | tets {}",
+        list(e),
+        list(t),
+        list(k)
+    )
 }
 
 /// Separator between two vertex numbers so that `C1.12` is not read as `C11.2`.
@@ -138,7 +177,11 @@ fn show(text: &str, word: &str) -> Result<()> {
     let s = sphere_arg(text)?;
     let d: Dtp = word.parse()?;
     if d.n() != s.n() {
-        return Err(Error::Input(format!("the DTP has {} vertices but the sphere has {}", d.n(), s.n())));
+        return Err(Error::Input(format!(
+            "the DTP has {} vertices but the sphere has {}",
+            d.n(),
+            s.n()
+        )));
     }
     println!("dtp: {d}");
     println!("canonical: {}", d.canonical());
@@ -149,7 +192,10 @@ fn show(text: &str, word: &str) -> Result<()> {
     }
     println!("vertex Jacobi type: {}", vertex_type(&s, &d));
     let exits = exit_triangles(&s, &d);
-    println!("exit triangles ({}; sign of the image of the oriented link triangle):", exits.len());
+    println!(
+        "exit triangles ({}; sign of the image of the oriented link triangle):",
+        exits.len()
+    );
     for ([a, b, c], sign) in &exits {
         let ch = match sign {
             Sign::Positive => '+',
@@ -158,11 +204,17 @@ fn show(text: &str, word: &str) -> Result<()> {
         };
         println!("  {a} {b} {c} {ch}");
     }
-    println!("active inner simplices per region, clockwise (exit tetrahedra are active everywhere):");
+    println!(
+        "active inner simplices per region, clockwise (exit tetrahedra are active everywhere):"
+    );
     for r in active_per_region(&s, &d) {
         let name = match r.region {
             Region::Ray { vertex } => {
-                let kind = if types[vertex as usize].is_jacobi() { "Jacobi" } else { "regular edge" };
+                let kind = if types[vertex as usize].is_jacobi() {
+                    "Jacobi"
+                } else {
+                    "regular edge"
+                };
                 format!("ray v{vertex} ({kind})")
             }
             Region::Sector { start, end } => format!("sector v{start}..v{end}"),

@@ -53,7 +53,13 @@ pub fn regions(d: &Dtp) -> Vec<(Region, Dir)> {
         let (w, v) = rays[k];
         let (_, next) = rays[(k + 1) % n];
         out.push((Region::Ray { vertex: v }, w));
-        out.push((Region::Sector { start: v, end: next }, w + 1));
+        out.push((
+            Region::Sector {
+                start: v,
+                end: next,
+            },
+            w + 1,
+        ));
     }
     out
 }
@@ -62,20 +68,45 @@ pub fn regions(d: &Dtp) -> Vec<(Region, Dir)> {
 ///
 /// Complexity: `O(n)` (the sphere has `3n - 6` edges and `2n - 4` triangles).
 pub fn active_at(s: &Sphere, d: &Dtp, w: Dir) -> ActiveSet {
-    let inner_edges = (0..d.n() as u32).filter(|&v| d.inner_edge_active(v, w)).collect();
-    let inner_triangles = s.edges().into_iter().filter(|&[a, b]| d.in_cone2(a, b, w)).collect();
-    let tets = s.sorted_triangles().into_iter().filter(|&t| !d.is_exit(t) && d.tet_active(t, w)).collect();
-    ActiveSet { inner_edges, inner_triangles, tets }
+    let inner_edges = (0..d.n() as u32)
+        .filter(|&v| d.inner_edge_active(v, w))
+        .collect();
+    let inner_triangles = s
+        .edges()
+        .into_iter()
+        .filter(|&[a, b]| d.in_cone2(a, b, w))
+        .collect();
+    let tets = s
+        .sorted_triangles()
+        .into_iter()
+        .filter(|&t| !d.is_exit(t) && d.tet_active(t, w))
+        .collect();
+    ActiveSet {
+        inner_edges,
+        inner_triangles,
+        tets,
+    }
 }
 
 /// The exit triangles of `d` on `s`, each as the sphere's counterclockwise triangle
 /// with the orientation sign of its image ([`Dtp::exit_sign`]).
 pub fn exit_triangles(s: &Sphere, d: &Dtp) -> Vec<([u32; 3], Sign)> {
-    s.triangles().iter().filter(|&&t| d.is_exit(t)).map(|&t| (t, d.exit_sign(t))).collect()
+    s.triangles()
+        .iter()
+        .filter(|&&t| d.is_exit(t))
+        .map(|&t| (t, d.exit_sign(t)))
+        .collect()
 }
 
 /// The active inner simplices of every region of the walk (tetrahedra over exit
 /// triangles are active everywhere and listed in [`exit_triangles`] instead).
 pub fn active_per_region(s: &Sphere, d: &Dtp) -> Vec<RegionActive> {
-    regions(d).into_iter().map(|(region, dir)| RegionActive { region, dir, active: active_at(s, d, dir) }).collect()
+    regions(d)
+        .into_iter()
+        .map(|(region, dir)| RegionActive {
+            region,
+            dir,
+            active: active_at(s, d, dir),
+        })
+        .collect()
 }

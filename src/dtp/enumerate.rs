@@ -36,7 +36,10 @@ pub fn canonical_count(n: usize) -> Option<u64> {
 /// # Panics
 /// If `n < 2` or `n > MAX_VERTICES` (a caller bug; the CLI validates `n` first).
 pub fn for_each_canonical<F: FnMut(&Dtp)>(n: usize, mut f: F) {
-    assert!((2..=MAX_VERTICES).contains(&n), "DTP enumeration needs 2 <= n <= {MAX_VERTICES}");
+    assert!(
+        (2..=MAX_VERTICES).contains(&n),
+        "DTP enumeration needs 2 <= n <= {MAX_VERTICES}"
+    );
     let mut d = Dtp { pos: vec![0; n] };
     let mut used = vec![false; n];
     used[0] = true;
@@ -63,6 +66,97 @@ fn rec<F: FnMut(&Dtp)>(d: &mut Dtp, used: &mut [bool], i: usize, f: &mut F) {
     }
 }
 
+/// Iterator over the canonical DTPs on `n` vertices in the same lexicographic order as
+/// [`for_each_canonical`]. Each item is an owned clone of the internal state (one
+/// allocation per item); the state advances in `O(n)` amortised steps.
+#[derive(Clone, Debug)]
+pub struct CanonicalDtps {
+    pos: Vec<u16>,
+    used: Vec<bool>,
+    started: bool,
+    done: bool,
+}
+
+impl CanonicalDtps {
+    /// Starts the enumeration.
+    ///
+    /// # Panics
+    /// If `n < 2` or `n > MAX_VERTICES`.
+    pub fn new(n: usize) -> CanonicalDtps {
+        assert!(
+            (2..=MAX_VERTICES).contains(&n),
+            "DTP enumeration needs 2 <= n <= {MAX_VERTICES}"
+        );
+        let mut used = vec![false; n];
+        used[0] = true;
+        CanonicalDtps {
+            pos: vec![0; n],
+            used,
+            started: false,
+            done: false,
+        }
+    }
+
+    fn top(&self, i: usize) -> usize {
+        let n = self.pos.len();
+        if i == 1 {
+            n
+        } else {
+            2 * n
+        }
+    }
+
+    /// Sets `pos[i]` to the smallest slot `>= from` on a free line, if any.
+    fn take_from(&mut self, i: usize, from: usize) -> bool {
+        let n = self.pos.len();
+        for p in from..self.top(i) {
+            if !self.used[p % n] {
+                self.used[p % n] = true;
+                self.pos[i] = p as u16;
+                return true;
+            }
+        }
+        false
+    }
+
+    /// Fills `pos[i..]` with the smallest choices (always possible: free lines remain).
+    fn fill(&mut self, i: usize) {
+        for j in i..self.pos.len() {
+            let ok = self.take_from(j, 1);
+            debug_assert!(ok);
+        }
+    }
+}
+
+impl Iterator for CanonicalDtps {
+    type Item = Dtp;
+    fn next(&mut self) -> Option<Dtp> {
+        if self.done {
+            return None;
+        }
+        if !self.started {
+            self.started = true;
+            self.fill(1);
+            return Some(Dtp {
+                pos: self.pos.clone(),
+            });
+        }
+        let n = self.pos.len();
+        for i in (1..n).rev() {
+            let p = self.pos[i] as usize;
+            self.used[p % n] = false;
+            if self.take_from(i, p + 1) {
+                self.fill(i + 1);
+                return Some(Dtp {
+                    pos: self.pos.clone(),
+                });
+            }
+        }
+        self.done = true;
+        None
+    }
+}
+
 /// All canonical DTPs on `n` vertices as a vector, in lexicographic order. Allocates
 /// one `Dtp` per item; prefer [`for_each_canonical`] for large `n`.
 pub fn all_canonical(n: usize) -> Vec<Dtp> {
@@ -80,7 +174,10 @@ mod tests {
     fn enumeration_is_sorted_canonical_and_complete_small() {
         for n in 2..=6 {
             let all = all_canonical(n);
-            assert!(all.windows(2).all(|w| w[0] < w[1]), "strictly increasing, n = {n}");
+            assert!(
+                all.windows(2).all(|w| w[0] < w[1]),
+                "strictly increasing, n = {n}"
+            );
             assert!(all.iter().all(Dtp::is_canonical));
             // Independent check: canonicalise every labelled DTP (all position vectors
             // with distinct lines, by brute force over (2n)^n vectors).
@@ -102,6 +199,11 @@ mod tests {
             }
             assert_eq!(classes.len(), all.len(), "n = {n}");
             assert_eq!(Some(all.len() as u64), canonical_count(n));
+            assert_eq!(
+                CanonicalDtps::new(n).collect::<Vec<_>>(),
+                all,
+                "iterator, n = {n}"
+            );
         }
     }
 }

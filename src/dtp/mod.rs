@@ -16,7 +16,7 @@ pub mod orbit;
 pub mod realise;
 pub mod sector;
 
-pub use enumerate::{all_canonical, canonical_count, for_each_canonical};
+pub use enumerate::{all_canonical, canonical_count, for_each_canonical, CanonicalDtps};
 pub use orbit::{orbits, DtpOrbit};
 pub use realise::realise;
 

@@ -57,13 +57,26 @@ pub fn act(d: &Dtp, g: &[u32]) -> Dtp {
 }
 
 fn check_group(n: usize, group: &[Vec<u32>]) -> Result<()> {
+    if !(2..=super::enumerate::MAX_VERTICES).contains(&n) {
+        return Err(Error::Input(format!(
+            "DTP orbits need 2 <= n <= {}, got {n}",
+            super::enumerate::MAX_VERTICES
+        )));
+    }
     if group.is_empty() {
-        return Err(Error::Input("the group is empty (it must contain the identity)".into()));
+        return Err(Error::Input(
+            "the group is empty (it must contain the identity)".into(),
+        ));
     }
     for (k, g) in group.iter().enumerate() {
         let mut seen = vec![false; n];
-        if g.len() != n || g.iter().any(|&x| x as usize >= n || std::mem::replace(&mut seen[x as usize], true)) {
-            return Err(Error::Input(format!("group element {k} is not a permutation of 0..{n}")));
+        if g.len() != n
+            || g.iter()
+                .any(|&x| x as usize >= n || std::mem::replace(&mut seen[x as usize], true))
+        {
+            return Err(Error::Input(format!(
+                "group element {k} is not a permutation of 0..{n}"
+            )));
         }
     }
     Ok(())
@@ -93,7 +106,11 @@ pub fn orbits(n: usize, group: &[Vec<u32>]) -> Result<Vec<DtpOrbit>> {
                 Ordering::Greater => {}
             }
         }
-        out.push(DtpOrbit { rep: d.clone(), orbit_size: order / stab.len() as u64, stabiliser: stab });
+        out.push(DtpOrbit {
+            rep: d.clone(),
+            orbit_size: order / stab.len() as u64,
+            stabiliser: stab,
+        });
     });
     Ok(out)
 }
@@ -192,7 +209,11 @@ fn propagate(s: &Sphere, x0: u32, u: u32, v: u32, reverse: bool) -> Option<Vec<u
         let j0 = ry.iter().position(|&w| w == g[y as usize])?;
         for k in 0..d {
             let a = rx[(i0 + k) % d];
-            let b = if reverse { ry[(j0 + d - k) % d] } else { ry[(j0 + k) % d] };
+            let b = if reverse {
+                ry[(j0 + d - k) % d]
+            } else {
+                ry[(j0 + k) % d]
+            };
             if g[a as usize] == u32::MAX {
                 if hit[b as usize] {
                     return None;
@@ -207,7 +228,7 @@ fn propagate(s: &Sphere, x0: u32, u: u32, v: u32, reverse: bool) -> Option<Vec<u
             }
         }
     }
-    if g.iter().any(|&x| x == u32::MAX) {
+    if g.contains(&u32::MAX) {
         return None;
     }
     Some(g)
@@ -230,7 +251,9 @@ mod tests {
         let id = vec![(0..5u32).collect::<Vec<_>>()];
         let o = orbits(5, &id).unwrap();
         assert_eq!(o.len(), 192);
-        assert!(o.iter().all(|x| x.orbit_size == 1 && x.stabiliser == vec![0]));
+        assert!(o
+            .iter()
+            .all(|x| x.orbit_size == 1 && x.stabiliser == vec![0]));
         assert!(orbits(5, &[vec![0, 1, 2, 3, 3]]).is_err());
     }
 }

@@ -18,7 +18,12 @@ use crate::dtp::active::{ActiveSet, Region};
 use crate::sphere::Sphere;
 
 fn pat(syms: &[(usize, bool)]) -> Pattern {
-    Pattern { syms: syms.iter().map(|&(var, barred)| PatSym { var, barred }).collect() }
+    Pattern {
+        syms: syms
+            .iter()
+            .map(|&(var, barred)| PatSym { var, barred })
+            .collect(),
+    }
 }
 
 /// `(v0, ~v2, v1)`: Lemma 7.5, exit triangles.
@@ -32,14 +37,26 @@ pub fn ray_pattern() -> Pattern {
 /// `(v0, v1, v2, ~v3)` and `(v0, v1, v3, ~v2)`: inner triangle `C v2 v3` is active in
 /// the elementary sector from `r_v0` to `r_v1`.
 pub fn sector_patterns() -> [Pattern; 2] {
-    [pat(&[(0, false), (1, false), (2, false), (3, true)]), pat(&[(0, false), (1, false), (3, false), (2, true)])]
+    [
+        pat(&[(0, false), (1, false), (2, false), (3, true)]),
+        pat(&[(0, false), (1, false), (3, false), (2, true)]),
+    ]
 }
 
 /// Whether link triangle `t` is an exit triangle (its image contains `c`).
 pub fn is_exit(m: &Matcher, t: [u32; 3]) -> bool {
     let p = exit_pattern();
     let [a, b, d] = t;
-    [[a, b, d], [b, d, a], [d, a, b], [b, a, d], [a, d, b], [d, b, a]].iter().any(|bind| m.matches(&p, bind))
+    [
+        [a, b, d],
+        [b, d, a],
+        [d, a, b],
+        [b, a, d],
+        [a, d, b],
+        [d, b, a],
+    ]
+    .iter()
+    .any(|bind| m.matches(&p, bind))
 }
 
 /// Whether inner triangle `C a b` is active at the ray of `v`.
@@ -52,7 +69,9 @@ pub fn inner_triangle_at_ray(m: &Matcher, e: [u32; 2], v: u32) -> bool {
 /// `r_start` clockwise to the next unbarred ray `r_end`.
 pub fn inner_triangle_in_sector(m: &Matcher, e: [u32; 2], start: u32, end: u32) -> bool {
     let bind = [start, end, e[0], e[1]];
-    sector_patterns().iter().any(|p| m.matches_in(p, &bind, Reading::Clockwise))
+    sector_patterns()
+        .iter()
+        .any(|p| m.matches_in(p, &bind, Reading::Clockwise))
 }
 
 /// Whether inner triangle `C a b` is active in `region`.
@@ -70,15 +89,24 @@ pub fn active_in_region(s: &Sphere, m: &Matcher, region: Region) -> ActiveSet {
         Region::Ray { vertex } => vec![vertex],
         Region::Sector { .. } => Vec::new(),
     };
-    let inner_triangles: Vec<[u32; 2]> =
-        s.edges().into_iter().filter(|&e| inner_triangle_active(m, e, region)).collect();
+    let inner_triangles: Vec<[u32; 2]> = s
+        .edges()
+        .into_iter()
+        .filter(|&e| inner_triangle_active(m, e, region))
+        .collect();
     let tets = s
         .sorted_triangles()
         .into_iter()
         .filter(|&[a, b, d]| {
             !is_exit(m, [a, b, d])
-                && [[a, b], [b, d], [a, d]].iter().any(|&e| inner_triangle_active(m, e, region))
+                && [[a, b], [b, d], [a, d]]
+                    .iter()
+                    .any(|&e| inner_triangle_active(m, e, region))
         })
         .collect();
-    ActiveSet { inner_edges, inner_triangles, tets }
+    ActiveSet {
+        inner_edges,
+        inner_triangles,
+        tets,
+    }
 }

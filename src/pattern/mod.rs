@@ -63,9 +63,15 @@ impl FromStr for Pattern {
     fn from_str(s: &str) -> Result<Pattern> {
         let bad = |m: &str| Error::Input(format!("bad pattern '{s}': {m}"));
         let t = s.trim();
-        let inner = t.strip_prefix('(').and_then(|r| r.strip_suffix(')')).unwrap_or(t);
+        let inner = t
+            .strip_prefix('(')
+            .and_then(|r| r.strip_suffix(')'))
+            .unwrap_or(t);
         let mut syms = Vec::new();
-        for tok in inner.split(|c: char| c.is_whitespace() || c == ',').filter(|x| !x.is_empty()) {
+        for tok in inner
+            .split(|c: char| c.is_whitespace() || c == ',')
+            .filter(|x| !x.is_empty())
+        {
             let (barred, rest) = match tok.strip_prefix('~') {
                 Some(r) => (true, r),
                 None => (false, tok),
@@ -106,7 +112,10 @@ pub struct Matcher<'a> {
 impl<'a> Matcher<'a> {
     /// Prepares `d` (`O(n)`).
     pub fn new(d: &'a Dtp) -> Matcher<'a> {
-        Matcher { dtp: d, word: d.word() }
+        Matcher {
+            dtp: d,
+            word: d.word(),
+        }
     }
 
     /// The DTP.
@@ -121,7 +130,10 @@ impl<'a> Matcher<'a> {
     pub fn matches_in(&self, p: &Pattern, binding: &[u32], r: Reading) -> bool {
         let n = self.dtp.n();
         let m = 2 * n;
-        let resolve = |s: &PatSym| Symbol { vertex: binding[s.var], barred: s.barred };
+        let resolve = |s: &PatSym| Symbol {
+            vertex: binding[s.var],
+            barred: s.barred,
+        };
         let first = resolve(&p.syms[0]);
         let start = (self.dtp.slot(first.vertex) + if first.barred { n } else { 0 }) % m;
         let mut j = 0;
@@ -144,7 +156,8 @@ impl<'a> Matcher<'a> {
 
     /// Whether `p` matches in either reading (rotation and mirror).
     pub fn matches(&self, p: &Pattern, binding: &[u32]) -> bool {
-        self.matches_in(p, binding, Reading::Clockwise) || self.matches_in(p, binding, Reading::Counterclockwise)
+        self.matches_in(p, binding, Reading::Clockwise)
+            || self.matches_in(p, binding, Reading::Counterclockwise)
     }
 }
 

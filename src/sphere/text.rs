@@ -22,8 +22,12 @@ pub fn parse_triangles(text: &str) -> Result<Sphere> {
             .split(|c: char| c.is_whitespace() || c == ',')
             .filter(|x| !x.is_empty())
             .map(|x| {
-                x.parse::<u32>()
-                    .map_err(|_| Error::Input(format!("sphere text: triangle {} ('{part}'): '{x}' is not a vertex number", k + 1)))
+                x.parse::<u32>().map_err(|_| {
+                    Error::Input(format!(
+                        "sphere text: triangle {} ('{part}'): '{x}' is not a vertex number",
+                        k + 1
+                    ))
+                })
             })
             .collect::<Result<_>>()?;
         let [a, b, c] = vs[..] else {
@@ -40,7 +44,9 @@ pub fn parse_triangles(text: &str) -> Result<Sphere> {
     }
     let max = tris.iter().flatten().copied().max().unwrap_or(0);
     if max > 10_000 {
-        return Err(Error::Input(format!("sphere text: vertex {max} is too large")));
+        return Err(Error::Input(format!(
+            "sphere text: vertex {max} is too large"
+        )));
     }
     let n = max as usize + 1;
     Sphere::from_triangles(n, &tris)

@@ -52,7 +52,10 @@ pub fn random_sphere(n: usize, flips: usize, rng: &mut Rng) -> Sphere {
         let t = list[rng.below(list.len())];
         let k = rng.below(3);
         let (a, b, x) = (t[k], t[(k + 1) % 3], t[(k + 2) % 3]);
-        let Some(&other) = list.iter().find(|u| **u != t && u.contains(&a) && u.contains(&b)) else {
+        let Some(&other) = list
+            .iter()
+            .find(|u| **u != t && u.contains(&a) && u.contains(&b))
+        else {
             continue;
         };
         let y = other.iter().copied().find(|&v| v != a && v != b).unwrap();
@@ -81,7 +84,10 @@ fn sorted(mut t: [u32; 3]) -> [u32; 3] {
 pub fn random_dtp(n: usize, rng: &mut Rng) -> Dtp {
     let mut lines: Vec<u16> = (0..n as u16).collect();
     rng.shuffle(&mut lines);
-    let pos = lines.iter().map(|&l| l + if rng.below(2) == 1 { n as u16 } else { 0 }).collect();
+    let pos = lines
+        .iter()
+        .map(|&l| l + if rng.below(2) == 1 { n as u16 } else { 0 })
+        .collect();
     Dtp::from_positions(pos).unwrap()
 }
 
@@ -95,7 +101,10 @@ pub fn brute_force_group(s: &Sphere) -> Vec<Vec<u32>> {
     let mut p: Vec<u32> = (0..n as u32).collect();
     let mut c = vec![0usize; n];
     let mut check = |p: &[u32]| {
-        if tris.iter().all(|t| tris.contains(&sorted(t.map(|v| p[v as usize])))) {
+        if tris
+            .iter()
+            .all(|t| tris.contains(&sorted(t.map(|v| p[v as usize]))))
+        {
             out.push(p.to_vec());
         }
     };
@@ -122,7 +131,13 @@ pub fn brute_force_group(s: &Sphere) -> Vec<Vec<u32>> {
 
 /// The fixture spheres on `n` vertices (`fixtures/spheres/sphere_tri_n{n}.txt`).
 pub fn fixture_spheres(n: usize) -> Vec<Sphere> {
-    let path = format!("{}/fixtures/spheres/sphere_tri_n{n}.txt", env!("CARGO_MANIFEST_DIR"));
+    let path = format!(
+        "{}/fixtures/spheres/sphere_tri_n{n}.txt",
+        env!("CARGO_MANIFEST_DIR")
+    );
     let text = std::fs::read_to_string(&path).unwrap();
-    text.lines().filter(|l| !l.trim().is_empty()).map(|l| parse_triangles(l).unwrap()).collect()
+    text.lines()
+        .filter(|l| !l.trim().is_empty())
+        .map(|l| parse_triangles(l).unwrap())
+        .collect()
 }
