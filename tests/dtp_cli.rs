@@ -63,18 +63,17 @@ fn show_prints_types_exits_and_regions() {
             .count(),
         6
     );
-    assert_eq!(
-        out.lines()
-            .filter(|l| l.trim_start().starts_with("ray v"))
-            .count(),
-        6
-    );
+    assert_eq!(out.lines().filter(|l| l.contains("ray v")).count(), 6);
     assert_eq!(
         out.lines()
             .filter(|l| l.trim_start().starts_with("sector v"))
             .count(),
         6
     );
+    // Two Jacobi edges (C v0, C v4 on this labelling): J R J R.
+    let count = |p: &str| out.lines().filter(|l| l.contains(p)).count();
+    assert_eq!(count("Jacobi region"), 2, "{out}");
+    assert_eq!(count("regular region"), 2, "{out}");
 }
 
 #[test]

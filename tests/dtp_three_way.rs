@@ -296,3 +296,19 @@ fn pattern_questions_are_mirror_invariant() {
         }
     }
 }
+
+/// The random generator must actually explore: several degree sequences per `n`.
+#[test]
+fn random_spheres_are_varied() {
+    let mut rng = Rng::new(99);
+    for n in 7..=10 {
+        let mut seqs = std::collections::BTreeSet::new();
+        for _ in 0..60 {
+            let s = random_sphere(n, 4 * n, &mut rng);
+            let mut deg: Vec<usize> = (0..n as u32).map(|v| s.degree(v)).collect();
+            deg.sort_unstable();
+            seqs.insert(deg);
+        }
+        assert!(seqs.len() >= 5, "n = {n}: only {} degree sequences", seqs.len());
+    }
+}

@@ -5,7 +5,9 @@
 
 use clap::{Args, Subcommand};
 
-use reebcat::dtp::active::{active_per_region, exit_triangles, ActiveSet, Region};
+use reebcat::dtp::active::{
+    active_per_region, exit_triangles, walk_regions, ActiveSet, Region, WalkRegion,
+};
 use reebcat::dtp::orbit::{burnside, sphere_group_by_search};
 use reebcat::dtp::{canonical_count, orbits, Dtp};
 use reebcat::error::{Error, Result};
@@ -205,21 +207,39 @@ fn show(text: &str, word: &str) -> Result<()> {
         println!("  {a} {b} {c} {ch}");
     }
     println!(
-        "active inner simplices per region, clockwise (exit tetrahedra are active everywhere):"
+        "walk regions, clockwise; active inner simplices (exit tetrahedra are active everywhere):"
     );
-    for r in active_per_region(&s, &d) {
-        let name = match r.region {
+    let per: std::collections::HashMap<Region, ActiveSet> = active_per_region(&s, &d)
+        .into_iter()
+        .map(|r| (r.region, r.active))
+        .collect();
+    let piece = |r: Region| -> String {
+        let name = match r {
             Region::Ray { vertex } => {
-                let kind = if types[vertex as usize].is_jacobi() {
-                    "Jacobi"
+                let t = types[vertex as usize];
+                let kind = if t.is_jacobi() {
+                    t.to_string()
                 } else {
-                    "regular edge"
+                    "regular edge".to_string()
                 };
                 format!("ray v{vertex} ({kind})")
             }
             Region::Sector { start, end } => format!("sector v{start}..v{end}"),
         };
-        println!("  {name}: {}", fmt_set(&r.active));
+        format!("{name}: {}", fmt_set(&per[&r]))
+    };
+    for w in walk_regions(&d, &types) {
+        match w {
+            WalkRegion::Jacobi { vertex } => {
+                println!("  Jacobi region, {}", piece(Region::Ray { vertex }));
+            }
+            WalkRegion::Regular { pieces } => {
+                println!("  regular region:");
+                for r in pieces {
+                    println!("    {}", piece(r));
+                }
+            }
+        }
     }
     Ok(())
 }

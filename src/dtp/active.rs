@@ -10,6 +10,7 @@
 
 use super::sector::Dir;
 use super::Dtp;
+use crate::jacobi::EdgeType;
 use crate::predicates::Sign;
 use crate::sphere::Sphere;
 
@@ -109,4 +110,78 @@ pub fn active_per_region(s: &Sphere, d: &Dtp) -> Vec<RegionActive> {
             active: active_at(s, d, dir),
         })
         .collect()
+}
+
+/// A region of the walk in the sense of THEORY §4.5: the direction of a Jacobi edge,
+/// or a regular region (the arc between consecutive Jacobi directions) made of
+/// elementary regions in clockwise order.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub enum WalkRegion {
+    Jacobi { vertex: u32 },
+    Regular { pieces: Vec<Region> },
+}
+
+/// The walk regions in clockwise order, starting at the Jacobi direction with the
+/// smallest slot. With no Jacobi edge the whole circle is one regular region.
+/// `types[v]` is the Jacobi type of edge `C v` ([`crate::jacobi::edge_types`]).
+///
+/// Complexity: `O(n log n)`.
+pub fn walk_regions(d: &Dtp, types: &[EdgeType]) -> Vec<WalkRegion> {
+    let elem = regions(d);
+    let is_jacobi =
+        |r: &Region| matches!(r, Region::Ray { vertex } if types[*vertex as usize].is_jacobi());
+    let Some(first) = elem.iter().map(|(r, _)| r).position(is_jacobi) else {
+        return vec![WalkRegion::Regular {
+            pieces: elem.into_iter().map(|(r, _)| r).collect(),
+        }];
+    };
+    let mut out = Vec::new();
+    let mut pieces = Vec::new();
+    for k in 0..elem.len() {
+        let r = elem[(first + k) % elem.len()].0;
+        if let Region::Ray { vertex } = r {
+            if is_jacobi(&r) {
+                if !pieces.is_empty() {
+                    out.push(WalkRegion::Regular {
+                        pieces: std::mem::take(&mut pieces),
+                    });
+                }
+                out.push(WalkRegion::Jacobi { vertex });
+                continue;
+            }
+        }
+        pieces.push(r);
+    }
+    if !pieces.is_empty() {
+        out.push(WalkRegion::Regular { pieces });
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn walk_regions_alternate_and_cover_every_elementary_region() {
+        let d: Dtp = "v0 ~v4 ~v5 v1 ~v2 v3".parse().unwrap();
+        let mut types = vec![EdgeType::Regular; 6];
+        let w = walk_regions(&d, &types);
+        assert_eq!(w.len(), 1);
+        types[0] = EdgeType::Definite;
+        types[4] = EdgeType::Indefinite(2);
+        let w = walk_regions(&d, &types);
+        // J, R, J, R alternate; together they hold all 2n elementary regions.
+        assert_eq!(w.len(), 4);
+        assert!(matches!(w[0], WalkRegion::Jacobi { vertex: 0 }));
+        assert!(matches!(w[2], WalkRegion::Jacobi { vertex: 4 }));
+        let total: usize = w
+            .iter()
+            .map(|r| match r {
+                WalkRegion::Jacobi { .. } => 1,
+                WalkRegion::Regular { pieces } => pieces.len(),
+            })
+            .sum();
+        assert_eq!(total, 12);
+    }
 }
