@@ -309,6 +309,42 @@ fn random_spheres_are_varied() {
             deg.sort_unstable();
             seqs.insert(deg);
         }
-        assert!(seqs.len() >= 5, "n = {n}: only {} degree sequences", seqs.len());
+        assert!(
+            seqs.len() >= 5,
+            "n = {n}: only {} degree sequences",
+            seqs.len()
+        );
     }
+}
+
+/// Thesis §7.3.4 treats a regular region as having one active set. It is constant only
+/// on elementary sectors: some regular region has sectors with different active sets.
+#[test]
+fn active_sets_vary_inside_a_regular_region() {
+    use reebcat::dtp::active::{walk_regions, WalkRegion};
+    let mut rng = Rng::new(42);
+    let mut varying = 0;
+    for n in 5..=8 {
+        for _ in 0..30 {
+            let s = random_sphere(n, 3 * n, &mut rng);
+            let d = random_dtp(n, &mut rng);
+            let types = edge_types(&s, &d);
+            let per: std::collections::HashMap<Region, ActiveSet> =
+                active::active_per_region(&s, &d)
+                    .into_iter()
+                    .map(|r| (r.region, r.active))
+                    .collect();
+            for w in walk_regions(&d, &types) {
+                if let WalkRegion::Regular { pieces } = w {
+                    let sets: std::collections::HashSet<&Vec<[u32; 2]>> = pieces
+                        .iter()
+                        .filter(|r| matches!(r, Region::Sector { .. }))
+                        .map(|r| &per[r].inner_triangles)
+                        .collect();
+                    varying += (sets.len() > 1) as usize;
+                }
+            }
+        }
+    }
+    assert!(varying > 0);
 }

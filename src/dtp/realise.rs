@@ -99,6 +99,48 @@ mod tests {
     }
 
     #[test]
+    fn realised_rays_read_back_rotated_and_mirrored_dtps_up_to_n_12() {
+        // Sample canonical DTPs, then rotate and mirror them so slot 0 is not v0.
+        for n in 7..=12 {
+            let mut k = 0usize;
+            let mut seen = 0;
+            crate::dtp::enumerate::CanonicalDtps::new(n)
+                .step_by(4099)
+                .take(40)
+                .for_each(|d| {
+                    k += 1;
+                    let e = if k % 2 == 0 {
+                        d.rotate(k % (2 * n))
+                    } else {
+                        d.mirror().rotate(k)
+                    };
+                    check_reads_back(&e);
+                    seen += 1;
+                });
+            assert!(seen > 0);
+        }
+    }
+
+    fn check_reads_back(d: &Dtp) {
+        let pts = realise(d);
+        let mut rays: Vec<(Point, (u32, bool))> = Vec::new();
+        for (i, &p) in pts.iter().enumerate() {
+            rays.push((p, (i as u32, false)));
+            rays.push(([-p[0], -p[1]], (i as u32, true)));
+        }
+        rays.sort_by(|a, b| {
+            if cw_key_less(a.0, b.0) {
+                std::cmp::Ordering::Less
+            } else {
+                std::cmp::Ordering::Greater
+            }
+        });
+        let got: Vec<(u32, bool)> = rays.iter().map(|r| r.1).collect();
+        let want: Vec<(u32, bool)> = d.word().iter().map(|s| (s.vertex, s.barred)).collect();
+        assert_eq!(got, want, "dtp {d}");
+    }
+
+    #[test]
     fn half_slot_directions_lie_strictly_between() {
         let n = 5;
         for w in 0..4 * n {
