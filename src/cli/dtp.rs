@@ -5,7 +5,9 @@
 
 use clap::{Args, Subcommand};
 
-use reebcat::dtp::active::{active_per_region, exit_triangles, ActiveSet, Region};
+use reebcat::dtp::active::{
+    active_per_region, exit_triangles, walk_regions, ActiveSet, Region, WalkRegion,
+};
 use reebcat::dtp::orbit::{burnside, sphere_group_by_search};
 use reebcat::dtp::{canonical_count, orbits, Dtp};
 use reebcat::error::{Error, Result};
@@ -74,14 +76,20 @@ fn sphere_arg(text: &str) -> Result<Sphere> {
 
 fn count(n: usize, sphere: Option<&str>) -> Result<()> {
     if !(4..=MAX_COUNT).contains(&n) {
-        return Err(Error::Input(format!("--vertices {n} out of range 4..={MAX_COUNT}")));
+        return Err(Error::Input(format!(
+            "--vertices {n} out of range 4..={MAX_COUNT}"
+        )));
     }
-    let labelled = canonical_count(n).ok_or_else(|| Error::Internal(format!("count overflow at n = {n}")))?;
+    let labelled =
+        canonical_count(n).ok_or_else(|| Error::Internal(format!("count overflow at n = {n}")))?;
     let s = match sphere {
         Some(text) => {
             let s = sphere_arg(text)?;
             if s.n() != n {
-                return Err(Error::Input(format!("--sphere has {} vertices but --vertices is {n}", s.n())));
+                return Err(Error::Input(format!(
+                    "--sphere has {} vertices but --vertices is {n}",
+                    s.n()
+                )));
             }
             Some(s)
         }
@@ -97,7 +105,10 @@ fn count(n: usize, sphere: Option<&str>) -> Result<()> {
     println!("automorphisms (incl. orientation-reversing): {order}");
     println!("orbits under Aut x mirror: {}", o.len());
     println!("certificate: sum of orbit sizes = {total} (labelled {labelled})");
-    println!("certificate: Burnside sum of fixed points / |G| = {fix} / {order} = {}", fix as f64 / order as f64);
+    println!(
+        "certificate: Burnside sum of fixed points / |G| = {fix} / {order} = {}",
+        fix as f64 / order as f64
+    );
     if total != labelled || fix % order != 0 || fix / order != o.len() as u64 {
         return Err(Error::Internal("orbit certificates disagree".into()));
     }
@@ -109,20 +120,50 @@ fn list(text: &str) -> Result<()> {
     let s = sphere_arg(text)?;
     let g = sphere_group_by_search(&s);
     let o = orbits(s.n(), &g)?;
-    println!("# vertices {} automorphisms {} orbits {}", s.n(), g.len(), o.len());
+    println!(
+        "# vertices {} automorphisms {} orbits {}",
+        s.n(),
+        g.len(),
+        o.len()
+    );
     println!("# dtp\torbit_size\tstabiliser\tvertex_type");
     for x in &o {
-        println!("{}\t{}\t{}\t{}", x.rep, x.orbit_size, x.stabiliser.len(), vertex_type(&s, &x.rep));
+        println!(
+            "{}\t{}\t{}\t{}",
+            x.rep,
+            x.orbit_size,
+            x.stabiliser.len(),
+            vertex_type(&s, &x.rep)
+        );
     }
     Ok(())
 }
 
 fn fmt_set(a: &ActiveSet) -> String {
     let e: Vec<String> = a.inner_edges.iter().map(|v| format!("C{v}")).collect();
-    let t: Vec<String> = a.inner_triangles.iter().map(|[x, y]| format!("C{x}{}{y}", sep(*x, *y))).collect();
-    let k: Vec<String> = a.tets.iter().map(|[x, y, z]| format!("C{x}.{y}.{z}")).collect();
-    let list = |v: Vec<String>| if v.is_empty() { "-".to_string() } else { v.join(" ") };
-    format!("edges {} | triangles {} | tets {}", list(e), list(t), list(k))
+    let t: Vec<String> = a
+        .inner_triangles
+        .iter()
+        .map(|[x, y]| format!("C{x}{}{y}", sep(*x, *y)))
+        .collect();
+    let k: Vec<String> = a
+        .tets
+        .iter()
+        .map(|[x, y, z]| format!("C{x}.{y}.{z}"))
+        .collect();
+    let list = |v: Vec<String>| {
+        if v.is_empty() {
+            "-".to_string()
+        } else {
+            v.join(" ")
+        }
+    };
+    format!(
+        "edges {} | triangles {} | tets {}",
+        list(e),
+        list(t),
+        list(k)
+    )
 }
 
 /// Separator between two vertex numbers so that `C1.12` is not read as `C11.2`.
@@ -138,7 +179,11 @@ fn show(text: &str, word: &str) -> Result<()> {
     let s = sphere_arg(text)?;
     let d: Dtp = word.parse()?;
     if d.n() != s.n() {
-        return Err(Error::Input(format!("the DTP has {} vertices but the sphere has {}", d.n(), s.n())));
+        return Err(Error::Input(format!(
+            "the DTP has {} vertices but the sphere has {}",
+            d.n(),
+            s.n()
+        )));
     }
     println!("dtp: {d}");
     println!("canonical: {}", d.canonical());
@@ -149,7 +194,10 @@ fn show(text: &str, word: &str) -> Result<()> {
     }
     println!("vertex Jacobi type: {}", vertex_type(&s, &d));
     let exits = exit_triangles(&s, &d);
-    println!("exit triangles ({}; sign of the image of the oriented link triangle):", exits.len());
+    println!(
+        "exit triangles ({}; sign of the image of the oriented link triangle):",
+        exits.len()
+    );
     for ([a, b, c], sign) in &exits {
         let ch = match sign {
             Sign::Positive => '+',
@@ -158,16 +206,40 @@ fn show(text: &str, word: &str) -> Result<()> {
         };
         println!("  {a} {b} {c} {ch}");
     }
-    println!("active inner simplices per region, clockwise (exit tetrahedra are active everywhere):");
-    for r in active_per_region(&s, &d) {
-        let name = match r.region {
+    println!(
+        "walk regions, clockwise; active inner simplices (exit tetrahedra are active everywhere):"
+    );
+    let per: std::collections::HashMap<Region, ActiveSet> = active_per_region(&s, &d)
+        .into_iter()
+        .map(|r| (r.region, r.active))
+        .collect();
+    let piece = |r: Region| -> String {
+        let name = match r {
             Region::Ray { vertex } => {
-                let kind = if types[vertex as usize].is_jacobi() { "Jacobi" } else { "regular edge" };
+                let t = types[vertex as usize];
+                let kind = if t.is_jacobi() {
+                    t.to_string()
+                } else {
+                    "regular edge".to_string()
+                };
                 format!("ray v{vertex} ({kind})")
             }
             Region::Sector { start, end } => format!("sector v{start}..v{end}"),
         };
-        println!("  {name}: {}", fmt_set(&r.active));
+        format!("{name}: {}", fmt_set(&per[&r]))
+    };
+    for w in walk_regions(&d, &types) {
+        match w {
+            WalkRegion::Jacobi { vertex } => {
+                println!("  Jacobi region, {}", piece(Region::Ray { vertex }));
+            }
+            WalkRegion::Regular { pieces } => {
+                println!("  regular region:");
+                for r in pieces {
+                    println!("    {}", piece(r));
+                }
+            }
+        }
     }
     Ok(())
 }
