@@ -46,6 +46,56 @@ pub fn for_each_canonical<F: FnMut(&Dtp)>(n: usize, mut f: F) {
     rec(&mut d, &mut used, 1, &mut f);
 }
 
+/// Calls `f` for every canonical DTP whose positions start `0, prefix[0], prefix[1], …`
+/// (slots of `v1, v2, …`), in lexicographic order. The prefixes of one length
+/// partition the canonical DTPs: this is how the enumeration is split into work items.
+///
+/// An invalid prefix (a repeated line, `v1` not in the first half) yields nothing.
+pub fn for_each_canonical_with_prefix<F: FnMut(&Dtp)>(n: usize, prefix: &[u16], mut f: F) {
+    assert!((2..=MAX_VERTICES).contains(&n), "DTP enumeration needs 2 <= n <= {MAX_VERTICES}");
+    assert!(prefix.len() < n, "prefix longer than the DTP");
+    let mut d = Dtp { pos: vec![0; n] };
+    let mut used = vec![false; n];
+    used[0] = true;
+    for (k, &p) in prefix.iter().enumerate() {
+        let line = p as usize % n;
+        let top = if k == 0 { n } else { 2 * n };
+        if p == 0 || p as usize >= top || used[line] {
+            return;
+        }
+        used[line] = true;
+        d.pos[k + 1] = p;
+    }
+    rec(&mut d, &mut used, 1 + prefix.len(), &mut f);
+}
+
+/// The valid prefixes of length `len` (slots of `v1 … v_len`), in lexicographic order.
+pub fn prefixes(n: usize, len: usize) -> Vec<Vec<u16>> {
+    let mut out = Vec::new();
+    let mut cur = Vec::new();
+    let mut used = vec![false; n];
+    used[0] = true;
+    fn go(n: usize, len: usize, cur: &mut Vec<u16>, used: &mut [bool], out: &mut Vec<Vec<u16>>) {
+        if cur.len() == len {
+            out.push(cur.clone());
+            return;
+        }
+        let top = if cur.is_empty() { n } else { 2 * n };
+        for p in 1..top {
+            if used[p % n] {
+                continue;
+            }
+            used[p % n] = true;
+            cur.push(p as u16);
+            go(n, len, cur, used, out);
+            cur.pop();
+            used[p % n] = false;
+        }
+    }
+    go(n, len.min(n - 1), &mut cur, &mut used, &mut out);
+    out
+}
+
 fn rec<F: FnMut(&Dtp)>(d: &mut Dtp, used: &mut [bool], i: usize, f: &mut F) {
     let n = d.pos.len();
     if i == n {

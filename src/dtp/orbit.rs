@@ -115,6 +115,29 @@ pub fn orbits(n: usize, group: &[Vec<u32>]) -> Result<Vec<DtpOrbit>> {
     Ok(out)
 }
 
+/// Streams the orbit representatives among the canonical DTPs with the given
+/// prefix (see [`super::enumerate::for_each_canonical_with_prefix`]): calls
+/// `f(rep, orbit_size)` for each, without storing them. Over all prefixes of one
+/// length this visits exactly the representatives of [`orbits`].
+///
+/// `group` must be a valid group on `0..n` (as checked by [`orbits`]).
+pub fn for_each_orbit_with_prefix(n: usize, group: &[Vec<u32>], prefix: &[u16], mut f: impl FnMut(&Dtp, u64)) {
+    let order = group.len() as u64;
+    let mut buf = vec![0u16; n];
+    super::enumerate::for_each_canonical_with_prefix(n, prefix, |d| {
+        let mut stab = 0u64;
+        for g in group {
+            act_into(d, g, &mut buf);
+            match buf.as_slice().cmp(d.pos.as_slice()) {
+                Ordering::Less => return,
+                Ordering::Equal => stab += 1,
+                Ordering::Greater => {}
+            }
+        }
+        f(d, order / stab);
+    });
+}
+
 /// Burnside certificate data: `(Σ_g fix(g), |G|)`, where `fix(g)` counts the canonical
 /// DTPs with `g·d = d`. The number of orbits is the quotient; it is computed by
 /// counting fixed points, independently of the representative test in [`orbits`].

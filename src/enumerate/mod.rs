@@ -21,9 +21,8 @@ pub use tally::{ClassCount, Example, Tally};
 
 use crate::catalog::build::{build, GroupKey};
 use crate::catalog::{Bounds, Catalogue, Certificates, CrossingCert, EdgeCert, Kind, SphereCert, VertexCert};
-use crate::dtp::orbit::orbits;
 use crate::error::{Error, Result};
-use crate::fiber::star::StarFiber;
+use crate::fiber::star::{StarFiber, StarShape};
 use crate::pairing::matchings_count;
 use crate::sphere::Sphere;
 
@@ -48,12 +47,15 @@ pub fn parse_part(s: &str) -> Result<(u32, u32)> {
     Ok((i, n))
 }
 
+/// Vertex work items split the DTPs of one sphere by the slots of `v1, v2`.
+const PREFIX_LEN: usize = 2;
+
 /// Work items, numbered globally so that parts can take every `n`-th one.
 #[derive(Clone, Debug)]
 enum Item {
     Edge(usize),
     Crossing(usize, usize),
-    /// Vertex degree, sphere index, DTP orbit index.
+    /// Vertex degree, sphere index, DTP prefix index (a slice of the DTPs).
     Vertex(usize, usize, usize),
 }
 
@@ -115,20 +117,21 @@ pub fn run(cfg: &Config, progress: Progress) -> Result<Catalogue> {
     let (part_i, part_n) = cfg.part.unwrap_or((1, 1));
     let mine = |idx: usize| idx % part_n as usize == (part_i - 1) as usize;
 
-    // Vertex inputs: sphere types with their groups, and DTP orbits per sphere.
-    let mut spheres: BTreeMap<usize, Vec<(Sphere, u64, Vec<crate::dtp::orbit::DtpOrbit>)>> = BTreeMap::new();
+    // Vertex inputs: sphere types with their automorphism groups. DTP orbits are
+    // streamed per prefix of the DTP word, so memory does not grow with them.
+    let mut spheres: BTreeMap<usize, Vec<(Sphere, Vec<Vec<u32>>)>> = BTreeMap::new();
+    let mut prefixes: BTreeMap<usize, Vec<Vec<u16>>> = BTreeMap::new();
     for n in 4..=b.vertex_degree as usize {
         let list = crate::sphere::generate::all_spheres(n);
-        let with_orbits: Vec<_> = list
-            .into_par_iter()
+        let with_groups: Vec<_> = list
+            .into_iter()
             .map(|s| {
                 let group: Vec<Vec<u32>> = s.automorphisms().into_iter().map(|a| a.perm).collect();
-                let order = group.len() as u64;
-                let orb = orbits(n, &group).expect("automorphism groups are groups");
-                (s, order, orb)
+                (s, group)
             })
             .collect();
-        spheres.insert(n, with_orbits);
+        spheres.insert(n, with_groups);
+        prefixes.insert(n, crate::dtp::enumerate::prefixes(n, PREFIX_LEN.min(n - 2)));
     }
     let mut items = Vec::new();
     for k in std::iter::once(0).chain(2..=b.edge_degree as usize / 2) {
@@ -140,78 +143,104 @@ pub fn run(cfg: &Config, progress: Progress) -> Result<Catalogue> {
         }
     }
     for (&n, list) in &spheres {
-        for (si, (_, _, orb)) in list.iter().enumerate() {
-            for oi in 0..orb.len() {
-                items.push(Item::Vertex(n, si, oi));
+        for si in 0..list.len() {
+            for pi in 0..prefixes[&n].len() {
+                items.push(Item::Vertex(n, si, pi));
             }
         }
     }
-    let total = items.len() as u64;
+    let shapes: BTreeMap<usize, Vec<StarShape>> =
+        spheres.iter().map(|(&n, l)| (n, l.iter().map(|(s, _)| StarShape::new(s)).collect())).collect();
+    let sphere_texts: BTreeMap<usize, Vec<String>> =
+        spheres.iter().map(|(&n, l)| (n, l.iter().map(|(s, _)| sphere_text(s)).collect())).collect();
     let mine_items: Vec<&Item> = items.iter().enumerate().filter(|(i, _)| mine(*i)).map(|(_, it)| it).collect();
     let done = std::sync::atomic::AtomicU64::new(0);
 
-    // Each item yields its group key, tally and certificate fragment.
+    // Each item adds to its group's tally and yields a certificate fragment.
+    // Threads fold into their own tallies (bounded memory), merged at the end.
     enum Frag {
         Edge(EdgeCert),
         Crossing(CrossingCert),
-        Vertex { n: usize, si: usize, weight: u64, raw: u64, free: u64, multi: u64, viol: u64 },
+        Vertex { n: usize, si: usize, orbits: u64, weight: u64, raw: u64, free: u64, multi: u64, viol: u64 },
     }
-    let results: Vec<Result<(GroupKey, Tally, Frag)>> = mine_items
+    type Acc = (BTreeMap<GroupKey, Tally>, Vec<Frag>, vertex::KeyCache);
+    let process = |acc: &mut Acc, item: &Item| -> Result<()> {
+        let (tallies, frags, cache) = acc;
+        match *item {
+            Item::Edge(k) => {
+                let c = edge::tally_edges(k, tallies.entry((Kind::Edge, k as u32, 0)).or_default())?;
+                frags.push(Frag::Edge(EdgeCert {
+                    k: k as u32,
+                    pairings: c.pairings,
+                    dihedral_orbits: c.orbits.map(|o| o.0),
+                    orbit_sum: c.orbits.map(|o| o.1),
+                }));
+            }
+            Item::Crossing(k, m) => {
+                let t = tallies.entry((Kind::Crossing, k as u32, m as u32)).or_default();
+                let c = crossing::tally_crossings(k, m, t)?;
+                frags.push(Frag::Crossing(CrossingCert {
+                    k: k as u32,
+                    m: m as u32,
+                    pairings: c.pairings,
+                    separated: c.separated,
+                    group_order: c.orbits.map(|o| o.0),
+                    orbits: c.orbits.map(|o| o.1),
+                    orbit_sum: c.orbits.map(|o| o.2),
+                }));
+            }
+            Item::Vertex(n, si, pi) => {
+                let (sphere, group) = &spheres[&n][si];
+                let shape = &shapes[&n][si];
+                let mut reg = vertex::RegularVertexStats::default();
+                let t = tallies.entry((Kind::Vertex, n as u32, 0)).or_default();
+                let (mut orbits, mut weight, mut raw, mut viol) = (0u64, 0u64, 0u64, 0u64);
+                crate::dtp::orbit::for_each_orbit_with_prefix(n, group, &prefixes[&n][pi], |rep, size| {
+                    let sf = StarFiber::with_shape(sphere, shape, rep);
+                    vertex::tally_star(&sf, size, &sphere_texts[&n][si], &rep.to_string(), t, &mut reg, cache);
+                    orbits += 1;
+                    weight += size;
+                    raw += size * matchings_count(sf.n_exits());
+                    viol += (sf.regular_ray_violations + sf.sector_violations) as u64;
+                });
+                frags.push(Frag::Vertex {
+                    n,
+                    si,
+                    orbits,
+                    weight,
+                    raw,
+                    free: reg.configurations,
+                    multi: reg.multi_component,
+                    viol,
+                });
+            }
+        }
+        let d = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+        progress(d, mine_items.len() as u64);
+        Ok(())
+    };
+    let folded: Result<(BTreeMap<GroupKey, Tally>, Vec<Frag>)> = mine_items
         .par_iter()
-        .map(|item| {
-            let mut tally = Tally::new();
-            let out = match **item {
-                Item::Edge(k) => {
-                    let c = edge::tally_edges(k, &mut tally)?;
-                    let cert = EdgeCert {
-                        k: k as u32,
-                        pairings: c.pairings,
-                        dihedral_orbits: c.orbits.map(|o| o.0),
-                        orbit_sum: c.orbits.map(|o| o.1),
-                    };
-                    ((Kind::Edge, k as u32, 0), tally, Frag::Edge(cert))
+        .try_fold(
+            || (BTreeMap::new(), Vec::new(), vertex::KeyCache::default()),
+            |mut acc, item| {
+                process(&mut acc, item)?;
+                Ok(acc)
+            },
+        )
+        .map(|r| r.map(|(t, f, _)| (t, f)))
+        .try_reduce(
+            || (BTreeMap::new(), Vec::new()),
+            |(mut ta, mut fa), (tb, fb)| {
+                for (k, t) in tb {
+                    ta.entry(k).or_default().merge(t);
                 }
-                Item::Crossing(k, m) => {
-                    let c = crossing::tally_crossings(k, m, &mut tally)?;
-                    let cert = CrossingCert {
-                        k: k as u32,
-                        m: m as u32,
-                        pairings: c.pairings,
-                        separated: c.separated,
-                        group_order: c.orbits.map(|o| o.0),
-                        orbits: c.orbits.map(|o| o.1),
-                        orbit_sum: c.orbits.map(|o| o.2),
-                    };
-                    ((Kind::Crossing, k as u32, m as u32), tally, Frag::Crossing(cert))
-                }
-                Item::Vertex(n, si, oi) => {
-                    let (s, _, orb) = &spheres[&n][si];
-                    let o = &orb[oi];
-                    let sf = StarFiber::new(s, &o.rep);
-                    let mut reg = vertex::RegularVertexStats::default();
-                    let domain = sphere_text(s);
-                    vertex::tally_star(&sf, o.orbit_size, &domain, &o.rep.to_string(), &mut tally, &mut reg);
-                    let raw = o.orbit_size * matchings_count(sf.n_exits());
-                    let frag = Frag::Vertex {
-                        n,
-                        si,
-                        weight: o.orbit_size,
-                        raw,
-                        free: reg.configurations,
-                        multi: reg.multi_component,
-                        viol: (sf.regular_ray_violations + sf.sector_violations) as u64,
-                    };
-                    ((Kind::Vertex, n as u32, 0), tally, frag)
-                }
-            };
-            let d = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
-            progress(d, mine_items.len() as u64);
-            Ok(out)
-        })
-        .collect();
-    let _ = total;
+                fa.extend(fb);
+                Ok((ta, fa))
+            },
+        );
+    let (tallies, frags) = folded?;
 
-    let mut tallies: BTreeMap<GroupKey, Tally> = BTreeMap::new();
     let mut certs = Certificates::default();
     let mut vcerts: BTreeMap<usize, VertexCert> = BTreeMap::new();
     for (&n, list) in &spheres {
@@ -223,9 +252,9 @@ pub fn run(cfg: &Config, progress: Progress) -> Result<Catalogue> {
                 dtps_per_sphere: crate::dtp::enumerate::canonical_count(n).unwrap_or(0),
                 per_sphere: list
                     .iter()
-                    .map(|(s, order, _)| SphereCert {
+                    .map(|(s, group)| SphereCert {
                         sphere: sphere_text(s),
-                        automorphisms: *order,
+                        automorphisms: group.len() as u64,
                         dtp_orbits: 0,
                         dtp_orbit_sum: 0,
                         raw_configurations: 0,
@@ -238,16 +267,14 @@ pub fn run(cfg: &Config, progress: Progress) -> Result<Catalogue> {
             },
         );
     }
-    for r in results {
-        let (key, tally, frag) = r?;
-        tallies.entry(key).or_default().merge(tally);
+    for frag in frags {
         match frag {
             Frag::Edge(c) => certs.edges.push(c),
             Frag::Crossing(c) => certs.crossings.push(c),
-            Frag::Vertex { n, si, weight, raw, free, multi, viol } => {
+            Frag::Vertex { n, si, orbits, weight, raw, free, multi, viol } => {
                 let vc = vcerts.get_mut(&n).expect("degree present");
                 let sc = &mut vc.per_sphere[si];
-                sc.dtp_orbits += 1;
+                sc.dtp_orbits += orbits;
                 sc.dtp_orbit_sum += weight;
                 sc.raw_configurations += raw;
                 vc.raw_configurations += raw;

@@ -3,6 +3,7 @@
 use std::collections::HashMap;
 
 use crate::signature::RawSignature;
+use super::vertex::FxBuild;
 
 /// How many raw configurations produce one class, split by whether their outer
 /// pairing is orientable (THEORY §2, §4.5), plus one representative input.
@@ -36,9 +37,9 @@ pub fn pairs_of(partner: &[u8]) -> Vec<[u8; 2]> {
 #[derive(Clone, Debug, Default)]
 pub struct Tally {
     /// Canonical signature → counts.
-    pub classes: HashMap<RawSignature, ClassCount>,
+    pub classes: HashMap<RawSignature, ClassCount, FxBuild>,
     /// Memo: raw signature as computed → canonical form.
-    cache: HashMap<RawSignature, RawSignature>,
+    cache: HashMap<RawSignature, RawSignature, FxBuild>,
 }
 
 impl Tally {
@@ -68,19 +69,42 @@ impl Tally {
         orientable: bool,
         example: impl FnOnce() -> Example,
     ) {
-        let ex = example();
-        let entry = self.classes.entry(canon).or_insert_with(|| ClassCount {
-            orientable: 0,
-            non_orientable: 0,
-            example: ex.clone(),
-        });
-        if orientable {
-            entry.orientable += weight;
-        } else {
-            entry.non_orientable += weight;
+        match self.classes.get_mut(&canon) {
+            Some(entry) => {
+                if orientable {
+                    entry.orientable += weight;
+                } else {
+                    entry.non_orientable += weight;
+                }
+                let ex = example();
+                if ex < entry.example {
+                    entry.example = ex;
+                }
+            }
+            None => {
+                let (o, no) = if orientable { (weight, 0) } else { (0, weight) };
+                self.classes.insert(canon, ClassCount { orientable: o, non_orientable: no, example: example() });
+            }
         }
-        if ex < entry.example {
-            entry.example = ex;
+    }
+
+    /// Adds counts for a canonical class; the example `(domain, range, pairing)` is
+    /// materialised only when it is smaller than the one kept.
+    pub fn add_counts(&mut self, canon: RawSignature, o: u64, no: u64, domain: &str, range: &str, pairing: &[u8]) {
+        let pairs = pairs_of(pairing);
+        let smaller = |e: &Example| (domain, range, &pairs) < (e.domain.as_str(), e.range.as_str(), &e.pairing);
+        match self.classes.get_mut(&canon) {
+            Some(entry) => {
+                entry.orientable += o;
+                entry.non_orientable += no;
+                if smaller(&entry.example) {
+                    entry.example = Example { domain: domain.into(), range: range.into(), pairing: pairs };
+                }
+            }
+            None => {
+                let example = Example { domain: domain.into(), range: range.into(), pairing: pairs };
+                self.classes.insert(canon, ClassCount { orientable: o, non_orientable: no, example });
+            }
         }
     }
 

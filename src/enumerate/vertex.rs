@@ -7,11 +7,40 @@
 //! `O`) plus the circles; links follow shared faces (THEORY §4.5, the reference
 //! linking rule).
 
-use super::tally::{pairs_of, Example, Tally};
+use super::tally::Tally;
 use crate::fiber::star::StarFiber;
 use crate::fiber::union_find::UnionFind;
 use crate::pairing::{for_each_matching, joins_opposite};
 use crate::signature::{JacobiRegion, RawSignature, RegularRegion};
+
+/// A fast, non-cryptographic hasher for the memo (keys are short byte strings
+/// under our control, so hash flooding is no concern).
+#[derive(Default, Clone, Copy)]
+pub struct FxBuild;
+
+/// The FxHash function (as in rustc): multiply-rotate per word.
+#[derive(Default)]
+pub struct FxHasher(u64);
+
+impl std::hash::BuildHasher for FxBuild {
+    type Hasher = FxHasher;
+    fn build_hasher(&self) -> FxHasher {
+        FxHasher(0)
+    }
+}
+
+impl std::hash::Hasher for FxHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        for chunk in bytes.chunks(8) {
+            let mut w = [0u8; 8];
+            w[..chunk.len()].copy_from_slice(chunk);
+            self.0 = (self.0.rotate_left(5) ^ u64::from_le_bytes(w)).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+        }
+    }
+    fn finish(&self) -> u64 {
+        self.0
+    }
+}
 
 /// Evaluates signature graphs of one `(L, DTP)` for many outer pairings, reusing
 /// its buffers.
@@ -19,7 +48,9 @@ pub struct VertexEvaluator<'a> {
     sf: &'a StarFiber,
     uf: UnionFind,
     node_of_comp: Vec<Vec<u32>>,
+    by_root: Vec<u32>,
     seen: Vec<bool>,
+    key: Vec<u8>,
 }
 
 impl<'a> VertexEvaluator<'a> {
@@ -28,48 +59,63 @@ impl<'a> VertexEvaluator<'a> {
         VertexEvaluator {
             sf,
             uf: UnionFind::new(0),
-            node_of_comp: vec![Vec::new(); sf.jacobi.len()],
+            node_of_comp: sf.jacobi.iter().map(|j| vec![0; j.n_comps as usize]).collect(),
+            by_root: Vec::new(),
             seen: vec![false; sf.n_exits()],
+            key: Vec::with_capacity(64),
         }
     }
 
     /// The signature graph for outer pairing `o` (a partner array on the exits).
     /// Returns `None` for a vertex without Jacobi edges (no Jacobi region).
     pub fn signature(&mut self, o: &[u8]) -> Option<RawSignature> {
+        self.key(o).map(decode_key)
+    }
+
+    /// The signature graph for `o` as a compact key (see [`decode_key`]), without
+    /// allocating: this is the enumeration's inner loop.
+    pub fn key(&mut self, o: &[u8]) -> Option<&[u8]> {
         let sf = self.sf;
         let m = sf.jacobi.len();
         if m == 0 {
             return None;
         }
-        let mut jacobi = Vec::with_capacity(m);
+        // Jacobi regions: star components merged along O.
+        let mut j_nodes = [0u8; 64];
         for (i, jp) in sf.jacobi.iter().enumerate() {
-            self.uf.reset(jp.n_comps as usize);
+            let nc = jp.n_comps as usize;
+            self.uf.reset(nc);
             for (x, &y) in o.iter().enumerate() {
                 if x < y as usize {
                     self.uf.union(jp.comp_of_exit[x], jp.comp_of_exit[y as usize]);
                 }
             }
-            let names = &mut self.node_of_comp[i];
-            names.clear();
-            names.resize(jp.n_comps as usize, u32::MAX);
+            self.by_root.clear();
+            self.by_root.resize(nc, u32::MAX);
             let mut next = 0u32;
-            let mut by_root = vec![u32::MAX; jp.n_comps as usize];
-            for c in 0..jp.n_comps {
-                let r = self.uf.find(c) as usize;
-                if by_root[r] == u32::MAX {
-                    by_root[r] = next;
+            let names = &mut self.node_of_comp[i];
+            for c in 0..nc {
+                let r = self.uf.find(c as u32) as usize;
+                if self.by_root[r] == u32::MAX {
+                    self.by_root[r] = next;
                     next += 1;
                 }
-                names[c as usize] = by_root[r];
+                names[c] = self.by_root[r];
             }
-            jacobi.push(JacobiRegion { label: jp.label, nodes: next });
+            j_nodes[i] = next as u8;
         }
-        let mut regular = Vec::with_capacity(m);
+        // Regular regions: cycles of inner ∪ O, and the circles.
+        let key = &mut self.key;
+        key.clear();
+        key.push(m as u8);
         for (i, rp) in sf.regular.iter().enumerate() {
             let prev = (i + m - 1) % m;
             let (jl, jr) = (&sf.jacobi[prev], &sf.jacobi[i]);
-            let mut left = Vec::new();
-            let mut right = Vec::new();
+            key.push(jr.label);
+            key.push(j_nodes[i]);
+            let count_at = key.len();
+            key.push(0);
+            let mut count = 0u8;
             self.seen.iter_mut().for_each(|s| *s = false);
             for s in 0..o.len() {
                 if self.seen[s] {
@@ -85,22 +131,46 @@ impl<'a> VertexEvaluator<'a> {
                         break;
                     }
                 }
-                left.push(self.node_of_comp[prev][jl.comp_of_exit[s] as usize]);
-                right.push(self.node_of_comp[i][jr.comp_of_exit[s] as usize]);
+                key.push(self.node_of_comp[prev][jl.comp_of_exit[s] as usize] as u8);
+                key.push(self.node_of_comp[i][jr.comp_of_exit[s] as usize] as u8);
+                count += 1;
             }
             for &(lc, rc) in &rp.circles {
-                left.push(self.node_of_comp[prev][lc as usize]);
-                right.push(self.node_of_comp[i][rc as usize]);
+                key.push(self.node_of_comp[prev][lc as usize] as u8);
+                key.push(self.node_of_comp[i][rc as usize] as u8);
+                count += 1;
             }
-            regular.push(RegularRegion { left, right });
+            key[count_at] = count;
         }
-        Some(RawSignature { regular, jacobi })
+        Some(&self.key)
     }
 
     /// Whether `o` joins positive exit triangles to negative ones only.
     pub fn orientable(&self, o: &[u8]) -> bool {
         joins_opposite(o, |x| self.sf.exit_positive[x])
     }
+}
+
+/// Decodes a key written by [`VertexEvaluator::key`]: `m`, then per region
+/// `J label, |J|, |R|` and the `(left, right)` partners of each regular node.
+pub fn decode_key(key: &[u8]) -> RawSignature {
+    let m = key[0] as usize;
+    let mut at = 1;
+    let mut regular = Vec::with_capacity(m);
+    let mut jacobi = Vec::with_capacity(m);
+    for _ in 0..m {
+        jacobi.push(JacobiRegion { label: key[at], nodes: key[at + 1] as u32 });
+        let c = key[at + 2] as usize;
+        at += 3;
+        let mut r = RegularRegion { left: Vec::with_capacity(c), right: Vec::with_capacity(c) };
+        for _ in 0..c {
+            r.left.push(key[at] as u32);
+            r.right.push(key[at + 1] as u32);
+            at += 2;
+        }
+        regular.push(r);
+    }
+    RawSignature { regular, jacobi }
 }
 
 /// Statistics of vertices without Jacobi edges, kept as a certificate.
@@ -112,9 +182,43 @@ pub struct RegularVertexStats {
     pub multi_component: u64,
 }
 
-/// Adds every outer pairing of `(L, DTP)` to `tally` with weight `weight`.
+/// A per-thread memo from raw signature keys (the graph as computed, before
+/// canonical labelling) to canonical forms. Most outer pairings of one star give
+/// one of a few raw graphs, so canonical labelling runs rarely.
+#[derive(Default)]
+pub struct KeyCache {
+    ids: std::collections::HashMap<Box<[u8]>, u32, FxBuild>,
+    canon: Vec<RawSignature>,
+}
+
+impl KeyCache {
+    /// Entries above which the memo is dropped between stars, to bound memory.
+    pub const LIMIT: usize = 1 << 20;
+
+    /// Empties the memo if it has grown past [`KeyCache::LIMIT`].
+    pub fn trim(&mut self) {
+        if self.ids.len() > Self::LIMIT {
+            self.ids.clear();
+            self.canon.clear();
+        }
+    }
+
+    fn id(&mut self, key: &[u8]) -> u32 {
+        if let Some(&id) = self.ids.get(key) {
+            return id;
+        }
+        let id = self.canon.len() as u32;
+        self.canon.push(decode_key(key).canonical());
+        self.ids.insert(key.into(), id);
+        id
+    }
+}
+
+/// Adds every outer pairing of `(L, DTP)` to `tally` with weight `weight` (the
+/// DTP orbit size), memoising canonical forms in `cache`.
 ///
-/// `domain` and `range` name the configuration in examples.
+/// `domain` and `range` name the configuration in examples; the example of a
+/// class is its lexicographically smallest `(domain, range, pairing)`.
 pub fn tally_star(
     sf: &StarFiber,
     weight: u64,
@@ -122,16 +226,32 @@ pub fn tally_star(
     range: &str,
     tally: &mut Tally,
     regular: &mut RegularVertexStats,
+    cache: &mut KeyCache,
 ) {
+    cache.trim();
     let mut ev = VertexEvaluator::new(sf);
+    // Per class of this star: (class id, orientable, non-orientable, first pairing).
+    // A star produces few classes, so a linear scan beats hashing.
+    let mut local: Vec<(u32, u64, u64, Vec<u8>)> = Vec::new();
     for_each_matching(sf.n_exits(), |o| {
         let orientable = ev.orientable(o);
-        match ev.signature(o) {
-            Some(sig) => tally.add(sig, weight, orientable, || Example {
-                domain: domain.to_string(),
-                range: range.to_string(),
-                pairing: pairs_of(o),
-            }),
+        match ev.key(o) {
+            Some(key) => {
+                let id = cache.id(key);
+                // Matchings come in lexicographic order: the first is the smallest.
+                let e = match local.iter().position(|e| e.0 == id) {
+                    Some(i) => &mut local[i],
+                    None => {
+                        local.push((id, 0, 0, o.to_vec()));
+                        local.last_mut().expect("just pushed")
+                    }
+                };
+                if orientable {
+                    e.1 += weight;
+                } else {
+                    e.2 += weight;
+                }
+            }
             None => {
                 regular.configurations += weight;
                 let cycles = crate::pairing::count_cycles(&sf.regular[0].inner, o) as usize
@@ -142,4 +262,7 @@ pub fn tally_star(
             }
         }
     });
+    for (id, o, no, first) in local {
+        tally.add_counts(cache.canon[id as usize].clone(), o, no, domain, range, &first);
+    }
 }

@@ -67,23 +67,24 @@ pub struct StarFiber {
 }
 
 /// Components of the star fiber at one direction.
-struct Fiber {
+#[derive(Clone, Copy)]
+struct Fiber<'b> {
     /// Component of each node, or `u32::MAX` when inactive.
-    comp: Vec<u32>,
+    comp: &'b [u32],
     n_comps: u32,
 }
 
-struct Star<'a> {
-    sphere: &'a Sphere,
-    dtp: &'a Dtp,
-    /// Edge ids of each triangle's three sides.
-    tri_edges: Vec<[u32; 3]>,
+/// The parts of a star that depend on the sphere only: its edges and the edge ids
+/// of each triangle's sides. Compute once per sphere, reuse for every DTP.
+#[derive(Clone, Debug)]
+pub struct StarShape {
     edges: Vec<[u32; 2]>,
-    exit: Vec<bool>,
+    tri_edges: Vec<[u32; 3]>,
 }
 
-impl<'a> Star<'a> {
-    fn new(sphere: &'a Sphere, dtp: &'a Dtp) -> Self {
+impl StarShape {
+    /// The shape of `C * sphere`.
+    pub fn new(sphere: &Sphere) -> StarShape {
         let edges = sphere.edges();
         let id = |a: u32, b: u32| -> u32 {
             let key = [a.min(b), a.max(b)];
@@ -91,21 +92,53 @@ impl<'a> Star<'a> {
         };
         let tri_edges =
             sphere.triangles().iter().map(|t| [id(t[0], t[1]), id(t[1], t[2]), id(t[0], t[2])]).collect();
+        StarShape { edges, tri_edges }
+    }
+}
+
+struct Star<'a> {
+    sphere: &'a Sphere,
+    dtp: &'a Dtp,
+    shape: &'a StarShape,
+    exit: Vec<bool>,
+    // Scratch buffers reused for every direction.
+    uf: UnionFind,
+    active: Vec<bool>,
+    edge_active: Vec<bool>,
+    id_of_root: Vec<u32>,
+}
+
+impl<'a> Star<'a> {
+    fn new(sphere: &'a Sphere, shape: &'a StarShape, dtp: &'a Dtp) -> Self {
         let exit = sphere.triangles().iter().map(|&t| dtp.is_exit(t)).collect();
-        Star { sphere, dtp, tri_edges, edges, exit }
+        let nn = sphere.triangles().len() + shape.edges.len() + sphere.n();
+        Star {
+            sphere,
+            dtp,
+            shape,
+            exit,
+            uf: UnionFind::new(nn),
+            active: vec![false; nn],
+            edge_active: vec![false; shape.edges.len()],
+            id_of_root: vec![u32::MAX; nn],
+        }
     }
 
     fn n_nodes(&self) -> usize {
-        self.sphere.triangles().len() + self.edges.len() + self.sphere.n()
+        self.sphere.triangles().len() + self.shape.edges.len() + self.sphere.n()
     }
 
-    fn fiber(&self, w: Dir) -> Fiber {
+    /// Writes the component of every node at direction `w` into `comp` and returns
+    /// the number of components.
+    fn fiber(&mut self, w: Dir, comp: &mut [u32]) -> u32 {
         let nf = self.sphere.triangles().len();
-        let ne = self.edges.len();
-        let mut uf = UnionFind::new(self.n_nodes());
-        let mut active = vec![false; self.n_nodes()];
-        let edge_active: Vec<bool> =
-            self.edges.iter().map(|&[a, b]| self.dtp.in_cone2(a, b, w)).collect();
+        let ne = self.shape.edges.len();
+        let nn = self.n_nodes();
+        self.uf.reset(nn);
+        self.active.iter_mut().for_each(|a| *a = false);
+        for (e, &[a, b]) in self.shape.edges.iter().enumerate() {
+            self.edge_active[e] = self.dtp.in_cone2(a, b, w);
+        }
         for (t, tri) in self.sphere.triangles().iter().enumerate() {
             let mut faces: [u32; 7] = [0; 7];
             let mut k = 0;
@@ -113,8 +146,8 @@ impl<'a> Star<'a> {
                 faces[k] = t as u32;
                 k += 1;
             }
-            for &e in &self.tri_edges[t] {
-                if edge_active[e as usize] {
+            for &e in &self.shape.tri_edges[t] {
+                if self.edge_active[e as usize] {
                     faces[k] = (nf + e as usize) as u32;
                     k += 1;
                 }
@@ -126,21 +159,25 @@ impl<'a> Star<'a> {
                 }
             }
             // Active tetrahedron iff it has an active face (sector rule).
-            for i in 0..k {
-                active[faces[i] as usize] = true;
-                uf.union(faces[0], faces[i]);
+            for &f in &faces[..k] {
+                self.active[f as usize] = true;
+                self.uf.union(faces[0], f);
             }
         }
-        let mut comp = vec![u32::MAX; self.n_nodes()];
-        let mut root_id = std::collections::HashMap::new();
-        for x in 0..self.n_nodes() {
-            if active[x] {
-                let r = uf.find(x as u32);
-                let next = root_id.len() as u32;
-                comp[x] = *root_id.entry(r).or_insert(next);
+        self.id_of_root.iter_mut().for_each(|r| *r = u32::MAX);
+        let mut next = 0u32;
+        for x in 0..nn {
+            comp[x] = u32::MAX;
+            if self.active[x] {
+                let r = self.uf.find(x as u32) as usize;
+                if self.id_of_root[r] == u32::MAX {
+                    self.id_of_root[r] = next;
+                    next += 1;
+                }
+                comp[x] = self.id_of_root[r];
             }
         }
-        Fiber { comp, n_comps: root_id.len() as u32 }
+        next
     }
 }
 
@@ -150,8 +187,14 @@ impl StarFiber {
     /// Complexity: O(n²) — one union-find pass over the `O(n)` faces of the star for
     /// each of the `O(n)` directions.
     pub fn new(sphere: &Sphere, dtp: &Dtp) -> StarFiber {
+        StarFiber::with_shape(sphere, &StarShape::new(sphere), dtp)
+    }
+
+    /// [`StarFiber::new`] with the sphere's [`StarShape`] precomputed.
+    pub fn with_shape(sphere: &Sphere, shape: &StarShape, dtp: &Dtp) -> StarFiber {
         let n = sphere.n();
-        let star = Star::new(sphere, dtp);
+        let mut star = Star::new(sphere, shape, dtp);
+        let nn = star.n_nodes();
         let exits: Vec<u32> = (0..sphere.triangles().len() as u32).filter(|&t| star.exit[t as usize]).collect();
         let e = exits.len();
         let exit_positive: Vec<bool> = exits
@@ -162,74 +205,85 @@ impl StarFiber {
         let rays = dtp.rays_clockwise();
         let sector_dir = |s: usize| rays[s % n].0 + 1;
         let jac: Vec<usize> = (0..n).filter(|&r| edge_types[rays[r].1 as usize] != 1).collect();
-        let sectors: Vec<Fiber> = (0..n).map(|s| star.fiber(sector_dir(s))).collect();
-        let ray_fibers: Vec<Fiber> = (0..n).map(|r| star.fiber(rays[r].0)).collect();
+        // All 2n fibers in one buffer: sectors first, then rays.
+        let mut comps = vec![0u32; 2 * n * nn];
+        let mut counts = vec![0u32; 2 * n];
+        for (d, chunk) in comps.chunks_mut(nn).enumerate() {
+            let w = if d < n { sector_dir(d) } else { rays[d - n].0 };
+            counts[d] = star.fiber(w, chunk);
+        }
+        let view = |d: usize| Fiber { comp: &comps[d * nn..(d + 1) * nn], n_comps: counts[d] };
+        let sectors: Vec<Fiber> = (0..n).map(view).collect();
+        let ray_fibers: Vec<Fiber> = (n..2 * n).map(view).collect();
         let mut sector_violations = 0;
         let mut regular_ray_violations = 0;
 
-        // Inner matching of a sector, and its circle components.
-        let inner_of = |f: &Fiber, viol: &mut u32| -> (Vec<u8>, Vec<u32>) {
-            let mut by_comp: Vec<Vec<u8>> = vec![Vec::new(); f.n_comps as usize];
-            for (i, &t) in exits.iter().enumerate() {
-                by_comp[f.comp[t as usize] as usize].push(i as u8);
-            }
-            let mut inner = vec![0u8; e];
-            let mut circles = Vec::new();
-            for (c, xs) in by_comp.iter().enumerate() {
-                match xs.len() {
-                    0 => circles.push(c as u32),
-                    2 => {
-                        inner[xs[0] as usize] = xs[1];
-                        inner[xs[1] as usize] = xs[0];
+        // Per sector: inner matching of the exits (arc components), the circle
+        // components (no exit), and a representative node of every component.
+        struct SectorData {
+            inner: Vec<u8>,
+            circles: Vec<u32>,
+            reps: Vec<u32>,
+        }
+        let sector_data: Vec<SectorData> = sectors
+            .iter()
+            .map(|f| {
+                let nc = f.n_comps as usize;
+                let mut first = vec![u8::MAX; nc];
+                let mut count = vec![0u8; nc];
+                let mut inner = vec![0u8; e];
+                for (i, &t) in exits.iter().enumerate() {
+                    let c = f.comp[t as usize] as usize;
+                    count[c] += 1;
+                    if first[c] == u8::MAX {
+                        first[c] = i as u8;
+                    } else {
+                        inner[i] = first[c];
+                        inner[first[c] as usize] = i as u8;
                     }
-                    _ => *viol += 1,
                 }
-            }
-            (inner, circles)
-        };
-        // A representative node of every component of a fiber.
-        let reps = |f: &Fiber| -> Vec<u32> {
-            let mut r = vec![u32::MAX; f.n_comps as usize];
-            for (x, &c) in f.comp.iter().enumerate() {
-                if c != u32::MAX && r[c as usize] == u32::MAX {
-                    r[c as usize] = x as u32;
+                // By the sector rule every component is an arc (2 exits) or a circle.
+                sector_violations += count.iter().filter(|&&k| k != 0 && k != 2).count() as u32;
+                let circles = (0..nc as u32).filter(|&c| count[c as usize] == 0).collect();
+                let mut reps = vec![u32::MAX; nc];
+                for (x, &c) in f.comp.iter().enumerate() {
+                    if c != u32::MAX && reps[c as usize] == u32::MAX {
+                        reps[c as usize] = x as u32;
+                    }
                 }
-            }
-            r
-        };
+                SectorData { inner, circles, reps }
+            })
+            .collect();
 
-        // Map sector-s components to sector-(s+1) components across ray s+1.
-        // Every node active in a sector is active on both bounding rays (closed cones).
-        let step = |s: usize, viol: &mut u32| -> Vec<u32> {
-            let (a, b) = (&sectors[s % n], &sectors[(s + 1) % n]);
-            let ray = &ray_fibers[(s + 1) % n];
-            let to_ray_a: Vec<u32> = reps(a).iter().map(|&x| ray.comp[x as usize]).collect();
+        // Across a regular edge direction (ray r, between sectors r-1 and r) the
+        // components map one-to-one and arcs keep their exits (THEORY §4.5). Every
+        // node active in a sector is active on its bounding rays (closed cones).
+        let mut step = vec![Vec::new(); n];
+        for r in 0..n {
+            if edge_types[rays[r].1 as usize] != 1 {
+                continue;
+            }
+            let (a, b, ray) = (&sector_data[(r + n - 1) % n], &sector_data[r], &ray_fibers[r]);
             let mut from_ray_b = vec![u32::MAX; ray.n_comps as usize];
-            for (cb, &x) in reps(b).iter().enumerate() {
+            for (cb, &x) in b.reps.iter().enumerate() {
                 let rc = ray.comp[x as usize] as usize;
                 if from_ray_b[rc] != u32::MAX {
-                    *viol += 1;
+                    regular_ray_violations += 1;
                 }
                 from_ray_b[rc] = cb as u32;
             }
-            if a.n_comps != b.n_comps || a.n_comps != ray.n_comps {
-                *viol += 1;
+            if a.reps.len() != b.reps.len() || a.reps.len() != ray.n_comps as usize || a.inner != b.inner {
+                regular_ray_violations += 1;
             }
-            to_ray_a.iter().map(|&rc| from_ray_b[rc as usize]).collect()
-        };
+            step[r] = a.reps.iter().map(|&x| from_ray_b[ray.comp[x as usize] as usize]).collect();
+        }
 
         let m = jac.len();
         let mut regular = Vec::new();
         let mut jacobi = Vec::new();
         if m == 0 {
-            let (inner, circles) = inner_of(&sectors[0], &mut sector_violations);
-            for s in 1..n {
-                inner_of(&sectors[s], &mut sector_violations);
-            }
-            for s in 0..n {
-                step(s, &mut regular_ray_violations);
-            }
-            regular.push(RegularPart { inner, circles: circles.iter().map(|_| (0, 0)).collect() });
+            let d = &sector_data[0];
+            regular.push(RegularPart { inner: d.inner.clone(), circles: d.circles.iter().map(|_| (0, 0)).collect() });
         } else {
             for &jr in &jac {
                 let f = &ray_fibers[jr];
@@ -242,43 +296,35 @@ impl StarFiber {
                 });
             }
             for i in 0..m {
-                // R_i runs from ray jac[i-1] to ray jac[i] clockwise.
+                // R_i runs from ray jac[i-1] to ray jac[i] clockwise: sectors
+                // start .. end-1, crossing the regular rays start+1 .. end-1.
                 let start = jac[(i + m - 1) % m];
                 let end = jac[i];
-                let len = (end + n - start - 1) % n + 1; // number of sectors, >= 1
-                let first = start;
-                let (inner, circles) = inner_of(&sectors[first], &mut sector_violations);
-                // Track every component from the first to the last sector.
-                let mut track: Vec<u32> = (0..sectors[first].n_comps).collect();
-                for t in 0..len - 1 {
-                    let s = (first + t) % n;
-                    let map = step(s, &mut regular_ray_violations);
-                    // Arcs keep their exit points across a regular edge direction.
-                    if inner_of(&sectors[(s + 1) % n], &mut sector_violations).0 != inner {
-                        regular_ray_violations += 1;
-                    }
+                let len = (end + n - start - 1) % n + 1;
+                let d = &sector_data[start];
+                let mut track: Vec<u32> = (0..d.reps.len() as u32).collect();
+                for t in 1..len {
+                    let map = &step[(start + t) % n];
                     track = track.iter().map(|&c| if c == u32::MAX { c } else { map[c as usize] }).collect();
                 }
-                let last = (first + len - 1) % n;
-                let first_reps = reps(&sectors[first]);
-                let last_reps = reps(&sectors[last]);
-                let left_ray = &ray_fibers[start];
-                let right_ray = &ray_fibers[end];
-                let circles = circles
+                let last = &sector_data[(start + len - 1) % n];
+                let (left_ray, right_ray) = (&ray_fibers[start], &ray_fibers[end]);
+                let circles = d
+                    .circles
                     .iter()
                     .map(|&c| {
-                        let lc = left_ray.comp[first_reps[c as usize] as usize];
+                        let lc = left_ray.comp[d.reps[c as usize] as usize];
                         let tc = track[c as usize];
                         let rc = if tc == u32::MAX {
                             regular_ray_violations += 1;
                             0
                         } else {
-                            right_ray.comp[last_reps[tc as usize] as usize]
+                            right_ray.comp[last.reps[tc as usize] as usize]
                         };
                         (lc, rc)
                     })
                     .collect();
-                regular.push(RegularPart { inner, circles });
+                regular.push(RegularPart { inner: d.inner.clone(), circles });
             }
         }
         StarFiber {
