@@ -85,9 +85,11 @@ pub(crate) fn bfs_code<R: Rotations>(r: &R, start: Start, best: Option<&[u32]>, 
         let x = s.order[head] as usize;
         head += 1;
         let d = r.deg(x);
-        let f = s.first[x] as usize;
+        let mut idx = s.first[x] as usize;
         for t in 0..d {
-            let idx = if start.rev { (f + d - t) % d } else { (f + t) % d };
+            if t > 0 {
+                idx = if start.rev { if idx == 0 { d - 1 } else { idx - 1 } } else if idx + 1 == d { 0 } else { idx + 1 };
+            }
             let w = r.nb(x, idx);
             if s.label[w] == 0 {
                 s.label[w] = next;

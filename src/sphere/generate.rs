@@ -111,11 +111,30 @@ impl Tri {
         self.mask[v] |= 1 << x;
     }
 
+    /// Copies `self` into `dst`, touching only the rows in use (a full copy of the
+    /// fixed-size arrays would dominate the generator's time).
+    #[inline]
+    fn copy_into(&self, dst: &mut Tri) {
+        let n = self.n;
+        dst.n = n;
+        dst.deg[..n].copy_from_slice(&self.deg[..n]);
+        dst.mask[..n].copy_from_slice(&self.mask[..n]);
+        dst.adj[..n].copy_from_slice(&self.adj[..n]);
+    }
+
     /// The child with a new vertex inside the face `p, adj[p][i], adj[p][i+1]`.
+    #[cfg(test)]
     fn insert_in_face(&self, p: usize, i: usize) -> Tri {
+        let mut c = self.clone();
+        self.insert_in_face_into(p, i, &mut c);
+        c
+    }
+
+    /// [`Tri::insert_in_face`] written into `c`.
+    fn insert_in_face_into(&self, p: usize, i: usize, c: &mut Tri) {
         let dp = self.deg[p] as usize;
         let (q, r) = (self.adj[p][i] as usize, self.adj[p][(i + 1) % dp] as usize);
-        let mut c = self.clone();
+        self.copy_into(c);
         let x = c.n;
         c.n += 1;
         c.adj[x][..3].copy_from_slice(&[p as u8, q as u8, r as u8]);
@@ -127,15 +146,22 @@ impl Tri {
         c.insert(q, at, x);
         let at = c.pos(r, p) + 1;
         c.insert(r, at, x);
-        c
     }
 
     /// The child splitting `v`: the new vertex takes the neighbours at positions
     /// `i, i+1, …, j` (counterclockwise, mod deg), `v` keeps `j, …, i`.
+    #[cfg(test)]
     fn split(&self, v: usize, i: usize, j: usize) -> Tri {
+        let mut c = self.clone();
+        self.split_into(v, i, j, &mut c);
+        c
+    }
+
+    /// [`Tri::split`] written into `c`.
+    fn split_into(&self, v: usize, i: usize, j: usize, c: &mut Tri) {
         let d = self.deg[v] as usize;
         let (a, b) = (self.adj[v][i] as usize, self.adj[v][j] as usize);
-        let mut c = self.clone();
+        self.copy_into(c);
         let x = c.n;
         c.n += 1;
         let k = (j + d - i) % d + 1;
@@ -169,7 +195,6 @@ impl Tri {
         c.insert(a, pa, x);
         let pb = c.pos(b, v) + 1;
         c.insert(b, pb, x);
-        c
     }
 
     /// The degree key of the pair (dart `x -> adj[x][i]`, sense): `deg y`, then the
@@ -177,10 +202,12 @@ impl Tri {
     #[inline]
     fn key(&self, x: usize, i: usize, rev: bool) -> u32 {
         let d = self.deg[x] as usize;
-        let mut k = self.deg[self.adj[x][i] as usize] as u32;
-        for t in 1..d {
-            let idx = if rev { (i + d - t) % d } else { (i + t) % d };
-            k = (k << 5) | self.deg[self.adj[x][idx] as usize] as u32;
+        let row = &self.adj[x];
+        let mut k = self.deg[row[i] as usize] as u32;
+        let mut idx = i;
+        for _ in 1..d {
+            idx = if rev { if idx == 0 { d - 1 } else { idx - 1 } } else if idx + 1 == d { 0 } else { idx + 1 };
+            k = (k << 5) | self.deg[row[idx] as usize] as u32;
         }
         k
     }
@@ -247,6 +274,8 @@ impl Node {
 #[derive(Default)]
 struct Work {
     s: Scratch,
+    child: Option<Box<Tri>>,
+    low: Vec<(usize, [usize; 3])>,
     new_top: Vec<Start>,
     ties: Vec<Start>,
 }
@@ -333,16 +362,75 @@ fn split_is_orbit_min(node: &Node, v: usize, i: usize, j: usize) -> bool {
     })
 }
 
-/// Appends the accepted children of `node` to `out`.
-fn children(node: &Node, need_aut: bool, w: &mut Work, out: &mut Vec<Node>) {
+#[inline]
+fn key3(a: u32, b: u32, c: u32) -> u32 {
+    (a << 10) | (b << 5) | c
+}
+
+/// The six degree keys of a degree-3 vertex whose neighbours, counterclockwise,
+/// have degrees `e`: the largest.
+#[inline]
+fn max_key3(e: [u32; 3]) -> u32 {
+    let [a, b, c] = e;
+    key3(a, b, c)
+        .max(key3(b, c, a))
+        .max(key3(c, a, b))
+        .max(key3(a, c, b))
+        .max(key3(b, a, c))
+        .max(key3(c, b, a))
+}
+
+/// What [`children`] reports for each accepted child.
+enum Kid<'a> {
+    /// The child, with its non-identity automorphisms when they were asked for.
+    Built(&'a Tri, Vec<GenAut>),
+    /// Accepted but not built (allowed only when `need_tri` is false).
+    Counted,
+}
+
+/// Reports the accepted children of `node` to `out`. `need_aut`: compute their
+/// automorphisms (they will be parents); `need_tri`: build every accepted child.
+fn children(node: &Node, need_aut: bool, need_tri: bool, w: &mut Work, out: &mut dyn FnMut(Kid)) {
     let t = &node.tri;
     let n = t.n;
+    let need_tri = need_tri || need_aut;
+    let mut c = w.child.take().unwrap_or_else(|| Box::new(t.clone()));
+    // Degree-3 vertices of the parent with their neighbours (counterclockwise). A
+    // degree-3 vertex outside the face stays of degree 3 in the child, with known
+    // neighbour degrees, so the degree keys of the child's degree-3 darts are known
+    // before the child is built: most children are decided without building.
+    let mut low: Vec<(usize, [usize; 3])> = std::mem::take(&mut w.low);
+    low.clear();
+    for u in 0..n {
+        if t.deg[u] == 3 {
+            low.push((u, [t.adj[u][0] as usize, t.adj[u][1] as usize, t.adj[u][2] as usize]));
+        }
+    }
     // Degree-3 insertions, one per face (the smallest corner enumerates it).
     for p in 0..n {
         let dp = t.deg[p] as usize;
         for i in 0..dp {
-            let (q, r) = (t.adj[p][i] as usize, t.adj[p][(i + 1) % dp] as usize);
+            let (q, r) = (t.adj[p][i] as usize, t.adj[p][if i + 1 == dp { 0 } else { i + 1 }] as usize);
             if p > q || p > r {
+                continue;
+            }
+            let cdeg = |v: usize| t.deg[v] as u32 + (v == p || v == q || v == r) as u32;
+            // The new vertex's neighbours p, q, r are counterclockwise.
+            let knew = max_key3([cdeg(p), cdeg(q), cdeg(r)]);
+            let mut tie = false;
+            let mut beaten = false;
+            for &(u, nb) in &low {
+                if u == p || u == q || u == r {
+                    continue;
+                }
+                let ku = max_key3(nb.map(cdeg));
+                if ku > knew {
+                    beaten = true;
+                    break;
+                }
+                tie |= ku == knew;
+            }
+            if beaten {
                 continue;
             }
             let mut f = [p as u8, q as u8, r as u8];
@@ -350,12 +438,17 @@ fn children(node: &Node, need_aut: bool, w: &mut Work, out: &mut Vec<Node>) {
             if !node.auts.is_empty() && !face_is_orbit_min(node, f) {
                 continue;
             }
-            let c = t.insert_in_face(p, i);
+            if !tie && !need_tri {
+                out(Kid::Counted);
+                continue;
+            }
+            t.insert_in_face_into(p, i, &mut c);
             if let Some(auts) = accept(&c, 3, &[(n, 0), (n, 1), (n, 2)], need_aut, w) {
-                out.push(Node { tri: c, auts });
+                out(Kid::Built(&c, auts));
             }
         }
     }
+    w.low = low;
     // Splits giving the new vertex degree 4 or 5 (k = 3 or 4 neighbours taken).
     let cnt = t.degree_counts();
     for v in 0..n {
@@ -390,7 +483,7 @@ fn children(node: &Node, need_aut: bool, w: &mut Work, out: &mut Vec<Node>) {
                 if !node.auts.is_empty() && !split_is_orbit_min(node, v, i, j) {
                     continue;
                 }
-                let c = t.split(v, i, j);
+                t.split_into(v, i, j, &mut c);
                 let delta = k + 1;
                 let mut nd = [(n, k), (0, 0)];
                 let mut len = 1;
@@ -399,23 +492,32 @@ fn children(node: &Node, need_aut: bool, w: &mut Work, out: &mut Vec<Node>) {
                     len = 2;
                 }
                 if let Some(auts) = accept(&c, delta, &nd[..len], need_aut, w) {
-                    out.push(Node { tri: c, auts });
+                    out(Kid::Built(&c, auts));
                 }
             }
         }
     }
+    w.child = Some(c);
 }
 
-/// Depth-first search below `node` down to `target` vertices.
-fn expand(node: &Node, target: usize, w: &mut Work, visit: &mut dyn FnMut(&Tri)) {
+/// Depth-first search below `node` down to `target` vertices; `visit` gets each
+/// output, built only if `need_tri`.
+fn expand(node: &Node, target: usize, need_tri: bool, w: &mut Work, visit: &mut dyn FnMut(Option<&Tri>)) {
+    if node.tri.n + 1 == target {
+        children(node, false, need_tri, w, &mut |k| match k {
+            Kid::Built(t, _) => visit(Some(t)),
+            Kid::Counted => visit(None),
+        });
+        return;
+    }
     let mut kids = Vec::new();
-    children(node, node.tri.n + 1 < target, w, &mut kids);
-    for c in &kids {
-        if c.tri.n == target {
-            visit(&c.tri);
-        } else {
-            expand(c, target, w, visit);
+    children(node, true, true, w, &mut |k| {
+        if let Kid::Built(t, auts) = k {
+            kids.push(Node { tri: t.clone(), auts });
         }
+    });
+    for c in &kids {
+        expand(c, target, need_tri, w, visit);
     }
 }
 
@@ -481,7 +583,11 @@ fn part_roots(n: usize, part: Part) -> Vec<Node> {
     for _ in 4..l {
         let mut next = Vec::new();
         for node in &level {
-            children(node, true, &mut w, &mut next);
+            children(node, true, true, &mut w, &mut |k| {
+                if let Kid::Built(t, auts) = k {
+                    next.push(Node { tri: t.clone(), auts });
+                }
+            });
         }
         level = next;
     }
@@ -499,7 +605,7 @@ fn par_roots<T: Send>(n: usize, part: Part, f: impl Fn(&Tri) -> T + Sync) -> Vec
                 return vec![f(&root.tri)];
             }
             let mut out = Vec::new();
-            expand(root, n, w, &mut |t| out.push(f(t)));
+            expand(root, n, true, w, &mut |t| out.extend(t.map(&f)));
             out
         })
         .collect()
@@ -540,7 +646,7 @@ pub fn count_spheres(n: usize, part: Part) -> Result<u64> {
                 return 1u64;
             }
             let mut c = 0u64;
-            expand(root, n, w, &mut |_| c += 1);
+            expand(root, n, false, w, &mut |_| c += 1);
             c
         })
         .sum())
@@ -556,7 +662,11 @@ pub fn for_each_rotation(n: usize, part: Part, mut f: impl FnMut(&[Vec<u32>])) -
         if root.tri.n == n {
             f(&root.tri.rotation());
         } else {
-            expand(&root, n, &mut w, &mut |t| f(&t.rotation()));
+            expand(&root, n, true, &mut w, &mut |t| {
+                if let Some(t) = t {
+                    f(&t.rotation())
+                }
+            });
         }
     }
     Ok(())
@@ -586,7 +696,7 @@ impl Iterator for SphereIter {
                 self.buffer.push_back(root.tri.to_canonical_sphere());
             } else {
                 let buf = &mut self.buffer;
-                expand(&root, self.n, &mut self.work, &mut |t| buf.push_back(t.to_canonical_sphere()));
+                expand(&root, self.n, true, &mut self.work, &mut |t| buf.extend(t.map(Tri::to_canonical_sphere)));
             }
         }
         self.buffer.pop_front()
