@@ -426,6 +426,8 @@ impl Sphere {
                 }
             }
         }
+        // Sorted, so that equal rotation systems give equal (`==`) spheres.
+        tris.sort_unstable();
         let s = Sphere::from_oriented_triangles(n, &tris)?;
         for (v, r) in rot.iter().enumerate() {
             let got = &s.rotation[v];
