@@ -10,7 +10,7 @@
 //! |---|---|
 //! | exact predicates with simulation of simplicity | [`predicates`] |
 //! | closed 3-manifold meshes, links, orientation | [`mesh`] |
-//! | vertex links: triangulated spheres | [`sphere`] |
+//! | vertex links: triangulated spheres, canonical codes, automorphisms, generation | [`sphere`] |
 //! | range arrangements: dihedral top permutations, sector rule | [`dtp`] |
 //! | bivariate PL maps | [`map`] |
 //! | mesh file formats | [`io`] |

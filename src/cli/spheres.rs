@@ -85,7 +85,11 @@ pub fn run(a: SpheresArgs) -> Result<()> {
         Some(path) => reebcat::io::write_atomic(path, &buf),
         None => {
             let mut out = std::io::stdout().lock();
-            out.write_all(&buf).and_then(|_| out.flush()).map_err(|e| Error::io("<stdout>", e))
+            match out.write_all(&buf).and_then(|_| out.flush()) {
+                // A closed pipe (`| head`) is the reader's choice, not an error.
+                Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+                r => r.map_err(|e| Error::io("<stdout>", e)),
+            }
         }
     }
 }
