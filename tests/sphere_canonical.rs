@@ -61,8 +61,11 @@ fn automorphism_groups_match_brute_force() {
         let perms = permutations(n);
         for s in all_spheres(n) {
             let target = s.sorted_triangles();
-            let brute: BTreeSet<Vec<u32>> =
-                perms.iter().filter(|p| sorted_image(&s, p) == target).cloned().collect();
+            let brute: BTreeSet<Vec<u32>> = perms
+                .iter()
+                .filter(|p| sorted_image(&s, p) == target)
+                .cloned()
+                .collect();
             let auts = s.automorphisms();
             assert_eq!(auts.len(), brute.len(), "{}", s.canonical_code());
             assert_eq!(s.automorphism_group_order(), brute.len());
@@ -99,18 +102,24 @@ fn codes_separate_exactly_the_isomorphism_classes() {
 }
 
 fn arb_sphere() -> impl Strategy<Value = Sphere> {
-    (6usize..=9).prop_flat_map(|n| {
-        let count = all_spheres(n).len();
-        (Just(n), 0..count, Just((0..n as u32).collect::<Vec<u32>>()).prop_shuffle(), any::<bool>())
-    })
-    .prop_map(|(n, k, perm, rev)| {
-        let s = all_spheres(n)[k].relabel(&perm);
-        if rev {
-            s.reversed()
-        } else {
-            s
-        }
-    })
+    (6usize..=9)
+        .prop_flat_map(|n| {
+            let count = all_spheres(n).len();
+            (
+                Just(n),
+                0..count,
+                Just((0..n as u32).collect::<Vec<u32>>()).prop_shuffle(),
+                any::<bool>(),
+            )
+        })
+        .prop_map(|(n, k, perm, rev)| {
+            let s = all_spheres(n)[k].relabel(&perm);
+            if rev {
+                s.reversed()
+            } else {
+                s
+            }
+        })
 }
 
 proptest! {
@@ -140,4 +149,46 @@ proptest! {
         prop_assert_eq!(Sphere::from_code(&text).unwrap(), c);
         prop_assert_eq!(s.automorphism_group_order(), t.automorphism_group_order());
     }
+}
+
+/// The bipyramid over an `m`-gon: apexes `m`, `m + 1`.
+fn bipyramid(m: u32) -> Sphere {
+    let mut t = Vec::new();
+    for i in 0..m {
+        t.push([i, (i + 1) % m, m]);
+        t.push([i, (i + 1) % m, m + 1]);
+    }
+    Sphere::from_triangles(m as usize + 2, &t).unwrap()
+}
+
+#[test]
+fn large_spheres_use_numeric_codes() {
+    // Aut of the bipyramid over an m-gon (m >= 5) is D_m x Z_2, of order 4m (m = 4
+    // is the octahedron, order 48).
+    assert_eq!(bipyramid(4).automorphism_group_order(), 48);
+    for m in [5u32, 60, 300] {
+        let s = bipyramid(m);
+        assert_eq!(s.automorphism_group_order(), 4 * m as usize);
+        let n = m as usize + 2;
+        let perm: Vec<u32> = (0..n as u32).map(|v| (v * 7 + 3) % n as u32).collect();
+        let gcd_ok = (0..n as u32).map(|v| perm[v as usize]).collect::<BTreeSet<_>>().len() == n;
+        let t = if gcd_ok {
+            s.relabel(&perm).reversed()
+        } else {
+            s.reversed()
+        };
+        let code = s.canonical_code();
+        assert_eq!(code, t.canonical_code());
+        let text = code.to_string();
+        assert_eq!(text.contains('.'), n > 52);
+        assert_eq!(text.parse::<SphereCode>().unwrap(), code);
+        assert_eq!(
+            code.to_bytes().len(),
+            if n < 255 { 7 * n - 12 } else { 1 + 4 * (7 * n - 12) }
+        );
+        assert_eq!(reebcat::sphere::planar_code::write_all([&s]).is_ok(), n <= 255);
+    }
+    // The hexagonal bipyramid is one of the 14 types on 8 vertices.
+    let c = bipyramid(6).canonical_code();
+    assert_eq!(all_spheres(8).iter().filter(|s| s.canonical_code() == c).count(), 1);
 }

@@ -34,7 +34,11 @@ fn codes_of_triangle_lines(text: &str) -> BTreeSet<SphereCode> {
 #[test]
 fn count_and_formats() {
     assert_eq!(stdout(&["spheres", "--vertices", "10", "--count"]).trim(), "233");
-    let fixture = std::fs::read_to_string(format!("{}/fixtures/spheres/sphere_tri_n8.txt", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    let fixture = std::fs::read_to_string(format!(
+        "{}/fixtures/spheres/sphere_tri_n8.txt",
+        env!("CARGO_MANIFEST_DIR")
+    ))
+    .unwrap();
     let ours = stdout(&["spheres", "--vertices", "8"]);
     assert_eq!(codes_of_triangle_lines(&ours), codes_of_triangle_lines(&fixture));
     // Each line is sorted triples, sorted, like the fixture.
@@ -44,12 +48,22 @@ fn count_and_formats() {
         s.sort_by_key(|x| x.split(' ').map(|v| v.parse::<u32>().unwrap()).collect::<Vec<_>>());
         assert_eq!(t, s);
     }
-    let codes: BTreeSet<SphereCode> =
-        stdout(&["spheres", "--vertices", "8", "--format", "code"]).lines().map(|l| l.parse().unwrap()).collect();
+    let codes: BTreeSet<SphereCode> = stdout(&["spheres", "--vertices", "8", "--format", "code"])
+        .lines()
+        .map(|l| l.parse().unwrap())
+        .collect();
     assert_eq!(codes, codes_of_triangle_lines(&fixture));
     let dir = std::env::temp_dir().join(format!("reebcat-spheres-{}", std::process::id()));
     let path = dir.join("n8.pc");
-    stdout(&["spheres", "--vertices", "8", "--format", "planar-code", "--out", path.to_str().unwrap()]);
+    stdout(&[
+        "spheres",
+        "--vertices",
+        "8",
+        "--format",
+        "planar-code",
+        "--out",
+        path.to_str().unwrap(),
+    ]);
     let read = planar_code::read_all(&std::fs::read(&path).unwrap(), "n8.pc").unwrap();
     assert_eq!(read.iter().map(|s| s.canonical_code()).collect::<BTreeSet<_>>(), codes);
     std::fs::remove_dir_all(&dir).ok();
@@ -65,7 +79,10 @@ fn parts_cover_the_whole() {
         let text = stdout(&["spheres", "-n", "9", "--part", &p]);
         total += text.lines().count();
         union.extend(codes_of_triangle_lines(&text));
-        let c: usize = stdout(&["spheres", "-n", "9", "--part", &p, "--count"]).trim().parse().unwrap();
+        let c: usize = stdout(&["spheres", "-n", "9", "--part", &p, "--count"])
+            .trim()
+            .parse()
+            .unwrap();
         assert_eq!(c, text.lines().count());
     }
     assert_eq!(total, 50);

@@ -108,8 +108,11 @@ fn by_flips(n: usize) -> BTreeSet<SphereCode> {
             if edges.contains(&[a, b]) {
                 continue; // the flip would create a double edge
             }
-            let mut t2: Vec<[u32; 3]> =
-                tris.iter().filter(|t| !(t.contains(&e[0]) && t.contains(&e[1]))).copied().collect();
+            let mut t2: Vec<[u32; 3]> = tris
+                .iter()
+                .filter(|t| !(t.contains(&e[0]) && t.contains(&e[1])))
+                .copied()
+                .collect();
             t2.push([a, b, e[0]]);
             t2.push([a, b, e[1]]);
             let s2 = Sphere::from_triangles(n, &t2).unwrap();

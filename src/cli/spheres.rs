@@ -46,14 +46,20 @@ pub struct SpheresArgs {
 
 /// The `triangles` line of a sphere: sorted triples, sorted, `;`-separated.
 pub fn triangles_line(s: &Sphere) -> String {
-    let t: Vec<String> = s.sorted_triangles().iter().map(|t| format!("{} {} {}", t[0], t[1], t[2])).collect();
+    let t: Vec<String> = s
+        .sorted_triangles()
+        .iter()
+        .map(|t| format!("{} {} {}", t[0], t[1], t[2]))
+        .collect();
     t.join(";")
 }
 
 pub fn run(a: SpheresArgs) -> Result<()> {
     let n = a.vertices;
     if n < 4 {
-        return Err(Error::Input(format!("--vertices {n}: a triangulated sphere has at least 4 vertices")));
+        return Err(Error::Input(format!(
+            "--vertices {n}: a triangulated sphere has at least 4 vertices"
+        )));
     }
     if n > MAX_VERTICES || (n > SOFT_MAX && !a.force) {
         return Err(Error::Input(format!(
@@ -74,7 +80,11 @@ pub fn run(a: SpheresArgs) -> Result<()> {
             SphereFormat::PlanarCode => buf = planar_code::write_all(&spheres)?,
             SphereFormat::Triangles | SphereFormat::Code => {
                 for s in &spheres {
-                    let line = if a.format == SphereFormat::Code { s.canonical_code().to_string() } else { triangles_line(s) };
+                    let line = if a.format == SphereFormat::Code {
+                        s.canonical_code().to_string()
+                    } else {
+                        triangles_line(s)
+                    };
                     buf.extend_from_slice(line.as_bytes());
                     buf.push(b'\n');
                 }

@@ -21,7 +21,10 @@ pub struct Automorphism {
 impl Automorphism {
     /// The identity on `n` vertices.
     pub fn identity(n: usize) -> Automorphism {
-        Automorphism { perm: (0..n as u32).collect(), orientation_reversing: false }
+        Automorphism {
+            perm: (0..n as u32).collect(),
+            orientation_reversing: false,
+        }
     }
     /// `self ∘ other` (apply `other` first).
     pub fn compose(&self, other: &Automorphism) -> Automorphism {
@@ -47,7 +50,10 @@ pub(crate) fn from_orders<'a>(n: usize, hits: impl Iterator<Item = (bool, &'a [u
         for (k, &v) in order0.iter().enumerate() {
             perm[v as usize] = order[k];
         }
-        out.push(Automorphism { perm, orientation_reversing: rev != rev0 });
+        out.push(Automorphism {
+            perm,
+            orientation_reversing: rev != rev0,
+        });
     }
     out
 }
@@ -90,6 +96,33 @@ impl Sphere {
         self.automorphisms().iter().any(|g| g.orientation_reversing)
     }
 
+    /// An isomorphism from `self` onto `other` (`perm[v]` = image of `v`), if the
+    /// two are of the same type; every isomorphism is this one composed with an
+    /// automorphism of `self`. Two canonical-form computations, `O(c · n)`.
+    pub fn isomorphism_to(&self, other: &Sphere) -> Option<Automorphism> {
+        let (c1, p1) = self.canonical_form();
+        let (c2, p2) = other.canonical_form();
+        if c1 != c2 {
+            return None;
+        }
+        let mut inv2 = vec![0u32; p2.len()];
+        for (v, &w) in p2.iter().enumerate() {
+            inv2[w as usize] = v as u32;
+        }
+        let perm: Vec<u32> = p1.iter().map(|&w| inv2[w as usize]).collect();
+        // Orientation: does perm carry self's oriented triangles onto other's?
+        let norm = |t: [u32; 3]| {
+            let m = (0..3).min_by_key(|&k| t[k]).unwrap_or(0);
+            [t[m], t[(m + 1) % 3], t[(m + 2) % 3]]
+        };
+        let theirs: std::collections::HashSet<[u32; 3]> = other.triangles().iter().map(|&t| norm(t)).collect();
+        let t0 = self.triangles()[0].map(|v| perm[v as usize]);
+        Some(Automorphism {
+            perm,
+            orientation_reversing: !theirs.contains(&norm(t0)),
+        })
+    }
+
     /// A small generating set of the automorphism group (empty for the trivial
     /// group), chosen greedily: an automorphism joins when it is not yet generated.
     pub fn automorphism_generators(&self) -> Vec<Automorphism> {
@@ -122,7 +155,16 @@ mod tests {
         assert_eq!(generated_group(4, &gens).len(), 24);
         let oct = Sphere::from_triangles(
             6,
-            &[[0, 1, 2], [0, 2, 3], [0, 3, 4], [0, 4, 1], [5, 1, 2], [5, 2, 3], [5, 3, 4], [5, 4, 1]],
+            &[
+                [0, 1, 2],
+                [0, 2, 3],
+                [0, 3, 4],
+                [0, 4, 1],
+                [5, 1, 2],
+                [5, 2, 3],
+                [5, 3, 4],
+                [5, 4, 1],
+            ],
         )
         .unwrap();
         assert_eq!(oct.automorphism_group_order(), 48);
@@ -131,9 +173,15 @@ mod tests {
             assert_eq!(img.sorted_triangles(), oct.sorted_triangles());
             // Orientation: the image has the same oriented triangles iff g preserves it.
             let same = img.triangles().iter().all(|t| {
-                oct.triangles().iter().any(|u| (0..3).any(|r| (0..3).all(|k| u[(k + r) % 3] == t[k])))
+                oct.triangles()
+                    .iter()
+                    .any(|u| (0..3).any(|r| (0..3).all(|k| u[(k + r) % 3] == t[k])))
             });
             assert_eq!(same, !g.orientation_reversing);
         }
+        let moved = oct.relabel(&[5, 3, 1, 0, 2, 4]).reversed();
+        let iso = oct.isomorphism_to(&moved).unwrap();
+        assert_eq!(oct.relabel(&iso.perm).sorted_triangles(), moved.sorted_triangles());
+        assert!(k4.isomorphism_to(&oct).is_none());
     }
 }

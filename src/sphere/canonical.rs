@@ -73,7 +73,11 @@ pub(crate) fn bfs_code<R: Rotations>(r: &R, start: Start, best: Option<&[u32]>, 
     s.first.resize(n, 0);
     s.order.clear();
     s.code.clear();
-    let mut state = if best.is_some() { Ordering::Equal } else { Ordering::Less };
+    let mut state = if best.is_some() {
+        Ordering::Equal
+    } else {
+        Ordering::Less
+    };
     let best = best.unwrap_or(&[]);
     let v0 = start.v as usize;
     s.label[v0] = 1;
@@ -88,7 +92,17 @@ pub(crate) fn bfs_code<R: Rotations>(r: &R, start: Start, best: Option<&[u32]>, 
         let mut idx = s.first[x] as usize;
         for t in 0..d {
             if t > 0 {
-                idx = if start.rev { if idx == 0 { d - 1 } else { idx - 1 } } else if idx + 1 == d { 0 } else { idx + 1 };
+                idx = if start.rev {
+                    if idx == 0 {
+                        d - 1
+                    } else {
+                        idx - 1
+                    }
+                } else if idx + 1 == d {
+                    0
+                } else {
+                    idx + 1
+                };
             }
             let w = r.nb(x, idx);
             if s.label[w] == 0 {
@@ -141,7 +155,10 @@ pub(crate) fn canon_over<R: Rotations>(r: &R, class: &[Start], s: &mut Scratch) 
             Ordering::Greater => {}
         }
     }
-    Canon { code: best.unwrap_or_default(), hits }
+    Canon {
+        code: best.unwrap_or_default(),
+        hits,
+    }
 }
 
 /// The starting class of the canonical code: darts `x -> y` with `deg x` minimal and
@@ -160,7 +177,11 @@ pub(crate) fn degree_class<R: Rotations>(r: &R) -> Vec<Start> {
         for i in 0..delta {
             if r.deg(r.nb(x, i)) == top {
                 for rev in [false, true] {
-                    class.push(Start { v: x as u32, i: i as u32, rev });
+                    class.push(Start {
+                        v: x as u32,
+                        i: i as u32,
+                        rev,
+                    });
                 }
             }
         }
@@ -263,7 +284,11 @@ impl SphereCode {
     /// The canonical rotation system: `lists[v]` = neighbours of `v` (0-based),
     /// counterclockwise.
     pub fn rotation(&self) -> Vec<Vec<u32>> {
-        self.code.split(|&c| c == 0).take(self.n as usize).map(|l| l.iter().map(|&c| c - 1).collect()).collect()
+        self.code
+            .split(|&c| c == 0)
+            .take(self.n as usize)
+            .map(|l| l.iter().map(|&c| c - 1).collect())
+            .collect()
     }
     /// Compact byte form (`Vec<u8>`), for hashing and storage: the code entries
     /// as bytes when `n < 255`, otherwise little-endian `u32`s after a 255 marker.
@@ -305,8 +330,13 @@ pub(crate) fn format_rotation(rot: &[Vec<u32>]) -> String {
 pub(crate) fn parse_rotation(text: &str) -> Result<Vec<Vec<u32>>> {
     let bad = |m: String| Error::Input(format!("sphere code {text:?}: {m}"));
     let text = text.trim();
-    let (head, body) = text.split_once([':', ' ']).ok_or_else(|| bad("expected `n:lists`".into()))?;
-    let n: usize = head.trim().parse().map_err(|_| bad(format!("vertex count {head:?} is not a number")))?;
+    let (head, body) = text
+        .split_once([':', ' '])
+        .ok_or_else(|| bad("expected `n:lists`".into()))?;
+    let n: usize = head
+        .trim()
+        .parse()
+        .map_err(|_| bad(format!("vertex count {head:?} is not a number")))?;
     let lists: Vec<&str> = body.trim().split(',').collect();
     if lists.len() != n {
         return Err(bad(format!("{} neighbour lists for {n} vertices", lists.len())));
@@ -316,7 +346,11 @@ pub(crate) fn parse_rotation(text: &str) -> Result<Vec<Vec<u32>>> {
     for (v, l) in lists.iter().enumerate() {
         let r: Vec<u32> = if numeric {
             l.split('.')
-                .map(|t| t.trim().parse::<u32>().map_err(|_| bad(format!("vertex {v}: {t:?} is not a number"))))
+                .map(|t| {
+                    t.trim()
+                        .parse::<u32>()
+                        .map_err(|_| bad(format!("vertex {v}: {t:?} is not a number")))
+                })
                 .collect::<Result<_>>()?
         } else {
             l.bytes()
@@ -377,7 +411,10 @@ pub(crate) fn canonical_data<R: Rotations>(r: &R) -> CanonicalData {
         relabel[v as usize] = k as u32;
     }
     CanonicalData {
-        code: SphereCode { n: r.n() as u32, code: canon.code.clone() },
+        code: SphereCode {
+            n: r.n() as u32,
+            code: canon.code.clone(),
+        },
         relabel,
         canon,
     }
@@ -414,7 +451,10 @@ impl Sphere {
         for (v, r) in rot.iter().enumerate() {
             let v = v as u32;
             if r.len() < 3 {
-                return Err(Error::Input(format!("vertex {v} has {} neighbours (need at least 3)", r.len())));
+                return Err(Error::Input(format!(
+                    "vertex {v} has {} neighbours (need at least 3)",
+                    r.len()
+                )));
             }
             for k in 0..r.len() {
                 let (w, x) = (r[k], r[(k + 1) % r.len()]);
@@ -431,8 +471,8 @@ impl Sphere {
         let s = Sphere::from_oriented_triangles(n, &tris)?;
         for (v, r) in rot.iter().enumerate() {
             let got = &s.rotation[v];
-            let same = got.len() == r.len()
-                && (0..r.len()).any(|sh| (0..r.len()).all(|k| r[(k + sh) % r.len()] == got[k]));
+            let same =
+                got.len() == r.len() && (0..r.len()).any(|sh| (0..r.len()).all(|k| r[(k + sh) % r.len()] == got[k]));
             if !same {
                 return Err(Error::Input(format!(
                     "vertex {v}: neighbour list {r:?} disagrees with the faces it spans (counterclockwise {got:?})"
@@ -466,7 +506,16 @@ mod tests {
         // Octahedron with vertices labelled arbitrarily.
         let s = Sphere::from_triangles(
             6,
-            &[[0, 1, 2], [0, 2, 3], [0, 3, 4], [0, 4, 1], [5, 1, 2], [5, 2, 3], [5, 3, 4], [5, 4, 1]],
+            &[
+                [0, 1, 2],
+                [0, 2, 3],
+                [0, 3, 4],
+                [0, 4, 1],
+                [5, 1, 2],
+                [5, 2, 3],
+                [5, 3, 4],
+                [5, 4, 1],
+            ],
         )
         .unwrap();
         let (c, perm) = s.canonical_form();
@@ -474,10 +523,18 @@ mod tests {
         assert_eq!(c.canonical_form().0, c);
         let mut sc = Scratch::default();
         let r = SphereRot::new(&c);
-        assert_eq!(bfs_code(&r, Start { v: 0, i: 0, rev: false }, None, &mut sc), Ordering::Less);
+        assert_eq!(
+            bfs_code(&r, Start { v: 0, i: 0, rev: false }, None, &mut sc),
+            Ordering::Less
+        );
         // Vertex 0's list starts at its smallest neighbour, which is 1 in a BFS labelling.
         assert_eq!(sc.code, s.canonical_code().as_slice());
-        assert_eq!(Sphere::from_code(&s.canonical_code().to_string()).unwrap().canonical_code(), s.canonical_code());
+        assert_eq!(
+            Sphere::from_code(&s.canonical_code().to_string())
+                .unwrap()
+                .canonical_code(),
+            s.canonical_code()
+        );
     }
 
     #[test]

@@ -34,7 +34,9 @@ use std::str::FromStr;
 
 use rayon::prelude::*;
 
-use super::canonical::{bfs_code, canon_over, canonical_data, degree_class, sphere_from_rotation, Rotations, Scratch, Start};
+use super::canonical::{
+    bfs_code, canon_over, canonical_data, degree_class, sphere_from_rotation, Rotations, Scratch, Start,
+};
 use super::Sphere;
 use crate::error::{Error, Result};
 
@@ -75,7 +77,12 @@ impl Rotations for Tri {
 
 impl Tri {
     fn from_rotation(rot: &[Vec<u32>]) -> Tri {
-        let mut t = Tri { n: rot.len(), deg: [0; M], adj: [[0; M]; M], mask: [0; M] };
+        let mut t = Tri {
+            n: rot.len(),
+            deg: [0; M],
+            adj: [[0; M]; M],
+            mask: [0; M],
+        };
         for (v, r) in rot.iter().enumerate() {
             t.deg[v] = r.len() as u8;
             for (i, &w) in r.iter().enumerate() {
@@ -91,7 +98,9 @@ impl Tri {
     }
 
     fn rotation(&self) -> Vec<Vec<u32>> {
-        (0..self.n).map(|v| self.adj[v][..self.deg[v] as usize].iter().map(|&w| w as u32).collect()).collect()
+        (0..self.n)
+            .map(|v| self.adj[v][..self.deg[v] as usize].iter().map(|&w| w as u32).collect())
+            .collect()
     }
 
     /// Position of `w` in the rotation of `v` (`w` must be a neighbour).
@@ -206,7 +215,17 @@ impl Tri {
         let mut k = self.deg[row[i] as usize] as u32;
         let mut idx = i;
         for _ in 1..d {
-            idx = if rev { if idx == 0 { d - 1 } else { idx - 1 } } else if idx + 1 == d { 0 } else { idx + 1 };
+            idx = if rev {
+                if idx == 0 {
+                    d - 1
+                } else {
+                    idx - 1
+                }
+            } else if idx + 1 == d {
+                0
+            } else {
+                idx + 1
+            };
             k = (k << 5) | self.deg[row[idx] as usize] as u32;
         }
         k
@@ -255,7 +274,10 @@ fn auts_from_hits(n: usize, hits: &[(Start, Vec<u32>)]) -> Vec<GenAut> {
             for k in 0..n {
                 perm[o0[k] as usize] = o[k] as u8;
             }
-            GenAut { perm, rev: s.rev != s0.rev }
+            GenAut {
+                perm,
+                rev: s.rev != s0.rev,
+            }
         })
         .collect()
 }
@@ -292,7 +314,11 @@ fn accept(c: &Tri, delta: usize, new_darts: &[(usize, usize)], need_aut: bool, w
     for &(x, i) in new_darts {
         for rev in [false, true] {
             if c.key(x, i, rev) == knew {
-                w.new_top.push(Start { v: x as u32, i: i as u32, rev });
+                w.new_top.push(Start {
+                    v: x as u32,
+                    i: i as u32,
+                    rev,
+                });
             }
         }
     }
@@ -318,7 +344,11 @@ fn accept(c: &Tri, delta: usize, new_darts: &[(usize, usize)], need_aut: bool, w
             }
             for (rev, k) in [(false, k0), (true, k1)] {
                 if k == knew {
-                    w.ties.push(Start { v: x as u32, i: i as u32, rev });
+                    w.ties.push(Start {
+                        v: x as u32,
+                        i: i as u32,
+                        rev,
+                    });
                 }
             }
         }
@@ -335,7 +365,11 @@ fn accept(c: &Tri, delta: usize, new_darts: &[(usize, usize)], need_aut: bool, w
             std::cmp::Ordering::Greater => {}
         }
     }
-    Some(if need_aut { auts_from_hits(c.n, &hits) } else { Vec::new() })
+    Some(if need_aut {
+        auts_from_hits(c.n, &hits)
+    } else {
+        Vec::new()
+    })
 }
 
 /// Whether the face (sorted triple) is the smallest of its orbit.
@@ -357,7 +391,11 @@ fn split_is_orbit_min(node: &Node, v: usize, i: usize, j: usize) -> bool {
         let gv = g.perm[v] as usize;
         let (ga, gb) = (g.perm[a] as usize, g.perm[b] as usize);
         // A reflection turns the counterclockwise arc a..b into b..a.
-        let (i2, j2) = if g.rev { (t.pos(gv, gb), t.pos(gv, ga)) } else { (t.pos(gv, ga), t.pos(gv, gb)) };
+        let (i2, j2) = if g.rev {
+            (t.pos(gv, gb), t.pos(gv, ga))
+        } else {
+            (t.pos(gv, ga), t.pos(gv, gb))
+        };
         (gv, i2.min(j2), i2.max(j2)) >= key
     })
 }
@@ -410,7 +448,10 @@ fn children(node: &Node, need_aut: bool, need_tri: bool, w: &mut Work, out: &mut
     for p in 0..n {
         let dp = t.deg[p] as usize;
         for i in 0..dp {
-            let (q, r) = (t.adj[p][i] as usize, t.adj[p][if i + 1 == dp { 0 } else { i + 1 }] as usize);
+            let (q, r) = (
+                t.adj[p][i] as usize,
+                t.adj[p][if i + 1 == dp { 0 } else { i + 1 }] as usize,
+            );
             if p > q || p > r {
                 continue;
             }
@@ -591,7 +632,12 @@ fn part_roots(n: usize, part: Part) -> Vec<Node> {
         }
         level = next;
     }
-    level.into_iter().enumerate().filter(|(k, _)| part.contains(*k)).map(|(_, x)| x).collect()
+    level
+        .into_iter()
+        .enumerate()
+        .filter(|(k, _)| part.contains(*k))
+        .map(|(_, x)| x)
+        .collect()
 }
 
 /// Runs `f` on every output triangulation of the subtree of each root, in
@@ -628,7 +674,10 @@ pub fn all_spheres(n: usize) -> Vec<Sphere> {
 /// parts are interleaved by root.
 pub fn spheres_in_part(n: usize, part: Part) -> Result<Vec<Sphere>> {
     check_n(n)?;
-    Ok(par_roots(n, part, Tri::to_canonical_sphere).into_iter().flatten().collect())
+    Ok(par_roots(n, part, Tri::to_canonical_sphere)
+        .into_iter()
+        .flatten()
+        .collect())
 }
 
 /// The number of types in one part (the whole count with [`Part::WHOLE`]); skips
@@ -684,7 +733,12 @@ pub struct SphereIter {
 /// Iterates over the spheres of `part` (see [`SphereIter`]).
 pub fn iter_spheres(n: usize, part: Part) -> Result<SphereIter> {
     check_n(n)?;
-    Ok(SphereIter { n, roots: part_roots(n, part).into_iter(), buffer: VecDeque::new(), work: Work::default() })
+    Ok(SphereIter {
+        n,
+        roots: part_roots(n, part).into_iter(),
+        buffer: VecDeque::new(),
+        work: Work::default(),
+    })
 }
 
 impl Iterator for SphereIter {
@@ -696,7 +750,9 @@ impl Iterator for SphereIter {
                 self.buffer.push_back(root.tri.to_canonical_sphere());
             } else {
                 let buf = &mut self.buffer;
-                expand(&root, self.n, true, &mut self.work, &mut |t| buf.extend(t.map(Tri::to_canonical_sphere)));
+                expand(&root, self.n, true, &mut self.work, &mut |t| {
+                    buf.extend(t.map(Tri::to_canonical_sphere))
+                });
             }
         }
         self.buffer.pop_front()

@@ -67,7 +67,11 @@ pub fn read_all(bytes: &[u8], name: &str) -> Result<Vec<Sphere>> {
         let n = bytes[at] as usize;
         at += 1;
         if n == 0 {
-            return Err(err(g, start, "vertex count 0 (two-byte entries are not supported)".into()));
+            return Err(err(
+                g,
+                start,
+                "vertex count 0 (two-byte entries are not supported)".into(),
+            ));
         }
         let mut rot = Vec::with_capacity(n);
         for v in 0..n {
