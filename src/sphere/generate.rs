@@ -12,8 +12,8 @@
 //! A child is accepted when its new edge lies in the orbit, under the child's
 //! automorphism group, of its *canonical reduction*: among contractible edges with
 //! an end `x` of minimum degree `δ`, the (dart `x -> y`, sense) pairs of largest
-//! degree key (`deg y`, then the degrees round `x`), ties broken by the smallest
-//! BFS code. Operations on a parent are taken once per orbit of its automorphism
+//! degree key (`deg y`, then the degrees round `x`, then the degrees round `y`),
+//! ties broken by the smallest BFS code. Operations on a parent are taken once per orbit of its automorphism
 //! group. `proofs/sphere-generation.md` proves that every type is output exactly
 //! once; it also explains the two prunings: only splits giving `v'` degree
 //! `<= 5` are tried (a reduction edge always has an end of degree `δ <= 5`), and
@@ -231,6 +231,31 @@ impl Tri {
         k
     }
 
+    /// The second key of a pair (dart `x -> y`, sense), used to break ties of
+    /// [`Tri::key`]: the degrees of the neighbours of `y` in that sense, starting
+    /// after `x` (the first 12). Larger is preferred.
+    fn key2(&self, x: usize, i: usize, rev: bool) -> u64 {
+        let y = self.adj[x][i] as usize;
+        let d = self.deg[y] as usize;
+        let mut idx = self.pos(y, x);
+        let mut k = 0u64;
+        for _ in 1..d.min(13) {
+            idx = if rev {
+                if idx == 0 {
+                    d - 1
+                } else {
+                    idx - 1
+                }
+            } else if idx + 1 == d {
+                0
+            } else {
+                idx + 1
+            };
+            k = (k << 5) | self.deg[self.adj[y][idx] as usize] as u64;
+        }
+        k
+    }
+
     #[inline]
     fn contractible(&self, x: usize, y: usize) -> bool {
         (self.mask[x] & self.mask[y]).count_ones() == 2
@@ -352,6 +377,16 @@ fn accept(c: &Tri, delta: usize, new_darts: &[(usize, usize)], need_aut: bool, w
                 }
             }
         }
+    }
+    if !w.ties.is_empty() {
+        // Second key, only on ties: the degrees round y, seen from x.
+        let k2 = |st: &Start| c.key2(st.v as usize, st.i as usize, st.rev);
+        let best = w.new_top.iter().chain(w.ties.iter()).map(k2).max().unwrap_or(0);
+        w.new_top.retain(|st| k2(st) == best);
+        if w.new_top.is_empty() {
+            return None;
+        }
+        w.ties.retain(|st| k2(st) == best);
     }
     if w.ties.is_empty() && (!need_aut || w.new_top.len() == 1) {
         return Some(Vec::new());
