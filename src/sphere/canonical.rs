@@ -1,5 +1,6 @@
-//! Canonical codes of triangulated spheres (THEORY §4.1): a complete invariant of
-//! the combinatorial type, where orientation-reversing isomorphisms count.
+//! Canonical codes of triangulated spheres (THEORY §4.1; the vertex links of thesis
+//! §7.3.1): a complete invariant of the combinatorial type, where
+//! orientation-reversing isomorphisms count.
 //!
 //! # The BFS code
 //! A *dart* is a directed edge `x -> y`. Given a dart and a sense of rotation

@@ -1,5 +1,7 @@
 //! Every combinatorial type of triangulated 2-sphere on `n` vertices, exactly once
-//! (THEORY §4.1; counts OEIS A000109), by McKay's canonical construction path.
+//! (THEORY §4.1; counts OEIS A000109), by McKay's canonical construction path. These
+//! are the domain arrangements of vertex neighbourhoods (thesis §7.3.1, §8.2.4, which
+//! defers their generation to Bowen & Fisk 1967).
 //!
 //! Triangulated spheres with `n >= 4` vertices are the 3-connected planar
 //! triangulations. Every one but the tetrahedron has a *contractible* edge (one in
