@@ -74,32 +74,54 @@ pub fn run(a: SpheresArgs) -> Result<()> {
     let mut buf: Vec<u8> = Vec::new();
     if a.count {
         writeln!(buf, "{}", generate::count_spheres(n, part)?).map_err(|e| Error::io("<buffer>", e))?;
-    } else {
-        let spheres = generate::spheres_in_part(n, part)?;
+        return emit(&a.out, &buf);
+    }
+    // Spheres are encoded as they come (one subtree at a time), so memory holds
+    // bytes, not `Sphere` values; standard output is streamed in blocks.
+    let mut stdout = std::io::stdout().lock();
+    if a.format == SphereFormat::PlanarCode {
+        buf.extend_from_slice(planar_code::HEADER);
+    }
+    for s in generate::iter_spheres(n, part)? {
         match a.format {
-            SphereFormat::PlanarCode => buf = planar_code::write_all(&spheres)?,
-            SphereFormat::Triangles | SphereFormat::Code => {
-                for s in &spheres {
-                    let line = if a.format == SphereFormat::Code {
-                        s.canonical_code().to_string()
-                    } else {
-                        triangles_line(s)
-                    };
-                    buf.extend_from_slice(line.as_bytes());
-                    buf.push(b'\n');
-                }
+            SphereFormat::PlanarCode => planar_code::write_one(&s, &mut buf)?,
+            SphereFormat::Code => {
+                buf.extend_from_slice(s.canonical_code().to_string().as_bytes());
+                buf.push(b'\n');
             }
+            SphereFormat::Triangles => {
+                buf.extend_from_slice(triangles_line(&s).as_bytes());
+                buf.push(b'\n');
+            }
+        }
+        if a.out.is_none() && buf.len() >= 1 << 16 {
+            if !write_stdout(&mut stdout, &buf)? {
+                return Ok(());
+            }
+            buf.clear();
         }
     }
-    match &a.out {
-        Some(path) => reebcat::io::write_atomic(path, &buf),
-        None => {
-            let mut out = std::io::stdout().lock();
-            match out.write_all(&buf).and_then(|_| out.flush()) {
-                // A closed pipe (`| head`) is the reader's choice, not an error.
-                Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
-                r => r.map_err(|e| Error::io("<stdout>", e)),
-            }
-        }
+    if a.out.is_none() {
+        write_stdout(&mut stdout, &buf)?;
+        return Ok(());
+    }
+    emit(&a.out, &buf)
+}
+
+/// Writes to standard output; `Ok(false)` when the reader closed the pipe
+/// (`| head`), which is the reader's choice, not an error.
+fn write_stdout(out: &mut impl Write, bytes: &[u8]) -> Result<bool> {
+    match out.write_all(bytes).and_then(|_| out.flush()) {
+        Ok(()) => Ok(true),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(false),
+        Err(e) => Err(Error::io("<stdout>", e)),
+    }
+}
+
+/// Writes `bytes` to the file (atomically) or to standard output.
+fn emit(out: &Option<PathBuf>, bytes: &[u8]) -> Result<()> {
+    match out {
+        Some(path) => reebcat::io::write_atomic(path, bytes),
+        None => write_stdout(&mut std::io::stdout().lock(), bytes).map(|_| ()),
     }
 }
