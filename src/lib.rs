@@ -10,7 +10,7 @@
 //! |---|---|
 //! | exact predicates with simulation of simplicity | [`predicates`] |
 //! | closed 3-manifold meshes, links, orientation | [`mesh`] |
-//! | vertex links: triangulated spheres | [`sphere`] |
+//! | vertex links: triangulated spheres, canonical codes, automorphisms, generation | [`sphere`] |
 //! | range arrangements: dihedral top permutations, sector rule | [`dtp`] |
 //! | Jacobi types of the edges at a vertex (Lemma 7.4) | [`jacobi`] |
 //! | regular-like DTP expressions (Lemma 7.5) | [`pattern`] |
