@@ -157,7 +157,7 @@ fn exhaustive_small_graphs() {
 
 #[test]
 fn text_round_trip() {
-    let s = RawSignature::from_text("R[0-0,0-1] J2:1 R[0-0] J0:2").unwrap();
+    let s = RawSignature::from_text("R[0-0,1-0] J2:1 R[0-0,0-1] J0:2").unwrap();
     assert_eq!(RawSignature::from_text(&s.to_text()).unwrap(), s);
     assert!(RawSignature::from_text("R[0-5] J2:1").is_err());
 }
