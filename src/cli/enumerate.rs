@@ -82,6 +82,28 @@ fn with_threads<T: Send>(threads: Option<usize>, f: impl FnOnce() -> T + Send) -
     }
 }
 
+/// Arguments of `reebcat shortcut`.
+#[derive(Args, Debug)]
+pub struct ShortcutArgs {
+    /// Largest vertex degree to compare.
+    #[arg(long, default_value_t = 6)]
+    vertex_degree: u32,
+}
+
+/// Runs `reebcat shortcut`: the thesis's Jacobi-region shortcut against the reference rule.
+pub fn run_shortcut(a: ShortcutArgs) -> Result<()> {
+    if !(4..=enumerate::MAX_VERTEX_DEGREE).contains(&a.vertex_degree) {
+        return Err(Error::Input(format!("--vertex-degree must be in 4..={}", enumerate::MAX_VERTEX_DEGREE)));
+    }
+    println!("{:<4} {:>14} {:>14} {:>9}", "n", "configurations", "disagreements", "share");
+    for n in 4..=a.vertex_degree as usize {
+        let r = enumerate::shortcut::compare_degree(n)?;
+        let share = if r.configurations == 0 { 0.0 } else { r.disagreements as f64 / r.configurations as f64 };
+        println!("{:<4} {:>14} {:>14} {:>8.2}%", n, r.configurations, r.disagreements, 100.0 * share);
+    }
+    Ok(())
+}
+
 /// Runs `reebcat enumerate`.
 pub fn run_enumerate(a: EnumerateArgs) -> Result<()> {
     if a.vertex_degree < 4 {

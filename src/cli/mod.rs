@@ -22,6 +22,8 @@ struct Cli {
 enum Command {
     /// Enumerate every local neighbourhood up to the given degrees and write the catalogue.
     Enumerate(enumerate::EnumerateArgs),
+    /// Compare the thesis's Jacobi-region shortcut with the reference linking rule.
+    Shortcut(enumerate::ShortcutArgs),
     /// Work with catalogue files: merge parts of a split run, print a summary.
     Catalog(enumerate::CatalogArgs),
     /// Every triangulated 2-sphere on N vertices, once per type (THEORY §4.1).
@@ -36,6 +38,7 @@ pub fn run() -> i32 {
     let result: reebcat::Result<()> = match cli.command {
         Command::Enumerate(a) => enumerate::run_enumerate(a),
         Command::Catalog(a) => enumerate::run_catalog(a),
+        Command::Shortcut(a) => enumerate::run_shortcut(a),
         Command::Spheres(a) => spheres::run(a),
         Command::Dtp(a) => dtp::run(a),
     };

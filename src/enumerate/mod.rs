@@ -10,6 +10,7 @@
 pub mod crossing;
 pub mod cycle_dfs;
 pub mod edge;
+pub mod shortcut;
 pub mod tally;
 pub mod vertex;
 
