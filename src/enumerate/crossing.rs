@@ -28,6 +28,7 @@ use rayon::prelude::*;
 use super::cycle_dfs::{dfs_from, Tracker};
 use super::tally::{pairs_of, Example, Tally};
 use crate::fiber::edge::{inner_above, inner_below};
+use super::vertex::FxBuild;
 use crate::pairing::{close_group, dihedral, for_each_matching_orbit, matchings_count};
 use crate::signature::{JacobiRegion, RawSignature, RegularRegion};
 
@@ -186,17 +187,34 @@ pub fn count_pairings(k: usize, m: usize) -> CrossingTable {
         .into_par_iter()
         .map(|first| {
             let mut tr: Vec<Tracker> = inners.iter().map(|inn| Tracker::new(inn, &t)).collect();
-            let mut table = CrossingTable::new();
+            // Leaves are counted under a packed key (5 bits per count, one for
+            // orientability) with a fast hash; the table is unpacked afterwards.
+            let mut packed: HashMap<u64, (u64, Vec<u8>), FxBuild> = HashMap::default();
             dfs_from(q, first, &mut tr, &mut |tr, o| {
-                let c = CrossingCounts {
-                    x: [tr[0].closed[1] as u8, tr[1].closed[1] as u8],
-                    y: [tr[0].closed[2] as u8, tr[2].closed[2] as u8],
-                    z: [tr[0].closed[3] as u8, tr[1].closed[3] as u8, tr[2].closed[3] as u8, tr[3].closed[3] as u8],
-                };
-                let key = (c, crossing_orientable(k, o));
-                table.entry(key).or_insert_with(|| (0, o.to_vec())).0 += 1;
+                let fields = [
+                    tr[0].closed[1],
+                    tr[1].closed[1],
+                    tr[0].closed[2],
+                    tr[2].closed[2],
+                    tr[0].closed[3],
+                    tr[1].closed[3],
+                    tr[2].closed[3],
+                    tr[3].closed[3],
+                ];
+                let mut key = u64::from(crossing_orientable(k, o));
+                for f in fields {
+                    key = (key << 5) | f as u64;
+                }
+                packed.entry(key).or_insert_with(|| (0, o.to_vec())).0 += 1;
             });
-            table
+            packed
+                .into_iter()
+                .map(|(key, v)| {
+                    let f = |i: u32| ((key >> (5 * (7 - i))) & 31) as u8;
+                    let c = CrossingCounts { x: [f(0), f(1)], y: [f(2), f(3)], z: [f(4), f(5), f(6), f(7)] };
+                    ((c, key >> 40 == 1), v)
+                })
+                .collect()
         })
         .collect();
     let mut all = CrossingTable::new();
