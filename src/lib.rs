@@ -14,7 +14,9 @@
 //! | range arrangements: dihedral top permutations, sector rule | [`dtp`] |
 //! | bivariate PL maps | [`map`] |
 //! | mesh file formats | [`io`] |
+//! | geometric oracles: fibers, Jacobi sets, outer pairings, fiber surfaces | [`bivariate`] |
 
+pub mod bivariate;
 pub mod dtp;
 pub mod error;
 pub mod io;

@@ -1,0 +1,506 @@
+//! Exact symbolic points of the range plane and the orientation predicate against them.
+//!
+//! THEORY §1 and §7: the oracles evaluate fibers over points that are derived from
+//! the (perturbed) map — a vertex image, a point inside an edge image, the crossing
+//! point of two edge images — possibly moved by a walk offset `q = p + ε u_1 + ε δ u_2`.
+//! Every predicate here is exact:
+//!
+//! * vertex `i` is perturbed to `(x_i + ε_s^(2^(2i)), y_i + ε_s^(2^(2i+1)))`, the
+//!   scheme of [`crate::predicates`] (Edelsbrunner & Mücke 1990). A quantity built
+//!   from perturbed coordinates is a polynomial in the single infinitesimal `ε_s`
+//!   ([`Poly`], exponents as big integers, coefficients exact rationals); its sign
+//!   is the sign of its lowest-order nonzero coefficient;
+//! * the walk infinitesimals are smaller than every power of `ε_s` (the walk circle
+//!   must lie inside the generic perturbed picture), and `δ` smaller still, so the
+//!   sign of `orient2d(x, y, q)` is the sign of `orient2d(x, y, p)` unless that is
+//!   identically zero, then that of `cross(y − x, u_1)`, then of `cross(y − x, u_2)`.
+//!   Whether `δ ≫ ε` or `δ ≪ ε` does not matter: the expansion of `p + ε(r + δ s)`
+//!   has the terms `1, ε, εδ` only.
+//!
+//! A predicate is [`Sign::Zero`] only when `q` lies on the line through `x, y` by
+//! construction (a point built on that edge, or a vertex of it): that is how the
+//! fiber code recognises active edges and vertices.
+//!
+//! Complexity: the unperturbed value is computed first (robust's adaptive
+//! `orient2d` for vertex-only tests, exact rationals otherwise); the polynomial
+//! expansion runs only on exact ties, with O(t²) work for t terms.
+
+use std::collections::BTreeMap;
+
+use num_bigint::{BigInt, BigUint};
+use num_rational::BigRational;
+use num_traits::{One, Signed, ToPrimitive, Zero};
+
+use crate::error::{Error, Result};
+use crate::map::BivariateMap;
+use crate::predicates::{orient2d_sos, Point, Sign};
+
+/// An exact rational number.
+pub type Rational = BigRational;
+
+/// A polynomial in the simulation-of-simplicity infinitesimal `ε_s`: exponent → coefficient.
+///
+/// Exponents are big integers because vertex `i` moves by `ε_s^(2^(2i))`. Terms
+/// with the same power of `ε_s` are merged, so [`Poly::sign`] is the true sign of
+/// the perturbed quantity for all small enough `ε_s`.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Poly {
+    terms: BTreeMap<BigUint, Rational>,
+}
+
+fn sign_of_rational(q: &Rational) -> Sign {
+    if q.is_positive() {
+        Sign::Positive
+    } else if q.is_negative() {
+        Sign::Negative
+    } else {
+        Sign::Zero
+    }
+}
+
+/// The exact rational value of a finite `f64`.
+pub fn rational(x: f64) -> Rational {
+    // BivariateMap rejects non-finite values, so this never falls back.
+    Rational::from_float(x).unwrap_or_else(Rational::zero)
+}
+
+impl Poly {
+    /// The zero polynomial.
+    pub fn zero() -> Poly {
+        Poly::default()
+    }
+    /// A constant.
+    pub fn constant(c: Rational) -> Poly {
+        let mut p = Poly::zero();
+        p.add_term(BigUint::zero(), c);
+        p
+    }
+    /// `ε_s^(2^k)`: the perturbation of SoS variable `k` (`2i` for `f` of vertex `i`, `2i + 1` for `g`).
+    pub fn variable(k: u32) -> Poly {
+        let mut p = Poly::zero();
+        p.add_term(BigUint::one() << k, Rational::one());
+        p
+    }
+    fn add_term(&mut self, e: BigUint, c: Rational) {
+        if c.is_zero() {
+            return;
+        }
+        match self.terms.entry(e) {
+            std::collections::btree_map::Entry::Vacant(v) => {
+                v.insert(c);
+            }
+            std::collections::btree_map::Entry::Occupied(mut o) => {
+                *o.get_mut() += c;
+                if o.get().is_zero() {
+                    o.remove();
+                }
+            }
+        }
+    }
+    /// Whether every coefficient is zero.
+    pub fn is_zero(&self) -> bool {
+        self.terms.is_empty()
+    }
+    /// The coefficient of `ε_s^0`.
+    pub fn constant_term(&self) -> Rational {
+        self.terms.get(&BigUint::zero()).cloned().unwrap_or_else(Rational::zero)
+    }
+    /// The sign for all small enough `ε_s > 0`: that of the lowest-order term.
+    pub fn sign(&self) -> Sign {
+        self.terms.values().next().map_or(Sign::Zero, sign_of_rational)
+    }
+    /// `self + other`.
+    pub fn add(&self, other: &Poly) -> Poly {
+        let mut p = self.clone();
+        for (e, c) in &other.terms {
+            p.add_term(e.clone(), c.clone());
+        }
+        p
+    }
+    /// `self − other`.
+    pub fn sub(&self, other: &Poly) -> Poly {
+        self.add(&other.neg())
+    }
+    /// `−self`.
+    pub fn neg(&self) -> Poly {
+        Poly { terms: self.terms.iter().map(|(e, c)| (e.clone(), -c.clone())).collect() }
+    }
+    /// `c · self`.
+    pub fn scale(&self, c: &Rational) -> Poly {
+        let mut p = Poly::zero();
+        for (e, x) in &self.terms {
+            p.add_term(e.clone(), x * c);
+        }
+        p
+    }
+    /// `self · other`.
+    pub fn mul(&self, other: &Poly) -> Poly {
+        let mut p = Poly::zero();
+        for (e1, c1) in &self.terms {
+            for (e2, c2) in &other.terms {
+                p.add_term(e1 + e2, c1 * c2);
+            }
+        }
+        p
+    }
+}
+
+/// A direction (or any vector) of the range plane with perturbed coordinates.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SymVec {
+    pub x: Poly,
+    pub y: Poly,
+}
+
+impl SymVec {
+    /// A fixed (unperturbed) rational vector.
+    pub fn constant(x: Rational, y: Rational) -> SymVec {
+        SymVec { x: Poly::constant(x), y: Poly::constant(y) }
+    }
+    /// `F(b) − F(a)` with perturbed vertex images.
+    pub fn from_to(exact: &ExactMap, a: u32, b: u32) -> SymVec {
+        let (pa, pb) = (exact.vertex(a), exact.vertex(b));
+        SymVec { x: pb[0].sub(&pa[0]), y: pb[1].sub(&pa[1]) }
+    }
+    /// The vector turned a quarter clockwise: `(x, y) → (y, −x)`.
+    pub fn perp_cw(&self) -> SymVec {
+        SymVec { x: self.y.clone(), y: self.x.neg() }
+    }
+    /// The vector turned a quarter counterclockwise: `(x, y) → (−y, x)`.
+    pub fn perp_ccw(&self) -> SymVec {
+        SymVec { x: self.y.neg(), y: self.x.clone() }
+    }
+    /// `−self`.
+    pub fn neg(&self) -> SymVec {
+        SymVec { x: self.x.neg(), y: self.y.neg() }
+    }
+    /// `self + other`.
+    pub fn add(&self, other: &SymVec) -> SymVec {
+        SymVec { x: self.x.add(&other.x), y: self.y.add(&other.y) }
+    }
+    /// `c · self`.
+    pub fn scale(&self, c: &Rational) -> SymVec {
+        SymVec { x: self.x.scale(c), y: self.y.scale(c) }
+    }
+    /// Sign of the cross product `self × other`.
+    pub fn cross_sign(&self, other: &SymVec) -> Sign {
+        self.x.mul(&other.y).sub(&self.y.mul(&other.x)).sign()
+    }
+    fn approx(&self) -> [f64; 2] {
+        [to_f64(&self.x.constant_term()), to_f64(&self.y.constant_term())]
+    }
+}
+
+fn to_f64(q: &Rational) -> f64 {
+    q.to_f64().unwrap_or(0.0)
+}
+
+/// The map's vertex images as exact rationals, for predicates beyond `f64`.
+#[derive(Clone, Debug)]
+pub struct ExactMap {
+    values: Vec<Point>,
+    exact: Vec<[Rational; 2]>,
+}
+
+impl ExactMap {
+    /// Converts every vertex image exactly (f64 values are dyadic rationals). O(V).
+    pub fn new(map: &BivariateMap) -> ExactMap {
+        let values = map.values().to_vec();
+        let exact = values.iter().map(|p| [rational(p[0]), rational(p[1])]).collect();
+        ExactMap { values, exact }
+    }
+    /// The raw `f64` images.
+    pub fn values(&self) -> &[Point] {
+        &self.values
+    }
+    /// The exact unperturbed image of vertex `v`.
+    pub fn exact(&self, v: u32) -> &[Rational; 2] {
+        &self.exact[v as usize]
+    }
+    /// The perturbed image of vertex `v` as two polynomials.
+    pub fn vertex(&self, v: u32) -> [Poly; 2] {
+        let [x, y] = self.exact(v).clone();
+        [Poly::constant(x).add(&Poly::variable(2 * v)), Poly::constant(y).add(&Poly::variable(2 * v + 1))]
+    }
+    /// SoS orientation of three vertex images (never zero for distinct vertices).
+    pub fn orient(&self, a: u32, b: u32, c: u32) -> Sign {
+        orient2d_sos(&self.values, a, b, c)
+    }
+    /// The perturbed `orient2d(F(a), F(b), F(c))` as a polynomial (for tests and
+    /// derived points).
+    pub fn orient_poly(&self, a: u32, b: u32, c: u32) -> Poly {
+        let (pa, pb, pc) = (self.vertex(a), self.vertex(b), self.vertex(c));
+        let (ux, uy) = (pb[0].sub(&pa[0]), pb[1].sub(&pa[1]));
+        let (vx, vy) = (pc[0].sub(&pa[0]), pc[1].sub(&pa[1]));
+        ux.mul(&vy).sub(&uy.mul(&vx))
+    }
+}
+
+/// Where a probe point sits before its walk offsets.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Base {
+    /// The (perturbed) image of a vertex.
+    Vertex(u32),
+    /// A point in homogeneous coordinates `(X/W, Y/W)` with `W > 0`, built from
+    /// perturbed vertex images (or constant).
+    Point { x: Poly, y: Poly, w: Poly },
+}
+
+/// A probe point `q = p + ε u_1 + ε δ u_2 + …` of the range plane, exact.
+///
+/// Built with [`Probe::vertex`], [`Probe::on_edge`], [`Probe::crossing`] or
+/// [`Probe::point`], then moved with [`Probe::offset`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Probe {
+    base: Base,
+    offsets: Vec<SymVec>,
+    /// Unperturbed `(X, Y, W)` of a `Point` base, for the fast path.
+    base_const: Option<[Rational; 3]>,
+    /// Unperturbed offsets, for the fast path.
+    offsets_const: Vec<[Rational; 2]>,
+    approx: Point,
+    /// A short description for error messages.
+    label: String,
+}
+
+impl Probe {
+    fn from_base(base: Base, approx: Point, label: String) -> Probe {
+        let base_const = match &base {
+            Base::Vertex(_) => None,
+            Base::Point { x, y, w } => Some([x.constant_term(), y.constant_term(), w.constant_term()]),
+        };
+        Probe { base, offsets: Vec::new(), base_const, offsets_const: Vec::new(), approx, label }
+    }
+
+    /// The image of vertex `v`.
+    pub fn vertex(exact: &ExactMap, v: u32) -> Probe {
+        Probe::from_base(Base::Vertex(v), exact.values()[v as usize], format!("F({v})"))
+    }
+
+    /// The point `(1 − t) F(a) + t F(b)` of the perturbed edge image, `0 < t < 1`.
+    pub fn on_edge(exact: &ExactMap, a: u32, b: u32, t: &Rational) -> Result<Probe> {
+        if !(t.is_positive() && t < &Rational::one()) || a == b {
+            return Err(Error::Input(format!("edge point needs 0 < t < 1 and a != b (t = {t}, edge {a}-{b})")));
+        }
+        let s = Rational::one() - t;
+        let (pa, pb) = (exact.vertex(a), exact.vertex(b));
+        let x = pa[0].scale(&s).add(&pb[0].scale(t));
+        let y = pa[1].scale(&s).add(&pb[1].scale(t));
+        let approx = [to_f64(&x.constant_term()), to_f64(&y.constant_term())];
+        Ok(Probe::from_base(Base::Point { x, y, w: Poly::constant(Rational::one()) }, approx, format!("{a}-{b}@{t}")))
+    }
+
+    /// The crossing point of the perturbed images of edges `ab` and `cd`.
+    ///
+    /// `P = O(c,d,a)·F(b) − O(c,d,b)·F(a)`, `W = O(c,d,a) − O(c,d,b)`, with `O` the
+    /// perturbed `orient2d`. Fails when the (perturbed) segments do not cross.
+    pub fn crossing(exact: &ExactMap, a: u32, b: u32, c: u32, d: u32) -> Result<Probe> {
+        if !crate::predicates::segments_cross_sos(exact.values(), a, b, c, d) {
+            return Err(Error::Input(format!("the images of edges {a}-{b} and {c}-{d} do not cross")));
+        }
+        let oa = exact.orient_poly(c, d, a);
+        let ob = exact.orient_poly(c, d, b);
+        let (pa, pb) = (exact.vertex(a), exact.vertex(b));
+        let mut x = oa.mul(&pb[0]).sub(&ob.mul(&pa[0]));
+        let mut y = oa.mul(&pb[1]).sub(&ob.mul(&pa[1]));
+        let mut w = oa.sub(&ob);
+        // W has the sign of O(c,d,a) (the two orientations differ); keep W > 0.
+        if w.sign() == Sign::Negative {
+            x = x.neg();
+            y = y.neg();
+            w = w.neg();
+        }
+        if w.sign() != Sign::Positive {
+            return Err(Error::Internal(format!("degenerate crossing of {a}-{b} and {c}-{d}")));
+        }
+        let wc = to_f64(&w.constant_term());
+        let approx = if wc != 0.0 {
+            [to_f64(&x.constant_term()) / wc, to_f64(&y.constant_term()) / wc]
+        } else {
+            // Coincident unperturbed images: the crossing is at the shared point.
+            exact.values()[a as usize]
+        };
+        Ok(Probe::from_base(Base::Point { x, y, w }, approx, format!("{a}-{b}x{c}-{d}")))
+    }
+
+    /// A fixed rational point (not moved by the perturbation).
+    pub fn point(x: Rational, y: Rational) -> Probe {
+        let approx = [to_f64(&x), to_f64(&y)];
+        Probe::from_base(
+            Base::Point { x: Poly::constant(x), y: Poly::constant(y), w: Poly::constant(Rational::one()) },
+            approx,
+            "point".into(),
+        )
+    }
+
+    /// This probe moved by the next, infinitesimally smaller offset: `q + ε^(k) u`.
+    pub fn offset(&self, u: SymVec) -> Probe {
+        let mut p = self.clone();
+        p.offsets_const.push([u.x.constant_term(), u.y.constant_term()]);
+        p.offsets.push(u);
+        p
+    }
+
+    /// The base point.
+    pub fn base(&self) -> &Base {
+        &self.base
+    }
+    /// The offsets, largest first.
+    pub fn offsets(&self) -> &[SymVec] {
+        &self.offsets
+    }
+    /// The base vertex, when the probe sits exactly on a vertex image (no offsets).
+    pub fn at_vertex(&self) -> Option<u32> {
+        match self.base {
+            Base::Vertex(v) if self.offsets.is_empty() => Some(v),
+            _ => None,
+        }
+    }
+    /// An `f64` approximation of the base point (for output geometry and
+    /// conservative bounding-box culling only, never for predicates).
+    pub fn approx(&self) -> Point {
+        self.approx
+    }
+    /// An `f64` point near the probe: the base moved by `h·u_1 + h²·u_2 + …`, for
+    /// drawing fibers over walk points.
+    pub fn approx_offset(&self, h: f64) -> Point {
+        let mut p = self.approx;
+        let mut s = h;
+        for u in &self.offsets {
+            let a = u.approx();
+            p[0] += s * a[0];
+            p[1] += s * a[1];
+            s *= h;
+        }
+        p
+    }
+    /// A short description, for error messages.
+    pub fn label(&self) -> &str {
+        &self.label
+    }
+
+    /// Exact sign of `orient2d(F(x), F(y), q)` (see the module doc for the order of
+    /// the infinitesimals). Zero only when `q` is on the line by construction.
+    pub fn orient(&self, exact: &ExactMap, x: u32, y: u32) -> Sign {
+        let base = match &self.base {
+            Base::Vertex(v) => {
+                if *v == x || *v == y {
+                    Sign::Zero
+                } else {
+                    exact.orient(x, y, *v)
+                }
+            }
+            Base::Point { x: px, y: py, w } => {
+                let [cx, cy, cw] = self.base_const.as_ref().expect("point probes cache their constants");
+                let (ex, ey) = (exact.exact(x), exact.exact(y));
+                let dx = &ey[0] - &ex[0];
+                let dy = &ey[1] - &ex[1];
+                let c = &dx * (cy - &ex[1] * cw) - &dy * (cx - &ex[0] * cw);
+                let s = sign_of_rational(&c);
+                if s != Sign::Zero {
+                    s
+                } else {
+                    let (vx, vy) = (exact.vertex(x), exact.vertex(y));
+                    let dx = vy[0].sub(&vx[0]);
+                    let dy = vy[1].sub(&vx[1]);
+                    let full = dx.mul(&py.sub(&vx[1].mul(w))).sub(&dy.mul(&px.sub(&vx[0].mul(w))));
+                    full.sign()
+                }
+            }
+        };
+        if base != Sign::Zero {
+            return base;
+        }
+        for (u, uc) in self.offsets.iter().zip(&self.offsets_const) {
+            let (ex, ey) = (exact.exact(x), exact.exact(y));
+            let c = (&ey[0] - &ex[0]) * &uc[1] - (&ey[1] - &ex[1]) * &uc[0];
+            let mut s = sign_of_rational(&c);
+            if s == Sign::Zero {
+                let d = SymVec::from_to(exact, x, y);
+                s = d.cross_sign(u);
+            }
+            if s != Sign::Zero {
+                return s;
+            }
+        }
+        Sign::Zero
+    }
+}
+
+/// Exact sign of `orient2d` of three vertex images computed by the polynomial
+/// engine (used by tests to cross-check [`crate::predicates::orient2d_sos`]).
+pub fn orient_by_expansion(exact: &ExactMap, a: u32, b: u32, c: u32) -> Sign {
+    exact.orient_poly(a, b, c).sign()
+}
+
+/// An exact rational from a numerator and denominator.
+pub fn ratio(n: i64, d: i64) -> Rational {
+    Rational::new(BigInt::from(n), BigInt::from(d))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn lcg(seed: &mut u64) -> u64 {
+        *seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        *seed >> 33
+    }
+
+    #[test]
+    fn expansion_agrees_with_the_closed_form_sos_on_degenerate_data() {
+        // Coordinates from {0, 1, 2} on 6 vertices: full of ties and collinearities.
+        let mut seed = 7u64;
+        for _ in 0..40 {
+            let vals: Vec<Point> = (0..6).map(|_| [(lcg(&mut seed) % 3) as f64, (lcg(&mut seed) % 3) as f64]).collect();
+            let map = BivariateMap::new(vals).unwrap();
+            let ex = ExactMap::new(&map);
+            for a in 0..6 {
+                for b in 0..6 {
+                    for c in 0..6 {
+                        if a != b && b != c && a != c {
+                            assert_eq!(orient_by_expansion(&ex, a, b, c), ex.orient(a, b, c), "{a} {b} {c}");
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn edge_points_and_crossings_are_on_their_edges() {
+        let map = BivariateMap::new(vec![[0.0, 0.0], [2.0, 2.0], [0.0, 2.0], [2.0, 0.0], [1.0, 1.0]]).unwrap();
+        let ex = ExactMap::new(&map);
+        let p = Probe::crossing(&ex, 0, 1, 2, 3).unwrap();
+        assert_eq!(p.orient(&ex, 0, 1), Sign::Zero);
+        assert_eq!(p.orient(&ex, 2, 3), Sign::Zero);
+        assert_eq!(p.approx(), [1.0, 1.0]);
+        // Vertex 4 sits exactly on the crossing; SoS moves it off both lines.
+        assert_ne!(p.orient(&ex, 0, 4), Sign::Zero);
+        assert_ne!(p.orient(&ex, 4, 2), Sign::Zero);
+        let m = Probe::on_edge(&ex, 0, 1, &ratio(1, 2)).unwrap();
+        assert_eq!(m.orient(&ex, 1, 0), Sign::Zero);
+        // The midpoint of 0-1 is exactly on 2-3 before the perturbation, not after.
+        assert_ne!(m.orient(&ex, 2, 3), Sign::Zero);
+        assert_eq!(m.orient(&ex, 2, 3), m.orient(&ex, 3, 2).flip());
+    }
+
+    #[test]
+    fn walk_offsets_break_ties_in_order() {
+        let map = BivariateMap::new(vec![[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]).unwrap();
+        let ex = ExactMap::new(&map);
+        let r = SymVec::from_to(&ex, 0, 1);
+        // Along the ray to vertex 1: on the line 0-1.
+        let on = Probe::vertex(&ex, 0).offset(r.clone());
+        assert_eq!(on.orient(&ex, 0, 1), Sign::Zero);
+        // Just clockwise of the ray (pointing east, clockwise is south): right of 0→1.
+        let cw = on.offset(r.perp_cw());
+        assert_eq!(cw.orient(&ex, 0, 1), Sign::Negative);
+        let ccw = on.offset(r.perp_ccw());
+        assert_eq!(ccw.orient(&ex, 0, 1), Sign::Positive);
+        // The opposite ray is on the line too, but not on the segment (the fiber code checks that).
+        let back = Probe::vertex(&ex, 0).offset(r.neg());
+        assert_eq!(back.orient(&ex, 0, 1), Sign::Zero);
+        assert_eq!(back.orient(&ex, 0, 2), Sign::Positive);
+    }
+}
