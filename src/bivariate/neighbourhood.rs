@@ -1,0 +1,441 @@
+//! Signature graphs computed independently from fibers over walk points (THEORY §4.5, §7).
+//!
+//! For a singular simplex — a vertex with a Jacobi central edge, a Jacobi edge, a
+//! crossing of two Jacobi edge images — we walk a small circle clockwise around
+//! its image and take one exact symbolic probe per region ([`super::exact`]):
+//!
+//! * vertex `C`: the rays `r_i = F(v_i) − c` of Jacobi central edges are Jacobi
+//!   regions (probe `c + ε r_i`); a regular region is the arc between two of them,
+//!   entered just clockwise of the first (`c + ε(r + δ·perp_cw r)`) and left just
+//!   counterclockwise of the next. Inside an arc, regular rays are crossed
+//!   explicitly and must map components one to one;
+//! * edge `ab` (`a < b`, at the midpoint `p` of its image, `d = F(b) − F(a)`):
+//!   above `p + ε·perp_ccw d`, on the edge toward `b` `p + ε d`, below
+//!   `p + ε·perp_cw d`, on the edge toward `a` `p − ε d`;
+//! * crossing of `e1 = ab` and `e2`: the four quadrants `p + ε(±d1 ± d2)` and the
+//!   four half-edges `p ± ε d_i`.
+//!
+//! In each region the fiber is computed through the *whole mesh*; its components
+//! that meet the closed star (for a crossing, of either edge) are the region's
+//! nodes. A regular node and a Jacobi node are linked when they share an active
+//! face; with closed simplices every face active next to a Jacobi direction is
+//! active at it, so each regular node has exactly one partner on each side — this
+//! is checked, not assumed.
+//!
+//! The result is a [`RawSignature`] in walk order `R0, J0, R1, J1, …` (`J_i` between
+//! `R_i` and `R_{i+1 mod m}`), together with the raw local data an enumeration
+//! engine needs to predict it (link, DTP, exit points, outer pairing).
+//!
+//! Complexity: one fiber, O(T), per probe: `3n` probes for a vertex of degree `n`,
+//! 4 for an edge, 8 for a crossing.
+
+use std::collections::BTreeSet;
+
+use super::crossing::Crossing;
+use super::exact::{ratio, Probe, SymVec};
+use super::fiber::{fiber, BivariateMesh, Face, Fiber};
+use super::jacobi::{canonical_cyclic, edge_type};
+use super::outer::{crossing_outer, edge_outer, vertex_outer, CrossingOuter, EdgeOuter, VertexOuter};
+use crate::dtp::Dtp;
+use crate::error::{Error, Result};
+use crate::predicates::Sign;
+use crate::sphere::Sphere;
+
+/// A Jacobi region of the walk. (Same layout as the lead's `crate::signature`
+/// types; convert at merge time.)
+#[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct JacobiRegion {
+    /// Jacobi type `k` of the edge crossed: 0 definite, `k ≥ 2` indefinite.
+    pub label: u8,
+    /// Number of fiber components (nodes) in the region.
+    pub nodes: u32,
+}
+
+/// A regular region: per node, its partner in the Jacobi region before and after it.
+#[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct RegularRegion {
+    pub left: Vec<u32>,
+    pub right: Vec<u32>,
+}
+
+/// A signature graph as read off the walk, before canonicalisation.
+#[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct RawSignature {
+    pub regular: Vec<RegularRegion>,
+    pub jacobi: Vec<JacobiRegion>,
+}
+
+impl RawSignature {
+    /// Node counts of the regular regions, in walk order.
+    pub fn regular_counts(&self) -> Vec<usize> {
+        self.regular.iter().map(|r| r.left.len()).collect()
+    }
+}
+
+/// Fiber components over one probe that meet a closed star.
+struct LocalFiber {
+    fib: Fiber,
+    /// Component ids of `fib` that meet the star, increasing; node `i` is `comps[i]`.
+    comps: Vec<u32>,
+}
+
+impl LocalFiber {
+    fn new(mesh: &BivariateMesh, probe: &Probe, star: &BTreeSet<Face>) -> LocalFiber {
+        let fib = fiber(mesh, probe);
+        let comps: BTreeSet<u32> =
+            fib.faces.iter().enumerate().filter(|(_, f)| star.contains(f)).map(|(i, _)| fib.component[i]).collect();
+        LocalFiber { fib, comps: comps.into_iter().collect() }
+    }
+    fn n(&self) -> usize {
+        self.comps.len()
+    }
+    fn node_of_component(&self, c: u32) -> Option<u32> {
+        self.comps.binary_search(&c).ok().map(|i| i as u32)
+    }
+}
+
+/// For each node of `from`, the node of `to` sharing its active faces. Fails if a
+/// face of `from` is inactive in `to`, or one node meets two nodes of `to`.
+fn link(from: &LocalFiber, to: &LocalFiber, what: &str) -> Result<Vec<u32>> {
+    let mut out = Vec::with_capacity(from.n());
+    for &c in &from.comps {
+        let mut partner: Option<u32> = None;
+        for (i, f) in from.fib.faces.iter().enumerate() {
+            if from.fib.component[i] != c {
+                continue;
+            }
+            let j = to.fib.face_index(*f).ok_or_else(|| {
+                Error::Internal(format!("{what}: face {f:?} active next to a Jacobi direction but not at it"))
+            })?;
+            let node = to
+                .node_of_component(to.fib.component[j])
+                .ok_or_else(|| Error::Internal(format!("{what}: partner component does not meet the star")))?;
+            match partner {
+                None => partner = Some(node),
+                Some(p) if p != node => {
+                    return Err(Error::Internal(format!("{what}: one component meets two partner components")))
+                }
+                _ => {}
+            }
+        }
+        out.push(partner.ok_or_else(|| Error::Internal(format!("{what}: empty component")))?);
+    }
+    Ok(out)
+}
+
+/// Checks that `map` (from a regular side to a ray) is a bijection and inverts it.
+fn invert_bijection(map: &[u32], n_to: usize, what: &str) -> Result<Vec<u32>> {
+    let mut inv = vec![u32::MAX; n_to];
+    for (i, &j) in map.iter().enumerate() {
+        if inv[j as usize] != u32::MAX {
+            return Err(Error::Internal(format!("{what}: two components merge at a regular direction")));
+        }
+        inv[j as usize] = i as u32;
+    }
+    if map.len() != n_to || inv.contains(&u32::MAX) {
+        return Err(Error::Internal(format!(
+            "{what}: component count changes at a regular direction ({} vs {n_to})",
+            map.len()
+        )));
+    }
+    Ok(inv)
+}
+
+/// All faces of the given tetrahedra (a closed star).
+fn closed_star(mesh: &BivariateMesh, tets: impl Iterator<Item = u32>) -> BTreeSet<Face> {
+    tets.flat_map(|t| mesh.tet_faces(t)).collect()
+}
+
+/// Everything the oracle knows about a singular vertex.
+#[derive(Clone, Debug)]
+pub struct VertexNeighbourhood {
+    /// Link, exit triangles (indices into `outer.link.triangles`), their signs, and
+    /// the outer pairing read off the mesh.
+    pub outer: VertexOuter,
+    /// The link as a sphere with local labels (`outer.link.vertices[i]` is label `i`).
+    pub sphere: Sphere,
+    /// The DTP as read: slot of each local label's ray, `r_0` at slot 0.
+    pub dtp_raw: Dtp,
+    /// `dtp_raw.canonical()`; equal to `dtp_raw`, or to its mirror when `dtp_mirrored`
+    /// (then clockwise walk order becomes counterclockwise: reverse the signature).
+    pub dtp: Dtp,
+    pub dtp_mirrored: bool,
+    /// Jacobi type `k` of each central edge `C v_i`, by local label.
+    pub central_types: Vec<u32>,
+    /// Local labels of the Jacobi central edges in walk (clockwise) order: `J_0, J_1, …`.
+    pub jacobi_rays: Vec<u32>,
+    /// The vertex Jacobi type: the canonical cyclic list of their types.
+    pub jacobi_type: Vec<u32>,
+    /// Components meeting the closed star in each elementary sector, clockwise from
+    /// the sector just after `r_0`.
+    pub sector_counts: Vec<usize>,
+    /// The signature graph from walk fibers.
+    pub signature: RawSignature,
+}
+
+/// The clockwise slots of the `n` rays `F(v_i) − c` among all `2n` rays and their
+/// opposites, by exact SoS orientation comparisons; `r_0` gets slot 0. O(n log n).
+pub fn ray_slots(mesh: &BivariateMesh, c: u32, link_vertices: &[u32]) -> Vec<u16> {
+    let ex = mesh.exact();
+    let n = link_vertices.len();
+    // Direction (i, barred) is s·(F(v_i) − c) with s = −1 when barred.
+    let cross = |(i, bi): (usize, bool), (j, bj): (usize, bool)| -> Sign {
+        if i == j {
+            return Sign::Zero;
+        }
+        ex.orient(c, link_vertices[i], link_vertices[j]).flip_if(bi != bj)
+    };
+    let half = |w: (usize, bool)| -> u8 {
+        if w.0 == 0 {
+            return if w.1 { 2 } else { 0 };
+        }
+        match cross((0, false), w) {
+            Sign::Negative => 1,
+            _ => 3,
+        }
+    };
+    let mut dirs: Vec<(usize, bool)> = (0..n).flat_map(|i| [(i, false), (i, true)]).collect();
+    dirs.sort_by(|&w1, &w2| {
+        let (h1, h2) = (half(w1), half(w2));
+        if h1 != h2 {
+            return h1.cmp(&h2);
+        }
+        // Same open half-turn: w1 first when w2 is clockwise of it.
+        match cross(w1, w2) {
+            Sign::Negative => std::cmp::Ordering::Less,
+            Sign::Positive => std::cmp::Ordering::Greater,
+            Sign::Zero => std::cmp::Ordering::Equal,
+        }
+    });
+    let mut pos = vec![0u16; n];
+    for (slot, &(i, barred)) in dirs.iter().enumerate() {
+        if !barred {
+            pos[i] = slot as u16;
+        }
+    }
+    pos
+}
+
+/// Computes the neighbourhood of vertex `v`; `Ok(None)` when no central edge is
+/// Jacobi (the vertex is regular), an input error when `v` is on the boundary.
+pub fn vertex_neighbourhood(mesh: &BivariateMesh, v: u32) -> Result<Option<VertexNeighbourhood>> {
+    let cx = mesh.complex();
+    let outer = vertex_outer(mesh, v)?;
+    let vlink = &outer.link;
+    let sphere =
+        vlink.to_sphere().ok_or_else(|| Error::Input(format!("vertex {v} is on the boundary: its link is a disk")))?;
+    let n = vlink.vertices.len();
+    let central_types: Vec<u32> = vlink
+        .vertices
+        .iter()
+        .map(|&w| {
+            let e = cx.edge_id(v, w).expect("link vertices are neighbours") as u32;
+            edge_type(mesh, e).k.ok_or_else(|| Error::Internal(format!("central edge {v}-{w} of an interior vertex is on the boundary")))
+        })
+        .collect::<Result<_>>()?;
+    let pos = ray_slots(mesh, v, &vlink.vertices);
+    let dtp_raw = Dtp::from_positions(pos.clone())?;
+    let dtp = dtp_raw.canonical();
+    // r_0 is at slot 0 already, so canonicalisation only mirrors, when v1 is in the second half.
+    let dtp_mirrored = !dtp_raw.is_canonical();
+    // Rays in clockwise order (increasing slot).
+    let mut order: Vec<u32> = (0..n as u32).collect();
+    order.sort_by_key(|&i| pos[i as usize]);
+    let jacobi_idx: Vec<usize> = (0..n).filter(|&j| central_types[order[j] as usize] != 1).collect();
+    if jacobi_idx.is_empty() {
+        return Ok(None);
+    }
+    let star = closed_star(mesh, cx.vertex_tets(v).iter().copied());
+    let ex = mesh.exact();
+    let base = Probe::vertex(ex, v);
+    let dir = |j: usize| SymVec::from_to(ex, v, vlink.vertices[order[j] as usize]);
+    let ray: Vec<LocalFiber> = (0..n).map(|j| LocalFiber::new(mesh, &base.offset(dir(j)), &star)).collect();
+    let cw: Vec<LocalFiber> =
+        (0..n).map(|j| LocalFiber::new(mesh, &base.offset(dir(j)).offset(dir(j).perp_cw()), &star)).collect();
+    let ccw: Vec<LocalFiber> =
+        (0..n).map(|j| LocalFiber::new(mesh, &base.offset(dir(j)).offset(dir(j).perp_ccw()), &star)).collect();
+    let what = format!("vertex {v}");
+    // The fiber is constant on an elementary sector: both ends see the same faces.
+    for j in 0..n {
+        if cw[j].fib.faces != ccw[(j + 1) % n].fib.faces {
+            return Err(Error::Internal(format!("{what}: the fiber changes inside elementary sector {j}")));
+        }
+    }
+    let sector_counts: Vec<usize> = (0..n).map(|j| cw[j].n()).collect();
+    let m = jacobi_idx.len();
+    let mut regular = Vec::with_capacity(m);
+    let mut jacobi = Vec::with_capacity(m);
+    for i in 0..m {
+        let (prev, next) = (jacobi_idx[(i + m - 1) % m], jacobi_idx[i]);
+        let left = link(&cw[prev], &ray[prev], &what)?;
+        // Follow each node of the sector after `prev` through the regular rays up to `next`.
+        let mut cur: Vec<u32> = (0..cw[prev].n() as u32).collect();
+        let mut j = prev;
+        loop {
+            let r = (j + 1) % n;
+            // Sector j ends at ray r: same faces as ccw[r].
+            let to_end = link(&cw[j], &ccw[r], &what)?;
+            cur = cur.iter().map(|&x| to_end[x as usize]).collect();
+            if r == next {
+                break;
+            }
+            let w = format!("{what}, regular ray of v{}", order[r]);
+            let into = link(&ccw[r], &ray[r], &w)?;
+            invert_bijection(&into, ray[r].n(), &w)?;
+            let out = link(&cw[r], &ray[r], &w)?;
+            let back = invert_bijection(&out, ray[r].n(), &w)?;
+            cur = cur.iter().map(|&x| back[into[x as usize] as usize]).collect();
+            j = r;
+        }
+        let at_j = link(&ccw[next], &ray[next], &what)?;
+        let right: Vec<u32> = cur.iter().map(|&x| at_j[x as usize]).collect();
+        regular.push(RegularRegion { left, right });
+        let label = central_types[order[next] as usize];
+        jacobi.push(JacobiRegion { label: label as u8, nodes: ray[next].n() as u32 });
+    }
+    let jacobi_rays: Vec<u32> = jacobi_idx.iter().map(|&j| order[j]).collect();
+    let types: Vec<u32> = jacobi_rays.iter().map(|&l| central_types[l as usize]).collect();
+    Ok(Some(VertexNeighbourhood {
+        outer,
+        sphere,
+        dtp_raw,
+        dtp,
+        dtp_mirrored,
+        central_types,
+        jacobi_rays,
+        jacobi_type: canonical_cyclic(&types),
+        sector_counts,
+        signature: RawSignature { regular, jacobi },
+    }))
+}
+
+/// Everything the oracle knows about a Jacobi edge.
+#[derive(Clone, Debug)]
+pub struct EdgeNeighbourhood {
+    /// Link cycle, sides (`Positive` = above = left of `F(a) → F(b)`, `a < b`), exit
+    /// tetrahedra in cycle order, exit faces and the outer pairing over the midpoint.
+    pub outer: EdgeOuter,
+    /// Walk order: `R0` above, `J0` toward `b`, `R1` below, `J1` toward `a`.
+    pub signature: RawSignature,
+}
+
+/// Computes the neighbourhood of edge `e` at the midpoint of its image.
+pub fn edge_neighbourhood(mesh: &BivariateMesh, e: u32) -> Result<EdgeNeighbourhood> {
+    let cx = mesh.complex();
+    let outer = edge_outer(mesh, e)?;
+    let k = outer.ty.k.ok_or_else(|| Error::Input(format!("edge {e} is on the boundary")))?;
+    let [a, b] = outer.ty.link.edge;
+    let ex = mesh.exact();
+    let p = Probe::on_edge(ex, a, b, &ratio(1, 2))?;
+    let d = SymVec::from_to(ex, a, b);
+    let star = closed_star(mesh, cx.edge_tets(e as usize).iter().copied());
+    let above = LocalFiber::new(mesh, &p.offset(d.perp_ccw()), &star);
+    let to_b = LocalFiber::new(mesh, &p.offset(d.clone()), &star);
+    let below = LocalFiber::new(mesh, &p.offset(d.perp_cw()), &star);
+    let to_a = LocalFiber::new(mesh, &p.offset(d.neg()), &star);
+    let what = format!("edge {a}-{b}");
+    let regular = vec![
+        RegularRegion { left: link(&above, &to_a, &what)?, right: link(&above, &to_b, &what)? },
+        RegularRegion { left: link(&below, &to_b, &what)?, right: link(&below, &to_a, &what)? },
+    ];
+    let jacobi = vec![
+        JacobiRegion { label: k as u8, nodes: to_b.n() as u32 },
+        JacobiRegion { label: k as u8, nodes: to_a.n() as u32 },
+    ];
+    Ok(EdgeNeighbourhood { outer, signature: RawSignature { regular, jacobi } })
+}
+
+/// Everything the oracle knows about a crossing of two Jacobi edge images.
+#[derive(Clone, Debug)]
+pub struct CrossingNeighbourhood {
+    /// Both edges' data and the pairing over all `2k + 2m` exit points.
+    pub outer: CrossingOuter,
+    /// Quadrant of each regular region `R_i`: (side of `e1`, side of `e2`),
+    /// `Positive` = above = left of the sorted edge's direction.
+    pub quadrants: Vec<(Sign, Sign)>,
+    /// Walk order: `J0` is the half-edge of `e1` toward its larger vertex, then the
+    /// walk turns clockwise; `J0, J2` lie on `e1`, `J1, J3` on `e2`.
+    pub signature: RawSignature,
+}
+
+/// Computes the neighbourhood of a crossing.
+pub fn crossing_neighbourhood(mesh: &BivariateMesh, c: &Crossing) -> Result<CrossingNeighbourhood> {
+    let cx = mesh.complex();
+    let outer = crossing_outer(mesh, c)?;
+    let [t1, t2] = &outer.edges;
+    let (k1, k2) = match (t1.k, t2.k) {
+        (Some(x), Some(y)) => (x, y),
+        _ => return Err(Error::Input(format!("crossing of edges {} and {} on the boundary", c.e1, c.e2))),
+    };
+    let [a, b] = t1.link.edge;
+    let [p, q] = t2.link.edge;
+    let ex = mesh.exact();
+    let base = Probe::crossing(ex, a, b, p, q)?;
+    let d1 = SymVec::from_to(ex, a, b);
+    let d2 = SymVec::from_to(ex, p, q);
+    let s = d1.cross_sign(&d2);
+    let (m1, m2) = (d1.neg(), d2.neg());
+    let dirs: Vec<SymVec> = if s == Sign::Positive {
+        vec![d1.clone(), d1.add(&m2), m2.clone(), m1.add(&m2), m1.clone(), m1.add(&d2), d2.clone(), d1.add(&d2)]
+    } else {
+        vec![d1.clone(), d1.add(&d2), d2.clone(), m1.add(&d2), m1.clone(), m1.add(&m2), m2.clone(), d1.add(&m2)]
+    };
+    let star = closed_star(
+        mesh,
+        cx.edge_tets(c.e1 as usize).iter().chain(cx.edge_tets(c.e2 as usize)).copied(),
+    );
+    let fibs: Vec<LocalFiber> = dirs.iter().map(|u| LocalFiber::new(mesh, &base.offset(u.clone()), &star)).collect();
+    let what = format!("crossing of {a}-{b} and {p}-{q}");
+    let mut regular = Vec::new();
+    let mut jacobi = Vec::new();
+    let mut quadrants = Vec::new();
+    for i in 0..4 {
+        let (r, jprev, jnext) = ((2 * i + 7) % 8, (2 * i + 6) % 8, 2 * i);
+        regular.push(RegularRegion {
+            left: link(&fibs[r], &fibs[jprev], &what)?,
+            right: link(&fibs[r], &fibs[jnext], &what)?,
+        });
+        quadrants.push((d1.cross_sign(&dirs[r]), d2.cross_sign(&dirs[r])));
+        let label = if i % 2 == 0 { k1 } else { k2 };
+        jacobi.push(JacobiRegion { label: label as u8, nodes: fibs[jnext].n() as u32 });
+    }
+    Ok(CrossingNeighbourhood { outer, quadrants, signature: RawSignature { regular, jacobi } })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::map::BivariateMap;
+    use crate::mesh::Complex;
+
+    #[test]
+    fn ray_slots_match_angles_on_a_generic_star() {
+        // The 4-simplex boundary: vertex 4's link is {0,1,2,3}.
+        let tets = (0..5u32)
+            .map(|skip| {
+                let v: Vec<u32> = (0..5).filter(|&x| x != skip).collect();
+                [v[0], v[1], v[2], v[3]]
+            })
+            .collect();
+        let cx = Complex::new(5, tets).unwrap();
+        let map = BivariateMap::new(vec![[1.0, 0.1], [0.2, 1.0], [-1.0, 0.3], [0.1, -1.0], [0.0, 0.0]]).unwrap();
+        let mesh = BivariateMesh::new(&cx, &map).unwrap();
+        let pos = ray_slots(&mesh, 4, &[0, 1, 2, 3]);
+        // Reference: clockwise angle from r_0 in floating point (well separated here).
+        let ang = |i: usize| {
+            let p = map.value(i as u32);
+            let a0 = 0.1f64.atan2(1.0);
+            let a = p[1].atan2(p[0]);
+            (a0 - a).rem_euclid(std::f64::consts::TAU)
+        };
+        let mut all: Vec<(f64, usize, bool)> = (0..4)
+            .flat_map(|i| [(ang(i), i, false), ((ang(i) + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU), i, true)])
+            .collect();
+        all.sort_by(|x, y| x.0.partial_cmp(&y.0).unwrap());
+        for (slot, &(_, i, barred)) in all.iter().enumerate() {
+            if !barred {
+                assert_eq!(pos[i] as usize, slot, "vertex {i}");
+            }
+        }
+    }
+}
