@@ -52,7 +52,12 @@ pub fn crossings(mesh: &BivariateMesh, edges: &[u32]) -> Vec<Crossing> {
     let bbox = |e: u32| -> [f64; 4] {
         let [a, b] = cx.edges()[e as usize];
         let (p, q): (Point, Point) = (vals[a as usize], vals[b as usize]);
-        [p[0].min(q[0]), p[0].max(q[0]), p[1].min(q[1]), p[1].max(q[1])]
+        [
+            p[0].min(q[0]),
+            p[0].max(q[0]),
+            p[1].min(q[1]),
+            p[1].max(q[1]),
+        ]
     };
     let boxes: Vec<[f64; 4]> = edges.iter().map(|&e| bbox(e)).collect();
     let x0 = boxes.iter().map(|b| b[0]).fold(f64::INFINITY, f64::min);
@@ -90,7 +95,11 @@ pub fn crossings(mesh: &BivariateMesh, edges: &[u32]) -> Vec<Crossing> {
                 }
                 let (e1, e2) = (edges[i].min(edges[j]), edges[i].max(edges[j]));
                 if edges_cross(mesh, e1, e2) {
-                    out.push(Crossing { e1, e2, shared_tet: shared_tet(mesh, e1, e2) });
+                    out.push(Crossing {
+                        e1,
+                        e2,
+                        shared_tet: shared_tet(mesh, e1, e2),
+                    });
                 }
             }
         }
@@ -106,7 +115,11 @@ pub fn crossings_brute_force(mesh: &BivariateMesh, edges: &[u32]) -> Vec<Crossin
         for &j in &edges[x + 1..] {
             let (e1, e2) = (i.min(j), i.max(j));
             if edges_cross(mesh, e1, e2) {
-                out.push(Crossing { e1, e2, shared_tet: shared_tet(mesh, e1, e2) });
+                out.push(Crossing {
+                    e1,
+                    e2,
+                    shared_tet: shared_tet(mesh, e1, e2),
+                });
             }
         }
     }

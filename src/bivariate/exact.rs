@@ -103,11 +103,17 @@ impl Poly {
     }
     /// The coefficient of `ε_s^0`.
     pub fn constant_term(&self) -> Rational {
-        self.terms.get(&BigUint::zero()).cloned().unwrap_or_else(Rational::zero)
+        self.terms
+            .get(&BigUint::zero())
+            .cloned()
+            .unwrap_or_else(Rational::zero)
     }
     /// The sign for all small enough `ε_s > 0`: that of the lowest-order term.
     pub fn sign(&self) -> Sign {
-        self.terms.values().next().map_or(Sign::Zero, sign_of_rational)
+        self.terms
+            .values()
+            .next()
+            .map_or(Sign::Zero, sign_of_rational)
     }
     /// `self + other`.
     pub fn add(&self, other: &Poly) -> Poly {
@@ -123,7 +129,13 @@ impl Poly {
     }
     /// `−self`.
     pub fn neg(&self) -> Poly {
-        Poly { terms: self.terms.iter().map(|(e, c)| (e.clone(), -c.clone())).collect() }
+        Poly {
+            terms: self
+                .terms
+                .iter()
+                .map(|(e, c)| (e.clone(), -c.clone()))
+                .collect(),
+        }
     }
     /// `c · self`.
     pub fn scale(&self, c: &Rational) -> Poly {
@@ -155,39 +167,63 @@ pub struct SymVec {
 impl SymVec {
     /// A fixed (unperturbed) rational vector.
     pub fn constant(x: Rational, y: Rational) -> SymVec {
-        SymVec { x: Poly::constant(x), y: Poly::constant(y) }
+        SymVec {
+            x: Poly::constant(x),
+            y: Poly::constant(y),
+        }
     }
     /// `F(b) − F(a)` with perturbed vertex images.
     pub fn from_to(exact: &ExactMap, a: u32, b: u32) -> SymVec {
         let (pa, pb) = (exact.vertex(a), exact.vertex(b));
-        SymVec { x: pb[0].sub(&pa[0]), y: pb[1].sub(&pa[1]) }
+        SymVec {
+            x: pb[0].sub(&pa[0]),
+            y: pb[1].sub(&pa[1]),
+        }
     }
     /// The vector turned a quarter clockwise: `(x, y) → (y, −x)`.
     pub fn perp_cw(&self) -> SymVec {
-        SymVec { x: self.y.clone(), y: self.x.neg() }
+        SymVec {
+            x: self.y.clone(),
+            y: self.x.neg(),
+        }
     }
     /// The vector turned a quarter counterclockwise: `(x, y) → (−y, x)`.
     pub fn perp_ccw(&self) -> SymVec {
-        SymVec { x: self.y.neg(), y: self.x.clone() }
+        SymVec {
+            x: self.y.neg(),
+            y: self.x.clone(),
+        }
     }
     /// `−self`.
     pub fn neg(&self) -> SymVec {
-        SymVec { x: self.x.neg(), y: self.y.neg() }
+        SymVec {
+            x: self.x.neg(),
+            y: self.y.neg(),
+        }
     }
     /// `self + other`.
     pub fn add(&self, other: &SymVec) -> SymVec {
-        SymVec { x: self.x.add(&other.x), y: self.y.add(&other.y) }
+        SymVec {
+            x: self.x.add(&other.x),
+            y: self.y.add(&other.y),
+        }
     }
     /// `c · self`.
     pub fn scale(&self, c: &Rational) -> SymVec {
-        SymVec { x: self.x.scale(c), y: self.y.scale(c) }
+        SymVec {
+            x: self.x.scale(c),
+            y: self.y.scale(c),
+        }
     }
     /// Sign of the cross product `self × other`.
     pub fn cross_sign(&self, other: &SymVec) -> Sign {
         self.x.mul(&other.y).sub(&self.y.mul(&other.x)).sign()
     }
     fn approx(&self) -> [f64; 2] {
-        [to_f64(&self.x.constant_term()), to_f64(&self.y.constant_term())]
+        [
+            to_f64(&self.x.constant_term()),
+            to_f64(&self.y.constant_term()),
+        ]
     }
 }
 
@@ -206,7 +242,10 @@ impl ExactMap {
     /// Converts every vertex image exactly (f64 values are dyadic rationals). O(V).
     pub fn new(map: &BivariateMap) -> ExactMap {
         let values = map.values().to_vec();
-        let exact = values.iter().map(|p| [rational(p[0]), rational(p[1])]).collect();
+        let exact = values
+            .iter()
+            .map(|p| [rational(p[0]), rational(p[1])])
+            .collect();
         ExactMap { values, exact }
     }
     /// The raw `f64` images.
@@ -220,7 +259,10 @@ impl ExactMap {
     /// The perturbed image of vertex `v` as two polynomials.
     pub fn vertex(&self, v: u32) -> [Poly; 2] {
         let [x, y] = self.exact(v).clone();
-        [Poly::constant(x).add(&Poly::variable(2 * v)), Poly::constant(y).add(&Poly::variable(2 * v + 1))]
+        [
+            Poly::constant(x).add(&Poly::variable(2 * v)),
+            Poly::constant(y).add(&Poly::variable(2 * v + 1)),
+        ]
     }
     /// SoS orientation of three vertex images (never zero for distinct vertices).
     pub fn orient(&self, a: u32, b: u32, c: u32) -> Sign {
@@ -267,27 +309,50 @@ impl Probe {
     fn from_base(base: Base, approx: Point, label: String) -> Probe {
         let base_const = match &base {
             Base::Vertex(_) => None,
-            Base::Point { x, y, w } => Some([x.constant_term(), y.constant_term(), w.constant_term()]),
+            Base::Point { x, y, w } => {
+                Some([x.constant_term(), y.constant_term(), w.constant_term()])
+            }
         };
-        Probe { base, offsets: Vec::new(), base_const, offsets_const: Vec::new(), approx, label }
+        Probe {
+            base,
+            offsets: Vec::new(),
+            base_const,
+            offsets_const: Vec::new(),
+            approx,
+            label,
+        }
     }
 
     /// The image of vertex `v`.
     pub fn vertex(exact: &ExactMap, v: u32) -> Probe {
-        Probe::from_base(Base::Vertex(v), exact.values()[v as usize], format!("F({v})"))
+        Probe::from_base(
+            Base::Vertex(v),
+            exact.values()[v as usize],
+            format!("F({v})"),
+        )
     }
 
     /// The point `(1 − t) F(a) + t F(b)` of the perturbed edge image, `0 < t < 1`.
     pub fn on_edge(exact: &ExactMap, a: u32, b: u32, t: &Rational) -> Result<Probe> {
         if !(t.is_positive() && t < &Rational::one()) || a == b {
-            return Err(Error::Input(format!("edge point needs 0 < t < 1 and a != b (t = {t}, edge {a}-{b})")));
+            return Err(Error::Input(format!(
+                "edge point needs 0 < t < 1 and a != b (t = {t}, edge {a}-{b})"
+            )));
         }
         let s = Rational::one() - t;
         let (pa, pb) = (exact.vertex(a), exact.vertex(b));
         let x = pa[0].scale(&s).add(&pb[0].scale(t));
         let y = pa[1].scale(&s).add(&pb[1].scale(t));
         let approx = [to_f64(&x.constant_term()), to_f64(&y.constant_term())];
-        Ok(Probe::from_base(Base::Point { x, y, w: Poly::constant(Rational::one()) }, approx, format!("{a}-{b}@{t}")))
+        Ok(Probe::from_base(
+            Base::Point {
+                x,
+                y,
+                w: Poly::constant(Rational::one()),
+            },
+            approx,
+            format!("{a}-{b}@{t}"),
+        ))
     }
 
     /// The crossing point of the perturbed images of edges `ab` and `cd`.
@@ -296,7 +361,9 @@ impl Probe {
     /// perturbed `orient2d`. Fails when the (perturbed) segments do not cross.
     pub fn crossing(exact: &ExactMap, a: u32, b: u32, c: u32, d: u32) -> Result<Probe> {
         if !crate::predicates::segments_cross_sos(exact.values(), a, b, c, d) {
-            return Err(Error::Input(format!("the images of edges {a}-{b} and {c}-{d} do not cross")));
+            return Err(Error::Input(format!(
+                "the images of edges {a}-{b} and {c}-{d} do not cross"
+            )));
         }
         let oa = exact.orient_poly(c, d, a);
         let ob = exact.orient_poly(c, d, b);
@@ -311,23 +378,36 @@ impl Probe {
             w = w.neg();
         }
         if w.sign() != Sign::Positive {
-            return Err(Error::Internal(format!("degenerate crossing of {a}-{b} and {c}-{d}")));
+            return Err(Error::Internal(format!(
+                "degenerate crossing of {a}-{b} and {c}-{d}"
+            )));
         }
         let wc = to_f64(&w.constant_term());
         let approx = if wc != 0.0 {
-            [to_f64(&x.constant_term()) / wc, to_f64(&y.constant_term()) / wc]
+            [
+                to_f64(&x.constant_term()) / wc,
+                to_f64(&y.constant_term()) / wc,
+            ]
         } else {
             // Coincident unperturbed images: the crossing is at the shared point.
             exact.values()[a as usize]
         };
-        Ok(Probe::from_base(Base::Point { x, y, w }, approx, format!("{a}-{b}x{c}-{d}")))
+        Ok(Probe::from_base(
+            Base::Point { x, y, w },
+            approx,
+            format!("{a}-{b}x{c}-{d}"),
+        ))
     }
 
     /// A fixed rational point (not moved by the perturbation).
     pub fn point(x: Rational, y: Rational) -> Probe {
         let approx = [to_f64(&x), to_f64(&y)];
         Probe::from_base(
-            Base::Point { x: Poly::constant(x), y: Poly::constant(y), w: Poly::constant(Rational::one()) },
+            Base::Point {
+                x: Poly::constant(x),
+                y: Poly::constant(y),
+                w: Poly::constant(Rational::one()),
+            },
             approx,
             "point".into(),
         )
@@ -336,7 +416,8 @@ impl Probe {
     /// This probe moved by the next, infinitesimally smaller offset: `q + ε^(k) u`.
     pub fn offset(&self, u: SymVec) -> Probe {
         let mut p = self.clone();
-        p.offsets_const.push([u.x.constant_term(), u.y.constant_term()]);
+        p.offsets_const
+            .push([u.x.constant_term(), u.y.constant_term()]);
         p.offsets.push(u);
         p
     }
@@ -391,7 +472,10 @@ impl Probe {
                 }
             }
             Base::Point { x: px, y: py, w } => {
-                let [cx, cy, cw] = self.base_const.as_ref().expect("point probes cache their constants");
+                let [cx, cy, cw] = self
+                    .base_const
+                    .as_ref()
+                    .expect("point probes cache their constants");
                 let (ex, ey) = (exact.exact(x), exact.exact(y));
                 let dx = &ey[0] - &ex[0];
                 let dy = &ey[1] - &ex[1];
@@ -403,7 +487,9 @@ impl Probe {
                     let (vx, vy) = (exact.vertex(x), exact.vertex(y));
                     let dx = vy[0].sub(&vx[0]);
                     let dy = vy[1].sub(&vx[1]);
-                    let full = dx.mul(&py.sub(&vx[1].mul(w))).sub(&dy.mul(&px.sub(&vx[0].mul(w))));
+                    let full = dx
+                        .mul(&py.sub(&vx[1].mul(w)))
+                        .sub(&dy.mul(&px.sub(&vx[0].mul(w))));
                     full.sign()
                 }
             }
@@ -443,7 +529,9 @@ mod tests {
     use super::*;
 
     fn lcg(seed: &mut u64) -> u64 {
-        *seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        *seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         *seed >> 33
     }
 
@@ -452,14 +540,20 @@ mod tests {
         // Coordinates from {0, 1, 2} on 6 vertices: full of ties and collinearities.
         let mut seed = 7u64;
         for _ in 0..40 {
-            let vals: Vec<Point> = (0..6).map(|_| [(lcg(&mut seed) % 3) as f64, (lcg(&mut seed) % 3) as f64]).collect();
+            let vals: Vec<Point> = (0..6)
+                .map(|_| [(lcg(&mut seed) % 3) as f64, (lcg(&mut seed) % 3) as f64])
+                .collect();
             let map = BivariateMap::new(vals).unwrap();
             let ex = ExactMap::new(&map);
             for a in 0..6 {
                 for b in 0..6 {
                     for c in 0..6 {
                         if a != b && b != c && a != c {
-                            assert_eq!(orient_by_expansion(&ex, a, b, c), ex.orient(a, b, c), "{a} {b} {c}");
+                            assert_eq!(
+                                orient_by_expansion(&ex, a, b, c),
+                                ex.orient(a, b, c),
+                                "{a} {b} {c}"
+                            );
                         }
                     }
                 }
@@ -469,7 +563,14 @@ mod tests {
 
     #[test]
     fn edge_points_and_crossings_are_on_their_edges() {
-        let map = BivariateMap::new(vec![[0.0, 0.0], [2.0, 2.0], [0.0, 2.0], [2.0, 0.0], [1.0, 1.0]]).unwrap();
+        let map = BivariateMap::new(vec![
+            [0.0, 0.0],
+            [2.0, 2.0],
+            [0.0, 2.0],
+            [2.0, 0.0],
+            [1.0, 1.0],
+        ])
+        .unwrap();
         let ex = ExactMap::new(&map);
         let p = Probe::crossing(&ex, 0, 1, 2, 3).unwrap();
         assert_eq!(p.orient(&ex, 0, 1), Sign::Zero);

@@ -76,7 +76,12 @@ impl<'a> BivariateMesh<'a> {
                 fx(1).fold(f64::NEG_INFINITY, f64::max),
             ]);
         }
-        Ok(BivariateMesh { cx, exact: ExactMap::new(map), tet_edges, tet_bbox })
+        Ok(BivariateMesh {
+            cx,
+            exact: ExactMap::new(map),
+            tet_edges,
+            tet_bbox,
+        })
     }
     /// The complex.
     pub fn complex(&self) -> &'a Complex {
@@ -113,16 +118,26 @@ impl<'a> BivariateMesh<'a> {
     }
     /// All faces (of every dimension below 3) of tetrahedron `t`.
     pub fn tet_faces(&self, t: u32) -> Vec<Face> {
-        let mut f: Vec<Face> = self.cx.tets()[t as usize].iter().map(|&v| Face::Vertex(v)).collect();
+        let mut f: Vec<Face> = self.cx.tets()[t as usize]
+            .iter()
+            .map(|&v| Face::Vertex(v))
+            .collect();
         f.extend(self.tet_edges[t as usize].iter().map(|&e| Face::Edge(e)));
-        f.extend(self.cx.tet_triangles()[t as usize].iter().map(|&tr| Face::Triangle(tr)));
+        f.extend(
+            self.cx.tet_triangles()[t as usize]
+                .iter()
+                .map(|&tr| Face::Triangle(tr)),
+        );
         f
     }
     /// Whether `q`'s base point may lie in the image of tetrahedron `t` (conservative).
     fn may_contain(&self, t: usize, q: Point) -> bool {
         let b = &self.tet_bbox[t];
         let m = |x: f64| 1e-9 * (1.0 + x.abs());
-        q[0] >= b[0] - m(b[0]) && q[0] <= b[1] + m(b[1]) && q[1] >= b[2] - m(b[2]) && q[1] <= b[3] + m(b[3])
+        q[0] >= b[0] - m(b[0])
+            && q[0] <= b[1] + m(b[1])
+            && q[1] >= b[2] - m(b[2])
+            && q[1] <= b[3] + m(b[3])
     }
 }
 
@@ -157,7 +172,10 @@ pub struct UnionFind {
 impl UnionFind {
     /// `n` singletons.
     pub fn new(n: usize) -> UnionFind {
-        UnionFind { parent: (0..n as u32).collect(), size: vec![1; n] }
+        UnionFind {
+            parent: (0..n as u32).collect(),
+            size: vec![1; n],
+        }
     }
     /// The representative of `x`.
     pub fn find(&mut self, mut x: u32) -> u32 {
@@ -209,7 +227,10 @@ impl Orients<'_> {
     fn get(&mut self, x: u32, y: u32) -> Sign {
         let (a, b, flip) = if x < y { (x, y, false) } else { (y, x, true) };
         let (exact, probe) = (self.exact, self.probe);
-        let s = *self.memo.entry((a, b)).or_insert_with(|| probe.orient(exact, a, b));
+        let s = *self
+            .memo
+            .entry((a, b))
+            .or_insert_with(|| probe.orient(exact, a, b));
         s.flip_if(flip)
     }
     fn triangle_active(&mut self, t: [u32; 3]) -> bool {
@@ -221,10 +242,18 @@ impl Orients<'_> {
 }
 
 /// The active faces of tetrahedron `t` for the probe.
-fn tet_active_faces(mesh: &BivariateMesh, t: usize, o: &mut Orients, at_vertex: Option<u32>) -> Vec<Face> {
+fn tet_active_faces(
+    mesh: &BivariateMesh,
+    t: usize,
+    o: &mut Orients,
+    at_vertex: Option<u32>,
+) -> Vec<Face> {
     let cx = mesh.cx;
     let tris = cx.tet_triangles()[t];
-    let tri_active: Vec<bool> = tris.iter().map(|&tr| o.triangle_active(cx.triangles()[tr as usize])).collect();
+    let tri_active: Vec<bool> = tris
+        .iter()
+        .map(|&tr| o.triangle_active(cx.triangles()[tr as usize]))
+        .collect();
     let mut out = Vec::new();
     if !tri_active.iter().any(|&a| a) {
         return out;
@@ -270,7 +299,11 @@ pub fn fiber(mesh: &BivariateMesh, probe: &Probe) -> Fiber {
 pub fn fiber_filtered(mesh: &BivariateMesh, probe: &Probe, keep: impl Fn(u32) -> bool) -> Fiber {
     let q = probe.approx();
     let at_vertex = probe.at_vertex();
-    let mut o = Orients { exact: &mesh.exact, probe, memo: HashMap::new() };
+    let mut o = Orients {
+        exact: &mesh.exact,
+        probe,
+        memo: HashMap::new(),
+    };
     let mut raw: Vec<(u32, Vec<Face>)> = Vec::new();
     for t in 0..mesh.cx.n_tets() {
         if !keep(t as u32) || !mesh.may_contain(t, q) {
@@ -285,8 +318,13 @@ pub fn fiber_filtered(mesh: &BivariateMesh, probe: &Probe, keep: impl Fn(u32) ->
     faces.sort_unstable();
     faces.dedup();
     let index = |f: &Face| faces.binary_search(f).expect("collected");
-    let tets: Vec<ActiveTet> =
-        raw.iter().map(|(t, f)| ActiveTet { tet: *t, faces: f.iter().map(index).collect() }).collect();
+    let tets: Vec<ActiveTet> = raw
+        .iter()
+        .map(|(t, f)| ActiveTet {
+            tet: *t,
+            faces: f.iter().map(index).collect(),
+        })
+        .collect();
     let mut uf = UnionFind::new(faces.len());
     for at in &tets {
         for w in at.faces.windows(2) {
@@ -294,7 +332,13 @@ pub fn fiber_filtered(mesh: &BivariateMesh, probe: &Probe, keep: impl Fn(u32) ->
         }
     }
     let (component, n_components) = uf.labels();
-    Fiber { faces, tets, component, n_components, approx: q }
+    Fiber {
+        faces,
+        tets,
+        component,
+        n_components,
+        approx: q,
+    }
 }
 
 /// A point of the fiber in one face, by barycentric coordinates (floats: output only).
@@ -357,7 +401,11 @@ impl Fiber {
                 let (pa, pb) = (vals[a as usize], vals[b as usize]);
                 let d = [pb[0] - pa[0], pb[1] - pa[1]];
                 let len2 = d[0] * d[0] + d[1] * d[1];
-                let t = if len2 > 0.0 { ((q[0] - pa[0]) * d[0] + (q[1] - pa[1]) * d[1]) / len2 } else { 0.5 };
+                let t = if len2 > 0.0 {
+                    ((q[0] - pa[0]) * d[0] + (q[1] - pa[1]) * d[1]) / len2
+                } else {
+                    0.5
+                };
                 let t = t.clamp(0.0, 1.0);
                 vec![(a, 1.0 - t), (b, t)]
             }
@@ -373,7 +421,10 @@ impl Fiber {
                 }
             }
         };
-        FiberPoint { face: f, barycentric }
+        FiberPoint {
+            face: f,
+            barycentric,
+        }
     }
 
     /// The fiber as polylines through the active faces, at the `f64` point `q`
@@ -400,17 +451,29 @@ impl Fiber {
         let mut seen = vec![false; self.faces.len()];
         for (c, faces) in self.components().iter().enumerate() {
             if !regular[c] {
-                for at in self.tets.iter().filter(|at| self.component[at.faces[0]] as usize == c) {
+                for at in self
+                    .tets
+                    .iter()
+                    .filter(|at| self.component[at.faces[0]] as usize == c)
+                {
                     out.push(Polyline {
                         component: c as u32,
-                        points: at.faces.iter().map(|&f| self.point(mesh, self.faces[f], q)).collect(),
+                        points: at
+                            .faces
+                            .iter()
+                            .map(|&f| self.point(mesh, self.faces[f], q))
+                            .collect(),
                         closed: false,
                     });
                 }
                 continue;
             }
             // Start at an end if there is one.
-            let start = faces.iter().copied().find(|&f| adj[f].len() < 2).unwrap_or(faces[0]);
+            let start = faces
+                .iter()
+                .copied()
+                .find(|&f| adj[f].len() < 2)
+                .unwrap_or(faces[0]);
             let closed = adj[start].len() == 2;
             let mut order = vec![start];
             seen[start] = true;
@@ -422,7 +485,10 @@ impl Fiber {
             }
             out.push(Polyline {
                 component: c as u32,
-                points: order.iter().map(|&f| self.point(mesh, self.faces[f], q)).collect(),
+                points: order
+                    .iter()
+                    .map(|&f| self.point(mesh, self.faces[f], q))
+                    .collect(),
                 closed,
             });
         }
@@ -449,7 +515,14 @@ mod tests {
     fn regular_fiber_of_the_four_simplex_is_one_circle() {
         let cx = simplex();
         // Vertex 4 at the centre of a square: every edge 4-i is regular.
-        let map = BivariateMap::new(vec![[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0], [1.0, 2.0]]).unwrap();
+        let map = BivariateMap::new(vec![
+            [0.0, 0.0],
+            [4.0, 0.0],
+            [4.0, 4.0],
+            [0.0, 4.0],
+            [1.0, 2.0],
+        ])
+        .unwrap();
         let mesh = BivariateMesh::new(&cx, &map).unwrap();
         let q = Probe::point(ratio(3, 1), ratio(5, 2));
         let f = fiber(&mesh, &q);
@@ -470,7 +543,14 @@ mod tests {
     #[test]
     fn fiber_over_a_vertex_contains_its_star() {
         let cx = simplex();
-        let map = BivariateMap::new(vec![[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0], [1.0, 2.0]]).unwrap();
+        let map = BivariateMap::new(vec![
+            [0.0, 0.0],
+            [4.0, 0.0],
+            [4.0, 4.0],
+            [0.0, 4.0],
+            [1.0, 2.0],
+        ])
+        .unwrap();
         let mesh = BivariateMesh::new(&cx, &map).unwrap();
         let f = fiber(&mesh, &Probe::vertex(mesh.exact(), 4));
         assert!(f.is_active(Face::Vertex(4)));
@@ -484,7 +564,11 @@ mod tests {
         let r = SymVec::from_to(mesh.exact(), 4, 0);
         let g = fiber(&mesh, &Probe::vertex(mesh.exact(), 4).offset(r));
         let e40 = cx.edge_id(4, 0).unwrap() as u32;
-        let edges: Vec<_> = g.faces.iter().filter(|f| matches!(f, Face::Edge(_))).collect();
+        let edges: Vec<_> = g
+            .faces
+            .iter()
+            .filter(|f| matches!(f, Face::Edge(_)))
+            .collect();
         assert_eq!(edges, vec![&Face::Edge(e40)]);
         assert!(!g.is_active(Face::Vertex(4)));
     }

@@ -38,10 +38,16 @@ impl Polygon {
     /// Builds a polygon, rejecting fewer than 3 or non-finite points.
     pub fn new(pts: Vec<Point>) -> Result<Polygon> {
         if pts.len() < 3 {
-            return Err(Error::Input(format!("a control polygon needs at least 3 points, got {}", pts.len())));
+            return Err(Error::Input(format!(
+                "a control polygon needs at least 3 points, got {}",
+                pts.len()
+            )));
         }
         if let Some(p) = pts.iter().find(|p| !p[0].is_finite() || !p[1].is_finite()) {
-            return Err(Error::Input(format!("control polygon point ({}, {}) is not finite", p[0], p[1])));
+            return Err(Error::Input(format!(
+                "control polygon point ({}, {}) is not finite",
+                p[0], p[1]
+            )));
         }
         Ok(Polygon { pts })
     }
@@ -50,11 +56,15 @@ impl Polygon {
     pub fn parse(s: &str) -> Result<Polygon> {
         let mut pts = Vec::new();
         for tok in s.split_whitespace() {
-            let (x, y) = tok
-                .split_once(',')
-                .ok_or_else(|| Error::Input(format!("polygon point '{tok}' is not of the form x,y")))?;
+            let (x, y) = tok.split_once(',').ok_or_else(|| {
+                Error::Input(format!("polygon point '{tok}' is not of the form x,y"))
+            })?;
             let num = |t: &str| {
-                t.trim().parse::<f64>().map_err(|_| Error::Input(format!("polygon coordinate '{t}' in '{tok}' is not a number")))
+                t.trim().parse::<f64>().map_err(|_| {
+                    Error::Input(format!(
+                        "polygon coordinate '{t}' in '{tok}' is not a number"
+                    ))
+                })
             };
             pts.push([num(x)?, num(y)?]);
         }
@@ -91,19 +101,28 @@ impl Polygon {
     /// Euclidean distance from `q` to the polygon's boundary (floating point).
     pub fn distance(&self, q: Point) -> f64 {
         let n = self.pts.len();
-        (0..n).map(|i| segment_distance(self.pts[i], self.pts[(i + 1) % n], q)).fold(f64::INFINITY, f64::min)
+        (0..n)
+            .map(|i| segment_distance(self.pts[i], self.pts[(i + 1) % n], q))
+            .fold(f64::INFINITY, f64::min)
     }
 }
 
 /// `q` on the closed segment `ab`, given that the three are collinear (exact comparisons).
 fn on_segment(a: Point, b: Point, q: Point) -> bool {
-    q[0] >= a[0].min(b[0]) && q[0] <= a[0].max(b[0]) && q[1] >= a[1].min(b[1]) && q[1] <= a[1].max(b[1])
+    q[0] >= a[0].min(b[0])
+        && q[0] <= a[0].max(b[0])
+        && q[1] >= a[1].min(b[1])
+        && q[1] <= a[1].max(b[1])
 }
 
 fn segment_distance(a: Point, b: Point, q: Point) -> f64 {
     let d = [b[0] - a[0], b[1] - a[1]];
     let len2 = d[0] * d[0] + d[1] * d[1];
-    let t = if len2 > 0.0 { (((q[0] - a[0]) * d[0] + (q[1] - a[1]) * d[1]) / len2).clamp(0.0, 1.0) } else { 0.0 };
+    let t = if len2 > 0.0 {
+        (((q[0] - a[0]) * d[0] + (q[1] - a[1]) * d[1]) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
     let p = [a[0] + t * d[0], a[1] + t * d[1]];
     ((q[0] - p[0]).powi(2) + (q[1] - p[1]).powi(2)).sqrt()
 }
@@ -112,7 +131,11 @@ fn segment_distance(a: Point, b: Point, q: Point) -> f64 {
 #[derive(Clone, Debug)]
 pub enum Factor<'a> {
     /// Inside a polygon in the plane of two fields.
-    Polygon { f: &'a [f64], g: &'a [f64], polygon: Polygon },
+    Polygon {
+        f: &'a [f64],
+        g: &'a [f64],
+        polygon: Polygon,
+    },
     /// Strictly between `lo` and `hi` in one field (an isosurface factor).
     Interval { h: &'a [f64], lo: f64, hi: f64 },
 }
@@ -134,7 +157,13 @@ impl Factor<'_> {
             Factor::Interval { h, lo, hi } => {
                 let x = h[v];
                 let inside = *lo < x && x < *hi;
-                let d = if inside { (x - lo).min(hi - x) } else if x <= *lo { lo - x } else { x - hi };
+                let d = if inside {
+                    (x - lo).min(hi - x)
+                } else if x <= *lo {
+                    lo - x
+                } else {
+                    x - hi
+                };
                 (inside, d)
             }
         }
@@ -170,8 +199,16 @@ pub fn marching_tets(cx: &Complex, inside: &[bool], dist: &[f64]) -> Surface {
         let out: Vec<usize> = (0..4).filter(|&i| !inside[tet[i] as usize]).collect();
         match (ins.len(), out.len()) {
             (1, 3) | (3, 1) => {
-                let (lone, rest) = if ins.len() == 1 { (ins[0], &out) } else { (out[0], &ins) };
-                let t = [vert(tet[lone], tet[rest[0]]), vert(tet[lone], tet[rest[1]]), vert(tet[lone], tet[rest[2]])];
+                let (lone, rest) = if ins.len() == 1 {
+                    (ins[0], &out)
+                } else {
+                    (out[0], &ins)
+                };
+                let t = [
+                    vert(tet[lone], tet[rest[0]]),
+                    vert(tet[lone], tet[rest[1]]),
+                    vert(tet[lone], tet[rest[2]]),
+                ];
                 triangles.push(t);
             }
             (2, 2) => {
@@ -184,22 +221,37 @@ pub fn marching_tets(cx: &Complex, inside: &[bool], dist: &[f64]) -> Surface {
             _ => {}
         }
     }
-    Surface { vertices, triangles }
+    Surface {
+        vertices,
+        triangles,
+    }
 }
 
 /// The fiber surface of `polygon` for the map with fields `f`, `g`.
 pub fn fiber_surface(cx: &Complex, f: &[f64], g: &[f64], polygon: &Polygon) -> Result<Surface> {
-    cartesian_fiber_surface(cx, &[Factor::Polygon { f, g, polygon: polygon.clone() }])
+    cartesian_fiber_surface(
+        cx,
+        &[Factor::Polygon {
+            f,
+            g,
+            polygon: polygon.clone(),
+        }],
+    )
 }
 
 /// The Cartesian fiber surface of the given factors (Lemma 5.3).
 pub fn cartesian_fiber_surface(cx: &Complex, factors: &[Factor]) -> Result<Surface> {
     if factors.is_empty() {
-        return Err(Error::Input("a Cartesian fiber surface needs at least one factor".into()));
+        return Err(Error::Input(
+            "a Cartesian fiber surface needs at least one factor".into(),
+        ));
     }
     let n = cx.n_vertices();
     if let Some(bad) = factors.iter().find(|fa| fa.len() != n) {
-        return Err(Error::Input(format!("a field has {} values but the mesh has {n} vertices", bad.len())));
+        return Err(Error::Input(format!(
+            "a field has {} values but the mesh has {n} vertices",
+            bad.len()
+        )));
     }
     let mut inside = vec![false; n];
     let mut dist = vec![0.0; n];
@@ -209,7 +261,12 @@ pub fn cartesian_fiber_surface(cx: &Complex, factors: &[Factor]) -> Result<Surfa
         dist[v] = if inside[v] {
             evals.iter().map(|e| e.1).fold(f64::INFINITY, f64::min)
         } else {
-            evals.iter().filter(|e| !e.0).map(|e| e.1 * e.1).sum::<f64>().sqrt()
+            evals
+                .iter()
+                .filter(|e| !e.0)
+                .map(|e| e.1 * e.1)
+                .sum::<f64>()
+                .sqrt()
         };
     }
     Ok(marching_tets(cx, &inside, &dist))
@@ -264,12 +321,20 @@ impl Surface {
     pub fn to_vtk(&self, positions: &[[f64; 3]], title: &str) -> String {
         let mut s = String::new();
         let title: String = title.chars().filter(|c| *c != '\n').take(255).collect();
-        let _ = writeln!(s, "# vtk DataFile Version 3.0\n{title}\nASCII\nDATASET POLYDATA");
+        let _ = writeln!(
+            s,
+            "# vtk DataFile Version 3.0\n{title}\nASCII\nDATASET POLYDATA"
+        );
         let _ = writeln!(s, "POINTS {} double", positions.len());
         for p in positions {
             let _ = writeln!(s, "{} {} {}", p[0], p[1], p[2]);
         }
-        let _ = writeln!(s, "POLYGONS {} {}", self.triangles.len(), 4 * self.triangles.len());
+        let _ = writeln!(
+            s,
+            "POLYGONS {} {}",
+            self.triangles.len(),
+            4 * self.triangles.len()
+        );
         for t in &self.triangles {
             let _ = writeln!(s, "3 {} {} {}", t[0], t[1], t[2]);
         }

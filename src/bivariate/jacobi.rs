@@ -40,12 +40,28 @@ pub fn edge_type(mesh: &BivariateMesh, e: u32) -> EdgeType {
     let cx = mesh.complex();
     let link = cx.edge_link(e as usize);
     let [a, b] = link.edge;
-    let sides: Vec<Sign> = link.vertices.iter().map(|&v| mesh.exact().orient(a, b, v)).collect();
+    let sides: Vec<Sign> = link
+        .vertices
+        .iter()
+        .map(|&v| mesh.exact().orient(a, b, v))
+        .collect();
     let d = link.vertices.len();
     let n_tets = link.tets.len();
-    let exits: Vec<usize> = (0..n_tets).filter(|&i| sides[i] != sides[(i + 1) % d]).collect();
-    let k = if link.closed { Some(exits.len() as u32 / 2) } else { None };
-    EdgeType { edge: e, link, sides, exits, k }
+    let exits: Vec<usize> = (0..n_tets)
+        .filter(|&i| sides[i] != sides[(i + 1) % d])
+        .collect();
+    let k = if link.closed {
+        Some(exits.len() as u32 / 2)
+    } else {
+        None
+    };
+    EdgeType {
+        edge: e,
+        link,
+        sides,
+        exits,
+        k,
+    }
 }
 
 /// The types of all edges, and the Jacobi set.
@@ -58,7 +74,11 @@ pub struct JacobiSet {
 impl JacobiSet {
     /// Classifies every edge. O(T).
     pub fn new(mesh: &BivariateMesh) -> JacobiSet {
-        JacobiSet { edges: (0..mesh.complex().n_edges() as u32).map(|e| edge_type(mesh, e)).collect() }
+        JacobiSet {
+            edges: (0..mesh.complex().n_edges() as u32)
+                .map(|e| edge_type(mesh, e))
+                .collect(),
+        }
     }
     /// Type of edge `e` (`None` on the boundary).
     pub fn k(&self, e: u32) -> Option<u32> {
@@ -66,7 +86,11 @@ impl JacobiSet {
     }
     /// Ids of the Jacobi edges (type 0 or ≥ 2), increasing.
     pub fn jacobi_edges(&self) -> Vec<u32> {
-        self.edges.iter().filter(|t| t.is_jacobi()).map(|t| t.edge).collect()
+        self.edges
+            .iter()
+            .filter(|t| t.is_jacobi())
+            .map(|t| t.edge)
+            .collect()
     }
     /// `(type, count)` for every type present among interior edges, increasing.
     pub fn counts(&self) -> Vec<(u32, usize)> {
@@ -94,7 +118,11 @@ pub fn canonical_cyclic(types: &[u32]) -> Vec<u32> {
     }
     let mut best: Option<Vec<u32>> = None;
     for rev in [false, true] {
-        let seq: Vec<u32> = if rev { types.iter().rev().copied().collect() } else { types.to_vec() };
+        let seq: Vec<u32> = if rev {
+            types.iter().rev().copied().collect()
+        } else {
+            types.to_vec()
+        };
         for r in 0..n {
             let cand: Vec<u32> = (0..n).map(|i| seq[(i + r) % n]).collect();
             if best.as_ref().map_or(true, |b| cand < *b) {
@@ -121,7 +149,14 @@ mod tests {
             .collect();
         let cx = Complex::new(5, tets).unwrap();
         // Vertex 4 inside the triangle 0 1 2, vertex 3 far outside.
-        let map = BivariateMap::new(vec![[0.0, 0.0], [4.0, 0.0], [0.0, 4.0], [10.0, 10.0], [1.0, 1.0]]).unwrap();
+        let map = BivariateMap::new(vec![
+            [0.0, 0.0],
+            [4.0, 0.0],
+            [0.0, 4.0],
+            [10.0, 10.0],
+            [1.0, 1.0],
+        ])
+        .unwrap();
         let mesh = BivariateMesh::new(&cx, &map).unwrap();
         let js = JacobiSet::new(&mesh);
         for t in &js.edges {

@@ -16,13 +16,13 @@
 //! | signature graphs from walk fibers | [`neighbourhood`] |
 //! | fiber surfaces and Cartesian fiber surfaces | [`fiber_surface`] |
 
+pub mod crossing;
 pub mod exact;
 pub mod fiber;
-pub mod jacobi;
-pub mod crossing;
-pub mod outer;
-pub mod neighbourhood;
 pub mod fiber_surface;
+pub mod jacobi;
+pub mod neighbourhood;
+pub mod outer;
 
 use crate::map::BivariateMap;
 
@@ -39,6 +39,8 @@ pub fn random_integer_map(n_vertices: usize, seed: u64, range: u64) -> Bivariate
         z ^ (z >> 31)
     };
     let range = range.max(1);
-    let values = (0..n_vertices).map(|_| [(next() % range) as f64, (next() % range) as f64]).collect();
+    let values = (0..n_vertices)
+        .map(|_| [(next() % range) as f64, (next() % range) as f64])
+        .collect();
     BivariateMap::new(values).expect("integer values are finite")
 }

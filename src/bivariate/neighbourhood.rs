@@ -35,7 +35,9 @@ use super::crossing::Crossing;
 use super::exact::{ratio, Probe, SymVec};
 use super::fiber::{fiber, BivariateMesh, Face, Fiber};
 use super::jacobi::{canonical_cyclic, edge_type};
-use super::outer::{crossing_outer, edge_outer, vertex_outer, CrossingOuter, EdgeOuter, VertexOuter};
+use super::outer::{
+    crossing_outer, edge_outer, vertex_outer, CrossingOuter, EdgeOuter, VertexOuter,
+};
 use crate::dtp::Dtp;
 use crate::error::{Error, Result};
 use crate::predicates::Sign;
@@ -82,9 +84,17 @@ struct LocalFiber {
 impl LocalFiber {
     fn new(mesh: &BivariateMesh, probe: &Probe, star: &BTreeSet<Face>) -> LocalFiber {
         let fib = fiber(mesh, probe);
-        let comps: BTreeSet<u32> =
-            fib.faces.iter().enumerate().filter(|(_, f)| star.contains(f)).map(|(i, _)| fib.component[i]).collect();
-        LocalFiber { fib, comps: comps.into_iter().collect() }
+        let comps: BTreeSet<u32> = fib
+            .faces
+            .iter()
+            .enumerate()
+            .filter(|(_, f)| star.contains(f))
+            .map(|(i, _)| fib.component[i])
+            .collect();
+        LocalFiber {
+            fib,
+            comps: comps.into_iter().collect(),
+        }
     }
     fn n(&self) -> usize {
         self.comps.len()
@@ -105,15 +115,19 @@ fn link(from: &LocalFiber, to: &LocalFiber, what: &str) -> Result<Vec<u32>> {
                 continue;
             }
             let j = to.fib.face_index(*f).ok_or_else(|| {
-                Error::Internal(format!("{what}: face {f:?} active next to a Jacobi direction but not at it"))
+                Error::Internal(format!(
+                    "{what}: face {f:?} active next to a Jacobi direction but not at it"
+                ))
             })?;
-            let node = to
-                .node_of_component(to.fib.component[j])
-                .ok_or_else(|| Error::Internal(format!("{what}: partner component does not meet the star")))?;
+            let node = to.node_of_component(to.fib.component[j]).ok_or_else(|| {
+                Error::Internal(format!("{what}: partner component does not meet the star"))
+            })?;
             match partner {
                 None => partner = Some(node),
                 Some(p) if p != node => {
-                    return Err(Error::Internal(format!("{what}: one component meets two partner components")))
+                    return Err(Error::Internal(format!(
+                        "{what}: one component meets two partner components"
+                    )))
                 }
                 _ => {}
             }
@@ -128,7 +142,9 @@ fn invert_bijection(map: &[u32], n_to: usize, what: &str) -> Result<Vec<u32>> {
     let mut inv = vec![u32::MAX; n_to];
     for (i, &j) in map.iter().enumerate() {
         if inv[j as usize] != u32::MAX {
-            return Err(Error::Internal(format!("{what}: two components merge at a regular direction")));
+            return Err(Error::Internal(format!(
+                "{what}: two components merge at a regular direction"
+            )));
         }
         inv[j as usize] = i as u32;
     }
@@ -183,7 +199,8 @@ pub fn ray_slots(mesh: &BivariateMesh, c: u32, link_vertices: &[u32]) -> Vec<u16
         if i == j {
             return Sign::Zero;
         }
-        ex.orient(c, link_vertices[i], link_vertices[j]).flip_if(bi != bj)
+        ex.orient(c, link_vertices[i], link_vertices[j])
+            .flip_if(bi != bj)
     };
     let half = |w: (usize, bool)| -> u8 {
         if w.0 == 0 {
@@ -222,15 +239,20 @@ pub fn vertex_neighbourhood(mesh: &BivariateMesh, v: u32) -> Result<Option<Verte
     let cx = mesh.complex();
     let outer = vertex_outer(mesh, v)?;
     let vlink = &outer.link;
-    let sphere =
-        vlink.to_sphere().ok_or_else(|| Error::Input(format!("vertex {v} is on the boundary: its link is a disk")))?;
+    let sphere = vlink.to_sphere().ok_or_else(|| {
+        Error::Input(format!("vertex {v} is on the boundary: its link is a disk"))
+    })?;
     let n = vlink.vertices.len();
     let central_types: Vec<u32> = vlink
         .vertices
         .iter()
         .map(|&w| {
             let e = cx.edge_id(v, w).expect("link vertices are neighbours") as u32;
-            edge_type(mesh, e).k.ok_or_else(|| Error::Internal(format!("central edge {v}-{w} of an interior vertex is on the boundary")))
+            edge_type(mesh, e).k.ok_or_else(|| {
+                Error::Internal(format!(
+                    "central edge {v}-{w} of an interior vertex is on the boundary"
+                ))
+            })
         })
         .collect::<Result<_>>()?;
     let pos = ray_slots(mesh, v, &vlink.vertices);
@@ -241,7 +263,9 @@ pub fn vertex_neighbourhood(mesh: &BivariateMesh, v: u32) -> Result<Option<Verte
     // Rays in clockwise order (increasing slot).
     let mut order: Vec<u32> = (0..n as u32).collect();
     order.sort_by_key(|&i| pos[i as usize]);
-    let jacobi_idx: Vec<usize> = (0..n).filter(|&j| central_types[order[j] as usize] != 1).collect();
+    let jacobi_idx: Vec<usize> = (0..n)
+        .filter(|&j| central_types[order[j] as usize] != 1)
+        .collect();
     if jacobi_idx.is_empty() {
         return Ok(None);
     }
@@ -249,16 +273,22 @@ pub fn vertex_neighbourhood(mesh: &BivariateMesh, v: u32) -> Result<Option<Verte
     let ex = mesh.exact();
     let base = Probe::vertex(ex, v);
     let dir = |j: usize| SymVec::from_to(ex, v, vlink.vertices[order[j] as usize]);
-    let ray: Vec<LocalFiber> = (0..n).map(|j| LocalFiber::new(mesh, &base.offset(dir(j)), &star)).collect();
-    let cw: Vec<LocalFiber> =
-        (0..n).map(|j| LocalFiber::new(mesh, &base.offset(dir(j)).offset(dir(j).perp_cw()), &star)).collect();
-    let ccw: Vec<LocalFiber> =
-        (0..n).map(|j| LocalFiber::new(mesh, &base.offset(dir(j)).offset(dir(j).perp_ccw()), &star)).collect();
+    let ray: Vec<LocalFiber> = (0..n)
+        .map(|j| LocalFiber::new(mesh, &base.offset(dir(j)), &star))
+        .collect();
+    let cw: Vec<LocalFiber> = (0..n)
+        .map(|j| LocalFiber::new(mesh, &base.offset(dir(j)).offset(dir(j).perp_cw()), &star))
+        .collect();
+    let ccw: Vec<LocalFiber> = (0..n)
+        .map(|j| LocalFiber::new(mesh, &base.offset(dir(j)).offset(dir(j).perp_ccw()), &star))
+        .collect();
     let what = format!("vertex {v}");
     // The fiber is constant on an elementary sector: both ends see the same faces.
     for j in 0..n {
         if cw[j].fib.faces != ccw[(j + 1) % n].fib.faces {
-            return Err(Error::Internal(format!("{what}: the fiber changes inside elementary sector {j}")));
+            return Err(Error::Internal(format!(
+                "{what}: the fiber changes inside elementary sector {j}"
+            )));
         }
     }
     let sector_counts: Vec<usize> = (0..n).map(|j| cw[j].n()).collect();
@@ -284,17 +314,26 @@ pub fn vertex_neighbourhood(mesh: &BivariateMesh, v: u32) -> Result<Option<Verte
             invert_bijection(&into, ray[r].n(), &w)?;
             let out = link(&cw[r], &ray[r], &w)?;
             let back = invert_bijection(&out, ray[r].n(), &w)?;
-            cur = cur.iter().map(|&x| back[into[x as usize] as usize]).collect();
+            cur = cur
+                .iter()
+                .map(|&x| back[into[x as usize] as usize])
+                .collect();
             j = r;
         }
         let at_j = link(&ccw[next], &ray[next], &what)?;
         let right: Vec<u32> = cur.iter().map(|&x| at_j[x as usize]).collect();
         regular.push(RegularRegion { left, right });
         let label = central_types[order[next] as usize];
-        jacobi.push(JacobiRegion { label: label as u8, nodes: ray[next].n() as u32 });
+        jacobi.push(JacobiRegion {
+            label: label as u8,
+            nodes: ray[next].n() as u32,
+        });
     }
     let jacobi_rays: Vec<u32> = jacobi_idx.iter().map(|&j| order[j]).collect();
-    let types: Vec<u32> = jacobi_rays.iter().map(|&l| central_types[l as usize]).collect();
+    let types: Vec<u32> = jacobi_rays
+        .iter()
+        .map(|&l| central_types[l as usize])
+        .collect();
     Ok(Some(VertexNeighbourhood {
         outer,
         sphere,
@@ -323,7 +362,10 @@ pub struct EdgeNeighbourhood {
 pub fn edge_neighbourhood(mesh: &BivariateMesh, e: u32) -> Result<EdgeNeighbourhood> {
     let cx = mesh.complex();
     let outer = edge_outer(mesh, e)?;
-    let k = outer.ty.k.ok_or_else(|| Error::Input(format!("edge {e} is on the boundary")))?;
+    let k = outer
+        .ty
+        .k
+        .ok_or_else(|| Error::Input(format!("edge {e} is on the boundary")))?;
     let [a, b] = outer.ty.link.edge;
     let ex = mesh.exact();
     let p = Probe::on_edge(ex, a, b, &ratio(1, 2))?;
@@ -335,14 +377,29 @@ pub fn edge_neighbourhood(mesh: &BivariateMesh, e: u32) -> Result<EdgeNeighbourh
     let to_a = LocalFiber::new(mesh, &p.offset(d.neg()), &star);
     let what = format!("edge {a}-{b}");
     let regular = vec![
-        RegularRegion { left: link(&above, &to_a, &what)?, right: link(&above, &to_b, &what)? },
-        RegularRegion { left: link(&below, &to_b, &what)?, right: link(&below, &to_a, &what)? },
+        RegularRegion {
+            left: link(&above, &to_a, &what)?,
+            right: link(&above, &to_b, &what)?,
+        },
+        RegularRegion {
+            left: link(&below, &to_b, &what)?,
+            right: link(&below, &to_a, &what)?,
+        },
     ];
     let jacobi = vec![
-        JacobiRegion { label: k as u8, nodes: to_b.n() as u32 },
-        JacobiRegion { label: k as u8, nodes: to_a.n() as u32 },
+        JacobiRegion {
+            label: k as u8,
+            nodes: to_b.n() as u32,
+        },
+        JacobiRegion {
+            label: k as u8,
+            nodes: to_a.n() as u32,
+        },
     ];
-    Ok(EdgeNeighbourhood { outer, signature: RawSignature { regular, jacobi } })
+    Ok(EdgeNeighbourhood {
+        outer,
+        signature: RawSignature { regular, jacobi },
+    })
 }
 
 /// Everything the oracle knows about a crossing of two Jacobi edge images.
@@ -365,7 +422,12 @@ pub fn crossing_neighbourhood(mesh: &BivariateMesh, c: &Crossing) -> Result<Cros
     let [t1, t2] = &outer.edges;
     let (k1, k2) = match (t1.k, t2.k) {
         (Some(x), Some(y)) => (x, y),
-        _ => return Err(Error::Input(format!("crossing of edges {} and {} on the boundary", c.e1, c.e2))),
+        _ => {
+            return Err(Error::Input(format!(
+                "crossing of edges {} and {} on the boundary",
+                c.e1, c.e2
+            )))
+        }
     };
     let [a, b] = t1.link.edge;
     let [p, q] = t2.link.edge;
@@ -376,15 +438,39 @@ pub fn crossing_neighbourhood(mesh: &BivariateMesh, c: &Crossing) -> Result<Cros
     let s = d1.cross_sign(&d2);
     let (m1, m2) = (d1.neg(), d2.neg());
     let dirs: Vec<SymVec> = if s == Sign::Positive {
-        vec![d1.clone(), d1.add(&m2), m2.clone(), m1.add(&m2), m1.clone(), m1.add(&d2), d2.clone(), d1.add(&d2)]
+        vec![
+            d1.clone(),
+            d1.add(&m2),
+            m2.clone(),
+            m1.add(&m2),
+            m1.clone(),
+            m1.add(&d2),
+            d2.clone(),
+            d1.add(&d2),
+        ]
     } else {
-        vec![d1.clone(), d1.add(&d2), d2.clone(), m1.add(&d2), m1.clone(), m1.add(&m2), m2.clone(), d1.add(&m2)]
+        vec![
+            d1.clone(),
+            d1.add(&d2),
+            d2.clone(),
+            m1.add(&d2),
+            m1.clone(),
+            m1.add(&m2),
+            m2.clone(),
+            d1.add(&m2),
+        ]
     };
     let star = closed_star(
         mesh,
-        cx.edge_tets(c.e1 as usize).iter().chain(cx.edge_tets(c.e2 as usize)).copied(),
+        cx.edge_tets(c.e1 as usize)
+            .iter()
+            .chain(cx.edge_tets(c.e2 as usize))
+            .copied(),
     );
-    let fibs: Vec<LocalFiber> = dirs.iter().map(|u| LocalFiber::new(mesh, &base.offset(u.clone()), &star)).collect();
+    let fibs: Vec<LocalFiber> = dirs
+        .iter()
+        .map(|u| LocalFiber::new(mesh, &base.offset(u.clone()), &star))
+        .collect();
     let what = format!("crossing of {a}-{b} and {p}-{q}");
     let mut regular = Vec::new();
     let mut jacobi = Vec::new();
@@ -397,9 +483,16 @@ pub fn crossing_neighbourhood(mesh: &BivariateMesh, c: &Crossing) -> Result<Cros
         });
         quadrants.push((d1.cross_sign(&dirs[r]), d2.cross_sign(&dirs[r])));
         let label = if i % 2 == 0 { k1 } else { k2 };
-        jacobi.push(JacobiRegion { label: label as u8, nodes: fibs[jnext].n() as u32 });
+        jacobi.push(JacobiRegion {
+            label: label as u8,
+            nodes: fibs[jnext].n() as u32,
+        });
     }
-    Ok(CrossingNeighbourhood { outer, quadrants, signature: RawSignature { regular, jacobi } })
+    Ok(CrossingNeighbourhood {
+        outer,
+        quadrants,
+        signature: RawSignature { regular, jacobi },
+    })
 }
 
 #[cfg(test)]
@@ -418,7 +511,14 @@ mod tests {
             })
             .collect();
         let cx = Complex::new(5, tets).unwrap();
-        let map = BivariateMap::new(vec![[1.0, 0.1], [0.2, 1.0], [-1.0, 0.3], [0.1, -1.0], [0.0, 0.0]]).unwrap();
+        let map = BivariateMap::new(vec![
+            [1.0, 0.1],
+            [0.2, 1.0],
+            [-1.0, 0.3],
+            [0.1, -1.0],
+            [0.0, 0.0],
+        ])
+        .unwrap();
         let mesh = BivariateMesh::new(&cx, &map).unwrap();
         let pos = ray_slots(&mesh, 4, &[0, 1, 2, 3]);
         // Reference: clockwise angle from r_0 in floating point (well separated here).
@@ -429,7 +529,16 @@ mod tests {
             (a0 - a).rem_euclid(std::f64::consts::TAU)
         };
         let mut all: Vec<(f64, usize, bool)> = (0..4)
-            .flat_map(|i| [(ang(i), i, false), ((ang(i) + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU), i, true)])
+            .flat_map(|i| {
+                [
+                    (ang(i), i, false),
+                    (
+                        (ang(i) + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU),
+                        i,
+                        true,
+                    ),
+                ]
+            })
             .collect();
         all.sort_by(|x, y| x.0.partial_cmp(&y.0).unwrap());
         for (slot, &(_, i, barred)) in all.iter().enumerate() {

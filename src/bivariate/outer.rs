@@ -75,14 +75,15 @@ fn trace(
         partner[i] = Some(Partner::Exit(j));
         partner[j] = Some(Partner::Exit(i));
     }
-    let mut by_root: std::collections::BTreeMap<u32, Vec<usize>> = std::collections::BTreeMap::new();
+    let mut by_root: std::collections::BTreeMap<u32, Vec<usize>> =
+        std::collections::BTreeMap::new();
     for (i, f) in exit_faces.iter().enumerate() {
         if partner[i].is_some() {
             continue;
         }
-        let idx = fib
-            .face_index(*f)
-            .ok_or_else(|| Error::Internal(format!("{what}: exit face {f:?} is not in the fiber")))?;
+        let idx = fib.face_index(*f).ok_or_else(|| {
+            Error::Internal(format!("{what}: exit face {f:?} is not in the fiber"))
+        })?;
         by_root.entry(uf.find(idx as u32)).or_default().push(i);
     }
     let mut boundary_roots = std::collections::BTreeSet::new();
@@ -111,7 +112,9 @@ fn trace(
     partner
         .into_iter()
         .enumerate()
-        .map(|(i, p)| p.ok_or_else(|| Error::Internal(format!("{what}: exit point {i} has no partner"))))
+        .map(|(i, p)| {
+            p.ok_or_else(|| Error::Internal(format!("{what}: exit point {i} has no partner")))
+        })
         .collect()
 }
 
@@ -136,7 +139,10 @@ pub struct VertexOuter {
 fn opposite_triangle(mesh: &BivariateMesh, t: u32, v: u32) -> u32 {
     let cx = mesh.complex();
     let tet = cx.tets()[t as usize];
-    let i = tet.iter().position(|&x| x == v).expect("the vertex is in its star");
+    let i = tet
+        .iter()
+        .position(|&x| x == v)
+        .expect("the vertex is in its star");
     cx.tet_triangles()[t as usize][i]
 }
 
@@ -157,8 +163,21 @@ pub fn vertex_outer(mesh: &BivariateMesh, v: u32) -> Result<VertexOuter> {
             exit_signs.push(mesh.exact().orient(x, y, z));
         }
     }
-    let partner = trace(mesh, &fib, |t| cx.tets()[t as usize].contains(&v), &faces, &[], &format!("vertex {v}"))?;
-    Ok(VertexOuter { center: v, link, exit_triangles, exit_signs, partner })
+    let partner = trace(
+        mesh,
+        &fib,
+        |t| cx.tets()[t as usize].contains(&v),
+        &faces,
+        &[],
+        &format!("vertex {v}"),
+    )?;
+    Ok(VertexOuter {
+        center: v,
+        link,
+        exit_triangles,
+        exit_signs,
+        partner,
+    })
 }
 
 /// Exit points of edge `e` in a fiber over a point of its image: for each
@@ -167,7 +186,9 @@ fn edge_exit_faces(mesh: &BivariateMesh, fib: &Fiber, ty: &EdgeType) -> Vec<(usi
     let [a, b] = ty.link.edge;
     let mut out = Vec::new();
     for (i, &t) in ty.link.tets.iter().enumerate() {
-        let Some(at) = fib.tets.iter().find(|at| at.tet == t) else { continue };
+        let Some(at) = fib.tets.iter().find(|at| at.tet == t) else {
+            continue;
+        };
         let outer: Vec<Face> = at
             .faces
             .iter()
@@ -221,7 +242,9 @@ pub fn edge_outer_at(mesh: &BivariateMesh, e: u32, t: &Rational) -> Result<EdgeO
     let mut exit_faces = Vec::new();
     for (i, f) in found {
         if f.len() != 1 {
-            return Err(Error::Internal(format!("{what}: exit tetrahedron {i} leaves through {f:?}")));
+            return Err(Error::Internal(format!(
+                "{what}: exit tetrahedron {i} leaves through {f:?}"
+            )));
         }
         exit_faces.push(f[0]);
     }
@@ -230,7 +253,12 @@ pub fn edge_outer_at(mesh: &BivariateMesh, e: u32, t: &Rational) -> Result<EdgeO
         tet.contains(&a) && tet.contains(&b)
     };
     let partner = trace(mesh, &fib, in_star, &exit_faces, &[], &what)?;
-    Ok(EdgeOuter { ty, t: t.clone(), exit_faces, partner })
+    Ok(EdgeOuter {
+        ty,
+        t: t.clone(),
+        exit_faces,
+        partner,
+    })
 }
 
 /// The outer pairing at a crossing of two edge images.
@@ -280,14 +308,20 @@ pub fn crossing_outer(mesh: &BivariateMesh, c: &Crossing) -> Result<CrossingOute
             } else if f.len() == 1 {
                 exit_faces.push(f[0]);
             } else {
-                return Err(Error::Internal(format!("{what}: exit tetrahedron {i} leaves through {f:?}")));
+                return Err(Error::Internal(format!(
+                    "{what}: exit tetrahedron {i} leaves through {f:?}"
+                )));
             }
         }
     }
     let forced = match shared_idx {
         [Some(i), Some(j)] => Some((i, j)),
         [None, None] => None,
-        _ => return Err(Error::Internal(format!("{what}: the shared tetrahedron is an exit of one edge only"))),
+        _ => {
+            return Err(Error::Internal(format!(
+                "{what}: the shared tetrahedron is an exit of one edge only"
+            )))
+        }
     };
     let in_star = |t: u32| {
         let tet = cx.tets()[t as usize];
@@ -320,8 +354,21 @@ mod tests {
 
     #[test]
     fn pairs_lists_each_pair_once() {
-        let p = vec![Partner::Exit(2), Partner::Boundary, Partner::Exit(0), Partner::Exit(4), Partner::Exit(3)];
-        assert_eq!(pairs(&p), vec![(0, Partner::Exit(2)), (1, Partner::Boundary), (3, Partner::Exit(4))]);
+        let p = vec![
+            Partner::Exit(2),
+            Partner::Boundary,
+            Partner::Exit(0),
+            Partner::Exit(4),
+            Partner::Exit(3),
+        ];
+        assert_eq!(
+            pairs(&p),
+            vec![
+                (0, Partner::Exit(2)),
+                (1, Partner::Boundary),
+                (3, Partner::Exit(4))
+            ]
+        );
     }
 
     #[test]
