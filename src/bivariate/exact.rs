@@ -301,6 +301,9 @@ pub struct Probe {
     /// Unperturbed offsets, for the fast path.
     offsets_const: Vec<[Rational; 2]>,
     approx: Point,
+    /// Half-widths `δ` with the exact unperturbed base within `approx ± δ` (checked
+    /// exactly once per probe), enabling a floating-point filter; `None` if unchecked.
+    filter: Option<[f64; 2]>,
     /// A short description for error messages.
     label: String,
 }
@@ -313,12 +316,14 @@ impl Probe {
                 Some([x.constant_term(), y.constant_term(), w.constant_term()])
             }
         };
+        let filter = base_const.as_ref().and_then(|c| certify_approx(c, approx));
         Probe {
             base,
             offsets: Vec::new(),
             base_const,
             offsets_const: Vec::new(),
             approx,
+            filter,
             label,
         }
     }
@@ -471,7 +476,15 @@ impl Probe {
                     exact.orient(x, y, *v)
                 }
             }
-            Base::Point { x: px, y: py, w } => {
+            Base::Point { x: px, y: py, w } => 'point: {
+                if let Some(delta) = self.filter {
+                    let v = exact.values();
+                    if let Some(s) =
+                        filtered_orient(v[x as usize], v[y as usize], self.approx, delta)
+                    {
+                        break 'point s;
+                    }
+                }
                 let [cx, cy, cw] = self
                     .base_const
                     .as_ref()
@@ -510,6 +523,50 @@ impl Probe {
             }
         }
         Sign::Zero
+    }
+}
+
+/// Half-widths `δ` such that the exact point `(X/W, Y/W)` lies within `approx ± δ`,
+/// verified with exact rationals; `None` when `W ≤ 0` or the check fails.
+fn certify_approx(c: &[Rational; 3], approx: Point) -> Option<[f64; 2]> {
+    let [x, y, w] = c;
+    if !w.is_positive() || !approx[0].is_finite() || !approx[1].is_finite() {
+        return None;
+    }
+    let mut delta = [0.0; 2];
+    for (k, num) in [x, y].into_iter().enumerate() {
+        let d = approx[k].abs() * 2f64.powi(-40) + 2f64.powi(-1000);
+        let (lo, hi) = (rational(approx[k] - d), rational(approx[k] + d));
+        // lo <= num / w <= hi, with w > 0.
+        if &(lo * w) > num || &(hi * w) < num {
+            return None;
+        }
+        // The rounding of approx ± d only widened the interval we checked against.
+        delta[k] = 2.0 * d;
+    }
+    Some(delta)
+}
+
+/// The sign of `orient2d(x, y, q)` for the unperturbed base `q` by floating point,
+/// when an error bound proves it; `None` otherwise.
+fn filtered_orient(x: Point, y: Point, q: Point, delta: [f64; 2]) -> Option<Sign> {
+    let (dx, dy) = (y[0] - x[0], y[1] - x[1]);
+    let (tx, ty) = (q[0] - x[0], q[1] - x[1]);
+    let d = dx * ty - dy * tx;
+    // |true − computed| ≤ |dx|δy + |dy|δx (the base's uncertainty) plus the
+    // rounding of this evaluation (a few ulps of the terms; 1e-15 is generous).
+    let bound = dx.abs() * delta[1]
+        + dy.abs() * delta[0]
+        + 1e-15 * (dx.abs() * ty.abs() + dy.abs() * tx.abs());
+    if !d.is_finite() || !bound.is_finite() {
+        return None;
+    }
+    if d > 2.0 * bound {
+        Some(Sign::Positive)
+    } else if d < -2.0 * bound {
+        Some(Sign::Negative)
+    } else {
+        None
     }
 }
 

@@ -233,6 +233,63 @@ pub fn ray_slots(mesh: &BivariateMesh, c: u32, link_vertices: &[u32]) -> Vec<u16
     pos
 }
 
+/// Central edge types and the clockwise order of the rays at an interior vertex.
+struct Angular {
+    central_types: Vec<u32>,
+    slots: Vec<u16>,
+    /// Local labels in clockwise ray order.
+    order: Vec<u32>,
+    /// Positions in `order` of the Jacobi rays.
+    jacobi_idx: Vec<usize>,
+}
+
+fn angular_data(mesh: &BivariateMesh, v: u32, link_vertices: &[u32]) -> Result<Angular> {
+    let cx = mesh.complex();
+    let n = link_vertices.len();
+    let central_types: Vec<u32> = link_vertices
+        .iter()
+        .map(|&w| {
+            let e = cx.edge_id(v, w).expect("link vertices are neighbours") as u32;
+            edge_type(mesh, e).k.ok_or_else(|| {
+                Error::Input(format!("vertex {v} is on the boundary (edge {v}-{w})"))
+            })
+        })
+        .collect::<Result<_>>()?;
+    let slots = ray_slots(mesh, v, link_vertices);
+    let mut order: Vec<u32> = (0..n as u32).collect();
+    order.sort_by_key(|&i| slots[i as usize]);
+    let jacobi_idx: Vec<usize> = (0..n)
+        .filter(|&j| central_types[order[j] as usize] != 1)
+        .collect();
+    Ok(Angular {
+        central_types,
+        slots,
+        order,
+        jacobi_idx,
+    })
+}
+
+/// The vertex Jacobi type of `v` (THEORY §4.3) from the exact angular order of its
+/// rays and the link-read types of its central edges: `Ok(None)` for a regular
+/// vertex, an input error on the boundary. O(n log n + Σ edge degrees).
+pub fn vertex_jacobi_type(mesh: &BivariateMesh, v: u32) -> Result<Option<Vec<u32>>> {
+    let cx = mesh.complex();
+    if cx.is_boundary_vertex(v) {
+        return Err(Error::Input(format!("vertex {v} is on the boundary")));
+    }
+    let link: Vec<u32> = cx.neighbours(v).collect();
+    let ang = angular_data(mesh, v, &link)?;
+    if ang.jacobi_idx.is_empty() {
+        return Ok(None);
+    }
+    let types: Vec<u32> = ang
+        .jacobi_idx
+        .iter()
+        .map(|&j| ang.central_types[ang.order[j] as usize])
+        .collect();
+    Ok(Some(canonical_cyclic(&types)))
+}
+
 /// Computes the neighbourhood of vertex `v`; `Ok(None)` when no central edge is
 /// Jacobi (the vertex is regular), an input error when `v` is on the boundary.
 pub fn vertex_neighbourhood(mesh: &BivariateMesh, v: u32) -> Result<Option<VertexNeighbourhood>> {
@@ -243,29 +300,13 @@ pub fn vertex_neighbourhood(mesh: &BivariateMesh, v: u32) -> Result<Option<Verte
         Error::Input(format!("vertex {v} is on the boundary: its link is a disk"))
     })?;
     let n = vlink.vertices.len();
-    let central_types: Vec<u32> = vlink
-        .vertices
-        .iter()
-        .map(|&w| {
-            let e = cx.edge_id(v, w).expect("link vertices are neighbours") as u32;
-            edge_type(mesh, e).k.ok_or_else(|| {
-                Error::Internal(format!(
-                    "central edge {v}-{w} of an interior vertex is on the boundary"
-                ))
-            })
-        })
-        .collect::<Result<_>>()?;
-    let pos = ray_slots(mesh, v, &vlink.vertices);
+    let ang = angular_data(mesh, v, &vlink.vertices)?;
+    let (central_types, pos, order, jacobi_idx) =
+        (ang.central_types, ang.slots, ang.order, ang.jacobi_idx);
     let dtp_raw = Dtp::from_positions(pos.clone())?;
     let dtp = dtp_raw.canonical();
     // r_0 is at slot 0 already, so canonicalisation only mirrors, when v1 is in the second half.
     let dtp_mirrored = !dtp_raw.is_canonical();
-    // Rays in clockwise order (increasing slot).
-    let mut order: Vec<u32> = (0..n as u32).collect();
-    order.sort_by_key(|&i| pos[i as usize]);
-    let jacobi_idx: Vec<usize> = (0..n)
-        .filter(|&j| central_types[order[j] as usize] != 1)
-        .collect();
     if jacobi_idx.is_empty() {
         return Ok(None);
     }

@@ -4,6 +4,9 @@
 //! prints. Errors caused by input exit with code 2 and a message naming the file,
 //! line or simplex at fault.
 
+mod fiber_surface;
+mod jacobi;
+
 use clap::{Parser, Subcommand};
 
 /// reebcat — the catalogue of local Reeb space structures of bivariate PL maps.
@@ -15,12 +18,21 @@ struct Cli {
 }
 
 #[derive(Subcommand, Debug)]
-enum Command {}
+enum Command {
+    /// Jacobi edges by type, crossings of their images, and singular vertices with
+    /// their vertex Jacobi type, all read geometrically from the mesh.
+    Jacobi(jacobi::JacobiArgs),
+    /// The fiber surface (preimage) of a closed control polygon, written as OBJ or VTK.
+    FiberSurface(fiber_surface::FiberSurfaceArgs),
+}
 
 /// Runs the CLI and returns the process exit code.
 pub fn run() -> i32 {
     let cli = Cli::parse();
-    let result: reebcat::Result<()> = match cli.command {};
+    let result: reebcat::Result<()> = match cli.command {
+        Command::Jacobi(a) => jacobi::run(a),
+        Command::FiberSurface(a) => fiber_surface::run(a),
+    };
     match result {
         Ok(()) => 0,
         Err(e) => {
