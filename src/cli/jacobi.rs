@@ -1,6 +1,6 @@
 //! `reebcat jacobi`: the Jacobi set of a bivariate map on a mesh, read geometrically.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use clap::Args;
 use serde_json::json;
@@ -27,7 +27,7 @@ pub struct MapSource {
 }
 
 /// Reads a mesh and builds the map the arguments ask for.
-pub fn load(mesh: &PathBuf, src: &MapSource) -> Result<(MeshData, BivariateMap)> {
+pub fn load(mesh: &Path, src: &MapSource) -> Result<(MeshData, BivariateMap)> {
     let data = read_mesh(mesh)?;
     let map = match (&src.fields, src.random_map) {
         (Some(spec), None) => {
