@@ -10,7 +10,7 @@ use reebcat::bivariate::fiber::{fiber, BivariateMesh, Face};
 use reebcat::bivariate::fiber_surface::{cartesian_fiber_surface, fiber_surface, Factor, Polygon};
 use reebcat::bivariate::jacobi::JacobiSet;
 use reebcat::bivariate::neighbourhood::{
-    crossing_neighbourhood, edge_neighbourhood, vertex_neighbourhood,
+    crossing_neighbourhood, edge_neighbourhood, regular_counts, vertex_neighbourhood,
 };
 use reebcat::bivariate::outer::{vertex_outer, Partner};
 use reebcat::bivariate::random_integer_map;
@@ -120,7 +120,8 @@ fn edges_vertices_and_crossings_agree_with_the_theory_on_closed_meshes() {
                 seen_edges += 1;
                 let k = nb.outer.ty.k.unwrap() as usize;
                 let sig = &nb.signature;
-                let counts = sig.regular_counts();
+                sig.validate().unwrap();
+                let counts = regular_counts(sig);
                 assert!(
                     sig.jacobi.iter().all(|j| j.nodes == 1),
                     "{name} edge {e}: one singular component"
@@ -169,7 +170,8 @@ fn edges_vertices_and_crossings_agree_with_the_theory_on_closed_meshes() {
                 let n = 2 * k1 + 2 * k2;
                 let o = outer_array(&nb.outer.partner);
                 assert_eq!(o.len(), n);
-                let got = nb.signature.regular_counts();
+                nb.signature.validate().unwrap();
+                let got = regular_counts(&nb.signature);
                 // Quadrant (s1, s2) holds the cycles of M1(s1) ∪ M2(s2) ∪ O; which of the two
                 // inner pairings lies above is a matter of geometry: try both for each edge.
                 let comps = |shift1: usize, shift2: usize, s: (Sign, Sign)| -> usize {
@@ -245,6 +247,7 @@ fn edges_vertices_and_crossings_agree_with_the_theory_on_closed_meshes() {
                 if let Some(nb) = vertex_neighbourhood(&mesh, v).unwrap() {
                     seen_vertices += 1;
                     let sig = &nb.signature;
+                    sig.validate().unwrap();
                     assert_eq!(sig.jacobi.len(), nb.jacobi_rays.len());
                     for (i, r) in sig.regular.iter().enumerate() {
                         let m = sig.jacobi.len();

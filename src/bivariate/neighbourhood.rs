@@ -43,35 +43,11 @@ use crate::error::{Error, Result};
 use crate::predicates::Sign;
 use crate::sphere::Sphere;
 
-/// A Jacobi region of the walk. (Same layout as the lead's `crate::signature`
-/// types; convert at merge time.)
-#[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub struct JacobiRegion {
-    /// Jacobi type `k` of the edge crossed: 0 definite, `k ≥ 2` indefinite.
-    pub label: u8,
-    /// Number of fiber components (nodes) in the region.
-    pub nodes: u32,
-}
+pub use crate::signature::{JacobiRegion, RawSignature, RegularRegion};
 
-/// A regular region: per node, its partner in the Jacobi region before and after it.
-#[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub struct RegularRegion {
-    pub left: Vec<u32>,
-    pub right: Vec<u32>,
-}
-
-/// A signature graph as read off the walk, before canonicalisation.
-#[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub struct RawSignature {
-    pub regular: Vec<RegularRegion>,
-    pub jacobi: Vec<JacobiRegion>,
-}
-
-impl RawSignature {
-    /// Node counts of the regular regions, in walk order.
-    pub fn regular_counts(&self) -> Vec<usize> {
-        self.regular.iter().map(|r| r.left.len()).collect()
-    }
+/// Node counts of the regular regions, in walk order.
+pub fn regular_counts(sig: &RawSignature) -> Vec<usize> {
+    sig.regular.iter().map(|r| r.left.len()).collect()
 }
 
 /// Fiber components over one probe that meet a closed star.

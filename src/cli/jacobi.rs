@@ -8,7 +8,7 @@ use serde_json::json;
 use reebcat::bivariate::crossing::crossings;
 use reebcat::bivariate::fiber::BivariateMesh;
 use reebcat::bivariate::jacobi::JacobiSet;
-use reebcat::bivariate::neighbourhood::{vertex_jacobi_type, vertex_neighbourhood};
+use reebcat::bivariate::neighbourhood::{regular_counts, vertex_jacobi_type, vertex_neighbourhood};
 use reebcat::bivariate::outer::crossing_outer;
 use reebcat::bivariate::random_integer_map;
 use reebcat::io::{read_mesh, MeshData};
@@ -101,7 +101,7 @@ pub fn run(args: JacobiArgs) -> Result<()> {
                     Error::Internal(format!("vertex {v} has a Jacobi type but no neighbourhood"))
                 })?;
                 Some((
-                    nb.signature.regular_counts(),
+                    regular_counts(&nb.signature),
                     nb.signature
                         .jacobi
                         .iter()
