@@ -468,3 +468,28 @@ fn fiber_surfaces_are_closed_with_the_euler_characteristic_of_a_neighbourhood_bo
         }
     }
 }
+
+#[test]
+fn survey_covers_every_singular_simplex_with_and_without_boundary() {
+    use reebcat::bivariate::neighbourhood::{survey, vertex_jacobi_type};
+    let full = load("S2xtS1.tet");
+    let bounded = Complex::new(full.n_vertices(), full.tets()[2..].to_vec()).unwrap();
+    for cx in [&full, &bounded] {
+        for seed in 0..2u64 {
+            let map = random_integer_map(cx.n_vertices(), seed + 40, 50);
+            let mesh = BivariateMesh::new(cx, &map).unwrap();
+            let s = survey(&mesh).unwrap();
+            let singular = (0..cx.n_vertices() as u32)
+                .filter(|&v| !cx.is_boundary_vertex(v) && vertex_jacobi_type(&mesh, v).unwrap().is_some())
+                .count();
+            assert_eq!(s.vertices.len(), singular);
+            let js = JacobiSet::new(&mesh);
+            assert_eq!(s.edges.len(), js.jacobi_edges().len());
+            assert_eq!(s.crossings.len(), crossings(&mesh, &js.jacobi_edges()).len());
+            for nb in &s.vertices {
+                assert_eq!(nb.jacobi_type, vertex_jacobi_type(&mesh, nb.outer.center).unwrap().unwrap());
+            }
+            assert_eq!(s.skipped_boundary > 0, !cx.is_closed());
+        }
+    }
+}

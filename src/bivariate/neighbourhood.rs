@@ -512,6 +512,47 @@ pub fn crossing_neighbourhood(mesh: &BivariateMesh, c: &Crossing) -> Result<Cros
     })
 }
 
+/// Every singular simplex of a mesh with its oracle data, for `reebcat verify`.
+#[derive(Clone, Debug)]
+pub struct Survey {
+    /// Interior vertices with a Jacobi central edge, increasing.
+    pub vertices: Vec<VertexNeighbourhood>,
+    /// Interior Jacobi edges, increasing.
+    pub edges: Vec<EdgeNeighbourhood>,
+    /// Crossings of Jacobi edge images (both edges interior), sorted.
+    pub crossings: Vec<CrossingNeighbourhood>,
+    /// Boundary vertices and edges that were skipped (THEORY §9).
+    pub skipped_boundary: usize,
+}
+
+/// Computes the neighbourhood of every singular simplex: (a) the raw local data and
+/// the outer pairing read off the mesh, (b) the signature from walk fibers.
+///
+/// Complexity: O(T) per probe; `3n` probes per singular vertex of degree `n`, 4 per
+/// Jacobi edge, 8 per crossing (plus one fiber each for the outer pairing).
+pub fn survey(mesh: &BivariateMesh) -> Result<Survey> {
+    let cx = mesh.complex();
+    let js = super::jacobi::JacobiSet::new(mesh);
+    let mut skipped_boundary = js.n_boundary();
+    let mut vertices = Vec::new();
+    for v in 0..cx.n_vertices() as u32 {
+        if cx.is_boundary_vertex(v) {
+            skipped_boundary += 1;
+            continue;
+        }
+        if let Some(nb) = vertex_neighbourhood(mesh, v)? {
+            vertices.push(nb);
+        }
+    }
+    let jac = js.jacobi_edges();
+    let edges = jac.iter().map(|&e| edge_neighbourhood(mesh, e)).collect::<Result<Vec<_>>>()?;
+    let crossings = super::crossing::crossings(mesh, &jac)
+        .iter()
+        .map(|c| crossing_neighbourhood(mesh, c))
+        .collect::<Result<Vec<_>>>()?;
+    Ok(Survey { vertices, edges, crossings, skipped_boundary })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
