@@ -8,7 +8,9 @@ fn bin() -> Command {
 }
 
 fn fixture(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fixtures/meshes").join(name)
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("fixtures/meshes")
+        .join(name)
 }
 
 #[test]
@@ -19,13 +21,21 @@ fn jacobi_json_is_consistent_with_its_counts() {
         .args(["--random-map", "4", "--json", "--signatures"])
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let types = v["edge_types"].as_array().unwrap();
     let total: u64 = types.iter().map(|t| t["count"].as_u64().unwrap()).sum();
     // The join of a 4-cycle and a 5-cycle has 4 + 5 + 20 = 29 edges.
     assert_eq!(total, 29);
-    let jac: u64 = types.iter().filter(|t| t["type"] != 1).map(|t| t["count"].as_u64().unwrap()).sum();
+    let jac: u64 = types
+        .iter()
+        .filter(|t| t["type"] != 1)
+        .map(|t| t["count"].as_u64().unwrap())
+        .sum();
     assert_eq!(v["jacobi_edges"].as_u64().unwrap(), jac);
     for s in v["singular_vertices"].as_array().unwrap() {
         // One Jacobi region per entry of the vertex Jacobi type, one regular region before each.
@@ -37,10 +47,19 @@ fn jacobi_json_is_consistent_with_its_counts() {
 
 #[test]
 fn jacobi_input_errors_exit_with_code_2() {
-    let out = bin().args(["jacobi"]).arg(fixture("RP3.tet")).output().unwrap();
+    let out = bin()
+        .args(["jacobi"])
+        .arg(fixture("RP3.tet"))
+        .output()
+        .unwrap();
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--random-map"));
-    let out = bin().args(["jacobi"]).arg(fixture("RP3.tet")).args(["--fields", "f,g"]).output().unwrap();
+    let out = bin()
+        .args(["jacobi"])
+        .arg(fixture("RP3.tet"))
+        .args(["--fields", "f,g"])
+        .output()
+        .unwrap();
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("no point-data field 'f'"));
 }
@@ -54,22 +73,48 @@ fn fiber_surface_writes_closed_obj_and_vtk() {
         let out = bin()
             .args(["fiber-surface"])
             .arg(fixture("L3_1.tet"))
-            .args(["--random-map", "9", "--polygon", "100,100 900,150 500,900", "--out"])
+            .args([
+                "--random-map",
+                "9",
+                "--polygon",
+                "100,100 900,150 500,900",
+                "--out",
+            ])
             .arg(&path)
             .output()
             .unwrap();
-        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
         assert!(String::from_utf8_lossy(&out.stdout).contains(", closed,"));
         let text = std::fs::read_to_string(&path).unwrap();
         // Count triangles and check every edge is used twice, from the file alone.
         let tris: Vec<Vec<usize>> = if ext == "obj" {
             text.lines()
                 .filter(|l| l.starts_with("f "))
-                .map(|l| l[2..].split_whitespace().map(|x| x.parse().unwrap()).collect())
+                .map(|l| {
+                    l[2..]
+                        .split_whitespace()
+                        .map(|x| x.parse().unwrap())
+                        .collect()
+                })
                 .collect()
         } else {
-            let start = text.lines().position(|l| l.starts_with("POLYGONS")).unwrap();
-            text.lines().skip(start + 1).map(|l| l.split_whitespace().skip(1).map(|x| x.parse().unwrap()).collect()).collect()
+            let start = text
+                .lines()
+                .position(|l| l.starts_with("POLYGONS"))
+                .unwrap();
+            text.lines()
+                .skip(start + 1)
+                .map(|l| {
+                    l.split_whitespace()
+                        .skip(1)
+                        .map(|x| x.parse().unwrap())
+                        .collect()
+                })
+                .collect()
         };
         assert!(!tris.is_empty());
         let mut edges = std::collections::HashMap::new();

@@ -10,7 +10,13 @@ use reebcat::io::read_mesh;
 use reebcat::mesh::Complex;
 
 fn load(name: &str) -> Complex {
-    read_mesh(&Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/meshes").join(name)).unwrap().complex
+    read_mesh(
+        &Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("fixtures/meshes")
+            .join(name),
+    )
+    .unwrap()
+    .complex
 }
 
 proptest! {

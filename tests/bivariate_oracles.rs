@@ -480,14 +480,22 @@ fn survey_covers_every_singular_simplex_with_and_without_boundary() {
             let mesh = BivariateMesh::new(cx, &map).unwrap();
             let s = survey(&mesh).unwrap();
             let singular = (0..cx.n_vertices() as u32)
-                .filter(|&v| !cx.is_boundary_vertex(v) && vertex_jacobi_type(&mesh, v).unwrap().is_some())
+                .filter(|&v| {
+                    !cx.is_boundary_vertex(v) && vertex_jacobi_type(&mesh, v).unwrap().is_some()
+                })
                 .count();
             assert_eq!(s.vertices.len(), singular);
             let js = JacobiSet::new(&mesh);
             assert_eq!(s.edges.len(), js.jacobi_edges().len());
-            assert_eq!(s.crossings.len(), crossings(&mesh, &js.jacobi_edges()).len());
+            assert_eq!(
+                s.crossings.len(),
+                crossings(&mesh, &js.jacobi_edges()).len()
+            );
             for nb in &s.vertices {
-                assert_eq!(nb.jacobi_type, vertex_jacobi_type(&mesh, nb.outer.center).unwrap().unwrap());
+                assert_eq!(
+                    nb.jacobi_type,
+                    vertex_jacobi_type(&mesh, nb.outer.center).unwrap().unwrap()
+                );
             }
             assert_eq!(s.skipped_boundary > 0, !cx.is_closed());
         }

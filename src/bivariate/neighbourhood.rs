@@ -545,12 +545,20 @@ pub fn survey(mesh: &BivariateMesh) -> Result<Survey> {
         }
     }
     let jac = js.jacobi_edges();
-    let edges = jac.iter().map(|&e| edge_neighbourhood(mesh, e)).collect::<Result<Vec<_>>>()?;
+    let edges = jac
+        .iter()
+        .map(|&e| edge_neighbourhood(mesh, e))
+        .collect::<Result<Vec<_>>>()?;
     let crossings = super::crossing::crossings(mesh, &jac)
         .iter()
         .map(|c| crossing_neighbourhood(mesh, c))
         .collect::<Result<Vec<_>>>()?;
-    Ok(Survey { vertices, edges, crossings, skipped_boundary })
+    Ok(Survey {
+        vertices,
+        edges,
+        crossings,
+        skipped_boundary,
+    })
 }
 
 #[cfg(test)]
@@ -604,5 +612,89 @@ mod tests {
                 assert_eq!(pos[i] as usize, slot, "vertex {i}");
             }
         }
+    }
+
+    fn simplex() -> Complex {
+        let tets = (0..5u32)
+            .map(|skip| {
+                let v: Vec<u32> = (0..5).filter(|&x| x != skip).collect();
+                [v[0], v[1], v[2], v[3]]
+            })
+            .collect();
+        Complex::new(5, tets).unwrap()
+    }
+
+    #[test]
+    fn a_fold_through_a_vertex_by_hand() {
+        // Vertex 4 at the origin, its link images in the upper half-plane at about 30°,
+        // 60°, 120° and 150°. By hand: the extreme rays' edges have all other link
+        // vertices on one side (definite), the middle ones are regular. Clockwise, the
+        // regular region from 30° round the bottom to 150° is empty, the one from 150°
+        // over the top to 30° holds one circle, and each definite ray holds one point.
+        let cx = simplex();
+        let map = BivariateMap::new(vec![
+            [87.0, 50.0],
+            [50.0, 87.0],
+            [-50.0, 87.0],
+            [-87.0, 50.0],
+            [0.0, 0.0],
+        ])
+        .unwrap();
+        let mesh = BivariateMesh::new(&cx, &map).unwrap();
+        let nb = vertex_neighbourhood(&mesh, 4).unwrap().unwrap();
+        assert_eq!(nb.central_types, vec![0, 1, 1, 0]);
+        assert_eq!(nb.jacobi_type, vec![0, 0]);
+        assert!(nb.outer.exit_triangles.is_empty());
+        let sig = &nb.signature;
+        assert_eq!(
+            sig.jacobi,
+            vec![
+                JacobiRegion { label: 0, nodes: 1 },
+                JacobiRegion { label: 0, nodes: 1 }
+            ]
+        );
+        let mut counts = regular_counts(sig);
+        counts.sort_unstable();
+        assert_eq!(counts, vec![0, 1]);
+        let full = sig.regular.iter().find(|r| r.left.len() == 1).unwrap();
+        assert_eq!((full.left.clone(), full.right.clone()), (vec![0], vec![0]));
+        // The walk is clockwise and J_0 is the first Jacobi ray clockwise from r_0
+        // (30°): J_0 = v0, J_1 = v3; R_1 (from v0 clockwise to v3) is the empty one.
+        assert_eq!(nb.jacobi_rays, vec![0, 3]);
+        assert_eq!(regular_counts(sig), vec![1, 0]);
+    }
+
+    #[test]
+    fn a_regular_vertex_inside_its_link_by_hand() {
+        // Link images around the origin at 10°, 100°, 200°, 280°: every central edge is
+        // regular; the origin lies in exactly two of the four link triangles, one of
+        // each orientation, and outside the star the fiber crosses tetrahedron 0123
+        // from one to the other.
+        let cx = simplex();
+        let map = BivariateMap::new(vec![
+            [98.0, 17.0],
+            [-17.0, 98.0],
+            [-94.0, -34.0],
+            [17.0, -98.0],
+            [0.0, 0.0],
+        ])
+        .unwrap();
+        let mesh = BivariateMesh::new(&cx, &map).unwrap();
+        assert!(vertex_neighbourhood(&mesh, 4).unwrap().is_none());
+        let vo = vertex_outer(&mesh, 4).unwrap();
+        assert_eq!(vo.exit_triangles.len(), 2);
+        assert_ne!(vo.exit_signs[0], vo.exit_signs[1]);
+        assert_eq!(
+            vo.partner,
+            vec![
+                super::super::outer::Partner::Exit(1),
+                super::super::outer::Partner::Exit(0)
+            ]
+        );
+        let pairs = vo.triangle_pairs();
+        assert_eq!(pairs.len(), 1);
+        // Both exit triangles are faces of tetrahedron 0123: local labels are 0..3 here.
+        let (t, u) = (pairs[0].0, pairs[0].1.unwrap());
+        assert!(t.iter().chain(&u).all(|&l| l < 4) && t != u);
     }
 }

@@ -135,6 +135,28 @@ pub struct VertexOuter {
     pub partner: Vec<Partner>,
 }
 
+impl VertexOuter {
+    /// The exit triangles as link-local label triples (orientation as in the link).
+    pub fn exit_labels(&self) -> Vec<[u32; 3]> {
+        self.exit_triangles
+            .iter()
+            .map(|&i| self.link.triangles[i])
+            .collect()
+    }
+    /// The outer pairing as pairs of exit triangles in link-local labels (`None`:
+    /// the arc ends on the mesh boundary).
+    pub fn triangle_pairs(&self) -> Vec<([u32; 3], Option<[u32; 3]>)> {
+        let labels = self.exit_labels();
+        pairs(&self.partner)
+            .into_iter()
+            .map(|(i, p)| match p {
+                Partner::Exit(j) => (labels[i], Some(labels[j])),
+                Partner::Boundary => (labels[i], None),
+            })
+            .collect()
+    }
+}
+
 /// The mesh triangle opposite `v` in tetrahedron `t`.
 fn opposite_triangle(mesh: &BivariateMesh, t: u32, v: u32) -> u32 {
     let cx = mesh.complex();
