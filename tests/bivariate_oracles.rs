@@ -97,6 +97,7 @@ fn edges_vertices_and_crossings_agree_with_the_theory_on_closed_meshes() {
     let mut crossings_checked = 0;
     let mut forced = 0;
     let mut two_centers = 0;
+    let mut non_orientable_pairings = 0;
     for name in MESHES {
         let cx = load(name);
         for seed in 0..3u64 {
@@ -146,6 +147,9 @@ fn edges_vertices_and_crossings_agree_with_the_theory_on_closed_meshes() {
                     let mut got = counts.clone();
                     got.sort_unstable();
                     assert_eq!(got, want, "{name} edge {e} (k = {k})");
+                    if !cx.is_orientable() && o.iter().enumerate().any(|(i, &j)| (i + j) % 2 == 0) {
+                        non_orientable_pairings += 1;
+                    }
                     if cx.is_orientable() {
                         // THEORY §2: an orientable outer pairing joins odd and even exit indices.
                         for (i, &j) in o.iter().enumerate() {
@@ -287,7 +291,7 @@ fn edges_vertices_and_crossings_agree_with_the_theory_on_closed_meshes() {
         }
     }
     eprintln!(
-        "jacobi edges {seen_edges} (indefinite {indefinite}), crossings {seen_crossings} (quadrant-checked {crossings_checked}, forced {forced}, two centre components {two_centers}), singular vertices {seen_vertices}"
+        "jacobi edges {seen_edges} (indefinite {indefinite}), crossings {seen_crossings} (quadrant-checked {crossings_checked}, forced {forced}, two centre components {two_centers}), singular vertices {seen_vertices}, non-orientable edge pairings in non-orientable meshes {non_orientable_pairings}"
     );
     assert!(indefinite > 0 && crossings_checked > 0 && forced > 0);
     assert!(

@@ -2,6 +2,14 @@
 //! symbolic points, the Jacobi set and its crossings, outer pairings read off the
 //! mesh, signature graphs computed from fibers over walk points, and fiber surfaces.
 //!
+//! For `reebcat verify`: [`neighbourhood::survey`] returns, for every singular
+//! simplex, (a) the raw local data an engine predicts from — link sphere with local
+//! labels, DTP read by exact angular comparisons (raw and canonical, with the
+//! mirror flag), exit triangles with signs, edge link sides and exit tetrahedra —
+//! plus the outer pairing read off the mesh ([`outer`]); and (b) the signature
+//! graph computed from walk fibers ([`neighbourhood`]), as a
+//! [`crate::signature::RawSignature`].
+//!
 //! Independence is the point: nothing here calls the combinatorial enumeration;
 //! everything is decided per simplex from exact orientation predicates with
 //! simulation of simplicity.
