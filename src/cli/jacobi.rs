@@ -107,6 +107,7 @@ pub fn run(args: JacobiArgs) -> Result<()> {
                         .iter()
                         .map(|j| j.nodes)
                         .collect::<Vec<_>>(),
+                    nb.signature.to_text(),
                 ))
             } else {
                 None
@@ -131,9 +132,10 @@ pub fn run(args: JacobiArgs) -> Result<()> {
             .iter()
             .map(|(v, deg, t, counts)| {
                 let mut o = json!({"vertex": v, "degree": deg, "jacobi_type": t});
-                if let Some((r, j)) = counts {
+                if let Some((r, j, text)) = counts {
                     o["regular_region_nodes"] = json!(r);
                     o["jacobi_region_nodes"] = json!(j);
+                    o["signature"] = json!(text);
                 }
                 o
             })
@@ -209,8 +211,8 @@ pub fn run(args: JacobiArgs) -> Result<()> {
             "  vertex {v:>6}  degree {deg:>3}  jacobi type ({})",
             ts.join(",")
         );
-        if let Some((r, j)) = counts {
-            print!("  regular regions {r:?}  jacobi regions {j:?}");
+        if let Some((_, _, text)) = counts {
+            print!("  walk signature {text}");
         }
         println!();
     }
