@@ -16,7 +16,9 @@
 //! | regular-like DTP expressions (Lemma 7.5) | [`pattern`] |
 //! | bivariate PL maps | [`map`] |
 //! | mesh file formats | [`io`] |
+//! | geometric oracles: fibers, Jacobi sets, outer pairings, fiber surfaces | [`bivariate`] |
 
+pub mod bivariate;
 pub mod catalog;
 pub mod dtp;
 pub mod enumerate;

@@ -6,6 +6,8 @@
 
 mod dtp;
 mod enumerate;
+mod fiber_surface;
+mod jacobi;
 mod spheres;
 
 use clap::{Parser, Subcommand};
@@ -30,6 +32,11 @@ enum Command {
     Spheres(spheres::SpheresArgs),
     /// Dihedral top permutations of a vertex link: count, list orbits, show one.
     Dtp(dtp::DtpArgs),
+    /// Jacobi edges by type, crossings of their images, and singular vertices with
+    /// their vertex Jacobi type, all read geometrically from the mesh.
+    Jacobi(jacobi::JacobiArgs),
+    /// The fiber surface (preimage) of a closed control polygon, written as OBJ or VTK.
+    FiberSurface(fiber_surface::FiberSurfaceArgs),
 }
 
 /// Runs the CLI and returns the process exit code.
@@ -41,6 +48,8 @@ pub fn run() -> i32 {
         Command::Shortcut(a) => enumerate::run_shortcut(a),
         Command::Spheres(a) => spheres::run(a),
         Command::Dtp(a) => dtp::run(a),
+        Command::Jacobi(a) => jacobi::run(a),
+        Command::FiberSurface(a) => fiber_surface::run(a),
     };
     match result {
         Ok(()) => 0,
