@@ -33,5 +33,6 @@ pub mod pattern;
 pub mod predicates;
 pub mod signature;
 pub mod sphere;
+pub mod verify;
 
 pub use error::{Error, Result};
