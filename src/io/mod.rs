@@ -4,9 +4,16 @@
 //! Every reader returns a [`MeshData`]: the validated [`Complex`], optional domain
 //! positions, and named per-vertex scalar fields. Errors name the file and line.
 
+mod rsd;
 mod tet;
+mod tokens;
+mod vtk;
+mod vtu;
 
-pub use tet::{read_tet, write_tet};
+pub use rsd::{format_rsd, parse_rsd, read_rsd, write_rsd};
+pub use tet::{parse_tet, read_tet, write_tet};
+pub use vtk::{format_vtk, parse_vtk, read_vtk, write_vtk};
+pub use vtu::{format_vtu, parse_vtu, read_vtu, write_vtu, VtuEncoding};
 
 use std::path::Path;
 
@@ -40,16 +47,77 @@ impl MeshData {
     }
 }
 
-/// Reads a mesh, choosing the format by the file extension (`.tet`).
-pub fn read_mesh(path: &Path) -> Result<MeshData> {
-    let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
-    match ext.as_str() {
-        "tet" => read_tet(path),
-        _ => Err(Error::Input(format!(
-            "{}: unknown mesh format '.{ext}' (known: .tet)",
-            path.display()
-        ))),
+/// A mesh file format.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Format {
+    /// `.tet`: header and tetrahedra (the fixtures of `shared/fixtures/meshes`).
+    Tet,
+    /// `.rsd`: the thesis's Reeb space data file (Figure 9.2).
+    Rsd,
+    /// `.vtk`: legacy VTK unstructured grid, ASCII or binary.
+    Vtk,
+    /// `.vtu`: VTK XML unstructured grid.
+    Vtu,
+}
+
+impl Format {
+    /// The format named `name` (`tet`, `rsd`, `vtk`, `vtu`).
+    pub fn from_name(name: &str) -> Result<Format> {
+        match name.to_ascii_lowercase().as_str() {
+            "tet" => Ok(Format::Tet),
+            "rsd" => Ok(Format::Rsd),
+            "vtk" => Ok(Format::Vtk),
+            "vtu" => Ok(Format::Vtu),
+            _ => Err(Error::Input(format!("unknown mesh format '{name}' (known: tet, rsd, vtk, vtu)"))),
+        }
     }
+
+    /// The format of `path` by its extension. `.txt` is ambiguous (the thesis's
+    /// data files are `.txt`): name the format explicitly for those.
+    pub fn from_path(path: &Path) -> Result<Format> {
+        let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
+        Format::from_name(&ext).map_err(|_| {
+            Error::Input(format!(
+                "{}: unknown mesh format '.{ext}' (known: .tet, .rsd, .vtk, .vtu; give the format explicitly for other names)",
+                path.display()
+            ))
+        })
+    }
+}
+
+/// Reads a mesh, choosing the format by the file extension.
+pub fn read_mesh(path: &Path) -> Result<MeshData> {
+    read_mesh_as(path, Format::from_path(path)?)
+}
+
+/// Reads a mesh in the given format, whatever the extension.
+pub fn read_mesh_as(path: &Path, format: Format) -> Result<MeshData> {
+    match format {
+        Format::Tet => read_tet(path),
+        Format::Rsd => read_rsd(path),
+        Format::Vtk => read_vtk(path),
+        Format::Vtu => read_vtu(path),
+    }
+}
+
+/// Writes a mesh in `format` (atomically). `.rsd` needs the fields `f` and `g`;
+/// `.tet` keeps no fields; VTK formats keep every field (`.vtu` as ASCII).
+pub fn write_mesh(path: &Path, mesh: &MeshData, format: Format) -> Result<()> {
+    match format {
+        Format::Tet => write_tet(path, &mesh.complex, &mesh.name),
+        Format::Rsd => write_rsd(path, mesh, mesh.field("f")?, mesh.field("g")?),
+        Format::Vtk => write_vtk(path, mesh),
+        Format::Vtu => write_vtu(path, mesh, VtuEncoding::Ascii),
+    }
+}
+
+/// Validates tetrahedra read from `file`; `lines[t]` is where tetrahedron `t`
+/// was read (a line number), so defects of one tetrahedron point at its line.
+pub(crate) fn build_complex(n_vertices: usize, tets: Vec<[u32; 4]>, lines: &[usize], file: &str) -> Result<Complex> {
+    Complex::new(n_vertices, tets).map_err(|d| match d.tet().and_then(|t| lines.get(t)) {
+        Some(&line) => Error::NonManifold { context: format!("{file}:{line}"), msg: d.to_string() },
+        None => d.into_error(file),
+    })
 }
 
 /// Writes `contents` to `path` atomically: a temporary file in the same folder,
