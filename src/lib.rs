@@ -14,9 +14,11 @@
 //! | range arrangements: dihedral top permutations, sector rule | [`dtp`] |
 //! | bivariate PL maps | [`map`] |
 //! | mesh file formats | [`io`] |
+//! | mesh and map generators | [`generate`] |
 
 pub mod dtp;
 pub mod error;
+pub mod generate;
 pub mod io;
 pub mod map;
 pub mod mesh;

@@ -1,6 +1,10 @@
 //! Bivariate PL maps `F = (f, g)`: a point of the range plane per vertex, extended
 //! linearly over each simplex (THEORY §1).
 
+pub mod genericity;
+
+pub use genericity::{genericity_report, GenericityReport, Violations};
+
 use crate::error::{Error, Result};
 use crate::predicates::{orient2d_sos, Point, Sign};
 

@@ -107,11 +107,6 @@ impl<'a> Tokens<'a> {
         let (t, line) = self.expect(what)?;
         parse_finite(t).map_err(|m| Error::parse(self.file, line, format!("{what}: {m}")))
     }
-
-    /// The current line (of the last token returned).
-    pub(crate) fn line(&self) -> usize {
-        self.last_line
-    }
 }
 
 /// Parses a finite `f64`; the message says why not.
