@@ -24,6 +24,15 @@ use crate::error::{Error, Result};
 
 const NONE: u32 = u32::MAX;
 
+/// The ratio T/V of tetrahedra to vertices that 2-3 and 3-2 moves steer towards.
+const DENSITY: f64 = 3.6;
+/// Vertex degrees above this cost energy in [`Moves::accept`].
+const SOFT_VERTEX: i64 = 11;
+/// Edge degrees above this cost energy in [`Moves::accept`].
+const SOFT_EDGE: i64 = 7;
+/// Inverse temperature of [`Moves::accept`].
+const BETA: f64 = 0.4;
+
 /// Parameters of a random bistellar walk.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Walk {
@@ -60,6 +69,8 @@ struct Moves {
     edge_deg: HashMap<[u32; 2], u32>,
     /// Number of tetrahedra at each vertex (0 = deleted).
     vert_tets: Vec<u32>,
+    /// Number of edges at each vertex (the vertex degree).
+    vert_deg: Vec<u32>,
     free: Vec<u32>,
 }
 
@@ -71,6 +82,7 @@ impl Moves {
             tri: HashMap::new(),
             edge_deg: HashMap::new(),
             vert_tets: vec![0; mesh.n_vertices],
+            vert_deg: vec![0; mesh.n_vertices],
             free: Vec::new(),
         };
         for &t in &mesh.tets {
@@ -100,7 +112,12 @@ impl Moves {
         }
         for i in 0..4 {
             for j in i + 1..4 {
-                *self.edge_deg.entry([t[i], t[j]]).or_insert(0) += 1;
+                let d = self.edge_deg.entry([t[i], t[j]]).or_insert(0);
+                *d += 1;
+                if *d == 1 {
+                    self.vert_deg[t[i] as usize] += 1;
+                    self.vert_deg[t[j] as usize] += 1;
+                }
             }
         }
     }
@@ -134,6 +151,8 @@ impl Moves {
                     *d -= 1;
                     if *d == 0 {
                         self.edge_deg.remove(&e);
+                        self.vert_deg[t[i] as usize] -= 1;
+                        self.vert_deg[t[j] as usize] -= 1;
                     }
                 }
             }
@@ -150,11 +169,38 @@ impl Moves {
         }
     }
 
-    fn move_1_4(&mut self, t: [u32; 4]) {
+    /// Metropolis acceptance of a move that changes the degrees of the listed
+    /// vertices and edges by the given amounts (new simplices, born with low
+    /// degree, are left out). The energy penalises only degrees above
+    /// [`SOFT_VERTEX`] and [`SOFT_EDGE`], so ordinary moves always pass while
+    /// high-degree hubs (which random 1-4 moves would grow by preferential
+    /// attachment) become rare.
+    fn accept(&self, rng: &mut Rng, verts: &[(u32, i32)], edges: &[([u32; 2], i32)]) -> bool {
+        let pen = |d: i64, soft: i64| (d - soft).max(0).pow(2);
+        let mut delta = 0i64;
+        for &(v, c) in verts {
+            let d = self.vert_deg[v as usize] as i64;
+            delta += pen(d + c as i64, SOFT_VERTEX) - pen(d, SOFT_VERTEX);
+        }
+        for &(e, c) in edges {
+            let d = self.edge_deg.get(&e2(e[0], e[1])).copied().unwrap_or(0) as i64;
+            delta += pen(d + c as i64, SOFT_EDGE) - pen(d, SOFT_EDGE);
+        }
+        delta <= 0 || rng.unit() < (-BETA * delta as f64).exp()
+    }
+
+    fn move_1_4(&mut self, t: [u32; 4], rng: &mut Rng) -> bool {
+        let edges: Vec<([u32; 2], i32)> = (0..4)
+            .flat_map(|i| (i + 1..4).map(move |j| ([t[i], t[j]], 1)))
+            .collect();
+        if !self.accept(rng, &t.map(|v| (v, 1)), &edges) {
+            return false;
+        }
         let v = match self.free.pop() {
             Some(v) => v,
             None => {
                 self.vert_tets.push(0);
+                self.vert_deg.push(0);
                 self.vert_tets.len() as u32 - 1
             }
         };
@@ -164,10 +210,11 @@ impl Moves {
             n[i] = v;
             self.add(n);
         }
+        true
     }
 
     /// 4-1 at vertex `v` of tetrahedron `t`, if its star is 4 tetrahedra and the result is new.
-    fn move_4_1(&mut self, t: [u32; 4], v: u32) -> bool {
+    fn move_4_1(&mut self, t: [u32; 4], v: u32, rng: &mut Rng) -> bool {
         if self.vert_tets[v as usize] != 4 {
             return false;
         }
@@ -175,6 +222,12 @@ impl Moves {
         let d = self.other_apex([v, o[0], o[1]], o[2]);
         let new = s4([o[0], o[1], o[2], d]);
         if d == NONE || self.index.contains_key(&new) {
+            return false;
+        }
+        let edges: Vec<([u32; 2], i32)> = (0..4)
+            .flat_map(|i| (i + 1..4).map(move |j| ([new[i], new[j]], -1)))
+            .collect();
+        if !self.accept(rng, &new.map(|v| (v, -1)), &edges) {
             return false;
         }
         for skip in 0..4 {
@@ -188,10 +241,17 @@ impl Moves {
     }
 
     /// 2-3 across face `f` of tetrahedron `t` (apex `x`), if the new edge is new.
-    fn move_2_3(&mut self, t: [u32; 4], x: u32) -> bool {
+    fn move_2_3(&mut self, t: [u32; 4], x: u32, rng: &mut Rng) -> bool {
         let f: Vec<u32> = t.iter().copied().filter(|&v| v != x).collect();
         let y = self.other_apex([f[0], f[1], f[2]], x);
         if y == NONE || self.edge_deg.contains_key(&e2(x, y)) {
+            return false;
+        }
+        // The triangle's edges lose a tetrahedron, the six edges to x and y gain one.
+        let mut edges: Vec<([u32; 2], i32)> =
+            vec![([f[0], f[1]], -1), ([f[1], f[2]], -1), ([f[0], f[2]], -1)];
+        edges.extend(f.iter().flat_map(|&a| [([a, x], 1), ([a, y], 1)]));
+        if !self.accept(rng, &[(x, 1), (y, 1)], &edges) {
             return false;
         }
         self.remove(t);
@@ -205,7 +265,7 @@ impl Moves {
     }
 
     /// 3-2 at edge `xy` of tetrahedron `t`, if it has degree 3 and the new triangle is new.
-    fn move_3_2(&mut self, t: [u32; 4], x: u32, y: u32) -> bool {
+    fn move_3_2(&mut self, t: [u32; 4], x: u32, y: u32, rng: &mut Rng) -> bool {
         if self.edge_deg.get(&e2(x, y)) != Some(&3) {
             return false;
         }
@@ -213,6 +273,11 @@ impl Moves {
         let (a, b) = (o[0], o[1]);
         let c = self.other_apex([x, y, a], b);
         if c == NONE || self.tri.contains_key(&s3([a, b, c])) {
+            return false;
+        }
+        let mut edges: Vec<([u32; 2], i32)> = vec![([a, b], 1), ([b, c], 1), ([a, c], 1)];
+        edges.extend([a, b, c].iter().flat_map(|&u| [([u, x], -1), ([u, y], -1)]));
+        if !self.accept(rng, &[(x, -1), (y, -1)], &edges) {
             return false;
         }
         self.remove([x, y, a, b]);
@@ -254,9 +319,11 @@ impl Moves {
 /// least `walk.target_vertices` vertices and `walk.moves` moves were made.
 ///
 /// While below the target, 1-4 moves are likely; 2-3 and 3-2 moves shuffle the
-/// degrees (2-3 raises the degree of the new edge's ends and of the three edges of
-/// the shared triangle, 3-2 lowers them), and occasional 4-1 moves remove
-/// vertices. Returns the new complex and the number of moves of each kind.
+/// degrees (2-3 raises the degree of the new edge's ends and of the six edges
+/// from them to the shared triangle, and lowers the triangle's edges; 3-2 does
+/// the opposite) while keeping T/V near a fixed density, a Metropolis rule
+/// keeps hubs rare,
+/// and occasional 4-1 moves remove vertices. Returns the new complex and the number of moves of each kind.
 /// Complexity: O(moves) expected (each attempt is O(1); attempts are capped).
 pub fn random_walk(mesh: &RawMesh, walk: Walk) -> Result<(RawMesh, MoveCounts)> {
     let mut m = Moves::new(mesh)?;
@@ -276,28 +343,33 @@ pub fn random_walk(mesh: &RawMesh, walk: Walk) -> Result<(RawMesh, MoveCounts)> 
         }
         let t = m.tets[rng.below(m.tets.len())];
         let below = m.n_vertices() < walk.target_vertices;
-        // Weights (per mille) of 1-4, 4-1, 2-3, 3-2.
-        let w: [usize; 4] = if below {
-            [300, 50, 325, 325]
+        // 1-4 mostly while below the target, rare 4-1; otherwise 2-3 or 3-2, more
+        // often (3 : 1) the one that moves T/V towards DENSITY (E = V + T in a closed 3-manifold, so the mean
+        // vertex degree is 2 + 2T/V ≈ 9 and the mean edge degree 6T/(V+T) ≈ 4.7).
+        let r = rng.below(1000);
+        let sparse = (m.tets.len() as f64) < DENSITY * m.n_vertices() as f64;
+        let kind = if (below && r < 350) || (walk.target_vertices == 0 && r < 50) {
+            0
+        } else if r >= 950 {
+            1
+        } else if sparse == (rng.below(4) != 0) {
+            2
         } else {
-            [0, 100, 450, 450]
+            3
         };
-        let mut r = rng.below(1000);
-        let mut kind = 0;
-        while r >= w[kind] {
-            r -= w[kind];
-            kind += 1;
-        }
         let done = match kind {
-            0 => {
-                m.move_1_4(t);
-                true
+            0 => m.move_1_4(t, &mut rng),
+            1 => {
+                let v = t[rng.below(4)];
+                m.move_4_1(t, v, &mut rng)
             }
-            1 => m.move_4_1(t, t[rng.below(4)]),
-            2 => m.move_2_3(t, t[rng.below(4)]),
+            2 => {
+                let x = t[rng.below(4)];
+                m.move_2_3(t, x, &mut rng)
+            }
             _ => {
                 let (i, j) = [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)][rng.below(6)];
-                m.move_3_2(t, t[i], t[j])
+                m.move_3_2(t, t[i], t[j], &mut rng)
             }
         };
         if done {

@@ -8,8 +8,10 @@
 //! reorders each tetrahedron's vertices so that all are coherently oriented.
 
 mod links;
+pub mod stats;
 
 pub use links::{EdgeLink, VertexLink};
+pub use stats::MeshStats;
 
 use crate::error::{Error, Result};
 
