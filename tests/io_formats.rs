@@ -284,3 +284,68 @@ fn bad_xml_inputs() {
         "{e}"
     );
 }
+
+mod no_panics {
+    //! A poor man's fuzzer that runs in CI: mutated fixtures must give `Ok` or
+    //! an `Err`, never a panic (the real fuzz target is in `fuzz/`).
+    use super::fixture;
+    use proptest::prelude::*;
+
+    fn seeds() -> Vec<Vec<u8>> {
+        [
+            "vtk/cube_ascii.vtu",
+            "vtk/cube_zlib.vtu",
+            "vtk/cube_base64.vtu",
+            "vtk/cube_ascii42.vtk",
+            "vtk/cube_binary42.vtk",
+            "thesis_fig9_2.rsd",
+            "meshes/RP3.tet",
+        ]
+        .iter()
+        .map(|f| std::fs::read(fixture(f)).unwrap())
+        .collect()
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 300, ..ProptestConfig::default() })]
+        #[test]
+        fn mutated_inputs_never_panic(which in 0usize..7, edits in prop::collection::vec((any::<usize>(), any::<u8>(), 0u8..4), 1..6)) {
+            let mut b = seeds()[which].clone();
+            for (pos, byte, op) in edits {
+                if b.is_empty() { break; }
+                let p = pos % b.len();
+                match op {
+                    0 => b[p] = byte,
+                    1 => b.truncate(p),
+                    2 => b.insert(p, b"0123456789 -.e\n<>\"_="[byte as usize % 20]),
+                    _ => { b.remove(p); }
+                }
+            }
+            let _ = reebcat::io::parse_vtk(&b, "m.vtk");
+            let _ = reebcat::io::parse_vtu(&b, "m.vtu");
+            if let Ok(t) = std::str::from_utf8(&b) {
+                let _ = reebcat::io::parse_rsd(t, "m.rsd");
+                let _ = reebcat::io::parse_tet(t, "m.tet");
+            }
+        }
+    }
+
+    #[test]
+    fn absurd_headers_fail_cleanly() {
+        let e = reebcat::io::parse_tet("99999999999 1 1 x\n0 1 2 3\n", "h.tet")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("lie in no tetrahedron"), "{e}");
+        let e = reebcat::io::parse_rsd("99999999999 99999999999\n", "h.rsd")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("unexpected end of file"), "{e}");
+        let v = std::fs::read_to_string(fixture("vtk/cube_ascii.vtu"))
+            .unwrap()
+            .replace(
+                "NumberOfPoints=\"8\"",
+                "NumberOfPoints=\"9223372036854775807\"",
+            );
+        assert!(reebcat::io::parse_vtu(v.as_bytes(), "h.vtu").is_err());
+    }
+}

@@ -114,6 +114,14 @@ pub fn write_mesh(path: &Path, mesh: &MeshData, format: Format) -> Result<()> {
 /// Validates tetrahedra read from `file`; `lines[t]` is where tetrahedron `t`
 /// was read (a line number), so defects of one tetrahedron point at its line.
 pub(crate) fn build_complex(n_vertices: usize, tets: Vec<[u32; 4]>, lines: &[usize], file: &str) -> Result<Complex> {
+    // Checked before Complex::new allocates per-vertex tables: a header promising
+    // billions of vertices for a few tetrahedra must not exhaust memory.
+    if n_vertices > 4 * tets.len() {
+        return Err(Error::NonManifold {
+            context: file.to_string(),
+            msg: format!("{n_vertices} vertices but only {} tetrahedra: some vertices lie in no tetrahedron", tets.len()),
+        });
+    }
     Complex::new(n_vertices, tets).map_err(|d| match d.tet().and_then(|t| lines.get(t)) {
         Some(&line) => Error::NonManifold { context: format!("{file}:{line}"), msg: d.to_string() },
         None => d.into_error(file),

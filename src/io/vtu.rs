@@ -363,7 +363,7 @@ fn unpack(data: &[u8], lay: Layout) -> std::result::Result<Vec<u8>, String> {
         };
         let before = out.len();
         flate2::read::ZlibDecoder::new(chunk)
-            .take(want as u64 + 1)
+            .take((want as u64).saturating_add(1))
             .read_to_end(&mut out)
             .map_err(|e| format!("compressed block {i}: {e}"))?;
         if out.len() - before != want {
@@ -656,13 +656,12 @@ fn read_array(
         }
         f => return Err(doc.err(at, format!("{label}: unknown format '{f}'"))),
     };
-    if payload.len() != n * size {
+    if Some(payload.len()) != n.checked_mul(size) {
         return Err(doc.err(
             at,
             format!(
-                "{label}: {} bytes of data, expected {} ({n} values of {ty})",
-                payload.len(),
-                n * size
+                "{label}: {} bytes of data, expected {n} values of {ty}",
+                payload.len()
             ),
         ));
     }

@@ -401,7 +401,8 @@ impl Complex {
     /// `true` when they agree. The boundary of `[p0 p1 p2 p3]` is `Σ (−1)^i [.. p̂_i ..]`.
     fn face_agrees(&self, t: usize, i: usize) -> bool {
         let p = self.tets[t];
-        let rest: Vec<u32> = (0..4).filter(|&j| j != i).map(|j| p[j]).collect();
+        // The other three vertices in order, without allocating (hot in `orient`).
+        let rest: [u32; 3] = std::array::from_fn(|k| p[if k < i { k } else { k + 1 }]);
         let odd = parity3(rest[0], rest[1], rest[2]);
         (i % 2 == 1) == odd
     }
@@ -513,9 +514,12 @@ impl Complex {
         let n_edges = tri_ids.len() as i64;
         let chi = n_verts - n_edges + n_faces;
         // Connectivity of the star across triangles containing v.
-        let mut seen = std::collections::HashSet::with_capacity(star.len());
+        // `star` is sorted (the CSR lists tetrahedra in input order), so a
+        // position-indexed flag array replaces a hash set.
+        let mut seen = vec![false; star.len()];
+        let mut n_seen = 1;
         let mut stack = vec![star[0]];
-        seen.insert(star[0]);
+        seen[0] = true;
         while let Some(t) = stack.pop() {
             let tet = self.tets[t as usize];
             for i in 0..4 {
@@ -523,14 +527,21 @@ impl Complex {
                     continue;
                 }
                 for &u in &self.tri_tets[self.tet_tris[t as usize][i] as usize] {
-                    if u != NONE && seen.insert(u) {
-                        stack.push(u);
+                    if u == NONE {
+                        continue;
+                    }
+                    if let Ok(k) = star.binary_search(&u) {
+                        if !seen[k] {
+                            seen[k] = true;
+                            n_seen += 1;
+                            stack.push(u);
+                        }
                     }
                 }
             }
         }
         let defect = |why: String| MeshDefect::VertexLinkNotSphere { vertex: v, why };
-        if seen.len() != star.len() {
+        if n_seen != star.len() {
             return Err(defect("the link is not connected".into()));
         }
         if boundary_link_edges == 0 && chi != 2 {
