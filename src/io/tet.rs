@@ -23,24 +23,12 @@ pub fn parse_tet(text: &str, file: &str) -> Result<MeshData> {
         .enumerate()
         .map(|(i, l)| (i + 1, l.split('#').next().unwrap_or("").trim()))
         .filter(|(_, l)| !l.is_empty());
-    let (hline, header) = lines.next().ok_or_else(|| {
-        Error::parse(
-            file,
-            1,
-            "empty file: expected a header 'n_vertices n_tets orientable name'",
-        )
-    })?;
+    let (hline, header) = lines.next().ok_or_else(|| Error::parse(file, 1, "empty file: expected a header 'n_vertices n_tets orientable name'"))?;
     let mut h = header.split_whitespace();
     let num = |tok: Option<&str>, what: &str| -> Result<usize> {
         tok.ok_or_else(|| Error::parse(file, hline, format!("header: missing {what}")))?
             .parse::<usize>()
-            .map_err(|_| {
-                Error::parse(
-                    file,
-                    hline,
-                    format!("header: {what} is not a non-negative integer"),
-                )
-            })
+            .map_err(|_| Error::parse(file, hline, format!("header: {what} is not a non-negative integer")))
     };
     let nv = num(h.next(), "vertex count")?;
     let nt = num(h.next(), "tetrahedron count")?;
@@ -52,11 +40,7 @@ pub fn parse_tet(text: &str, file: &str) -> Result<MeshData> {
     for (ln, l) in lines {
         let ids: Vec<&str> = l.split_whitespace().collect();
         if ids.len() != 4 {
-            return Err(Error::parse(
-                file,
-                ln,
-                format!("expected 4 vertex ids, found {}", ids.len()),
-            ));
+            return Err(Error::parse(file, ln, format!("expected 4 vertex ids, found {}", ids.len())));
         }
         let mut t = [0u32; 4];
         for (k, s) in ids.iter().enumerate() {
@@ -64,11 +48,7 @@ pub fn parse_tet(text: &str, file: &str) -> Result<MeshData> {
                 .parse()
                 .map_err(|_| Error::parse(file, ln, format!("'{s}' is not a vertex id")))?;
             if v as usize >= nv {
-                return Err(Error::parse(
-                    file,
-                    ln,
-                    format!("vertex id {v} out of range 0..{nv}"),
-                ));
+                return Err(Error::parse(file, ln, format!("vertex id {v} out of range 0..{nv}")));
             }
             t[k] = v;
         }
@@ -77,24 +57,11 @@ pub fn parse_tet(text: &str, file: &str) -> Result<MeshData> {
     }
     if tets.len() != nt {
         let last = tet_lines.last().copied().unwrap_or(hline);
-        return Err(Error::parse(
-            file,
-            last,
-            format!("header promises {nt} tetrahedra, file has {}", tets.len()),
-        ));
+        return Err(Error::parse(file, last, format!("header promises {nt} tetrahedra, file has {}", tets.len())));
     }
     let complex = super::build_complex(nv, tets, &tet_lines, file)?;
-    let name = if name.is_empty() {
-        file.to_string()
-    } else {
-        name
-    };
-    Ok(MeshData {
-        complex,
-        positions: None,
-        fields: Vec::new(),
-        name,
-    })
+    let name = if name.is_empty() { file.to_string() } else { name };
+    Ok(MeshData { complex, positions: None, fields: Vec::new(), name })
 }
 
 /// Writes a complex as `.tet` (atomically).

@@ -17,10 +17,13 @@
 //!
 //! Complexity: sorts, O(V log V + E + T), plus the grid filter for vertices on
 //! edges: vertices are bucketed into a uniform `G × G` grid over the bounding box
-//! (`G ≈ √V`), and each edge tests the vertices in the cells its bounding box
-//! meets. For meshes whose edge images are short compared to the whole image
-//! (every real mesh) this is near-linear; the worst case (all edges spanning the
-//! image) is O(E · V).
+//! (`G ≈ √V`), and each edge tests the vertices in the cells along its image
+//! (column by column, the rows its y-range meets, with one row of slack for
+//! rounding: cell coordinates are below 4096, so their rounding error is far
+//! below a cell). For maps whose edge images are short compared to the whole
+//! image (smooth data) this is near-linear; for random values each edge crosses
+//! O(G) cells, O(E √V) in all. The filter only skips tests; every reported
+//! incidence is decided exactly, and a unit test compares with brute force.
 
 use serde::Serialize;
 
@@ -82,6 +85,19 @@ fn in_box(p: Point, a: Point, b: Point) -> bool {
     (0..2).all(|k| a[k].min(b[k]) <= p[k] && p[k] <= a[k].max(b[k]))
 }
 
+/// Shewchuk's first-stage filter for `orient2d`: true when the floating-point
+/// determinant is certainly nonzero (its magnitude exceeds the rounding error
+/// bound `(3 + 16u)u · (|l| + |r|)`, u = 2^-53). Saves the call into the exact
+/// predicate for the vast majority of candidates, which are far from collinear.
+#[inline]
+fn surely_nonzero(a: Point, b: Point, c: Point) -> bool {
+    const U: f64 = f64::EPSILON / 2.0;
+    let l = (a[0] - c[0]) * (b[1] - c[1]);
+    let r = (a[1] - c[1]) * (b[0] - c[0]);
+    let det = l - r;
+    det.abs() > (3.0 + 16.0 * U) * U * (l.abs() + r.abs())
+}
+
 /// Computes the report. `map` must have one value per vertex of `cx`.
 pub fn genericity_report(cx: &Complex, map: &BivariateMap) -> GenericityReport {
     let p = map.values();
@@ -96,6 +112,8 @@ pub fn genericity_report(cx: &Complex, map: &BivariateMap) -> GenericityReport {
             .unwrap_or(std::cmp::Ordering::Equal)
             .then(a.cmp(b))
     });
+    // Runs of equal images: (point, start in `order`, length).
+    let mut classes: Vec<(Point, u32, u32)> = Vec::new();
     let mut i = 0;
     while i < order.len() {
         let mut j = i + 1;
@@ -113,6 +131,7 @@ pub fn genericity_report(cx: &Complex, map: &BivariateMap) -> GenericityReport {
         }
         let k = j - i;
         r.coincident_vertices.count += k * (k - 1) / 2;
+        classes.push((p[order[i] as usize], i as u32, k as u32));
         i = j;
     }
 
@@ -130,23 +149,45 @@ pub fn genericity_report(cx: &Complex, map: &BivariateMap) -> GenericityReport {
             r.collinear_triangles.push([a, b, c]);
         }
     }
-    vertices_on_edges(cx, p, &mut r.vertex_on_edge);
+    vertices_on_edges(cx, p, &order, &classes, &mut r.vertex_on_edge);
     r
 }
 
+/// Keeps the `MAX_EXAMPLES` smallest items seen.
+fn keep_smallest<T: Ord + Copy>(ex: &mut Vec<T>, x: T) {
+    if ex.len() < MAX_EXAMPLES {
+        ex.push(x);
+        ex.sort_unstable();
+    } else if x < ex[MAX_EXAMPLES - 1] {
+        ex[MAX_EXAMPLES - 1] = x;
+        ex.sort_unstable();
+    }
+}
+
 /// The uniform-grid filter plus the exact test for vertices inside edge images.
-fn vertices_on_edges(cx: &Complex, p: &[Point], out: &mut Violations<(u32, [u32; 2])>) {
-    if p.is_empty() {
+///
+/// Works on *distinct* image points (`order` lists the vertices sorted by image,
+/// `classes` the runs of equal images as `(point, start, len)`), so data with
+/// massive ties (integer maps) costs no more than its distinct points, and the
+/// count, which can be far larger than the mesh, is summed, never listed.
+fn vertices_on_edges(
+    cx: &Complex,
+    p: &[Point],
+    order: &[u32],
+    classes: &[(Point, u32, u32)],
+    out: &mut Violations<(u32, [u32; 2])>,
+) {
+    if classes.is_empty() {
         return;
     }
-    let (mut lo, mut hi) = (p[0], p[0]);
-    for q in p {
+    let (mut lo, mut hi) = (classes[0].0, classes[0].0);
+    for (q, _, _) in classes {
         for k in 0..2 {
             lo[k] = lo[k].min(q[k]);
             hi[k] = hi[k].max(q[k]);
         }
     }
-    let g = ((p.len() as f64).sqrt().ceil() as usize).clamp(1, 4096);
+    let g = ((classes.len() as f64).sqrt().ceil() as usize).clamp(1, 4096);
     let scale: [f64; 2] = std::array::from_fn(|k| {
         let w = hi[k] - lo[k];
         if w > 0.0 && w.is_finite() {
@@ -156,53 +197,78 @@ fn vertices_on_edges(cx: &Complex, p: &[Point], out: &mut Violations<(u32, [u32;
         }
     });
     // Monotone in x (every step rounds monotonically), so a point inside an edge's
-    // box lands in a cell inside the edge's cell range: the filter misses nothing.
+    // box lands in a cell inside the edge's cell range.
     let cell = |x: f64, k: usize| (((x - lo[k]) * scale[k]).floor().max(0.0) as usize).min(g - 1);
+    // Column-major, so the rows of one column are one contiguous bucket range.
+    let cell_of = |q: Point| cell(q[0], 0) * g + cell(q[1], 1);
     let mut off = vec![0u32; g * g + 1];
-    let cell_of = |q: Point| cell(q[1], 1) * g + cell(q[0], 0);
-    for q in p {
+    for (q, _, _) in classes {
         off[cell_of(*q) + 1] += 1;
     }
     for c in 0..g * g {
         off[c + 1] += off[c];
     }
     let mut fill = off.clone();
-    let mut bucket = vec![0u32; p.len()];
-    for (v, q) in p.iter().enumerate() {
+    // Points are copied in bucket order so that the scans read memory sequentially.
+    let mut bucket: Vec<(Point, u32)> = vec![([0.0; 2], 0); classes.len()];
+    for (k, (q, _, _)) in classes.iter().enumerate() {
         let c = cell_of(*q);
-        bucket[fill[c] as usize] = v as u32;
+        bucket[fill[c] as usize] = (*q, k as u32);
         fill[c] += 1;
     }
-    let mut found: Vec<(u32, [u32; 2])> = Vec::new();
+    drop(fill);
+    let mut count = 0usize;
+    let mut examples: Vec<(u32, [u32; 2])> = Vec::new();
     for &[a, b] in cx.edges() {
         let (pa, pb) = (p[a as usize], p[b as usize]);
         if pa == pb {
             continue;
         }
+        // Walk the columns of cells the segment crosses; in each, only the rows
+        // its y-range over the column meets (plus one row of slack either side).
+        let u = |x: f64| (x - lo[0]) * scale[0];
+        let w = |y: f64| (y - lo[1]) * scale[1];
+        let (ua, ub) = (u(pa[0]), u(pb[0]));
+        let (wa, wb) = (w(pa[1]), w(pb[1]));
         let (x0, x1) = (cell(pa[0].min(pb[0]), 0), cell(pa[0].max(pb[0]), 0));
-        let (y0, y1) = (cell(pa[1].min(pb[1]), 1), cell(pa[1].max(pb[1]), 1));
-        for cy in y0..=y1 {
-            for cx_ in x0..=x1 {
-                let c = cy * g + cx_;
-                for &v in &bucket[off[c] as usize..off[c + 1] as usize] {
-                    let q = p[v as usize];
-                    if v != a
-                        && v != b
-                        && q != pa
-                        && q != pb
-                        && in_box(q, pa, pb)
-                        && orient2d(pa, pb, q) == Sign::Zero
+        for cx_ in x0..=x1 {
+            let (y0, y1) = if x0 == x1 || ua == ub {
+                (cell(pa[1].min(pb[1]), 1), cell(pa[1].max(pb[1]), 1))
+            } else {
+                // The segment's w at the column's u-bounds, clamped to the segment.
+                let (umin, umax) = (ua.min(ub), ua.max(ub));
+                let at = |uu: f64| wa + (wb - wa) * ((uu.clamp(umin, umax) - ua) / (ub - ua));
+                let (e0, e1) = (at(cx_ as f64), at(cx_ as f64 + 1.0));
+                let (lo_w, hi_w) = (e0.min(e1), e0.max(e1));
+                let to_row = |x: f64| (x.floor().max(0.0) as usize).min(g - 1);
+                (
+                    to_row(lo_w).saturating_sub(1),
+                    (to_row(hi_w) + 1).min(g - 1),
+                )
+            };
+            let range = off[cx_ * g + y0] as usize..off[cx_ * g + y1 + 1] as usize;
+            for &(q, k) in &bucket[range] {
+                // q differs from both end images, so its vertices are not a or b.
+                if q != pa
+                    && q != pb
+                    && in_box(q, pa, pb)
+                    && !surely_nonzero(pa, pb, q)
+                    && orient2d(pa, pb, q) == Sign::Zero
+                {
+                    let (_, start, len) = classes[k as usize];
+                    count += len as usize;
+                    for &v in order[start as usize..(start + len) as usize]
+                        .iter()
+                        .take(MAX_EXAMPLES)
                     {
-                        found.push((v, [a, b]));
+                        keep_smallest(&mut examples, (v, [a, b]));
                     }
                 }
             }
         }
     }
-    found.sort_unstable();
-    for x in found {
-        out.push(x);
-    }
+    out.count += count;
+    out.examples = examples;
 }
 
 #[cfg(test)]
@@ -235,21 +301,25 @@ mod tests {
     #[test]
     fn grid_filter_matches_brute_force_on_tie_heavy_data() {
         let raw = crate::generate::random_sphere(crate::generate::Walk {
-            target_vertices: 60,
-            moves: 200,
+            target_vertices: 300,
+            moves: 600,
             seed: 3,
         })
         .unwrap();
         let cx = Complex::new(raw.n_vertices, raw.tets).unwrap();
-        for seed in 0..20 {
+        let mut total = 0;
+        for seed in 0..24u64 {
+            // Few values: ties everywhere; more values: many skew collinearities.
+            let max = [2, 4, 9, 15][seed as usize % 4];
             let (f, g) = crate::generate::random_map(
                 cx.n_vertices(),
-                crate::generate::MapKind::Int { max: 4 },
+                crate::generate::MapKind::Int { max },
                 seed,
             );
             let map = BivariateMap::from_fields(&f, &g).unwrap();
             let r = genericity_report(&cx, &map);
             let b = brute(&cx, map.values());
+            total += b.len();
             assert_eq!(r.vertex_on_edge.count, b.len());
             assert_eq!(
                 r.vertex_on_edge.examples,
@@ -263,6 +333,10 @@ mod tests {
                 .count();
             assert_eq!(r.coincident_vertices.count, pairs);
         }
+        assert!(
+            total > 100,
+            "the data must exercise the test: {total} incidences"
+        );
     }
 
     #[test]
