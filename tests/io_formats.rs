@@ -222,7 +222,7 @@ fn bad_legacy_inputs() {
     assert!(e.contains("vertex id 9 out of range 0..8"), "{e}");
     // A missing CELL_TYPES section.
     let cut = good.find("CELL_TYPES").unwrap();
-    let e = err_of(parse_vtk(good[..cut].as_bytes(), "b.vtk")).to_string();
+    let e = err_of(parse_vtk(&good.as_bytes()[..cut], "b.vtk")).to_string();
     assert!(e.contains("no CELL_TYPES"), "{e}");
     // Truncated binary: the byte offset is named.
     let bin = std::fs::read(fixture("vtk/cube_binary42.vtk")).unwrap();

@@ -89,7 +89,7 @@ proptest! {
     #[test]
     fn bistellar_spheres_are_closed_orientable_with_sphere_links(seed in any::<u64>(), target in 5usize..60, moves in 0usize..300) {
         let (raw, counts) = random_walk(&reebcat::generate::boundary_4simplex(), Walk { target_vertices: target, moves, seed }).unwrap();
-        prop_assert_eq!(raw.n_vertices, target.max(5));
+        prop_assert!(raw.n_vertices >= target);
         prop_assert!(counts.iter().sum::<usize>() >= moves);
         let cx = Complex::new(raw.n_vertices, raw.tets).unwrap();
         let s = MeshStats::of(&cx);

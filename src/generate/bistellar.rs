@@ -343,12 +343,13 @@ pub fn random_walk(mesh: &RawMesh, walk: Walk) -> Result<(RawMesh, MoveCounts)> 
         }
         let t = m.tets[rng.below(m.tets.len())];
         let below = m.n_vertices() < walk.target_vertices;
-        // 1-4 mostly while below the target, rare 4-1; otherwise 2-3 or 3-2, more
+        // 1-4 mostly while below the target and rarely after it (on the 4-simplex
+        // boundary no other move applies), rare 4-1; otherwise 2-3 or 3-2, more
         // often (3 : 1) the one that moves T/V towards DENSITY (E = V + T in a closed 3-manifold, so the mean
         // vertex degree is 2 + 2T/V ≈ 9 and the mean edge degree 6T/(V+T) ≈ 4.7).
         let r = rng.below(1000);
         let sparse = (m.tets.len() as f64) < DENSITY * m.n_vertices() as f64;
-        let kind = if (below && r < 350) || (walk.target_vertices == 0 && r < 50) {
+        let kind = if (below && r < 350) || (!below && r < 50) {
             0
         } else if r >= 950 {
             1
