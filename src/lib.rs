@@ -17,6 +17,7 @@
 //! | bivariate PL maps | [`map`] |
 //! | mesh file formats | [`io`] |
 //! | geometric oracles: fibers, Jacobi sets, outer pairings, fiber surfaces | [`bivariate`] |
+//! | mesh and map generators | [`generate`] |
 
 pub mod bivariate;
 pub mod catalog;
@@ -24,6 +25,7 @@ pub mod dtp;
 pub mod enumerate;
 pub mod error;
 pub mod fiber;
+pub mod generate;
 pub mod io;
 pub mod jacobi;
 pub mod map;

@@ -9,6 +9,7 @@ mod enumerate;
 mod fiber_surface;
 mod jacobi;
 mod spheres;
+mod mesh;
 
 use clap::{Parser, Subcommand};
 
@@ -37,6 +38,8 @@ enum Command {
     Jacobi(jacobi::JacobiArgs),
     /// The fiber surface (preimage) of a closed control polygon, written as OBJ or VTK.
     FiberSurface(fiber_surface::FiberSurfaceArgs),
+    /// Inspect or generate meshes.
+    Mesh(mesh::MeshArgs),
 }
 
 /// Runs the CLI and returns the process exit code.
@@ -50,6 +53,7 @@ pub fn run() -> i32 {
         Command::Dtp(a) => dtp::run(a),
         Command::Jacobi(a) => jacobi::run(a),
         Command::FiberSurface(a) => fiber_surface::run(a),
+        Command::Mesh(a) => mesh::run(a),
     };
     match result {
         Ok(()) => 0,

@@ -34,8 +34,9 @@ pub fn parse_tet(text: &str, file: &str) -> Result<MeshData> {
     let nt = num(h.next(), "tetrahedron count")?;
     let _orientable_flag = h.next();
     let name = h.collect::<Vec<_>>().join(" ");
-    let mut tets = Vec::with_capacity(nt);
-    let mut tet_lines = Vec::with_capacity(nt);
+    // Do not trust the header for allocations: a tetrahedron line has at least 8 bytes.
+    let mut tets = Vec::with_capacity(nt.min(text.len() / 8));
+    let mut tet_lines = Vec::with_capacity(nt.min(text.len() / 8));
     for (ln, l) in lines {
         let ids: Vec<&str> = l.split_whitespace().collect();
         if ids.len() != 4 {
@@ -58,10 +59,7 @@ pub fn parse_tet(text: &str, file: &str) -> Result<MeshData> {
         let last = tet_lines.last().copied().unwrap_or(hline);
         return Err(Error::parse(file, last, format!("header promises {nt} tetrahedra, file has {}", tets.len())));
     }
-    let complex = Complex::new(nv, tets).map_err(|d| match d.tet() {
-        Some(t) => Error::NonManifold { context: format!("{file}:{}", tet_lines[t]), msg: d.to_string() },
-        None => d.into_error(file),
-    })?;
+    let complex = super::build_complex(nv, tets, &tet_lines, file)?;
     let name = if name.is_empty() { file.to_string() } else { name };
     Ok(MeshData { complex, positions: None, fields: Vec::new(), name })
 }
