@@ -14,6 +14,7 @@
 //! | range arrangements: dihedral top permutations, sector rule | [`dtp`] |
 //! | bivariate PL maps | [`map`] |
 //! | mesh file formats | [`io`] |
+//! | scalar fields: contour trees, branch decompositions, hypersweeps, Reeb graphs | [`scalar`] |
 
 pub mod dtp;
 pub mod error;
@@ -21,6 +22,7 @@ pub mod io;
 pub mod map;
 pub mod mesh;
 pub mod predicates;
+pub mod scalar;
 pub mod sphere;
 
 pub use error::{Error, Result};

@@ -4,6 +4,8 @@
 //! prints. Errors caused by input exit with code 2 and a message naming the file,
 //! line or simplex at fault.
 
+mod scalar;
+
 use clap::{Parser, Subcommand};
 
 /// reebcat — the catalogue of local Reeb space structures of bivariate PL maps.
@@ -15,12 +17,17 @@ struct Cli {
 }
 
 #[derive(Subcommand, Debug)]
-enum Command {}
+enum Command {
+    /// Contour tree of a scalar field on a mesh or raw volume, with branch decomposition.
+    ContourTree(scalar::ContourTreeArgs),
+}
 
 /// Runs the CLI and returns the process exit code.
 pub fn run() -> i32 {
     let cli = Cli::parse();
-    let result: reebcat::Result<()> = match cli.command {};
+    let result: reebcat::Result<()> = match cli.command {
+        Command::ContourTree(a) => scalar::run(a),
+    };
     match result {
         Ok(()) => 0,
         Err(e) => {

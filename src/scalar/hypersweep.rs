@@ -1,0 +1,319 @@
+//! Hypersweeps: subtree measures of the contour tree by a data-parallel sweep
+//! (thesis §4.3, Fig. 4.4–4.5).
+//!
+//! For every superarc and each of its two ends, the *subtree* hanging off that
+//! end through the arc is the component of the tree minus the end node that
+//! contains the arc. We compute for each such pruning
+//! * the **volume**: the number of vertices (supernodes and regular nodes) in the
+//!   subtree, the thesis's approximation of contour volume;
+//! * the **minimum** and **maximum** vertex of the subtree together with the
+//!   pruning node (thesis §4.3.1: "add the value of the supernode itself"); their
+//!   difference is the **subtree height**.
+//!
+//! The thesis contracts the tree along its hyperstructure and re-roots it at the
+//! global minimum (maximum) for the min (max) sweep. We use the other classical
+//! parallel tree scheme (Tarjan & Vishkin 1985): an **Euler tour** of the
+//! superarcs, ranked by pointer jumping, turns every rooted subtree into a
+//! contiguous range of the preorder, and its complement into a prefix plus a
+//! suffix. Volumes are then differences of one parallel prefix sum; minima and
+//! maxima are range queries on a blocked sparse table, so one rooting serves both
+//! directions of every arc and no re-rooting is needed.
+//!
+//! Complexity for `s` supernodes: `O(s log s)` work and `O(log s)` parallel rounds
+//! (list ranking and sorting), `O(s)` memory. [`subtree_measures_naive`] is the
+//! `O(s²)` serial reference the tests compare against.
+
+use std::sync::atomic::{AtomicU32, Ordering};
+
+use rayon::prelude::*;
+
+use super::contour_tree::{ContourTree, SuperTree};
+use super::NONE;
+
+/// Measures of one pruning (one end of one superarc).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Side {
+    /// Vertices in the subtree (not counting the pruning node).
+    pub volume: u64,
+    /// Lowest vertex of the subtree and the pruning node (perturbed order).
+    pub min: u32,
+    /// Highest vertex of the subtree and the pruning node (perturbed order).
+    pub max: u32,
+}
+
+/// Subtree measures of every superarc.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct SubtreeMeasures {
+    /// `up[i]`: the subtree hanging above the lower end of arc `i` (contains its upper end).
+    pub up: Vec<Side>,
+    /// `down[i]`: the subtree hanging below the upper end of arc `i` (contains its lower end).
+    pub down: Vec<Side>,
+}
+
+impl SubtreeMeasures {
+    /// The subtree height `f(max) − f(min)` of a side.
+    pub fn height(ct: &ContourTree, s: &Side) -> f64 {
+        ct.values[s.max as usize] - ct.values[s.min as usize]
+    }
+}
+
+fn scatter(n: usize, pairs: impl IndexedParallelIterator<Item = (u32, u32)>) -> Vec<u32> {
+    let out: Vec<AtomicU32> = (0..n).into_par_iter().map(|_| AtomicU32::new(NONE)).collect();
+    pairs.for_each(|(i, v)| out[i as usize].store(v, Ordering::Relaxed));
+    out.into_par_iter().map(AtomicU32::into_inner).collect()
+}
+
+/// Exclusive prefix sums (length `len + 1`) by a two-pass blocked scan.
+fn prefix_sums(x: &[u64]) -> Vec<u64> {
+    const CHUNK: usize = 1 << 14;
+    let sums: Vec<u64> = x.par_chunks(CHUNK).map(|c| c.iter().sum()).collect();
+    let mut starts = Vec::with_capacity(sums.len());
+    let mut acc = 0u64;
+    for s in &sums {
+        starts.push(acc);
+        acc += s;
+    }
+    let mut out = vec![0u64; x.len() + 1];
+    out[1..].par_chunks_mut(CHUNK).zip(x.par_chunks(CHUNK)).zip(starts.par_iter()).for_each(|((o, c), &s)| {
+        let mut a = s;
+        for (oi, &ci) in o.iter_mut().zip(c) {
+            a += ci;
+            *oi = a;
+        }
+    });
+    out
+}
+
+/// Range minimum (or maximum) queries: blocks of 64 plus a sparse table over the
+/// block extremes. `O(n)` space, queries `O(64)`.
+struct RangeExtreme {
+    data: Vec<u32>,
+    table: Vec<Vec<u32>>,
+    max: bool,
+}
+
+const BLOCK: usize = 64;
+
+impl RangeExtreme {
+    fn new(data: Vec<u32>, max: bool) -> Self {
+        let pick = move |a: u32, b: u32| if max { a.max(b) } else { a.min(b) };
+        let base: Vec<u32> = data.par_chunks(BLOCK).map(|c| c.iter().copied().reduce(pick).unwrap_or(0)).collect();
+        let mut table = vec![base];
+        let mut w = 1;
+        while 2 * w <= table[0].len() {
+            let prev = table.last().map(|t| t.as_slice()).unwrap_or(&[]);
+            let next: Vec<u32> = (0..prev.len() - w).into_par_iter().map(|i| pick(prev[i], prev[i + w])).collect();
+            table.push(next);
+            w *= 2;
+        }
+        RangeExtreme { data, table, max }
+    }
+
+    fn pick(&self, a: u32, b: u32) -> u32 {
+        if self.max {
+            a.max(b)
+        } else {
+            a.min(b)
+        }
+    }
+
+    /// Extreme over `[l, r)`, or `None` when empty.
+    fn query(&self, l: usize, r: usize) -> Option<u32> {
+        if l >= r {
+            return None;
+        }
+        let (bl, br) = (l.div_ceil(BLOCK), r / BLOCK);
+        if bl >= br {
+            return self.data[l..r].iter().copied().reduce(|a, b| self.pick(a, b));
+        }
+        let mut acc = self.data[l..bl * BLOCK].iter().copied().chain(self.data[br * BLOCK..r].iter().copied()).fold(
+            None,
+            |a: Option<u32>, b| Some(a.map_or(b, |a| self.pick(a, b))),
+        );
+        let k = (usize::BITS - 1 - (br - bl).leading_zeros()) as usize;
+        let t = &self.table[k];
+        let m = self.pick(t[bl], t[br - (1 << k)]);
+        acc = Some(acc.map_or(m, |a| self.pick(a, m)));
+        acc
+    }
+}
+
+/// Subtree volume, minimum and maximum of both prunings of every superarc, by the
+/// parallel Euler-tour sweep described in the module docs. Runs on the current
+/// rayon pool.
+pub fn subtree_measures(ct: &ContourTree, st: &SuperTree) -> SubtreeMeasures {
+    let s = st.nodes.len();
+    let a = st.arcs.len();
+    if a == 0 {
+        return SubtreeMeasures { up: Vec::new(), down: Vec::new() };
+    }
+    let m = 2 * a;
+    // Directed edge d: 2i = lo→hi of arc i, 2i+1 = hi→lo.
+    let src = |d: usize| {
+        let arc = &st.arcs[d / 2];
+        if d % 2 == 0 {
+            arc.lo
+        } else {
+            arc.hi
+        }
+    };
+    // Adjacency positions: edges sorted by source.
+    let mut by_src: Vec<u32> = (0..m as u32).collect();
+    by_src.par_sort_unstable_by_key(|&d| (src(d as usize), d));
+    let pos_of = scatter(m, by_src.par_iter().enumerate().map(|(p, &d)| (d, p as u32)));
+    let off: Vec<u32> = (0..=s as u32)
+        .into_par_iter()
+        .map(|v| by_src.partition_point(|&d| src(d as usize) < v) as u32)
+        .collect();
+    // Euler tour successor in position space: after u→v comes v→(next neighbour of v after u).
+    let start = off[0];
+    let succ0: Vec<u32> = (0..m)
+        .into_par_iter()
+        .map(|p| {
+            let d = by_src[p] as usize;
+            let q = pos_of[d ^ 1];
+            let v = src(d ^ 1) as usize;
+            let (o, deg) = (off[v], off[v + 1] - off[v]);
+            let nxt = o + (q - o + 1) % deg;
+            if nxt == start {
+                NONE
+            } else {
+                nxt
+            }
+        })
+        .collect();
+    // List ranking by pointer jumping: distance to the end of the tour.
+    let mut succ = succ0;
+    let mut dist: Vec<u32> = succ.par_iter().map(|&n| (n != NONE) as u32).collect();
+    let mut span = 1usize;
+    while span < m {
+        let (ns, nd): (Vec<u32>, Vec<u32>) = (0..m)
+            .into_par_iter()
+            .map(|p| {
+                let n = succ[p];
+                if n == NONE {
+                    (NONE, dist[p])
+                } else {
+                    (succ[n as usize], dist[p] + dist[n as usize])
+                }
+            })
+            .unzip();
+        succ = ns;
+        dist = nd;
+        span *= 2;
+    }
+    let tour_pos: Vec<u32> = dist.par_iter().map(|&d| (m as u32 - 1) - d).collect();
+    // Orientation: the first traversal of an arc goes from parent to child.
+    let child_enter_exit: Vec<(u32, u32, u32, u32)> = (0..a)
+        .into_par_iter()
+        .map(|i| {
+            let (t0, t1) = (tour_pos[pos_of[2 * i] as usize], tour_pos[pos_of[2 * i + 1] as usize]);
+            let arc = &st.arcs[i];
+            if t0 < t1 {
+                (arc.hi, arc.lo, t0, t1)
+            } else {
+                (arc.lo, arc.hi, t1, t0)
+            }
+        })
+        .collect();
+    let down_at_tour = scatter(m, child_enter_exit.par_iter().map(|&(_, _, e, _)| (e, 1)));
+    let flags: Vec<u64> = down_at_tour.par_iter().map(|&f| (f == 1) as u64).collect();
+    let downs_before = prefix_sums(&flags);
+    // Preorder index and subtree size (in supernodes) of every node.
+    let pre_of_child: Vec<(u32, u32)> = child_enter_exit
+        .par_iter()
+        .map(|&(_, _, e, x)| (1 + downs_before[e as usize] as u32, (x - e + 1) / 2))
+        .collect();
+    let mut pre_size = vec![(0u32, s as u32); s];
+    // Each node is the child of exactly one arc; writes are disjoint.
+    let pre_atomic = scatter(
+        s,
+        child_enter_exit.par_iter().zip(pre_of_child.par_iter()).map(|(&(c, _, _, _), &(p, _))| (c, p)),
+    );
+    let size_atomic = scatter(
+        s,
+        child_enter_exit.par_iter().zip(pre_of_child.par_iter()).map(|(&(c, _, _, _), &(_, z))| (c, z)),
+    );
+    pre_size.par_iter_mut().enumerate().for_each(|(v, ps)| {
+        if pre_atomic[v] != NONE {
+            *ps = (pre_atomic[v], size_atomic[v]);
+        }
+    });
+    let node_at_pre = scatter(s, pre_size.par_iter().enumerate().map(|(v, &(p, _))| (p, v as u32)));
+    // Regular vertices of an arc are attributed to its child end.
+    let reg_of_child = scatter(
+        s,
+        child_enter_exit.par_iter().enumerate().map(|(i, &(c, _, _, _))| (c, st.arcs[i].n_regular)),
+    );
+    let weights: Vec<u64> = node_at_pre
+        .par_iter()
+        .map(|&v| 1 + if reg_of_child[v as usize] == NONE { 0 } else { reg_of_child[v as usize] as u64 })
+        .collect();
+    let vol = prefix_sums(&weights);
+    let total = vol[s];
+    let ranks: Vec<u32> = node_at_pre.par_iter().map(|&v| ct.order.rank[st.nodes[v as usize] as usize]).collect();
+    let rmin = RangeExtreme::new(ranks.clone(), false);
+    let rmax = RangeExtreme::new(ranks, true);
+    let sorted = &ct.order.sorted;
+    let rank_of_node = |v: u32| ct.order.rank[st.nodes[v as usize] as usize];
+    let sides: Vec<(Side, Side)> = child_enter_exit
+        .par_iter()
+        .enumerate()
+        .map(|(i, &(c, p, _, _))| {
+            let (pre, size) = pre_size[c as usize];
+            let (l, r) = (pre as usize, (pre + size) as usize);
+            let inside_vol = vol[r] - vol[l];
+            let (rc, rp) = (rank_of_node(c), rank_of_node(p));
+            let inside = Side {
+                volume: inside_vol,
+                min: sorted[rmin.query(l, r).map_or(rp, |x| x.min(rp)) as usize],
+                max: sorted[rmax.query(l, r).map_or(rp, |x| x.max(rp)) as usize],
+            };
+            let omin = [rmin.query(0, l), rmin.query(r, s)].into_iter().flatten().fold(rc, u32::min);
+            let omax = [rmax.query(0, l), rmax.query(r, s)].into_iter().flatten().fold(rc, u32::max);
+            let outside = Side {
+                volume: total - inside_vol + st.arcs[i].n_regular as u64,
+                min: sorted[omin as usize],
+                max: sorted[omax as usize],
+            };
+            // `inside` hangs off the parent p; it is the up side when p is the lower end.
+            if p == st.arcs[i].lo {
+                (inside, outside)
+            } else {
+                (outside, inside)
+            }
+        })
+        .collect();
+    let (up, down) = sides.into_iter().unzip();
+    SubtreeMeasures { up, down }
+}
+
+/// The serial `O(s²)` reference: for every pruning, walk the subtree explicitly.
+pub fn subtree_measures_naive(ct: &ContourTree, st: &SuperTree) -> SubtreeMeasures {
+    let adj = st.adjacency();
+    let rank = |v: u32| ct.order.rank[st.nodes[v as usize] as usize];
+    let side = |from: u32, first: u32, arc: u32| {
+        let mut vol = st.arcs[arc as usize].n_regular as u64;
+        let (mut mn, mut mx) = (from, from);
+        let mut stack = vec![(first, from)];
+        while let Some((v, parent)) = stack.pop() {
+            vol += 1;
+            if rank(v) < rank(mn) {
+                mn = v;
+            }
+            if rank(v) > rank(mx) {
+                mx = v;
+            }
+            for &(e, w, _) in &adj[v as usize] {
+                if w != parent {
+                    vol += st.arcs[e as usize].n_regular as u64;
+                    stack.push((w, v));
+                }
+            }
+        }
+        Side { volume: vol, min: st.nodes[mn as usize], max: st.nodes[mx as usize] }
+    };
+    let up = st.arcs.iter().enumerate().map(|(i, a)| side(a.lo, a.hi, i as u32)).collect();
+    let down = st.arcs.iter().enumerate().map(|(i, a)| side(a.hi, a.lo, i as u32)).collect();
+    SubtreeMeasures { up, down }
+}

@@ -1,0 +1,154 @@
+//! Join and split trees by union-find sweeps (Carr–Snoeyink–Axen 2003, §4;
+//! THEORY §8).
+//!
+//! The **join tree** tracks the components of superlevel sets, sweeping from the
+//! highest vertex down: its leaves are the maxima. The **split tree** tracks
+//! sublevel sets, sweeping up: its leaves are the minima. Both are augmented (one
+//! node per vertex), stored as the neighbour of each vertex towards the root: in
+//! the join tree every vertex but the global minimum has exactly one lower
+//! neighbour, in the split tree every vertex but the global maximum has exactly
+//! one higher neighbour.
+//!
+//! Complexity: `O(m α(n))` for `m` edges after the sort.
+
+use super::graph::Neighbours;
+use super::order::VertexOrder;
+use super::union_find::UnionFind;
+use super::NONE;
+
+/// Which sweep built a merge tree.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MergeKind {
+    /// Superlevel sets, swept downwards; leaves are maxima; `next` points down.
+    Join,
+    /// Sublevel sets, swept upwards; leaves are minima; `next` points up.
+    Split,
+}
+
+/// An augmented merge tree.
+#[derive(Clone, Debug)]
+pub struct MergeTree {
+    /// Join or split.
+    pub kind: MergeKind,
+    /// `next[v]`: the neighbour of `v` towards the root ([`NONE`] at a root; there is
+    /// one root per connected component of the domain).
+    pub next: Vec<u32>,
+}
+
+/// The join tree of the perturbed function given by `order` on the graph `g`.
+pub fn join_tree<G: Neighbours>(g: &G, order: &VertexOrder) -> MergeTree {
+    MergeTree { kind: MergeKind::Join, next: sweep(g, order, true) }
+}
+
+/// The split tree of the perturbed function given by `order` on the graph `g`.
+pub fn split_tree<G: Neighbours>(g: &G, order: &VertexOrder) -> MergeTree {
+    MergeTree { kind: MergeKind::Split, next: sweep(g, order, false) }
+}
+
+/// The sweep: add vertices in order; when `v` meets a component whose last-added
+/// vertex is `w`, the tree gets the arc `w → v` and the components merge.
+fn sweep<G: Neighbours>(g: &G, order: &VertexOrder, downwards: bool) -> Vec<u32> {
+    let n = order.len();
+    let mut uf = UnionFind::new(n);
+    // last[root]: the most recently added vertex of the component (its current bottom/top).
+    let mut last = vec![NONE; n];
+    let mut next = vec![NONE; n];
+    let rank = &order.rank;
+    let mut visit = |v: u32| {
+        let rv_rank = rank[v as usize];
+        last[v as usize] = v;
+        let mut rv = v;
+        g.for_each_neighbour(v, |u| {
+            let seen = if downwards { rank[u as usize] > rv_rank } else { rank[u as usize] < rv_rank };
+            if seen {
+                let ru = uf.find(u);
+                if ru != rv {
+                    next[last[ru as usize] as usize] = v;
+                    rv = uf.union_roots(ru, rv);
+                    last[rv as usize] = v;
+                }
+            }
+        });
+    };
+    if downwards {
+        order.sorted.iter().rev().for_each(|&v| visit(v));
+    } else {
+        order.sorted.iter().for_each(|&v| visit(v));
+    }
+    next
+}
+
+impl MergeTree {
+    /// Number of children of each vertex (up-degree in the join tree, down-degree
+    /// in the split tree).
+    pub fn child_counts(&self) -> Vec<u32> {
+        let mut c = vec![0u32; self.next.len()];
+        for &p in &self.next {
+            if p != NONE {
+                c[p as usize] += 1;
+            }
+        }
+        c
+    }
+
+    /// The 0-dimensional persistence pairs `(extremum, saddle)` read off the tree
+    /// by the elder rule: at a merge the branch of the younger extremum (lower
+    /// maximum in the join tree, higher minimum in the split tree) dies. For the
+    /// split tree these are the pairs of the sublevel-set filtration, for the join
+    /// tree those of the superlevel-set filtration. Essential classes (one per
+    /// root) are not listed. `O(n)`.
+    pub fn persistence_pairs(&self, order: &VertexOrder) -> Vec<(u32, u32)> {
+        let n = self.next.len();
+        let mut best = vec![NONE; n];
+        let mut pairs = Vec::new();
+        // "older" = born earlier in the sweep.
+        let older = |a: u32, b: u32| match self.kind {
+            MergeKind::Join => order.below(b, a),
+            MergeKind::Split => order.below(a, b),
+        };
+        let mut visit = |v: u32| {
+            if best[v as usize] == NONE {
+                best[v as usize] = v;
+            }
+            let p = self.next[v as usize];
+            if p != NONE {
+                let (b, bp) = (best[v as usize], best[p as usize]);
+                if bp == NONE {
+                    best[p as usize] = b;
+                } else if older(b, bp) {
+                    pairs.push((bp, p));
+                    best[p as usize] = b;
+                } else {
+                    pairs.push((b, p));
+                }
+            }
+        };
+        match self.kind {
+            MergeKind::Join => order.sorted.iter().rev().for_each(|&v| visit(v)),
+            MergeKind::Split => order.sorted.iter().for_each(|&v| visit(v)),
+        }
+        pairs
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scalar::graph::EdgeGraph;
+
+    #[test]
+    fn path_with_two_maxima() {
+        // 0 - 1 - 2 - 3 - 4 with values 0 3 1 4 2: maxima 1 and 3, saddle 2.
+        let g = EdgeGraph::new(5, &[[0, 1], [1, 2], [2, 3], [3, 4]]).unwrap();
+        let o = VertexOrder::new(&[0.0, 3.0, 1.0, 4.0, 2.0]).unwrap();
+        let j = join_tree(&g, &o);
+        assert_eq!(j.next, vec![NONE, 2, 0, 4, 2]);
+        assert_eq!(j.persistence_pairs(&o), vec![(1, 2)]);
+        let s = split_tree(&g, &o);
+        // Minima 0, 2, 4 (4 is an end with neighbour 3 higher); saddles 1 and 3.
+        assert_eq!(s.next[3], NONE);
+        let mut p = s.persistence_pairs(&o);
+        p.sort();
+        assert_eq!(p, vec![(2, 1), (4, 3)]);
+    }
+}
