@@ -141,7 +141,7 @@ fn measures_all_ways(ct: &ContourTree, st: &SuperTree) {
 
 #[test]
 fn hypersweep_equals_naive_reference() {
-    for (seed, dims, levels) in [(30, [6, 6, 6], 0), (31, [7, 5, 3], 3), (32, [9, 9, 9], 0), (33, [4, 4, 4], 2)] {
+    for (seed, dims, levels) in [(30, [6, 6, 6], 0), (31, [7, 5, 3], 3), (32, [9, 9, 9], 0), (33, [4, 4, 4], 2), (34, [16, 16, 16], 0)] {
         let g = Grid::new(dims[0], dims[1], dims[2]).unwrap();
         let f = random_field(g.n_vertices(), seed, levels);
         let ct = contour_tree(&g, &f).unwrap();

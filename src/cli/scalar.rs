@@ -12,7 +12,7 @@ use reebcat::error::{Error, Result};
 use reebcat::scalar::contour_tree::merge_trees;
 use reebcat::scalar::grid::read_raw;
 use reebcat::scalar::{
-    branch_decomposition, join_tree, split_tree, subtree_measures, w_diameter, ContourTree, Dtype, Grid, Measure,
+    branch_decomposition, merge_trees_of, subtree_measures, w_diameter, ContourTree, Dtype, Grid, Measure,
     Neighbours, NodeKind, Simplify, VertexOrder,
 };
 
@@ -69,18 +69,25 @@ impl Timer {
     }
 }
 
-fn build<G: Neighbours>(g: &G, values: Vec<f64>, tm: &mut Timer) -> Result<(ContourTree, Option<Value>, bool)> {
+/// The contour tree phase by phase (for --timings), and the merge-tree
+/// persistence pairs when asked.
+fn build<G: Neighbours>(g: &G, values: Vec<f64>, pairs: bool, tm: &mut Timer) -> Result<(ContourTree, Value)> {
     let order = VertexOrder::new(&values)?;
     tm.lap("sort");
-    let (join, split) = rayon::join(|| join_tree(g, &order), || split_tree(g, &order));
+    let (join, split) = merge_trees_of(g, &order);
     tm.lap("join+split");
-    let pairs = |t: &reebcat::scalar::MergeTree| -> Vec<[f64; 2]> {
-        t.persistence_pairs(&order).iter().map(|&(b, d)| [values[b as usize], values[d as usize]]).collect()
+    let persistence = if pairs {
+        let pairs = |t: &reebcat::scalar::MergeTree| -> Vec<[f64; 2]> {
+            t.persistence_pairs(&order).iter().map(|&(b, d)| [values[b as usize], values[d as usize]]).collect()
+        };
+        json!({"sublevel": pairs(&split), "superlevel": pairs(&join)})
+    } else {
+        Value::Null
     };
-    let persistence = json!({"sublevel": pairs(&split), "superlevel": pairs(&join)});
-    let ct = merge_trees(&join, &split, order.clone(), values.clone())?;
+    tm.t = Instant::now();
+    let ct = merge_trees(&join, &split, order, values)?;
     tm.lap("merge");
-    Ok((ct, Some(persistence), true))
+    Ok((ct, persistence))
 }
 
 /// Runs the subcommand.
@@ -100,8 +107,8 @@ pub fn run(args: ContourTreeArgs) -> Result<()> {
             let dtype = Dtype::parse(&args.dtype)?;
             let values = read_raw(&args.file, grid, dtype)?;
             tm.lap("read");
-            let (ct, p, _) = build(&grid, values, &mut tm)?;
-            (ct, p, format!("grid {spec} ({:?})", dtype))
+            let (ct, p) = build(&grid, values, args.pairs, &mut tm)?;
+            (ct, p, format!("grid {spec} ({})", args.dtype))
         }
         (None, Some(name)) => {
             let md = reebcat::io::read_mesh(&args.file)?;
@@ -110,7 +117,7 @@ pub fn run(args: ContourTreeArgs) -> Result<()> {
                 return Err(Error::Input(format!("{file}: field '{name}' is NaN at vertex {i}")));
             }
             tm.lap("read");
-            let (ct, p, _) = build(&md.complex, values, &mut tm)?;
+            let (ct, p) = build(&md.complex, values, args.pairs, &mut tm)?;
             (ct, p, format!("mesh {} ({} tetrahedra)", md.name, md.complex.n_tets()))
         }
         (None, None) => {
@@ -178,7 +185,7 @@ pub fn run(args: ContourTreeArgs) -> Result<()> {
             }
         }
         if args.pairs {
-            out["persistence"] = persistence.unwrap_or(Value::Null);
+            out["persistence"] = persistence;
         }
         println!("{}", serde_json::to_string(&out).map_err(|e| Error::Internal(e.to_string()))?);
     } else {

@@ -17,7 +17,7 @@
 //! mesh and the vertex order are used.
 
 use super::graph::Neighbours;
-use super::join_split::{join_tree, split_tree, MergeTree};
+use super::join_split::{merge_trees_of, MergeTree};
 use super::order::VertexOrder;
 use super::NONE;
 use crate::error::{Error, Result};
@@ -88,7 +88,7 @@ pub fn contour_tree<G: Neighbours>(g: &G, values: &[f64]) -> Result<ContourTree>
         )));
     }
     let order = VertexOrder::new(values)?;
-    let (join, split) = rayon::join(|| join_tree(g, &order), || split_tree(g, &order));
+    let (join, split) = merge_trees_of(g, &order);
     merge_trees(&join, &split, order, values.to_vec())
 }
 
@@ -249,11 +249,26 @@ impl ContourTree {
         }
     }
 
-    /// The unaugmented tree: supernodes and superarcs. `O(n)`.
+    /// The unaugmented tree: supernodes and superarcs. `O(n)`: one memory-order
+    /// pass finds the supernodes and the sole upper neighbour of each regular
+    /// vertex; the chains are then walked once.
     pub fn supertree(&self) -> SuperTree {
+        use rayon::prelude::*;
         let n = self.n_vertices();
-        let nodes: Vec<u32> =
-            self.order.sorted.iter().copied().filter(|&v| self.kind(v) != NodeKind::Regular).collect();
+        let deg = |off: &[u32], v: usize| off[v + 1] - off[v];
+        // up1[v]: the upper neighbour of a regular vertex, NONE for supernodes.
+        let up1: Vec<u32> = (0..n)
+            .into_par_iter()
+            .map(|v| {
+                if deg(&self.up_off, v) == 1 && deg(&self.down_off, v) == 1 {
+                    self.up[self.up_off[v] as usize]
+                } else {
+                    NONE
+                }
+            })
+            .collect();
+        let mut nodes: Vec<u32> = (0..n as u32).into_par_iter().filter(|&v| up1[v as usize] == NONE).collect();
+        nodes.par_sort_unstable_by_key(|&v| self.order.rank[v as usize]);
         let mut node_of = vec![NONE; n];
         for (i, &v) in nodes.iter().enumerate() {
             node_of[v as usize] = i as u32;
@@ -265,10 +280,10 @@ impl ContourTree {
                 let id = arcs.len() as u32;
                 let mut u = first;
                 let mut count = 0u32;
-                while node_of[u as usize] == NONE {
+                while up1[u as usize] != NONE {
                     arc_of[u as usize] = id;
                     count += 1;
-                    u = self.up(u)[0];
+                    u = up1[u as usize];
                 }
                 arcs.push(SuperArc { lo: i as u32, hi: node_of[u as usize], n_regular: count });
             }

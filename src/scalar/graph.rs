@@ -9,8 +9,13 @@ use crate::mesh::Complex;
 pub trait Neighbours: Sync {
     /// Number of vertices.
     fn n_vertices(&self) -> usize;
-    /// Calls `f` once for every neighbour of `v`.
+    /// Calls `f` once for every neighbour of `v`, always in the same order.
     fn for_each_neighbour<F: FnMut(u32)>(&self, v: u32, f: F);
+    /// An upper bound on vertex degrees when it is small and known (e.g. 14 on a
+    /// Freudenthal grid): lets the sweeps precompute per-vertex neighbour masks.
+    fn max_degree(&self) -> Option<usize> {
+        None
+    }
 }
 
 impl Neighbours for Complex {

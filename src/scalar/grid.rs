@@ -112,6 +112,10 @@ impl Neighbours for Grid {
         Grid::n_vertices(self)
     }
 
+    fn max_degree(&self) -> Option<usize> {
+        Some(14)
+    }
+
     #[inline]
     fn for_each_neighbour<F: FnMut(u32)>(&self, v: u32, mut f: F) {
         let [nx, ny, nz] = self.dims;

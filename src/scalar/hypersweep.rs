@@ -13,14 +13,15 @@
 //! The thesis contracts the tree along its hyperstructure and re-roots it at the
 //! global minimum (maximum) for the min (max) sweep. We use the other classical
 //! parallel tree scheme (Tarjan & Vishkin 1985): an **Euler tour** of the
-//! superarcs, ranked by pointer jumping, turns every rooted subtree into a
+//! superarcs, ranked by the ruling-set method, turns every rooted subtree into a
 //! contiguous range of the preorder, and its complement into a prefix plus a
 //! suffix. Volumes are then differences of one parallel prefix sum; minima and
 //! maxima are range queries on a blocked sparse table, so one rooting serves both
 //! directions of every arc and no re-rooting is needed.
 //!
-//! Complexity for `s` supernodes: `O(s log s)` work and `O(log s)` parallel rounds
-//! (list ranking and sorting), `O(s)` memory. [`subtree_measures_naive`] is the
+//! Complexity for `s` supernodes: `O(s log s)` work and `O(log s)` depth
+//! for the sort, `O(s)` work and `O(s / K + K)` depth for the list ranking,
+//! `O(s)` memory. [`subtree_measures_naive`] is the
 //! `O(s²)` serial reference the tests compare against.
 
 use std::sync::atomic::{AtomicU32, Ordering};
@@ -138,6 +139,63 @@ impl RangeExtreme {
     }
 }
 
+/// Position of every element of the linked list `succ` (ending in [`NONE`]) that
+/// starts at `head`, by the sublist ("ruling set") method of Helman & JáJá
+/// (2001): rulers every `K` positions walk their sublists in parallel, a serial
+/// pass ranks the `m / K` rulers, and a parallel pass adds the offsets. `O(m)`
+/// work, unlike the `O(m log m)` of pointer jumping.
+fn list_rank(succ: &[u32], head: u32) -> Vec<u32> {
+    const K: usize = 128;
+    let m = succ.len();
+    let is_ruler = |p: usize| p % K == 0 || p == head as usize;
+    let rulers: Vec<u32> = (0..m).filter(|&p| p % K == 0).map(|p| p as u32).chain(
+        if head as usize % K != 0 { Some(head) } else { None }).collect();
+    let n_r = rulers.len();
+    let sub: Vec<AtomicU32> = (0..m).into_par_iter().map(|_| AtomicU32::new(0)).collect();
+    let local: Vec<AtomicU32> = (0..m).into_par_iter().map(|_| AtomicU32::new(0)).collect();
+    // Walk each sublist: (length, next ruler position or NONE).
+    let walks: Vec<(u32, u32)> = rulers
+        .par_iter()
+        .enumerate()
+        .map(|(r, &start)| {
+            let mut p = start as usize;
+            let mut k = 0u32;
+            loop {
+                sub[p].store(r as u32, Ordering::Relaxed);
+                local[p].store(k, Ordering::Relaxed);
+                k += 1;
+                let n = succ[p];
+                if n == NONE || is_ruler(n as usize) {
+                    return (k, n);
+                }
+                p = n as usize;
+            }
+        })
+        .collect();
+    // Rank the rulers along the list.
+    let index_of = |pos: u32| -> usize {
+        if pos as usize % K == 0 {
+            pos as usize / K
+        } else {
+            n_r - 1 // the head, appended last
+        }
+    };
+    let mut offset = vec![0u32; n_r];
+    let (mut r, mut acc) = (index_of(head), 0u32);
+    loop {
+        offset[r] = acc;
+        acc += walks[r].0;
+        match walks[r].1 {
+            NONE => break,
+            next => r = index_of(next),
+        }
+    }
+    (0..m)
+        .into_par_iter()
+        .map(|p| offset[sub[p].load(Ordering::Relaxed) as usize] + local[p].load(Ordering::Relaxed))
+        .collect()
+}
+
 /// Subtree volume, minimum and maximum of both prunings of every superarc, by the
 /// parallel Euler-tour sweep described in the module docs. Runs on the current
 /// rayon pool.
@@ -157,17 +215,17 @@ pub fn subtree_measures(ct: &ContourTree, st: &SuperTree) -> SubtreeMeasures {
             arc.hi
         }
     };
-    // Adjacency positions: edges sorted by source.
-    let mut by_src: Vec<u32> = (0..m as u32).collect();
-    by_src.par_sort_unstable_by_key(|&d| (src(d as usize), d));
+    // Adjacency positions: edges sorted by source (one parallel sort of packed keys).
+    let mut keys: Vec<u64> = (0..m as u64).into_par_iter().map(|d| (src(d as usize) as u64) << 32 | d).collect();
+    keys.par_sort_unstable();
+    let by_src: Vec<u32> = keys.par_iter().map(|&k| k as u32).collect();
     let pos_of = scatter(m, by_src.par_iter().enumerate().map(|(p, &d)| (d, p as u32)));
-    let off: Vec<u32> = (0..=s as u32)
-        .into_par_iter()
-        .map(|v| by_src.partition_point(|&d| src(d as usize) < v) as u32)
-        .collect();
+    let off: Vec<u32> =
+        (0..=s as u64).into_par_iter().map(|v| keys.partition_point(|&k| (k >> 32) < v) as u32).collect();
+    drop(keys);
     // Euler tour successor in position space: after u→v comes v→(next neighbour of v after u).
     let start = off[0];
-    let succ0: Vec<u32> = (0..m)
+    let succ: Vec<u32> = (0..m)
         .into_par_iter()
         .map(|p| {
             let d = by_src[p] as usize;
@@ -182,27 +240,7 @@ pub fn subtree_measures(ct: &ContourTree, st: &SuperTree) -> SubtreeMeasures {
             }
         })
         .collect();
-    // List ranking by pointer jumping: distance to the end of the tour.
-    let mut succ = succ0;
-    let mut dist: Vec<u32> = succ.par_iter().map(|&n| (n != NONE) as u32).collect();
-    let mut span = 1usize;
-    while span < m {
-        let (ns, nd): (Vec<u32>, Vec<u32>) = (0..m)
-            .into_par_iter()
-            .map(|p| {
-                let n = succ[p];
-                if n == NONE {
-                    (NONE, dist[p])
-                } else {
-                    (succ[n as usize], dist[p] + dist[n as usize])
-                }
-            })
-            .unzip();
-        succ = ns;
-        dist = nd;
-        span *= 2;
-    }
-    let tour_pos: Vec<u32> = dist.par_iter().map(|&d| (m as u32 - 1) - d).collect();
+    let tour_pos = list_rank(&succ, start);
     // Orientation: the first traversal of an arc goes from parent to child.
     let child_enter_exit: Vec<(u32, u32, u32, u32)> = (0..a)
         .into_par_iter()

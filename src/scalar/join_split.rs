@@ -37,17 +37,53 @@ pub struct MergeTree {
 
 /// The join tree of the perturbed function given by `order` on the graph `g`.
 pub fn join_tree<G: Neighbours>(g: &G, order: &VertexOrder) -> MergeTree {
-    MergeTree { kind: MergeKind::Join, next: sweep(g, order, true) }
+    let masks = neighbour_masks(g, order);
+    MergeTree { kind: MergeKind::Join, next: sweep(g, order, masks.as_deref(), true) }
 }
 
 /// The split tree of the perturbed function given by `order` on the graph `g`.
 pub fn split_tree<G: Neighbours>(g: &G, order: &VertexOrder) -> MergeTree {
-    MergeTree { kind: MergeKind::Split, next: sweep(g, order, false) }
+    let masks = neighbour_masks(g, order);
+    MergeTree { kind: MergeKind::Split, next: sweep(g, order, masks.as_deref(), false) }
+}
+
+/// Both trees, sharing one pass of neighbour masks, the two sweeps in parallel.
+pub fn merge_trees_of<G: Neighbours>(g: &G, order: &VertexOrder) -> (MergeTree, MergeTree) {
+    let masks = neighbour_masks(g, order);
+    let m = masks.as_deref();
+    let (j, s) = rayon::join(|| sweep(g, order, m, true), || sweep(g, order, m, false));
+    (MergeTree { kind: MergeKind::Join, next: j }, MergeTree { kind: MergeKind::Split, next: s })
+}
+
+/// For graphs of degree at most 16, bit `i` of `masks[v]` says that the `i`-th
+/// neighbour of `v` is above it, bit `16 + i` that it is below. One parallel,
+/// memory-order pass; the sweeps, which visit vertices in value order (randomly
+/// in memory), then read one word per vertex instead of every neighbour's rank.
+fn neighbour_masks<G: Neighbours>(g: &G, order: &VertexOrder) -> Option<Vec<u32>> {
+    use rayon::prelude::*;
+    if g.max_degree()? > 16 {
+        return None;
+    }
+    let rank = &order.rank;
+    Some(
+        (0..order.len() as u32)
+            .into_par_iter()
+            .map(|v| {
+                let rv = rank[v as usize];
+                let (mut m, mut i) = (0u32, 0u32);
+                g.for_each_neighbour(v, |u| {
+                    m |= if rank[u as usize] > rv { 1 << i } else { 1 << (16 + i) };
+                    i += 1;
+                });
+                m
+            })
+            .collect(),
+    )
 }
 
 /// The sweep: add vertices in order; when `v` meets a component whose last-added
 /// vertex is `w`, the tree gets the arc `w → v` and the components merge.
-fn sweep<G: Neighbours>(g: &G, order: &VertexOrder, downwards: bool) -> Vec<u32> {
+fn sweep<G: Neighbours>(g: &G, order: &VertexOrder, masks: Option<&[u32]>, downwards: bool) -> Vec<u32> {
     let n = order.len();
     let mut uf = UnionFind::new(n);
     // last[root]: the most recently added vertex of the component (its current bottom/top).
@@ -55,20 +91,39 @@ fn sweep<G: Neighbours>(g: &G, order: &VertexOrder, downwards: bool) -> Vec<u32>
     let mut next = vec![NONE; n];
     let rank = &order.rank;
     let mut visit = |v: u32| {
-        let rv_rank = rank[v as usize];
         last[v as usize] = v;
         let mut rv = v;
-        g.for_each_neighbour(v, |u| {
-            let seen = if downwards { rank[u as usize] > rv_rank } else { rank[u as usize] < rv_rank };
-            if seen {
-                let ru = uf.find(u);
-                if ru != rv {
-                    next[last[ru as usize] as usize] = v;
-                    rv = uf.union_roots(ru, rv);
-                    last[rv as usize] = v;
+        let mut meet = |u: u32| {
+            let ru = uf.find(u);
+            if ru != rv {
+                next[last[ru as usize] as usize] = v;
+                rv = uf.union_roots(ru, rv);
+                last[rv as usize] = v;
+            }
+        };
+        match masks {
+            Some(m) => {
+                let bits = if downwards { m[v as usize] & 0xFFFF } else { m[v as usize] >> 16 };
+                if bits != 0 {
+                    let mut i = 0;
+                    g.for_each_neighbour(v, |u| {
+                        if bits & (1 << i) != 0 {
+                            meet(u);
+                        }
+                        i += 1;
+                    });
                 }
             }
-        });
+            None => {
+                let rv_rank = rank[v as usize];
+                g.for_each_neighbour(v, |u| {
+                    let seen = if downwards { rank[u as usize] > rv_rank } else { rank[u as usize] < rv_rank };
+                    if seen {
+                        meet(u);
+                    }
+                });
+            }
+        }
     };
     if downwards {
         order.sorted.iter().rev().for_each(|&v| visit(v));

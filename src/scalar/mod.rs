@@ -36,7 +36,7 @@ pub use contour_tree::{contour_tree, ContourTree, NodeKind, SuperArc, SuperTree}
 pub use graph::{EdgeGraph, Neighbours};
 pub use grid::{Dtype, Grid};
 pub use hypersweep::{subtree_measures, subtree_measures_naive, Side, SubtreeMeasures};
-pub use join_split::{join_tree, split_tree, MergeKind, MergeTree};
+pub use join_split::{join_tree, merge_trees_of, split_tree, MergeKind, MergeTree};
 pub use order::VertexOrder;
 pub use reeb_graph::{reeb_graph, ReebGraph, ReebNode};
 
