@@ -14,7 +14,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let seed: u64 = args[2].parse()?;
     let grid = Grid::new(n, n, n)?;
     let values = synthetic_volume(grid, seed, 32, 0.05);
-    let bytes: Vec<u8> = values.iter().flat_map(|&v| (v as f32).to_le_bytes()).collect();
+    let bytes: Vec<u8> = values
+        .iter()
+        .flat_map(|&v| (v as f32).to_le_bytes())
+        .collect();
     reebcat::io::write_atomic(std::path::Path::new(&args[3]), &bytes)?;
     Ok(())
 }

@@ -8,16 +8,34 @@ use reebcat::scalar::level_set::{count_components, regular_values};
 use serde_json::Value;
 
 fn reebcat(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_reebcat")).args(args).output().unwrap();
-    (out.status.code().unwrap_or(-1), String::from_utf8_lossy(&out.stdout).into(), String::from_utf8_lossy(&out.stderr).into())
+    let out = Command::new(env!("CARGO_BIN_EXE_reebcat"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into(),
+        String::from_utf8_lossy(&out.stderr).into(),
+    )
 }
 
 const FIXTURE: &str = "fixtures/scalar/small_8x8x8_u8.raw";
 
 #[test]
 fn raw_fixture_json_matches_level_sets() {
-    let (code, out, err) =
-        reebcat(&["contour-tree", FIXTURE, "--grid", "8x8x8", "--dtype", "u8", "--measure", "volume", "--branches", "3", "--json"]);
+    let (code, out, err) = reebcat(&[
+        "contour-tree",
+        FIXTURE,
+        "--grid",
+        "8x8x8",
+        "--dtype",
+        "u8",
+        "--measure",
+        "volume",
+        "--branches",
+        "3",
+        "--json",
+    ]);
     assert_eq!(code, 0, "{err}");
     let j: Value = serde_json::from_str(&out).unwrap();
     let nodes = j["nodes"].as_array().unwrap();
@@ -25,10 +43,17 @@ fn raw_fixture_json_matches_level_sets() {
     assert_eq!(nodes.len(), arcs.len() + 1);
     let grid = Grid::new(8, 8, 8).unwrap();
     let f = parse_raw(&std::fs::read(FIXTURE).unwrap(), grid, Dtype::U8, FIXTURE).unwrap();
-    let value = |id: &Value| nodes[id.as_u64().unwrap() as usize]["value"].as_f64().unwrap();
+    let value = |id: &Value| {
+        nodes[id.as_u64().unwrap() as usize]["value"]
+            .as_f64()
+            .unwrap()
+    };
     let tets = grid.tets();
     for c in regular_values(&f) {
-        let crossing = arcs.iter().filter(|a| value(&a["from"]) < c && c < value(&a["to"])).count();
+        let crossing = arcs
+            .iter()
+            .filter(|a| value(&a["from"]) < c && c < value(&a["to"]))
+            .count();
         assert_eq!(crossing, count_components(&tets, &f, c), "level {c}");
     }
     for n in nodes {
@@ -47,8 +72,17 @@ fn raw_fixture_json_matches_level_sets() {
 
 #[test]
 fn text_summary_and_threshold() {
-    let (code, out, err) =
-        reebcat(&["contour-tree", FIXTURE, "--grid", "8x8x8", "--dtype", "u8", "--threshold", "50", "--timings"]);
+    let (code, out, err) = reebcat(&[
+        "contour-tree",
+        FIXTURE,
+        "--grid",
+        "8x8x8",
+        "--dtype",
+        "u8",
+        "--threshold",
+        "50",
+        "--timings",
+    ]);
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("contour tree:"), "{out}");
     assert!(out.contains("branches by subtree-height"), "{out}");
@@ -68,28 +102,71 @@ fn f32_volume_and_pairs() {
     let (code, out, err) = reebcat(&["contour-tree", p, "--grid", "5x4x3", "--json", "--pairs"]);
     assert_eq!(code, 0, "{err}");
     let j: Value = serde_json::from_str(&out).unwrap();
-    let mins = j["nodes"].as_array().unwrap().iter().filter(|n| n["kind"] == "min").count();
+    let mins = j["nodes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|n| n["kind"] == "min")
+        .count();
     // One sublevel pair per minimum but the global one.
-    assert_eq!(j["persistence"]["sublevel"].as_array().unwrap().len(), mins - 1);
+    assert_eq!(
+        j["persistence"]["sublevel"].as_array().unwrap().len(),
+        mins - 1
+    );
     // NaN sample.
     let mut bad = bytes.clone();
     bad[4..8].copy_from_slice(&f32::NAN.to_le_bytes());
     std::fs::write(&path, &bad).unwrap();
     let (code, _, err) = reebcat(&["contour-tree", p, "--grid", "5x4x3", "--dtype", "f32"]);
     assert_eq!(code, 2);
-    assert!(err.contains("sample 1 at (x, y, z) = (1, 0, 0) is NaN"), "{err}");
+    assert!(
+        err.contains("sample 1 at (x, y, z) = (1, 0, 0) is NaN"),
+        "{err}"
+    );
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
 fn input_errors_exit_2() {
     let cases: [(&[&str], &str); 6] = [
-        (&["contour-tree", FIXTURE, "--grid", "8x8x9", "--dtype", "u8"], "needs 576 bytes"),
-        (&["contour-tree", FIXTURE, "--grid", "8x8", "--dtype", "u8"], "expected NXxNYxNZ"),
-        (&["contour-tree", FIXTURE, "--grid", "8x8x8", "--dtype", "i8"], "expected one of u8"),
-        (&["contour-tree", "fixtures/scalar/S3_600cell.tet", "--field", "height"], "no point-data field 'height'"),
-        (&["contour-tree", "fixtures/scalar/S3_600cell.tet"], "give --field NAME"),
-        (&["contour-tree", FIXTURE, "--grid", "8x8x8", "--dtype", "u8", "--measure", "size"], "expected height, volume"),
+        (
+            &["contour-tree", FIXTURE, "--grid", "8x8x9", "--dtype", "u8"],
+            "needs 576 bytes",
+        ),
+        (
+            &["contour-tree", FIXTURE, "--grid", "8x8", "--dtype", "u8"],
+            "expected NXxNYxNZ",
+        ),
+        (
+            &["contour-tree", FIXTURE, "--grid", "8x8x8", "--dtype", "i8"],
+            "expected one of u8",
+        ),
+        (
+            &[
+                "contour-tree",
+                "fixtures/scalar/S3_600cell.tet",
+                "--field",
+                "height",
+            ],
+            "no point-data field 'height'",
+        ),
+        (
+            &["contour-tree", "fixtures/scalar/S3_600cell.tet"],
+            "give --field NAME",
+        ),
+        (
+            &[
+                "contour-tree",
+                FIXTURE,
+                "--grid",
+                "8x8x8",
+                "--dtype",
+                "u8",
+                "--measure",
+                "size",
+            ],
+            "expected height, volume",
+        ),
     ];
     for (args, msg) in cases {
         let (code, _, err) = reebcat(args);

@@ -11,7 +11,15 @@ use reebcat::scalar::*;
 
 fn random_field(n: usize, seed: u64, levels: u64) -> Vec<f64> {
     let mut r = SplitMix64(seed);
-    (0..n).map(|_| if levels == 0 { r.next_f64() } else { (r.next_u64() % levels) as f64 }).collect()
+    (0..n)
+        .map(|_| {
+            if levels == 0 {
+                r.next_f64()
+            } else {
+                (r.next_u64() % levels) as f64
+            }
+        })
+        .collect()
 }
 
 /// The contour tree has the right number of arcs crossing every regular value.
@@ -24,11 +32,18 @@ fn check_against_level_sets<G: Neighbours>(g: &G, tets: &[[u32; 4]], values: &[f
     let st = ct.supertree();
     for c in regular_values(values) {
         let want = count_components(tets, values, c);
-        let aug = ct.arcs.iter().filter(|a| values[a[0] as usize] < c && c < values[a[1] as usize]).count();
+        let aug = ct
+            .arcs
+            .iter()
+            .filter(|a| values[a[0] as usize] < c && c < values[a[1] as usize])
+            .count();
         let sup = st
             .arcs
             .iter()
-            .filter(|a| values[st.nodes[a.lo as usize] as usize] < c && c < values[st.nodes[a.hi as usize] as usize])
+            .filter(|a| {
+                values[st.nodes[a.lo as usize] as usize] < c
+                    && c < values[st.nodes[a.hi as usize] as usize]
+            })
             .count();
         assert_eq!(aug, want, "augmented tree at level {c}");
         assert_eq!(sup, want, "supertree at level {c}");
@@ -37,9 +52,14 @@ fn check_against_level_sets<G: Neighbours>(g: &G, tets: &[[u32; 4]], values: &[f
 
 #[test]
 fn grid_fields_match_level_sets() {
-    for (seed, dims, levels) in
-        [(1, [4, 4, 4], 0), (2, [5, 3, 4], 0), (3, [4, 4, 4], 3), (4, [6, 2, 3], 2), (5, [3, 3, 7], 4), (6, [5, 5, 2], 0)]
-    {
+    for (seed, dims, levels) in [
+        (1, [4, 4, 4], 0),
+        (2, [5, 3, 4], 0),
+        (3, [4, 4, 4], 3),
+        (4, [6, 2, 3], 2),
+        (5, [3, 3, 7], 4),
+        (6, [5, 5, 2], 0),
+    ] {
         let g = Grid::new(dims[0], dims[1], dims[2]).unwrap();
         let f = random_field(g.n_vertices(), seed, levels);
         check_against_level_sets(&g, &g.tets(), &f);
@@ -52,7 +72,11 @@ fn closed_three_spheres_match_level_sets() {
         let md = read_tet(std::path::Path::new(&format!("fixtures/scalar/{name}.tet"))).unwrap();
         assert!(md.complex.is_closed());
         for seed in 0..4 {
-            let f = random_field(md.complex.n_vertices(), seed, if seed % 2 == 0 { 0 } else { 3 });
+            let f = random_field(
+                md.complex.n_vertices(),
+                seed,
+                if seed % 2 == 0 { 0 } else { 3 },
+            );
             check_against_level_sets(&md.complex, md.complex.tets(), &f);
         }
     }
@@ -68,7 +92,10 @@ fn mesh_with_boundary_matches_level_sets() {
         let f = random_field(g.n_vertices(), seed, if seed % 2 == 0 { 0 } else { 2 });
         check_against_level_sets(&cx, cx.tets(), &f);
         // Same tree through the grid's implicit neighbours and the mesh's edges.
-        let (a, b) = (contour_tree(&g, &f).unwrap(), contour_tree(&cx, &f).unwrap());
+        let (a, b) = (
+            contour_tree(&g, &f).unwrap(),
+            contour_tree(&cx, &f).unwrap(),
+        );
         let (mut x, mut y) = (a.arcs.clone(), b.arcs.clone());
         x.sort();
         y.sort();
@@ -79,7 +106,13 @@ fn mesh_with_boundary_matches_level_sets() {
 /// Components of `{f <= c}` on the graph, counted directly.
 fn sublevel_components(edges: &[[u32; 2]], values: &[f64], c: f64, above: bool) -> usize {
     let n = values.len();
-    let inside = |v: u32| if above { values[v as usize] > c } else { values[v as usize] < c };
+    let inside = |v: u32| {
+        if above {
+            values[v as usize] > c
+        } else {
+            values[v as usize] < c
+        }
+    };
     let mut parent: Vec<usize> = (0..n).collect();
     fn find(p: &mut [usize], mut x: usize) -> usize {
         while p[x] != x {
@@ -94,7 +127,9 @@ fn sublevel_components(edges: &[[u32; 2]], values: &[f64], c: f64, above: bool) 
             parent[x] = y;
         }
     }
-    (0..n as u32).filter(|&v| inside(v) && find(&mut parent, v as usize) == v as usize).count()
+    (0..n as u32)
+        .filter(|&v| inside(v) && find(&mut parent, v as usize) == v as usize)
+        .count()
 }
 
 #[test]
@@ -104,7 +139,10 @@ fn merge_tree_pairs_count_sublevel_components() {
         let f = random_field(g.n_vertices(), seed, levels);
         let order = VertexOrder::new(&f).unwrap();
         let edges = g.edges();
-        for (tree, above) in [(split_tree(&g, &order), false), (join_tree(&g, &order), true)] {
+        for (tree, above) in [
+            (split_tree(&g, &order), false),
+            (join_tree(&g, &order), true),
+        ] {
             let pairs = tree.persistence_pairs(&order);
             for c in regular_values(&f) {
                 // Pairs alive at c, plus the essential class once the set is non-empty.
@@ -120,7 +158,11 @@ fn merge_tree_pairs_count_sublevel_components() {
                     })
                     .count();
                 let nonempty = f.iter().any(|&v| if above { v > c } else { v < c }) as usize;
-                assert_eq!(alive + nonempty, sublevel_components(&edges, &f, c, above), "level {c}");
+                assert_eq!(
+                    alive + nonempty,
+                    sublevel_components(&edges, &f, c, above),
+                    "level {c}"
+                );
             }
         }
     }
@@ -129,19 +171,31 @@ fn merge_tree_pairs_count_sublevel_components() {
 fn measures_all_ways(ct: &ContourTree, st: &SuperTree) {
     let naive = subtree_measures_naive(ct, st);
     for threads in [1, 2] {
-        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
         let par = pool.install(|| subtree_measures(ct, st));
         assert_eq!(par, naive, "{threads} threads");
     }
     // Volumes of the two sides of an arc cover the tree (its regular nodes counted twice).
     for (i, a) in st.arcs.iter().enumerate() {
-        assert_eq!(naive.up[i].volume + naive.down[i].volume, ct.n_vertices() as u64 + a.n_regular as u64);
+        assert_eq!(
+            naive.up[i].volume + naive.down[i].volume,
+            ct.n_vertices() as u64 + a.n_regular as u64
+        );
     }
 }
 
 #[test]
 fn hypersweep_equals_naive_reference() {
-    for (seed, dims, levels) in [(30, [6, 6, 6], 0), (31, [7, 5, 3], 3), (32, [9, 9, 9], 0), (33, [4, 4, 4], 2), (34, [16, 16, 16], 0)] {
+    for (seed, dims, levels) in [
+        (30, [6, 6, 6], 0),
+        (31, [7, 5, 3], 3),
+        (32, [9, 9, 9], 0),
+        (33, [4, 4, 4], 2),
+        (34, [16, 16, 16], 0),
+    ] {
         let g = Grid::new(dims[0], dims[1], dims[2]).unwrap();
         let f = random_field(g.n_vertices(), seed, levels);
         let ct = contour_tree(&g, &f).unwrap();
@@ -174,12 +228,18 @@ fn check_decomposition(ct: &ContourTree, st: &SuperTree, bd: &BranchDecompositio
     let mut seen = vec![0; st.arcs.len()];
     for (i, b) in bd.branches.iter().enumerate() {
         for w in b.arcs.windows(2) {
-            assert_eq!(st.arcs[w[0] as usize].hi, st.arcs[w[1] as usize].lo, "branch {i} not a path");
+            assert_eq!(
+                st.arcs[w[0] as usize].hi, st.arcs[w[1] as usize].lo,
+                "branch {i} not a path"
+            );
         }
         for &a in &b.arcs {
             seen[a as usize] += 1;
         }
-        let ends = [st.nodes[st.arcs[b.arcs[0] as usize].lo as usize], st.nodes[st.arcs[*b.arcs.last().unwrap() as usize].hi as usize]];
+        let ends = [
+            st.nodes[st.arcs[b.arcs[0] as usize].lo as usize],
+            st.nodes[st.arcs[*b.arcs.last().unwrap() as usize].hi as usize],
+        ];
         assert!(ends.contains(&b.extremum) && ends.contains(&b.saddle));
         assert!(matches!(ct.kind(b.extremum), NodeKind::Min | NodeKind::Max));
         match b.parent {
@@ -200,12 +260,20 @@ fn check_decomposition(ct: &ContourTree, st: &SuperTree, bd: &BranchDecompositio
     }
     assert!(seen.iter().all(|&c| c == 1), "arcs not partitioned");
     // Leaves = number of branches + 1.
-    let leaves = st.nodes.iter().filter(|&&v| matches!(ct.kind(v), NodeKind::Min | NodeKind::Max)).count();
+    let leaves = st
+        .nodes
+        .iter()
+        .filter(|&&v| matches!(ct.kind(v), NodeKind::Min | NodeKind::Max))
+        .count();
     assert_eq!(leaves, n + 1);
 }
 
 fn pairs_of(bd: &BranchDecomposition) -> Vec<(u32, u32)> {
-    let mut p: Vec<(u32, u32)> = bd.branches.iter().map(|b| (b.extremum.min(b.saddle), b.extremum.max(b.saddle))).collect();
+    let mut p: Vec<(u32, u32)> = bd
+        .branches
+        .iter()
+        .map(|b| (b.extremum.min(b.saddle), b.extremum.max(b.saddle)))
+        .collect();
     p.sort();
     p
 }
@@ -215,9 +283,17 @@ fn branch_decompositions_are_valid_and_agree_without_w_structures() {
     let mut compared_w_free = 0;
     let mut differed = Vec::new();
     for seed in 0..60u64 {
-        let dims = [3 + (seed % 4) as usize, 3 + (seed % 3) as usize, 2 + (seed % 2) as usize];
+        let dims = [
+            3 + (seed % 4) as usize,
+            3 + (seed % 3) as usize,
+            2 + (seed % 2) as usize,
+        ];
         let g = Grid::new(dims[0], dims[1], dims[2]).unwrap();
-        let f = random_field(g.n_vertices(), 100 + seed, if seed % 3 == 0 { 3 } else { 0 });
+        let f = random_field(
+            g.n_vertices(),
+            100 + seed,
+            if seed % 3 == 0 { 3 } else { 0 },
+        );
         let ct = contour_tree(&g, &f).unwrap();
         let st = ct.supertree();
         if st.arcs.is_empty() {
@@ -233,7 +309,11 @@ fn branch_decompositions_are_valid_and_agree_without_w_structures() {
             for n in 1..=bd.branches.len() {
                 let keep = bd.kept(Simplify::TopN(n));
                 if m != Measure::Height {
-                    assert_eq!(keep.iter().filter(|&&k| k).count(), n, "top {n} is closed under parents");
+                    assert_eq!(
+                        keep.iter().filter(|&&k| k).count(),
+                        n,
+                        "top {n} is closed under parents"
+                    );
                 }
                 let (nodes, arcs) = bd.simplified_tree(&st, &keep);
                 assert_eq!(nodes.len(), arcs.len() + 1, "simplified tree is a tree");
@@ -242,12 +322,19 @@ fn branch_decompositions_are_valid_and_agree_without_w_structures() {
         }
         if wd <= 2 {
             compared_w_free += 1;
-            assert_eq!(pairs_of(&by[0]), pairs_of(&by[2]), "seed {seed}: height and subtree height differ without W");
+            assert_eq!(
+                pairs_of(&by[0]),
+                pairs_of(&by[2]),
+                "seed {seed}: height and subtree height differ without W"
+            );
         } else if pairs_of(&by[0]) != pairs_of(&by[2]) {
             differed.push(wd);
         }
     }
-    assert!(compared_w_free > 5, "too few W-free trees sampled ({compared_w_free})");
+    assert!(
+        compared_w_free > 5,
+        "too few W-free trees sampled ({compared_w_free})"
+    );
     eprintln!("W-free trees compared: {compared_w_free}; decompositions differed at W-diameters {differed:?}");
 }
 
@@ -284,7 +371,13 @@ fn w_structure_separates_height_from_subtree_height() {
     // Top-2 simplification keeps the same extrema but pairs them differently.
     let kept_pairs = |bd: &BranchDecomposition| {
         let k = bd.kept(Simplify::TopN(2));
-        let mut e: Vec<(u32, u32)> = bd.branches.iter().zip(&k).filter(|x| *x.1).map(|(b, _)| (b.extremum.min(b.saddle), b.extremum.max(b.saddle))).collect();
+        let mut e: Vec<(u32, u32)> = bd
+            .branches
+            .iter()
+            .zip(&k)
+            .filter(|x| *x.1)
+            .map(|(b, _)| (b.extremum.min(b.saddle), b.extremum.max(b.saddle)))
+            .collect();
         e.sort();
         e
     };

@@ -17,11 +17,20 @@ fn field_of_a_mesh_data() {
             ((x as f64 - 1.5).powi(2) - (y as f64 - 1.5).powi(2) + 0.3 * z as f64).round()
         })
         .collect();
-    let md = MeshData { complex, positions: None, fields: vec![("h".into(), height)], name: "ball".into() };
+    let md = MeshData {
+        complex,
+        positions: None,
+        fields: vec![("h".into(), height)],
+        name: "ball".into(),
+    };
     let f = md.field("h").unwrap();
     let ct = contour_tree(&md.complex, f).unwrap();
     for c in regular_values(f) {
-        let n = ct.arcs.iter().filter(|a| f[a[0] as usize] < c && c < f[a[1] as usize]).count();
+        let n = ct
+            .arcs
+            .iter()
+            .filter(|a| f[a[0] as usize] < c && c < f[a[1] as usize])
+            .count();
         assert_eq!(n, count_components(md.complex.tets(), f, c));
     }
     assert!(md.field("nope").is_err());

@@ -21,8 +21,15 @@ fn torus(n: usize, m: usize) -> (Vec<[u32; 3]>, Vec<[f64; 3]>) {
     let mut pos = Vec::new();
     for i in 0..n {
         for j in 0..m {
-            let (u, v) = (std::f64::consts::TAU * i as f64 / n as f64, std::f64::consts::TAU * j as f64 / m as f64);
-            pos.push([(big + small * v.cos()) * u.cos(), (big + small * v.cos()) * u.sin(), small * v.sin()]);
+            let (u, v) = (
+                std::f64::consts::TAU * i as f64 / n as f64,
+                std::f64::consts::TAU * j as f64 / m as f64,
+            );
+            pos.push([
+                (big + small * v.cos()) * u.cos(),
+                (big + small * v.cos()) * u.sin(),
+                small * v.sin(),
+            ]);
         }
     }
     (tris, pos)
@@ -39,7 +46,11 @@ fn sphere() -> (usize, Vec<[u32; 3]>) {
 fn check_brute(n: usize, tris: &[[u32; 3]], f: &[f64]) -> ReebGraph {
     let rg = reeb_graph(n, tris, f).unwrap();
     for c in regular_values(f) {
-        assert_eq!(rg.arcs_crossing(c), count_components(tris, f, c), "level {c}");
+        assert_eq!(
+            rg.arcs_crossing(c),
+            count_components(tris, f, c),
+            "level {c}"
+        );
     }
     for a in &rg.arcs {
         assert!(rg.nodes[a[0]].value <= rg.nodes[a[1]].value);
@@ -50,11 +61,21 @@ fn check_brute(n: usize, tris: &[[u32; 3]], f: &[f64]) -> ReebGraph {
 #[test]
 fn torus_height_function_has_one_loop() {
     let (tris, pos) = torus(12, 8);
-    let f: Vec<f64> = pos.iter().map(|p| p[0] + 0.013 * p[1] + 0.0071 * p[2]).collect();
+    let f: Vec<f64> = pos
+        .iter()
+        .map(|p| p[0] + 0.013 * p[1] + 0.0071 * p[2])
+        .collect();
     let rg = check_brute(pos.len(), &tris, &f);
     assert_eq!(rg.betti1(), 1, "genus 1");
     let count = |k: NodeKind| rg.nodes.iter().filter(|n| n.kind == k).count();
-    assert_eq!((count(NodeKind::Min), count(NodeKind::Max), count(NodeKind::Saddle)), (1, 1, 2));
+    assert_eq!(
+        (
+            count(NodeKind::Min),
+            count(NodeKind::Max),
+            count(NodeKind::Saddle)
+        ),
+        (1, 1, 2)
+    );
 }
 
 #[test]
@@ -62,10 +83,20 @@ fn torus_random_and_tied_fields() {
     let (tris, pos) = torus(7, 5);
     for seed in 0..20u64 {
         let mut r = SplitMix64(seed);
-        let f: Vec<f64> =
-            (0..pos.len()).map(|_| if seed % 2 == 0 { r.next_f64() } else { (r.next_u64() % 3) as f64 }).collect();
+        let f: Vec<f64> = (0..pos.len())
+            .map(|_| {
+                if seed % 2 == 0 {
+                    r.next_f64()
+                } else {
+                    (r.next_u64() % 3) as f64
+                }
+            })
+            .collect();
         let rg = check_brute(pos.len(), &tris, &f);
-        assert!(rg.betti1() <= 1, "a Reeb graph of a torus has at most genus many loops");
+        assert!(
+            rg.betti1() <= 1,
+            "a Reeb graph of a torus has at most genus many loops"
+        );
         assert_eq!(rg.components(), 1);
     }
 }
@@ -95,10 +126,21 @@ fn sphere_reeb_graph_is_the_contour_tree() {
         let g = EdgeGraph::from_triangles(used.len(), &t2).unwrap();
         let ct = contour_tree(&g, &f2).unwrap();
         let st = ct.supertree();
-        let mut a: Vec<(u32, u32)> =
-            st.arcs.iter().map(|a| (used[st.nodes[a.lo as usize] as usize], used[st.nodes[a.hi as usize] as usize])).collect();
-        let mut b: Vec<(u32, u32)> =
-            rg.arcs.iter().map(|a| (rg.nodes[a[0]].vertex, rg.nodes[a[1]].vertex)).collect();
+        let mut a: Vec<(u32, u32)> = st
+            .arcs
+            .iter()
+            .map(|a| {
+                (
+                    used[st.nodes[a.lo as usize] as usize],
+                    used[st.nodes[a.hi as usize] as usize],
+                )
+            })
+            .collect();
+        let mut b: Vec<(u32, u32)> = rg
+            .arcs
+            .iter()
+            .map(|a| (rg.nodes[a[0]].vertex, rg.nodes[a[1]].vertex))
+            .collect();
         a.sort();
         b.sort();
         assert_eq!(a, b, "seed {seed}");
@@ -122,7 +164,9 @@ fn surfaces_with_boundary() {
     let f: Vec<f64> = (0..n)
         .map(|v| {
             let (i, j) = (v % around, v / around);
-            (std::f64::consts::TAU * i as f64 / around as f64).cos() + 0.01 * j as f64 + 0.001 * i as f64
+            (std::f64::consts::TAU * i as f64 / around as f64).cos()
+                + 0.01 * j as f64
+                + 0.001 * i as f64
         })
         .collect();
     let rg = check_brute(n, &tris, &f);

@@ -12,8 +12,8 @@ use reebcat::error::{Error, Result};
 use reebcat::scalar::contour_tree::merge_trees;
 use reebcat::scalar::grid::read_raw;
 use reebcat::scalar::{
-    branch_decomposition, merge_trees_of, subtree_measures, w_diameter, ContourTree, Dtype, Grid, Measure,
-    Neighbours, NodeKind, Simplify, VertexOrder,
+    branch_decomposition, merge_trees_of, subtree_measures, w_diameter, ContourTree, Dtype, Grid,
+    Measure, Neighbours, NodeKind, Simplify, VertexOrder,
 };
 
 /// Arguments of `reebcat contour-tree`.
@@ -65,20 +65,32 @@ impl Timer {
         self.t = now;
     }
     fn get(&self, name: &str) -> f64 {
-        self.phases.iter().filter(|p| p.0 == name).map(|p| p.1).sum()
+        self.phases
+            .iter()
+            .filter(|p| p.0 == name)
+            .map(|p| p.1)
+            .sum()
     }
 }
 
 /// The contour tree phase by phase (for --timings), and the merge-tree
 /// persistence pairs when asked.
-fn build<G: Neighbours>(g: &G, values: Vec<f64>, pairs: bool, tm: &mut Timer) -> Result<(ContourTree, Value)> {
+fn build<G: Neighbours>(
+    g: &G,
+    values: Vec<f64>,
+    pairs: bool,
+    tm: &mut Timer,
+) -> Result<(ContourTree, Value)> {
     let order = VertexOrder::new(&values)?;
     tm.lap("sort");
     let (join, split) = merge_trees_of(g, &order);
     tm.lap("join+split");
     let persistence = if pairs {
         let pairs = |t: &reebcat::scalar::MergeTree| -> Vec<[f64; 2]> {
-            t.persistence_pairs(&order).iter().map(|&(b, d)| [values[b as usize], values[d as usize]]).collect()
+            t.persistence_pairs(&order)
+                .iter()
+                .map(|&(b, d)| [values[b as usize], values[d as usize]])
+                .collect()
         };
         json!({"sublevel": pairs(&split), "superlevel": pairs(&join)})
     } else {
@@ -92,7 +104,11 @@ fn build<G: Neighbours>(g: &G, values: Vec<f64>, pairs: bool, tm: &mut Timer) ->
 
 /// Runs the subcommand.
 pub fn run(args: ContourTreeArgs) -> Result<()> {
-    let mut tm = Timer { on: args.timings, phases: Vec::new(), t: Instant::now() };
+    let mut tm = Timer {
+        on: args.timings,
+        phases: Vec::new(),
+        t: Instant::now(),
+    };
     let file = args.file.display().to_string();
     let measure = args.measure.as_deref().map(Measure::parse).transpose()?;
     if let Some(t) = args.threshold {
@@ -101,7 +117,11 @@ pub fn run(args: ContourTreeArgs) -> Result<()> {
         }
     }
     let (ct, persistence, domain) = match (&args.grid, &args.field) {
-        (Some(_), Some(_)) => return Err(Error::Input("give either --grid (raw volume) or --field (mesh), not both".into())),
+        (Some(_), Some(_)) => {
+            return Err(Error::Input(
+                "give either --grid (raw volume) or --field (mesh), not both".into(),
+            ))
+        }
         (Some(spec), None) => {
             let grid = Grid::parse(spec)?;
             let dtype = Dtype::parse(&args.dtype)?;
@@ -114,14 +134,22 @@ pub fn run(args: ContourTreeArgs) -> Result<()> {
             let md = reebcat::io::read_mesh(&args.file)?;
             let values = md.field(name)?.to_vec();
             if let Some(i) = values.iter().position(|v| v.is_nan()) {
-                return Err(Error::Input(format!("{file}: field '{name}' is NaN at vertex {i}")));
+                return Err(Error::Input(format!(
+                    "{file}: field '{name}' is NaN at vertex {i}"
+                )));
             }
             tm.lap("read");
             let (ct, p) = build(&md.complex, values, args.pairs, &mut tm)?;
-            (ct, p, format!("mesh {} ({} tetrahedra)", md.name, md.complex.n_tets()))
+            (
+                ct,
+                p,
+                format!("mesh {} ({} tetrahedra)", md.name, md.complex.n_tets()),
+            )
         }
         (None, None) => {
-            return Err(Error::Input(format!("{file}: give --field NAME for a mesh or --grid NXxNYxNZ for a raw volume")))
+            return Err(Error::Input(format!(
+                "{file}: give --field NAME for a mesh or --grid NXxNYxNZ for a raw volume"
+            )))
         }
     };
     let st = ct.supertree();
@@ -130,7 +158,11 @@ pub fn run(args: ContourTreeArgs) -> Result<()> {
     let measure = measure.unwrap_or(Measure::SubtreeHeight);
     let ms = subtree_measures(&ct, &st);
     tm.lap("hypersweep");
-    let bd = if want_branches || args.timings { Some(branch_decomposition(&ct, &st, &ms, measure)?) } else { None };
+    let bd = if want_branches || args.timings {
+        Some(branch_decomposition(&ct, &st, &ms, measure)?)
+    } else {
+        None
+    };
     tm.lap("branch decomposition");
     let simplify = match (args.branches, args.threshold) {
         (Some(n), _) => Some(Simplify::TopN(n)),
@@ -146,8 +178,11 @@ pub fn run(args: ContourTreeArgs) -> Result<()> {
             .enumerate()
             .map(|(i, &v)| json!({"id": i, "vertex": v, "value": ct.values[v as usize], "kind": ct.kind(v).as_str()}))
             .collect();
-        let arcs: Vec<Value> =
-            st.arcs.iter().map(|a| json!({"from": a.lo, "to": a.hi, "regular": a.n_regular})).collect();
+        let arcs: Vec<Value> = st
+            .arcs
+            .iter()
+            .map(|a| json!({"from": a.lo, "to": a.hi, "regular": a.n_regular}))
+            .collect();
         let mut out = json!({
             "domain": domain,
             "vertices": ct.n_vertices(),
@@ -187,7 +222,10 @@ pub fn run(args: ContourTreeArgs) -> Result<()> {
         if args.pairs {
             out["persistence"] = persistence;
         }
-        println!("{}", serde_json::to_string(&out).map_err(|e| Error::Internal(e.to_string()))?);
+        println!(
+            "{}",
+            serde_json::to_string(&out).map_err(|e| Error::Internal(e.to_string()))?
+        );
     } else {
         println!("{file}: {domain}, {} vertices", ct.n_vertices());
         println!(
@@ -199,10 +237,24 @@ pub fn run(args: ContourTreeArgs) -> Result<()> {
             st.arcs.len()
         );
         if let (true, Some(bd)) = (want_branches, &bd) {
-            let keep = simplify.map(|h| bd.kept(h)).unwrap_or_else(|| vec![true; bd.branches.len()]);
+            let keep = simplify
+                .map(|h| bd.kept(h))
+                .unwrap_or_else(|| vec![true; bd.branches.len()]);
             let kept = keep.iter().filter(|&&k| k).count();
-            println!("branches by {}: {} ({} kept)", measure.as_str(), bd.branches.len(), kept);
-            for (i, b) in bd.branches.iter().enumerate().rev().filter(|(i, _)| keep[*i]).take(20) {
+            println!(
+                "branches by {}: {} ({} kept)",
+                measure.as_str(),
+                bd.branches.len(),
+                kept
+            );
+            for (i, b) in bd
+                .branches
+                .iter()
+                .enumerate()
+                .rev()
+                .filter(|(i, _)| keep[*i])
+                .take(20)
+            {
                 let v = |x: u32| ct.values[x as usize];
                 println!(
                     "  branch {i}: extremum {} ({}) to {} ({}), importance {}, parent {}",
@@ -210,7 +262,11 @@ pub fn run(args: ContourTreeArgs) -> Result<()> {
                     v(b.extremum),
                     b.saddle,
                     v(b.saddle),
-                    if b.importance.is_finite() { b.importance.to_string() } else { "master".into() },
+                    if b.importance.is_finite() {
+                        b.importance.to_string()
+                    } else {
+                        "master".into()
+                    },
                     b.parent.map_or("-".into(), |p| p.to_string())
                 );
             }
@@ -231,7 +287,11 @@ pub fn run(args: ContourTreeArgs) -> Result<()> {
             100.0 * tm.get("hypersweep") / ct_time,
             100.0 * tm.get("branch decomposition") / ct_time
         );
-        eprintln!("  supernodes {} of {} vertices", st.nodes.len(), ct.n_vertices());
+        eprintln!(
+            "  supernodes {} of {} vertices",
+            st.nodes.len(),
+            ct.n_vertices()
+        );
     }
     Ok(())
 }

@@ -55,7 +55,9 @@ impl Measure {
             "height" => Ok(Measure::Height),
             "volume" => Ok(Measure::Volume),
             "subtree-height" => Ok(Measure::SubtreeHeight),
-            _ => Err(Error::Input(format!("--measure '{s}': expected height, volume or subtree-height"))),
+            _ => Err(Error::Input(format!(
+                "--measure '{s}': expected height, volume or subtree-height"
+            ))),
         }
     }
     /// The name [`Measure::parse`] accepts.
@@ -132,7 +134,10 @@ pub fn branch_decomposition(
     measure: Measure,
 ) -> Result<BranchDecomposition> {
     if st.arcs.is_empty() {
-        return Ok(BranchDecomposition { measure, branches: Vec::new() });
+        return Ok(BranchDecomposition {
+            measure,
+            branches: Vec::new(),
+        });
     }
     match measure {
         Measure::Height => by_pruning(ct, st),
@@ -162,14 +167,22 @@ fn by_local_rule(
         let i = i as u32;
         let (lo, hi) = (a.lo as usize, a.hi as usize);
         if best_up[lo] == NONE
-            || cmp_sides(ct, measure, (&ms.up[i as usize], i), (&ms.up[best_up[lo] as usize], best_up[lo]))
-                == Ordering::Greater
+            || cmp_sides(
+                ct,
+                measure,
+                (&ms.up[i as usize], i),
+                (&ms.up[best_up[lo] as usize], best_up[lo]),
+            ) == Ordering::Greater
         {
             best_up[lo] = i;
         }
         if best_down[hi] == NONE
-            || cmp_sides(ct, measure, (&ms.down[i as usize], i), (&ms.down[best_down[hi] as usize], best_down[hi]))
-                == Ordering::Greater
+            || cmp_sides(
+                ct,
+                measure,
+                (&ms.down[i as usize], i),
+                (&ms.down[best_down[hi] as usize], best_down[hi]),
+            ) == Ordering::Greater
         {
             best_down[hi] = i;
         }
@@ -249,7 +262,10 @@ fn by_local_rule(
         (_, None) => Ordering::Less,
         (Some(a), Some(b)) => cmp_sides(ct, measure, (&a.0, a.1), (&b.0, b.1)),
     });
-    Ok(BranchDecomposition { measure, branches: reorder(branches.into_iter().map(|b| b.1).collect(), &idx) })
+    Ok(BranchDecomposition {
+        measure,
+        branches: reorder(branches.into_iter().map(|b| b.1).collect(), &idx),
+    })
 }
 
 /// Puts branches in the order `idx` and renumbers parents.
@@ -261,7 +277,9 @@ fn reorder(branches: Vec<Branch>, idx: &[usize]) -> Vec<Branch> {
     let mut out: Vec<Option<Branch>> = branches.into_iter().map(Some).collect();
     idx.iter()
         .map(|&old| {
-            let mut b = out[old].take().unwrap_or_else(|| unreachable!("idx is a permutation"));
+            let mut b = out[old]
+                .take()
+                .unwrap_or_else(|| unreachable!("idx is a permutation"));
             b.parent = b.parent.map(|p| new_of[p]);
             b
         })
@@ -279,7 +297,11 @@ impl Eq for Entry {}
 impl Ord for Entry {
     fn cmp(&self, o: &Self) -> Ordering {
         // Min-heap on (height, leaf).
-        o.height.total_cmp(&self.height).then(o.span.cmp(&self.span)).then(o.leaf.cmp(&self.leaf)).then(o.version.cmp(&self.version))
+        o.height
+            .total_cmp(&self.height)
+            .then(o.span.cmp(&self.span))
+            .then(o.leaf.cmp(&self.leaf))
+            .then(o.version.cmp(&self.version))
     }
 }
 impl PartialOrd for Entry {
@@ -315,13 +337,21 @@ fn by_pruning(ct: &ContourTree, st: &SuperTree) -> Result<BranchDecomposition> {
     for v in 0..s as u32 {
         if adj[v as usize].len() == 1 {
             let e = adj[v as usize][0].0 as usize;
-            heap.push(Entry { height: leaf_height(v, ends[e]).0, span: span(ends[e]), leaf: v, version: 0 });
+            heap.push(Entry {
+                height: leaf_height(v, ends[e]).0,
+                span: span(ends[e]),
+                leaf: v,
+                version: 0,
+            });
         }
     }
     let mut live = st.arcs.len();
     let mut pruned: Vec<(Branch, u32)> = Vec::new(); // (branch, saddle node)
     while live > 1 {
-        let Some(Entry { leaf, version: ver, .. }) = heap.pop() else {
+        let Some(Entry {
+            leaf, version: ver, ..
+        }) = heap.pop()
+        else {
             return Err(Error::Internal("branch pruning ran out of leaves".into()));
         };
         if ver != version[leaf as usize] {
@@ -330,7 +360,11 @@ fn by_pruning(ct: &ContourTree, st: &SuperTree) -> Result<BranchDecomposition> {
         let e = uf.find(adj[leaf as usize][0].0);
         let (h, a) = leaf_height(leaf, ends[e as usize]);
         let upper = ends[e as usize][1] == leaf;
-        let valid = if upper { up_cnt[a as usize] >= 2 } else { down_cnt[a as usize] >= 2 };
+        let valid = if upper {
+            up_cnt[a as usize] >= 2
+        } else {
+            down_cnt[a as usize] >= 2
+        };
         if !valid {
             continue; // re-queued when `a` becomes regular and the leaf's arc extends
         }
@@ -342,17 +376,34 @@ fn by_pruning(ct: &ContourTree, st: &SuperTree) -> Result<BranchDecomposition> {
             down_cnt[a as usize] -= 1;
         }
         pruned.push((
-            Branch { extremum: st.nodes[leaf as usize], saddle: st.nodes[a as usize], parent: None, importance: h, arcs: vec![e] },
+            Branch {
+                extremum: st.nodes[leaf as usize],
+                saddle: st.nodes[a as usize],
+                parent: None,
+                importance: h,
+                arcs: vec![e],
+            },
             a,
         ));
         if up_cnt[a as usize] == 1 && down_cnt[a as usize] == 1 {
-            let mut rest: Vec<u32> = adj[a as usize].iter().map(|&(i, _, _)| uf.find(i)).filter(|&r| !removed[r as usize]).collect();
+            let mut rest: Vec<u32> = adj[a as usize]
+                .iter()
+                .map(|&(i, _, _)| uf.find(i))
+                .filter(|&r| !removed[r as usize])
+                .collect();
             rest.sort_unstable();
             rest.dedup();
             if rest.len() != 2 {
-                return Err(Error::Internal(format!("regularised node has {} arcs", rest.len())));
+                return Err(Error::Internal(format!(
+                    "regularised node has {} arcs",
+                    rest.len()
+                )));
             }
-            let (d, u) = if ends[rest[0] as usize][1] == a { (rest[0], rest[1]) } else { (rest[1], rest[0]) };
+            let (d, u) = if ends[rest[0] as usize][1] == a {
+                (rest[0], rest[1])
+            } else {
+                (rest[1], rest[0])
+            };
             let new_ends = [ends[d as usize][0], ends[u as usize][1]];
             let r = uf.union_roots(d, u);
             ends[r as usize] = new_ends;
@@ -362,14 +413,21 @@ fn by_pruning(ct: &ContourTree, st: &SuperTree) -> Result<BranchDecomposition> {
                 if adj[end as usize].len() == 1 {
                     version[end as usize] += 1;
                     let hh = leaf_height(end, new_ends).0;
-                    heap.push(Entry { height: hh, span: span(new_ends), leaf: end, version: version[end as usize] });
+                    heap.push(Entry {
+                        height: hh,
+                        span: span(new_ends),
+                        leaf: end,
+                        version: version[end as usize],
+                    });
                 }
             }
         }
     }
     // The class of each superarc, frozen once pruned.
     let root_of: Vec<u32> = (0..st.arcs.len() as u32).map(|i| uf.find(i)).collect();
-    let master_root = (0..st.arcs.len()).find(|&i| !removed[root_of[i] as usize]).map(|i| root_of[i]);
+    let master_root = (0..st.arcs.len())
+        .find(|&i| !removed[root_of[i] as usize])
+        .map(|i| root_of[i]);
     let Some(master_root) = master_root else {
         return Err(Error::Internal("no master branch".into()));
     };
@@ -399,14 +457,20 @@ fn by_pruning(ct: &ContourTree, st: &SuperTree) -> Result<BranchDecomposition> {
     for (k, &a) in saddles.iter().enumerate() {
         let r = merged_at[a as usize];
         if r == NONE {
-            return Err(Error::Internal(format!("saddle {} never became regular", st.nodes[a as usize])));
+            return Err(Error::Internal(format!(
+                "saddle {} never became regular",
+                st.nodes[a as usize]
+            )));
         }
         branches[k].parent = Some(branch_of_root[uf.find(r) as usize]);
     }
     for b in branches.iter_mut() {
         b.arcs.sort_by_key(|&i| st.arcs[i as usize].lo);
     }
-    Ok(BranchDecomposition { measure: Measure::Height, branches })
+    Ok(BranchDecomposition {
+        measure: Measure::Height,
+        branches,
+    })
 }
 
 impl BranchDecomposition {
@@ -457,7 +521,10 @@ impl BranchDecomposition {
                 }
             }
         }
-        let nodes = (0..st.nodes.len()).filter(|&i| is_node[i]).map(|i| st.nodes[i]).collect();
+        let nodes = (0..st.nodes.len())
+            .filter(|&i| is_node[i])
+            .map(|i| st.nodes[i])
+            .collect();
         (nodes, arcs)
     }
 }

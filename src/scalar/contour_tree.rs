@@ -112,18 +112,27 @@ fn resolve(next: &mut [u32], deleted: &[bool], v: u32) -> u32 {
 /// Merges an augmented join tree and split tree into the contour tree.
 ///
 /// Errors when the domain is disconnected (several roots).
-pub fn merge_trees(join: &MergeTree, split: &MergeTree, order: VertexOrder, values: Vec<f64>) -> Result<ContourTree> {
+pub fn merge_trees(
+    join: &MergeTree,
+    split: &MergeTree,
+    order: VertexOrder,
+    values: Vec<f64>,
+) -> Result<ContourTree> {
     let n = order.len();
     let roots = join.next.iter().filter(|&&p| p == NONE).count();
     if n > 0 && roots != 1 {
-        return Err(Error::Input(format!("the domain is not connected: {roots} components")));
+        return Err(Error::Input(format!(
+            "the domain is not connected: {roots} components"
+        )));
     }
     let mut jn = join.next.clone();
     let mut sn = split.next.clone();
     let mut up_deg = join.child_counts();
     let mut down_deg = split.child_counts();
     let mut deleted = vec![false; n];
-    let mut queue: Vec<u32> = (0..n as u32).filter(|&v| up_deg[v as usize] + down_deg[v as usize] == 1).collect();
+    let mut queue: Vec<u32> = (0..n as u32)
+        .filter(|&v| up_deg[v as usize] + down_deg[v as usize] == 1)
+        .collect();
     let mut arcs = Vec::with_capacity(n.saturating_sub(1));
     while let Some(v) = queue.pop() {
         let vi = v as usize;
@@ -134,7 +143,9 @@ pub fn merge_trees(join: &MergeTree, split: &MergeTree, order: VertexOrder, valu
             // Upper leaf: its arc goes down to its join-tree neighbour.
             let u = resolve(&mut jn, &deleted, v);
             if u == NONE {
-                return Err(Error::Internal(format!("contour tree merge: upper leaf {v} has no join neighbour")));
+                return Err(Error::Internal(format!(
+                    "contour tree merge: upper leaf {v} has no join neighbour"
+                )));
             }
             arcs.push([u, v]);
             up_deg[u as usize] -= 1;
@@ -144,7 +155,9 @@ pub fn merge_trees(join: &MergeTree, split: &MergeTree, order: VertexOrder, valu
         } else {
             let w = resolve(&mut sn, &deleted, v);
             if w == NONE {
-                return Err(Error::Internal(format!("contour tree merge: lower leaf {v} has no split neighbour")));
+                return Err(Error::Internal(format!(
+                    "contour tree merge: lower leaf {v} has no split neighbour"
+                )));
             }
             arcs.push([v, w]);
             down_deg[w as usize] -= 1;
@@ -156,7 +169,10 @@ pub fn merge_trees(join: &MergeTree, split: &MergeTree, order: VertexOrder, valu
         deleted[vi] = true;
     }
     if arcs.len() + 1 != n.max(1) {
-        return Err(Error::Internal(format!("contour tree merge produced {} arcs for {n} vertices", arcs.len())));
+        return Err(Error::Internal(format!(
+            "contour tree merge produced {} arcs for {n} vertices",
+            arcs.len()
+        )));
     }
     Ok(ContourTree::from_arcs(values, order, arcs))
 }
@@ -221,7 +237,15 @@ impl ContourTree {
         let n = order.len();
         let (up_off, up) = csr(n, arcs.iter().map(|a| (a[0], a[1])));
         let (down_off, down) = csr(n, arcs.iter().map(|a| (a[1], a[0])));
-        ContourTree { values, order, arcs, up_off, up, down_off, down }
+        ContourTree {
+            values,
+            order,
+            arcs,
+            up_off,
+            up,
+            down_off,
+            down,
+        }
     }
 
     /// Number of vertices (nodes of the augmented tree).
@@ -267,7 +291,10 @@ impl ContourTree {
                 }
             })
             .collect();
-        let mut nodes: Vec<u32> = (0..n as u32).into_par_iter().filter(|&v| up1[v as usize] == NONE).collect();
+        let mut nodes: Vec<u32> = (0..n as u32)
+            .into_par_iter()
+            .filter(|&v| up1[v as usize] == NONE)
+            .collect();
         nodes.par_sort_unstable_by_key(|&v| self.order.rank[v as usize]);
         let mut node_of = vec![NONE; n];
         for (i, &v) in nodes.iter().enumerate() {
@@ -285,10 +312,19 @@ impl ContourTree {
                     count += 1;
                     u = up1[u as usize];
                 }
-                arcs.push(SuperArc { lo: i as u32, hi: node_of[u as usize], n_regular: count });
+                arcs.push(SuperArc {
+                    lo: i as u32,
+                    hi: node_of[u as usize],
+                    n_regular: count,
+                });
             }
         }
-        SuperTree { nodes, node_of, arcs, arc_of }
+        SuperTree {
+            nodes,
+            node_of,
+            arcs,
+            arc_of,
+        }
     }
 }
 
@@ -306,8 +342,10 @@ mod tests {
         // On a path (a 1-manifold, simply connected) the contour tree is the path itself.
         let mut arcs = ct.arcs.clone();
         arcs.sort();
-        let mut want: Vec<[u32; 2]> =
-            edges.iter().map(|&[a, b]| if ct.order.below(a, b) { [a, b] } else { [b, a] }).collect();
+        let mut want: Vec<[u32; 2]> = edges
+            .iter()
+            .map(|&[a, b]| if ct.order.below(a, b) { [a, b] } else { [b, a] })
+            .collect();
         want.sort();
         assert_eq!(arcs, want);
         let st = ct.supertree();
@@ -327,7 +365,14 @@ mod tests {
         let ct = contour_tree(&g, &[0.0, 1.0, 2.0, 3.0]).unwrap();
         let st = ct.supertree();
         assert_eq!(st.nodes, vec![0, 3]);
-        assert_eq!(st.arcs, vec![SuperArc { lo: 0, hi: 1, n_regular: 2 }]);
+        assert_eq!(
+            st.arcs,
+            vec![SuperArc {
+                lo: 0,
+                hi: 1,
+                n_regular: 2
+            }]
+        );
         assert_eq!(st.arc_of, vec![NONE, 0, 0, NONE]);
     }
 }

@@ -41,7 +41,9 @@ impl EdgeGraph {
         let mut deg = vec![0u32; n_vertices + 1];
         for (i, &[a, b]) in edges.iter().enumerate() {
             if a as usize >= n_vertices || b as usize >= n_vertices {
-                return Err(Error::Input(format!("edge {i} ({a}, {b}): vertex out of range (n = {n_vertices})")));
+                return Err(Error::Input(format!(
+                    "edge {i} ({a}, {b}): vertex out of range (n = {n_vertices})"
+                )));
             }
             if a == b {
                 return Err(Error::Input(format!("edge {i} ({a}, {b}) is a loop")));
@@ -83,6 +85,9 @@ impl Neighbours for EdgeGraph {
         self.off.len() - 1
     }
     fn for_each_neighbour<F: FnMut(u32)>(&self, v: u32, f: F) {
-        self.adj[self.off[v as usize] as usize..self.off[v as usize + 1] as usize].iter().copied().for_each(f)
+        self.adj[self.off[v as usize] as usize..self.off[v as usize + 1] as usize]
+            .iter()
+            .copied()
+            .for_each(f)
     }
 }

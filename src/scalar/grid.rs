@@ -22,7 +22,15 @@ pub struct Grid {
 }
 
 /// The 7 positive Freudenthal edge directions; the other 7 are their negatives.
-const DIRS: [[i64; 3]; 7] = [[1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 0], [1, 0, 1], [0, 1, 1], [1, 1, 1]];
+const DIRS: [[i64; 3]; 7] = [
+    [1, 0, 0],
+    [0, 1, 0],
+    [0, 0, 1],
+    [1, 1, 0],
+    [1, 0, 1],
+    [0, 1, 1],
+    [1, 1, 1],
+];
 
 impl Grid {
     /// A grid; errors when a dimension is 0 or there are `u32::MAX` or more samples.
@@ -30,7 +38,10 @@ impl Grid {
         let n = nx.checked_mul(ny).and_then(|p| p.checked_mul(nz));
         match n {
             Some(n) if n > 0 && n < u32::MAX as usize => Ok(Grid { dims: [nx, ny, nz] }),
-            _ => Err(Error::Input(format!("grid {nx}x{ny}x{nz}: need 1 to {} samples", u32::MAX - 1))),
+            _ => Err(Error::Input(format!(
+                "grid {nx}x{ny}x{nz}: need 1 to {} samples",
+                u32::MAX - 1
+            ))),
         }
     }
 
@@ -71,8 +82,17 @@ impl Grid {
     /// brute-force oracles and conversion to a mesh, not for the sweeps.
     pub fn tets(&self) -> Vec<[u32; 4]> {
         let [nx, ny, nz] = self.dims;
-        let mut out = Vec::with_capacity(6 * nx.saturating_sub(1) * ny.saturating_sub(1) * nz.saturating_sub(1));
-        let perms = [[0, 1, 2], [0, 2, 1], [1, 0, 2], [1, 2, 0], [2, 0, 1], [2, 1, 0]];
+        let mut out = Vec::with_capacity(
+            6 * nx.saturating_sub(1) * ny.saturating_sub(1) * nz.saturating_sub(1),
+        );
+        let perms = [
+            [0, 1, 2],
+            [0, 2, 1],
+            [1, 0, 2],
+            [1, 2, 0],
+            [2, 0, 1],
+            [2, 1, 0],
+        ];
         for z in 0..nz.saturating_sub(1) {
             for y in 0..ny.saturating_sub(1) {
                 for x in 0..nx.saturating_sub(1) {
@@ -163,7 +183,9 @@ impl Dtype {
             "u16" => Ok(Dtype::U16),
             "f32" => Ok(Dtype::F32),
             "f64" => Ok(Dtype::F64),
-            _ => Err(Error::Input(format!("--dtype '{s}': expected one of u8, u16, f32, f64"))),
+            _ => Err(Error::Input(format!(
+                "--dtype '{s}': expected one of u8, u16, f32, f64"
+            ))),
         }
     }
 
@@ -192,8 +214,14 @@ pub fn parse_raw(bytes: &[u8], grid: Grid, dtype: Dtype, file: &str) -> Result<V
     }
     let values: Vec<f64> = match dtype {
         Dtype::U8 => bytes.iter().map(|&b| b as f64).collect(),
-        Dtype::U16 => bytes.chunks_exact(2).map(|c| u16::from_le_bytes([c[0], c[1]]) as f64).collect(),
-        Dtype::F32 => bytes.chunks_exact(4).map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]]) as f64).collect(),
+        Dtype::U16 => bytes
+            .chunks_exact(2)
+            .map(|c| u16::from_le_bytes([c[0], c[1]]) as f64)
+            .collect(),
+        Dtype::F32 => bytes
+            .chunks_exact(4)
+            .map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]]) as f64)
+            .collect(),
         Dtype::F64 => bytes
             .chunks_exact(8)
             .map(|c| f64::from_le_bytes([c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]]))
@@ -201,7 +229,9 @@ pub fn parse_raw(bytes: &[u8], grid: Grid, dtype: Dtype, file: &str) -> Result<V
     };
     if let Some(i) = values.iter().position(|v| v.is_nan()) {
         let [x, y, z] = grid.coords(i as u32);
-        return Err(Error::Input(format!("{file}: sample {i} at (x, y, z) = ({x}, {y}, {z}) is NaN")));
+        return Err(Error::Input(format!(
+            "{file}: sample {i} at (x, y, z) = ({x}, {y}, {z}) is NaN"
+        )));
     }
     Ok(values)
 }
@@ -242,7 +272,11 @@ pub fn synthetic_volume(grid: Grid, seed: u64, n_gaussians: usize, noise: f64) -
     let [nx, ny, nz] = grid.dims;
     let bumps: Vec<[f64; 5]> = (0..n_gaussians)
         .map(|_| {
-            let c = [rng.next_f64() * nx as f64, rng.next_f64() * ny as f64, rng.next_f64() * nz as f64];
+            let c = [
+                rng.next_f64() * nx as f64,
+                rng.next_f64() * ny as f64,
+                rng.next_f64() * nz as f64,
+            ];
             let w = (0.03 + 0.12 * rng.next_f64()) * nx.max(ny).max(nz) as f64;
             let a = if rng.next_u64() & 1 == 0 { 1.0 } else { -0.6 } * (0.5 + rng.next_f64());
             [c[0], c[1], c[2], 1.0 / (2.0 * w * w), a]
@@ -254,7 +288,9 @@ pub fn synthetic_volume(grid: Grid, seed: u64, n_gaussians: usize, noise: f64) -
             let [x, y, z] = grid.coords(v as u32);
             let mut s = 0.0;
             for b in &bumps {
-                let d2 = (x as f64 - b[0]).powi(2) + (y as f64 - b[1]).powi(2) + (z as f64 - b[2]).powi(2);
+                let d2 = (x as f64 - b[0]).powi(2)
+                    + (y as f64 - b[1]).powi(2)
+                    + (z as f64 - b[2]).powi(2);
                 s += b[4] * (-d2 * b[3]).exp();
             }
             // Per-sample noise from a hash of (seed, v), so the map is parallel and deterministic.
@@ -294,7 +330,11 @@ mod tests {
             assert!(n <= 14);
         }
         assert_eq!(from_tets, from_nbrs);
-        let e: BTreeSet<_> = g.edges().into_iter().map(|[a, b]| (a.min(b), a.max(b))).collect();
+        let e: BTreeSet<_> = g
+            .edges()
+            .into_iter()
+            .map(|[a, b]| (a.min(b), a.max(b)))
+            .collect();
         assert_eq!(e, from_nbrs);
     }
 
@@ -318,8 +358,14 @@ mod tests {
         }
         let e = parse_raw(&b, g, Dtype::F32, "v.raw").unwrap_err();
         assert!(e.to_string().contains("(1, 0, 0) is NaN"), "{e}");
-        let b: Vec<u8> = [258u16, 1, 2, 3].iter().flat_map(|v| v.to_le_bytes()).collect();
-        assert_eq!(parse_raw(&b, g, Dtype::U16, "v").unwrap(), vec![258.0, 1.0, 2.0, 3.0]);
+        let b: Vec<u8> = [258u16, 1, 2, 3]
+            .iter()
+            .flat_map(|v| v.to_le_bytes())
+            .collect();
+        assert_eq!(
+            parse_raw(&b, g, Dtype::U16, "v").unwrap(),
+            vec![258.0, 1.0, 2.0, 3.0]
+        );
     }
 
     #[test]

@@ -59,7 +59,10 @@ impl SubtreeMeasures {
 }
 
 fn scatter(n: usize, pairs: impl IndexedParallelIterator<Item = (u32, u32)>) -> Vec<u32> {
-    let out: Vec<AtomicU32> = (0..n).into_par_iter().map(|_| AtomicU32::new(NONE)).collect();
+    let out: Vec<AtomicU32> = (0..n)
+        .into_par_iter()
+        .map(|_| AtomicU32::new(NONE))
+        .collect();
     pairs.for_each(|(i, v)| out[i as usize].store(v, Ordering::Relaxed));
     out.into_par_iter().map(AtomicU32::into_inner).collect()
 }
@@ -75,13 +78,17 @@ fn prefix_sums(x: &[u64]) -> Vec<u64> {
         acc += s;
     }
     let mut out = vec![0u64; x.len() + 1];
-    out[1..].par_chunks_mut(CHUNK).zip(x.par_chunks(CHUNK)).zip(starts.par_iter()).for_each(|((o, c), &s)| {
-        let mut a = s;
-        for (oi, &ci) in o.iter_mut().zip(c) {
-            a += ci;
-            *oi = a;
-        }
-    });
+    out[1..]
+        .par_chunks_mut(CHUNK)
+        .zip(x.par_chunks(CHUNK))
+        .zip(starts.par_iter())
+        .for_each(|((o, c), &s)| {
+            let mut a = s;
+            for (oi, &ci) in o.iter_mut().zip(c) {
+                a += ci;
+                *oi = a;
+            }
+        });
     out
 }
 
@@ -98,12 +105,18 @@ const BLOCK: usize = 64;
 impl RangeExtreme {
     fn new(data: Vec<u32>, max: bool) -> Self {
         let pick = move |a: u32, b: u32| if max { a.max(b) } else { a.min(b) };
-        let base: Vec<u32> = data.par_chunks(BLOCK).map(|c| c.iter().copied().reduce(pick).unwrap_or(0)).collect();
+        let base: Vec<u32> = data
+            .par_chunks(BLOCK)
+            .map(|c| c.iter().copied().reduce(pick).unwrap_or(0))
+            .collect();
         let mut table = vec![base];
         let mut w = 1;
         while 2 * w <= table[0].len() {
             let prev = table.last().map(|t| t.as_slice()).unwrap_or(&[]);
-            let next: Vec<u32> = (0..prev.len() - w).into_par_iter().map(|i| pick(prev[i], prev[i + w])).collect();
+            let next: Vec<u32> = (0..prev.len() - w)
+                .into_par_iter()
+                .map(|i| pick(prev[i], prev[i + w]))
+                .collect();
             table.push(next);
             w *= 2;
         }
@@ -125,12 +138,18 @@ impl RangeExtreme {
         }
         let (bl, br) = (l.div_ceil(BLOCK), r / BLOCK);
         if bl >= br {
-            return self.data[l..r].iter().copied().reduce(|a, b| self.pick(a, b));
+            return self.data[l..r]
+                .iter()
+                .copied()
+                .reduce(|a, b| self.pick(a, b));
         }
-        let mut acc = self.data[l..bl * BLOCK].iter().copied().chain(self.data[br * BLOCK..r].iter().copied()).fold(
-            None,
-            |a: Option<u32>, b| Some(a.map_or(b, |a| self.pick(a, b))),
-        );
+        let mut acc = self.data[l..bl * BLOCK]
+            .iter()
+            .copied()
+            .chain(self.data[br * BLOCK..r].iter().copied())
+            .fold(None, |a: Option<u32>, b| {
+                Some(a.map_or(b, |a| self.pick(a, b)))
+            });
         let k = (usize::BITS - 1 - (br - bl).leading_zeros()) as usize;
         let t = &self.table[k];
         let m = self.pick(t[bl], t[br - (1 << k)]);
@@ -148,8 +167,15 @@ fn list_rank(succ: &[u32], head: u32) -> Vec<u32> {
     const K: usize = 128;
     let m = succ.len();
     let is_ruler = |p: usize| p % K == 0 || p == head as usize;
-    let rulers: Vec<u32> = (0..m).filter(|&p| p % K == 0).map(|p| p as u32).chain(
-        if head as usize % K != 0 { Some(head) } else { None }).collect();
+    let rulers: Vec<u32> = (0..m)
+        .filter(|&p| p % K == 0)
+        .map(|p| p as u32)
+        .chain(if head as usize % K != 0 {
+            Some(head)
+        } else {
+            None
+        })
+        .collect();
     let n_r = rulers.len();
     let sub: Vec<AtomicU32> = (0..m).into_par_iter().map(|_| AtomicU32::new(0)).collect();
     let local: Vec<AtomicU32> = (0..m).into_par_iter().map(|_| AtomicU32::new(0)).collect();
@@ -203,7 +229,10 @@ pub fn subtree_measures(ct: &ContourTree, st: &SuperTree) -> SubtreeMeasures {
     let s = st.nodes.len();
     let a = st.arcs.len();
     if a == 0 {
-        return SubtreeMeasures { up: Vec::new(), down: Vec::new() };
+        return SubtreeMeasures {
+            up: Vec::new(),
+            down: Vec::new(),
+        };
     }
     let m = 2 * a;
     // Directed edge d: 2i = lo→hi of arc i, 2i+1 = hi→lo.
@@ -216,12 +245,20 @@ pub fn subtree_measures(ct: &ContourTree, st: &SuperTree) -> SubtreeMeasures {
         }
     };
     // Adjacency positions: edges sorted by source (one parallel sort of packed keys).
-    let mut keys: Vec<u64> = (0..m as u64).into_par_iter().map(|d| (src(d as usize) as u64) << 32 | d).collect();
+    let mut keys: Vec<u64> = (0..m as u64)
+        .into_par_iter()
+        .map(|d| (src(d as usize) as u64) << 32 | d)
+        .collect();
     keys.par_sort_unstable();
     let by_src: Vec<u32> = keys.par_iter().map(|&k| k as u32).collect();
-    let pos_of = scatter(m, by_src.par_iter().enumerate().map(|(p, &d)| (d, p as u32)));
-    let off: Vec<u32> =
-        (0..=s as u64).into_par_iter().map(|v| keys.partition_point(|&k| (k >> 32) < v) as u32).collect();
+    let pos_of = scatter(
+        m,
+        by_src.par_iter().enumerate().map(|(p, &d)| (d, p as u32)),
+    );
+    let off: Vec<u32> = (0..=s as u64)
+        .into_par_iter()
+        .map(|v| keys.partition_point(|&k| (k >> 32) < v) as u32)
+        .collect();
     drop(keys);
     // Euler tour successor in position space: after u→v comes v→(next neighbour of v after u).
     let start = off[0];
@@ -245,7 +282,10 @@ pub fn subtree_measures(ct: &ContourTree, st: &SuperTree) -> SubtreeMeasures {
     let child_enter_exit: Vec<(u32, u32, u32, u32)> = (0..a)
         .into_par_iter()
         .map(|i| {
-            let (t0, t1) = (tour_pos[pos_of[2 * i] as usize], tour_pos[pos_of[2 * i + 1] as usize]);
+            let (t0, t1) = (
+                tour_pos[pos_of[2 * i] as usize],
+                tour_pos[pos_of[2 * i + 1] as usize],
+            );
             let arc = &st.arcs[i];
             if t0 < t1 {
                 (arc.hi, arc.lo, t0, t1)
@@ -260,36 +300,60 @@ pub fn subtree_measures(ct: &ContourTree, st: &SuperTree) -> SubtreeMeasures {
     // Preorder index and subtree size (in supernodes) of every node.
     let pre_of_child: Vec<(u32, u32)> = child_enter_exit
         .par_iter()
-        .map(|&(_, _, e, x)| (1 + downs_before[e as usize] as u32, (x - e + 1) / 2))
+        .map(|&(_, _, e, x)| (1 + downs_before[e as usize] as u32, (x - e).div_ceil(2)))
         .collect();
     let mut pre_size = vec![(0u32, s as u32); s];
     // Each node is the child of exactly one arc; writes are disjoint.
     let pre_atomic = scatter(
         s,
-        child_enter_exit.par_iter().zip(pre_of_child.par_iter()).map(|(&(c, _, _, _), &(p, _))| (c, p)),
+        child_enter_exit
+            .par_iter()
+            .zip(pre_of_child.par_iter())
+            .map(|(&(c, _, _, _), &(p, _))| (c, p)),
     );
     let size_atomic = scatter(
         s,
-        child_enter_exit.par_iter().zip(pre_of_child.par_iter()).map(|(&(c, _, _, _), &(_, z))| (c, z)),
+        child_enter_exit
+            .par_iter()
+            .zip(pre_of_child.par_iter())
+            .map(|(&(c, _, _, _), &(_, z))| (c, z)),
     );
     pre_size.par_iter_mut().enumerate().for_each(|(v, ps)| {
         if pre_atomic[v] != NONE {
             *ps = (pre_atomic[v], size_atomic[v]);
         }
     });
-    let node_at_pre = scatter(s, pre_size.par_iter().enumerate().map(|(v, &(p, _))| (p, v as u32)));
+    let node_at_pre = scatter(
+        s,
+        pre_size
+            .par_iter()
+            .enumerate()
+            .map(|(v, &(p, _))| (p, v as u32)),
+    );
     // Regular vertices of an arc are attributed to its child end.
     let reg_of_child = scatter(
         s,
-        child_enter_exit.par_iter().enumerate().map(|(i, &(c, _, _, _))| (c, st.arcs[i].n_regular)),
+        child_enter_exit
+            .par_iter()
+            .enumerate()
+            .map(|(i, &(c, _, _, _))| (c, st.arcs[i].n_regular)),
     );
     let weights: Vec<u64> = node_at_pre
         .par_iter()
-        .map(|&v| 1 + if reg_of_child[v as usize] == NONE { 0 } else { reg_of_child[v as usize] as u64 })
+        .map(|&v| {
+            1 + if reg_of_child[v as usize] == NONE {
+                0
+            } else {
+                reg_of_child[v as usize] as u64
+            }
+        })
         .collect();
     let vol = prefix_sums(&weights);
     let total = vol[s];
-    let ranks: Vec<u32> = node_at_pre.par_iter().map(|&v| ct.order.rank[st.nodes[v as usize] as usize]).collect();
+    let ranks: Vec<u32> = node_at_pre
+        .par_iter()
+        .map(|&v| ct.order.rank[st.nodes[v as usize] as usize])
+        .collect();
     let rmin = RangeExtreme::new(ranks.clone(), false);
     let rmax = RangeExtreme::new(ranks, true);
     let sorted = &ct.order.sorted;
@@ -307,8 +371,14 @@ pub fn subtree_measures(ct: &ContourTree, st: &SuperTree) -> SubtreeMeasures {
                 min: sorted[rmin.query(l, r).map_or(rp, |x| x.min(rp)) as usize],
                 max: sorted[rmax.query(l, r).map_or(rp, |x| x.max(rp)) as usize],
             };
-            let omin = [rmin.query(0, l), rmin.query(r, s)].into_iter().flatten().fold(rc, u32::min);
-            let omax = [rmax.query(0, l), rmax.query(r, s)].into_iter().flatten().fold(rc, u32::max);
+            let omin = [rmin.query(0, l), rmin.query(r, s)]
+                .into_iter()
+                .flatten()
+                .fold(rc, u32::min);
+            let omax = [rmax.query(0, l), rmax.query(r, s)]
+                .into_iter()
+                .flatten()
+                .fold(rc, u32::max);
             let outside = Side {
                 volume: total - inside_vol + st.arcs[i].n_regular as u64,
                 min: sorted[omin as usize],
@@ -349,9 +419,23 @@ pub fn subtree_measures_naive(ct: &ContourTree, st: &SuperTree) -> SubtreeMeasur
                 }
             }
         }
-        Side { volume: vol, min: st.nodes[mn as usize], max: st.nodes[mx as usize] }
+        Side {
+            volume: vol,
+            min: st.nodes[mn as usize],
+            max: st.nodes[mx as usize],
+        }
     };
-    let up = st.arcs.iter().enumerate().map(|(i, a)| side(a.lo, a.hi, i as u32)).collect();
-    let down = st.arcs.iter().enumerate().map(|(i, a)| side(a.hi, a.lo, i as u32)).collect();
+    let up = st
+        .arcs
+        .iter()
+        .enumerate()
+        .map(|(i, a)| side(a.lo, a.hi, i as u32))
+        .collect();
+    let down = st
+        .arcs
+        .iter()
+        .enumerate()
+        .map(|(i, a)| side(a.hi, a.lo, i as u32))
+        .collect();
     SubtreeMeasures { up, down }
 }

@@ -38,13 +38,19 @@ pub struct MergeTree {
 /// The join tree of the perturbed function given by `order` on the graph `g`.
 pub fn join_tree<G: Neighbours>(g: &G, order: &VertexOrder) -> MergeTree {
     let masks = neighbour_masks(g, order);
-    MergeTree { kind: MergeKind::Join, next: sweep(g, order, masks.as_deref(), true) }
+    MergeTree {
+        kind: MergeKind::Join,
+        next: sweep(g, order, masks.as_deref(), true),
+    }
 }
 
 /// The split tree of the perturbed function given by `order` on the graph `g`.
 pub fn split_tree<G: Neighbours>(g: &G, order: &VertexOrder) -> MergeTree {
     let masks = neighbour_masks(g, order);
-    MergeTree { kind: MergeKind::Split, next: sweep(g, order, masks.as_deref(), false) }
+    MergeTree {
+        kind: MergeKind::Split,
+        next: sweep(g, order, masks.as_deref(), false),
+    }
 }
 
 /// Both trees, sharing one pass of neighbour masks, the two sweeps in parallel.
@@ -52,7 +58,16 @@ pub fn merge_trees_of<G: Neighbours>(g: &G, order: &VertexOrder) -> (MergeTree, 
     let masks = neighbour_masks(g, order);
     let m = masks.as_deref();
     let (j, s) = rayon::join(|| sweep(g, order, m, true), || sweep(g, order, m, false));
-    (MergeTree { kind: MergeKind::Join, next: j }, MergeTree { kind: MergeKind::Split, next: s })
+    (
+        MergeTree {
+            kind: MergeKind::Join,
+            next: j,
+        },
+        MergeTree {
+            kind: MergeKind::Split,
+            next: s,
+        },
+    )
 }
 
 /// For graphs of degree at most 16, bit `i` of `masks[v]` says that the `i`-th
@@ -72,7 +87,11 @@ fn neighbour_masks<G: Neighbours>(g: &G, order: &VertexOrder) -> Option<Vec<u32>
                 let rv = rank[v as usize];
                 let (mut m, mut i) = (0u32, 0u32);
                 g.for_each_neighbour(v, |u| {
-                    m |= if rank[u as usize] > rv { 1 << i } else { 1 << (16 + i) };
+                    m |= if rank[u as usize] > rv {
+                        1 << i
+                    } else {
+                        1 << (16 + i)
+                    };
                     i += 1;
                 });
                 m
@@ -83,7 +102,12 @@ fn neighbour_masks<G: Neighbours>(g: &G, order: &VertexOrder) -> Option<Vec<u32>
 
 /// The sweep: add vertices in order; when `v` meets a component whose last-added
 /// vertex is `w`, the tree gets the arc `w → v` and the components merge.
-fn sweep<G: Neighbours>(g: &G, order: &VertexOrder, masks: Option<&[u32]>, downwards: bool) -> Vec<u32> {
+fn sweep<G: Neighbours>(
+    g: &G,
+    order: &VertexOrder,
+    masks: Option<&[u32]>,
+    downwards: bool,
+) -> Vec<u32> {
     let n = order.len();
     let mut uf = UnionFind::new(n);
     // last[root]: the most recently added vertex of the component (its current bottom/top).
@@ -103,7 +127,11 @@ fn sweep<G: Neighbours>(g: &G, order: &VertexOrder, masks: Option<&[u32]>, downw
         };
         match masks {
             Some(m) => {
-                let bits = if downwards { m[v as usize] & 0xFFFF } else { m[v as usize] >> 16 };
+                let bits = if downwards {
+                    m[v as usize] & 0xFFFF
+                } else {
+                    m[v as usize] >> 16
+                };
                 if bits != 0 {
                     let mut i = 0;
                     g.for_each_neighbour(v, |u| {
@@ -117,7 +145,11 @@ fn sweep<G: Neighbours>(g: &G, order: &VertexOrder, masks: Option<&[u32]>, downw
             None => {
                 let rv_rank = rank[v as usize];
                 g.for_each_neighbour(v, |u| {
-                    let seen = if downwards { rank[u as usize] > rv_rank } else { rank[u as usize] < rv_rank };
+                    let seen = if downwards {
+                        rank[u as usize] > rv_rank
+                    } else {
+                        rank[u as usize] < rv_rank
+                    };
                     if seen {
                         meet(u);
                     }

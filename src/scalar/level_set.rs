@@ -42,7 +42,9 @@ pub fn count_components<const K: usize>(cells: &[[u32; K]], values: &[f64], c: f
             uf.union(w[0], w[1]);
         }
     }
-    (0..edge_id.len() as u32).filter(|&e| uf.find(e) == e).count()
+    (0..edge_id.len() as u32)
+        .filter(|&e| uf.find(e) == e)
+        .count()
 }
 
 /// Regular values to probe: the midpoints between consecutive distinct vertex
@@ -51,7 +53,10 @@ pub fn regular_values(values: &[f64]) -> Vec<f64> {
     let mut v: Vec<f64> = values.to_vec();
     v.sort_by(f64::total_cmp);
     v.dedup();
-    v.windows(2).map(|w| w[0] + (w[1] - w[0]) / 2.0).filter(|&m| !values.contains(&m)).collect()
+    v.windows(2)
+        .map(|w| w[0] + (w[1] - w[0]) / 2.0)
+        .filter(|&m| !values.contains(&m))
+        .collect()
 }
 
 #[cfg(test)]

@@ -31,7 +31,9 @@ pub mod order;
 pub mod reeb_graph;
 mod union_find;
 
-pub use branch::{branch_decomposition, w_diameter, Branch, BranchDecomposition, Measure, Simplify};
+pub use branch::{
+    branch_decomposition, w_diameter, Branch, BranchDecomposition, Measure, Simplify,
+};
 pub use contour_tree::{contour_tree, ContourTree, NodeKind, SuperArc, SuperTree};
 pub use graph::{EdgeGraph, Neighbours};
 pub use grid::{Dtype, Grid};

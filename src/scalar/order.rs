@@ -32,12 +32,22 @@ impl VertexOrder {
     /// `u32::MAX - 1` vertices. `O(n log n)` work, parallel sort.
     pub fn new(values: &[f64]) -> Result<VertexOrder> {
         if values.len() >= u32::MAX as usize {
-            return Err(Error::Input(format!("{} vertices: at most {} are supported", values.len(), u32::MAX - 1)));
+            return Err(Error::Input(format!(
+                "{} vertices: at most {} are supported",
+                values.len(),
+                u32::MAX - 1
+            )));
         }
         if let Some(i) = values.par_iter().position_first(|v| v.is_nan()) {
-            return Err(Error::Input(format!("scalar field: value of vertex {i} is NaN")));
+            return Err(Error::Input(format!(
+                "scalar field: value of vertex {i} is NaN"
+            )));
         }
-        let mut keyed: Vec<(u64, u32)> = values.par_iter().enumerate().map(|(i, &v)| (key(v), i as u32)).collect();
+        let mut keyed: Vec<(u64, u32)> = values
+            .par_iter()
+            .enumerate()
+            .map(|(i, &v)| (key(v), i as u32))
+            .collect();
         keyed.par_sort_unstable();
         let sorted: Vec<u32> = keyed.into_par_iter().map(|(_, i)| i).collect();
         let mut rank = vec![0u32; values.len()];

@@ -76,7 +76,10 @@ impl ReebGraph {
 
     /// Number of arcs whose value interval contains `c` in its interior.
     pub fn arcs_crossing(&self, c: f64) -> usize {
-        self.arcs.iter().filter(|a| self.nodes[a[0]].value < c && c < self.nodes[a[1]].value).count()
+        self.arcs
+            .iter()
+            .filter(|a| self.nodes[a[0]].value < c && c < self.nodes[a[1]].value)
+            .count()
     }
 }
 
@@ -96,11 +99,16 @@ impl ReebGraph {
 /// ```
 pub fn reeb_graph(n_vertices: usize, triangles: &[[u32; 3]], values: &[f64]) -> Result<ReebGraph> {
     if values.len() != n_vertices {
-        return Err(Error::Input(format!("{} values for {n_vertices} vertices", values.len())));
+        return Err(Error::Input(format!(
+            "{} values for {n_vertices} vertices",
+            values.len()
+        )));
     }
     for (i, t) in triangles.iter().enumerate() {
         if t.iter().any(|&v| v as usize >= n_vertices) {
-            return Err(Error::Input(format!("triangle {i} {t:?}: vertex out of range (n = {n_vertices})")));
+            return Err(Error::Input(format!(
+                "triangle {i} {t:?}: vertex out of range (n = {n_vertices})"
+            )));
         }
         if t[0] == t[1] || t[1] == t[2] || t[0] == t[2] {
             return Err(Error::Input(format!("triangle {i} {t:?} repeats a vertex")));
@@ -112,16 +120,36 @@ pub fn reeb_graph(n_vertices: usize, triangles: &[[u32; 3]], values: &[f64]) -> 
     let mut edge_list: Vec<[u32; 2]> = triangles
         .iter()
         .flat_map(|t| [[t[0], t[1]], [t[1], t[2]], [t[0], t[2]]])
-        .map(|[a, b]| if rank[a as usize] < rank[b as usize] { [a, b] } else { [b, a] })
+        .map(|[a, b]| {
+            if rank[a as usize] < rank[b as usize] {
+                [a, b]
+            } else {
+                [b, a]
+            }
+        })
         .collect();
     edge_list.sort_unstable();
     edge_list.dedup();
     let edge_id = |a: u32, b: u32| {
-        let k = if rank[a as usize] < rank[b as usize] { [a, b] } else { [b, a] };
-        edge_list.binary_search(&k).unwrap_or_else(|_| unreachable!("every triangle edge is listed"))
+        let k = if rank[a as usize] < rank[b as usize] {
+            [a, b]
+        } else {
+            [b, a]
+        };
+        edge_list
+            .binary_search(&k)
+            .unwrap_or_else(|_| unreachable!("every triangle edge is listed"))
     };
-    let tri_edges: Vec<[usize; 3]> =
-        triangles.iter().map(|t| [edge_id(t[0], t[1]), edge_id(t[1], t[2]), edge_id(t[0], t[2])]).collect();
+    let tri_edges: Vec<[usize; 3]> = triangles
+        .iter()
+        .map(|t| {
+            [
+                edge_id(t[0], t[1]),
+                edge_id(t[1], t[2]),
+                edge_id(t[0], t[2]),
+            ]
+        })
+        .collect();
     let ne = edge_list.len();
     let mut edge_tris: Vec<Vec<u32>> = vec![Vec::new(); ne];
     for (i, te) in tri_edges.iter().enumerate() {
@@ -153,7 +181,8 @@ pub fn reeb_graph(n_vertices: usize, triangles: &[[u32; 3]], values: &[f64]) -> 
                 arcs[a as usize][1] = v;
             }
         }
-        let crosses = |e: usize| rank[edge_list[e][0] as usize] <= k && k < rank[edge_list[e][1] as usize];
+        let crosses =
+            |e: usize| rank[edge_list[e][0] as usize] <= k && k < rank[edge_list[e][1] as usize];
         for &e0 in &upper_edges[v as usize] {
             if stamp[e0 as usize] == k {
                 continue;
@@ -176,7 +205,10 @@ pub fn reeb_graph(n_vertices: usize, triangles: &[[u32; 3]], values: &[f64]) -> 
         }
     }
     if let Some(a) = arcs.iter().find(|a| a[1] == NONE) {
-        return Err(Error::Internal(format!("Reeb arc from vertex {} never closed", a[0])));
+        return Err(Error::Internal(format!(
+            "Reeb arc from vertex {} never closed",
+            a[0]
+        )));
     }
     // Splice out regular vertices.
     let mut up_arcs: Vec<Vec<u32>> = vec![Vec::new(); n_vertices];
@@ -197,7 +229,11 @@ pub fn reeb_graph(n_vertices: usize, triangles: &[[u32; 3]], values: &[f64]) -> 
         let vi = v as usize;
         if used[vi] && kind(vi) != NodeKind::Regular {
             node_of[vi] = nodes.len();
-            nodes.push(ReebNode { vertex: v, value: values[vi], kind: kind(vi) });
+            nodes.push(ReebNode {
+                vertex: v,
+                value: values[vi],
+                kind: kind(vi),
+            });
         }
     }
     let mut out = Vec::new();
@@ -223,7 +259,16 @@ mod tests {
         // sets split in two around the hole and merge again: one loop.
         // Outer square 0..3 (corners), inner 4..7.
         let f = [0.0, 3.0, 3.1, 0.1, 1.0, 2.0, 2.1, 1.1];
-        let tris = [[0, 1, 4], [1, 5, 4], [1, 2, 5], [2, 6, 5], [2, 3, 6], [3, 7, 6], [3, 0, 7], [0, 4, 7]];
+        let tris = [
+            [0, 1, 4],
+            [1, 5, 4],
+            [1, 2, 5],
+            [2, 6, 5],
+            [2, 3, 6],
+            [3, 7, 6],
+            [3, 0, 7],
+            [0, 4, 7],
+        ];
         let rg = reeb_graph(8, &tris, &f).unwrap();
         assert_eq!(rg.betti1(), 1);
         assert_eq!(rg.components(), 1);
