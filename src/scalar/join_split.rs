@@ -13,7 +13,6 @@
 
 use super::graph::Neighbours;
 use super::order::VertexOrder;
-use super::union_find::UnionFind;
 use super::NONE;
 
 /// Which sweep built a merge tree.
@@ -100,6 +99,47 @@ fn neighbour_masks<G: Neighbours>(g: &G, order: &VertexOrder) -> Option<Vec<u32>
     )
 }
 
+/// Union-find with each set's "last added vertex" stored next to the parent
+/// pointer and size, so that a root access costs one cache line, not three: the
+/// sweeps are bound by memory latency.
+struct SweepSets {
+    rec: Vec<[u32; 4]>, // parent, size, last, unused (16-byte records)
+}
+
+impl SweepSets {
+    fn new(n: usize) -> Self {
+        SweepSets { rec: (0..n as u32).map(|i| [i, 1, NONE, 0]).collect() }
+    }
+    #[inline]
+    fn find(&mut self, mut x: u32) -> u32 {
+        loop {
+            let p = self.rec[x as usize][0];
+            if p == x {
+                return x;
+            }
+            let gp = self.rec[p as usize][0];
+            self.rec[x as usize][0] = gp;
+            x = gp;
+        }
+    }
+    #[inline]
+    fn union_roots(&mut self, a: u32, b: u32) -> u32 {
+        let (sa, sb) = (self.rec[a as usize][1], self.rec[b as usize][1]);
+        let (big, small) = if sa >= sb { (a, b) } else { (b, a) };
+        self.rec[small as usize][0] = big;
+        self.rec[big as usize][1] = sa + sb;
+        big
+    }
+    #[inline]
+    fn last(&self, root: u32) -> u32 {
+        self.rec[root as usize][2]
+    }
+    #[inline]
+    fn set_last(&mut self, root: u32, v: u32) {
+        self.rec[root as usize][2] = v;
+    }
+}
+
 /// The sweep: add vertices in order; when `v` meets a component whose last-added
 /// vertex is `w`, the tree gets the arc `w → v` and the components merge.
 fn sweep<G: Neighbours>(
@@ -109,20 +149,18 @@ fn sweep<G: Neighbours>(
     downwards: bool,
 ) -> Vec<u32> {
     let n = order.len();
-    let mut uf = UnionFind::new(n);
-    // last[root]: the most recently added vertex of the component (its current bottom/top).
-    let mut last = vec![NONE; n];
+    let mut sets = SweepSets::new(n);
     let mut next = vec![NONE; n];
     let rank = &order.rank;
     let mut visit = |v: u32| {
-        last[v as usize] = v;
+        sets.set_last(v, v);
         let mut rv = v;
         let mut meet = |u: u32| {
-            let ru = uf.find(u);
+            let ru = sets.find(u);
             if ru != rv {
-                next[last[ru as usize] as usize] = v;
-                rv = uf.union_roots(ru, rv);
-                last[rv as usize] = v;
+                next[sets.last(ru) as usize] = v;
+                rv = sets.union_roots(ru, rv);
+                sets.set_last(rv, v);
             }
         };
         match masks {
