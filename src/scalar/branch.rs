@@ -17,12 +17,15 @@
 //!
 //! Ties in the local rule are broken by the rank range (the simulation-of-
 //! simplicity refinement of the height), then volume, then arc index; ties of the
-//! classical height by the rank distance, then the leaf. Volume grows
-//! strictly under inclusion of subtrees, so the comparison is strictly monotone,
-//! which guarantees that every arc is chosen at one of its ends and that no
-//! branch runs between two saddles (argument in `docs/` of the scalar module's
-//! tests: a branch between saddles would give a cycle of strict inequalities of
-//! nested subtrees).
+//! classical height by the rank distance, then the leaf. Volume grows strictly
+//! when a subtree grows, so this order is strictly monotone under inclusion, and
+//! that makes the local rule a valid decomposition: if an arc `a–b` were chosen
+//! at neither end, with `a` preferring `a–b'` upwards and `b` preferring `c–b`
+//! downwards, then `up_a(b) < up_a(b') < down_b(a) < down_b(c) < up_a(b)`, since
+//! the subtree behind `b'` lies inside the one behind `a` seen from `b` and so
+//! on — a contradiction; the same chain of nested subtrees shows that no branch
+//! runs between two saddles, so every branch has an extremum and exactly one
+//! branch (the master) has two.
 //!
 //! Subtree height and height differ only in the presence of *W-structures*
 //! (paths of the tree that zig-zag, Hristov & Carr 2019); [`w_diameter`] measures
@@ -114,14 +117,24 @@ fn side_key(ct: &ContourTree, m: Measure, s: &Side) -> f64 {
     }
 }
 
-fn cmp_sides(ct: &ContourTree, m: Measure, a: (&Side, u32), b: (&Side, u32)) -> Ordering {
-    // Equal heights are told apart by the rank range, the simulation-of-simplicity
-    // refinement of the height (also monotone under inclusion).
-    let range = |s: &Side| ct.order.rank[s.max as usize] - ct.order.rank[s.min as usize];
-    side_key(ct, m, a.0)
-        .total_cmp(&side_key(ct, m, b.0))
-        .then(range(a.0).cmp(&range(b.0)))
-        .then(a.0.volume.cmp(&b.0.volume))
+/// The sort key of a pruning: measure, rank range (the simulation-of-simplicity
+/// refinement of the height, also monotone under inclusion), volume.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Key(f64, u32, u64);
+
+fn key_of(ct: &ContourTree, m: Measure, s: &Side) -> Key {
+    Key(
+        side_key(ct, m, s),
+        ct.order.rank[s.max as usize] - ct.order.rank[s.min as usize],
+        s.volume,
+    )
+}
+
+fn cmp_keys(a: (&Key, u32), b: (&Key, u32)) -> Ordering {
+    a.0 .0
+        .total_cmp(&b.0 .0)
+        .then(a.0 .1.cmp(&b.0 .1))
+        .then(a.0 .2.cmp(&b.0 .2))
         .then(a.1.cmp(&b.1))
 }
 
@@ -160,28 +173,27 @@ fn by_local_rule(
     ms: &SubtreeMeasures,
     measure: Measure,
 ) -> Result<BranchDecomposition> {
+    use rayon::prelude::*;
     let s = st.nodes.len();
+    let up_keys: Vec<Key> = ms.up.par_iter().map(|x| key_of(ct, measure, x)).collect();
+    let down_keys: Vec<Key> = ms.down.par_iter().map(|x| key_of(ct, measure, x)).collect();
     let mut best_up = vec![NONE; s];
     let mut best_down = vec![NONE; s];
     for (i, a) in st.arcs.iter().enumerate() {
         let i = i as u32;
         let (lo, hi) = (a.lo as usize, a.hi as usize);
         if best_up[lo] == NONE
-            || cmp_sides(
-                ct,
-                measure,
-                (&ms.up[i as usize], i),
-                (&ms.up[best_up[lo] as usize], best_up[lo]),
+            || cmp_keys(
+                (&up_keys[i as usize], i),
+                (&up_keys[best_up[lo] as usize], best_up[lo]),
             ) == Ordering::Greater
         {
             best_up[lo] = i;
         }
         if best_down[hi] == NONE
-            || cmp_sides(
-                ct,
-                measure,
-                (&ms.down[i as usize], i),
-                (&ms.down[best_down[hi] as usize], best_down[hi]),
+            || cmp_keys(
+                (&down_keys[i as usize], i),
+                (&down_keys[best_down[hi] as usize], best_down[hi]),
             ) == Ordering::Greater
         {
             best_down[hi] = i;
@@ -205,7 +217,7 @@ fn by_local_rule(
         groups[class_of[r] as usize].push(i);
     }
     let branch_of_arc = |i: u32, uf: &mut UnionFind| class_of[uf.find(i) as usize] as usize;
-    // (key side, key arc, extremum, saddle, saddle node) per group.
+    // (side at the saddle, its key, its arc, extremum node, saddle node) per group.
     let mut info = Vec::with_capacity(groups.len());
     for g in groups.iter_mut() {
         g.sort_by_key(|&i| st.arcs[i as usize].lo);
@@ -214,8 +226,8 @@ fn by_local_rule(
         let (lo_leaf, hi_leaf) = (deg[lo as usize] == 1, deg[hi as usize] == 1);
         let entry = match (lo_leaf, hi_leaf) {
             (true, true) => None,
-            (false, true) => Some((ms.up[first], first as u32, hi, lo)),
-            (true, false) => Some((ms.down[last], last as u32, lo, hi)),
+            (false, true) => Some((ms.up[first], up_keys[first], first as u32, hi, lo)),
+            (true, false) => Some((ms.down[last], down_keys[last], last as u32, lo, hi)),
             (false, false) => {
                 return Err(Error::Internal(format!(
                     "branch between saddles {} and {}",
@@ -229,7 +241,7 @@ fn by_local_rule(
     if masters != 1 {
         return Err(Error::Internal(format!("{masters} master branches")));
     }
-    let mut branches: Vec<(Option<(Side, u32)>, Branch)> = Vec::with_capacity(groups.len());
+    let mut branches: Vec<(Option<(Key, u32)>, Branch)> = Vec::with_capacity(groups.len());
     for (g, (entry, lo, hi)) in groups.iter().zip(&info) {
         branches.push(match entry {
             None => (
@@ -242,8 +254,8 @@ fn by_local_rule(
                     arcs: g.clone(),
                 },
             ),
-            Some((side, arc, ext, sad)) => (
-                Some((*side, *arc)),
+            Some((side, key, arc, ext, sad)) => (
+                Some((*key, *arc)),
                 Branch {
                     extremum: st.nodes[*ext as usize],
                     saddle: st.nodes[*sad as usize],
@@ -256,11 +268,11 @@ fn by_local_rule(
     }
     // Pruning order: by the total order of prunings, master last.
     let mut idx: Vec<usize> = (0..branches.len()).collect();
-    idx.sort_by(|&x, &y| match (&branches[x].0, &branches[y].0) {
+    idx.par_sort_by(|&x, &y| match (&branches[x].0, &branches[y].0) {
         (None, None) => Ordering::Equal,
         (None, _) => Ordering::Greater,
         (_, None) => Ordering::Less,
-        (Some(a), Some(b)) => cmp_sides(ct, measure, (&a.0, a.1), (&b.0, b.1)),
+        (Some(a), Some(b)) => cmp_keys((&a.0, a.1), (&b.0, b.1)),
     });
     Ok(BranchDecomposition {
         measure,

@@ -219,8 +219,8 @@ pub struct SuperArc {
 }
 
 impl SuperTree {
-    /// The superarcs at node `i` as `(arc index, other node, arc goes up from i)`. `O(#arcs)`;
-    /// use [`SuperTree::adjacency`] for repeated queries.
+    /// The superarcs at every node: `adj[i]` lists `(arc, other node, whether the
+    /// arc goes up from i)`. `O(s)`.
     pub fn adjacency(&self) -> Vec<Vec<(u32, u32, bool)>> {
         let mut adj = vec![Vec::new(); self.nodes.len()];
         for (i, a) in self.arcs.iter().enumerate() {

@@ -92,15 +92,44 @@ fn prefix_sums(x: &[u64]) -> Vec<u64> {
     out
 }
 
-/// Range minimum (or maximum) queries: blocks of 64 plus a sparse table over the
-/// block extremes. `O(n)` space, queries `O(64)`.
+/// Exclusive scan under an associative `op` with identity `id` (length `len + 1`),
+/// by the same two-pass blocked scheme as [`prefix_sums`].
+fn scan(x: &[u32], id: u32, op: fn(u32, u32) -> u32) -> Vec<u32> {
+    const CHUNK: usize = 1 << 14;
+    let sums: Vec<u32> = x
+        .par_chunks(CHUNK)
+        .map(|c| c.iter().copied().fold(id, op))
+        .collect();
+    let mut starts = Vec::with_capacity(sums.len());
+    let mut acc = id;
+    for &t in &sums {
+        starts.push(acc);
+        acc = op(acc, t);
+    }
+    let mut out = vec![id; x.len() + 1];
+    out[1..]
+        .par_chunks_mut(CHUNK)
+        .zip(x.par_chunks(CHUNK))
+        .zip(starts.par_iter())
+        .for_each(|((o, c), &st)| {
+            let mut a = st;
+            for (oi, &ci) in o.iter_mut().zip(c) {
+                a = op(a, ci);
+                *oi = a;
+            }
+        });
+    out
+}
+
+/// Range minimum (or maximum) queries: blocks of 16 plus a sparse table over the
+/// block extremes. `O(n)` space, queries `O(16)`.
 struct RangeExtreme {
     data: Vec<u32>,
     table: Vec<Vec<u32>>,
     max: bool,
 }
 
-const BLOCK: usize = 64;
+const BLOCK: usize = 16;
 
 impl RangeExtreme {
     fn new(data: Vec<u32>, max: bool) -> Self {
@@ -354,6 +383,13 @@ pub fn subtree_measures(ct: &ContourTree, st: &SuperTree) -> SubtreeMeasures {
         .par_iter()
         .map(|&v| ct.order.rank[st.nodes[v as usize] as usize])
         .collect();
+    // Complements of subtrees are a prefix plus a suffix of the preorder:
+    // prefix and suffix extremes answer them in O(1).
+    let pre_min = scan(&ranks, u32::MAX, u32::min);
+    let pre_max = scan(&ranks, 0, u32::max);
+    let rev: Vec<u32> = ranks.par_iter().rev().copied().collect();
+    let suf_min = scan(&rev, u32::MAX, u32::min);
+    let suf_max = scan(&rev, 0, u32::max);
     let rmin = RangeExtreme::new(ranks.clone(), false);
     let rmax = RangeExtreme::new(ranks, true);
     let sorted = &ct.order.sorted;
@@ -371,14 +407,9 @@ pub fn subtree_measures(ct: &ContourTree, st: &SuperTree) -> SubtreeMeasures {
                 min: sorted[rmin.query(l, r).map_or(rp, |x| x.min(rp)) as usize],
                 max: sorted[rmax.query(l, r).map_or(rp, |x| x.max(rp)) as usize],
             };
-            let omin = [rmin.query(0, l), rmin.query(r, s)]
-                .into_iter()
-                .flatten()
-                .fold(rc, u32::min);
-            let omax = [rmax.query(0, l), rmax.query(r, s)]
-                .into_iter()
-                .flatten()
-                .fold(rc, u32::max);
+            // pre_*[l] covers [0, l); suf_*[s - r] covers [r, s).
+            let omin = rc.min(pre_min[l]).min(suf_min[s - r]);
+            let omax = rc.max(pre_max[l]).max(suf_max[s - r]);
             let outside = Side {
                 volume: total - inside_vol + st.arcs[i].n_regular as u64,
                 min: sorted[omin as usize],
