@@ -71,6 +71,47 @@ fn raw_fixture_json_matches_level_sets() {
 }
 
 #[test]
+fn augmented_json_has_every_vertex() {
+    let (code, out, err) = reebcat(&[
+        "contour-tree",
+        FIXTURE,
+        "--grid",
+        "8x8x8",
+        "--dtype",
+        "u8",
+        "--augmented",
+        "--json",
+        "--measure",
+        "height",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let j: Value = serde_json::from_str(&out).unwrap();
+    let nodes = j["nodes"].as_array().unwrap();
+    let arcs = j["arcs"].as_array().unwrap();
+    assert_eq!((nodes.len(), arcs.len()), (512, 511));
+    // Regular vertices have exactly one arc up and one down.
+    let mut up = vec![0; 512];
+    let mut down = vec![0; 512];
+    for a in arcs {
+        up[a["from"].as_u64().unwrap() as usize] += 1;
+        down[a["to"].as_u64().unwrap() as usize] += 1;
+    }
+    for (v, n) in nodes.iter().enumerate() {
+        let want = match (down[v], up[v]) {
+            (0, _) => "min",
+            (_, 0) => "max",
+            (1, 1) => "regular",
+            _ => "saddle",
+        };
+        assert_eq!(n["kind"], want, "vertex {v}");
+    }
+    let b = &j["branches"].as_array().unwrap()[0];
+    assert!(b["arcs"].is_null());
+    let ext = b["extremum"].as_u64().unwrap() as usize;
+    assert!(["min", "max"].contains(&nodes[ext]["kind"].as_str().unwrap()));
+}
+
+#[test]
 fn text_summary_and_threshold() {
     let (code, out, err) = reebcat(&[
         "contour-tree",

@@ -169,13 +169,13 @@ fn merge_tree_pairs_count_sublevel_components() {
 }
 
 fn measures_all_ways(ct: &ContourTree, st: &SuperTree) {
-    let naive = subtree_measures_naive(ct, st);
+    let naive = subtree_measures_naive(st);
     for threads in [1, 2] {
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(threads)
             .build()
             .unwrap();
-        let par = pool.install(|| subtree_measures(ct, st));
+        let par = pool.install(|| subtree_measures(st));
         assert_eq!(par, naive, "{threads} threads");
     }
     // Volumes of the two sides of an arc cover the tree (its regular nodes counted twice).
@@ -299,7 +299,7 @@ fn branch_decompositions_are_valid_and_agree_without_w_structures() {
         if st.arcs.is_empty() {
             continue;
         }
-        let ms = subtree_measures(&ct, &st);
+        let ms = subtree_measures(&st);
         let wd = w_diameter(&st);
         assert_eq!(wd, w_diameter_brute(&st), "seed {seed}");
         let mut by = Vec::new();
@@ -356,7 +356,7 @@ fn w_structure_separates_height_from_subtree_height() {
     let st = ct.supertree();
     assert_eq!(w_diameter(&st), 3);
     assert_eq!(w_diameter_brute(&st), 3);
-    let ms = subtree_measures(&ct, &st);
+    let ms = subtree_measures(&st);
     let h = branch_decomposition(&ct, &st, &ms, Measure::Height).unwrap();
     let sh = branch_decomposition(&ct, &st, &ms, Measure::SubtreeHeight).unwrap();
     check_decomposition(&ct, &st, &h);
@@ -401,8 +401,8 @@ proptest! {
         }
         let ct = contour_tree(&g, &f).unwrap();
         let st = ct.supertree();
-        let ms = subtree_measures(&ct, &st);
-        prop_assert_eq!(&ms, &subtree_measures_naive(&ct, &st));
+        let ms = subtree_measures(&st);
+        prop_assert_eq!(&ms, &subtree_measures_naive(&st));
         for m in [Measure::Height, Measure::Volume, Measure::SubtreeHeight] {
             let bd = branch_decomposition(&ct, &st, &ms, m).unwrap();
             if !st.arcs.is_empty() {

@@ -43,6 +43,11 @@ pub struct ContourTreeArgs {
     /// Print the tree (and branches) as JSON instead of a summary.
     #[arg(long)]
     pub json: bool,
+    /// With --json, print the augmented tree: every vertex a node (id = vertex,
+    /// kind `regular` inside arcs), arcs between vertices; branches then name
+    /// vertices and omit their superarc lists.
+    #[arg(long)]
+    pub augmented: bool,
     /// Add the 0-dimensional persistence pairs of the sublevel (split tree) and
     /// superlevel (join tree) filtrations to the JSON output.
     #[arg(long)]
@@ -156,7 +161,7 @@ pub fn run(args: ContourTreeArgs) -> Result<()> {
     tm.lap("supertree");
     let want_branches = measure.is_some() || args.branches.is_some() || args.threshold.is_some();
     let measure = measure.unwrap_or(Measure::SubtreeHeight);
-    let ms = subtree_measures(&ct, &st);
+    let ms = subtree_measures(&st);
     tm.lap("hypersweep");
     let bd = if want_branches || args.timings {
         Some(branch_decomposition(&ct, &st, &ms, measure)?)
@@ -172,17 +177,37 @@ pub fn run(args: ContourTreeArgs) -> Result<()> {
     let wd = w_diameter(&st);
     let count = |k: NodeKind| st.nodes.iter().filter(|&&v| ct.kind(v) == k).count();
     if args.json {
-        let nodes: Vec<Value> = st
-            .nodes
-            .iter()
-            .enumerate()
-            .map(|(i, &v)| json!({"id": i, "vertex": v, "value": ct.values[v as usize], "kind": ct.kind(v).as_str()}))
-            .collect();
-        let arcs: Vec<Value> = st
-            .arcs
-            .iter()
-            .map(|a| json!({"from": a.lo, "to": a.hi, "regular": a.n_regular}))
-            .collect();
+        let node_json = |i: usize, v: u32| json!({"id": i, "vertex": v, "value": ct.values[v as usize], "kind": ct.kind(v).as_str()});
+        let nodes: Vec<Value> = if args.augmented {
+            (0..ct.n_vertices() as u32)
+                .map(|v| node_json(v as usize, v))
+                .collect()
+        } else {
+            st.nodes
+                .iter()
+                .enumerate()
+                .map(|(i, &v)| node_json(i, v))
+                .collect()
+        };
+        let arcs: Vec<Value> = if args.augmented {
+            ct.arcs
+                .iter()
+                .map(|a| json!({"from": a[0], "to": a[1]}))
+                .collect()
+        } else {
+            st.arcs
+                .iter()
+                .map(|a| json!({"from": a.lo, "to": a.hi, "regular": a.n_regular}))
+                .collect()
+        };
+        // Node ids: vertex ids in the augmented tree, supernode indices otherwise.
+        let id = |v: u32| {
+            if args.augmented {
+                v
+            } else {
+                st.node_of[v as usize]
+            }
+        };
         let mut out = json!({
             "domain": domain,
             "vertices": ct.n_vertices(),
@@ -196,14 +221,17 @@ pub fn run(args: ContourTreeArgs) -> Result<()> {
                 .iter()
                 .enumerate()
                 .map(|(i, b)| {
-                    json!({
+                    let mut j = json!({
                         "id": i,
-                        "extremum": st.node_of[b.extremum as usize],
-                        "saddle": st.node_of[b.saddle as usize],
+                        "extremum": id(b.extremum),
+                        "saddle": id(b.saddle),
                         "parent": b.parent,
                         "importance": if b.importance.is_finite() { json!(b.importance) } else { Value::Null },
-                        "arcs": b.arcs,
-                    })
+                    });
+                    if !args.augmented {
+                        j["arcs"] = json!(b.arcs);
+                    }
+                    j
                 })
                 .collect();
             out["measure"] = json!(measure.as_str());
@@ -211,7 +239,6 @@ pub fn run(args: ContourTreeArgs) -> Result<()> {
             if let Some(how) = simplify {
                 let keep = bd.kept(how);
                 let (snodes, sarcs) = bd.simplified_tree(&st, &keep);
-                let id = |v: u32| st.node_of[v as usize];
                 out["simplified"] = json!({
                     "branches": (0..keep.len()).filter(|&i| keep[i]).collect::<Vec<_>>(),
                     "nodes": snodes.iter().map(|&v| id(v)).collect::<Vec<_>>(),

@@ -15,8 +15,8 @@
 //!   continues through a node along its best-down/best-up pair. Subtree height
 //!   is `max − min` over the subtree and the pruning node. `O(s α(s))`.
 //!
-//! Ties in the local rule are broken by the rank range (the simulation-of-
-//! simplicity refinement of the height), then volume, then arc index; ties of the
+//! Ties in the local rule are broken by the rank range among supernodes (the
+//! simulation-of-simplicity refinement of the height), then volume, then arc index; ties of the
 //! classical height by the rank distance, then the leaf. Volume grows strictly
 //! when a subtree grows, so this order is strictly monotone under inclusion, and
 //! that makes the local rule a valid decomposition: if an arc `a–b` were chosen
@@ -110,10 +110,10 @@ pub enum Simplify {
 }
 
 /// Total order of prunings for the local rule: measure, then volume, then arc.
-fn side_key(ct: &ContourTree, m: Measure, s: &Side) -> f64 {
+fn side_key(node_values: &[f64], m: Measure, s: &Side) -> f64 {
     match m {
         Measure::Volume => s.volume as f64,
-        _ => SubtreeMeasures::height(ct, s),
+        _ => node_values[s.max as usize] - node_values[s.min as usize],
     }
 }
 
@@ -122,12 +122,8 @@ fn side_key(ct: &ContourTree, m: Measure, s: &Side) -> f64 {
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Key(f64, u32, u64);
 
-fn key_of(ct: &ContourTree, m: Measure, s: &Side) -> Key {
-    Key(
-        side_key(ct, m, s),
-        ct.order.rank[s.max as usize] - ct.order.rank[s.min as usize],
-        s.volume,
-    )
+fn key_of(node_values: &[f64], m: Measure, s: &Side) -> Key {
+    Key(side_key(node_values, m, s), s.max - s.min, s.volume)
 }
 
 fn cmp_keys(a: (&Key, u32), b: (&Key, u32)) -> Ordering {
@@ -175,8 +171,22 @@ fn by_local_rule(
 ) -> Result<BranchDecomposition> {
     use rayon::prelude::*;
     let s = st.nodes.len();
-    let up_keys: Vec<Key> = ms.up.par_iter().map(|x| key_of(ct, measure, x)).collect();
-    let down_keys: Vec<Key> = ms.down.par_iter().map(|x| key_of(ct, measure, x)).collect();
+    // Per-supernode values: the keys then never touch per-vertex arrays.
+    let node_values: Vec<f64> = st
+        .nodes
+        .par_iter()
+        .map(|&v| ct.values[v as usize])
+        .collect();
+    let up_keys: Vec<Key> = ms
+        .up
+        .par_iter()
+        .map(|x| key_of(&node_values, measure, x))
+        .collect();
+    let down_keys: Vec<Key> = ms
+        .down
+        .par_iter()
+        .map(|x| key_of(&node_values, measure, x))
+        .collect();
     let mut best_up = vec![NONE; s];
     let mut best_down = vec![NONE; s];
     for (i, a) in st.arcs.iter().enumerate() {
@@ -260,20 +270,22 @@ fn by_local_rule(
                     extremum: st.nodes[*ext as usize],
                     saddle: st.nodes[*sad as usize],
                     parent: Some(branch_of_arc(best_up[*sad as usize], &mut uf)),
-                    importance: side_key(ct, measure, side),
+                    importance: side_key(&node_values, measure, side),
                     arcs: g.clone(),
                 },
             ),
         });
     }
-    // Pruning order: by the total order of prunings, master last.
-    let mut idx: Vec<usize> = (0..branches.len()).collect();
-    idx.par_sort_by(|&x, &y| match (&branches[x].0, &branches[y].0) {
-        (None, None) => Ordering::Equal,
-        (None, _) => Ordering::Greater,
-        (_, None) => Ordering::Less,
-        (Some(a), Some(b)) => cmp_keys((&a.0, a.1), (&b.0, b.1)),
-    });
+    // Pruning order: by the total order of prunings (keys are distinct: the arc
+    // breaks ties), master last.
+    let mut keyed: Vec<(Key, u32, usize)> = branches
+        .iter()
+        .enumerate()
+        .filter_map(|(i, b)| b.0.map(|(k, arc)| (k, arc, i)))
+        .collect();
+    keyed.par_sort_unstable_by(|x, y| cmp_keys((&x.0, x.1), (&y.0, y.1)));
+    let mut idx: Vec<usize> = keyed.into_iter().map(|x| x.2).collect();
+    idx.extend(branches.iter().position(|b| b.0.is_none()));
     Ok(BranchDecomposition {
         measure,
         branches: reorder(branches.into_iter().map(|b| b.1).collect(), &idx),

@@ -16,6 +16,8 @@
 //! Correct for connected, simply connected domains; only the 1-skeleton of the
 //! mesh and the vertex order are used.
 
+use std::sync::atomic::{AtomicU32, Ordering};
+
 use super::graph::Neighbours;
 use super::join_split::{merge_trees_of, MergeTree};
 use super::order::VertexOrder;
@@ -273,9 +275,9 @@ impl ContourTree {
         }
     }
 
-    /// The unaugmented tree: supernodes and superarcs. `O(n)`: one memory-order
-    /// pass finds the supernodes and the sole upper neighbour of each regular
-    /// vertex; the chains are then walked once.
+    /// The unaugmented tree: supernodes and superarcs. `O(n)` work: one parallel
+    /// memory-order pass finds the supernodes and the sole upper neighbour of each
+    /// regular vertex; the chains are then walked once each, in parallel.
     pub fn supertree(&self) -> SuperTree {
         use rayon::prelude::*;
         let n = self.n_vertices();
@@ -300,25 +302,42 @@ impl ContourTree {
         for (i, &v) in nodes.iter().enumerate() {
             node_of[v as usize] = i as u32;
         }
-        let mut arc_of = vec![NONE; n];
-        let mut arcs = Vec::with_capacity(nodes.len().saturating_sub(1));
-        for (i, &s) in nodes.iter().enumerate() {
-            for &first in self.up(s) {
-                let id = arcs.len() as u32;
-                let mut u = first;
-                let mut count = 0u32;
-                while up1[u as usize] != NONE {
-                    arc_of[u as usize] = id;
-                    count += 1;
-                    u = up1[u as usize];
-                }
-                arcs.push(SuperArc {
-                    lo: i as u32,
-                    hi: node_of[u as usize],
-                    n_regular: count,
-                });
-            }
+        // Arc ids in node order; each chain is walked by one task (chains are disjoint).
+        let mut first_arc = Vec::with_capacity(nodes.len());
+        let mut acc = 0u32;
+        for &v in &nodes {
+            first_arc.push(acc);
+            acc += self.up(v).len() as u32;
         }
+        let arc_of_atomic: Vec<AtomicU32> = (0..n)
+            .into_par_iter()
+            .map(|_| AtomicU32::new(NONE))
+            .collect();
+        let arcs: Vec<SuperArc> = nodes
+            .par_iter()
+            .enumerate()
+            .flat_map_iter(|(i, &s)| {
+                let (up1, node_of, arc_of, first) = (&up1, &node_of, &arc_of_atomic, first_arc[i]);
+                self.up(s).iter().enumerate().map(move |(k, &start)| {
+                    let id = first + k as u32;
+                    let (mut u, mut count) = (start, 0u32);
+                    while up1[u as usize] != NONE {
+                        arc_of[u as usize].store(id, Ordering::Relaxed);
+                        count += 1;
+                        u = up1[u as usize];
+                    }
+                    SuperArc {
+                        lo: i as u32,
+                        hi: node_of[u as usize],
+                        n_regular: count,
+                    }
+                })
+            })
+            .collect();
+        let arc_of: Vec<u32> = arc_of_atomic
+            .into_par_iter()
+            .map(AtomicU32::into_inner)
+            .collect();
         SuperTree {
             nodes,
             node_of,

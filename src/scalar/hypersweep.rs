@@ -36,9 +36,11 @@ use super::NONE;
 pub struct Side {
     /// Vertices in the subtree (not counting the pruning node).
     pub volume: u64,
-    /// Lowest vertex of the subtree and the pruning node (perturbed order).
+    /// Lowest node of the subtree and the pruning node (perturbed order), as an
+    /// index into [`SuperTree::nodes`] (which are sorted, so the index order is
+    /// the perturbed order).
     pub min: u32,
-    /// Highest vertex of the subtree and the pruning node (perturbed order).
+    /// Highest node of the subtree and the pruning node, likewise.
     pub max: u32,
 }
 
@@ -53,8 +55,8 @@ pub struct SubtreeMeasures {
 
 impl SubtreeMeasures {
     /// The subtree height `f(max) − f(min)` of a side.
-    pub fn height(ct: &ContourTree, s: &Side) -> f64 {
-        ct.values[s.max as usize] - ct.values[s.min as usize]
+    pub fn height(ct: &ContourTree, st: &SuperTree, s: &Side) -> f64 {
+        ct.values[st.nodes[s.max as usize] as usize] - ct.values[st.nodes[s.min as usize] as usize]
     }
 }
 
@@ -254,7 +256,7 @@ fn list_rank(succ: &[u32], head: u32) -> Vec<u32> {
 /// Subtree volume, minimum and maximum of both prunings of every superarc, by the
 /// parallel Euler-tour sweep described in the module docs. Runs on the current
 /// rayon pool.
-pub fn subtree_measures(ct: &ContourTree, st: &SuperTree) -> SubtreeMeasures {
+pub fn subtree_measures(st: &SuperTree) -> SubtreeMeasures {
     let s = st.nodes.len();
     let a = st.arcs.len();
     if a == 0 {
@@ -379,10 +381,8 @@ pub fn subtree_measures(ct: &ContourTree, st: &SuperTree) -> SubtreeMeasures {
         .collect();
     let vol = prefix_sums(&weights);
     let total = vol[s];
-    let ranks: Vec<u32> = node_at_pre
-        .par_iter()
-        .map(|&v| ct.order.rank[st.nodes[v as usize] as usize])
-        .collect();
+    // Node indices are ranks among the supernodes: no lookups into per-vertex arrays.
+    let ranks: Vec<u32> = node_at_pre.clone();
     // Complements of subtrees are a prefix plus a suffix of the preorder:
     // prefix and suffix extremes answer them in O(1).
     let pre_min = scan(&ranks, u32::MAX, u32::min);
@@ -392,8 +392,6 @@ pub fn subtree_measures(ct: &ContourTree, st: &SuperTree) -> SubtreeMeasures {
     let suf_max = scan(&rev, 0, u32::max);
     let rmin = RangeExtreme::new(ranks.clone(), false);
     let rmax = RangeExtreme::new(ranks, true);
-    let sorted = &ct.order.sorted;
-    let rank_of_node = |v: u32| ct.order.rank[st.nodes[v as usize] as usize];
     let sides: Vec<(Side, Side)> = child_enter_exit
         .par_iter()
         .enumerate()
@@ -401,19 +399,19 @@ pub fn subtree_measures(ct: &ContourTree, st: &SuperTree) -> SubtreeMeasures {
             let (pre, size) = pre_size[c as usize];
             let (l, r) = (pre as usize, (pre + size) as usize);
             let inside_vol = vol[r] - vol[l];
-            let (rc, rp) = (rank_of_node(c), rank_of_node(p));
+            let (rc, rp) = (c, p);
             let inside = Side {
                 volume: inside_vol,
-                min: sorted[rmin.query(l, r).map_or(rp, |x| x.min(rp)) as usize],
-                max: sorted[rmax.query(l, r).map_or(rp, |x| x.max(rp)) as usize],
+                min: rmin.query(l, r).map_or(rp, |x| x.min(rp)),
+                max: rmax.query(l, r).map_or(rp, |x| x.max(rp)),
             };
             // pre_*[l] covers [0, l); suf_*[s - r] covers [r, s).
             let omin = rc.min(pre_min[l]).min(suf_min[s - r]);
             let omax = rc.max(pre_max[l]).max(suf_max[s - r]);
             let outside = Side {
                 volume: total - inside_vol + st.arcs[i].n_regular as u64,
-                min: sorted[omin as usize],
-                max: sorted[omax as usize],
+                min: omin,
+                max: omax,
             };
             // `inside` hangs off the parent p; it is the up side when p is the lower end.
             if p == st.arcs[i].lo {
@@ -428,21 +426,17 @@ pub fn subtree_measures(ct: &ContourTree, st: &SuperTree) -> SubtreeMeasures {
 }
 
 /// The serial `O(s²)` reference: for every pruning, walk the subtree explicitly.
-pub fn subtree_measures_naive(ct: &ContourTree, st: &SuperTree) -> SubtreeMeasures {
+pub fn subtree_measures_naive(st: &SuperTree) -> SubtreeMeasures {
     let adj = st.adjacency();
-    let rank = |v: u32| ct.order.rank[st.nodes[v as usize] as usize];
     let side = |from: u32, first: u32, arc: u32| {
         let mut vol = st.arcs[arc as usize].n_regular as u64;
         let (mut mn, mut mx) = (from, from);
         let mut stack = vec![(first, from)];
         while let Some((v, parent)) = stack.pop() {
             vol += 1;
-            if rank(v) < rank(mn) {
-                mn = v;
-            }
-            if rank(v) > rank(mx) {
-                mx = v;
-            }
+            // Node indices follow the perturbed order.
+            mn = mn.min(v);
+            mx = mx.max(v);
             for &(e, w, _) in &adj[v as usize] {
                 if w != parent {
                     vol += st.arcs[e as usize].n_regular as u64;
@@ -452,8 +446,8 @@ pub fn subtree_measures_naive(ct: &ContourTree, st: &SuperTree) -> SubtreeMeasur
         }
         Side {
             volume: vol,
-            min: st.nodes[mn as usize],
-            max: st.nodes[mx as usize],
+            min: mn,
+            max: mx,
         }
     };
     let up = st

@@ -108,7 +108,9 @@ struct SweepSets {
 
 impl SweepSets {
     fn new(n: usize) -> Self {
-        SweepSets { rec: (0..n as u32).map(|i| [i, 1, NONE, 0]).collect() }
+        SweepSets {
+            rec: (0..n as u32).map(|i| [i, 1, NONE, 0]).collect(),
+        }
     }
     #[inline]
     fn find(&mut self, mut x: u32) -> u32 {
