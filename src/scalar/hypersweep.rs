@@ -6,9 +6,10 @@
 //! contains the arc. We compute for each such pruning
 //! * the **volume**: the number of vertices (supernodes and regular nodes) in the
 //!   subtree, the thesis's approximation of contour volume;
-//! * the **minimum** and **maximum** vertex of the subtree together with the
+//! * the **minimum** and **maximum** supernode of the subtree together with the
 //!   pruning node (thesis §4.3.1: "add the value of the supernode itself"); their
-//!   difference is the **subtree height**.
+//!   difference in value is the **subtree height**. Regular nodes never matter
+//!   here: they lie between the ends of their arcs.
 //!
 //! The thesis contracts the tree along its hyperstructure and re-roots it at the
 //! global minimum (maximum) for the min (max) sweep. We use the other classical
@@ -16,8 +17,9 @@
 //! superarcs, ranked by the ruling-set method, turns every rooted subtree into a
 //! contiguous range of the preorder, and its complement into a prefix plus a
 //! suffix. Volumes are then differences of one parallel prefix sum; minima and
-//! maxima are range queries on a blocked sparse table, so one rooting serves both
-//! directions of every arc and no re-rooting is needed.
+//! maxima are range queries on a blocked sparse table (subtrees) and prefix /
+//! suffix scans (complements), so one rooting serves both directions of every
+//! arc and no re-rooting is needed.
 //!
 //! Complexity for `s` supernodes: `O(s log s)` work and `O(log s)` depth
 //! for the sort, `O(s)` work and `O(s / K + K)` depth for the list ranking,
