@@ -31,7 +31,8 @@ pub struct ContourTreeArgs {
     /// Sample type of the raw volume.
     #[arg(long, default_value = "f32", value_name = "u8|u16|f32|f64")]
     pub dtype: String,
-    /// Branch measure: height, volume or subtree-height. Implies a branch decomposition.
+    /// Branch measure: height, volume or subtree-height (the default when only
+    /// --branches or --threshold is given). Implies a branch decomposition.
     #[arg(long)]
     pub measure: Option<String>,
     /// Simplify to the N most important branches.
