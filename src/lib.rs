@@ -18,6 +18,7 @@
 //! | mesh file formats | [`io`] |
 //! | geometric oracles: fibers, Jacobi sets, outer pairings, fiber surfaces | [`bivariate`] |
 //! | mesh and map generators | [`generate`] |
+//! | scalar fields: contour trees, branch decompositions, hypersweeps, Reeb graphs | [`scalar`] |
 
 pub mod bivariate;
 pub mod catalog;
@@ -34,6 +35,7 @@ pub mod pairing;
 pub mod pattern;
 pub mod predicates;
 pub mod signature;
+pub mod scalar;
 pub mod sphere;
 pub mod verify;
 

@@ -10,6 +10,7 @@ mod fiber_surface;
 mod jacobi;
 mod spheres;
 mod mesh;
+mod scalar;
 
 use clap::{Parser, Subcommand};
 
@@ -40,6 +41,8 @@ enum Command {
     FiberSurface(fiber_surface::FiberSurfaceArgs),
     /// Inspect or generate meshes.
     Mesh(mesh::MeshArgs),
+    /// Contour tree of a scalar field on a mesh or raw volume, with branch decomposition.
+    ContourTree(scalar::ContourTreeArgs),
 }
 
 /// Runs the CLI and returns the process exit code.
@@ -54,6 +57,7 @@ pub fn run() -> i32 {
         Command::Jacobi(a) => jacobi::run(a),
         Command::FiberSurface(a) => fiber_surface::run(a),
         Command::Mesh(a) => mesh::run(a),
+        Command::ContourTree(a) => scalar::run(a),
     };
     match result {
         Ok(()) => 0,
