@@ -211,3 +211,84 @@ pub fn verify_mesh(cx: &Complex, map: &BivariateMap, cat: Option<&Membership>) -
     }
     Ok(r)
 }
+
+/// The census meshes embedded in the binary (small closed triangulations made with
+/// Regina, `fixtures/meshes/`), so `reebcat verify` runs anywhere.
+pub const CENSUS: [(&str, &str); 8] = [
+    ("RP3", include_str!("../fixtures/meshes/RP3.tet")),
+    ("L3_1", include_str!("../fixtures/meshes/L3_1.tet")),
+    ("S2xS1", include_str!("../fixtures/meshes/S2xS1.tet")),
+    ("S2xtS1", include_str!("../fixtures/meshes/S2xtS1.tet")),
+    ("RP2xS1", include_str!("../fixtures/meshes/RP2xS1.tet")),
+    ("N_TxI_0110", include_str!("../fixtures/meshes/N_TxI_0110.tet")),
+    ("T3", include_str!("../fixtures/meshes/T3.tet")),
+    ("S3_join_C4_C5", include_str!("../fixtures/meshes/S3_join_C4_C5.tet")),
+];
+
+/// The `i`-th mesh of a verification run with seed `seed`: a cycle of random
+/// bistellar 3-spheres of 8–40 vertices (orientable), twisted and untwisted sphere
+/// bundles (non-orientable / orientable), and the census meshes; with a random map
+/// of small integers (ties everywhere) or floats.
+pub fn nth_mesh(seed: u64, i: u64) -> Result<(String, Complex, BivariateMap)> {
+    use crate::generate::{random_map, random_sphere, sphere_bundle, MapKind, Rng, Walk};
+    let mut rng = Rng::new(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ i);
+    let (name, cx) = match i % 5 {
+        0 | 1 => {
+            let target = 8 + rng.below(33);
+            let walk = Walk { target_vertices: target, moves: 2 * target + rng.below(4 * target), seed: rng.next_u64() };
+            let raw = random_sphere(walk)?;
+            (format!("bistellar S3 #{i} ({target} vertices)"), Complex::build(raw.n_vertices, raw.tets, "generated sphere")?)
+        }
+        2 => {
+            let layers = 3 + rng.below(3);
+            let twisted = rng.below(2) == 0;
+            let raw = sphere_bundle(layers, twisted)?;
+            let name = if twisted { "S2 x~ S1" } else { "S2 x S1" };
+            (format!("{name} #{i} ({layers} layers)"), Complex::build(raw.n_vertices, raw.tets, name)?)
+        }
+        _ => {
+            let (name, text) = CENSUS[rng.below(CENSUS.len())];
+            let md = crate::io::tet::parse_tet(text, name)?;
+            (format!("{name} #{i}"), md.complex)
+        }
+    };
+    let kind = if rng.below(3) == 0 { MapKind::Float } else { MapKind::Int { max: 2 + rng.below(6) as u32 } };
+    let (f, g) = random_map(cx.n_vertices(), kind, rng.next_u64());
+    let map = BivariateMap::from_fields(&f, &g)?;
+    Ok((name, cx, map))
+}
+
+/// Runs `count` meshes in parallel; `on_failure` receives the name, mesh and map of
+/// every mesh with a disagreement or completeness failure.
+pub fn run(
+    count: u64,
+    seed: u64,
+    cat: Option<&Catalogue>,
+    progress: &(dyn Fn(u64) + Sync),
+) -> Result<(Report, Vec<(String, Complex, BivariateMap)>)> {
+    use rayon::prelude::*;
+    let membership = cat.map(Membership::new);
+    let done = std::sync::atomic::AtomicU64::new(0);
+    let results: Vec<Result<(Report, Option<(String, Complex, BivariateMap)>)>> = (0..count)
+        .into_par_iter()
+        .map(|i| {
+            let (name, cx, map) = nth_mesh(seed, i)?;
+            let mut r = verify_mesh(&cx, &map, membership.as_ref())?;
+            for f in r.disagreements.iter_mut().chain(r.not_in_catalogue.iter_mut()) {
+                f.simplex = format!("{name}: {}", f.simplex);
+            }
+            let bad = !(r.disagreements.is_empty() && r.not_in_catalogue.is_empty());
+            progress(done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1);
+            Ok((r, bad.then_some((name, cx, map))))
+        })
+        .collect();
+    let mut total = Report::default();
+    let mut failing = Vec::new();
+    for r in results {
+        let (rep, bad) = r?;
+        total.absorb(rep);
+        failing.extend(bad);
+    }
+    failing.sort_by_key(|(_, cx, _)| cx.n_tets());
+    Ok((total, failing))
+}

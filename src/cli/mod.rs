@@ -9,6 +9,7 @@ mod enumerate;
 mod fiber_surface;
 mod jacobi;
 mod spheres;
+mod verify;
 mod mesh;
 mod scalar;
 
@@ -28,6 +29,8 @@ enum Command {
     Enumerate(enumerate::EnumerateArgs),
     /// Compare the thesis's Jacobi-region shortcut with the reference linking rule.
     Shortcut(enumerate::ShortcutArgs),
+    /// Property-based verification: the engine against exact geometry on random meshes.
+    Verify(verify::VerifyArgs),
     /// Work with catalogue files: merge parts of a split run, print a summary.
     Catalog(enumerate::CatalogArgs),
     /// Every triangulated 2-sphere on N vertices, once per type (THEORY §4.1).
@@ -52,6 +55,7 @@ pub fn run() -> i32 {
         Command::Enumerate(a) => enumerate::run_enumerate(a),
         Command::Catalog(a) => enumerate::run_catalog(a),
         Command::Shortcut(a) => enumerate::run_shortcut(a),
+        Command::Verify(a) => verify::run(a),
         Command::Spheres(a) => spheres::run(a),
         Command::Dtp(a) => dtp::run(a),
         Command::Jacobi(a) => jacobi::run(a),

@@ -5,7 +5,7 @@
 //! positions, and named per-vertex scalar fields. Errors name the file and line.
 
 mod rsd;
-mod tet;
+pub mod tet;
 mod tokens;
 mod vtk;
 mod vtu;
