@@ -21,7 +21,9 @@ pub fn class_id(sig: &RawSignature) -> String {
 
 /// Stable entry id: derived from the kind, its parameters and the canonical form.
 pub fn entry_id(key: GroupKey, sig: &RawSignature) -> String {
-    let h = &sha256_hex(format!("{}|{}|{}|{}", key.0.as_str(), key.1, key.2, sig.to_text()).as_bytes())[..10];
+    let h =
+        &sha256_hex(format!("{}|{}|{}|{}", key.0.as_str(), key.1, key.2, sig.to_text()).as_bytes())
+            [..10];
     match key.0 {
         Kind::Edge => format!("E{}-{h}", key.1),
         Kind::Crossing => format!("X{}.{}-{h}", key.1, key.2),
@@ -90,22 +92,39 @@ pub fn build(
         // Group by base name to assign letters in canonical order.
         let mut by_name: BTreeMap<String, Vec<(&RawSignature, &ClassCount)>> = BTreeMap::new();
         for (sig, count) in tally.sorted() {
-            by_name.entry(base_name(key, sig)).or_default().push((sig, count));
+            by_name
+                .entry(base_name(key, sig))
+                .or_default()
+                .push((sig, count));
         }
         for (name, list) in by_name {
             let several = list.len() > 1;
             for (i, (sig, count)) in list.into_iter().enumerate() {
-                let name = if several { format!("{name} {}", letter(i)) } else { name.clone() };
+                let name = if several {
+                    format!("{name} {}", letter(i))
+                } else {
+                    name.clone()
+                };
                 entries.push(entry(key, name, sig, count));
             }
         }
     }
     entries.sort_by(|a, b| {
-        (a.kind, a.k.or(a.n), a.m, &a.name, &a.signature.text).cmp(&(b.kind, b.k.or(b.n), b.m, &b.name, &b.signature.text))
+        (a.kind, a.k.or(a.n), a.m, &a.name, &a.signature.text).cmp(&(
+            b.kind,
+            b.k.or(b.n),
+            b.m,
+            &b.name,
+            &b.signature.text,
+        ))
     });
+    super::simplify::add_transitions(&mut entries);
     let mut cat = Catalogue {
         schema_version: SCHEMA_VERSION,
-        generator: Generator { name: "reebcat".into(), version: env!("CARGO_PKG_VERSION").into() },
+        generator: Generator {
+            name: "reebcat".into(),
+            version: env!("CARGO_PKG_VERSION").into(),
+        },
         bounds,
         part,
         conventions: conventions(),
@@ -127,6 +146,7 @@ pub fn conventions() -> Vec<String> {
         "edges: R0 above, J0 the edge towards b, R1 below, J1 the edge towards a; classes by {cycles(A+O), cycles(B+O)} (pair swap, Lemma 7.3)",
         "crossings: e1 horizontal, e2 vertical; R0=(above,above), J0 on e1, R1=(below,above), J1 on e2, R2=(below,below), J2 on e1, R3=(above,below), J3 on e2; only crossings where some outer arc joins e1 to e2 are entries (otherwise the two singular fibers are separate Reeb space points), the others are counted as 'separated' in the certificates",
         "vertices: classes per vertex degree n; a vertex whose signature is that of a point on a Jacobi edge records the edge entry in equivalent_to",
+        "transitions: removing the sheet R<region>.<node> of the canonical signature deletes that regular node, then the partnerless singular nodes of the two Jacobi regions it touched; a touched Jacobi region whose singular nodes all have one partner on each side becomes regular and its neighbouring regular regions merge; result lists every entry with the resulting canonical signature, regular=true when a single regular sheet is left; permitted iff regular or result is non-empty",
         "multiplicity: raw configurations (labelled link sphere types x labelled canonical DTPs x outer pairings for vertices; outer pairings for edges and crossings), split by orientability of the outer pairing",
     ]
     .iter()
@@ -140,8 +160,11 @@ fn entry(key: GroupKey, name: String, sig: &RawSignature, count: &ClassCount) ->
         Kind::Crossing => (Some(key.1), Some(key.2), None),
         Kind::Vertex => (None, None, Some(key.1)),
     };
-    let equivalent_to =
-        if key.0 == Kind::Vertex { edge_equivalent(sig).map(|(ek, es)| entry_id(ek, &es)) } else { None };
+    let equivalent_to = if key.0 == Kind::Vertex {
+        edge_equivalent(sig).map(|(ek, es)| entry_id(ek, &es))
+    } else {
+        None
+    };
     Entry {
         id: entry_id(key, sig),
         name,
@@ -152,15 +175,22 @@ fn entry(key: GroupKey, name: String, sig: &RawSignature, count: &ClassCount) ->
         jacobi_type: jacobi_type(&sig.labels()),
         sheets: sig.sheets(),
         orientable: count.orientable > 0,
-        multiplicity: Multiplicity { orientable: count.orientable, non_orientable: count.non_orientable },
+        multiplicity: Multiplicity {
+            orientable: count.orientable,
+            non_orientable: count.non_orientable,
+        },
         class: class_id(sig),
         equivalent_to,
-        signature: Signature { text: sig.to_text(), graph: sig.clone() },
+        signature: Signature {
+            text: sig.to_text(),
+            graph: sig.clone(),
+        },
         representative: Representative {
             domain: count.example.domain.clone(),
             dtp: count.example.range.clone(),
             pairing: count.example.pairing.clone(),
         },
+        transitions: Vec::new(),
     }
 }
 
@@ -182,28 +212,44 @@ pub fn tallies_of(cat: &Catalogue) -> BTreeMap<GroupKey, Tally> {
             range: e.representative.dtp.clone(),
             pairing: e.representative.pairing.clone(),
         };
-        tally.add_canonical(e.signature.graph.clone(), e.multiplicity.orientable, true, || ex.clone());
-        tally.add_canonical(e.signature.graph.clone(), e.multiplicity.non_orientable, false, || ex);
+        tally.add_canonical(
+            e.signature.graph.clone(),
+            e.multiplicity.orientable,
+            true,
+            || ex.clone(),
+        );
+        tally.add_canonical(
+            e.signature.graph.clone(),
+            e.multiplicity.non_orientable,
+            false,
+            || ex,
+        );
     }
     t
 }
 
 /// Merges the parts of a split run into the catalogue a single run would write.
 pub fn merge(parts: &[Catalogue]) -> Result<Catalogue> {
-    let first = parts.first().ok_or_else(|| Error::Input("nothing to merge".into()))?;
+    let first = parts
+        .first()
+        .ok_or_else(|| Error::Input("nothing to merge".into()))?;
     let mut tallies: BTreeMap<GroupKey, Tally> = BTreeMap::new();
     let mut certs = Certificates::default();
     let mut seen_parts = Vec::new();
     for p in parts {
         if p.bounds != first.bounds {
-            return Err(Error::Input("the parts were run with different bounds".into()));
+            return Err(Error::Input(
+                "the parts were run with different bounds".into(),
+            ));
         }
         seen_parts.push(p.part.clone().unwrap_or_else(|| "1/1".into()));
         for (k, t) in tallies_of(p) {
             tallies.entry(k).or_default().merge(t);
         }
         certs.edges.extend(p.certificates.edges.iter().cloned());
-        certs.crossings.extend(p.certificates.crossings.iter().cloned());
+        certs
+            .crossings
+            .extend(p.certificates.crossings.iter().cloned());
         for v in &p.certificates.vertices {
             match certs.vertices.iter_mut().find(|x| x.n == v.n) {
                 Some(x) => merge_vertex_cert(x, v),
@@ -247,10 +293,16 @@ fn check_parts(parts: &[String]) -> Result<()> {
         .map(|p| crate::enumerate::parse_part(p))
         .collect::<Result<_>>()?;
     let n = parsed[0].1;
-    let mut got: Vec<u32> = parsed.iter().map(|&(i, nn)| if nn == n { i } else { 0 }).collect();
+    let mut got: Vec<u32> = parsed
+        .iter()
+        .map(|&(i, nn)| if nn == n { i } else { 0 })
+        .collect();
     got.sort_unstable();
     if got != (1..=n).collect::<Vec<_>>() {
-        return Err(Error::Input(format!("merge needs parts 1/{n} … {n}/{n} exactly once each; got {}", parts.join(", "))));
+        return Err(Error::Input(format!(
+            "merge needs parts 1/{n} … {n}/{n} exactly once each; got {}",
+            parts.join(", ")
+        )));
     }
     Ok(())
 }

@@ -18,7 +18,8 @@ pub fn is_binary(bytes: &[u8]) -> bool {
 pub fn encode(cat: &Catalogue) -> Vec<u8> {
     let mut out = MAGIC.to_vec();
     out.extend_from_slice(&SCHEMA_VERSION.to_le_bytes());
-    let body = bincode::serde::encode_to_vec(cat, bincode::config::standard()).expect("catalogue encodes");
+    let body =
+        bincode::serde::encode_to_vec(cat, bincode::config::standard()).expect("catalogue encodes");
     out.extend_from_slice(&body);
     out
 }
@@ -26,7 +27,9 @@ pub fn encode(cat: &Catalogue) -> Vec<u8> {
 /// Decodes and checks (schema version, complete body, content hash).
 pub fn decode(bytes: &[u8], name: &str) -> Result<Catalogue> {
     if !is_binary(bytes) || bytes.len() < MAGIC.len() + 4 {
-        return Err(Error::Catalog(format!("{name}: not a binary reebcat catalogue")));
+        return Err(Error::Catalog(format!(
+            "{name}: not a binary reebcat catalogue"
+        )));
     }
     let mut v = [0u8; 4];
     v.copy_from_slice(&bytes[8..12]);
@@ -37,13 +40,23 @@ pub fn decode(bytes: &[u8], name: &str) -> Result<Catalogue> {
         )));
     }
     let (cat, used): (Catalogue, usize) =
-        bincode::serde::decode_from_slice(&bytes[12..], bincode::config::standard())
-            .map_err(|e| Error::Catalog(format!("{name}: truncated or corrupt binary catalogue: {e}")))?;
+        bincode::serde::decode_from_slice(&bytes[12..], bincode::config::standard()).map_err(
+            |e| {
+                Error::Catalog(format!(
+                    "{name}: truncated or corrupt binary catalogue: {e}"
+                ))
+            },
+        )?;
     if used != bytes.len() - 12 {
-        return Err(Error::Catalog(format!("{name}: {} trailing bytes after the catalogue", bytes.len() - 12 - used)));
+        return Err(Error::Catalog(format!(
+            "{name}: {} trailing bytes after the catalogue",
+            bytes.len() - 12 - used
+        )));
     }
     if content_hash(&cat) != cat.content_sha256 {
-        return Err(Error::Catalog(format!("{name}: content hash mismatch: the file was modified or corrupted")));
+        return Err(Error::Catalog(format!(
+            "{name}: content hash mismatch: the file was modified or corrupted"
+        )));
     }
     Ok(cat)
 }

@@ -41,7 +41,11 @@ pub fn to_json(cat: &Catalogue) -> String {
 pub fn from_json(text: &str, name: &str) -> Result<Catalogue> {
     let value: serde_json::Value = serde_json::from_str(text).map_err(|e| {
         let what = if e.is_eof() { "truncated" } else { "malformed" };
-        Error::Catalog(format!("{name}: {what} JSON at line {} column {}: {e}", e.line(), e.column()))
+        Error::Catalog(format!(
+            "{name}: {what} JSON at line {} column {}: {e}",
+            e.line(),
+            e.column()
+        ))
     })?;
     match value.get("schema_version").and_then(|v| v.as_u64()) {
         Some(v) if v == SCHEMA_VERSION as u64 => {}
@@ -52,8 +56,11 @@ pub fn from_json(text: &str, name: &str) -> Result<Catalogue> {
         }
         None => return Err(Error::Catalog(format!("{name}: no schema_version: not a reebcat catalogue"))),
     }
-    let cat: Catalogue = serde_json::from_value(value)
-        .map_err(|e| Error::Catalog(format!("{name}: does not match schema {SCHEMA_VERSION}: {e}")))?;
+    let cat: Catalogue = serde_json::from_value(value).map_err(|e| {
+        Error::Catalog(format!(
+            "{name}: does not match schema {SCHEMA_VERSION}: {e}"
+        ))
+    })?;
     let h = content_hash(&cat);
     if h != cat.content_sha256 {
         return Err(Error::Catalog(format!(
@@ -71,7 +78,8 @@ pub fn load(path: &Path) -> Result<Catalogue> {
     if super::codec::is_binary(&bytes) {
         return super::codec::decode(&bytes, &name);
     }
-    let text = String::from_utf8(bytes).map_err(|_| Error::Catalog(format!("{name}: not UTF-8 text")))?;
+    let text =
+        String::from_utf8(bytes).map_err(|_| Error::Catalog(format!("{name}: not UTF-8 text")))?;
     from_json(&text, &name)
 }
 

@@ -124,6 +124,31 @@ pub struct Entry {
     pub equivalent_to: Option<String>,
     pub signature: Signature,
     pub representative: Representative,
+    /// What removing each sheet turns the entry into (THEORY §5, thesis Fig. 11.1),
+    /// one record per regular node of the canonical signature, in walk order.
+    pub transitions: Vec<Transition>,
+}
+
+/// The simplification transition of removing one sheet: the regular node `node`
+/// of region `R_region` of the entry's canonical signature (see `catalog::simplify`).
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Transition {
+    /// Index `i` of the regular region `R_i`.
+    pub region: u32,
+    /// Index of the node within `R_i` (canonical order).
+    pub node: u32,
+    /// Ids of every entry (any kind or degree) whose canonical signature is the
+    /// result; empty when the result is no entry.
+    pub result: Vec<String>,
+    /// Whether the result is a single regular sheet (no Jacobi region left).
+    pub regular: bool,
+}
+
+impl Transition {
+    /// Removal is permitted when the result is an entry or a regular sheet.
+    pub fn permitted(&self) -> bool {
+        self.regular || !self.result.is_empty()
+    }
 }
 
 /// Certificates of one edge type.

@@ -1,8 +1,8 @@
-//! `reebcat enumerate` and `reebcat catalog …`.
+//! `reebcat enumerate` (the `catalog` subcommands are in `catalog.rs`).
 
 use std::path::PathBuf;
 
-use clap::{Args, Subcommand};
+use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 
 use reebcat::catalog::{self, Bounds, Catalogue, Kind};
@@ -39,33 +39,6 @@ pub struct EnumerateArgs {
     /// Print no summary table.
     #[arg(long, short)]
     quiet: bool,
-}
-
-/// `reebcat catalog …`.
-#[derive(Args, Debug)]
-pub struct CatalogArgs {
-    #[command(subcommand)]
-    command: CatalogCommand,
-}
-
-#[derive(Subcommand, Debug)]
-enum CatalogCommand {
-    /// Merge the parts of a split run into the catalogue a single run writes.
-    Merge {
-        /// The part files (JSON or binary).
-        parts: Vec<PathBuf>,
-        /// Output JSON file.
-        #[arg(long)]
-        out: PathBuf,
-        /// Also write the binary form (.bin).
-        #[arg(long)]
-        binary: bool,
-    },
-    /// Print the summary table of a catalogue file.
-    Summary {
-        /// The catalogue (JSON or binary).
-        file: PathBuf,
-    },
 }
 
 fn with_threads<T: Send>(threads: Option<usize>, f: impl FnOnce() -> T + Send) -> Result<T> {
@@ -126,29 +99,6 @@ pub fn run_enumerate(a: EnumerateArgs) -> Result<()> {
         println!("wrote {} ({} entries) in {:.2} s", out.display(), cat.entries.len(), secs);
     }
     Ok(())
-}
-
-/// Runs `reebcat catalog …`.
-pub fn run_catalog(a: CatalogArgs) -> Result<()> {
-    match a.command {
-        CatalogCommand::Merge { parts, out, binary } => {
-            let cats: Vec<Catalogue> = parts.iter().map(|p| catalog::json::load(p)).collect::<Result<_>>()?;
-            let merged = catalog::build::merge(&cats)?;
-            enumerate::check_certificates(&merged.certificates)?;
-            catalog::json::save(&out, &merged)?;
-            if binary {
-                catalog::codec::save(&out.with_extension("bin"), &merged)?;
-            }
-            print_summary(&merged);
-            println!("wrote {} ({} entries) from {} parts", out.display(), merged.entries.len(), cats.len());
-            Ok(())
-        }
-        CatalogCommand::Summary { file } => {
-            let cat = catalog::json::load(&file)?;
-            print_summary(&cat);
-            Ok(())
-        }
-    }
 }
 
 /// The summary table: kind, parameters, classes, orientable, non-orientable-only, raw.

@@ -4,6 +4,7 @@
 //! prints. Errors caused by input exit with code 2 and a message naming the file,
 //! line or simplex at fault.
 
+mod catalog;
 mod dtp;
 mod enumerate;
 mod spheres;
@@ -22,8 +23,14 @@ struct Cli {
 enum Command {
     /// Enumerate every local neighbourhood up to the given degrees and write the catalogue.
     Enumerate(enumerate::EnumerateArgs),
-    /// Work with catalogue files: merge parts of a split run, print a summary.
-    Catalog(enumerate::CatalogArgs),
+    /// Work with catalogue files: merge, summary, verify, irreducible, html, certificates.
+    Catalog(catalog::CatalogArgs),
+    /// Find the catalogue entries of a signature graph, a vertex star or an edge.
+    Lookup(catalog::LookupArgs),
+    /// What an entry becomes when one sheet is removed (THEORY §5).
+    Simplify(catalog::SimplifyArgs),
+    /// Draw an entry as SVG (thesis Fig. 8.6 style).
+    Draw(catalog::DrawArgs),
     /// Every triangulated 2-sphere on N vertices, once per type (THEORY §4.1).
     Spheres(spheres::SpheresArgs),
     /// Dihedral top permutations of a vertex link: count, list orbits, show one.
@@ -33,14 +40,17 @@ enum Command {
 /// Runs the CLI and returns the process exit code.
 pub fn run() -> i32 {
     let cli = Cli::parse();
-    let result: reebcat::Result<()> = match cli.command {
-        Command::Enumerate(a) => enumerate::run_enumerate(a),
-        Command::Catalog(a) => enumerate::run_catalog(a),
-        Command::Spheres(a) => spheres::run(a),
-        Command::Dtp(a) => dtp::run(a),
+    let result: reebcat::Result<i32> = match cli.command {
+        Command::Enumerate(a) => enumerate::run_enumerate(a).map(|()| 0),
+        Command::Catalog(a) => catalog::run_catalog(a),
+        Command::Lookup(a) => catalog::run_lookup(a),
+        Command::Simplify(a) => catalog::run_simplify(a),
+        Command::Draw(a) => catalog::run_draw(a),
+        Command::Spheres(a) => spheres::run(a).map(|()| 0),
+        Command::Dtp(a) => dtp::run(a).map(|()| 0),
     };
     match result {
-        Ok(()) => 0,
+        Ok(code) => code,
         Err(e) => {
             eprintln!("error: {e}");
             e.exit_code()

@@ -1,0 +1,169 @@
+//! SVG pictures of catalogue entries in the style of the thesis (Fig. 8.6).
+//!
+//! The walk is a circle read clockwise from the top: `R_0, J_0, R_1, J_1, …` at
+//! equal angles. A Jacobi region is a spoke carrying its singular components as
+//! white nodes; a regular region carries its sheets as black nodes; every link
+//! between a sheet and its partner on either side is an arc that follows the
+//! walk. Outside the circle each region shows its sheet count (Jacobi regions also
+//! the type of the edge crossed). The title is the entry's name and id.
+//!
+//! Complexity: O(nodes + links); output is deterministic text.
+
+use std::f64::consts::PI;
+use std::fmt::Write;
+
+use super::model::Entry;
+use crate::signature::RawSignature;
+
+/// Escapes text for XML.
+pub fn escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+const SIZE: f64 = 340.0;
+const CX: f64 = SIZE / 2.0;
+const CY: f64 = SIZE / 2.0 + 18.0;
+const WALK: f64 = 120.0;
+
+fn point(angle: f64, r: f64) -> (f64, f64) {
+    (CX + r * angle.cos(), CY + r * angle.sin())
+}
+
+/// Radius of node `k` of `n` in a region: spread between the centre and the walk.
+fn radius(k: usize, n: usize) -> f64 {
+    30.0 + (k as f64 + 0.5) * (WALK - 40.0) / n.max(1) as f64
+}
+
+/// An arc from `(a1, r1)` to `(a2, r2)` bulging along the walk: a quadratic Bézier
+/// whose control point lies on the bisecting angle.
+fn arc(a1: f64, r1: f64, a2: f64, r2: f64) -> String {
+    let (x1, y1) = point(a1, r1);
+    let (x2, y2) = point(a2, r2);
+    let half = (a2 - a1) / 2.0;
+    let (cx, cy) = point(a1 + half, (r1 + r2) / 2.0 / half.cos().max(0.3));
+    format!("M{x1:.1} {y1:.1} Q{cx:.1} {cy:.1} {x2:.1} {y2:.1}")
+}
+
+/// Draws a signature graph with a title.
+pub fn svg_of(sig: &RawSignature, title: &str, subtitle: &str) -> String {
+    let m = sig.m();
+    let step = PI / m as f64; // half of one R–J pair
+    let angle = |p: usize| -PI / 2.0 + p as f64 * step; // p = 2i for R_i, 2i + 1 for J_i
+    let mut s = String::new();
+    let _ = write!(
+        s,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{SIZE}" height="{h}" viewBox="0 0 {SIZE} {h}" font-family="sans-serif" font-size="11">"#,
+        h = SIZE + 24.0
+    );
+    let _ = write!(
+        s,
+        r#"<text x="{CX}" y="14" text-anchor="middle" font-size="13" font-weight="bold">{}</text>"#,
+        escape(title)
+    );
+    let _ = write!(
+        s,
+        r##"<text x="{CX}" y="28" text-anchor="middle" fill="#555">{}</text>"##,
+        escape(subtitle)
+    );
+    let _ = write!(
+        s,
+        r##"<circle cx="{CX}" cy="{CY}" r="{WALK}" fill="none" stroke="#bbb" stroke-dasharray="4 3"/>"##
+    );
+    // Links first, so nodes are drawn on top.
+    for (i, r) in sig.regular.iter().enumerate() {
+        let n = r.nodes() as usize;
+        let prev = (i + m - 1) % m;
+        for x in 0..n {
+            let rr = radius(x, n);
+            let (a, al, ar) = (angle(2 * i), angle(2 * i) - step, angle(2 * i) + step);
+            let nl = sig.jacobi[prev].nodes as usize;
+            let nr = sig.jacobi[i].nodes as usize;
+            let _ = write!(
+                s,
+                r##"<path d="{}" fill="none" stroke="#333" stroke-width="1.2"/>"##,
+                arc(al, radius(r.left[x] as usize, nl), a, rr)
+            );
+            let _ = write!(
+                s,
+                r##"<path d="{}" fill="none" stroke="#333" stroke-width="1.2"/>"##,
+                arc(a, rr, ar, radius(r.right[x] as usize, nr))
+            );
+        }
+    }
+    for (i, j) in sig.jacobi.iter().enumerate() {
+        let a = angle(2 * i + 1);
+        let (x0, y0) = point(a, 18.0);
+        let (x1, y1) = point(a, WALK + 6.0);
+        let _ = write!(
+            s,
+            r##"<line x1="{x0:.1}" y1="{y0:.1}" x2="{x1:.1}" y2="{y1:.1}" stroke="#888" stroke-width="3"/>"##
+        );
+        for k in 0..j.nodes as usize {
+            let (x, y) = point(a, radius(k, j.nodes as usize));
+            let _ = write!(
+                s,
+                r#"<circle cx="{x:.1}" cy="{y:.1}" r="5" fill="white" stroke="black" stroke-width="1.5"/>"#
+            );
+        }
+        let (tx, ty) = point(a, WALK + 20.0);
+        let _ = write!(
+            s,
+            r#"<text x="{tx:.1}" y="{ty:.1}" text-anchor="middle" dominant-baseline="middle">J{i}: {} (k={})</text>"#,
+            j.nodes, j.label
+        );
+    }
+    for (i, r) in sig.regular.iter().enumerate() {
+        let a = angle(2 * i);
+        let n = r.nodes() as usize;
+        for x in 0..n {
+            let (px, py) = point(a, radius(x, n));
+            let _ = write!(
+                s,
+                r#"<circle cx="{px:.1}" cy="{py:.1}" r="4.5" fill="black"/>"#
+            );
+        }
+        let (tx, ty) = point(a, WALK + 20.0);
+        let _ = write!(
+            s,
+            r#"<text x="{tx:.1}" y="{ty:.1}" text-anchor="middle" dominant-baseline="middle" font-weight="bold">R{i}: {n}</text>"#
+        );
+    }
+    s.push_str("</svg>\n");
+    s
+}
+
+/// Draws a catalogue entry (its canonical signature), titled by name and id.
+pub fn entry_svg(e: &Entry) -> String {
+    let title = format!("{} — {}", e.name, e.id);
+    let sub = format!(
+        "{} {} · {}",
+        e.kind.as_str(),
+        e.jacobi_type,
+        if e.orientable {
+            "orientable"
+        } else {
+            "non-orientable only"
+        }
+    );
+    svg_of(&e.signature.graph, &title, &sub)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::enumerate::edge::edge_signature;
+
+    #[test]
+    fn one_node_per_component_and_two_arcs_per_sheet() {
+        let sig = edge_signature(2, 1, 2);
+        let svg = svg_of(&sig, "k=2: 1-2", "edge");
+        // 2 white Jacobi nodes + 3 black sheets (plus the dashed walk circle).
+        assert_eq!(svg.matches(r#"fill="white""#).count(), 2);
+        assert_eq!(svg.matches(r#"r="4.5" fill="black""#).count(), 3);
+        assert_eq!(svg.matches("<path").count(), 6);
+        assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
+    }
+}

@@ -1,0 +1,297 @@
+//! Simplification by removing a sheet (THEORY §5; thesis Fig. 11.1, stated there
+//! as future work).
+//!
+//! Removing a sheet deletes one regular node `x` of `R_i` from a signature graph.
+//! Then, in the two Jacobi regions that lost a partner (`J_{i-1}` and `J_i`):
+//!
+//! 1. every singular node left with no partner at all is deleted;
+//! 2. if every singular node of such a region has exactly one partner on each
+//!    side, the region has become regular: it is removed and its two neighbouring
+//!    regular regions merge into one, each node's partners composed through it.
+//!
+//! Only the regions touched by the removal are tested in step 2: a Jacobi region
+//! that already had one partner per side (the `k = 2: 1-1` edge, for instance) is
+//! a genuine Jacobi crossing of the entry and stays one. When no Jacobi region is
+//! left, the remaining sheets close up into cycles; exactly one cycle is a
+//! *regular sheet* (permitted, reported as `regular`), none or several are no local
+//! neighbourhood of one point (not permitted).
+//!
+//! Complexity: O(N log N) for N nodes, plus one canonical form.
+
+use std::collections::HashMap;
+
+use super::model::{Entry, Transition};
+use crate::signature::{JacobiRegion, RawSignature, RegularRegion};
+
+/// What removing a sheet leaves.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Removal {
+    /// A signature graph with at least one Jacobi region, in canonical form.
+    Graph(RawSignature),
+    /// No Jacobi region left: this many sheets, closed up into cycles
+    /// (1 = a regular point).
+    Sheets(u32),
+}
+
+/// Working form: region `i` holds the regular nodes `(left, right)` of `R_i` and
+/// the Jacobi region `J_i` after it, with a flag for "touched by the removal".
+struct Work {
+    reg: Vec<Vec<(u32, u32)>>,
+    jac: Vec<(u8, u32, bool)>,
+}
+
+impl Work {
+    fn m(&self) -> usize {
+        self.jac.len()
+    }
+
+    /// Partner counts of each node of `J_j`: (in `R_j`, in `R_{j+1}`).
+    fn partner_counts(&self, j: usize) -> Vec<(u32, u32)> {
+        let m = self.m();
+        let mut c = vec![(0u32, 0u32); self.jac[j].1 as usize];
+        for &(_, r) in &self.reg[j] {
+            c[r as usize].0 += 1;
+        }
+        for &(l, _) in &self.reg[(j + 1) % m] {
+            c[l as usize].1 += 1;
+        }
+        c
+    }
+
+    /// Deletes the nodes of `J_j` without partners, renaming the rest in order.
+    fn drop_isolated(&mut self, j: usize) {
+        let m = self.m();
+        let counts = self.partner_counts(j);
+        let mut rename = vec![u32::MAX; counts.len()];
+        let mut next = 0;
+        for (y, &(a, b)) in counts.iter().enumerate() {
+            if a + b > 0 {
+                rename[y] = next;
+                next += 1;
+            }
+        }
+        self.jac[j].1 = next;
+        for node in &mut self.reg[j] {
+            node.1 = rename[node.1 as usize];
+        }
+        for node in &mut self.reg[(j + 1) % m] {
+            node.0 = rename[node.0 as usize];
+        }
+    }
+
+    fn rotate_to(&mut self, j: usize) {
+        self.reg.rotate_left(j);
+        self.jac.rotate_left(j);
+    }
+
+    /// Removes `J_0` (which has one partner per side for every node), merging `R_0`
+    /// and `R_1`; with `m = 1` it returns the number of cycles instead.
+    fn merge_first(&mut self) -> Option<u32> {
+        let m = self.m();
+        if m == 1 {
+            // R_0 runs from J_0 back to J_0: follow node -> right -> node with that left.
+            let nodes = &self.reg[0];
+            let by_left: HashMap<u32, usize> = nodes
+                .iter()
+                .enumerate()
+                .map(|(x, &(l, _))| (l, x))
+                .collect();
+            let mut seen = vec![false; nodes.len()];
+            let mut cycles = 0;
+            for s in 0..nodes.len() {
+                if seen[s] {
+                    continue;
+                }
+                cycles += 1;
+                let mut x = s;
+                while !seen[x] {
+                    seen[x] = true;
+                    x = by_left[&nodes[x].1];
+                }
+            }
+            return Some(cycles);
+        }
+        let by_left: HashMap<u32, u32> = self.reg[1].iter().map(|&(l, r)| (l, r)).collect();
+        let merged: Vec<(u32, u32)> = self.reg[0].iter().map(|&(l, r)| (l, by_left[&r])).collect();
+        self.reg[0] = merged;
+        self.reg.remove(1);
+        self.jac.remove(0);
+        None
+    }
+}
+
+/// Removes regular node `node` of `R_region` from `sig`; `None` if there is no such node.
+pub fn remove_sheet(sig: &RawSignature, region: usize, node: usize) -> Option<Removal> {
+    let m = sig.m();
+    if region >= m || node >= sig.regular[region].nodes() as usize {
+        return None;
+    }
+    let mut w = Work {
+        reg: sig
+            .regular
+            .iter()
+            .map(|r| {
+                r.left
+                    .iter()
+                    .copied()
+                    .zip(r.right.iter().copied())
+                    .collect()
+            })
+            .collect(),
+        jac: sig
+            .jacobi
+            .iter()
+            .map(|j| (j.label, j.nodes, false))
+            .collect(),
+    };
+    w.reg[region].remove(node);
+    let before = (region + m - 1) % m;
+    w.jac[before].2 = true;
+    w.jac[region].2 = true;
+    w.drop_isolated(before);
+    if region != before {
+        w.drop_isolated(region);
+    }
+    // Merge touched regions that have become regular; merging keeps the partner
+    // counts of the other regions, so each region is tested once.
+    loop {
+        let m = w.m();
+        let ready =
+            (0..m).find(|&j| w.jac[j].2 && w.partner_counts(j).iter().all(|&c| c == (1, 1)));
+        let Some(j) = ready else { break };
+        w.rotate_to(j);
+        if let Some(cycles) = w.merge_first() {
+            return Some(Removal::Sheets(cycles));
+        }
+    }
+    let out = RawSignature {
+        regular: w
+            .reg
+            .iter()
+            .map(|r| RegularRegion {
+                left: r.iter().map(|p| p.0).collect(),
+                right: r.iter().map(|p| p.1).collect(),
+            })
+            .collect(),
+        jacobi: w
+            .jac
+            .iter()
+            .map(|&(label, nodes, _)| JacobiRegion { label, nodes })
+            .collect(),
+    };
+    debug_assert!(out.validate().is_ok(), "sheet removal keeps a valid graph");
+    Some(Removal::Graph(out.canonical()))
+}
+
+/// Canonical signature → ids of every entry with it, in catalogue order.
+pub fn ids_by_signature(entries: &[Entry]) -> HashMap<&RawSignature, Vec<String>> {
+    let mut map: HashMap<&RawSignature, Vec<String>> = HashMap::new();
+    for e in entries {
+        map.entry(&e.signature.graph)
+            .or_default()
+            .push(e.id.clone());
+    }
+    map
+}
+
+/// The transitions of one canonical signature, every sheet in walk order.
+pub fn transitions_of(
+    sig: &RawSignature,
+    ids: &HashMap<&RawSignature, Vec<String>>,
+) -> Vec<Transition> {
+    let mut out = Vec::new();
+    for (i, r) in sig.regular.iter().enumerate() {
+        for x in 0..r.nodes() as usize {
+            let (result, regular) = match remove_sheet(sig, i, x) {
+                Some(Removal::Graph(g)) => (ids.get(&g).cloned().unwrap_or_default(), false),
+                Some(Removal::Sheets(c)) => (Vec::new(), c == 1),
+                None => (Vec::new(), false),
+            };
+            out.push(Transition {
+                region: i as u32,
+                node: x as u32,
+                result,
+                regular,
+            });
+        }
+    }
+    out
+}
+
+/// Fills in `transitions` of every entry (results are looked up among all of them).
+pub fn add_transitions(entries: &mut [Entry]) {
+    let all: Vec<Vec<Transition>> = {
+        let ids = ids_by_signature(entries);
+        entries
+            .iter()
+            .map(|e| transitions_of(&e.signature.graph, &ids))
+            .collect()
+    };
+    for (e, t) in entries.iter_mut().zip(all) {
+        e.transitions = t;
+    }
+}
+
+/// Entries from which no sheet removal is permitted, in catalogue order.
+pub fn irreducible(entries: &[Entry]) -> Vec<&Entry> {
+    entries
+        .iter()
+        .filter(|e| !e.transitions.iter().any(Transition::permitted))
+        .collect()
+}
+
+/// Parses a sheet name `R<i>.<x>` (region `i`, node `x`).
+pub fn parse_sheet(text: &str) -> crate::Result<(usize, usize)> {
+    let bad = || crate::Error::Input(format!("bad sheet '{text}': expected R<i>.<x>, e.g. R1.0"));
+    let rest = text
+        .strip_prefix('R')
+        .or_else(|| text.strip_prefix('r'))
+        .ok_or_else(bad)?;
+    let (i, x) = rest.split_once('.').ok_or_else(bad)?;
+    Ok((i.parse().map_err(|_| bad())?, x.parse().map_err(|_| bad())?))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::enumerate::edge::edge_signature;
+
+    #[test]
+    fn removing_a_lower_sheet_of_a_1_2_edge_leaves_a_regular_sheet() {
+        // Built by hand: R0 has one sheet, R1 two, each joined to both singular nodes.
+        let sig = edge_signature(2, 1, 2);
+        assert_eq!(remove_sheet(&sig, 1, 0), Some(Removal::Sheets(1)));
+        assert_eq!(remove_sheet(&sig, 1, 1), Some(Removal::Sheets(1)));
+        // Removing the upper sheet leaves both singular nodes with partners below only.
+        let want = edge_signature(2, 0, 2).canonical();
+        assert_eq!(remove_sheet(&sig, 0, 0), Some(Removal::Graph(want)));
+        assert_eq!(remove_sheet(&sig, 2, 0), None);
+    }
+
+    #[test]
+    fn definite_edge_loses_everything() {
+        // k = 0: the only sheet bounds both singular nodes, which then vanish.
+        let sig = edge_signature(0, 1, 0);
+        assert_eq!(remove_sheet(&sig, 0, 0), Some(Removal::Sheets(0)));
+    }
+
+    #[test]
+    fn touched_one_to_one_regions_become_regular() {
+        // R0 -J2- R1 -J2- with two sheets in R0 and one in R1: removing one of R0's
+        // sheets touches both regions, which become regular.
+        let sig = RawSignature::from_text("R[0-0,0-0] J2:1 R[0-0] J2:1").unwrap();
+        assert_eq!(remove_sheet(&sig, 0, 1), Some(Removal::Sheets(1)));
+        // Removing R1's only sheet leaves R0's two sheets on a 0-2 edge.
+        assert_eq!(
+            remove_sheet(&sig, 1, 0),
+            Some(Removal::Graph(edge_signature(2, 2, 0).canonical()))
+        );
+    }
+
+    #[test]
+    fn sheet_names_parse() {
+        assert_eq!(parse_sheet("R1.0").unwrap(), (1, 0));
+        assert!(parse_sheet("J1.0").is_err());
+        assert!(parse_sheet("R1").is_err());
+    }
+}

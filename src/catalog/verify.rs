@@ -1,0 +1,285 @@
+//! `catalog verify`: a catalogue file is only as good as its reproduction.
+//!
+//! [`verify`] re-runs the enumeration for the file's bounds (or a subset / lower
+//! vertex bound), compares entries and certificates field by field, rechecks the
+//! certificates against the closed formulas of [`super::certfiles`] and the
+//! multiplicities against the certificates, recomputes the transitions, and
+//! optionally checks the certificate data files. The first difference is the error.
+//!
+//! Complexity: that of the enumeration for the chosen bounds.
+
+use std::path::PathBuf;
+
+use serde_json::Value;
+
+use super::certfiles;
+use super::model::{Bounds, Catalogue, Certificates, Entry, Kind};
+use crate::enumerate::{self, Config};
+use crate::error::{Error, Result};
+
+/// What to verify.
+#[derive(Clone, Debug, Default)]
+pub struct VerifyOptions {
+    /// Only this kind of entry.
+    pub subset: Option<Kind>,
+    /// Re-run vertices only up to this degree (at most the file's).
+    pub max_vertex_degree: Option<u32>,
+    /// A folder with the certificate data files to check as well.
+    pub certificates: Option<PathBuf>,
+}
+
+/// What was checked.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct VerifyReport {
+    /// The bounds re-run.
+    pub bounds: Bounds,
+    /// Entries reproduced exactly.
+    pub entries: usize,
+    /// Certificate rows (edges, crossings, vertex degrees) reproduced and checked.
+    pub certificates: usize,
+    /// Transitions recomputed.
+    pub transitions: usize,
+    /// Rows of certificate data files checked (0 without `certificates`).
+    pub certificate_file_rows: usize,
+}
+
+impl VerifyReport {
+    /// One summary line.
+    pub fn summary(&self) -> String {
+        format!(
+            "verified: {} entries and {} certificate rows reproduced (vertex degree <= {}, edge degree <= {}, crossing type <= {}), {} transitions recomputed, {} certificate file rows checked",
+            self.entries,
+            self.certificates,
+            self.bounds.vertex_degree,
+            self.bounds.edge_degree,
+            self.bounds.crossing_type,
+            self.transitions,
+            self.certificate_file_rows
+        )
+    }
+}
+
+fn in_bounds(e: &Entry, b: &Bounds) -> bool {
+    match e.kind {
+        Kind::Edge => e.k.is_some_and(|k| 2 * k <= b.edge_degree.max(1)),
+        Kind::Crossing => e.m.is_some_and(|m| m <= b.crossing_type),
+        Kind::Vertex => e.n.is_some_and(|n| n <= b.vertex_degree),
+    }
+}
+
+/// The first field in which two entries differ, as `id.field: a != b`.
+fn entry_difference(a: &Entry, b: &Entry, skip_transitions: bool) -> Option<String> {
+    let (va, vb) = (serde_json::to_value(a).ok()?, serde_json::to_value(b).ok()?);
+    let (Value::Object(ma), Value::Object(mb)) = (&va, &vb) else {
+        return None;
+    };
+    for (k, x) in ma {
+        if skip_transitions && k == "transitions" {
+            continue;
+        }
+        let y = mb.get(k).unwrap_or(&Value::Null);
+        if x != y {
+            return Some(format!(
+                "entry {}: field {k}: file has {x}, re-run gives {y}",
+                a.id
+            ));
+        }
+    }
+    None
+}
+
+fn certificate_rows(c: &Certificates, b: &Bounds, subset: Option<Kind>) -> Vec<Value> {
+    let take = |k: Kind| subset.is_none_or(|s| s == k);
+    let mut rows = Vec::new();
+    if take(Kind::Edge) {
+        rows.extend(
+            c.edges
+                .iter()
+                .filter(|e| 2 * e.k <= b.edge_degree.max(1))
+                .map(|e| serde_json::json!(e)),
+        );
+    }
+    if take(Kind::Crossing) {
+        rows.extend(
+            c.crossings
+                .iter()
+                .filter(|x| x.m <= b.crossing_type)
+                .map(|x| serde_json::json!(x)),
+        );
+    }
+    if take(Kind::Vertex) {
+        rows.extend(
+            c.vertices
+                .iter()
+                .filter(|v| v.n <= b.vertex_degree)
+                .map(|v| serde_json::json!(v)),
+        );
+    }
+    rows
+}
+
+/// Checks the multiplicities against the certificates: every raw configuration
+/// that is a singularity lands in exactly one entry.
+pub fn check_multiplicities(cat: &Catalogue) -> Result<()> {
+    let sum = |f: &dyn Fn(&Entry) -> bool| -> u64 {
+        cat.entries
+            .iter()
+            .filter(|e| f(e))
+            .map(|e| e.multiplicity.orientable + e.multiplicity.non_orientable)
+            .sum()
+    };
+    let c = &cat.certificates;
+    for e in &c.edges {
+        let got = sum(&|x| x.kind == Kind::Edge && x.k == Some(e.k));
+        if got != e.pairings {
+            return Err(Error::Catalog(format!(
+                "edge k={}: multiplicities sum to {got}, certificate says {} pairings",
+                e.k, e.pairings
+            )));
+        }
+    }
+    for x in &c.crossings {
+        let got = sum(&|y| y.kind == Kind::Crossing && y.k == Some(x.k) && y.m == Some(x.m));
+        if got != x.pairings - x.separated {
+            return Err(Error::Catalog(format!(
+                "crossing ({},{}): multiplicities sum to {got}, certificate says {} non-separated pairings",
+                x.k,
+                x.m,
+                x.pairings - x.separated
+            )));
+        }
+    }
+    for v in &c.vertices {
+        let got = sum(&|y| y.kind == Kind::Vertex && y.n == Some(v.n));
+        if got + v.jacobi_free != v.raw_configurations {
+            return Err(Error::Catalog(format!(
+                "n={}: multiplicities sum to {got}, plus {} Jacobi-free != {} raw configurations",
+                v.n, v.jacobi_free, v.raw_configurations
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// Checks every certificate row against the closed formulas (no enumeration).
+pub fn check_formulas(c: &Certificates) -> Result<usize> {
+    for e in &c.edges {
+        certfiles::check_edge(e, "certificates")?;
+    }
+    for x in &c.crossings {
+        certfiles::check_crossing(x, "certificates")?;
+    }
+    for v in &c.vertices {
+        certfiles::check_vertex(v, "certificates")?;
+    }
+    enumerate::check_certificates(c).map_err(|e| Error::Catalog(format!("certificates: {e}")))?;
+    Ok(c.edges.len() + c.crossings.len() + c.vertices.len())
+}
+
+/// Verifies `cat` (see the module docs); `name` labels errors.
+pub fn verify(cat: &Catalogue, name: &str, opts: &VerifyOptions) -> Result<VerifyReport> {
+    let err = |m: String| Error::Catalog(format!("{name}: {m}"));
+    if cat.part.is_some() {
+        return Err(err(format!(
+            "is part {} of a split run; merge the parts first",
+            cat.part.as_deref().unwrap_or("")
+        )));
+    }
+    check_formulas(&cat.certificates).map_err(|e| err(e.to_string()))?;
+    check_multiplicities(cat).map_err(|e| err(e.to_string()))?;
+
+    // Transitions depend only on the entries, so they are recomputed from the file.
+    let mut recomputed = cat.entries.clone();
+    super::simplify::add_transitions(&mut recomputed);
+    let mut transitions = 0;
+    for (a, b) in cat.entries.iter().zip(&recomputed) {
+        if a.transitions != b.transitions {
+            return Err(err(format!(
+                "entry {}: stored transitions differ from the recomputed ones",
+                a.id
+            )));
+        }
+        transitions += a.transitions.len();
+    }
+
+    let mut b = cat.bounds;
+    if let Some(n) = opts.max_vertex_degree {
+        if n > b.vertex_degree {
+            return Err(Error::Input(format!(
+                "--max-vertex-degree {n} is above the file's bound {}",
+                b.vertex_degree
+            )));
+        }
+        b.vertex_degree = n;
+    }
+    match opts.subset {
+        Some(Kind::Vertex) => (b.edge_degree, b.crossing_type) = (0, 0),
+        Some(Kind::Edge) => (b.vertex_degree, b.crossing_type) = (0, 0),
+        Some(Kind::Crossing) => (b.vertex_degree, b.edge_degree) = (0, 0),
+        None => {}
+    }
+    let rerun = enumerate::run(
+        &Config {
+            bounds: b,
+            part: None,
+            force: true,
+        },
+        &|_, _| {},
+    )?;
+    let take = |e: &&Entry| opts.subset.is_none_or(|s| s == e.kind) && in_bounds(e, &b);
+    let want: Vec<&Entry> = cat.entries.iter().filter(take).collect();
+    let got: Vec<&Entry> = rerun.entries.iter().filter(take).collect();
+    let whole = opts.subset.is_none() && b == cat.bounds;
+    for (i, (x, y)) in want.iter().zip(&got).enumerate() {
+        if x.id != y.id {
+            return Err(err(format!(
+                "entry {i} of the selection: file has {}, re-run gives {}",
+                x.id, y.id
+            )));
+        }
+        if let Some(d) = entry_difference(x, y, !whole) {
+            return Err(err(d));
+        }
+    }
+    if want.len() != got.len() {
+        let extra = if want.len() > got.len() {
+            &want[got.len()].id
+        } else {
+            &got[want.len()].id
+        };
+        return Err(err(format!(
+            "file has {} entries in the selection, re-run gives {} (first unmatched: {extra})",
+            want.len(),
+            got.len()
+        )));
+    }
+    let (cw, cg) = (
+        certificate_rows(&cat.certificates, &b, opts.subset),
+        certificate_rows(&rerun.certificates, &b, opts.subset),
+    );
+    for (x, y) in cw.iter().zip(&cg) {
+        if x != y {
+            return Err(err(format!(
+                "certificate differs: file has {x}, re-run gives {y}"
+            )));
+        }
+    }
+    if cw.len() != cg.len() {
+        return Err(err(format!(
+            "file has {} certificate rows in the selection, re-run gives {}",
+            cw.len(),
+            cg.len()
+        )));
+    }
+    let certificate_file_rows = match &opts.certificates {
+        Some(dir) => certfiles::check(cat, dir)?,
+        None => 0,
+    };
+    Ok(VerifyReport {
+        bounds: b,
+        entries: want.len(),
+        certificates: cw.len(),
+        transitions,
+        certificate_file_rows,
+    })
+}

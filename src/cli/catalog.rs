@@ -1,0 +1,337 @@
+//! `reebcat catalog …`, `reebcat lookup`, `reebcat simplify`, `reebcat draw`.
+
+use std::path::{Path, PathBuf};
+
+use clap::{Args, Subcommand, ValueEnum};
+
+use reebcat::catalog::lookup::Index;
+use reebcat::catalog::simplify::{parse_sheet, remove_sheet, Removal};
+use reebcat::catalog::verify::{verify, VerifyOptions};
+use reebcat::catalog::{self, Catalogue, Entry, Kind};
+use reebcat::{Error, Result};
+
+use super::enumerate::print_summary;
+
+/// The published catalogue, the default for commands that read one.
+const DEFAULT_CATALOG: &str = "catalog/v1/catalogue.json";
+
+/// `reebcat catalog …`.
+#[derive(Args, Debug)]
+pub struct CatalogArgs {
+    #[command(subcommand)]
+    command: CatalogCommand,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+enum Subset {
+    Vertex,
+    Edge,
+    Crossing,
+}
+
+#[derive(Subcommand, Debug)]
+enum CatalogCommand {
+    /// Merge the parts of a split run into the catalogue a single run writes.
+    Merge {
+        /// The part files (JSON or binary).
+        parts: Vec<PathBuf>,
+        /// Output JSON file.
+        #[arg(long)]
+        out: PathBuf,
+        /// Also write the binary form (.bin).
+        #[arg(long)]
+        binary: bool,
+    },
+    /// Print the summary table of a catalogue file.
+    Summary {
+        /// The catalogue (JSON or binary).
+        file: PathBuf,
+    },
+    /// Re-run the enumeration and check that it reproduces the file exactly, and
+    /// recheck its certificates and transitions.
+    Verify {
+        /// The catalogue (JSON or binary).
+        file: PathBuf,
+        /// Only this kind of entry.
+        #[arg(long, value_enum)]
+        subset: Option<Subset>,
+        /// Re-run vertices only up to this degree.
+        #[arg(long)]
+        max_vertex_degree: Option<u32>,
+        /// Also check the certificate data files in this folder (e.g. proofs/certificates).
+        #[arg(long)]
+        certificates: Option<PathBuf>,
+    },
+    /// Entries from which no sheet removal is permitted.
+    Irreducible {
+        /// The catalogue (JSON or binary).
+        file: PathBuf,
+    },
+    /// Write a static browsable page of the catalogue (DIR/index.html).
+    Html {
+        /// The catalogue (JSON or binary).
+        file: PathBuf,
+        /// Output folder.
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// Write the certificate data files (edges/crossings/vertices.json) into a folder.
+    Certificates {
+        /// The catalogue (JSON or binary).
+        file: PathBuf,
+        /// Output folder (e.g. proofs/certificates).
+        #[arg(long)]
+        out: PathBuf,
+    },
+}
+
+/// `reebcat lookup`.
+#[derive(Args, Debug)]
+#[command(group(clap::ArgGroup::new("query").required(true).args(["signature", "signature_json", "vertex", "edge"])))]
+pub struct LookupArgs {
+    /// The catalogue (JSON or binary).
+    #[arg(long, default_value = DEFAULT_CATALOG)]
+    catalog: PathBuf,
+    /// A signature graph as text, e.g. "R[0-0] J2:1 R[0-0,0-0] J2:1".
+    #[arg(long)]
+    signature: Option<String>,
+    /// A file holding a signature graph as JSON (the `graph` form of the catalogue).
+    #[arg(long)]
+    signature_json: Option<PathBuf>,
+    /// A vertex: its link sphere as triangles "0 1 2;0 1 3;…" or a sphere code "n:…".
+    #[arg(long, requires_all = ["dtp", "pairing"])]
+    vertex: Option<String>,
+    /// The vertex's DTP half word, e.g. "v0 v1 ~v2 v3".
+    #[arg(long)]
+    dtp: Option<String>,
+    /// The outer pairing "0-3,1-2" (vertices: exit triangles in triangle order; edges: exit points).
+    #[arg(long)]
+    pairing: Option<String>,
+    /// An edge of type K (0 = definite), with --pairing.
+    #[arg(long)]
+    edge: Option<u32>,
+}
+
+/// `reebcat simplify`.
+#[derive(Args, Debug)]
+pub struct SimplifyArgs {
+    /// The entry's id.
+    entry: String,
+    /// The sheet to remove, R<i>.<x>: node x of regular region R_i of the canonical signature.
+    #[arg(long)]
+    sheet: String,
+    /// The catalogue (JSON or binary).
+    #[arg(long, default_value = DEFAULT_CATALOG)]
+    catalog: PathBuf,
+}
+
+/// `reebcat draw`.
+#[derive(Args, Debug)]
+pub struct DrawArgs {
+    /// The entry's id.
+    entry: String,
+    /// The catalogue (JSON or binary).
+    #[arg(long, default_value = DEFAULT_CATALOG)]
+    catalog: PathBuf,
+    /// Output SVG file.
+    #[arg(long)]
+    svg: PathBuf,
+}
+
+fn load(path: &Path) -> Result<Catalogue> {
+    catalog::json::load(path)
+}
+
+/// Runs `reebcat catalog …`.
+pub fn run_catalog(a: CatalogArgs) -> Result<i32> {
+    match a.command {
+        CatalogCommand::Merge { parts, out, binary } => {
+            let cats: Vec<Catalogue> = parts.iter().map(|p| load(p)).collect::<Result<_>>()?;
+            let merged = catalog::build::merge(&cats)?;
+            reebcat::enumerate::check_certificates(&merged.certificates)?;
+            catalog::json::save(&out, &merged)?;
+            if binary {
+                catalog::codec::save(&out.with_extension("bin"), &merged)?;
+            }
+            print_summary(&merged);
+            println!(
+                "wrote {} ({} entries) from {} parts",
+                out.display(),
+                merged.entries.len(),
+                cats.len()
+            );
+        }
+        CatalogCommand::Summary { file } => print_summary(&load(&file)?),
+        CatalogCommand::Verify {
+            file,
+            subset,
+            max_vertex_degree,
+            certificates,
+        } => {
+            let cat = load(&file)?;
+            let subset = subset.map(|s| match s {
+                Subset::Vertex => Kind::Vertex,
+                Subset::Edge => Kind::Edge,
+                Subset::Crossing => Kind::Crossing,
+            });
+            let opts = VerifyOptions {
+                subset,
+                max_vertex_degree,
+                certificates,
+            };
+            let r = verify(&cat, &file.display().to_string(), &opts)?;
+            println!("{}: {}", file.display(), r.summary());
+        }
+        CatalogCommand::Irreducible { file } => {
+            let cat = load(&file)?;
+            let irr = catalog::simplify::irreducible(&cat.entries);
+            for e in &irr {
+                println!(
+                    "{:<16} {:<9} {:<28} sheets {:?}",
+                    e.id,
+                    e.kind.as_str(),
+                    e.name,
+                    e.sheets
+                );
+            }
+            println!(
+                "{} of {} entries are irreducible (no sheet removal is permitted)",
+                irr.len(),
+                cat.entries.len()
+            );
+        }
+        CatalogCommand::Html { file, out } => {
+            let cat = load(&file)?;
+            catalog::html::write(&cat, &out)?;
+            println!(
+                "wrote {} ({} entries)",
+                out.join("index.html").display(),
+                cat.entries.len()
+            );
+        }
+        CatalogCommand::Certificates { file, out } => {
+            let cat = load(&file)?;
+            catalog::certfiles::write(&cat, &out)?;
+            println!(
+                "wrote {} in {}",
+                catalog::certfiles::FILES.join(", "),
+                out.display()
+            );
+        }
+    }
+    Ok(0)
+}
+
+fn print_entry(e: &Entry) {
+    println!(
+        "{}  {}  {} {}  sheets {:?}  {}  multiplicity {} orientable + {} non-orientable{}",
+        e.id,
+        e.name,
+        e.kind.as_str(),
+        catalog::html::degree_of(e),
+        e.sheets,
+        if e.orientable {
+            "orientable"
+        } else {
+            "non-orientable only"
+        },
+        e.multiplicity.orientable,
+        e.multiplicity.non_orientable,
+        e.equivalent_to
+            .as_ref()
+            .map(|x| format!("  (equivalent to {x})"))
+            .unwrap_or_default()
+    );
+}
+
+/// Runs `reebcat lookup`; exit code 1 when nothing matches.
+pub fn run_lookup(a: LookupArgs) -> Result<i32> {
+    let index = Index::load(&a.catalog)?;
+    let found = if let Some(t) = &a.signature {
+        index.by_text(t)?
+    } else if let Some(p) = &a.signature_json {
+        let text = std::fs::read_to_string(p).map_err(|e| Error::io(p, e))?;
+        let sig: reebcat::signature::RawSignature = serde_json::from_str(&text).map_err(|e| {
+            Error::parse(
+                p.display().to_string(),
+                e.line(),
+                format!("not a signature graph: {e}"),
+            )
+        })?;
+        sig.validate()
+            .map_err(|e| Error::Input(format!("{}: {e}", p.display())))?;
+        index.by_signature(&sig)
+    } else if let Some(v) = &a.vertex {
+        let (dtp, pairing) = (
+            a.dtp.as_deref().unwrap_or(""),
+            a.pairing.as_deref().unwrap_or(""),
+        );
+        index.by_vertex(v, dtp, pairing)?
+    } else {
+        let k = a.edge.unwrap_or(0);
+        index.by_edge(k, a.pairing.as_deref().unwrap_or(""))?
+    };
+    if found.is_empty() {
+        println!("not in the catalogue");
+        return Ok(1);
+    }
+    for e in found {
+        print_entry(e);
+    }
+    Ok(0)
+}
+
+/// Runs `reebcat simplify`.
+pub fn run_simplify(a: SimplifyArgs) -> Result<i32> {
+    let index = Index::load(&a.catalog)?;
+    let e = index.entry(&a.entry).ok_or_else(|| {
+        Error::Input(format!("no entry '{}' in {}", a.entry, a.catalog.display()))
+    })?;
+    let (i, x) = parse_sheet(&a.sheet)?;
+    let removal = remove_sheet(&e.signature.graph, i, x).ok_or_else(|| {
+        Error::Input(format!(
+            "entry {} has no sheet R{i}.{x} (sheets per region: {:?})",
+            e.id,
+            e.signature
+                .graph
+                .regular
+                .iter()
+                .map(|r| r.nodes())
+                .collect::<Vec<_>>()
+        ))
+    })?;
+    match removal {
+        Removal::Sheets(1) => println!("{} minus R{i}.{x}: a regular sheet (permitted)", e.id),
+        Removal::Sheets(c) => println!(
+            "{} minus R{i}.{x}: {c} sheets and no Jacobi region: not permitted",
+            e.id
+        ),
+        Removal::Graph(g) => {
+            let found = index.by_canonical(&g);
+            if found.is_empty() {
+                println!(
+                    "{} minus R{i}.{x}: {} is not in the catalogue: not permitted",
+                    e.id,
+                    g.to_text()
+                );
+            } else {
+                println!("{} minus R{i}.{x}: {} (permitted)", e.id, g.to_text());
+                for f in found {
+                    print_entry(f);
+                }
+            }
+        }
+    }
+    Ok(0)
+}
+
+/// Runs `reebcat draw`.
+pub fn run_draw(a: DrawArgs) -> Result<i32> {
+    let index = Index::load(&a.catalog)?;
+    let e = index.entry(&a.entry).ok_or_else(|| {
+        Error::Input(format!("no entry '{}' in {}", a.entry, a.catalog.display()))
+    })?;
+    reebcat::io::write_atomic(&a.svg, catalog::draw::entry_svg(e).as_bytes())?;
+    println!("wrote {}", a.svg.display());
+    Ok(0)
+}
