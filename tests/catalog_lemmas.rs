@@ -64,7 +64,10 @@ fn exit_parity_and_pair_swap_by_geometry() {
             .collect();
         // Faces: inner a b v_i (id i), outer a v_i v_{i+1} (d + 2i), b v_i v_{i+1} (d + 2i + 1).
         let mut pairings = Vec::new();
-        let mut generic = true;
+        let mut exit_faces = Vec::new();
+        // The walk is taken around the point (0, 0) of the edge's image, which must
+        // not lie on the image of a link edge (that would be a crossing there).
+        let mut generic = (0..d).all(|i| orient2d(v[i], v[(i + 1) % d], [0.0, 0.0]) != Sign::Zero);
         for side in [1.0, -1.0] {
             let q = [0.0, side * eps];
             let mut active = vec![false; 3 * d];
@@ -134,10 +137,14 @@ fn exit_parity_and_pair_swap_by_geometry() {
                 assert_eq!(roots.len(), usize::from(on_side));
             }
             pairings.push(partner);
+            exit_faces.push(exits);
         }
         if !generic {
             continue;
         }
+        // The fiber direction is constant in a tetrahedron, so each exit point lies
+        // on the same outer face on both sides (what the orientation rule uses).
+        assert_eq!(exit_faces[0], exit_faces[1]);
         let k = pairings[0].len() / 2;
         seen_k[k.min(5)] += 1;
         if k >= 1 {
