@@ -33,6 +33,8 @@ pub struct VerifyOptions {
 pub struct VerifyReport {
     /// The bounds re-run.
     pub bounds: Bounds,
+    /// The kind verified, if only one.
+    pub subset: Option<Kind>,
     /// Entries reproduced exactly.
     pub entries: usize,
     /// Certificate rows (edges, crossings, vertex degrees) reproduced and checked.
@@ -47,8 +49,9 @@ impl VerifyReport {
     /// One summary line.
     pub fn summary(&self) -> String {
         format!(
-            "verified: {} entries and {} certificate rows reproduced (vertex degree <= {}, edge degree <= {}, crossing type <= {}), {} transitions recomputed, {} certificate file rows checked",
+            "verified: {} {}entries and {} certificate rows reproduced (vertex degree <= {}, edge degree <= {}, crossing type <= {}), {} transitions recomputed, {} certificate file rows checked",
             self.entries,
+            self.subset.map(|k| format!("{} ", k.as_str())).unwrap_or_default(),
             self.certificates,
             self.bounds.vertex_degree,
             self.bounds.edge_degree,
@@ -277,6 +280,7 @@ pub fn verify(cat: &Catalogue, name: &str, opts: &VerifyOptions) -> Result<Verif
     };
     Ok(VerifyReport {
         bounds: b,
+        subset: opts.subset,
         entries: want.len(),
         certificates: cw.len(),
         transitions,
