@@ -23,13 +23,22 @@ pub fn escape(s: &str) -> String {
         .replace('"', "&quot;")
 }
 
-const SIZE: f64 = 340.0;
+const SIZE: f64 = 380.0;
 const CX: f64 = SIZE / 2.0;
 const CY: f64 = SIZE / 2.0 + 18.0;
-const WALK: f64 = 120.0;
+const WALK: f64 = 112.0;
 
 fn point(angle: f64, r: f64) -> (f64, f64) {
     (CX + r * angle.cos(), CY + r * angle.sin())
+}
+
+/// Text anchor for a label outside the walk at `angle`: away from the circle.
+fn anchor(angle: f64) -> &'static str {
+    match angle.cos() {
+        c if c > 0.3 => "start",
+        c if c < -0.3 => "end",
+        _ => "middle",
+    }
 }
 
 /// Radius of node `k` of `n` in a region: spread between the centre and the walk.
@@ -108,11 +117,13 @@ pub fn svg_of(sig: &RawSignature, title: &str, subtitle: &str) -> String {
                 r#"<circle cx="{x:.1}" cy="{y:.1}" r="5" fill="white" stroke="black" stroke-width="1.5"/>"#
             );
         }
-        let (tx, ty) = point(a, WALK + 20.0);
+        let (tx, ty) = point(a, WALK + 12.0);
         let _ = write!(
             s,
-            r#"<text x="{tx:.1}" y="{ty:.1}" text-anchor="middle" dominant-baseline="middle">J{i}: {} (k={})</text>"#,
-            j.nodes, j.label
+            r#"<text x="{tx:.1}" y="{ty:.1}" text-anchor="{}" dominant-baseline="middle" font-size="10">J{i}: {} (k={})</text>"#,
+            anchor(a),
+            j.nodes,
+            j.label
         );
     }
     for (i, r) in sig.regular.iter().enumerate() {
@@ -125,10 +136,11 @@ pub fn svg_of(sig: &RawSignature, title: &str, subtitle: &str) -> String {
                 r#"<circle cx="{px:.1}" cy="{py:.1}" r="4.5" fill="black"/>"#
             );
         }
-        let (tx, ty) = point(a, WALK + 20.0);
+        let (tx, ty) = point(a, WALK + 12.0);
         let _ = write!(
             s,
-            r#"<text x="{tx:.1}" y="{ty:.1}" text-anchor="middle" dominant-baseline="middle" font-weight="bold">R{i}: {n}</text>"#
+            r#"<text x="{tx:.1}" y="{ty:.1}" text-anchor="{}" dominant-baseline="middle" font-weight="bold">R{i}: {n}</text>"#,
+            anchor(a)
         );
     }
     s.push_str("</svg>\n");

@@ -57,7 +57,7 @@ const SCRIPT: &str = r#"
 const STYLE: &str = "body{font-family:sans-serif;margin:1em 2em;color:#222}\
 #filters{position:sticky;top:0;background:#f4f4f4;padding:.5em;border-bottom:1px solid #ccc;z-index:1}\
 #filters label{margin-right:1em}#count{font-weight:bold}\
-.entry{display:inline-block;vertical-align:top;width:360px;margin:.5em;padding:.5em;border:1px solid #ddd;border-radius:4px}\
+.entry{display:inline-block;vertical-align:top;width:384px;margin:.25em;padding:.4em;border:1px solid #ddd;border-radius:4px}\
 .entry h2{font-size:1em;margin:.2em 0}.entry table{font-size:.85em;border-collapse:collapse}\
 .entry td{padding:0 .4em}.entry code{font-size:.85em}.transitions{font-size:.85em;padding-left:1.2em;margin:.3em 0}\
 .np{color:#999}";
