@@ -16,6 +16,7 @@
 //! | regular-like DTP expressions (Lemma 7.5) | [`pattern`] |
 //! | bivariate PL maps | [`map`] |
 //! | mesh file formats | [`io`] |
+//! | the catalogue: file format, lookup, simplification, verify, pictures | [`catalog`] |
 
 pub mod catalog;
 pub mod dtp;
