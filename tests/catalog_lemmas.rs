@@ -98,7 +98,7 @@ fn exit_parity_and_pair_swap_by_geometry() {
                     .filter(|&f| active[f])
                     .collect();
                 assert!(
-                    faces.len() == 0 || faces.len() == 2,
+                    faces.is_empty() || faces.len() == 2,
                     "a fiber segment crosses two faces"
                 );
                 if faces.len() == 2 {
@@ -305,8 +305,8 @@ fn crossing_decomposition_matches_generic_union_find() {
                 {
                     uf.union(x as u32, y as u32);
                 }
-                for x in 0..q {
-                    uf.union(x as u32, o[x] as u32);
+                for (x, &y) in o.iter().enumerate() {
+                    uf.union(x as u32, y as u32);
                 }
                 let mut names = BTreeMap::new();
                 let comp: Vec<u32> = (0..q)
@@ -325,8 +325,8 @@ fn crossing_decomposition_matches_generic_union_find() {
                 for (x, y) in on(1, s1).into_iter().chain(on(2, s2)) {
                     uf.union(x as u32, y as u32);
                 }
-                for x in 0..q {
-                    uf.union(x as u32, o[x] as u32);
+                for (x, &y) in o.iter().enumerate() {
+                    uf.union(x as u32, y as u32);
                 }
                 let mut cycles: BTreeMap<u32, Vec<usize>> = BTreeMap::new();
                 for x in 0..q {
