@@ -296,3 +296,29 @@ fn trailing_garbage_is_refused() {
     std::fs::write(&p, bytes).unwrap();
     assert!(catalog_error(&p).contains("3 trailing bytes"));
 }
+
+#[test]
+fn resealed_malformed_graphs_are_refused() {
+    // A file with a valid hash can still come from another program: an out-of-range
+    // partner must be a load error, not a panic later.
+    let mut c = small();
+    let i = c
+        .entries
+        .iter()
+        .position(|e| e.signature.graph.regular[0].nodes() > 0)
+        .unwrap();
+    c.entries[i].signature.graph.regular[0].right[0] = 99;
+    json::seal(&mut c);
+    let p = tmp("graph.json");
+    std::fs::write(&p, json::to_json(&c)).unwrap();
+    assert!(catalog_error(&p).contains("invalid signature graph"));
+    let p = tmp("graph.bin");
+    std::fs::write(&p, codec::encode(&c)).unwrap();
+    assert!(catalog_error(&p).contains("invalid signature graph"));
+    let mut c = small();
+    c.entries[1].id = c.entries[0].id.clone();
+    json::seal(&mut c);
+    let p = tmp("dup.json");
+    std::fs::write(&p, json::to_json(&c)).unwrap();
+    assert!(catalog_error(&p).contains("duplicate id"));
+}

@@ -3,6 +3,7 @@
 //! names bincode, so the codec can be swapped without touching anything else.
 
 use super::json::content_hash;
+
 use super::model::{Catalogue, SCHEMA_VERSION};
 use crate::error::{Error, Result};
 
@@ -58,6 +59,7 @@ pub fn decode(bytes: &[u8], name: &str) -> Result<Catalogue> {
             "{name}: content hash mismatch: the file was modified or corrupted"
         )));
     }
+    super::json::check_structure(&cat, name)?;
     Ok(cat)
 }
 

@@ -2,7 +2,8 @@
 //!
 //! `content_sha256` is the SHA-256 of the compact JSON of the catalogue with that
 //! field set to the empty string. Loading checks, in order: well-formed JSON (a
-//! truncated file fails here), the schema version, the structure, the hash.
+//! truncated file fails here), the schema version, the structure, the hash, then
+//! [`check_structure`] (well-formed signature graphs, unique ids).
 
 use std::path::Path;
 
@@ -68,7 +69,30 @@ pub fn from_json(text: &str, name: &str) -> Result<Catalogue> {
             cat.content_sha256
         )));
     }
+    check_structure(&cat, name)?;
     Ok(cat)
+}
+
+/// Checks what the types cannot: every entry's signature graph is well formed
+/// (partners in range, so later code may index by them), its text is its graph's,
+/// and ids are unique. A file with a valid hash can still have been written by a
+/// different program, so this runs on every load. Complexity: O(file size).
+pub fn check_structure(cat: &Catalogue, name: &str) -> Result<()> {
+    let mut ids = std::collections::HashSet::new();
+    for (i, e) in cat.entries.iter().enumerate() {
+        let bad = |m: String| Error::Catalog(format!("{name}: entry {i} ({}): {m}", e.id));
+        e.signature
+            .graph
+            .validate()
+            .map_err(|m| bad(format!("invalid signature graph: {m}")))?;
+        if e.signature.graph.to_text() != e.signature.text {
+            return Err(bad("signature text and graph disagree".into()));
+        }
+        if !ids.insert(e.id.as_str()) {
+            return Err(bad("duplicate id".into()));
+        }
+    }
+    Ok(())
 }
 
 /// Loads a catalogue file (JSON, or the binary form when it starts with the codec's magic).
