@@ -233,6 +233,19 @@ pub fn verify(cat: &Catalogue, name: &str, opts: &VerifyOptions) -> Result<Verif
     let want: Vec<&Entry> = cat.entries.iter().filter(take).collect();
     let got: Vec<&Entry> = rerun.entries.iter().filter(take).collect();
     let whole = opts.subset.is_none() && b == cat.bounds;
+    if whole && cat.conventions != rerun.conventions {
+        let i = cat
+            .conventions
+            .iter()
+            .zip(&rerun.conventions)
+            .position(|(x, y)| x != y)
+            .unwrap_or(0);
+        return Err(err(format!(
+            "conventions differ from this reebcat's (first at {i}: file has {:?}, re-run gives {:?})",
+            cat.conventions.get(i),
+            rerun.conventions.get(i)
+        )));
+    }
     for (i, (x, y)) in want.iter().zip(&got).enumerate() {
         if x.id != y.id {
             return Err(err(format!(
