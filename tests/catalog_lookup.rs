@@ -346,6 +346,11 @@ fn verify_accepts_a_fresh_catalogue_and_names_the_first_difference() {
         .contains("DTP orbit sum"));
 
     let mut bad = cat.clone();
+    bad.conventions[0].push_str(" (edited)");
+    reseal(&mut bad);
+    assert!(verify(&bad, "v", &VerifyOptions::default()).unwrap_err().to_string().contains("conventions differ"));
+
+    let mut bad = cat.clone();
     bad.certificates.crossings[0].separated += 1;
     reseal(&mut bad);
     assert!(verify(&bad, "s", &VerifyOptions::default())
