@@ -322,3 +322,27 @@ fn resealed_malformed_graphs_are_refused() {
     std::fs::write(&p, json::to_json(&c)).unwrap();
     assert!(catalog_error(&p).contains("duplicate id"));
 }
+
+/// docs/CATALOG.md names every field the schema has.
+#[test]
+fn every_schema_field_is_documented() {
+    let s = schema();
+    let doc =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/CATALOG.md"))
+            .unwrap();
+    let mut objects: Vec<&Value> = vec![&s];
+    objects.extend(s["$defs"].as_object().unwrap().values());
+    let mut missing = Vec::new();
+    for o in objects {
+        for k in o["properties"]
+            .as_object()
+            .into_iter()
+            .flat_map(|p| p.keys())
+        {
+            if !doc.contains(&format!("`{k}`")) {
+                missing.push(k.clone());
+            }
+        }
+    }
+    assert!(missing.is_empty(), "undocumented fields: {missing:?}");
+}
