@@ -19,6 +19,7 @@
 //! | geometric oracles: fibers, Jacobi sets, outer pairings, fiber surfaces | [`bivariate`] |
 //! | mesh and map generators | [`generate`] |
 //! | scalar fields: contour trees, branch decompositions, hypersweeps, Reeb graphs | [`scalar`] |
+//! | the catalogue: file format, lookup, simplification, verify, pictures | [`catalog`] |
 
 pub mod bivariate;
 pub mod catalog;

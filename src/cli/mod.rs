@@ -4,6 +4,7 @@
 //! prints. Errors caused by input exit with code 2 and a message naming the file,
 //! line or simplex at fault.
 
+mod catalog;
 mod dtp;
 mod enumerate;
 mod fiber_surface;
@@ -31,8 +32,14 @@ enum Command {
     Shortcut(enumerate::ShortcutArgs),
     /// Property-based verification: the engine against exact geometry on random meshes.
     Verify(verify::VerifyArgs),
-    /// Work with catalogue files: merge parts of a split run, print a summary.
-    Catalog(enumerate::CatalogArgs),
+    /// Work with catalogue files: merge, summary, verify, irreducible, html, certificates.
+    Catalog(catalog::CatalogArgs),
+    /// Find the catalogue entries of a signature graph, a vertex star or an edge.
+    Lookup(catalog::LookupArgs),
+    /// What an entry becomes when one sheet is removed (THEORY §5).
+    Simplify(catalog::SimplifyArgs),
+    /// Draw an entry as SVG (thesis Fig. 8.6 style).
+    Draw(catalog::DrawArgs),
     /// Every triangulated 2-sphere on N vertices, once per type (THEORY §4.1).
     Spheres(spheres::SpheresArgs),
     /// Dihedral top permutations of a vertex link: count, list orbits, show one.
@@ -51,20 +58,23 @@ enum Command {
 /// Runs the CLI and returns the process exit code.
 pub fn run() -> i32 {
     let cli = Cli::parse();
-    let result: reebcat::Result<()> = match cli.command {
-        Command::Enumerate(a) => enumerate::run_enumerate(a),
-        Command::Catalog(a) => enumerate::run_catalog(a),
-        Command::Shortcut(a) => enumerate::run_shortcut(a),
+    let result: reebcat::Result<i32> = match cli.command {
+        Command::Enumerate(a) => enumerate::run_enumerate(a).map(|()| 0),
+        Command::Catalog(a) => catalog::run_catalog(a),
+        Command::Lookup(a) => catalog::run_lookup(a),
+        Command::Simplify(a) => catalog::run_simplify(a),
+        Command::Draw(a) => catalog::run_draw(a),
+        Command::Shortcut(a) => enumerate::run_shortcut(a).map(|()| 0),
         Command::Verify(a) => verify::run(a),
-        Command::Spheres(a) => spheres::run(a),
-        Command::Dtp(a) => dtp::run(a),
-        Command::Jacobi(a) => jacobi::run(a),
-        Command::FiberSurface(a) => fiber_surface::run(a),
-        Command::Mesh(a) => mesh::run(a),
-        Command::ContourTree(a) => scalar::run(a),
+        Command::Spheres(a) => spheres::run(a).map(|()| 0),
+        Command::Dtp(a) => dtp::run(a).map(|()| 0),
+        Command::Jacobi(a) => jacobi::run(a).map(|()| 0),
+        Command::FiberSurface(a) => fiber_surface::run(a).map(|()| 0),
+        Command::Mesh(a) => mesh::run(a).map(|()| 0),
+        Command::ContourTree(a) => scalar::run(a).map(|()| 0),
     };
     match result {
-        Ok(()) => 0,
+        Ok(code) => code,
         Err(e) => {
             eprintln!("error: {e}");
             e.exit_code()

@@ -6,7 +6,7 @@ use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 
 use reebcat::io::{write_mesh, Format, MeshData};
-use reebcat::{Error, Result};
+use reebcat::Result;
 
 /// Arguments of `reebcat verify`.
 #[derive(Args, Debug)]
@@ -30,7 +30,7 @@ pub struct VerifyArgs {
 }
 
 /// Runs `reebcat verify`; exits nonzero on any disagreement or completeness failure.
-pub fn run(a: VerifyArgs) -> Result<()> {
+pub fn run(a: VerifyArgs) -> Result<i32> {
     let cat = a.catalog.as_deref().map(reebcat::catalog::json::load).transpose()?;
     let bar = ProgressBar::with_draw_target(Some(a.count), indicatif::ProgressDrawTarget::stderr());
     bar.set_style(
@@ -75,7 +75,7 @@ pub fn run(a: VerifyArgs) -> Result<()> {
         };
         write_mesh(&a.save_failure, &md, Format::Vtu)?;
         println!("smallest failing mesh ({name}) saved to {}", a.save_failure.display());
-        return Err(Error::Internal("verification failed".into()));
+        return Ok(1);
     }
-    Ok(())
+    Ok(0)
 }
