@@ -47,6 +47,9 @@ pub struct Report {
     pub beyond_bounds: u64,
     pub disagreements: Vec<Failure>,
     pub not_in_catalogue: Vec<Failure>,
+    /// Meshes on which the geometric oracle itself failed (an internal check of
+    /// the oracle did not hold); counted as failures of the run.
+    pub oracle_errors: Vec<Failure>,
     /// Catalogue entry ids seen.
     pub entries_seen: HashSet<String>,
     /// Neighbourhoods seen, by kind and Jacobi type.
@@ -69,6 +72,7 @@ impl Report {
         self.beyond_bounds += o.beyond_bounds;
         self.disagreements.extend(o.disagreements);
         self.not_in_catalogue.extend(o.not_in_catalogue);
+        self.oracle_errors.extend(o.oracle_errors);
         self.entries_seen.extend(o.entries_seen);
         for (k, v) in o.by_type {
             *self.by_type.entry(k).or_default() += v;
@@ -273,11 +277,18 @@ pub fn run(
         .into_par_iter()
         .map(|i| {
             let (name, cx, map) = nth_mesh(seed, i)?;
-            let mut r = verify_mesh(&cx, &map, membership.as_ref())?;
-            for f in r.disagreements.iter_mut().chain(r.not_in_catalogue.iter_mut()) {
-                f.simplex = format!("{name}: {}", f.simplex);
+            let mut r = match verify_mesh(&cx, &map, membership.as_ref()) {
+                Ok(r) => r,
+                Err(e) => Report {
+                    meshes: 1,
+                    oracle_errors: vec![Failure { simplex: String::new(), what: e.to_string() }],
+                    ..Report::default()
+                },
+            };
+            for f in r.disagreements.iter_mut().chain(r.not_in_catalogue.iter_mut()).chain(r.oracle_errors.iter_mut()) {
+                f.simplex = format!("{name} (mesh {i} of seed {seed}){}{}", if f.simplex.is_empty() { "" } else { ": " }, f.simplex);
             }
-            let bad = !(r.disagreements.is_empty() && r.not_in_catalogue.is_empty());
+            let bad = !(r.disagreements.is_empty() && r.not_in_catalogue.is_empty() && r.oracle_errors.is_empty());
             progress(done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1);
             Ok((r, bad.then_some((name, cx, map))))
         })

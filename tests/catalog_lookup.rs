@@ -171,7 +171,6 @@ fn signature_queries_return_every_entry_of_the_class() {
 /// Ignored until the engine numbers the representative's exit triangles in the
 /// sorted-triangle order that its `domain` text implies (see docs/CATALOG.md).
 #[test]
-#[ignore = "representative pairings use the generator's triangle order (engine fix pending)"]
 fn vertex_representatives_reproduce_their_entries() {
     let idx = Index::new(catalogue(6));
     for e in idx

@@ -56,6 +56,12 @@ pub fn run(a: VerifyArgs) -> Result<i32> {
     for f in r.not_in_catalogue.iter().take(limit) {
         println!("NOT IN CATALOGUE {}: {}", f.simplex, f.what);
     }
+    for f in r.oracle_errors.iter().take(limit) {
+        println!("ORACLE ERROR {}: {}", f.simplex, f.what);
+    }
+    if !r.oracle_errors.is_empty() {
+        println!("{} meshes where the geometric oracle failed", r.oracle_errors.len());
+    }
     println!(
         "checked {} neighbourhoods in {} meshes: {} disagreements, {} not in catalogue",
         r.checked(),

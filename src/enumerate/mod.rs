@@ -127,6 +127,9 @@ pub fn run(cfg: &Config, progress: Progress) -> Result<Catalogue> {
         let with_groups: Vec<_> = list
             .into_iter()
             .map(|s| {
+                // Triangles in sorted order, so that exit-triangle indices in the
+                // representatives refer to the sorted triangle list printed as `domain`.
+                let s = Sphere::from_triangles(n, &s.sorted_triangles()).expect("a re-listed sphere is a sphere");
                 let group: Vec<Vec<u32>> = s.automorphisms().into_iter().map(|a| a.perm).collect();
                 (s, group)
             })
