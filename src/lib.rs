@@ -23,6 +23,7 @@
 
 pub mod bivariate;
 pub mod catalog;
+pub mod classify;
 pub mod dtp;
 pub mod enumerate;
 pub mod error;

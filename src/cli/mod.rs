@@ -5,6 +5,7 @@
 //! line or simplex at fault.
 
 mod catalog;
+mod classify;
 mod dtp;
 mod enumerate;
 mod fiber_surface;
@@ -30,6 +31,8 @@ enum Command {
     Enumerate(enumerate::EnumerateArgs),
     /// Compare the thesis's Jacobi-region shortcut with the reference linking rule.
     Shortcut(enumerate::ShortcutArgs),
+    /// Census of the local neighbourhoods of a mesh, looked up in the catalogue.
+    Classify(classify::ClassifyArgs),
     /// Property-based verification: the engine against exact geometry on random meshes.
     Verify(verify::VerifyArgs),
     /// Work with catalogue files: merge, summary, verify, irreducible, html, certificates.
@@ -66,6 +69,7 @@ pub fn run() -> i32 {
         Command::Draw(a) => catalog::run_draw(a),
         Command::Shortcut(a) => enumerate::run_shortcut(a).map(|()| 0),
         Command::Verify(a) => verify::run(a),
+        Command::Classify(a) => classify::run(a),
         Command::Spheres(a) => spheres::run(a).map(|()| 0),
         Command::Dtp(a) => dtp::run(a).map(|()| 0),
         Command::Jacobi(a) => jacobi::run(a).map(|()| 0),

@@ -1,0 +1,71 @@
+//! `reebcat classify`: the census of local neighbourhoods of a mesh.
+
+use std::path::{Path, PathBuf};
+
+use clap::Args;
+
+use reebcat::classify::{classify, Outcome};
+use reebcat::Result;
+
+use super::jacobi::{load, MapSource};
+
+/// Arguments of `reebcat classify`.
+#[derive(Args, Debug)]
+pub struct ClassifyArgs {
+    /// The mesh (.tet, .rsd, .vtk, .vtu).
+    mesh: PathBuf,
+    /// The catalogue to look neighbourhoods up in [default: catalog/v1/catalogue.json if present].
+    #[arg(long)]
+    catalog: Option<PathBuf>,
+    #[command(flatten)]
+    map: MapSource,
+    /// Print the census as JSON.
+    #[arg(long)]
+    json: bool,
+    /// List every simplex with its outcome.
+    #[arg(long)]
+    ids: bool,
+}
+
+/// Runs `reebcat classify`; exits 1 when a neighbourhood within the catalogue's
+/// bounds is missing from it (a completeness failure).
+pub fn run(a: ClassifyArgs) -> Result<i32> {
+    let (data, map) = load(&a.mesh, &a.map)?;
+    let default = Path::new("catalog/v1/catalogue.json");
+    let cat_path = a.catalog.clone().or_else(|| default.exists().then(|| default.to_path_buf()));
+    let cat = cat_path.as_deref().map(reebcat::catalog::json::load).transpose()?;
+    let census = classify(&data.complex, &map, cat.as_ref())?;
+    let missing = census.items.iter().filter(|i| i.outcome == Outcome::Missing).count();
+    if a.json {
+        let s = serde_json::to_string_pretty(&census).map_err(|e| reebcat::Error::Internal(e.to_string()))?;
+        println!("{s}");
+        return Ok(i32::from(missing > 0));
+    }
+    match &cat_path {
+        Some(p) => println!("catalogue: {}", p.display()),
+        None => println!("no catalogue (pass --catalog FILE): signatures only"),
+    }
+    println!("{:>7}  {:<34} {:<22} signature", "count", "kind, parameters, type", "outcome");
+    for ((kind, sig, what), n) in census.counts() {
+        println!("{n:>7}  {kind:<34} {what:<22} {sig}");
+    }
+    if a.ids {
+        for it in &census.items {
+            println!("{:<28} {:?}", it.simplex, it.outcome);
+        }
+    }
+    let found = census.items.iter().filter(|i| matches!(i.outcome, Outcome::Found(_))).count();
+    let beyond = census.items.iter().filter(|i| i.outcome == Outcome::BeyondBounds).count();
+    println!(
+        "{} neighbourhoods: {found} in the catalogue, {beyond} beyond its bounds, {missing} missing; \
+         {} separated crossings, {} reach the boundary, {} boundary simplices not classified",
+        census.items.len(),
+        census.separated_crossings,
+        census.reaches_boundary,
+        census.boundary_simplices
+    );
+    for it in census.items.iter().filter(|i| i.outcome == Outcome::Missing) {
+        println!("MISSING {} ({} {:?}): {}", it.simplex, it.kind.as_str(), it.params, it.signature);
+    }
+    Ok(i32::from(missing > 0))
+}
