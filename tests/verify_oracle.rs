@@ -1,0 +1,58 @@
+//! The engine against the geometric oracle on whole meshes (THEORY §7), at CI size:
+//! `reebcat verify` runs the same comparison over many more meshes.
+
+use reebcat::bivariate::fiber::BivariateMesh;
+use reebcat::bivariate::neighbourhood::survey;
+use reebcat::bivariate::outer::Partner;
+use reebcat::catalog::Bounds;
+use reebcat::enumerate::shortcut::shortcut_signature;
+use reebcat::enumerate::{run, Config};
+use reebcat::fiber::star::StarFiber;
+use reebcat::verify::{nth_mesh, verify_mesh, Membership};
+
+#[test]
+fn engine_agrees_with_walk_fibers_and_catalogue_is_complete() {
+    let cat = run(
+        &Config { bounds: Bounds { vertex_degree: 7, edge_degree: 8, crossing_type: 3 }, part: None, force: false },
+        &|_, _| {},
+    )
+    .unwrap();
+    let m = Membership::new(&cat);
+    let mut checked = 0;
+    let mut kinds = [0u64; 3];
+    for i in [0u64, 1, 3, 4, 5, 6, 7, 8, 9, 11] {
+        let (name, cx, map) = nth_mesh(1, i).unwrap();
+        let r = verify_mesh(&cx, &map, Some(&m)).unwrap();
+        assert!(r.disagreements.is_empty(), "{name}: {:?}", r.disagreements);
+        assert!(r.not_in_catalogue.is_empty(), "{name}: {:?}", r.not_in_catalogue);
+        checked += r.checked();
+        kinds[0] += r.vertices;
+        kinds[1] += r.edges;
+        kinds[2] += r.crossings;
+    }
+    assert!(checked > 300, "only {checked} neighbourhoods");
+    assert!(kinds.iter().all(|&k| k > 10), "{kinds:?}");
+}
+
+/// The comparison can fail: the thesis's shortcut for Jacobi regions, fed the same
+/// local data and observed outer pairings, disagrees with the walk fibers on some
+/// vertices of these meshes (and the reference rule on none, by the test above).
+#[test]
+fn the_oracle_detects_the_shortcut() {
+    let mut disagreements = 0;
+    for i in [0u64, 1, 5, 6] {
+        let (_, cx, map) = nth_mesh(1, i).unwrap();
+        let mesh = BivariateMesh::new(&cx, &map).unwrap();
+        for v in survey(&mesh).unwrap().vertices {
+            let o: Option<Vec<u8>> =
+                v.outer.partner.iter().map(|p| match p { Partner::Exit(j) => Some(*j as u8), _ => None }).collect();
+            let Some(o) = o else { continue };
+            let sf = StarFiber::new(&v.sphere, &v.dtp);
+            let short = shortcut_signature(&sf, &o).unwrap();
+            if short.canonical() != v.signature.canonical() {
+                disagreements += 1;
+            }
+        }
+    }
+    assert!(disagreements > 0);
+}
