@@ -21,6 +21,10 @@
 //! | scalar fields: contour trees, branch decompositions, hypersweeps, Reeb graphs | [`scalar`] |
 //! | the catalogue: file format, lookup, simplification, verify, pictures | [`catalog`] |
 
+// Index loops over several parallel arrays (partner arrays, per-vertex tables) read
+// more clearly than zipped iterators in this code base.
+#![allow(clippy::needless_range_loop)]
+
 pub mod bivariate;
 pub mod catalog;
 pub mod classify;

@@ -262,6 +262,9 @@ pub fn nth_mesh(seed: u64, i: u64) -> Result<(String, Complex, BivariateMap)> {
     Ok((name, cx, map))
 }
 
+/// A named mesh with its map.
+pub type NamedMesh = (String, Complex, BivariateMap);
+
 /// Runs `count` meshes in parallel; `on_failure` receives the name, mesh and map of
 /// every mesh with a disagreement or completeness failure.
 pub fn run(
@@ -269,11 +272,11 @@ pub fn run(
     seed: u64,
     cat: Option<&Catalogue>,
     progress: &(dyn Fn(u64) + Sync),
-) -> Result<(Report, Vec<(String, Complex, BivariateMap)>)> {
+) -> Result<(Report, Vec<NamedMesh>)> {
     use rayon::prelude::*;
     let membership = cat.map(Membership::new);
     let done = std::sync::atomic::AtomicU64::new(0);
-    let results: Vec<Result<(Report, Option<(String, Complex, BivariateMap)>)>> = (0..count)
+    let results: Vec<Result<(Report, Option<NamedMesh>)>> = (0..count)
         .into_par_iter()
         .map(|i| {
             let (name, cx, map) = nth_mesh(seed, i)?;

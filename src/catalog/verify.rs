@@ -92,7 +92,7 @@ fn entry_difference(a: &Entry, b: &Entry, skip_transitions: bool) -> Option<Stri
 }
 
 fn certificate_rows(c: &Certificates, b: &Bounds, subset: Option<Kind>) -> Vec<Value> {
-    let take = |k: Kind| subset.map_or(true, |s| s == k);
+    let take = |k: Kind| subset.is_none_or(|s| s == k);
     let mut rows = Vec::new();
     if take(Kind::Edge) {
         rows.extend(
@@ -229,7 +229,7 @@ pub fn verify(cat: &Catalogue, name: &str, opts: &VerifyOptions) -> Result<Verif
         },
         &|_, _| {},
     )?;
-    let take = |e: &&Entry| opts.subset.map_or(true, |s| s == e.kind) && in_bounds(e, &b);
+    let take = |e: &&Entry| opts.subset.is_none_or(|s| s == e.kind) && in_bounds(e, &b);
     let want: Vec<&Entry> = cat.entries.iter().filter(take).collect();
     let got: Vec<&Entry> = rerun.entries.iter().filter(take).collect();
     let whole = opts.subset.is_none() && b == cat.bounds;

@@ -126,7 +126,9 @@ pub fn run_enumerate(a: EnumerateArgs) -> Result<()> {
 /// The summary table: kind, parameters, classes, orientable, non-orientable-only, raw.
 pub fn print_summary(cat: &Catalogue) {
     println!("{:<9} {:<12} {:>8} {:>11} {:>21} {:>16}", "kind", "parameters", "classes", "orientable", "non-orientable-only", "raw configs");
-    let mut groups: std::collections::BTreeMap<(Kind, u32, u32), (u64, u64, u64, u64)> = Default::default();
+    // (kind, parameters) -> (classes, orientable, non-orientable only, raw configurations).
+    type Row = (u64, u64, u64, u64);
+    let mut groups: std::collections::BTreeMap<(Kind, u32, u32), Row> = Default::default();
     for e in &cat.entries {
         let key = (e.kind, e.k.or(e.n).unwrap_or(0), e.m.unwrap_or(0));
         let g = groups.entry(key).or_default();

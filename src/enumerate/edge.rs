@@ -43,7 +43,9 @@ pub fn count_pairings(k: usize) -> EdgeCounts {
     let (a, b) = (inner_above(k), inner_below(k));
     let tags = vec![1u8; q];
     let slots = (q + 1) * (q + 1) * 2;
-    let per_first: Vec<(Vec<u64>, Vec<Option<Vec<u8>>>)> = (1..q as u8)
+    // Per partner of exit 0: counts per slot and the first pairing of each slot.
+    type PerFirst = (Vec<u64>, Vec<Option<Vec<u8>>>);
+    let per_first: Vec<PerFirst> = (1..q as u8)
         .into_par_iter()
         .map(|first| {
             let mut tr = [Tracker::new(&a, &tags), Tracker::new(&b, &tags)];

@@ -120,7 +120,8 @@ pub fn run(cfg: &Config, progress: Progress) -> Result<Catalogue> {
 
     // Vertex inputs: sphere types with their automorphism groups. DTP orbits are
     // streamed per prefix of the DTP word, so memory does not grow with them.
-    let mut spheres: BTreeMap<usize, Vec<(Sphere, Vec<Vec<u32>>)>> = BTreeMap::new();
+    type WithGroup = (Sphere, Vec<Vec<u32>>);
+    let mut spheres: BTreeMap<usize, Vec<WithGroup>> = BTreeMap::new();
     let mut prefixes: BTreeMap<usize, Vec<Vec<u16>>> = BTreeMap::new();
     for n in 4..=b.vertex_degree as usize {
         let list = crate::sphere::generate::all_spheres(n);

@@ -137,6 +137,10 @@ fn rank(keys: &[u32]) -> Vec<u32> {
     keys.iter().map(|k| d.binary_search(k).expect("present") as u32).collect()
 }
 
+/// A vertex's refinement signature: its colour and the sorted (label, direction,
+/// neighbour colour) of its arcs.
+type VertexSig = (u32, Vec<(u32, bool, u32)>);
+
 /// Equitable refinement: split colour classes by the multiset of (arc label,
 /// direction, neighbour colour) until stable. Colours stay ordered by their
 /// previous colour, so refinement is isomorphism-invariant.
@@ -144,14 +148,14 @@ fn refine(mut col: Vec<u32>, adj: &[Vec<(u32, u32, bool)>]) -> Vec<u32> {
     let n = col.len();
     let mut classes = col.iter().collect::<std::collections::BTreeSet<_>>().len();
     loop {
-        let sigs: Vec<(u32, Vec<(u32, bool, u32)>)> = (0..n)
+        let sigs: Vec<VertexSig> = (0..n)
             .map(|v| {
                 let mut s: Vec<(u32, bool, u32)> = adj[v].iter().map(|&(l, w, out)| (l, out, col[w as usize])).collect();
                 s.sort_unstable();
                 (col[v], s)
             })
             .collect();
-        let mut d: Vec<&(u32, Vec<(u32, bool, u32)>)> = sigs.iter().collect();
+        let mut d: Vec<&VertexSig> = sigs.iter().collect();
         d.sort();
         d.dedup();
         let new: Vec<u32> = sigs.iter().map(|s| d.binary_search(&s).expect("present") as u32).collect();
