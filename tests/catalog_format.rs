@@ -184,13 +184,11 @@ fn schema_rejects_broken_catalogues() {
     assert!(validate(&s, &s, &v, "$").unwrap_err().contains("extra"));
 }
 
-/// The published catalogue, when present, also validates.
+/// The published catalogue validates against the schema.
 #[test]
 fn published_catalogue_validates() {
     let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("catalog/v1/catalogue.json");
-    let Ok(text) = std::fs::read_to_string(&p) else {
-        return;
-    };
+    let text = std::fs::read_to_string(&p).expect("catalog/v1/catalogue.json is committed");
     let s = schema();
     let v: Value = serde_json::from_str(&text).unwrap();
     validate(&s, &s, &v, "$").unwrap();
@@ -345,4 +343,18 @@ fn every_schema_field_is_documented() {
         }
     }
     assert!(missing.is_empty(), "undocumented fields: {missing:?}");
+}
+
+/// The published catalogue loads (hash and structure checks) in both forms, and a
+/// fresh enumeration reproduces its vertex entries up to degree 7 (the full check is
+/// `reebcat catalog verify catalog/v1/catalogue.json`, minutes long).
+#[test]
+fn published_catalogue_reproduces_in_part() {
+    use reebcat::catalog::verify::{verify, VerifyOptions};
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("catalog/v1");
+    let cat = json::load(&dir.join("catalogue.json")).unwrap();
+    let bin = json::load(&dir.join("catalogue.bin")).unwrap();
+    assert_eq!(cat, bin);
+    let opts = VerifyOptions { subset: Some(reebcat::catalog::Kind::Vertex), max_vertex_degree: Some(7), certificates: None };
+    verify(&cat, "catalog/v1/catalogue.json", &opts).unwrap();
 }

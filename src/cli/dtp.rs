@@ -63,8 +63,14 @@ pub fn run(args: DtpArgs) -> Result<()> {
     }
 }
 
+/// A sphere given as triangles text (`0 1 2;0 1 3;…`) or as a sphere code
+/// (`4:bcd,adc,abd,acb`, as printed by `reebcat spheres --format code`).
 fn sphere_arg(text: &str) -> Result<Sphere> {
-    let s = parse_triangles(text).map_err(|e| Error::Input(format!("--sphere: {e}")))?;
+    let s = if text.contains(':') {
+        Sphere::from_code(text).map_err(|e| Error::Input(format!("--sphere: {e}")))?
+    } else {
+        parse_triangles(text).map_err(|e| Error::Input(format!("--sphere: {e}")))?
+    };
     if s.n() > MAX_ENUMERATE {
         return Err(Error::Input(format!(
             "--sphere: {} vertices; DTP enumeration is limited to n <= {MAX_ENUMERATE}",

@@ -182,13 +182,7 @@ mod tests {
 
     #[test]
     fn edge_links_of_the_four_simplex_are_triangles() {
-        let tets = (0..5u32)
-            .map(|skip| {
-                let v: Vec<u32> = (0..5).filter(|&x| x != skip).collect();
-                [v[0], v[1], v[2], v[3]]
-            })
-            .collect();
-        let cx = Complex::new(5, tets).unwrap();
+        let cx = Complex::new(5, crate::generate::boundary_4simplex().tets).unwrap();
         for e in 0..cx.n_edges() {
             let l = cx.edge_link(e);
             assert!(l.closed);

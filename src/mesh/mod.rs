@@ -570,19 +570,9 @@ impl Complex {
 mod tests {
     use super::*;
 
-    /// The boundary of the 4-simplex: the smallest triangulated 3-sphere.
-    pub(crate) fn boundary_4simplex() -> Vec<[u32; 4]> {
-        (0..5u32)
-            .map(|skip| {
-                let v: Vec<u32> = (0..5).filter(|&x| x != skip).collect();
-                [v[0], v[1], v[2], v[3]]
-            })
-            .collect()
-    }
-
     #[test]
     fn four_simplex_boundary_is_a_closed_orientable_sphere() {
-        let cx = Complex::new(5, boundary_4simplex()).unwrap();
+        let cx = Complex::new(5, crate::generate::boundary_4simplex().tets).unwrap();
         assert!(cx.is_closed());
         assert!(cx.is_orientable());
         assert_eq!(cx.n_triangles(), 10);
