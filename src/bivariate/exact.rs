@@ -115,6 +115,23 @@ impl Poly {
             .next()
             .map_or(Sign::Zero, sign_of_rational)
     }
+    /// The exponent of the lowest-order nonzero term (`None` for zero).
+    pub fn lowest_exponent(&self) -> Option<&BigUint> {
+        self.terms.keys().next()
+    }
+    /// `self / ε_s^e`, when every term has exponent at least `e`.
+    pub fn divide_by_power(&self, e: &BigUint) -> Option<Poly> {
+        if self.lowest_exponent().is_some_and(|l| l < e) {
+            return None;
+        }
+        Some(Poly {
+            terms: self
+                .terms
+                .iter()
+                .map(|(k, c)| (k - e, c.clone()))
+                .collect(),
+        })
+    }
     /// `self + other`.
     pub fn add(&self, other: &Poly) -> Poly {
         let mut p = self.clone();
@@ -387,16 +404,34 @@ impl Probe {
                 "degenerate crossing of {a}-{b} and {c}-{d}"
             )));
         }
-        let wc = to_f64(&w.constant_term());
-        let approx = if wc != 0.0 {
-            [
-                to_f64(&x.constant_term()) / wc,
-                to_f64(&y.constant_term()) / wc,
-            ]
-        } else {
-            // Coincident unperturbed images: the crossing is at the shared point.
-            exact.values()[a as usize]
+        // When the unperturbed images are collinear and overlap, X, Y and W all
+        // vanish at ε_s = 0 and the crossing point is the ratio of their leading
+        // terms, which can be anywhere on the overlap (an endpoint of either edge,
+        // not necessarily F(a)). Dividing X, Y, W by the leading power of W (a
+        // positive factor: the point is unchanged) gives W a nonzero constant term,
+        // so the constant terms are the limit point as ε_s → 0: the `f64`
+        // approximation used for bounding-box culling, and the base of the fast
+        // path and the floating-point filter. X and Y have no lower-order terms
+        // than W because the point stays on the bounded segment.
+        let lead = w
+            .lowest_exponent()
+            .cloned()
+            .expect("W is positive, so nonzero");
+        let shifted = (
+            x.divide_by_power(&lead),
+            y.divide_by_power(&lead),
+            w.divide_by_power(&lead),
+        );
+        let (Some(x), Some(y), Some(w)) = shifted else {
+            return Err(Error::Internal(format!(
+                "crossing of {a}-{b} and {c}-{d}: the homogeneous crossing point is unbounded as ε → 0"
+            )));
         };
+        let wc = w.constant_term();
+        let approx = [
+            to_f64(&(x.constant_term() / &wc)),
+            to_f64(&(y.constant_term() / &wc)),
+        ];
         Ok(Probe::from_base(
             Base::Point { x, y, w },
             approx,

@@ -297,6 +297,22 @@ pub fn fiber(mesh: &BivariateMesh, probe: &Probe) -> Fiber {
 /// The fiber restricted to tetrahedra for which `keep(t)` holds (faces of other
 /// tetrahedra appear only when they are faces of kept ones).
 pub fn fiber_filtered(mesh: &BivariateMesh, probe: &Probe, keep: impl Fn(u32) -> bool) -> Fiber {
+    fiber_impl(mesh, probe, keep, true)
+}
+
+/// The fiber over `probe` with exact predicates on *every* tetrahedron, without
+/// the bounding-box culling around [`Probe::approx`]: the reference that tests
+/// compare [`fiber`] against. O(T) exact predicates.
+pub fn fiber_unculled(mesh: &BivariateMesh, probe: &Probe) -> Fiber {
+    fiber_impl(mesh, probe, |_| true, false)
+}
+
+fn fiber_impl(
+    mesh: &BivariateMesh,
+    probe: &Probe,
+    keep: impl Fn(u32) -> bool,
+    cull: bool,
+) -> Fiber {
     let q = probe.approx();
     let at_vertex = probe.at_vertex();
     let mut o = Orients {
@@ -306,7 +322,7 @@ pub fn fiber_filtered(mesh: &BivariateMesh, probe: &Probe, keep: impl Fn(u32) ->
     };
     let mut raw: Vec<(u32, Vec<Face>)> = Vec::new();
     for t in 0..mesh.cx.n_tets() {
-        if !keep(t as u32) || !mesh.may_contain(t, q) {
+        if !keep(t as u32) || (cull && !mesh.may_contain(t, q)) {
             continue;
         }
         let f = tet_active_faces(mesh, t, &mut o, at_vertex);
