@@ -25,7 +25,8 @@
 //! `orient2d` for vertex-only tests, exact rationals otherwise); the polynomial
 //! expansion runs only on exact ties, with O(t²) work for t terms.
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, HashMap};
+use std::sync::{Arc, Mutex};
 
 use num_bigint::{BigInt, BigUint};
 use num_rational::BigRational;
@@ -323,6 +324,37 @@ pub struct Probe {
     filter: Option<[f64; 2]>,
     /// A short description for error messages.
     label: String,
+    /// Signs of `orient(F(x), F(y), base)` that needed the polynomial expansion,
+    /// shared by every probe offset from the same base (walk probes around one
+    /// point repeat the same base tests).
+    base_memo: BaseMemo,
+}
+
+/// A cache of exact base orientations keyed by `(x, y)`; it never affects
+/// equality (it only holds values that are functions of the base).
+#[derive(Clone, Debug, Default)]
+struct BaseMemo(Arc<Mutex<HashMap<(u32, u32), Sign>>>);
+
+impl PartialEq for BaseMemo {
+    fn eq(&self, _: &BaseMemo) -> bool {
+        true
+    }
+}
+
+impl BaseMemo {
+    fn get_or(&self, key: (u32, u32), f: impl FnOnce() -> Sign) -> Sign {
+        if let Some(&s) = self.lock().get(&key) {
+            return s;
+        }
+        let s = f();
+        self.lock().insert(key, s);
+        s
+    }
+    fn lock(&self) -> std::sync::MutexGuard<'_, HashMap<(u32, u32), Sign>> {
+        // A poisoned lock only means another thread panicked mid-insert of a
+        // value that is a pure function of the key: the map is still valid.
+        self.0.lock().unwrap_or_else(|e| e.into_inner())
+    }
 }
 
 impl Probe {
@@ -342,6 +374,7 @@ impl Probe {
             approx,
             filter,
             label,
+            base_memo: BaseMemo::default(),
         }
     }
 
@@ -532,13 +565,15 @@ impl Probe {
                 if s != Sign::Zero {
                     s
                 } else {
-                    let (vx, vy) = (exact.vertex(x), exact.vertex(y));
-                    let dx = vy[0].sub(&vx[0]);
-                    let dy = vy[1].sub(&vx[1]);
-                    let full = dx
-                        .mul(&py.sub(&vx[1].mul(w)))
-                        .sub(&dy.mul(&px.sub(&vx[0].mul(w))));
-                    full.sign()
+                    self.base_memo.get_or((x, y), || {
+                        let (vx, vy) = (exact.vertex(x), exact.vertex(y));
+                        let dx = vy[0].sub(&vx[0]);
+                        let dy = vy[1].sub(&vx[1]);
+                        let full = dx
+                            .mul(&py.sub(&vx[1].mul(w)))
+                            .sub(&dy.mul(&px.sub(&vx[0].mul(w))));
+                        full.sign()
+                    })
                 }
             }
         };
