@@ -6,12 +6,12 @@
 //! ratio of the leading terms, but the oracle approximated it by `F(a)` and culled
 //! tetrahedra by bounding box around that wrong point, so the fiber over the
 //! crossing missed tetrahedra (missing exit tetrahedra, outer arcs ending nowhere).
-//! Each test checks the configuration is that degenerate one (so it keeps testing
-//! the bug), that the survey succeeds, and that the engine agrees with it.
+//! Each test checks that the configuration is that degenerate one (so it keeps
+//! testing the bug), that the culled fiber over the crossing equals the unculled
+//! one, that `survey` succeeds and that the engine agrees with it.
 
 use reebcat::bivariate::exact::Probe;
 use reebcat::bivariate::fiber::{fiber, fiber_unculled, BivariateMesh};
-use reebcat::bivariate::neighbourhood::survey;
 use reebcat::predicates::orient2d;
 use reebcat::verify::{nth_mesh, verify_mesh};
 
@@ -41,9 +41,11 @@ fn check(i: u64, a: u32, b: u32, p: u32, q: u32) {
         full.faces, unculled.faces,
         "{name}: culling lost active faces"
     );
-    let sv = survey(&mesh).unwrap_or_else(|e| panic!("{name}: survey failed: {e}"));
-    assert!(!sv.crossings.is_empty(), "{name}");
-    let r = verify_mesh(&cx, &map, None).unwrap_or_else(|e| panic!("{name}: {e}"));
+    // verify_mesh runs the survey (an oracle failure is an Err) and compares the
+    // engine with it.
+    let r =
+        verify_mesh(&cx, &map, None).unwrap_or_else(|e| panic!("{name}: the oracle failed: {e}"));
+    assert!(r.crossings + r.separated_crossings > 0, "{name}");
     assert!(r.disagreements.is_empty(), "{name}: {:?}", r.disagreements);
     assert!(r.oracle_errors.is_empty(), "{name}: {:?}", r.oracle_errors);
 }

@@ -126,11 +126,7 @@ impl Poly {
             return None;
         }
         Some(Poly {
-            terms: self
-                .terms
-                .iter()
-                .map(|(k, c)| (k - e, c.clone()))
-                .collect(),
+            terms: self.terms.iter().map(|(k, c)| (k - e, c.clone())).collect(),
         })
     }
     /// `self + other`.
@@ -711,6 +707,44 @@ mod tests {
         // The midpoint of 0-1 is exactly on 2-3 before the perturbation, not after.
         assert_ne!(m.orient(&ex, 2, 3), Sign::Zero);
         assert_eq!(m.orient(&ex, 2, 3), m.orient(&ex, 3, 2).flip());
+    }
+
+    #[test]
+    fn crossings_of_collinear_overlapping_images_lie_in_the_overlap() {
+        // Four vertices on one line (diagonal, horizontal or vertical) at positions
+        // from {0..3}: the raw images of any two disjoint edges are collinear, so
+        // X = Y = W = 0 at ε_s = 0. Whenever SoS makes them cross, the limit of the
+        // crossing point must lie in the intersection of the two closed raw
+        // segments (it is on both perturbed segments).
+        // Each line as a parametrisation and the parameter of a point on it.
+        let lines: [(fn(f64) -> Point, usize); 3] =
+            [(|t| [t, t], 0), (|t| [t, 3.0], 0), (|t| [1.0, t], 1)];
+        let mut checked = 0;
+        for (line, axis) in lines {
+            for code in 0..256u32 {
+                let pos: Vec<f64> = (0..4).map(|i| ((code >> (2 * i)) & 3) as f64).collect();
+                let map = BivariateMap::new(pos.iter().map(|&t| line(t)).collect()).unwrap();
+                let ex = ExactMap::new(&map);
+                for [a, b, c, d] in [[0, 1, 2, 3], [0, 2, 1, 3], [0, 3, 1, 2]] {
+                    let Ok(p) = Probe::crossing(&ex, a, b, c, d) else {
+                        continue;
+                    };
+                    let t = |v: u32| pos[v as usize];
+                    let lo = t(a).min(t(b)).max(t(c).min(t(d)));
+                    let hi = t(a).max(t(b)).min(t(c).max(t(d)));
+                    let q = p.approx();
+                    let s = q[axis];
+                    assert!(
+                        q == line(s) && lo <= s && s <= hi,
+                        "{pos:?} {a}-{b} x {c}-{d}: {q:?} not in [{lo}, {hi}]"
+                    );
+                    assert_eq!(p.orient(&ex, a, b), Sign::Zero);
+                    assert_eq!(p.orient(&ex, c, d), Sign::Zero);
+                    checked += 1;
+                }
+            }
+        }
+        assert!(checked > 20, "only {checked} crossings");
     }
 
     #[test]
