@@ -25,7 +25,8 @@
 //! `orient2d` for vertex-only tests, exact rationals otherwise); the polynomial
 //! expansion runs only on exact ties, with O(t²) work for t terms.
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, HashMap};
+use std::sync::{Arc, Mutex};
 
 use num_bigint::{BigInt, BigUint};
 use num_rational::BigRational;
@@ -114,6 +115,19 @@ impl Poly {
             .values()
             .next()
             .map_or(Sign::Zero, sign_of_rational)
+    }
+    /// The exponent of the lowest-order nonzero term (`None` for zero).
+    pub fn lowest_exponent(&self) -> Option<&BigUint> {
+        self.terms.keys().next()
+    }
+    /// `self / ε_s^e`, when every term has exponent at least `e`.
+    pub fn divide_by_power(&self, e: &BigUint) -> Option<Poly> {
+        if self.lowest_exponent().is_some_and(|l| l < e) {
+            return None;
+        }
+        Some(Poly {
+            terms: self.terms.iter().map(|(k, c)| (k - e, c.clone())).collect(),
+        })
     }
     /// `self + other`.
     pub fn add(&self, other: &Poly) -> Poly {
@@ -306,6 +320,37 @@ pub struct Probe {
     filter: Option<[f64; 2]>,
     /// A short description for error messages.
     label: String,
+    /// Signs of `orient(F(x), F(y), base)` that needed the polynomial expansion,
+    /// shared by every probe offset from the same base (walk probes around one
+    /// point repeat the same base tests).
+    base_memo: BaseMemo,
+}
+
+/// A cache of exact base orientations keyed by `(x, y)`; it never affects
+/// equality (it only holds values that are functions of the base).
+#[derive(Clone, Debug, Default)]
+struct BaseMemo(Arc<Mutex<HashMap<(u32, u32), Sign>>>);
+
+impl PartialEq for BaseMemo {
+    fn eq(&self, _: &BaseMemo) -> bool {
+        true
+    }
+}
+
+impl BaseMemo {
+    fn get_or(&self, key: (u32, u32), f: impl FnOnce() -> Sign) -> Sign {
+        if let Some(&s) = self.lock().get(&key) {
+            return s;
+        }
+        let s = f();
+        self.lock().insert(key, s);
+        s
+    }
+    fn lock(&self) -> std::sync::MutexGuard<'_, HashMap<(u32, u32), Sign>> {
+        // A poisoned lock only means another thread panicked mid-insert of a
+        // value that is a pure function of the key: the map is still valid.
+        self.0.lock().unwrap_or_else(|e| e.into_inner())
+    }
 }
 
 impl Probe {
@@ -325,6 +370,7 @@ impl Probe {
             approx,
             filter,
             label,
+            base_memo: BaseMemo::default(),
         }
     }
 
@@ -387,16 +433,34 @@ impl Probe {
                 "degenerate crossing of {a}-{b} and {c}-{d}"
             )));
         }
-        let wc = to_f64(&w.constant_term());
-        let approx = if wc != 0.0 {
-            [
-                to_f64(&x.constant_term()) / wc,
-                to_f64(&y.constant_term()) / wc,
-            ]
-        } else {
-            // Coincident unperturbed images: the crossing is at the shared point.
-            exact.values()[a as usize]
+        // When the unperturbed images are collinear and overlap, X, Y and W all
+        // vanish at ε_s = 0 and the crossing point is the ratio of their leading
+        // terms, which can be anywhere on the overlap (an endpoint of either edge,
+        // not necessarily F(a)). Dividing X, Y, W by the leading power of W (a
+        // positive factor: the point is unchanged) gives W a nonzero constant term,
+        // so the constant terms are the limit point as ε_s → 0: the `f64`
+        // approximation used for bounding-box culling, and the base of the fast
+        // path and the floating-point filter. X and Y have no lower-order terms
+        // than W because the point stays on the bounded segment.
+        let lead = w
+            .lowest_exponent()
+            .cloned()
+            .expect("W is positive, so nonzero");
+        let shifted = (
+            x.divide_by_power(&lead),
+            y.divide_by_power(&lead),
+            w.divide_by_power(&lead),
+        );
+        let (Some(x), Some(y), Some(w)) = shifted else {
+            return Err(Error::Internal(format!(
+                "crossing of {a}-{b} and {c}-{d}: the homogeneous crossing point is unbounded as ε → 0"
+            )));
         };
+        let wc = w.constant_term();
+        let approx = [
+            to_f64(&(x.constant_term() / &wc)),
+            to_f64(&(y.constant_term() / &wc)),
+        ];
         Ok(Probe::from_base(
             Base::Point { x, y, w },
             approx,
@@ -497,13 +561,15 @@ impl Probe {
                 if s != Sign::Zero {
                     s
                 } else {
-                    let (vx, vy) = (exact.vertex(x), exact.vertex(y));
-                    let dx = vy[0].sub(&vx[0]);
-                    let dy = vy[1].sub(&vx[1]);
-                    let full = dx
-                        .mul(&py.sub(&vx[1].mul(w)))
-                        .sub(&dy.mul(&px.sub(&vx[0].mul(w))));
-                    full.sign()
+                    self.base_memo.get_or((x, y), || {
+                        let (vx, vy) = (exact.vertex(x), exact.vertex(y));
+                        let dx = vy[0].sub(&vx[0]);
+                        let dy = vy[1].sub(&vx[1]);
+                        let full = dx
+                            .mul(&py.sub(&vx[1].mul(w)))
+                            .sub(&dy.mul(&px.sub(&vx[0].mul(w))));
+                        full.sign()
+                    })
                 }
             }
         };
@@ -641,6 +707,44 @@ mod tests {
         // The midpoint of 0-1 is exactly on 2-3 before the perturbation, not after.
         assert_ne!(m.orient(&ex, 2, 3), Sign::Zero);
         assert_eq!(m.orient(&ex, 2, 3), m.orient(&ex, 3, 2).flip());
+    }
+
+    #[test]
+    fn crossings_of_collinear_overlapping_images_lie_in_the_overlap() {
+        // Four vertices on one line (diagonal, horizontal or vertical) at positions
+        // from {0..3}: the raw images of any two disjoint edges are collinear, so
+        // X = Y = W = 0 at ε_s = 0. Whenever SoS makes them cross, the limit of the
+        // crossing point must lie in the intersection of the two closed raw
+        // segments (it is on both perturbed segments).
+        // Each line as a parametrisation and the parameter of a point on it.
+        let lines: [(fn(f64) -> Point, usize); 3] =
+            [(|t| [t, t], 0), (|t| [t, 3.0], 0), (|t| [1.0, t], 1)];
+        let mut checked = 0;
+        for (line, axis) in lines {
+            for code in 0..256u32 {
+                let pos: Vec<f64> = (0..4).map(|i| ((code >> (2 * i)) & 3) as f64).collect();
+                let map = BivariateMap::new(pos.iter().map(|&t| line(t)).collect()).unwrap();
+                let ex = ExactMap::new(&map);
+                for [a, b, c, d] in [[0, 1, 2, 3], [0, 2, 1, 3], [0, 3, 1, 2]] {
+                    let Ok(p) = Probe::crossing(&ex, a, b, c, d) else {
+                        continue;
+                    };
+                    let t = |v: u32| pos[v as usize];
+                    let lo = t(a).min(t(b)).max(t(c).min(t(d)));
+                    let hi = t(a).max(t(b)).min(t(c).max(t(d)));
+                    let q = p.approx();
+                    let s = q[axis];
+                    assert!(
+                        q == line(s) && lo <= s && s <= hi,
+                        "{pos:?} {a}-{b} x {c}-{d}: {q:?} not in [{lo}, {hi}]"
+                    );
+                    assert_eq!(p.orient(&ex, a, b), Sign::Zero);
+                    assert_eq!(p.orient(&ex, c, d), Sign::Zero);
+                    checked += 1;
+                }
+            }
+        }
+        assert!(checked > 20, "only {checked} crossings");
     }
 
     #[test]
