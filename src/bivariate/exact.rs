@@ -717,8 +717,8 @@ mod tests {
         // crossing point must lie in the intersection of the two closed raw
         // segments (it is on both perturbed segments).
         // Each line as a parametrisation and the parameter of a point on it.
-        let lines: [(fn(f64) -> Point, usize); 3] =
-            [(|t| [t, t], 0), (|t| [t, 3.0], 0), (|t| [1.0, t], 1)];
+        type Line = (fn(f64) -> Point, usize);
+        let lines: [Line; 3] = [(|t| [t, t], 0), (|t| [t, 3.0], 0), (|t| [1.0, t], 1)];
         let mut checked = 0;
         for (line, axis) in lines {
             for code in 0..256u32 {

@@ -36,7 +36,8 @@ use super::exact::{ratio, Probe, SymVec};
 use super::fiber::{fiber, BivariateMesh, Face, Fiber};
 use super::jacobi::{canonical_cyclic, edge_type};
 use super::outer::{
-    crossing_outer, edge_outer, vertex_outer, CrossingOuter, EdgeOuter, VertexOuter,
+    crossing_outer_over, crossing_probe, edge_outer, vertex_outer, CrossingOuter, EdgeOuter,
+    VertexOuter,
 };
 use crate::dtp::Dtp;
 use crate::error::{Error, Result};
@@ -435,7 +436,8 @@ pub struct CrossingNeighbourhood {
 /// Computes the neighbourhood of a crossing.
 pub fn crossing_neighbourhood(mesh: &BivariateMesh, c: &Crossing) -> Result<CrossingNeighbourhood> {
     let cx = mesh.complex();
-    let outer = crossing_outer(mesh, c)?;
+    let base = crossing_probe(mesh, c)?;
+    let outer = crossing_outer_over(mesh, c, &base)?;
     let [t1, t2] = &outer.edges;
     let (k1, k2) = match (t1.k, t2.k) {
         (Some(x), Some(y)) => (x, y),
@@ -449,7 +451,6 @@ pub fn crossing_neighbourhood(mesh: &BivariateMesh, c: &Crossing) -> Result<Cros
     let [a, b] = t1.link.edge;
     let [p, q] = t2.link.edge;
     let ex = mesh.exact();
-    let base = Probe::crossing(ex, a, b, p, q)?;
     let d1 = SymVec::from_to(ex, a, b);
     let d2 = SymVec::from_to(ex, p, q);
     let s = d1.cross_sign(&d2);

@@ -301,16 +301,41 @@ pub struct CrossingOuter {
     pub center_components: usize,
 }
 
+/// The exact crossing point of the images of `c.e1 = ab` and `c.e2 = pq` (edges
+/// with sorted vertices), the probe [`crossing_outer`] reads the pairing over.
+pub fn crossing_probe(mesh: &BivariateMesh, c: &Crossing) -> Result<Probe> {
+    let cx = mesh.complex();
+    let [a, b] = cx.edges()[c.e1 as usize];
+    let [p, q] = cx.edges()[c.e2 as usize];
+    Probe::crossing(mesh.exact(), a, b, p, q)
+}
+
 /// Reads the pairing over all exit points of both edges at their crossing.
 pub fn crossing_outer(mesh: &BivariateMesh, c: &Crossing) -> Result<CrossingOuter> {
+    crossing_outer_over(mesh, c, &crossing_probe(mesh, c)?)
+}
+
+/// [`crossing_outer`] over a given `probe`, which must be [`crossing_probe`]`(mesh, c)`
+/// (checked): walk probes offset from the same probe then share its cache of
+/// exact base orientations.
+pub fn crossing_outer_over(
+    mesh: &BivariateMesh,
+    c: &Crossing,
+    probe: &Probe,
+) -> Result<CrossingOuter> {
     let cx = mesh.complex();
     let t1 = edge_type(mesh, c.e1);
     let t2 = edge_type(mesh, c.e2);
     let [a, b] = t1.link.edge;
     let [p, q] = t2.link.edge;
     let what = format!("crossing of {a}-{b} and {p}-{q}");
-    let probe = Probe::crossing(mesh.exact(), a, b, p, q)?;
-    let fib = fiber(mesh, &probe);
+    if probe.base() != crossing_probe(mesh, c)?.base() || !probe.offsets().is_empty() {
+        return Err(Error::Input(format!(
+            "{what}: the probe {} is not the crossing point",
+            probe.label()
+        )));
+    }
+    let fib = fiber(mesh, probe);
     let shared = shared_tet(mesh, c.e1, c.e2);
     let mut exit_faces = Vec::new();
     let mut shared_idx = [None, None];
