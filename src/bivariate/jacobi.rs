@@ -125,7 +125,7 @@ pub fn canonical_cyclic(types: &[u32]) -> Vec<u32> {
         };
         for r in 0..n {
             let cand: Vec<u32> = (0..n).map(|i| seq[(i + r) % n]).collect();
-            if best.as_ref().map_or(true, |b| cand < *b) {
+            if best.as_ref().is_none_or(|b| cand < *b) {
                 best = Some(cand);
             }
         }
