@@ -1,4 +1,5 @@
-//! Union-find with path halving and union by size: the fiber tracker.
+//! Union-find with path halving and union by size (Tarjan 1975, `O(α(n))`
+//! amortised): the fiber tracker, also used by every sweep of the scalar module.
 
 /// A disjoint-set forest on `0..n`.
 #[derive(Clone, Debug)]
@@ -28,6 +29,18 @@ impl UnionFind {
         }
         x
     }
+    /// Merges the sets of the representatives `a` and `b` (both must be roots);
+    /// returns the representative of the union.
+    pub fn union_roots(&mut self, a: u32, b: u32) -> u32 {
+        if a == b {
+            return a;
+        }
+        let (big, small) = if self.size[a as usize] >= self.size[b as usize] { (a, b) } else { (b, a) };
+        self.parent[small as usize] = big;
+        self.size[big as usize] += self.size[small as usize];
+        big
+    }
+
     /// Merges the sets of `a` and `b`; returns whether they were different.
     pub fn union(&mut self, a: u32, b: u32) -> bool {
         let (mut a, mut b) = (self.find(a), self.find(b));

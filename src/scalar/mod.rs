@@ -29,7 +29,6 @@ pub mod join_split;
 pub mod level_set;
 pub mod order;
 pub mod reeb_graph;
-mod union_find;
 
 pub use branch::{
     branch_decomposition, w_diameter, Branch, BranchDecomposition, Measure, Simplify,

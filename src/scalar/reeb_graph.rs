@@ -30,7 +30,7 @@
 
 use super::contour_tree::NodeKind;
 use super::order::VertexOrder;
-use super::union_find::UnionFind;
+use crate::fiber::union_find::UnionFind;
 use super::NONE;
 use crate::error::{Error, Result};
 
