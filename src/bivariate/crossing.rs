@@ -136,12 +136,7 @@ mod tests {
     #[test]
     fn grid_finds_what_brute_force_finds_on_a_degenerate_map() {
         // The 4-simplex boundary with every vertex image on a 3x3 integer grid.
-        let tets = (0..5u32)
-            .map(|skip| {
-                let v: Vec<u32> = (0..5).filter(|&x| x != skip).collect();
-                [v[0], v[1], v[2], v[3]]
-            })
-            .collect();
+        let tets = crate::generate::boundary_4simplex().tets;
         let cx = Complex::new(5, tets).unwrap();
         let mut seed = 3u64;
         for _ in 0..50 {

@@ -518,12 +518,7 @@ mod tests {
     use crate::bivariate::exact::{ratio, SymVec};
 
     fn simplex() -> Complex {
-        let tets = (0..5u32)
-            .map(|skip| {
-                let v: Vec<u32> = (0..5).filter(|&x| x != skip).collect();
-                [v[0], v[1], v[2], v[3]]
-            })
-            .collect();
+        let tets = crate::generate::boundary_4simplex().tets;
         Complex::new(5, tets).unwrap()
     }
 

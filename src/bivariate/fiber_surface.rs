@@ -362,12 +362,7 @@ mod tests {
 
     #[test]
     fn one_inside_vertex_gives_a_sphere() {
-        let tets = (0..5u32)
-            .map(|skip| {
-                let v: Vec<u32> = (0..5).filter(|&x| x != skip).collect();
-                [v[0], v[1], v[2], v[3]]
-            })
-            .collect();
+        let tets = crate::generate::boundary_4simplex().tets;
         let cx = Complex::new(5, tets).unwrap();
         let f = [0.0, 4.0, 4.0, 0.0, 2.0];
         let g = [0.0, 0.0, 4.0, 4.0, 2.0];

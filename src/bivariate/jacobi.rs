@@ -141,12 +141,7 @@ mod tests {
 
     #[test]
     fn types_on_the_four_simplex() {
-        let tets = (0..5u32)
-            .map(|skip| {
-                let v: Vec<u32> = (0..5).filter(|&x| x != skip).collect();
-                [v[0], v[1], v[2], v[3]]
-            })
-            .collect();
+        let tets = crate::generate::boundary_4simplex().tets;
         let cx = Complex::new(5, tets).unwrap();
         // Vertex 4 inside the triangle 0 1 2, vertex 3 far outside.
         let map = BivariateMap::new(vec![

@@ -571,12 +571,7 @@ mod tests {
     #[test]
     fn ray_slots_match_angles_on_a_generic_star() {
         // The 4-simplex boundary: vertex 4's link is {0,1,2,3}.
-        let tets = (0..5u32)
-            .map(|skip| {
-                let v: Vec<u32> = (0..5).filter(|&x| x != skip).collect();
-                [v[0], v[1], v[2], v[3]]
-            })
-            .collect();
+        let tets = crate::generate::boundary_4simplex().tets;
         let cx = Complex::new(5, tets).unwrap();
         let map = BivariateMap::new(vec![
             [1.0, 0.1],
@@ -616,12 +611,7 @@ mod tests {
     }
 
     fn simplex() -> Complex {
-        let tets = (0..5u32)
-            .map(|skip| {
-                let v: Vec<u32> = (0..5).filter(|&x| x != skip).collect();
-                [v[0], v[1], v[2], v[3]]
-            })
-            .collect();
+        let tets = crate::generate::boundary_4simplex().tets;
         Complex::new(5, tets).unwrap()
     }
 
