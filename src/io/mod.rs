@@ -143,6 +143,11 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<()> {
     std::fs::rename(&tmp, path).map_err(|e| Error::io(path, e))
 }
 
+/// The 1-based line of byte offset `pos` in `bytes` (for errors in binary-capable readers).
+pub(crate) fn line_at(bytes: &[u8], pos: usize) -> usize {
+    1 + bytes[..pos.min(bytes.len())].iter().filter(|&&c| c == b'\n').count()
+}
+
 /// Reads a whole text file, mapping failures to errors naming it.
 pub(crate) fn read_text(path: &Path) -> Result<String> {
     std::fs::read_to_string(path).map_err(|e| Error::io(path, e))

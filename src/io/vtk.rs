@@ -58,10 +58,7 @@ struct Cur<'a> {
 
 impl<'a> Cur<'a> {
     fn line_at(&self, pos: usize) -> usize {
-        1 + self.b[..pos.min(self.b.len())]
-            .iter()
-            .filter(|&&c| c == b'\n')
-            .count()
+        super::line_at(self.b, pos)
     }
     fn err(&self, pos: usize, msg: impl Into<String>) -> Error {
         Error::parse(self.file, self.line_at(pos), msg)
