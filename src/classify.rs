@@ -120,7 +120,11 @@ pub fn classify(cx: &Complex, map: &BivariateMap, cat: Option<&Catalogue>) -> Re
             None => Outcome::BeyondBounds,
         }
     };
-    let mut census = Census { boundary_simplices: sv.skipped_boundary as u64, ..Census::default() };
+    let mut census = Census {
+        boundary_simplices: sv.skipped_boundary as u64,
+        separated_crossings: sv.definite_crossings as u64,
+        ..Census::default()
+    };
     for v in &sv.vertices {
         let Some(o) = partner_array(&v.outer.partner) else {
             census.reaches_boundary += 1;

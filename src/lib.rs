@@ -20,6 +20,7 @@
 //! | mesh and map generators | [`generate`] |
 //! | scalar fields: contour trees, branch decompositions, hypersweeps, Reeb graphs | [`scalar`] |
 //! | the catalogue: file format, lookup, simplification, verify, pictures | [`catalog`] |
+//! | witnesses: small meshes realising catalogue entries, re-verified | [`witness`] |
 
 // Index loops over several parallel arrays (partner arrays, per-vertex tables) read
 // more clearly than zipped iterators in this code base.
@@ -44,5 +45,6 @@ pub mod signature;
 pub mod scalar;
 pub mod sphere;
 pub mod verify;
+pub mod witness;
 
 pub use error::{Error, Result};

@@ -123,7 +123,12 @@ fn partner_array(p: &[Partner]) -> Option<Vec<u8>> {
 pub fn verify_mesh(cx: &Complex, map: &BivariateMap, cat: Option<&Membership>) -> Result<Report> {
     let mesh = BivariateMesh::new(cx, map)?;
     let sv = survey(&mesh)?;
-    let mut r = Report { meshes: 1, skipped: sv.skipped_boundary as u64, ..Report::default() };
+    let mut r = Report {
+        meshes: 1,
+        skipped: sv.skipped_boundary as u64,
+        separated_crossings: sv.definite_crossings as u64,
+        ..Report::default()
+    };
     let check = |r: &mut Report, simplex: String, kind: Kind, a: u32, b: u32, engine: RawSignature, oracle: &RawSignature, label: String| {
         let (e, g) = (engine.canonical(), oracle.canonical());
         if e != g {

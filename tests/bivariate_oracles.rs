@@ -8,7 +8,7 @@ use reebcat::bivariate::crossing::{crossings, crossings_brute_force};
 use reebcat::bivariate::exact::{Probe, SymVec};
 use reebcat::bivariate::fiber::{fiber, BivariateMesh, Face};
 use reebcat::bivariate::fiber_surface::{cartesian_fiber_surface, fiber_surface, Factor, Polygon};
-use reebcat::bivariate::jacobi::JacobiSet;
+use reebcat::bivariate::jacobi::{edge_type, JacobiSet};
 use reebcat::bivariate::neighbourhood::{
     crossing_neighbourhood, edge_neighbourhood, regular_counts, vertex_neighbourhood,
 };
@@ -491,10 +491,13 @@ fn survey_covers_every_singular_simplex_with_and_without_boundary() {
             assert_eq!(s.vertices.len(), singular);
             let js = JacobiSet::new(&mesh);
             assert_eq!(s.edges.len(), js.jacobi_edges().len());
-            assert_eq!(
-                s.crossings.len(),
-                crossings(&mesh, &js.jacobi_edges()).len()
-            );
+            // Crossings with a definite (type 0) edge are counted, not surveyed.
+            let definite = |e: u32| edge_type(&mesh, e).k == Some(0);
+            let all = crossings(&mesh, &js.jacobi_edges());
+            let with_definite = all.iter().filter(|c| definite(c.e1) || definite(c.e2)).count();
+            assert_eq!(s.definite_crossings, with_definite);
+            assert_eq!(s.crossings.len() + with_definite, all.len());
+            assert!(s.crossings.iter().all(|c| c.outer.edges.iter().all(|t| t.k != Some(0))));
             for nb in &s.vertices {
                 assert_eq!(
                     nb.jacobi_type,

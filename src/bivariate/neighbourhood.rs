@@ -520,8 +520,11 @@ pub struct Survey {
     pub vertices: Vec<VertexNeighbourhood>,
     /// Interior Jacobi edges, increasing.
     pub edges: Vec<EdgeNeighbourhood>,
-    /// Crossings of Jacobi edge images (both edges interior), sorted.
+    /// Crossings of Jacobi edge images (both edges interior and indefinite), sorted.
     pub crossings: Vec<CrossingNeighbourhood>,
+    /// Crossings in which one edge is definite (type 0): their singular fibers
+    /// are separate (the definite one is a point), so they are only counted.
+    pub definite_crossings: usize,
     /// Boundary vertices and edges that were skipped (THEORY §9).
     pub skipped_boundary: usize,
 }
@@ -550,14 +553,25 @@ pub fn survey(mesh: &BivariateMesh) -> Result<Survey> {
         .iter()
         .map(|&e| edge_neighbourhood(mesh, e))
         .collect::<Result<Vec<_>>>()?;
-    let crossings = super::crossing::crossings(mesh, &jac)
+    // A definite edge's singular fiber near the crossing is an isolated point
+    // (thesis §7.2), so a crossing with a definite edge joins no sheets: no entry,
+    // nothing to compare. Most Jacobi edges of random maps are definite, so this
+    // saves most of the crossings' fibers.
+    let kind: std::collections::HashMap<u32, Option<u32>> =
+        jac.iter().zip(&edges).map(|(&e, nb)| (e, nb.outer.ty.k)).collect();
+    let definite = |e: u32| kind.get(&e).copied().flatten() == Some(0);
+    let all = super::crossing::crossings(mesh, &jac);
+    let definite_crossings = all.iter().filter(|c| definite(c.e1) || definite(c.e2)).count();
+    let crossings = all
         .iter()
+        .filter(|c| !(definite(c.e1) || definite(c.e2)))
         .map(|c| crossing_neighbourhood(mesh, c))
         .collect::<Result<Vec<_>>>()?;
     Ok(Survey {
         vertices,
         edges,
         crossings,
+        definite_crossings,
         skipped_boundary,
     })
 }

@@ -61,6 +61,10 @@ enum CatalogCommand {
         /// Also check the certificate data files in this folder (e.g. proofs/certificates).
         #[arg(long)]
         certificates: Option<PathBuf>,
+        /// Also re-verify the witness meshes in this folder (e.g. proofs/witnesses)
+        /// and report their coverage.
+        #[arg(long)]
+        witnesses: Option<PathBuf>,
     },
     /// Entries from which no sheet removal is permitted.
     Irreducible {
@@ -167,6 +171,7 @@ pub fn run_catalog(a: CatalogArgs) -> Result<i32> {
             subset,
             max_vertex_degree,
             certificates,
+            witnesses,
         } => {
             let cat = load(&file)?;
             let subset = subset.map(|s| match s {
@@ -181,6 +186,11 @@ pub fn run_catalog(a: CatalogArgs) -> Result<i32> {
             };
             let r = verify(&cat, &file.display().to_string(), &opts)?;
             println!("{}: {}", file.display(), r.summary());
+            if let Some(dir) = witnesses {
+                if !super::witness::verify_witnesses(&cat, &dir)? {
+                    return Ok(1);
+                }
+            }
         }
         CatalogCommand::Irreducible { file } => {
             let cat = load(&file)?;

@@ -12,6 +12,7 @@ mod fiber_surface;
 mod jacobi;
 mod spheres;
 mod verify;
+mod witness;
 mod mesh;
 mod scalar;
 
@@ -35,6 +36,8 @@ enum Command {
     Classify(classify::ClassifyArgs),
     /// Property-based verification: the engine against exact geometry on random meshes.
     Verify(verify::VerifyArgs),
+    /// Witness meshes of catalogue entries: search for them, re-verify them.
+    Witness(witness::WitnessArgs),
     /// Work with catalogue files: merge, summary, verify, irreducible, html, certificates.
     Catalog(catalog::CatalogArgs),
     /// Find the catalogue entries of a signature graph, a vertex star or an edge.
@@ -69,6 +72,7 @@ pub fn run() -> i32 {
         Command::Draw(a) => catalog::run_draw(a),
         Command::Shortcut(a) => enumerate::run_shortcut(a).map(|()| 0),
         Command::Verify(a) => verify::run(a),
+        Command::Witness(a) => witness::run(a),
         Command::Classify(a) => classify::run(a),
         Command::Spheres(a) => spheres::run(a).map(|()| 0),
         Command::Dtp(a) => dtp::run(a).map(|()| 0),

@@ -1,0 +1,175 @@
+//! `reebcat witness`: search for, and re-verify, witness meshes of catalogue entries.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use clap::{Args, Subcommand};
+use indicatif::{ProgressBar, ProgressStyle};
+
+use reebcat::catalog::Catalogue;
+use reebcat::witness::{self, Coverage, Goal, Witness};
+use reebcat::Result;
+
+/// Arguments of `reebcat witness`.
+#[derive(Args, Debug)]
+pub struct WitnessArgs {
+    #[command(subcommand)]
+    command: WitnessCommand,
+}
+
+/// The goal bounds, shared by both subcommands.
+#[derive(Args, Debug, Clone, Copy)]
+struct GoalArgs {
+    /// Entries of vertex degree up to this need a witness.
+    #[arg(long, default_value_t = 6)]
+    vertex_degree: u32,
+    /// Edge entries of edge degree up to this (type k <= degree / 2) need a witness.
+    #[arg(long, default_value_t = 6)]
+    edge_degree: u32,
+    /// Crossing entries of type up to this need a witness.
+    #[arg(long, default_value_t = 3)]
+    crossing_type: u32,
+}
+
+impl From<GoalArgs> for Goal {
+    fn from(g: GoalArgs) -> Goal {
+        Goal { vertex_degree: g.vertex_degree, edge_degree: g.edge_degree, crossing_type: g.crossing_type }
+    }
+}
+
+#[derive(Subcommand, Debug)]
+enum WitnessCommand {
+    /// Search random and steered meshes for witnesses, improving those in DIR
+    /// (each is re-verified before it is written), and write DIR/COVERAGE.md.
+    Search {
+        /// The catalogue (JSON or binary).
+        #[arg(long)]
+        catalog: PathBuf,
+        /// The witness folder (e.g. proofs/witnesses).
+        #[arg(long)]
+        dir: PathBuf,
+        /// Number of meshes to try.
+        #[arg(long, default_value_t = 2000)]
+        count: u64,
+        /// Seed of the search.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        #[command(flatten)]
+        goal: GoalArgs,
+    },
+    /// Re-verify every witness in DIR and print the coverage; exit 1 on a failure.
+    Check {
+        /// The catalogue (JSON or binary).
+        #[arg(long)]
+        catalog: PathBuf,
+        /// The witness folder.
+        dir: PathBuf,
+        #[command(flatten)]
+        goal: GoalArgs,
+    },
+}
+
+/// Runs `reebcat witness`.
+pub fn run(a: WitnessArgs) -> Result<i32> {
+    match a.command {
+        WitnessCommand::Search { catalog, dir, count, seed, goal } => {
+            let cat = reebcat::catalog::json::load(&catalog)?;
+            let goal: Goal = goal.into();
+            let existing = if dir.is_dir() { witness::load_dir(&dir)? } else { Vec::new() };
+            let checked = witness::check_all(&cat, existing);
+            for (file, why) in &checked.failures {
+                println!("dropping {file}: {why}");
+            }
+            let mut found = checked.passed;
+            let before = found.clone();
+            let bar = ProgressBar::with_draw_target(Some(count), indicatif::ProgressDrawTarget::stderr());
+            bar.set_style(
+                ProgressStyle::with_template("{bar:40} {pos}/{len} meshes  {per_sec}  ETA {eta}")
+                    .unwrap_or_else(|_| ProgressStyle::default_bar()),
+            );
+            witness::search(&cat, &goal, count, seed, &mut found, &|d| bar.set_position(d))?;
+            bar.finish_and_clear();
+            // Every new witness is re-verified by the full check before it is kept.
+            let new: Vec<(String, Witness)> = found
+                .iter()
+                .filter(|(id, w)| before.get(*id) != Some(w))
+                .map(|(id, w)| (id.clone(), w.clone()))
+                .collect();
+            let n_new = new.len();
+            let rep = witness::check_all(&cat, new);
+            for (id, why) in &rep.failures {
+                println!("candidate for {id} failed its check: {why}");
+                match before.get(id) {
+                    Some(old) => found.insert(id.clone(), old.clone()),
+                    None => found.remove(id),
+                };
+            }
+            witness::save_dir(&dir, &found)?;
+            println!("{} new or smaller witnesses of {n_new} candidates kept", rep.passed.len());
+            let cov = Coverage::new(&cat, &goal, &found);
+            write_coverage(&dir, &cov, &goal, &format!("reebcat witness search --catalog {} --dir {} --count {count} --seed {seed}", catalog.display(), dir.display()))?;
+            print_coverage(&cov, &found);
+            Ok(i32::from(!rep.failures.is_empty()))
+        }
+        WitnessCommand::Check { catalog, dir, goal } => {
+            let cat = reebcat::catalog::json::load(&catalog)?;
+            let rep = witness::check_all(&cat, witness::load_dir(&dir)?);
+            for (file, why) in &rep.failures {
+                println!("FAILED {file}: {why}");
+            }
+            let cov = Coverage::new(&cat, &goal.into(), &rep.passed);
+            print_coverage(&cov, &rep.passed);
+            println!("{} witnesses re-verified, {} failed", rep.passed.len(), rep.failures.len());
+            Ok(i32::from(!rep.failures.is_empty()))
+        }
+    }
+}
+
+/// Prints the coverage table and what is missing.
+pub fn print_coverage(cov: &Coverage, found: &BTreeMap<String, Witness>) {
+    print!("{}", cov.to_markdown());
+    if !cov.missing.is_empty() {
+        println!("without a witness: {}", cov.missing.join(" "));
+    }
+    if !cov.not_orientable.is_empty() {
+        println!("orientable entries with only a non-orientable witness: {}", cov.not_orientable.join(" "));
+    }
+    let tets: usize = found.values().map(|w| w.n_tets()).max().unwrap_or(0);
+    println!(
+        "coverage: {} goal entries, {} without a witness, {} orientable without an orientable witness (largest witness {tets} tetrahedra)",
+        cov.rows.values().map(|r| r[0]).sum::<usize>(),
+        cov.missing.len(),
+        cov.not_orientable.len()
+    );
+}
+
+fn write_coverage(dir: &Path, cov: &Coverage, goal: &Goal, command: &str) -> Result<()> {
+    let mut s = format!(
+        "# Witness coverage\n\nGoal: every entry of vertex degree <= {}, edge degree <= {} and crossing type <= {} has a witness; \
+         orientable entries an orientable one. Written by `{command}`; re-verified by \
+         `reebcat witness check --catalog catalog/v1/catalogue.json proofs/witnesses` and by \
+         `reebcat catalog verify … --witnesses proofs/witnesses`.\n\n",
+        goal.vertex_degree, goal.edge_degree, goal.crossing_type
+    );
+    s += &cov.to_markdown();
+    if !cov.missing.is_empty() {
+        s += &format!("\nWithout a witness: {}\n", cov.missing.join(", "));
+    }
+    if !cov.not_orientable.is_empty() {
+        s += &format!("\nOrientable entries with only a non-orientable witness: {}\n", cov.not_orientable.join(", "));
+    }
+    reebcat::io::write_atomic(&dir.join("COVERAGE.md"), s.as_bytes())
+}
+
+/// Loads a catalogue for `catalog verify --witnesses` and checks the witnesses;
+/// returns whether all passed.
+pub fn verify_witnesses(cat: &Catalogue, dir: &Path) -> Result<bool> {
+    let rep = witness::check_all(cat, witness::load_dir(dir)?);
+    for (file, why) in &rep.failures {
+        println!("FAILED witness {file}: {why}");
+    }
+    let cov = Coverage::new(cat, &Goal::default(), &rep.passed);
+    print_coverage(&cov, &rep.passed);
+    println!("{} witnesses re-verified, {} failed", rep.passed.len(), rep.failures.len());
+    Ok(rep.failures.is_empty())
+}

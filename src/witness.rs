@@ -1,0 +1,471 @@
+//! Witnesses (THEORY §7, last bullet): a small closed mesh and map in which a
+//! catalogue entry actually occurs, re-verified by the global oracle. The thesis
+//! argues that every enumerated neighbourhood is realisable (§8.2); a witness
+//! proves it for one entry.
+//!
+//! * [`search`] draws small random closed meshes and maps ([`witness_mesh`]),
+//!   classifies every singular simplex, and keeps for each entry of the goal the
+//!   best mesh seen: an orientable one for an orientable entry if there is one,
+//!   then the fewest tetrahedra, then the first found (so a run is deterministic).
+//!   Vertex entries are also *steered* ([`steered_mesh`]): the DTP of a chosen
+//!   vertex is set to the entry's representative DTP by exact coordinates
+//!   ([`crate::dtp::realise`]), so only the outer pairing is left to chance.
+//! * [`check`] re-verifies one witness: the mesh is a closed 3-manifold of the
+//!   stated orientability, the engine and the walk-fiber oracle agree on *every*
+//!   singular simplex of it ([`crate::verify::verify_mesh`]), and the named simplex
+//!   classifies as the named entry.
+//! * [`Coverage`] tabulates, per kind and degree, how many goal entries have a
+//!   witness and how many orientable entries an orientable one.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use serde::{Deserialize, Serialize};
+
+use crate::catalog::{Catalogue, Entry, Kind};
+use crate::classify::{classify, Outcome};
+use crate::error::{Error, Result};
+use crate::generate::{random_map, random_sphere, random_walk, sphere_bundle, MapKind, RawMesh, Rng, Walk};
+use crate::map::BivariateMap;
+use crate::mesh::Complex;
+use crate::verify::{verify_mesh, Membership, CENSUS};
+
+/// One witness: a closed mesh, a map, and the simplex where the entry occurs.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Witness {
+    /// The catalogue entry's id.
+    pub entry: String,
+    /// The entry's name (for the reader; not checked).
+    pub name: String,
+    /// Where the entry occurs: `vertex 12`, `edge 3-7`, `crossing 3-7 x 1-9`.
+    pub simplex: String,
+    /// How the mesh was made (generator, seed and index of the search).
+    pub origin: String,
+    /// Whether the mesh is orientable (checked).
+    pub orientable: bool,
+    pub n_vertices: usize,
+    pub tets: Vec<[u32; 4]>,
+    /// The map, per vertex.
+    pub f: Vec<f64>,
+    pub g: Vec<f64>,
+}
+
+impl Witness {
+    /// The validated complex and map.
+    pub fn mesh(&self) -> Result<(Complex, BivariateMap)> {
+        let cx = Complex::build(self.n_vertices, self.tets.clone(), &format!("witness of {}", self.entry))?;
+        let map = BivariateMap::from_fields(&self.f, &self.g)?;
+        Ok((cx, map))
+    }
+
+    /// The number of tetrahedra.
+    pub fn n_tets(&self) -> usize {
+        self.tets.len()
+    }
+}
+
+/// Which entries should have witnesses: those within these bounds (the issue's
+/// goal is vertex degree ≤ 6, edge degree ≤ 6 — type k ≤ 3 — and crossing type ≤ 3).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Goal {
+    pub vertex_degree: u32,
+    pub edge_degree: u32,
+    pub crossing_type: u32,
+}
+
+impl Default for Goal {
+    fn default() -> Self {
+        Goal { vertex_degree: 6, edge_degree: 6, crossing_type: 3 }
+    }
+}
+
+impl Goal {
+    /// Whether `e` is in the goal.
+    pub fn contains(&self, e: &Entry) -> bool {
+        match e.kind {
+            Kind::Vertex => e.n.unwrap_or(0) <= self.vertex_degree,
+            Kind::Edge => 2 * e.k.unwrap_or(0) <= self.edge_degree,
+            Kind::Crossing => e.m.unwrap_or(0) <= self.crossing_type,
+        }
+    }
+}
+
+/// The `i`-th mesh of a witness search with seed `seed`: small random closed
+/// meshes, orientable (bistellar 3-spheres of 5–16 vertices) and non-orientable
+/// (the twisted sphere bundle and the non-orientable census meshes, each shuffled
+/// by a few bistellar moves, which keep the manifold), with a random map.
+pub fn witness_mesh(seed: u64, i: u64) -> Result<(String, Complex, BivariateMap)> {
+    let mut rng = Rng::new(seed.wrapping_mul(0x2545_F491_4F6C_DD1D) ^ i.wrapping_mul(0x9E37_79B9));
+    let (origin, raw) = match i % 4 {
+        0 | 1 => {
+            let target = 5 + rng.below(12);
+            let walk = Walk { target_vertices: target, moves: target + rng.below(3 * target), seed: rng.next_u64() };
+            (format!("bistellar S3 ({target} vertices)"), random_sphere(walk)?)
+        }
+        2 => {
+            let base = sphere_bundle(3, true)?;
+            let walk = Walk { target_vertices: 0, moves: rng.below(30), seed: rng.next_u64() };
+            ("S2 x~ S1 (3 layers, shuffled)".to_string(), shuffle(base, walk))
+        }
+        _ => {
+            let non_orientable = ["S2xtS1", "RP2xS1", "N_TxI_0110"];
+            let name = non_orientable[rng.below(non_orientable.len())];
+            let text = CENSUS.iter().find(|(n, _)| *n == name).map(|(_, t)| *t).unwrap_or_default();
+            let cx = crate::io::tet::parse_tet(text, name)?.complex;
+            let base = RawMesh { n_vertices: cx.n_vertices(), tets: cx.tets().to_vec(), positions: None };
+            let walk = Walk { target_vertices: 0, moves: rng.below(30), seed: rng.next_u64() };
+            (format!("{name} (shuffled)"), shuffle(base, walk))
+        }
+    };
+    let cx = Complex::build(raw.n_vertices, raw.tets, &origin)?;
+    let kind = if rng.below(2) == 0 { MapKind::Float } else { MapKind::Int { max: 2 + rng.below(5) as u32 } };
+    let (f, g) = random_map(cx.n_vertices(), kind, rng.next_u64());
+    let map = BivariateMap::from_fields(&f, &g)?;
+    Ok((format!("{origin}, {kind:?} map, search seed {seed} mesh {i}"), cx, map))
+}
+
+/// `base` after the bistellar moves of `walk`, or `base` itself when the walk
+/// gets stuck (small census triangulations admit few moves).
+fn shuffle(base: RawMesh, walk: Walk) -> RawMesh {
+    random_walk(&base, walk).map(|r| r.0).unwrap_or(base)
+}
+
+/// Preference between two witnesses of `entry`: orientable first for an
+/// orientable entry, then fewer tetrahedra; `true` when `a` is strictly better.
+fn better(entry: &Entry, a: &Witness, b: &Witness) -> bool {
+    let key = |w: &Witness| (entry.orientable && !w.orientable, w.n_tets());
+    key(a) < key(b)
+}
+
+/// The witnesses for the goal entries found in one mesh.
+fn candidates(cat: &Catalogue, goal: &Goal, origin: &str, cx: &Complex, map: &BivariateMap) -> Result<Vec<Witness>> {
+    let census = classify(cx, map, Some(cat))?;
+    let by_id: BTreeMap<&str, &Entry> = cat.entries.iter().map(|e| (e.id.as_str(), e)).collect();
+    let mut out: BTreeMap<String, Witness> = BTreeMap::new();
+    for it in census.items {
+        let Outcome::Found(id) = it.outcome else { continue };
+        let Some(e) = by_id.get(id.as_str()) else { continue };
+        if !goal.contains(e) || out.contains_key(&id) {
+            continue;
+        }
+        out.insert(
+            id.clone(),
+            Witness {
+                entry: id,
+                name: e.name.clone(),
+                simplex: it.simplex,
+                origin: origin.to_string(),
+                orientable: cx.is_orientable(),
+                n_vertices: cx.n_vertices(),
+                tets: cx.tets().to_vec(),
+                f: map.values().iter().map(|p| p[0]).collect(),
+                g: map.values().iter().map(|p| p[1]).collect(),
+            },
+        );
+    }
+    Ok(out.into_values().collect())
+}
+
+/// Maps tried per steered mesh.
+pub const STEER_TRIES: usize = 400;
+
+/// Searches `count` meshes with seed `seed` — every fourth a [`witness_mesh`],
+/// the others [`steered_mesh`]es towards the vertex entries still without a
+/// witness, in turn, while there are any — improving `found`.
+/// Deterministic: candidates are merged in mesh order. Returns the number of
+/// witnesses added or improved.
+pub fn search(
+    cat: &Catalogue,
+    goal: &Goal,
+    count: u64,
+    seed: u64,
+    found: &mut BTreeMap<String, Witness>,
+    progress: &(dyn Fn(u64) + Sync),
+) -> Result<usize> {
+    use rayon::prelude::*;
+    let entries: BTreeMap<&str, &Entry> = cat.entries.iter().map(|e| (e.id.as_str(), e)).collect();
+    let mut changed = 0;
+    let chunk = 64u64;
+    let mut start = 0;
+    while start < count {
+        let end = (start + chunk).min(count);
+        // Targets for steering are fixed per chunk, so the run does not depend on thread timing.
+        let targets: Vec<&Entry> = cat
+            .entries
+            .iter()
+            .filter(|e| e.kind == Kind::Vertex && goal.contains(e) && needs(e, found.get(&e.id)))
+            .collect();
+        let batch: Vec<Result<Vec<Witness>>> = (start..end)
+            .into_par_iter()
+            .map(|i| {
+                let (origin, cx, map) = if i % 4 != 0 && !targets.is_empty() {
+                    let e = targets[(i - i / 4 - 1) as usize % targets.len()];
+                    match steered_mesh(seed, i, e, STEER_TRIES)? {
+                        Some(m) => m,
+                        None => return Ok(Vec::new()),
+                    }
+                } else {
+                    witness_mesh(seed, i)?
+                };
+                candidates(cat, goal, &origin, &cx, &map)
+            })
+            .collect();
+        for ws in batch {
+            for w in ws? {
+                let Some(e) = entries.get(w.entry.as_str()) else { continue };
+                let replace = match found.get(&w.entry) {
+                    None => true,
+                    Some(old) => better(e, &w, old),
+                };
+                if replace {
+                    found.insert(w.entry.clone(), w);
+                    changed += 1;
+                }
+            }
+        }
+        progress(end);
+        start = end;
+    }
+    Ok(changed)
+}
+
+/// Whether `entry` still lacks a witness that meets the goal.
+fn needs(entry: &Entry, w: Option<&Witness>) -> bool {
+    match w {
+        None => true,
+        Some(w) => entry.orientable && !w.orientable,
+    }
+}
+
+/// A mesh steered towards vertex entry `e`: a random closed mesh (orientable when
+/// the entry is) with a vertex `v` whose link is the entry's domain sphere; the
+/// link vertices get exact image coordinates realising the entry's representative
+/// DTP around `F(v) = 0` ([`crate::dtp::realise`]), every other vertex a random
+/// value. Up to `tries` maps are drawn; only `v` is examined for each (one fiber
+/// and the engine's signature), and the first map under which `v` is the entry is
+/// returned. `None` when the mesh has no such vertex or no map hit.
+pub fn steered_mesh(seed: u64, i: u64, e: &Entry, tries: usize) -> Result<Option<(String, Complex, BivariateMap)>> {
+    use crate::bivariate::fiber::BivariateMesh;
+    use crate::bivariate::neighbourhood::vertex_neighbourhood;
+    use crate::dtp::{realise::realise, Dtp};
+    use crate::enumerate::vertex::VertexEvaluator;
+    use crate::fiber::star::StarFiber;
+    let target = crate::sphere::text::parse_triangles(&e.representative.domain)?;
+    let dtp: Dtp = e.representative.dtp.parse()?;
+    let want = e.signature.graph.canonical();
+    let mut rng = Rng::new(seed ^ i.wrapping_mul(0xD1B5_4A32_D192_ED03) ^ 0x5354_4545_52);
+    let (origin, cx) = loop_mesh(&mut rng, e.orientable, target.n())?;
+    let mut chosen = None;
+    for v in 0..cx.n_vertices() as u32 {
+        let link = cx.vertex_link(v);
+        let Some(s) = link.to_sphere().filter(|s| s.n() == target.n()) else { continue };
+        if let Some(iso) = s.isomorphism_to(&target) {
+            chosen = Some((v, link.vertices.clone(), iso.perm));
+            break;
+        }
+    }
+    let Some((v, link_vertices, iso)) = chosen else { return Ok(None) };
+    let pts = realise(&dtp);
+    for t in 0..tries {
+        let (mut f, mut g) = random_map(cx.n_vertices(), MapKind::Float, rng.next_u64());
+        // The star's coordinates are at most 26 in absolute value; outside values
+        // from near to far give the rest of the mesh different ways to pair the exits.
+        let scale = [40.0, 120.0, 400.0][t % 3];
+        for x in f.iter_mut().chain(g.iter_mut()) {
+            *x = (*x - 0.5) * scale;
+        }
+        f[v as usize] = 0.0;
+        g[v as usize] = 0.0;
+        for (local, &w) in link_vertices.iter().enumerate() {
+            let p = pts[iso[local] as usize];
+            f[w as usize] = p[0];
+            g[w as usize] = p[1];
+        }
+        let map = BivariateMap::from_fields(&f, &g)?;
+        let mesh = BivariateMesh::new(&cx, &map)?;
+        let Some(nb) = vertex_neighbourhood(&mesh, v)? else { continue };
+        let Some(o) = nb.outer.partner.iter().map(|p| match p {
+            crate::bivariate::outer::Partner::Exit(j) => Some(*j as u8),
+            crate::bivariate::outer::Partner::Boundary => None,
+        }).collect::<Option<Vec<u8>>>() else { continue };
+        let sf = StarFiber::new(&nb.sphere, &nb.dtp);
+        let Some(sig) = VertexEvaluator::new(&sf).signature(&o) else { continue };
+        if sig.canonical() == want {
+            drop(mesh);
+            return Ok(Some((format!("{origin}, steered to {} at vertex {v} (try {t}), search seed {seed} mesh {i}", e.id), cx, map)));
+        }
+    }
+    Ok(None)
+}
+
+/// A random closed mesh for steering: a bistellar sphere (orientable) or a
+/// shuffled twisted bundle (non-orientable), with enough moves that vertices of
+/// degree `degree` are common.
+fn loop_mesh(rng: &mut Rng, orientable: bool, degree: usize) -> Result<(String, Complex)> {
+    let (origin, raw) = if orientable {
+        let target = 7 + rng.below(18);
+        let walk = Walk { target_vertices: target, moves: 2 * target + rng.below(3 * target), seed: rng.next_u64() };
+        (format!("bistellar S3 ({target} vertices)"), random_sphere(walk)?)
+    } else {
+        let base = sphere_bundle(3, true)?;
+        let walk = Walk { target_vertices: 0, moves: 5 + rng.below(10 * degree), seed: rng.next_u64() };
+        ("S2 x~ S1 (3 layers, shuffled)".to_string(), shuffle(base, walk))
+    };
+    Ok((origin.clone(), Complex::build(raw.n_vertices, raw.tets, &origin)?))
+}
+
+/// Re-verifies a witness against `cat`: a closed mesh of the stated
+/// orientability, engine and walk-fiber oracle agreeing on every singular simplex,
+/// and the named simplex classified as the named entry.
+pub fn check(w: &Witness, cat: &Catalogue, membership: &Membership) -> std::result::Result<(), String> {
+    let (cx, map) = w.mesh().map_err(|e| e.to_string())?;
+    if !cx.is_closed() {
+        return Err("the mesh has boundary".into());
+    }
+    if cx.is_orientable() != w.orientable {
+        return Err(format!("the mesh is {}orientable, the file says otherwise", if cx.is_orientable() { "" } else { "non-" }));
+    }
+    let r = verify_mesh(&cx, &map, Some(membership)).map_err(|e| e.to_string())?;
+    if let Some(d) = r.disagreements.first() {
+        return Err(format!("engine and oracle disagree at {}: {}", d.simplex, d.what));
+    }
+    if let Some(d) = r.not_in_catalogue.first() {
+        return Err(format!("{}: {}", d.simplex, d.what));
+    }
+    let census = classify(&cx, &map, Some(cat)).map_err(|e| e.to_string())?;
+    let it = census
+        .items
+        .iter()
+        .find(|it| it.simplex == w.simplex)
+        .ok_or_else(|| format!("{} is not a singular simplex of the mesh", w.simplex))?;
+    match &it.outcome {
+        Outcome::Found(id) if *id == w.entry => Ok(()),
+        Outcome::Found(id) => Err(format!("{} classifies as {id}, not {}", w.simplex, w.entry)),
+        other => Err(format!("{} classifies as {other:?}, not {}", w.simplex, w.entry)),
+    }
+}
+
+/// Loads every `*.json` witness of `dir`, sorted by file name.
+pub fn load_dir(dir: &Path) -> Result<Vec<(String, Witness)>> {
+    let mut out = Vec::new();
+    let rd = std::fs::read_dir(dir).map_err(|e| Error::io(dir, e))?;
+    for ent in rd {
+        let p = ent.map_err(|e| Error::io(dir, e))?.path();
+        if p.extension().and_then(|x| x.to_str()) != Some("json") {
+            continue;
+        }
+        let text = std::fs::read_to_string(&p).map_err(|e| Error::io(&p, e))?;
+        let w: Witness = serde_json::from_str(&text).map_err(|e| {
+            Error::parse(p.display().to_string(), e.line(), format!("not a witness file: {e}"))
+        })?;
+        out.push((p.display().to_string(), w));
+    }
+    out.sort_by(|a, b| a.0.cmp(&b.0));
+    Ok(out)
+}
+
+/// Writes one file per witness, `DIR/<entry id>.json`, atomically.
+pub fn save_dir(dir: &Path, found: &BTreeMap<String, Witness>) -> Result<()> {
+    std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
+    for (id, w) in found {
+        let text = serde_json::to_string(w).map_err(|e| Error::Internal(e.to_string()))?;
+        crate::io::write_atomic(&dir.join(format!("{id}.json")), format!("{text}\n").as_bytes())?;
+    }
+    Ok(())
+}
+
+/// Witness coverage of a goal, by kind and degree.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Coverage {
+    /// `(kind, degree or type) -> [entries, with a witness, orientable entries, with an orientable witness]`.
+    pub rows: BTreeMap<(String, String), [usize; 4]>,
+    /// Goal entries without a witness (ids).
+    pub missing: Vec<String>,
+    /// Orientable goal entries whose witness is non-orientable.
+    pub not_orientable: Vec<String>,
+}
+
+impl Coverage {
+    /// Tabulates the witnesses `found` (by entry id) against the goal entries of `cat`.
+    pub fn new(cat: &Catalogue, goal: &Goal, found: &BTreeMap<String, Witness>) -> Coverage {
+        let mut c = Coverage::default();
+        for e in cat.entries.iter().filter(|e| goal.contains(e)) {
+            let degree = match e.kind {
+                Kind::Vertex => format!("n={}", e.n.unwrap_or(0)),
+                Kind::Edge => format!("k={}", e.k.unwrap_or(0)),
+                Kind::Crossing => format!("({},{})", e.k.unwrap_or(0), e.m.unwrap_or(0)),
+            };
+            let row = c.rows.entry((e.kind.as_str().to_string(), degree)).or_default();
+            let w = found.get(&e.id);
+            row[0] += 1;
+            row[1] += w.is_some() as usize;
+            if e.orientable {
+                row[2] += 1;
+                row[3] += w.is_some_and(|w| w.orientable) as usize;
+            }
+            match w {
+                None => c.missing.push(e.id.clone()),
+                Some(w) if e.orientable && !w.orientable => c.not_orientable.push(e.id.clone()),
+                _ => {}
+            }
+        }
+        c
+    }
+
+    /// Whether every goal entry has a witness and every orientable one an orientable witness.
+    pub fn complete(&self) -> bool {
+        self.missing.is_empty() && self.not_orientable.is_empty()
+    }
+
+    /// A Markdown table.
+    pub fn to_markdown(&self) -> String {
+        let mut s = String::from("| kind | degree | entries | witnessed | orientable entries | with orientable witness |\n|---|---|---:|---:|---:|---:|\n");
+        let mut tot = [0usize; 4];
+        for ((k, d), r) in &self.rows {
+            s += &format!("| {k} | {d} | {} | {} | {} | {} |\n", r[0], r[1], r[2], r[3]);
+            for i in 0..4 {
+                tot[i] += r[i];
+            }
+        }
+        s += &format!("| **all** | | **{}** | **{}** | **{}** | **{}** |\n", tot[0], tot[1], tot[2], tot[3]);
+        s
+    }
+}
+
+/// The result of re-verifying a folder of witnesses.
+#[derive(Clone, Debug, Default)]
+pub struct CheckReport {
+    /// Witnesses that passed [`check`].
+    pub passed: BTreeMap<String, Witness>,
+    /// `(file, why)` for every witness that did not.
+    pub failures: Vec<(String, String)>,
+}
+
+/// Re-verifies every witness (in parallel); a witness of an entry that is not in
+/// `cat` fails.
+pub fn check_all(cat: &Catalogue, witnesses: Vec<(String, Witness)>) -> CheckReport {
+    use rayon::prelude::*;
+    let membership = Membership::new(cat);
+    let ids: std::collections::HashSet<&str> = cat.entries.iter().map(|e| e.id.as_str()).collect();
+    let results: Vec<(String, Witness, std::result::Result<(), String>)> = witnesses
+        .into_par_iter()
+        .map(|(file, w)| {
+            let r = if ids.contains(w.entry.as_str()) {
+                check(&w, cat, &membership)
+            } else {
+                Err(format!("entry {} is not in the catalogue", w.entry))
+            };
+            (file, w, r)
+        })
+        .collect();
+    let mut rep = CheckReport::default();
+    for (file, w, r) in results {
+        match r {
+            Ok(()) => {
+                rep.passed.insert(w.entry.clone(), w);
+            }
+            Err(why) => rep.failures.push((file, why)),
+        }
+    }
+    rep
+}

@@ -1,0 +1,87 @@
+//! Witnesses (THEORY §7): the committed witness meshes re-verify against a
+//! catalogue enumerated here, independently of the published file, and the check
+//! rejects tampered witnesses.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use reebcat::catalog::{Bounds, Catalogue, Kind};
+use reebcat::enumerate::{run, Config};
+use reebcat::verify::Membership;
+use reebcat::witness::{check, check_all, load_dir, search, Coverage, Goal, Witness};
+
+fn catalogue() -> Catalogue {
+    run(&Config { bounds: Bounds { vertex_degree: 6, edge_degree: 6, crossing_type: 3 }, part: None, force: false }, &|_, _| {})
+        .unwrap()
+}
+
+fn committed() -> Vec<(String, Witness)> {
+    load_dir(Path::new(env!("CARGO_MANIFEST_DIR")).join("proofs/witnesses").as_path()).unwrap()
+}
+
+#[test]
+fn committed_witnesses_reverify() {
+    let cat = catalogue();
+    let ws = committed();
+    assert!(ws.len() >= 50, "only {} witnesses", ws.len());
+    let n = ws.len();
+    for (file, w) in &ws {
+        assert!(file.ends_with(&format!("{}.json", w.entry)), "{file} holds a witness of {}", w.entry);
+    }
+    let rep = check_all(&cat, ws);
+    assert!(rep.failures.is_empty(), "{:?}", rep.failures);
+    assert_eq!(rep.passed.len(), n);
+    // The coverage table counts what a direct filter of the entries counts.
+    let goal = Goal::default();
+    let cov = Coverage::new(&cat, &goal, &rep.passed);
+    let in_goal = cat.entries.iter().filter(|e| goal.contains(e)).count();
+    assert_eq!(cov.rows.values().map(|r| r[0]).sum::<usize>(), in_goal);
+    assert_eq!(cov.rows.values().map(|r| r[1]).sum::<usize>() + cov.missing.len(), in_goal);
+    let orientable_ok = rep.passed.values().filter(|w| w.orientable && cat.entries.iter().any(|e| e.id == w.entry && e.orientable)).count();
+    assert_eq!(cov.rows.values().map(|r| r[3]).sum::<usize>(), orientable_ok);
+}
+
+#[test]
+fn tampered_witnesses_fail() {
+    let cat = catalogue();
+    let m = Membership::new(&cat);
+    let ws = committed();
+    let (_, w) = ws.iter().min_by_key(|(_, w)| w.n_tets()).unwrap();
+    assert_eq!(check(w, &cat, &m), Ok(()));
+    let kind = cat.entries.iter().find(|e| e.id == w.entry).unwrap().kind;
+    // Another entry of the same kind.
+    let other = cat.entries.iter().find(|e| e.kind == kind && e.id != w.entry).unwrap();
+    let mut bad = w.clone();
+    bad.entry = other.id.clone();
+    assert!(check(&bad, &cat, &m).is_err());
+    // The wrong orientability.
+    let mut bad = w.clone();
+    bad.orientable = !bad.orientable;
+    assert!(check(&bad, &cat, &m).unwrap_err().contains("orientable"));
+    // A simplex the mesh does not have.
+    let mut bad = w.clone();
+    bad.simplex = format!("vertex {}", w.n_vertices + 5);
+    assert!(check(&bad, &cat, &m).is_err());
+    // A mesh with a hole.
+    let mut bad = w.clone();
+    bad.tets.pop();
+    assert!(check(&bad, &cat, &m).is_err());
+}
+
+#[test]
+fn search_finds_witnesses_that_pass_the_check() {
+    let cat = catalogue();
+    let m = Membership::new(&cat);
+    let goal = Goal { vertex_degree: 5, edge_degree: 4, crossing_type: 2 };
+    let mut found = BTreeMap::new();
+    search(&cat, &goal, 24, 7, &mut found, &|_| {}).unwrap();
+    assert!(found.len() >= 5, "{:?}", found.keys().collect::<Vec<_>>());
+    let kinds: std::collections::BTreeSet<Kind> =
+        found.keys().map(|id| cat.entries.iter().find(|e| &e.id == id).unwrap().kind).collect();
+    assert_eq!(kinds.len(), 3, "{kinds:?}");
+    for w in found.values() {
+        let e = cat.entries.iter().find(|e| e.id == w.entry).unwrap();
+        assert!(goal.contains(e));
+        assert_eq!(check(w, &cat, &m), Ok(()), "{}", w.entry);
+    }
+}
