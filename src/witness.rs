@@ -170,8 +170,9 @@ fn candidates(cat: &Catalogue, goal: &Goal, origin: &str, cx: &Complex, map: &Bi
 pub const STEER_TRIES: usize = 400;
 
 /// Searches `count` meshes with seed `seed` — every fourth a [`witness_mesh`],
-/// the others [`steered_mesh`]es towards the vertex entries still without a
-/// witness, in turn, while there are any — improving `found`.
+/// the others steered ([`steered_mesh`], [`steered_crossing_mesh`]) towards the
+/// vertex and crossing entries still without a witness, in turn, while there
+/// are any — improving `found`.
 /// Deterministic: candidates are merged in mesh order. Returns the number of
 /// witnesses added or improved.
 pub fn search(
@@ -193,14 +194,18 @@ pub fn search(
         let targets: Vec<&Entry> = cat
             .entries
             .iter()
-            .filter(|e| e.kind == Kind::Vertex && goal.contains(e) && needs(e, found.get(&e.id)))
+            .filter(|e| e.kind != Kind::Edge && goal.contains(e) && needs(e, found.get(&e.id)))
             .collect();
         let batch: Vec<Result<Vec<Witness>>> = (start..end)
             .into_par_iter()
             .map(|i| {
                 let (origin, cx, map) = if i % 4 != 0 && !targets.is_empty() {
                     let e = targets[(i - i / 4 - 1) as usize % targets.len()];
-                    match steered_mesh(seed, i, e, STEER_TRIES)? {
+                    let steered = match e.kind {
+                        Kind::Crossing => steered_crossing_mesh(seed, i, e, STEER_TRIES)?,
+                        _ => steered_mesh(seed, i, e, STEER_TRIES)?,
+                    };
+                    match steered {
                         Some(m) => m,
                         None => return Ok(Vec::new()),
                     }
@@ -293,6 +298,103 @@ pub fn steered_mesh(seed: u64, i: u64, e: &Entry, tries: usize) -> Result<Option
         if sig.canonical() == want {
             drop(mesh);
             return Ok(Some((format!("{origin}, steered to {} at vertex {v} (try {t}), search seed {seed} mesh {i}", e.id), cx, map)));
+        }
+    }
+    Ok(None)
+}
+
+/// A mesh steered towards crossing entry `e` of types `(k, m)`: a random closed
+/// mesh (orientable when the entry is) with two vertex-disjoint edges `ab`, `pq`
+/// of degrees at least `2k` and `2m`; their images are put on the two axes so
+/// that they cross, and their link vertices on alternating sides with exactly
+/// `2k` (`2m`) side changes, which makes them Jacobi edges of those types
+/// (THEORY §2). Every other vertex gets a random value. Up to `tries` maps are
+/// drawn; only this crossing is examined for each (its outer pairing and the
+/// engine's signature). `None` when no map hit.
+pub fn steered_crossing_mesh(seed: u64, i: u64, e: &Entry, tries: usize) -> Result<Option<(String, Complex, BivariateMap)>> {
+    use crate::bivariate::crossing::crossings;
+    use crate::bivariate::fiber::BivariateMesh;
+    use crate::bivariate::jacobi::edge_type;
+    use crate::bivariate::neighbourhood::crossing_neighbourhood;
+    use crate::enumerate::crossing::{counts_direct, crossing_signature};
+    let (k, m) = (e.k.unwrap_or(0) as usize, e.m.unwrap_or(0) as usize);
+    let want = e.signature.graph.canonical();
+    let mut rng = Rng::new(seed ^ i.wrapping_mul(0x94D0_49BB_1331_11EB) ^ 0x4352_4f53_53);
+    let (origin, cx) = loop_mesh(&mut rng, e.orientable, 2 * m)?;
+    let edges = cx.edges();
+    let interior = |d: usize, x: usize| !cx.is_boundary_edge(x) && cx.edge_degree(x) >= d;
+    let first: Vec<usize> = (0..edges.len()).filter(|&x| interior(2 * k, x)).collect();
+    let second: Vec<usize> = (0..edges.len()).filter(|&x| interior(2 * m, x)).collect();
+    if first.is_empty() || second.is_empty() {
+        return Ok(None);
+    }
+    for t in 0..tries {
+        let e1 = first[rng.below(first.len())];
+        let e2 = second[rng.below(second.len())];
+        let ([a, b], [p, q]) = (edges[e1], edges[e2]);
+        if [a, b].iter().any(|x| *x == p || *x == q) {
+            continue;
+        }
+        let (mut f, mut g) = random_map(cx.n_vertices(), MapKind::Float, rng.next_u64());
+        let scale = [40.0, 120.0, 400.0][t % 3];
+        for x in f.iter_mut().chain(g.iter_mut()) {
+            *x = (*x - 0.5) * scale;
+        }
+        // Sides with exactly 2j changes around a cycle of length d: cut the cycle
+        // into 2j runs at random positions and alternate.
+        let sides = |d: usize, j: usize, rng: &mut Rng| -> Vec<bool> {
+            let mut cuts: Vec<usize> = (0..d).collect();
+            for x in 0..d {
+                cuts.swap(x, x + rng.below(d - x));
+            }
+            let mut cuts = cuts[..2 * j].to_vec();
+            cuts.sort_unstable();
+            let mut out = vec![false; d];
+            let mut side = rng.below(2) == 0;
+            for r in 0..d {
+                if cuts.contains(&r) {
+                    side = !side;
+                }
+                out[r] = side;
+            }
+            out
+        };
+        let l1 = cx.edge_link(e1).vertices;
+        let l2 = cx.edge_link(e2).vertices;
+        let s1 = sides(l1.len(), k, &mut rng);
+        let s2 = sides(l2.len(), m, &mut rng);
+        let mut mag = || 1.0 + rng.below(20) as f64;
+        for (v, up) in l1.iter().zip(&s1) {
+            g[*v as usize] = if *up { mag() } else { -mag() };
+            f[*v as usize] = mag() - 10.0;
+        }
+        for (v, right) in l2.iter().zip(&s2) {
+            f[*v as usize] = if *right { mag() } else { -mag() };
+        }
+        for (v, x, y) in [(a, -30.0, 0.0), (b, 30.0, 0.0), (p, 0.0, -30.0), (q, 0.0, 30.0)] {
+            f[v as usize] = x;
+            g[v as usize] = y;
+        }
+        let map = BivariateMap::from_fields(&f, &g)?;
+        let mesh = BivariateMesh::new(&cx, &map)?;
+        let (t1, t2) = (edge_type(&mesh, e1 as u32), edge_type(&mesh, e2 as u32));
+        if t1.k != Some(k as u32) || t2.k != Some(m as u32) {
+            continue;
+        }
+        let Some(c) = crossings(&mesh, &[e1 as u32, e2 as u32]).into_iter().next() else { continue };
+        let nb = crossing_neighbourhood(&mesh, &c)?;
+        let Some(o) = nb.outer.partner.iter().map(|p| match p {
+            crate::bivariate::outer::Partner::Exit(j) => Some(*j as u8),
+            crate::bivariate::outer::Partner::Boundary => None,
+        }).collect::<Option<Vec<u8>>>() else { continue };
+        let (k1, m1) = (nb.outer.edges[0].k.unwrap_or(0) as usize, nb.outer.edges[1].k.unwrap_or(0) as usize);
+        let counts = counts_direct(k1, m1, &o);
+        if !counts.connected() {
+            continue;
+        }
+        if crossing_signature(k1 as u8, m1 as u8, &counts).canonical() == want {
+            drop(mesh);
+            return Ok(Some((format!("{origin}, steered to {} at edges {a}-{b} x {p}-{q} (try {t}), search seed {seed} mesh {i}", e.id), cx, map)));
         }
     }
     Ok(None)

@@ -146,7 +146,8 @@ pub fn print_coverage(cov: &Coverage, found: &BTreeMap<String, Witness>) {
 fn write_coverage(dir: &Path, cov: &Coverage, goal: &Goal, command: &str) -> Result<()> {
     let mut s = format!(
         "# Witness coverage\n\nGoal: every entry of vertex degree <= {}, edge degree <= {} and crossing type <= {} has a witness; \
-         orientable entries an orientable one. Written by `{command}`; re-verified by \
+         orientable entries an orientable one. Written by `{command}` (the last run of \
+         `scripts/find-witnesses`, which makes the whole folder); re-verified by \
          `reebcat witness check --catalog catalog/v1/catalogue.json proofs/witnesses` and by \
          `reebcat catalog verify … --witnesses proofs/witnesses`.\n\n",
         goal.vertex_degree, goal.edge_degree, goal.crossing_type
