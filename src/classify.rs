@@ -5,25 +5,50 @@
 //! The signature is the engine's prediction from the local data (link sphere and
 //! DTP, or edge type) and the outer pairing read off the mesh; `reebcat verify`
 //! checks that prediction against walk fibers.
+//!
+//! [`classify`] reads the local data without fibers (the Jacobi set, exact angular
+//! order at vertices, [`crate::bivariate::neighbourhood::vertex_local`]) and the
+//! outer pairings by walking the fiber arcs ([`crate::bivariate::outer_walk`]), in
+//! parallel over simplices. [`classify_reference`] reads the outer pairings from
+//! whole-mesh fibers ([`crate::bivariate::outer`], as
+//! [`crate::bivariate::neighbourhood::survey`] does for `verify`) and the edge
+//! types one by one: the reference that `tests/classify_fast.rs` compares
+//! against. Both turn the data into items with the same code.
+//!
+//! Meshes with boundary (THEORY §9): boundary vertices and edges are counted, not
+//! classified; an interior simplex whose outer fiber arc runs into the boundary
+//! has no outer pairing, so no signature: it is listed as
+//! [`Outcome::ReachesBoundary`].
+//!
+//! Complexity of [`classify`]: O(T) for the Jacobi set, the output-sensitive
+//! crossing search, then per singular simplex O(n log n) for the local data plus
+//! the length of its outer fiber arcs, and the engine's signature.
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, HashMap};
+use std::sync::atomic::{AtomicU64, Ordering};
 
+use rayon::prelude::*;
 use serde::Serialize;
 
+use crate::bivariate::crossing::crossings;
 use crate::bivariate::fiber::BivariateMesh;
-use crate::bivariate::neighbourhood::survey;
-use crate::bivariate::outer::Partner;
+use crate::bivariate::jacobi::{edge_type, JacobiSet};
+use crate::bivariate::neighbourhood::vertex_local;
+use crate::bivariate::outer::{crossing_outer, edge_outer, vertex_outer, Partner};
+use crate::bivariate::outer_walk::{crossing_outer_walked, edge_outer_walked, vertex_outer_walked};
 use crate::catalog::{Catalogue, Kind};
+use crate::dtp::Dtp;
 use crate::enumerate::crossing::{counts_direct, crossing_signature};
 use crate::enumerate::edge::edge_signature;
 use crate::enumerate::vertex::VertexEvaluator;
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::fiber::edge::{inner_above, inner_below};
 use crate::fiber::star::StarFiber;
 use crate::map::BivariateMap;
 use crate::mesh::Complex;
 use crate::pairing::count_cycles;
 use crate::signature::RawSignature;
+use crate::sphere::Sphere;
 
 /// What became of one neighbourhood.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize)]
@@ -37,10 +62,26 @@ pub enum Outcome {
     Missing,
     /// No catalogue was given.
     Unchecked,
+    /// An interior simplex whose outer fiber reaches the mesh boundary: it has no
+    /// outer pairing, hence no signature (THEORY §9).
+    ReachesBoundary,
+}
+
+impl Outcome {
+    /// The outcome as printed in the census table.
+    pub fn describe(&self) -> String {
+        match self {
+            Outcome::Found(id) => format!("entry {id}"),
+            Outcome::BeyondBounds => "beyond bounds".into(),
+            Outcome::Missing => "MISSING".into(),
+            Outcome::Unchecked => "unchecked".into(),
+            Outcome::ReachesBoundary => "reaches the boundary".into(),
+        }
+    }
 }
 
 /// One classified neighbourhood.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
 pub struct Item {
     pub kind: Kind,
     /// `vertex 12`, `edge 3-7`, `crossing 3-7 x 1-9`.
@@ -49,18 +90,20 @@ pub struct Item {
     pub params: Vec<u32>,
     /// The vertex Jacobi type or the labels.
     pub jacobi_type: String,
-    /// Canonical signature text.
+    /// Canonical signature text (empty when the outer fiber reaches the boundary).
     pub signature: String,
     pub outcome: Outcome,
 }
 
 /// The census of a mesh.
-#[derive(Clone, Debug, Default, Serialize)]
+#[derive(Clone, Debug, Default, PartialEq, Eq, Serialize)]
 pub struct Census {
+    /// Vertices (increasing), then edges (increasing), then crossings (sorted).
     pub items: Vec<Item>,
     /// Simplices on the boundary (THEORY §9: not classified).
     pub boundary_simplices: u64,
-    /// Interior simplices whose outer fiber reaches the boundary.
+    /// Interior simplices whose outer fiber reaches the boundary (the items with
+    /// [`Outcome::ReachesBoundary`]).
     pub reaches_boundary: u64,
     /// Crossings whose two singular fibers are separate Reeb space points.
     pub separated_crossings: u64,
@@ -71,124 +114,282 @@ impl Census {
     pub fn counts(&self) -> BTreeMap<(String, String, String), u64> {
         let mut m = BTreeMap::new();
         for it in &self.items {
-            let what = match &it.outcome {
-                Outcome::Found(id) => format!("entry {id}"),
-                Outcome::BeyondBounds => "beyond bounds".into(),
-                Outcome::Missing => "MISSING".into(),
-                Outcome::Unchecked => "unchecked".into(),
-            };
             let params = it.params.iter().map(|p| p.to_string()).collect::<Vec<_>>().join(",");
-            *m.entry((format!("{} {params} {}", it.kind.as_str(), it.jacobi_type), it.signature.clone(), what)).or_default() += 1;
+            let key = (format!("{} {params} {}", it.kind.as_str(), it.jacobi_type), it.signature.clone(), it.outcome.describe());
+            *m.entry(key).or_default() += 1;
         }
         m
     }
+}
+
+/// The data the census needs of one singular simplex: the engine's local data
+/// and the outer pairing read off the mesh.
+enum Local {
+    Vertex { center: u32, sphere: Sphere, dtp: Dtp, labels: Vec<u8>, partner: Vec<Partner> },
+    Edge { edge: [u32; 2], k: u32, partner: Vec<Partner> },
+    Crossing { edges: [[u32; 2]; 2], k: u32, m: u32, partner: Vec<Partner> },
+}
+
+/// What a [`Local`] contributes to the census.
+enum Entry {
+    Item(Item),
+    Separated,
+    /// A vertex the engine sees no Jacobi edge at (not listed, as before).
+    Nothing,
 }
 
 fn partner_array(p: &[Partner]) -> Option<Vec<u8>> {
     p.iter().map(|x| match x { Partner::Exit(j) => Some(*j as u8), Partner::Boundary => None }).collect()
 }
 
-/// Classifies every singular neighbourhood of `(cx, map)` against `cat`.
-pub fn classify(cx: &Complex, map: &BivariateMap, cat: Option<&Catalogue>) -> Result<Census> {
-    let mesh = BivariateMesh::new(cx, map)?;
-    let sv = survey(&mesh)?;
-    let index: std::collections::HashMap<(Kind, u32, u32, RawSignature), String> = cat
-        .map(|c| {
-            c.entries
-                .iter()
-                .map(|e| {
-                    let (a, b) = match e.kind {
-                        Kind::Edge => (e.k.unwrap_or(0), 0),
-                        Kind::Crossing => (e.k.unwrap_or(0), e.m.unwrap_or(0)),
-                        Kind::Vertex => (e.n.unwrap_or(0), 0),
-                    };
-                    ((e.kind, a, b, e.signature.graph.clone()), e.id.clone())
-                })
-                .collect()
-        })
-        .unwrap_or_default();
-    let outcome = |kind: Kind, a: u32, b: u32, sig: &RawSignature| -> Outcome {
-        let Some(c) = cat else { return Outcome::Unchecked };
+/// Catalogue lookup by (kind, parameters, canonical signature).
+struct Lookup<'c> {
+    cat: Option<&'c Catalogue>,
+    index: HashMap<(Kind, u32, u32, RawSignature), String>,
+}
+
+impl<'c> Lookup<'c> {
+    fn new(cat: Option<&'c Catalogue>) -> Self {
+        let index = cat
+            .map(|c| {
+                c.entries
+                    .iter()
+                    .map(|e| {
+                        let (a, b) = match e.kind {
+                            Kind::Edge => (e.k.unwrap_or(0), 0),
+                            Kind::Crossing => (e.k.unwrap_or(0), e.m.unwrap_or(0)),
+                            Kind::Vertex => (e.n.unwrap_or(0), 0),
+                        };
+                        ((e.kind, a, b, e.signature.graph.clone()), e.id.clone())
+                    })
+                    .collect()
+            })
+            .unwrap_or_default();
+        Lookup { cat, index }
+    }
+    fn outcome(&self, kind: Kind, a: u32, b: u32, sig: &RawSignature) -> Outcome {
+        let Some(c) = self.cat else { return Outcome::Unchecked };
         let within = match kind {
             Kind::Edge => a == 0 || 2 * a <= c.bounds.edge_degree,
             Kind::Crossing => b <= c.bounds.crossing_type,
             Kind::Vertex => a <= c.bounds.vertex_degree,
         };
-        match index.get(&(kind, a, b, sig.clone())) {
+        match self.index.get(&(kind, a, b, sig.clone())) {
             Some(id) => Outcome::Found(id.clone()),
             None if within => Outcome::Missing,
             None => Outcome::BeyondBounds,
         }
+    }
+}
+
+/// The engine's signature of one simplex and its catalogue outcome.
+fn assess(local: Local, lookup: &Lookup) -> Entry {
+    let item = |kind, simplex, params, jacobi_type, sig: Option<&RawSignature>, outcome| {
+        Entry::Item(Item { kind, simplex, params, jacobi_type, signature: sig.map(|s| s.to_text()).unwrap_or_default(), outcome })
     };
-    let mut census = Census { boundary_simplices: sv.skipped_boundary as u64, ..Census::default() };
-    for v in &sv.vertices {
-        let Some(o) = partner_array(&v.outer.partner) else {
-            census.reaches_boundary += 1;
-            continue;
-        };
-        let sf = StarFiber::new(&v.sphere, &v.dtp);
-        let Some(sig) = VertexEvaluator::new(&sf).signature(&o) else { continue };
-        let sig = sig.canonical();
-        let n = v.sphere.n() as u32;
-        let jt = crate::catalog::build::jacobi_type(&sig.labels());
-        census.items.push(Item {
-            kind: Kind::Vertex,
-            simplex: format!("vertex {}", v.outer.center),
-            params: vec![n],
-            jacobi_type: jt,
-            signature: sig.to_text(),
-            outcome: outcome(Kind::Vertex, n, 0, &sig),
-        });
-    }
-    for e in &sv.edges {
-        let Some(o) = partner_array(&e.outer.partner) else {
-            census.reaches_boundary += 1;
-            continue;
-        };
-        let k = e.outer.ty.k.unwrap_or(0) as usize;
-        let sig = if k == 0 {
-            edge_signature(0, 1, 0)
-        } else {
-            edge_signature(k as u8, count_cycles(&inner_above(k), &o), count_cycles(&inner_below(k), &o))
+    match local {
+        Local::Vertex { center, sphere, dtp, labels, partner } => {
+            let n = sphere.n() as u32;
+            let simplex = format!("vertex {center}");
+            let Some(o) = partner_array(&partner) else {
+                let jt = crate::catalog::build::jacobi_type(&labels);
+                return item(Kind::Vertex, simplex, vec![n], jt, None, Outcome::ReachesBoundary);
+            };
+            let sf = StarFiber::new(&sphere, &dtp);
+            let Some(sig) = VertexEvaluator::new(&sf).signature(&o) else { return Entry::Nothing };
+            let sig = sig.canonical();
+            let jt = crate::catalog::build::jacobi_type(&sig.labels());
+            let outcome = lookup.outcome(Kind::Vertex, n, 0, &sig);
+            item(Kind::Vertex, simplex, vec![n], jt, Some(&sig), outcome)
         }
-        .canonical();
-        let [a, b] = e.outer.ty.link.edge;
-        census.items.push(Item {
-            kind: Kind::Edge,
-            simplex: format!("edge {a}-{b}"),
-            params: vec![k as u32],
-            jacobi_type: format!("k={k}"),
-            signature: sig.to_text(),
-            outcome: outcome(Kind::Edge, k as u32, 0, &sig),
-        });
-    }
-    for c in &sv.crossings {
-        let Some(o) = partner_array(&c.outer.partner) else {
-            census.reaches_boundary += 1;
-            continue;
-        };
-        let (k, m) = (c.outer.edges[0].k.unwrap_or(0) as usize, c.outer.edges[1].k.unwrap_or(0) as usize);
-        if k == 0 || m == 0 {
-            census.separated_crossings += 1;
-            continue;
+        Local::Edge { edge: [a, b], k, partner } => {
+            let simplex = format!("edge {a}-{b}");
+            let Some(o) = partner_array(&partner) else {
+                return item(Kind::Edge, simplex, vec![k], format!("k={k}"), None, Outcome::ReachesBoundary);
+            };
+            let ku = k as usize;
+            let sig = if k == 0 {
+                edge_signature(0, 1, 0)
+            } else {
+                edge_signature(k as u8, count_cycles(&inner_above(ku), &o), count_cycles(&inner_below(ku), &o))
+            }
+            .canonical();
+            let outcome = lookup.outcome(Kind::Edge, k, 0, &sig);
+            item(Kind::Edge, simplex, vec![k], format!("k={k}"), Some(&sig), outcome)
         }
-        let counts = counts_direct(k, m, &o);
-        if !counts.connected() {
-            census.separated_crossings += 1;
-            continue;
+        Local::Crossing { edges: [[a, b], [p, q]], k, m, partner } => {
+            let simplex = format!("crossing {a}-{b} x {p}-{q}");
+            let (k1, m1) = (k.min(m), k.max(m));
+            let Some(o) = partner_array(&partner) else {
+                return item(Kind::Crossing, simplex, vec![k1, m1], format!("({k1},{m1})"), None, Outcome::ReachesBoundary);
+            };
+            if k == 0 || m == 0 {
+                return Entry::Separated;
+            }
+            let counts = counts_direct(k as usize, m as usize, &o);
+            if !counts.connected() {
+                return Entry::Separated;
+            }
+            let sig = crossing_signature(k as u8, m as u8, &counts).canonical();
+            let outcome = lookup.outcome(Kind::Crossing, k1, m1, &sig);
+            item(Kind::Crossing, simplex, vec![k1, m1], format!("({k1},{m1})"), Some(&sig), outcome)
         }
-        let sig = crossing_signature(k as u8, m as u8, &counts).canonical();
-        let (k1, m1) = (k.min(m) as u32, k.max(m) as u32);
-        let [a, b] = c.outer.edges[0].link.edge;
-        let [p, q] = c.outer.edges[1].link.edge;
-        census.items.push(Item {
-            kind: Kind::Crossing,
-            simplex: format!("crossing {a}-{b} x {p}-{q}"),
-            params: vec![k1, m1],
-            jacobi_type: format!("({k1},{m1})"),
-            signature: sig.to_text(),
-            outcome: outcome(Kind::Crossing, k1, m1, &sig),
-        });
     }
+}
+
+/// Assesses `locals` in parallel (order kept) into a census.
+fn assemble(locals: Vec<Local>, cat: Option<&Catalogue>, boundary_simplices: u64) -> Census {
+    let lookup = Lookup::new(cat);
+    let entries: Vec<Entry> = locals.into_par_iter().map(|l| assess(l, &lookup)).collect();
+    let mut census = Census { boundary_simplices, ..Census::default() };
+    for e in entries {
+        match e {
+            Entry::Item(it) => {
+                if it.outcome == Outcome::ReachesBoundary {
+                    census.reaches_boundary += 1;
+                }
+                census.items.push(it);
+            }
+            Entry::Separated => census.separated_crossings += 1,
+            Entry::Nothing => {}
+        }
+    }
+    census
+}
+
+/// Stages of [`classify_with_progress`], reported with `(done, total)`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Stage {
+    /// The Jacobi set and the crossings of its edge images.
+    JacobiSet,
+    /// Local data and outer pairings of the singular simplices.
+    Neighbourhoods,
+    /// Signatures and catalogue lookups.
+    Signatures,
+}
+
+/// Classifies every singular neighbourhood of `(cx, map)` against `cat`.
+pub fn classify(cx: &Complex, map: &BivariateMap, cat: Option<&Catalogue>) -> Result<Census> {
+    classify_with_progress(cx, map, cat, &|_, _, _| {})
+}
+
+/// [`classify`], reporting progress as `(stage, done, total)` from worker threads.
+pub fn classify_with_progress(
+    cx: &Complex,
+    map: &BivariateMap,
+    cat: Option<&Catalogue>,
+    progress: &(dyn Fn(Stage, u64, u64) + Sync),
+) -> Result<Census> {
+    let mesh = BivariateMesh::new(cx, map)?;
+    progress(Stage::JacobiSet, 0, 2);
+    let js = JacobiSet::new(&mesh);
+    progress(Stage::JacobiSet, 1, 2);
+    let jac = js.jacobi_edges();
+    let xs = crossings(&mesh, &jac);
+    progress(Stage::JacobiSet, 2, 2);
+    let n_boundary_vertices = (0..cx.n_vertices() as u32).filter(|&v| cx.is_boundary_vertex(v)).count();
+    let boundary_simplices = (js.n_boundary() + n_boundary_vertices) as u64;
+    // A vertex is singular iff a central edge is Jacobi.
+    let mut singular = vec![false; cx.n_vertices()];
+    for &e in &jac {
+        for v in cx.edges()[e as usize] {
+            singular[v as usize] = true;
+        }
+    }
+    let vertices: Vec<u32> = (0..cx.n_vertices() as u32).filter(|&v| singular[v as usize] && !cx.is_boundary_vertex(v)).collect();
+    let total = (vertices.len() + jac.len() + xs.len()) as u64;
+    let done = AtomicU64::new(0);
+    let tick = || progress(Stage::Neighbourhoods, done.fetch_add(1, Ordering::Relaxed) + 1, total);
+    let k_of = |e: u32| js.k(e);
+    let mut locals: Vec<Local> = vertices
+        .par_iter()
+        .map(|&v| -> Result<Option<Local>> {
+            let link = cx.vertex_link(v);
+            let local = vertex_local(&mesh, &link, &k_of)?;
+            let out = match local {
+                None => None,
+                Some(l) => {
+                    let outer = vertex_outer_walked(&mesh, v)?;
+                    let labels = l.jacobi_labels();
+                    Some(Local::Vertex { center: v, sphere: l.sphere, dtp: l.dtp, labels, partner: outer.partner })
+                }
+            };
+            tick();
+            Ok(out)
+        })
+        .collect::<Result<Vec<_>>>()?
+        .into_iter()
+        .flatten()
+        .collect();
+    locals.par_extend(
+        jac.par_iter()
+            .map(|&e| {
+                let ty = &js.edges[e as usize];
+                let k = ty.k.ok_or_else(|| Error::Internal(format!("Jacobi edge {e} has no type")))?;
+                let outer = edge_outer_walked(&mesh, ty)?;
+                tick();
+                Ok(Local::Edge { edge: ty.link.edge, k, partner: outer.partner })
+            })
+            .collect::<Result<Vec<_>>>()?,
+    );
+    locals.par_extend(
+        xs.par_iter()
+            .map(|c| {
+                let (t1, t2) = (&js.edges[c.e1 as usize], &js.edges[c.e2 as usize]);
+                let outer = crossing_outer_walked(&mesh, c, t1, t2)?;
+                tick();
+                Ok(Local::Crossing {
+                    edges: [t1.link.edge, t2.link.edge],
+                    k: t1.k.unwrap_or(0),
+                    m: t2.k.unwrap_or(0),
+                    partner: outer.partner,
+                })
+            })
+            .collect::<Result<Vec<_>>>()?,
+    );
+    progress(Stage::Signatures, 0, 1);
+    let census = assemble(locals, cat, boundary_simplices);
+    progress(Stage::Signatures, 1, 1);
     Ok(census)
+}
+
+/// [`classify`] from whole-mesh fibers: every interior vertex's outer pairing by
+/// [`vertex_outer`] (singular or not), edge types one by one, outer pairings by
+/// [`edge_outer`] and [`crossing_outer`] — the data [`crate::bivariate::neighbourhood::survey`] hands to `verify`,
+/// without its walk probes. O(T) per simplex: the reference for tests; use
+/// [`classify`].
+pub fn classify_reference(cx: &Complex, map: &BivariateMap, cat: Option<&Catalogue>) -> Result<Census> {
+    let mesh = BivariateMesh::new(cx, map)?;
+    let k_of = |e: u32| edge_type(&mesh, e).k;
+    let mut locals = Vec::new();
+    let mut boundary = 0u64;
+    for v in 0..cx.n_vertices() as u32 {
+        if cx.is_boundary_vertex(v) {
+            boundary += 1;
+            continue;
+        }
+        let outer = vertex_outer(&mesh, v)?;
+        if let Some(l) = vertex_local(&mesh, &outer.link, &k_of)? {
+            let labels = l.jacobi_labels();
+            locals.push(Local::Vertex { center: v, sphere: l.sphere, dtp: l.dtp, labels, partner: outer.partner });
+        }
+    }
+    let types: Vec<_> = (0..cx.n_edges() as u32).map(|e| edge_type(&mesh, e)).collect();
+    boundary += types.iter().filter(|t| t.k.is_none()).count() as u64;
+    let jac: Vec<u32> = types.iter().filter(|t| t.is_jacobi()).map(|t| t.edge).collect();
+    for &e in &jac {
+        let o = edge_outer(&mesh, e)?;
+        locals.push(Local::Edge { edge: o.ty.link.edge, k: o.ty.k.unwrap_or(0), partner: o.partner });
+    }
+    for c in crossings(&mesh, &jac) {
+        let o = crossing_outer(&mesh, &c)?;
+        let [t1, t2] = &o.edges;
+        locals.push(Local::Crossing {
+            edges: [t1.link.edge, t2.link.edge],
+            k: t1.k.unwrap_or(0),
+            m: t2.k.unwrap_or(0),
+            partner: o.partner,
+        });
+    }
+    Ok(assemble(locals, cat, boundary))
 }

@@ -324,6 +324,11 @@ pub struct Probe {
     /// shared by every probe offset from the same base (walk probes around one
     /// point repeat the same base tests).
     base_memo: BaseMemo,
+    /// Vertex pairs `x < y` whose (perturbed) line contains the base by
+    /// construction (the edge of an edge point, both edges of a crossing): there
+    /// `orient(F(x), F(y), base)` is identically zero, which the polynomial
+    /// expansion would find only at great cost.
+    lines: Vec<[u32; 2]>,
 }
 
 /// A cache of exact base orientations keyed by `(x, y)`; it never affects
@@ -371,7 +376,12 @@ impl Probe {
             filter,
             label,
             base_memo: BaseMemo::default(),
+            lines: Vec::new(),
         }
+    }
+    fn on_lines(mut self, lines: &[[u32; 2]]) -> Probe {
+        self.lines = lines.iter().map(|&[x, y]| [x.min(y), x.max(y)]).collect();
+        self
     }
 
     /// The image of vertex `v`.
@@ -403,7 +413,8 @@ impl Probe {
             },
             approx,
             format!("{a}-{b}@{t}"),
-        ))
+        )
+        .on_lines(&[[a, b]]))
     }
 
     /// The crossing point of the perturbed images of edges `ab` and `cd`.
@@ -465,7 +476,8 @@ impl Probe {
             Base::Point { x, y, w },
             approx,
             format!("{a}-{b}x{c}-{d}"),
-        ))
+        )
+        .on_lines(&[[a, b], [c, d]]))
     }
 
     /// A fixed rational point (not moved by the perturbation).
@@ -540,6 +552,7 @@ impl Probe {
                     exact.orient(x, y, *v)
                 }
             }
+            Base::Point { .. } if self.lines.contains(&[x.min(y), x.max(y)]) => Sign::Zero,
             Base::Point { x: px, y: py, w } => 'point: {
                 if let Some(delta) = self.filter {
                     let v = exact.values();
@@ -682,6 +695,36 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn the_line_shortcut_agrees_with_the_expansion() {
+        // Crossings and edge points on tie-rich data: orientations against the
+        // construction lines, with the shortcut and by the full expansion.
+        let mut seed = 11u64;
+        let mut checked = 0;
+        for _ in 0..60 {
+            let vals: Vec<Point> = (0..6)
+                .map(|_| [(lcg(&mut seed) % 3) as f64, (lcg(&mut seed) % 3) as f64])
+                .collect();
+            let map = BivariateMap::new(vals).unwrap();
+            let ex = ExactMap::new(&map);
+            let (a, b, c, d) = (0, 1, 2, 3);
+            let mut probes = vec![Probe::on_edge(&ex, a, b, &ratio(1, 3)).unwrap()];
+            probes.extend(Probe::crossing(&ex, a, b, c, d).ok());
+            for p in probes {
+                let mut slow = p.clone();
+                slow.lines.clear();
+                for &[x, y] in &p.lines {
+                    for (u, v) in [(x, y), (y, x)] {
+                        assert_eq!(p.orient(&ex, u, v), Sign::Zero);
+                        assert_eq!(slow.orient(&ex, u, v), Sign::Zero, "{}: {u}-{v}", p.label());
+                        checked += 1;
+                    }
+                }
+            }
+        }
+        assert!(checked > 200);
     }
 
     #[test]

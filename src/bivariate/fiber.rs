@@ -216,17 +216,44 @@ impl UnionFind {
     }
 }
 
-/// Memoised edge orientations against one probe.
-struct Orients<'m> {
-    exact: &'m ExactMap,
-    probe: &'m Probe,
+/// Face activity for one probe, decided tetrahedron by tetrahedron with the exact
+/// tests of the module doc (edge orientations against the probe memoised): what
+/// [`fiber`] evaluates on every tetrahedron, for walks that visit only the
+/// tetrahedra a fiber arc passes through ([`super::outer_walk`]).
+///
+/// Complexity: O(1) exact predicates per tetrahedron, plus the memo lookups.
+pub struct TetActivity<'m> {
+    mesh: &'m BivariateMesh<'m>,
+    probe: Probe,
     memo: HashMap<(u32, u32), Sign>,
+    q: Point,
+    at_vertex: Option<u32>,
+    cull: bool,
 }
 
-impl Orients<'_> {
+impl<'m> TetActivity<'m> {
+    /// Activity over `probe`, with the conservative bounding-box culling of [`fiber`]
+    /// (a culled tetrahedron has no active face; culling only saves predicates).
+    pub fn new(mesh: &'m BivariateMesh<'m>, probe: Probe) -> TetActivity<'m> {
+        Self::with_culling(mesh, probe, true)
+    }
+    fn with_culling(mesh: &'m BivariateMesh<'m>, probe: Probe, cull: bool) -> TetActivity<'m> {
+        TetActivity {
+            mesh,
+            q: probe.approx(),
+            at_vertex: probe.at_vertex(),
+            probe,
+            memo: HashMap::new(),
+            cull,
+        }
+    }
+    /// The probe.
+    pub fn probe(&self) -> &Probe {
+        &self.probe
+    }
     fn get(&mut self, x: u32, y: u32) -> Sign {
         let (a, b, flip) = if x < y { (x, y, false) } else { (y, x, true) };
-        let (exact, probe) = (self.exact, self.probe);
+        let (exact, probe) = (&self.mesh.exact, &self.probe);
         let s = *self
             .memo
             .entry((a, b))
@@ -235,55 +262,55 @@ impl Orients<'_> {
     }
     fn triangle_active(&mut self, t: [u32; 3]) -> bool {
         let [x, y, z] = t;
-        let s = self.exact.orient(x, y, z);
+        let s = self.mesh.exact.orient(x, y, z);
         let bad = s.flip();
         self.get(x, y) != bad && self.get(y, z) != bad && self.get(z, x) != bad
     }
-}
-
-/// The active faces of tetrahedron `t` for the probe.
-fn tet_active_faces(
-    mesh: &BivariateMesh,
-    t: usize,
-    o: &mut Orients,
-    at_vertex: Option<u32>,
-) -> Vec<Face> {
-    let cx = mesh.cx;
-    let tris = cx.tet_triangles()[t];
-    let tri_active: Vec<bool> = tris
-        .iter()
-        .map(|&tr| o.triangle_active(cx.triangles()[tr as usize]))
-        .collect();
-    let mut out = Vec::new();
-    if !tri_active.iter().any(|&a| a) {
-        return out;
-    }
-    let tet = cx.tets()[t];
-    if let Some(v) = at_vertex {
-        if tet.contains(&v) {
-            out.push(Face::Vertex(v));
+    /// The active faces of tetrahedron `t` for the probe (empty when it is
+    /// inactive), in the order [`Fiber::tets`] lists them: vertex, edges, triangles.
+    pub fn active_faces(&mut self, t: u32) -> Vec<Face> {
+        let mesh = self.mesh;
+        let t = t as usize;
+        if self.cull && !mesh.may_contain(t, self.q) {
+            return Vec::new();
         }
-    }
-    for &e in &mesh.tet_edges[t] {
-        let [a, b] = cx.edges()[e as usize];
-        if o.get(a, b) != Sign::Zero {
-            continue;
+        let cx = mesh.cx;
+        let tris = cx.tet_triangles()[t];
+        let tri_active: Vec<bool> = tris
+            .iter()
+            .map(|&tr| self.triangle_active(cx.triangles()[tr as usize]))
+            .collect();
+        let mut out = Vec::new();
+        if !tri_active.iter().any(|&a| a) {
+            return out;
         }
-        // Edge active iff q is on the closed segment: an incident triangle is active.
-        let on = (0..4).any(|i| {
-            let tri = cx.triangles()[tris[i] as usize];
-            tri.contains(&a) && tri.contains(&b) && tri_active[i]
-        });
-        if on {
-            out.push(Face::Edge(e));
+        let tet = cx.tets()[t];
+        if let Some(v) = self.at_vertex {
+            if tet.contains(&v) {
+                out.push(Face::Vertex(v));
+            }
         }
-    }
-    for (i, &tr) in tris.iter().enumerate() {
-        if tri_active[i] {
-            out.push(Face::Triangle(tr));
+        for &e in &mesh.tet_edges[t] {
+            let [a, b] = cx.edges()[e as usize];
+            if self.get(a, b) != Sign::Zero {
+                continue;
+            }
+            // Edge active iff q is on the closed segment: an incident triangle is active.
+            let on = (0..4).any(|i| {
+                let tri = cx.triangles()[tris[i] as usize];
+                tri.contains(&a) && tri.contains(&b) && tri_active[i]
+            });
+            if on {
+                out.push(Face::Edge(e));
+            }
         }
+        for (i, &tr) in tris.iter().enumerate() {
+            if tri_active[i] {
+                out.push(Face::Triangle(tr));
+            }
+        }
+        out
     }
-    out
 }
 
 /// The fiber over `probe` through the whole mesh.
@@ -314,20 +341,15 @@ fn fiber_impl(
     cull: bool,
 ) -> Fiber {
     let q = probe.approx();
-    let at_vertex = probe.at_vertex();
-    let mut o = Orients {
-        exact: &mesh.exact,
-        probe,
-        memo: HashMap::new(),
-    };
+    let mut act = TetActivity::with_culling(mesh, probe.clone(), cull);
     let mut raw: Vec<(u32, Vec<Face>)> = Vec::new();
-    for t in 0..mesh.cx.n_tets() {
-        if !keep(t as u32) || (cull && !mesh.may_contain(t, q)) {
+    for t in 0..mesh.cx.n_tets() as u32 {
+        if !keep(t) {
             continue;
         }
-        let f = tet_active_faces(mesh, t, &mut o, at_vertex);
+        let f = act.active_faces(t);
         if !f.is_empty() {
-            raw.push((t as u32, f));
+            raw.push((t, f));
         }
     }
     let mut faces: Vec<Face> = raw.iter().flat_map(|(_, f)| f.iter().copied()).collect();

@@ -72,10 +72,12 @@ pub struct JacobiSet {
 }
 
 impl JacobiSet {
-    /// Classifies every edge. O(T).
+    /// Classifies every edge, in parallel (rayon). O(T).
     pub fn new(mesh: &BivariateMesh) -> JacobiSet {
+        use rayon::prelude::*;
         JacobiSet {
             edges: (0..mesh.complex().n_edges() as u32)
+                .into_par_iter()
                 .map(|e| edge_type(mesh, e))
                 .collect(),
         }

@@ -21,6 +21,7 @@
 //! | Jacobi edge types (Lemma 7.2) | [`jacobi`] |
 //! | crossings of Jacobi edge images | [`crossing`] |
 //! | outer pairings of vertices, edges, crossings | [`outer`] |
+//! | the same, output-sensitive, by walking the fiber arcs | [`outer_walk`] |
 //! | signature graphs from walk fibers | [`neighbourhood`] |
 //! | fiber surfaces and Cartesian fiber surfaces | [`fiber_surface`] |
 
@@ -31,6 +32,7 @@ pub mod fiber_surface;
 pub mod jacobi;
 pub mod neighbourhood;
 pub mod outer;
+pub mod outer_walk;
 
 use crate::map::BivariateMap;
 

@@ -42,6 +42,7 @@ use super::outer::{
 use crate::dtp::Dtp;
 use crate::error::{Error, Result};
 use crate::predicates::Sign;
+use crate::mesh::VertexLink;
 use crate::sphere::Sphere;
 
 pub use crate::signature::{JacobiRegion, RawSignature, RegularRegion};
@@ -220,14 +221,21 @@ struct Angular {
     jacobi_idx: Vec<usize>,
 }
 
-fn angular_data(mesh: &BivariateMesh, v: u32, link_vertices: &[u32]) -> Result<Angular> {
+/// Reads the angular data of `v`; `k_of(e)` is the type of edge `e` (`None` on the
+/// boundary), e.g. `edge_type(mesh, e).k` or a precomputed [`super::jacobi::JacobiSet`].
+fn angular_data(
+    mesh: &BivariateMesh,
+    v: u32,
+    link_vertices: &[u32],
+    k_of: &dyn Fn(u32) -> Option<u32>,
+) -> Result<Angular> {
     let cx = mesh.complex();
     let n = link_vertices.len();
     let central_types: Vec<u32> = link_vertices
         .iter()
         .map(|&w| {
             let e = cx.edge_id(v, w).expect("link vertices are neighbours") as u32;
-            edge_type(mesh, e).k.ok_or_else(|| {
+            k_of(e).ok_or_else(|| {
                 Error::Input(format!("vertex {v} is on the boundary (edge {v}-{w})"))
             })
         })
@@ -255,7 +263,7 @@ pub fn vertex_jacobi_type(mesh: &BivariateMesh, v: u32) -> Result<Option<Vec<u32
         return Err(Error::Input(format!("vertex {v} is on the boundary")));
     }
     let link: Vec<u32> = cx.neighbours(v).collect();
-    let ang = angular_data(mesh, v, &link)?;
+    let ang = angular_data(mesh, v, &link, &|e| edge_type(mesh, e).k)?;
     if ang.jacobi_idx.is_empty() {
         return Ok(None);
     }
@@ -267,26 +275,90 @@ pub fn vertex_jacobi_type(mesh: &BivariateMesh, v: u32) -> Result<Option<Vec<u32
     Ok(Some(canonical_cyclic(&types)))
 }
 
+/// The local data of a singular interior vertex that the engine predicts from:
+/// the link sphere and the DTP, read by exact angular comparisons (THEORY §4.1,
+/// §4.2), and the central edge types (§4.3). No fibers are computed.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct VertexLocal {
+    /// The link as a sphere with local labels (`link.vertices[i]` is label `i`).
+    pub sphere: Sphere,
+    /// The DTP as read: slot of each local label's ray, `r_0` at slot 0.
+    pub dtp_raw: Dtp,
+    /// `dtp_raw.canonical()` (its mirror when `dtp_mirrored`).
+    pub dtp: Dtp,
+    pub dtp_mirrored: bool,
+    /// Jacobi type `k` of each central edge `C v_i`, by local label.
+    pub central_types: Vec<u32>,
+    /// Local labels of the Jacobi central edges in clockwise order: `J_0, J_1, …`.
+    pub jacobi_rays: Vec<u32>,
+    /// The vertex Jacobi type: the canonical cyclic list of their types.
+    pub jacobi_type: Vec<u32>,
+}
+
+impl VertexLocal {
+    /// The types of the Jacobi central edges in clockwise order (the signature's
+    /// Jacobi labels up to rotation and reversal).
+    pub fn jacobi_labels(&self) -> Vec<u8> {
+        self.jacobi_rays.iter().map(|&l| self.central_types[l as usize] as u8).collect()
+    }
+}
+
+/// The local data of the vertex whose link is `link`; `Ok(None)` when no central
+/// edge is Jacobi, an input error on the boundary. `k_of(e)` is the type of edge
+/// `e`, e.g. from a [`super::jacobi::JacobiSet`]. O(n log n) exact orientations
+/// for degree `n`, plus `n` calls of `k_of`.
+pub fn vertex_local(
+    mesh: &BivariateMesh,
+    link: &VertexLink,
+    k_of: &dyn Fn(u32) -> Option<u32>,
+) -> Result<Option<VertexLocal>> {
+    Ok(local_and_angular(mesh, link, k_of)?.map(|(l, _)| l))
+}
+
+fn local_and_angular(
+    mesh: &BivariateMesh,
+    link: &VertexLink,
+    k_of: &dyn Fn(u32) -> Option<u32>,
+) -> Result<Option<(VertexLocal, Angular)>> {
+    let v = link.center;
+    let sphere = link.to_sphere().ok_or_else(|| {
+        Error::Input(format!("vertex {v} is on the boundary: its link is a disk"))
+    })?;
+    let ang = angular_data(mesh, v, &link.vertices, k_of)?;
+    let dtp_raw = Dtp::from_positions(ang.slots.clone())?;
+    let dtp = dtp_raw.canonical();
+    // r_0 is at slot 0 already, so canonicalisation only mirrors, when v1 is in the second half.
+    let dtp_mirrored = !dtp_raw.is_canonical();
+    if ang.jacobi_idx.is_empty() {
+        return Ok(None);
+    }
+    let jacobi_rays: Vec<u32> = ang.jacobi_idx.iter().map(|&j| ang.order[j]).collect();
+    let types: Vec<u32> = jacobi_rays.iter().map(|&l| ang.central_types[l as usize]).collect();
+    let local = VertexLocal {
+        sphere,
+        dtp_raw,
+        dtp,
+        dtp_mirrored,
+        central_types: ang.central_types.clone(),
+        jacobi_rays,
+        jacobi_type: canonical_cyclic(&types),
+    };
+    Ok(Some((local, ang)))
+}
+
 /// Computes the neighbourhood of vertex `v`; `Ok(None)` when no central edge is
 /// Jacobi (the vertex is regular), an input error when `v` is on the boundary.
 pub fn vertex_neighbourhood(mesh: &BivariateMesh, v: u32) -> Result<Option<VertexNeighbourhood>> {
     let cx = mesh.complex();
     let outer = vertex_outer(mesh, v)?;
     let vlink = &outer.link;
-    let sphere = vlink.to_sphere().ok_or_else(|| {
-        Error::Input(format!("vertex {v} is on the boundary: its link is a disk"))
-    })?;
     let n = vlink.vertices.len();
-    let ang = angular_data(mesh, v, &vlink.vertices)?;
-    let (central_types, pos, order, jacobi_idx) =
-        (ang.central_types, ang.slots, ang.order, ang.jacobi_idx);
-    let dtp_raw = Dtp::from_positions(pos.clone())?;
-    let dtp = dtp_raw.canonical();
-    // r_0 is at slot 0 already, so canonicalisation only mirrors, when v1 is in the second half.
-    let dtp_mirrored = !dtp_raw.is_canonical();
-    if jacobi_idx.is_empty() {
+    let Some((local, ang)) = local_and_angular(mesh, vlink, &|e| edge_type(mesh, e).k)? else {
         return Ok(None);
-    }
+    };
+    let VertexLocal { sphere, dtp_raw, dtp, dtp_mirrored, central_types, jacobi_rays, jacobi_type } =
+        local;
+    let (order, jacobi_idx) = (ang.order, ang.jacobi_idx);
     let star = closed_star(mesh, cx.vertex_tets(v).iter().copied());
     let ex = mesh.exact();
     let base = Probe::vertex(ex, v);
@@ -347,11 +419,6 @@ pub fn vertex_neighbourhood(mesh: &BivariateMesh, v: u32) -> Result<Option<Verte
             nodes: ray[next].n() as u32,
         });
     }
-    let jacobi_rays: Vec<u32> = jacobi_idx.iter().map(|&j| order[j]).collect();
-    let types: Vec<u32> = jacobi_rays
-        .iter()
-        .map(|&l| central_types[l as usize])
-        .collect();
     Ok(Some(VertexNeighbourhood {
         outer,
         sphere,
@@ -360,7 +427,7 @@ pub fn vertex_neighbourhood(mesh: &BivariateMesh, v: u32) -> Result<Option<Verte
         dtp_mirrored,
         central_types,
         jacobi_rays,
-        jacobi_type: canonical_cyclic(&types),
+        jacobi_type,
         sector_counts,
         signature: RawSignature { regular, jacobi },
     }))

@@ -3,9 +3,12 @@
 //! Near a singular simplex the fiber leaves its star at *exit points*; outside the
 //! open star the fiber over the singular value is regular (genericity), so each
 //! exit point is joined by a fiber arc to another exit point, or runs into the
-//! mesh boundary. That matching is the outer pairing `O`. We read it by computing
-//! the exact fiber over the singular value ([`super::fiber`]) and joining active
-//! faces only through tetrahedra outside the open star.
+//! mesh boundary. That matching is the outer pairing `O`. Here we read it by
+//! computing the exact fiber over the singular value through the whole mesh
+//! ([`super::fiber`]) and joining active faces only through tetrahedra outside the
+//! open star: the reference. [`super::outer_walk`] reads the same pairing by
+//! walking the arcs from the exit points (output-sensitive); both share the code
+//! below through [`FiberView`], and differ only in how the fiber is accessed.
 //!
 //! * vertex `C`: the fiber over `c = F(C)`; exit points are the *exit triangles*,
 //!   link triangles whose image contains `c` (THEORY §4.4);
@@ -49,53 +52,42 @@ pub fn pairs(partner: &[Partner]) -> Vec<(usize, Partner)> {
     out
 }
 
-/// Joins exit points through the fiber outside the open star.
+/// How an outer pairing reads the fiber over its centre.
+pub(super) trait FiberView {
+    /// The active faces of tetrahedron `t` as the fiber lists them (empty if inactive).
+    fn tet_faces(&mut self, t: u32) -> Vec<Face>;
+    /// Whether face `f` is active.
+    fn is_active(&mut self, f: Face) -> bool;
+    /// The partner of each exit point, joining them through the fiber in the
+    /// tetrahedra outside the open star (`forced` pairs are joined directly).
+    fn partners(
+        &mut self,
+        in_star: &dyn Fn(u32) -> bool,
+        exit_faces: &[Face],
+        forced: &[(usize, usize)],
+        what: &str,
+    ) -> Result<Vec<Partner>>;
+    /// Components of the whole fiber that meet the tetrahedra `star` (`in_star`).
+    fn star_components(&mut self, in_star: &dyn Fn(u32) -> bool, star: &[u32]) -> usize;
+}
+
+/// Turns the exit points found in each arc of the outer fiber into partners.
 ///
-/// `exit_faces[i]` is the face where exit point `i` leaves the star; `forced` pairs
-/// are joined directly (and not traced). Fails when the traced fiber is not a
-/// union of arcs between exit points (a bug, or a non-generic input).
-fn trace(
-    mesh: &BivariateMesh,
-    fib: &Fiber,
-    in_star: impl Fn(u32) -> bool,
-    exit_faces: &[Face],
+/// `arcs` lists, per arc that holds an exit point, the exit points in it (increasing)
+/// and whether it reaches the mesh boundary. Fails unless every arc holds two
+/// exit points, or one and the boundary (a bug, or a non-generic input).
+pub(super) fn match_arcs(
+    n: usize,
     forced: &[(usize, usize)],
+    arcs: impl IntoIterator<Item = (Vec<usize>, bool)>,
     what: &str,
 ) -> Result<Vec<Partner>> {
-    let cx = mesh.complex();
-    let mut uf = UnionFind::new(fib.faces.len());
-    for at in fib.tets.iter().filter(|at| !in_star(at.tet)) {
-        for w in at.faces.windows(2) {
-            uf.union(w[0] as u32, w[1] as u32);
-        }
-    }
-    let n = exit_faces.len();
     let mut partner: Vec<Option<Partner>> = vec![None; n];
     for &(i, j) in forced {
         partner[i] = Some(Partner::Exit(j));
         partner[j] = Some(Partner::Exit(i));
     }
-    let mut by_root: std::collections::BTreeMap<u32, Vec<usize>> =
-        std::collections::BTreeMap::new();
-    for (i, f) in exit_faces.iter().enumerate() {
-        if partner[i].is_some() {
-            continue;
-        }
-        let idx = fib.face_index(*f).ok_or_else(|| {
-            Error::Internal(format!("{what}: exit face {f:?} is not in the fiber"))
-        })?;
-        by_root.entry(uf.find(idx as u32)).or_default().push(i);
-    }
-    let mut boundary_roots = std::collections::BTreeSet::new();
-    for (i, f) in fib.faces.iter().enumerate() {
-        if let Face::Triangle(t) = f {
-            if cx.triangle_tets()[*t as usize][1] == NONE {
-                boundary_roots.insert(uf.find(i as u32));
-            }
-        }
-    }
-    for (root, ex) in by_root {
-        let b = boundary_roots.contains(&root);
+    for (ex, b) in arcs {
         match (ex.as_slice(), b) {
             ([i, j], false) => {
                 partner[*i] = Some(Partner::Exit(*j));
@@ -118,8 +110,96 @@ fn trace(
         .collect()
 }
 
+/// The whole fiber over the centre, computed once: the reference view. O(T).
+struct WholeFiber<'m> {
+    mesh: &'m BivariateMesh<'m>,
+    fib: Fiber,
+}
+
+impl<'m> WholeFiber<'m> {
+    fn over(mesh: &'m BivariateMesh<'m>, probe: &Probe) -> WholeFiber<'m> {
+        WholeFiber { mesh, fib: fiber(mesh, probe) }
+    }
+}
+
+impl FiberView for WholeFiber<'_> {
+    fn tet_faces(&mut self, t: u32) -> Vec<Face> {
+        let fib = &self.fib;
+        match fib.tets.binary_search_by_key(&t, |at| at.tet) {
+            Ok(i) => fib.tets[i].faces.iter().map(|&f| fib.faces[f]).collect(),
+            Err(_) => Vec::new(),
+        }
+    }
+    fn is_active(&mut self, f: Face) -> bool {
+        self.fib.is_active(f)
+    }
+    fn partners(
+        &mut self,
+        in_star: &dyn Fn(u32) -> bool,
+        exit_faces: &[Face],
+        forced: &[(usize, usize)],
+        what: &str,
+    ) -> Result<Vec<Partner>> {
+        trace(self.mesh, &self.fib, in_star, exit_faces, forced, what)
+    }
+    fn star_components(&mut self, in_star: &dyn Fn(u32) -> bool, _star: &[u32]) -> usize {
+        let fib = &self.fib;
+        let mut comps = std::collections::BTreeSet::new();
+        for at in fib.tets.iter().filter(|at| in_star(at.tet)) {
+            for &f in &at.faces {
+                comps.insert(fib.component[f]);
+            }
+        }
+        comps.len()
+    }
+}
+
+/// Joins exit points through the fiber outside the open star by union-find over
+/// the whole fiber's active tetrahedra. O(size of the fiber).
+fn trace(
+    mesh: &BivariateMesh,
+    fib: &Fiber,
+    in_star: &dyn Fn(u32) -> bool,
+    exit_faces: &[Face],
+    forced: &[(usize, usize)],
+    what: &str,
+) -> Result<Vec<Partner>> {
+    let cx = mesh.complex();
+    let mut uf = UnionFind::new(fib.faces.len());
+    for at in fib.tets.iter().filter(|at| !in_star(at.tet)) {
+        for w in at.faces.windows(2) {
+            uf.union(w[0] as u32, w[1] as u32);
+        }
+    }
+    let is_forced = |i: usize| forced.iter().any(|&(a, b)| a == i || b == i);
+    let mut by_root: std::collections::BTreeMap<u32, Vec<usize>> =
+        std::collections::BTreeMap::new();
+    for (i, f) in exit_faces.iter().enumerate() {
+        if is_forced(i) {
+            continue;
+        }
+        let idx = fib.face_index(*f).ok_or_else(|| {
+            Error::Internal(format!("{what}: exit face {f:?} is not in the fiber"))
+        })?;
+        by_root.entry(uf.find(idx as u32)).or_default().push(i);
+    }
+    let mut boundary_roots = std::collections::BTreeSet::new();
+    for (i, f) in fib.faces.iter().enumerate() {
+        if let Face::Triangle(t) = f {
+            if cx.triangle_tets()[*t as usize][1] == NONE {
+                boundary_roots.insert(uf.find(i as u32));
+            }
+        }
+    }
+    let arcs: Vec<(Vec<usize>, bool)> = by_root
+        .into_iter()
+        .map(|(root, ex)| (ex, boundary_roots.contains(&root)))
+        .collect();
+    match_arcs(exit_faces.len(), forced, arcs, what)
+}
+
 /// The outer pairing at a vertex.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq, Eq)]
 pub struct VertexOuter {
     /// The centre vertex `C`.
     pub center: u32,
@@ -170,25 +250,32 @@ fn opposite_triangle(mesh: &BivariateMesh, t: u32, v: u32) -> u32 {
 
 /// Reads the outer pairing at vertex `v` from the fiber over `F(v)`.
 pub fn vertex_outer(mesh: &BivariateMesh, v: u32) -> Result<VertexOuter> {
+    let probe = Probe::vertex(mesh.exact(), v);
+    vertex_outer_in(mesh, v, &mut WholeFiber::over(mesh, &probe))
+}
+
+/// [`vertex_outer`] reading the fiber over `F(v)` through `view`.
+pub(super) fn vertex_outer_in(
+    mesh: &BivariateMesh,
+    v: u32,
+    view: &mut dyn FiberView,
+) -> Result<VertexOuter> {
     let cx = mesh.complex();
     let link = cx.vertex_link(v);
-    let fib = fiber(mesh, &Probe::vertex(mesh.exact(), v));
     let mut exit_triangles = Vec::new();
     let mut faces = Vec::new();
     let mut exit_signs = Vec::new();
     for (i, &t) in link.tets.iter().enumerate() {
         let tri = opposite_triangle(mesh, t, v);
-        if fib.is_active(Face::Triangle(tri)) {
+        if view.is_active(Face::Triangle(tri)) {
             exit_triangles.push(i);
             faces.push(Face::Triangle(tri));
             let [x, y, z] = link.triangles[i].map(|l| link.vertices[l as usize]);
             exit_signs.push(mesh.exact().orient(x, y, z));
         }
     }
-    let partner = trace(
-        mesh,
-        &fib,
-        |t| cx.tets()[t as usize].contains(&v),
+    let partner = view.partners(
+        &|t| cx.tets()[t as usize].contains(&v),
         &faces,
         &[],
         &format!("vertex {v}"),
@@ -204,17 +291,17 @@ pub fn vertex_outer(mesh: &BivariateMesh, v: u32) -> Result<VertexOuter> {
 
 /// Exit points of edge `e` in a fiber over a point of its image: for each
 /// tetrahedron of the star (in link order), the active faces not containing the edge.
-fn edge_exit_faces(mesh: &BivariateMesh, fib: &Fiber, ty: &EdgeType) -> Vec<(usize, Vec<Face>)> {
+fn edge_exit_faces(
+    mesh: &BivariateMesh,
+    view: &mut dyn FiberView,
+    ty: &EdgeType,
+) -> Vec<(usize, Vec<Face>)> {
     let [a, b] = ty.link.edge;
     let mut out = Vec::new();
     for (i, &t) in ty.link.tets.iter().enumerate() {
-        let Some(at) = fib.tets.iter().find(|at| at.tet == t) else {
-            continue;
-        };
-        let outer: Vec<Face> = at
-            .faces
-            .iter()
-            .map(|&f| fib.faces[f])
+        let outer: Vec<Face> = view
+            .tet_faces(t)
+            .into_iter()
             .filter(|f| {
                 let vs = mesh.face_vertices(*f);
                 !(vs.contains(&a) && vs.contains(&b))
@@ -228,7 +315,7 @@ fn edge_exit_faces(mesh: &BivariateMesh, fib: &Fiber, ty: &EdgeType) -> Vec<(usi
 }
 
 /// The outer pairing of an edge.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq, Eq)]
 pub struct EdgeOuter {
     /// Type, link, sides and exit tetrahedra of the edge.
     pub ty: EdgeType,
@@ -247,13 +334,24 @@ pub fn edge_outer(mesh: &BivariateMesh, e: u32) -> Result<EdgeOuter> {
 
 /// Reads the outer pairing of edge `e` over the point at parameter `t` of its image.
 pub fn edge_outer_at(mesh: &BivariateMesh, e: u32, t: &Rational) -> Result<EdgeOuter> {
-    let cx = mesh.complex();
     let ty = edge_type(mesh, e);
     let [a, b] = ty.link.edge;
-    let what = format!("edge {a}-{b}");
     let probe = Probe::on_edge(mesh.exact(), a, b, t)?;
-    let fib = fiber(mesh, &probe);
-    let found = edge_exit_faces(mesh, &fib, &ty);
+    edge_outer_in(mesh, ty, t, &mut WholeFiber::over(mesh, &probe))
+}
+
+/// [`edge_outer_at`] for the edge of type `ty`, reading the fiber over the point at
+/// parameter `t` through `view`.
+pub(super) fn edge_outer_in(
+    mesh: &BivariateMesh,
+    ty: EdgeType,
+    t: &Rational,
+    view: &mut dyn FiberView,
+) -> Result<EdgeOuter> {
+    let cx = mesh.complex();
+    let [a, b] = ty.link.edge;
+    let what = format!("edge {a}-{b}");
+    let found = edge_exit_faces(mesh, view, &ty);
     let geometric: Vec<usize> = found.iter().map(|(i, _)| *i).collect();
     if geometric != ty.exits {
         return Err(Error::Internal(format!(
@@ -274,7 +372,7 @@ pub fn edge_outer_at(mesh: &BivariateMesh, e: u32, t: &Rational) -> Result<EdgeO
         let tet = cx.tets()[t as usize];
         tet.contains(&a) && tet.contains(&b)
     };
-    let partner = trace(mesh, &fib, in_star, &exit_faces, &[], &what)?;
+    let partner = view.partners(&in_star, &exit_faces, &[], &what)?;
     Ok(EdgeOuter {
         ty,
         t: t.clone(),
@@ -284,7 +382,7 @@ pub fn edge_outer_at(mesh: &BivariateMesh, e: u32, t: &Rational) -> Result<EdgeO
 }
 
 /// The outer pairing at a crossing of two edge images.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq, Eq)]
 pub struct CrossingOuter {
     pub crossing: Crossing,
     /// The two edges' data; exit points `0..2k` are `edges[0].exits`, then
@@ -323,24 +421,36 @@ pub fn crossing_outer_over(
     c: &Crossing,
     probe: &Probe,
 ) -> Result<CrossingOuter> {
-    let cx = mesh.complex();
-    let t1 = edge_type(mesh, c.e1);
-    let t2 = edge_type(mesh, c.e2);
-    let [a, b] = t1.link.edge;
-    let [p, q] = t2.link.edge;
-    let what = format!("crossing of {a}-{b} and {p}-{q}");
+    let types = [edge_type(mesh, c.e1), edge_type(mesh, c.e2)];
+    let [a, b] = types[0].link.edge;
+    let [p, q] = types[1].link.edge;
     if probe.base() != crossing_probe(mesh, c)?.base() || !probe.offsets().is_empty() {
         return Err(Error::Input(format!(
-            "{what}: the probe {} is not the crossing point",
+            "crossing of {a}-{b} and {p}-{q}: the probe {} is not the crossing point",
             probe.label()
         )));
     }
-    let fib = fiber(mesh, probe);
+    crossing_outer_in(mesh, c, types, &mut WholeFiber::over(mesh, probe))
+}
+
+/// [`crossing_outer`] for edges of types `types` (of `c.e1`, `c.e2`), reading the
+/// fiber over the crossing point through `view`.
+pub(super) fn crossing_outer_in(
+    mesh: &BivariateMesh,
+    c: &Crossing,
+    types: [EdgeType; 2],
+    view: &mut dyn FiberView,
+) -> Result<CrossingOuter> {
+    let cx = mesh.complex();
+    let [t1, t2] = &types;
+    let [a, b] = t1.link.edge;
+    let [p, q] = t2.link.edge;
+    let what = format!("crossing of {a}-{b} and {p}-{q}");
     let shared = shared_tet(mesh, c.e1, c.e2);
     let mut exit_faces = Vec::new();
     let mut shared_idx = [None, None];
-    for (which, ty) in [&t1, &t2].into_iter().enumerate() {
-        let found = edge_exit_faces(mesh, &fib, ty);
+    for (which, ty) in [t1, t2].into_iter().enumerate() {
+        let found = edge_exit_faces(mesh, view, ty);
         let geometric: Vec<usize> = found.iter().map(|(i, _)| *i).collect();
         if geometric != ty.exits {
             return Err(Error::Internal(format!(
@@ -375,21 +485,23 @@ pub fn crossing_outer_over(
         (tet.contains(&a) && tet.contains(&b)) || (tet.contains(&p) && tet.contains(&q))
     };
     let forced_list: Vec<(usize, usize)> = forced.into_iter().collect();
-    let partner = trace(mesh, &fib, in_star, &exit_faces, &forced_list, &what)?;
-    // Components of the full fiber over the crossing that meet either closed star.
-    let mut star_comps = std::collections::BTreeSet::new();
-    for at in fib.tets.iter().filter(|at| in_star(at.tet)) {
-        for &f in &at.faces {
-            star_comps.insert(fib.component[f]);
-        }
-    }
+    let partner = view.partners(&in_star, &exit_faces, &forced_list, &what)?;
+    let mut star: Vec<u32> = cx
+        .edge_tets(c.e1 as usize)
+        .iter()
+        .chain(cx.edge_tets(c.e2 as usize))
+        .copied()
+        .collect();
+    star.sort_unstable();
+    star.dedup();
+    let center_components = view.star_components(&in_star, &star);
     Ok(CrossingOuter {
         crossing: c.clone(),
-        edges: [t1, t2],
+        edges: types,
         exit_faces,
         partner,
         forced,
-        center_components: star_comps.len(),
+        center_components,
     })
 }
 

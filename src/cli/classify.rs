@@ -3,8 +3,9 @@
 use std::path::{Path, PathBuf};
 
 use clap::Args;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
-use reebcat::classify::{classify, Outcome};
+use reebcat::classify::{classify_with_progress, Outcome, Stage};
 use reebcat::Result;
 
 use super::jacobi::{load, MapSource};
@@ -34,7 +35,27 @@ pub fn run(a: ClassifyArgs) -> Result<i32> {
     let default = Path::new("catalog/v1/catalogue.json");
     let cat_path = a.catalog.clone().or_else(|| default.exists().then(|| default.to_path_buf()));
     let cat = cat_path.as_deref().map(reebcat::catalog::json::load).transpose()?;
-    let census = classify(&data.complex, &map, cat.as_ref())?;
+    // Drawn only when stderr is a terminal, and only once a run takes a while.
+    let bar = ProgressBar::with_draw_target(None, ProgressDrawTarget::stderr());
+    bar.set_style(
+        ProgressStyle::with_template("{msg:<28} {bar:40} {pos}/{len}  {per_sec}  ETA {eta}")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    let report = |stage: Stage, done: u64, total: u64| {
+        let msg = match stage {
+            Stage::JacobiSet => "Jacobi set and crossings",
+            Stage::Neighbourhoods => "outer pairings",
+            Stage::Signatures => "signatures",
+        };
+        if bar.length() != Some(total) || done == 0 {
+            bar.set_message(msg);
+            bar.set_length(total);
+        }
+        bar.set_position(done);
+    };
+    let census = classify_with_progress(&data.complex, &map, cat.as_ref(), &report);
+    bar.finish_and_clear();
+    let census = census?;
     let missing = census.items.iter().filter(|i| i.outcome == Outcome::Missing).count();
     if a.json {
         let s = serde_json::to_string_pretty(&census).map_err(|e| reebcat::Error::Internal(e.to_string()))?;
@@ -56,16 +77,29 @@ pub fn run(a: ClassifyArgs) -> Result<i32> {
     }
     let found = census.items.iter().filter(|i| matches!(i.outcome, Outcome::Found(_))).count();
     let beyond = census.items.iter().filter(|i| i.outcome == Outcome::BeyondBounds).count();
+    let unchecked = census.items.iter().filter(|i| i.outcome == Outcome::Unchecked).count();
     println!(
-        "{} neighbourhoods: {found} in the catalogue, {beyond} beyond its bounds, {missing} missing; \
-         {} separated crossings, {} reach the boundary, {} boundary simplices not classified",
-        census.items.len(),
+        "{} neighbourhoods classified: {found} in the catalogue, {beyond} beyond its bounds, {missing} missing, \
+         {unchecked} unchecked; {} separated crossings; {} interior simplices whose outer fiber reaches the boundary; \
+         {} boundary simplices not classified",
+        census.items.len() as u64 - census.reaches_boundary,
         census.separated_crossings,
         census.reaches_boundary,
         census.boundary_simplices
     );
     for it in census.items.iter().filter(|i| i.outcome == Outcome::Missing) {
         println!("MISSING {} ({} {:?}): {}", it.simplex, it.kind.as_str(), it.params, it.signature);
+    }
+    if !a.ids {
+        // The full list is in --ids and --json; name the first few here.
+        const SHOWN: usize = 10;
+        let reach: Vec<_> = census.items.iter().filter(|i| i.outcome == Outcome::ReachesBoundary).collect();
+        for it in reach.iter().take(SHOWN) {
+            println!("REACHES BOUNDARY {} ({} {:?}, {})", it.simplex, it.kind.as_str(), it.params, it.jacobi_type);
+        }
+        if reach.len() > SHOWN {
+            println!("... and {} more reaching the boundary (--ids lists every simplex)", reach.len() - SHOWN);
+        }
     }
     Ok(i32::from(missing > 0))
 }

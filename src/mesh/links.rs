@@ -85,7 +85,7 @@ pub struct EdgeLink {
 }
 
 /// The link of a vertex `C` as a triangulated sphere (or disk) with local labels.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq, Eq)]
 pub struct VertexLink {
     /// The centre vertex.
     pub center: u32,

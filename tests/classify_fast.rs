@@ -1,0 +1,156 @@
+//! The fast census (`classify`: Jacobi set, angular local data, outer pairings by
+//! walking the fiber arcs) against the survey-based reference
+//! (`classify_reference`: whole-mesh fibers), and walked outer pairings against
+//! `bivariate::outer`'s union-find over the whole fiber — on random closed meshes
+//! (`verify::nth_mesh`) and on Freudenthal boxes, which have boundary.
+
+use reebcat::bivariate::fiber::BivariateMesh;
+use reebcat::bivariate::jacobi::JacobiSet;
+use reebcat::bivariate::outer::{crossing_outer, edge_outer, vertex_outer, Partner};
+use reebcat::bivariate::outer_walk::{crossing_outer_walked, edge_outer_walked, vertex_outer_walked};
+use reebcat::classify::{classify, classify_reference, Census, Outcome};
+use reebcat::generate::{freudenthal_box, random_map, MapKind, Rng};
+use reebcat::map::BivariateMap;
+use reebcat::mesh::Complex;
+
+/// Totals over the meshes compared, to check that the comparison saw something.
+#[derive(Default, Debug)]
+struct Seen {
+    meshes: usize,
+    both_failed: usize,
+    items: usize,
+    reaching_boundary: usize,
+    separated: u64,
+    pairings: usize,
+}
+
+fn compare(name: &str, cx: &Complex, map: &BivariateMap, seen: &mut Seen) {
+    let fast = classify(cx, map, None);
+    let slow = classify_reference(cx, map, None);
+    seen.meshes += 1;
+    match (fast, slow) {
+        (Ok(f), Ok(s)) => {
+            assert_census_eq(name, &f, &s);
+            seen.items += f.items.len();
+            seen.reaching_boundary += f.items.iter().filter(|i| i.outcome == Outcome::ReachesBoundary).count();
+            seen.separated += f.separated_crossings;
+        }
+        (Err(_), Err(_)) => seen.both_failed += 1,
+        (f, s) => panic!("{name}: fast {:?} but reference {:?}", f.map(|c| c.items.len()), s.map(|c| c.items.len())),
+    }
+}
+
+fn assert_census_eq(name: &str, f: &Census, s: &Census) {
+    assert_eq!(f.items.len(), s.items.len(), "{name}: item counts");
+    for (a, b) in f.items.iter().zip(&s.items) {
+        assert_eq!(a, b, "{name}");
+    }
+    assert_eq!(f, s, "{name}: totals");
+}
+
+/// Every interior vertex (singular or not), Jacobi edge and crossing: the walked
+/// outer pairing equals the whole-fiber one, field for field.
+fn compare_pairings(name: &str, cx: &Complex, map: &BivariateMap, seen: &mut Seen) {
+    let mesh = BivariateMesh::new(cx, map).unwrap();
+    let js = JacobiSet::new(&mesh);
+    for v in (0..cx.n_vertices() as u32).filter(|&v| !cx.is_boundary_vertex(v)) {
+        match (vertex_outer_walked(&mesh, v), vertex_outer(&mesh, v)) {
+            (Ok(a), Ok(b)) => assert_eq!(a, b, "{name}: vertex {v}"),
+            (Err(_), Err(_)) => {}
+            (a, b) => panic!("{name}: vertex {v}: walked {a:?}, whole fiber {b:?}"),
+        }
+        seen.pairings += 1;
+    }
+    let jac = js.jacobi_edges();
+    for &e in &jac {
+        match (edge_outer_walked(&mesh, &js.edges[e as usize]), edge_outer(&mesh, e)) {
+            (Ok(a), Ok(b)) => assert_eq!(a, b, "{name}: edge {e}"),
+            (Err(_), Err(_)) => {}
+            (a, b) => panic!("{name}: edge {e}: walked {a:?}, whole fiber {b:?}"),
+        }
+        seen.pairings += 1;
+    }
+    for c in reebcat::bivariate::crossing::crossings(&mesh, &jac) {
+        let (t1, t2) = (&js.edges[c.e1 as usize], &js.edges[c.e2 as usize]);
+        match (crossing_outer_walked(&mesh, &c, t1, t2), crossing_outer(&mesh, &c)) {
+            (Ok(a), Ok(b)) => assert_eq!(a, b, "{name}: {c:?}"),
+            (Err(_), Err(_)) => {}
+            (a, b) => panic!("{name}: {c:?}: walked {a:?}, whole fiber {b:?}"),
+        }
+        seen.pairings += 1;
+    }
+}
+
+#[test]
+fn fast_census_equals_the_survey_census_on_random_closed_meshes() {
+    let mut seen = Seen::default();
+    for i in 0..240 {
+        let (name, cx, map) = reebcat::verify::nth_mesh(11, i).unwrap();
+        compare(&name, &cx, &map, &mut seen);
+        if i % 4 == 0 {
+            compare_pairings(&name, &cx, &map, &mut seen);
+        }
+    }
+    assert!(seen.items > 1000 && seen.separated > 0 && seen.pairings > 1000, "{seen:?}");
+    assert!(seen.both_failed * 10 < seen.meshes, "{seen:?}");
+}
+
+#[test]
+fn fast_census_equals_the_survey_census_on_boxes_with_boundary() {
+    let mut seen = Seen::default();
+    let mut rng = Rng::new(7);
+    for i in 0..60 {
+        let dims = [2 + rng.below(3), 2 + rng.below(3), 2 + rng.below(2)];
+        let raw = freudenthal_box(dims[0], dims[1], dims[2]).unwrap();
+        let cx = Complex::new(raw.n_vertices, raw.tets).unwrap();
+        let kind = if i % 3 == 0 { MapKind::Float } else { MapKind::Int { max: 2 + rng.below(5) as u32 } };
+        let (f, g) = random_map(cx.n_vertices(), kind, rng.next_u64());
+        let map = BivariateMap::from_fields(&f, &g).unwrap();
+        let name = format!("box {dims:?} #{i} ({kind:?})");
+        compare(&name, &cx, &map, &mut seen);
+        if i % 3 == 0 {
+            compare_pairings(&name, &cx, &map, &mut seen);
+        }
+    }
+    assert!(seen.items > 100 && seen.reaching_boundary > 10 && seen.pairings > 100, "{seen:?}");
+    assert!(seen.both_failed * 10 < seen.meshes, "{seen:?}");
+}
+
+#[test]
+fn a_box_lists_what_reaches_the_boundary_and_counts_boundary_simplices() {
+    // Independent counts: the boundary of a Freudenthal box of a x b x c cubes has
+    // 2(ab + bc + ca) squares, each cut into 2 triangles; its vertices and edges
+    // follow from Euler (a 2-sphere: V - E + F = 2, 3F = 2E).
+    let (a, b, c) = (4usize, 3, 3);
+    let raw = freudenthal_box(a, b, c).unwrap();
+    let cx = Complex::new(raw.n_vertices, raw.tets).unwrap();
+    let faces = 4 * (a * b + b * c + c * a);
+    let edges = 3 * faces / 2;
+    let vertices = 2 + edges - faces;
+    let (f, g) = random_map(cx.n_vertices(), MapKind::Float, 5);
+    let map = BivariateMap::from_fields(&f, &g).unwrap();
+    let census = classify(&cx, &map, None).unwrap();
+    assert_eq!(census.boundary_simplices as usize, vertices + edges);
+    let reach: Vec<_> = census.items.iter().filter(|i| i.outcome == Outcome::ReachesBoundary).collect();
+    assert_eq!(reach.len() as u64, census.reaches_boundary);
+    assert!(!reach.is_empty());
+    // Each listed simplex is interior, and some arc from it really ends on the boundary.
+    let mesh = BivariateMesh::new(&cx, &map).unwrap();
+    for it in &reach {
+        assert!(it.signature.is_empty());
+        let words: Vec<&str> = it.simplex.split_whitespace().collect();
+        if words[0] == "vertex" {
+            let v: u32 = words[1].parse().unwrap();
+            assert!(!cx.is_boundary_vertex(v));
+            assert!(vertex_outer(&mesh, v).unwrap().partner.contains(&Partner::Boundary));
+        } else if words[0] == "edge" {
+            let (x, y) = words[1].split_once('-').unwrap();
+            let e = cx.edge_id(x.parse().unwrap(), y.parse().unwrap()).unwrap();
+            assert!(!cx.is_boundary_edge(e));
+            assert!(edge_outer(&mesh, e as u32).unwrap().partner.contains(&Partner::Boundary));
+        }
+    }
+    // The JSON names the outcome.
+    let json = serde_json::to_string(&census).unwrap();
+    assert!(json.contains("\"outcome\":\"reaches_boundary\""));
+}
