@@ -1,10 +1,11 @@
 //! Times `reebcat classify`'s stages on a Freudenthal box (used by
 //! scripts/bench-classify; figures in docs/PERFORMANCE.md).
 //!
-//! Usage: `cargo run --release --example bench_classify -- NX NY NZ smooth|random [SEED]`.
+//! Usage: `cargo run --release --example bench_classify -- NX NY NZ smooth|noisy|random [SEED]`.
 //!
-//! * `smooth`: `f = x + 0.01·u`, `g = sin(0.31x) + sin(0.23y) + sin(0.17z) + 0.01·u'`
-//!   with `u, u'` uniform in `[-1, 1)`, as floats;
+//! * `smooth`: `f = x + a·u`, `g = sin(0.31x) + sin(0.23y) + sin(0.17z) + a·u'`
+//!   with `u, u'` uniform in `[-1, 1)`, `a = 0.01`, as floats;
+//! * `noisy`: the same with `a = 0.2` (many more singular simplices);
 //! * `random`: `f, g` uniform in `[0, 1)`: the worst case. Every edge image is long,
 //!   so the crossings are quadratic in the number of Jacobi edges and the fiber
 //!   over a point meets a fixed fraction of all tetrahedra. The example first
@@ -15,7 +16,7 @@ use std::time::Instant;
 use reebcat::bivariate::crossing::crossings;
 use reebcat::bivariate::fiber::BivariateMesh;
 use reebcat::bivariate::jacobi::JacobiSet;
-use reebcat::bivariate::outer_walk::{edge_outer_walked, vertex_outer_walked};
+use reebcat::bivariate::outer_walk::{crossing_outer_walked, edge_outer_walked, vertex_outer_walked};
 use reebcat::classify::{classify, Outcome};
 use reebcat::generate::{freudenthal_box, Rng};
 use reebcat::map::BivariateMap;
@@ -25,6 +26,8 @@ use reebcat::predicates::segments_cross_sos;
 /// Crossings beyond which the census is not attempted (hours of work, and more
 /// items than memory holds).
 const CROSSING_LIMIT: f64 = 2e7;
+/// Predicted outer-pairing work beyond which the census is not attempted.
+const CPU_LIMIT: f64 = 1200.0;
 
 fn secs(t: Instant) -> f64 {
     t.elapsed().as_secs_f64()
@@ -54,9 +57,10 @@ fn main() -> reebcat::Result<()> {
         .map(|&[x, y, z]| match kind.as_str() {
             "random" => [rng.unit(), rng.unit()],
             _ => {
+                let a = if kind == "noisy" { 0.2 } else { 0.01 };
                 let u = 2.0 * rng.unit() - 1.0;
                 let w = 2.0 * rng.unit() - 1.0;
-                [x + 0.01 * u, (0.31 * x).sin() + (0.23 * y).sin() + (0.17 * z).sin() + 0.01 * w]
+                [x + a * u, (0.31 * x).sin() + (0.23 * y).sin() + (0.17 * z).sin() + a * w]
             }
         })
         .collect();
@@ -115,17 +119,33 @@ fn main() -> reebcat::Result<()> {
         per_edge * 1e3,
         sample.len()
     );
+    let vertices_and_edges = singular.len() as f64 * per_vertex + jac.len() as f64 * per_edge;
     if estimate > CROSSING_LIMIT {
         println!(
-            "NOT RUN: about {estimate:.2e} crossings (> {CROSSING_LIMIT:.0e}); the vertices and edges alone would take about {:.0} s on one thread",
-            singular.len() as f64 * per_vertex + jac.len() as f64 * per_edge
+            "NOT RUN: about {estimate:.2e} crossings (> {CROSSING_LIMIT:.0e}); the vertices and edges alone would take about {vertices_and_edges:.0} CPU-s"
         );
         return Ok(());
     }
     let t = Instant::now();
     let xs = crossings(&mesh, &jac);
     println!("crossings {:.2} s: {} crossings", secs(t), xs.len());
-
+    let csample: Vec<usize> = (0..xs.len().min(100)).map(|_| rng.below(xs.len())).collect();
+    let t = Instant::now();
+    for &i in &csample {
+        let c = &xs[i];
+        crossing_outer_walked(&mesh, c, &js.edges[c.e1 as usize], &js.edges[c.e2 as usize])?;
+    }
+    let per_crossing = secs(t) / csample.len().max(1) as f64;
+    let predicted = vertices_and_edges + xs.len() as f64 * per_crossing;
+    println!(
+        "walked outer pairing {:.3} ms per crossing (sample of {}); predicted census work {predicted:.0} CPU-s",
+        per_crossing * 1e3,
+        csample.len()
+    );
+    if predicted > CPU_LIMIT {
+        println!("NOT RUN: the census would take about {predicted:.0} CPU-s (> {CPU_LIMIT:.0})");
+        return Ok(());
+    }
     let t = Instant::now();
     let census = classify(&cx, &map, None)?;
     let t_classify = secs(t);

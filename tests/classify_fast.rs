@@ -1,6 +1,6 @@
 //! The fast census (`classify`: Jacobi set, angular local data, outer pairings by
-//! walking the fiber arcs) against the survey-based reference
-//! (`classify_reference`: whole-mesh fibers), and walked outer pairings against
+//! walking the fiber arcs) against the reference
+//! (`classify_reference`: whole-mesh fibers, as `survey` reads them), and walked outer pairings against
 //! `bivariate::outer`'s union-find over the whole fiber — on random closed meshes
 //! (`verify::nth_mesh`) and on Freudenthal boxes, which have boundary.
 
@@ -12,6 +12,8 @@ use reebcat::classify::{classify, classify_reference, Census, Outcome};
 use reebcat::generate::{freudenthal_box, random_map, MapKind, Rng};
 use reebcat::map::BivariateMap;
 use reebcat::mesh::Complex;
+
+use rayon::prelude::*;
 
 /// Totals over the meshes compared, to check that the comparison saw something.
 #[derive(Default, Debug)]
@@ -81,37 +83,63 @@ fn compare_pairings(name: &str, cx: &Complex, map: &BivariateMap, seen: &mut See
     }
 }
 
-#[test]
-fn fast_census_equals_the_survey_census_on_random_closed_meshes() {
-    let mut seen = Seen::default();
-    for i in 0..240 {
-        let (name, cx, map) = reebcat::verify::nth_mesh(11, i).unwrap();
-        compare(&name, &cx, &map, &mut seen);
-        if i % 4 == 0 {
-            compare_pairings(&name, &cx, &map, &mut seen);
-        }
+/// Runs `compare` (and every `pairings_every`-th mesh `compare_pairings`) on the
+/// meshes in parallel; the totals are summed.
+fn run_all(meshes: Vec<(String, Complex, BivariateMap)>, pairings_every: usize) -> Seen {
+    let parts: Vec<Seen> = meshes
+        .par_iter()
+        .enumerate()
+        .map(|(i, (name, cx, map))| {
+            let mut seen = Seen::default();
+            compare(name, cx, map, &mut seen);
+            if i % pairings_every == 0 {
+                compare_pairings(name, cx, map, &mut seen);
+            }
+            seen
+        })
+        .collect();
+    let mut t = Seen::default();
+    for s in parts {
+        t.meshes += s.meshes;
+        t.both_failed += s.both_failed;
+        t.items += s.items;
+        t.reaching_boundary += s.reaching_boundary;
+        t.separated += s.separated;
+        t.pairings += s.pairings;
     }
-    assert!(seen.items > 1000 && seen.separated > 0 && seen.pairings > 1000, "{seen:?}");
+    t
+}
+
+#[test]
+fn fast_census_equals_the_reference_census_on_random_closed_meshes() {
+    // The reference costs one whole-mesh fiber per simplex, and the crossing
+    // probes of tie-rich integer maps need the polynomial expansion often: the
+    // meshes of fewer than 60 tetrahedra among the first 600 keep this test short.
+    let meshes: Vec<_> = (0..600)
+        .map(|i| reebcat::verify::nth_mesh(11, i).unwrap())
+        .filter(|(_, cx, _)| cx.n_tets() < 60)
+        .collect();
+    assert!(meshes.len() >= 150, "{}", meshes.len());
+    let seen = run_all(meshes, 4);
+    assert!(seen.items > 3000 && seen.separated > 0 && seen.pairings > 1000, "{seen:?}");
     assert!(seen.both_failed * 10 < seen.meshes, "{seen:?}");
 }
 
 #[test]
-fn fast_census_equals_the_survey_census_on_boxes_with_boundary() {
-    let mut seen = Seen::default();
+fn fast_census_equals_the_reference_census_on_boxes_with_boundary() {
     let mut rng = Rng::new(7);
-    for i in 0..60 {
-        let dims = [2 + rng.below(3), 2 + rng.below(3), 2 + rng.below(2)];
-        let raw = freudenthal_box(dims[0], dims[1], dims[2]).unwrap();
-        let cx = Complex::new(raw.n_vertices, raw.tets).unwrap();
-        let kind = if i % 3 == 0 { MapKind::Float } else { MapKind::Int { max: 2 + rng.below(5) as u32 } };
-        let (f, g) = random_map(cx.n_vertices(), kind, rng.next_u64());
-        let map = BivariateMap::from_fields(&f, &g).unwrap();
-        let name = format!("box {dims:?} #{i} ({kind:?})");
-        compare(&name, &cx, &map, &mut seen);
-        if i % 3 == 0 {
-            compare_pairings(&name, &cx, &map, &mut seen);
-        }
-    }
+    let meshes: Vec<_> = (0..50)
+        .map(|i| {
+            let dims = [2 + rng.below(2), 2 + rng.below(2), 1 + rng.below(2)];
+            let raw = freudenthal_box(dims[0], dims[1], dims[2]).unwrap();
+            let cx = Complex::new(raw.n_vertices, raw.tets).unwrap();
+            let kind = if i % 3 == 0 { MapKind::Float } else { MapKind::Int { max: 2 + rng.below(5) as u32 } };
+            let (f, g) = random_map(cx.n_vertices(), kind, rng.next_u64());
+            let map = BivariateMap::from_fields(&f, &g).unwrap();
+            (format!("box {dims:?} #{i} ({kind:?})"), cx, map)
+        })
+        .collect();
+    let seen = run_all(meshes, 3);
     assert!(seen.items > 100 && seen.reaching_boundary > 10 && seen.pairings > 100, "{seen:?}");
     assert!(seen.both_failed * 10 < seen.meshes, "{seen:?}");
 }

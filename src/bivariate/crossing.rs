@@ -3,15 +3,17 @@
 //! Two edge images cross when their (perturbed) segments intersect in a point
 //! that is not a shared endpoint: [`crate::predicates::segments_cross_sos`], exact
 //! with simulation of simplicity. Candidates come from a uniform grid over the
-//! edges' bounding boxes, so the cost is output-sensitive rather than quadratic.
+//! edges' bounding boxes with cells about the size of an average box, so the
+//! cost is output-sensitive rather than quadratic.
 //! Pairs of opposite edges of one tetrahedron (`ab`, `cd` of `abcd`) are included:
 //! their stars share that tetrahedron, which joins the two singular fibers
 //! directly (the **[check]** of THEORY §3).
 //!
 //! Complexity: O(J + C + Σ_cells m_c²) for J edges, C crossings and m_c edges per
-//! grid cell; with about one cell per edge this is O(J + C) for evenly spread images.
+//! grid cell; with cells the size of a typical edge image this is O(J + C) for
+//! evenly spread images.
 
-use std::collections::{HashMap, HashSet};
+use std::collections::HashMap;
 
 use super::fiber::BivariateMesh;
 use crate::predicates::{segments_cross_sos, Point};
@@ -43,7 +45,14 @@ fn edges_cross(mesh: &BivariateMesh, e1: u32, e2: u32) -> bool {
 }
 
 /// All crossings among the images of `edges`, sorted.
+///
+/// The grid's cells are about as large as an average edge image's bounding box
+/// (but at most about `4·len` cells), so a typical edge meets O(1) cells. Each
+/// pair is tested only in the cell holding the lower-left corner of the
+/// intersection of the two boxes (a cell both boxes meet), so no set of seen
+/// pairs is kept; the cells are processed in parallel (rayon).
 pub fn crossings(mesh: &BivariateMesh, edges: &[u32]) -> Vec<Crossing> {
+    use rayon::prelude::*;
     let cx = mesh.complex();
     let vals = mesh.values();
     if edges.len() < 2 {
@@ -64,46 +73,52 @@ pub fn crossings(mesh: &BivariateMesh, edges: &[u32]) -> Vec<Crossing> {
     let x1 = boxes.iter().map(|b| b[1]).fold(f64::NEG_INFINITY, f64::max);
     let y0 = boxes.iter().map(|b| b[2]).fold(f64::INFINITY, f64::min);
     let y1 = boxes.iter().map(|b| b[3]).fold(f64::NEG_INFINITY, f64::max);
-    // About one cell per edge, at least one cell.
-    let side = (edges.len() as f64).sqrt().ceil().max(1.0);
-    let hx = ((x1 - x0) / side).max(f64::MIN_POSITIVE);
-    let hy = ((y1 - y0) / side).max(f64::MIN_POSITIVE);
-    let max_cell = side as i64;
+    let n = edges.len() as f64;
+    let mean = |lo: usize, hi: usize| boxes.iter().map(|b| b[hi] - b[lo]).sum::<f64>() / n;
+    // About 2 sqrt(len) cells per side at most, fewer when the boxes are larger.
+    let side = (2.0 * n.sqrt()).ceil().max(1.0);
+    let hx = mean(0, 1).max((x1 - x0) / side).max(f64::MIN_POSITIVE);
+    let hy = mean(2, 3).max((y1 - y0) / side).max(f64::MIN_POSITIVE);
+    let (max_x, max_y) = (((x1 - x0) / hx).ceil() as i64, ((y1 - y0) / hy).ceil() as i64);
     // Cell indices are monotone in the coordinate (rounding is monotone), so two
     // closed boxes that touch share a cell: no crossing, however degenerate, is lost.
-    let cell = |v: f64, v0: f64, h: f64| (((v - v0) / h).floor() as i64).clamp(0, max_cell);
+    let cell = |v: f64, v0: f64, h: f64, max: i64| (((v - v0) / h).floor() as i64).clamp(0, max);
     let mut grid: HashMap<(i64, i64), Vec<usize>> = HashMap::new();
     for (i, b) in boxes.iter().enumerate() {
-        for cxi in cell(b[0], x0, hx)..=cell(b[1], x0, hx) {
-            for cyi in cell(b[2], y0, hy)..=cell(b[3], y0, hy) {
+        for cxi in cell(b[0], x0, hx, max_x)..=cell(b[1], x0, hx, max_x) {
+            for cyi in cell(b[2], y0, hy, max_y)..=cell(b[3], y0, hy, max_y) {
                 grid.entry((cxi, cyi)).or_default().push(i);
             }
         }
     }
-    let mut seen: HashSet<(usize, usize)> = HashSet::new();
-    let mut out = Vec::new();
-    for members in grid.values() {
-        for (x, &i) in members.iter().enumerate() {
-            for &j in &members[x + 1..] {
-                let (i, j) = (i.min(j), i.max(j));
-                if !seen.insert((i, j)) {
-                    continue;
-                }
-                let (bi, bj) = (&boxes[i], &boxes[j]);
-                if bi[1] < bj[0] || bj[1] < bi[0] || bi[3] < bj[2] || bj[3] < bi[2] {
-                    continue;
-                }
-                let (e1, e2) = (edges[i].min(edges[j]), edges[i].max(edges[j]));
-                if edges_cross(mesh, e1, e2) {
-                    out.push(Crossing {
-                        e1,
-                        e2,
-                        shared_tet: shared_tet(mesh, e1, e2),
-                    });
+    let cells: Vec<((i64, i64), Vec<usize>)> = grid.into_iter().collect();
+    let mut out: Vec<Crossing> = cells
+        .par_iter()
+        .flat_map_iter(|(at, members)| {
+            let mut found = Vec::new();
+            for (x, &i) in members.iter().enumerate() {
+                for &j in &members[x + 1..] {
+                    let (bi, bj) = (&boxes[i], &boxes[j]);
+                    if bi[1] < bj[0] || bj[1] < bi[0] || bi[3] < bj[2] || bj[3] < bi[2] {
+                        continue;
+                    }
+                    let corner = (cell(bi[0].max(bj[0]), x0, hx, max_x), cell(bi[2].max(bj[2]), y0, hy, max_y));
+                    if corner != *at {
+                        continue;
+                    }
+                    let (e1, e2) = (edges[i].min(edges[j]), edges[i].max(edges[j]));
+                    if edges_cross(mesh, e1, e2) {
+                        found.push(Crossing {
+                            e1,
+                            e2,
+                            shared_tet: shared_tet(mesh, e1, e2),
+                        });
+                    }
                 }
             }
-        }
-    }
+            found
+        })
+        .collect();
     out.sort_unstable();
     out
 }
@@ -132,6 +147,32 @@ mod tests {
     use super::*;
     use crate::map::BivariateMap;
     use crate::mesh::Complex;
+
+    #[test]
+    fn grid_finds_what_brute_force_finds_on_boxes() {
+        // Short and long edge images, ties (integer values) and generic floats.
+        let raw = crate::generate::freudenthal_box(3, 3, 2).unwrap();
+        let cx = Complex::new(raw.n_vertices, raw.tets).unwrap();
+        let pos = raw.positions.unwrap();
+        let all: Vec<u32> = (0..cx.n_edges() as u32).collect();
+        for seed in 0..4u64 {
+            let map = match seed {
+                0 => crate::bivariate::random_integer_map(cx.n_vertices(), seed, 4),
+                1 => crate::bivariate::random_integer_map(cx.n_vertices(), seed, 1000),
+                _ => BivariateMap::new(
+                    pos.iter()
+                        .enumerate()
+                        .map(|(i, p)| [p[0] + 0.3 * ((i * 7 + seed as usize) % 5) as f64, p[1] - p[2] * 0.5])
+                        .collect(),
+                )
+                .unwrap(),
+            };
+            let mesh = BivariateMesh::new(&cx, &map).unwrap();
+            let fast = crossings(&mesh, &all);
+            assert_eq!(fast, crossings_brute_force(&mesh, &all), "seed {seed}");
+            assert!(!fast.is_empty());
+        }
+    }
 
     #[test]
     fn grid_finds_what_brute_force_finds_on_a_degenerate_map() {

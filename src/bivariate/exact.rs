@@ -702,7 +702,7 @@ mod tests {
         // Crossings and edge points on tie-rich data: orientations against the
         // construction lines, with the shortcut and by the full expansion.
         let mut seed = 11u64;
-        let mut checked = 0;
+        let (mut checked, mut crossings) = (0, 0);
         for _ in 0..60 {
             let vals: Vec<Point> = (0..6)
                 .map(|_| [(lcg(&mut seed) % 3) as f64, (lcg(&mut seed) % 3) as f64])
@@ -711,7 +711,10 @@ mod tests {
             let ex = ExactMap::new(&map);
             let (a, b, c, d) = (0, 1, 2, 3);
             let mut probes = vec![Probe::on_edge(&ex, a, b, &ratio(1, 3)).unwrap()];
-            probes.extend(Probe::crossing(&ex, a, b, c, d).ok());
+            if let Ok(p) = Probe::crossing(&ex, a, b, c, d) {
+                probes.push(p);
+                crossings += 1;
+            }
             for p in probes {
                 let mut slow = p.clone();
                 slow.lines.clear();
@@ -724,7 +727,7 @@ mod tests {
                 }
             }
         }
-        assert!(checked > 200);
+        assert!(checked >= 120 + 4 * crossings && crossings >= 5, "{checked} {crossings}");
     }
 
     #[test]
