@@ -16,7 +16,9 @@ use std::time::Instant;
 use reebcat::bivariate::crossing::crossings;
 use reebcat::bivariate::fiber::BivariateMesh;
 use reebcat::bivariate::jacobi::JacobiSet;
-use reebcat::bivariate::outer_walk::{crossing_outer_walked, edge_outer_walked, vertex_outer_walked};
+use reebcat::bivariate::outer_walk::{
+    crossing_outer_walked, edge_outer_walked, vertex_outer_walked,
+};
 use reebcat::classify::{classify, Outcome};
 use reebcat::generate::{freudenthal_box, Rng};
 use reebcat::map::BivariateMap;
@@ -37,7 +39,11 @@ fn main() -> reebcat::Result<()> {
     let args: Vec<String> = std::env::args().collect();
     let dim = |i: usize| args.get(i).and_then(|s| s.parse().ok()).unwrap_or(20usize);
     let (nx, ny, nz) = (dim(1), dim(2), dim(3));
-    let kind = args.get(4).map(String::as_str).unwrap_or("smooth").to_string();
+    let kind = args
+        .get(4)
+        .map(String::as_str)
+        .unwrap_or("smooth")
+        .to_string();
     let seed: u64 = args.get(5).and_then(|s| s.parse().ok()).unwrap_or(1);
     let t = Instant::now();
     let raw = freudenthal_box(nx, ny, nz)?;
@@ -60,7 +66,10 @@ fn main() -> reebcat::Result<()> {
                 let a = if kind == "noisy" { 0.2 } else { 0.01 };
                 let u = 2.0 * rng.unit() - 1.0;
                 let w = 2.0 * rng.unit() - 1.0;
-                [x + a * u, (0.31 * x).sin() + (0.23 * y).sin() + (0.17 * z).sin() + a * w]
+                [
+                    x + a * u,
+                    (0.31 * x).sin() + (0.23 * y).sin() + (0.17 * z).sin() + a * w,
+                ]
             }
         })
         .collect();
@@ -74,7 +83,11 @@ fn main() -> reebcat::Result<()> {
     let js = JacobiSet::new(&mesh);
     let jac = js.jacobi_edges();
     let t_js = secs(t);
-    println!("BivariateMesh::new {t_mesh:.2} s; Jacobi set {t_js:.2} s: {} Jacobi edges of {}", jac.len(), cx.n_edges());
+    println!(
+        "BivariateMesh::new {t_mesh:.2} s; Jacobi set {t_js:.2} s: {} Jacobi edges of {}",
+        jac.len(),
+        cx.n_edges()
+    );
 
     // Estimate the crossings from random pairs before searching for them all.
     let samples = 200_000usize;
@@ -98,15 +111,25 @@ fn main() -> reebcat::Result<()> {
 
     // Outer-pairing cost per simplex on a sample.
     let singular: Vec<u32> = (0..cx.n_vertices() as u32)
-        .filter(|&v| !cx.is_boundary_vertex(v) && cx.vertex_edges(v).iter().any(|&e| js.edges[e as usize].is_jacobi()))
+        .filter(|&v| {
+            !cx.is_boundary_vertex(v)
+                && cx
+                    .vertex_edges(v)
+                    .iter()
+                    .any(|&e| js.edges[e as usize].is_jacobi())
+        })
         .collect();
-    let sample: Vec<u32> = (0..singular.len().min(200)).map(|_| singular[rng.below(singular.len())]).collect();
+    let sample: Vec<u32> = (0..singular.len().min(200))
+        .map(|_| singular[rng.below(singular.len())])
+        .collect();
     let t = Instant::now();
     for &v in &sample {
         vertex_outer_walked(&mesh, v)?;
     }
     let per_vertex = secs(t) / sample.len().max(1) as f64;
-    let esample: Vec<u32> = (0..jac.len().min(200)).map(|_| jac[rng.below(jac.len())]).collect();
+    let esample: Vec<u32> = (0..jac.len().min(200))
+        .map(|_| jac[rng.below(jac.len())])
+        .collect();
     let t = Instant::now();
     for &e in &esample {
         edge_outer_walked(&mesh, &js.edges[e as usize])?;
@@ -129,7 +152,9 @@ fn main() -> reebcat::Result<()> {
     let t = Instant::now();
     let xs = crossings(&mesh, &jac);
     println!("crossings {:.2} s: {} crossings", secs(t), xs.len());
-    let csample: Vec<usize> = (0..xs.len().min(100)).map(|_| rng.below(xs.len())).collect();
+    let csample: Vec<usize> = (0..xs.len().min(100))
+        .map(|_| rng.below(xs.len()))
+        .collect();
     let t = Instant::now();
     for &i in &csample {
         let c = &xs[i];
@@ -151,7 +176,11 @@ fn main() -> reebcat::Result<()> {
     let t_classify = secs(t);
     let count = |o: &Outcome| census.items.iter().filter(|i| &i.outcome == o).count();
     let by_kind = |k: reebcat::catalog::Kind| census.items.iter().filter(|i| i.kind == k).count();
-    let classes: std::collections::HashSet<_> = census.items.iter().map(|i| (i.kind, i.params.clone(), i.signature.clone())).collect();
+    let classes: std::collections::HashSet<_> = census
+        .items
+        .iter()
+        .map(|i| (i.kind, i.params.clone(), i.signature.clone()))
+        .collect();
     println!(
         "classify (whole, from the map): {t_classify:.2} s: {} items ({} vertices, {} edges, {} crossings; {} distinct signatures), {} reach the boundary, {} separated crossings, {} boundary simplices",
         census.items.len(),

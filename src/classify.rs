@@ -114,8 +114,17 @@ impl Census {
     pub fn counts(&self) -> BTreeMap<(String, String, String), u64> {
         let mut m = BTreeMap::new();
         for it in &self.items {
-            let params = it.params.iter().map(|p| p.to_string()).collect::<Vec<_>>().join(",");
-            let key = (format!("{} {params} {}", it.kind.as_str(), it.jacobi_type), it.signature.clone(), it.outcome.describe());
+            let params = it
+                .params
+                .iter()
+                .map(|p| p.to_string())
+                .collect::<Vec<_>>()
+                .join(",");
+            let key = (
+                format!("{} {params} {}", it.kind.as_str(), it.jacobi_type),
+                it.signature.clone(),
+                it.outcome.describe(),
+            );
             *m.entry(key).or_default() += 1;
         }
         m
@@ -125,9 +134,24 @@ impl Census {
 /// The data the census needs of one singular simplex: the engine's local data
 /// and the outer pairing read off the mesh.
 enum Local {
-    Vertex { center: u32, sphere: Sphere, dtp: Dtp, labels: Vec<u8>, partner: Vec<Partner> },
-    Edge { edge: [u32; 2], k: u32, partner: Vec<Partner> },
-    Crossing { edges: [[u32; 2]; 2], k: u32, m: u32, partner: Vec<Partner> },
+    Vertex {
+        center: u32,
+        sphere: Sphere,
+        dtp: Dtp,
+        labels: Vec<u8>,
+        partner: Vec<Partner>,
+    },
+    Edge {
+        edge: [u32; 2],
+        k: u32,
+        partner: Vec<Partner>,
+    },
+    Crossing {
+        edges: [[u32; 2]; 2],
+        k: u32,
+        m: u32,
+        partner: Vec<Partner>,
+    },
 }
 
 /// What a [`Local`] contributes to the census.
@@ -139,7 +163,12 @@ enum Entry {
 }
 
 fn partner_array(p: &[Partner]) -> Option<Vec<u8>> {
-    p.iter().map(|x| match x { Partner::Exit(j) => Some(*j as u8), Partner::Boundary => None }).collect()
+    p.iter()
+        .map(|x| match x {
+            Partner::Exit(j) => Some(*j as u8),
+            Partner::Boundary => None,
+        })
+        .collect()
 }
 
 /// Catalogue lookup by (kind, parameters, canonical signature).
@@ -168,7 +197,9 @@ impl<'c> Lookup<'c> {
         Lookup { cat, index }
     }
     fn outcome(&self, kind: Kind, a: u32, b: u32, sig: &RawSignature) -> Outcome {
-        let Some(c) = self.cat else { return Outcome::Unchecked };
+        let Some(c) = self.cat else {
+            return Outcome::Unchecked;
+        };
         let within = match kind {
             Kind::Edge => a == 0 || 2 * a <= c.bounds.edge_degree,
             Kind::Crossing => b <= c.bounds.crossing_type,
@@ -185,43 +216,99 @@ impl<'c> Lookup<'c> {
 /// The engine's signature of one simplex and its catalogue outcome.
 fn assess(local: Local, lookup: &Lookup) -> Entry {
     let item = |kind, simplex, params, jacobi_type, sig: Option<&RawSignature>, outcome| {
-        Entry::Item(Item { kind, simplex, params, jacobi_type, signature: sig.map(|s| s.to_text()).unwrap_or_default(), outcome })
+        Entry::Item(Item {
+            kind,
+            simplex,
+            params,
+            jacobi_type,
+            signature: sig.map(|s| s.to_text()).unwrap_or_default(),
+            outcome,
+        })
     };
     match local {
-        Local::Vertex { center, sphere, dtp, labels, partner } => {
+        Local::Vertex {
+            center,
+            sphere,
+            dtp,
+            labels,
+            partner,
+        } => {
             let n = sphere.n() as u32;
             let simplex = format!("vertex {center}");
             let Some(o) = partner_array(&partner) else {
                 let jt = crate::catalog::build::jacobi_type(&labels);
-                return item(Kind::Vertex, simplex, vec![n], jt, None, Outcome::ReachesBoundary);
+                return item(
+                    Kind::Vertex,
+                    simplex,
+                    vec![n],
+                    jt,
+                    None,
+                    Outcome::ReachesBoundary,
+                );
             };
             let sf = StarFiber::new(&sphere, &dtp);
-            let Some(sig) = VertexEvaluator::new(&sf).signature(&o) else { return Entry::Nothing };
+            let Some(sig) = VertexEvaluator::new(&sf).signature(&o) else {
+                return Entry::Nothing;
+            };
             let sig = sig.canonical();
             let jt = crate::catalog::build::jacobi_type(&sig.labels());
             let outcome = lookup.outcome(Kind::Vertex, n, 0, &sig);
             item(Kind::Vertex, simplex, vec![n], jt, Some(&sig), outcome)
         }
-        Local::Edge { edge: [a, b], k, partner } => {
+        Local::Edge {
+            edge: [a, b],
+            k,
+            partner,
+        } => {
             let simplex = format!("edge {a}-{b}");
             let Some(o) = partner_array(&partner) else {
-                return item(Kind::Edge, simplex, vec![k], format!("k={k}"), None, Outcome::ReachesBoundary);
+                return item(
+                    Kind::Edge,
+                    simplex,
+                    vec![k],
+                    format!("k={k}"),
+                    None,
+                    Outcome::ReachesBoundary,
+                );
             };
             let ku = k as usize;
             let sig = if k == 0 {
                 edge_signature(0, 1, 0)
             } else {
-                edge_signature(k as u8, count_cycles(&inner_above(ku), &o), count_cycles(&inner_below(ku), &o))
+                edge_signature(
+                    k as u8,
+                    count_cycles(&inner_above(ku), &o),
+                    count_cycles(&inner_below(ku), &o),
+                )
             }
             .canonical();
             let outcome = lookup.outcome(Kind::Edge, k, 0, &sig);
-            item(Kind::Edge, simplex, vec![k], format!("k={k}"), Some(&sig), outcome)
+            item(
+                Kind::Edge,
+                simplex,
+                vec![k],
+                format!("k={k}"),
+                Some(&sig),
+                outcome,
+            )
         }
-        Local::Crossing { edges: [[a, b], [p, q]], k, m, partner } => {
+        Local::Crossing {
+            edges: [[a, b], [p, q]],
+            k,
+            m,
+            partner,
+        } => {
             let simplex = format!("crossing {a}-{b} x {p}-{q}");
             let (k1, m1) = (k.min(m), k.max(m));
             let Some(o) = partner_array(&partner) else {
-                return item(Kind::Crossing, simplex, vec![k1, m1], format!("({k1},{m1})"), None, Outcome::ReachesBoundary);
+                return item(
+                    Kind::Crossing,
+                    simplex,
+                    vec![k1, m1],
+                    format!("({k1},{m1})"),
+                    None,
+                    Outcome::ReachesBoundary,
+                );
             };
             if k == 0 || m == 0 {
                 return Entry::Separated;
@@ -232,7 +319,14 @@ fn assess(local: Local, lookup: &Lookup) -> Entry {
             }
             let sig = crossing_signature(k as u8, m as u8, &counts).canonical();
             let outcome = lookup.outcome(Kind::Crossing, k1, m1, &sig);
-            item(Kind::Crossing, simplex, vec![k1, m1], format!("({k1},{m1})"), Some(&sig), outcome)
+            item(
+                Kind::Crossing,
+                simplex,
+                vec![k1, m1],
+                format!("({k1},{m1})"),
+                Some(&sig),
+                outcome,
+            )
         }
     }
 }
@@ -241,7 +335,10 @@ fn assess(local: Local, lookup: &Lookup) -> Entry {
 fn assemble(locals: Vec<Local>, cat: Option<&Catalogue>, boundary_simplices: u64) -> Census {
     let lookup = Lookup::new(cat);
     let entries: Vec<Entry> = locals.into_par_iter().map(|l| assess(l, &lookup)).collect();
-    let mut census = Census { boundary_simplices, ..Census::default() };
+    let mut census = Census {
+        boundary_simplices,
+        ..Census::default()
+    };
     for e in entries {
         match e {
             Entry::Item(it) => {
@@ -287,7 +384,9 @@ pub fn classify_with_progress(
     let jac = js.jacobi_edges();
     let xs = crossings(&mesh, &jac);
     progress(Stage::JacobiSet, 2, 2);
-    let n_boundary_vertices = (0..cx.n_vertices() as u32).filter(|&v| cx.is_boundary_vertex(v)).count();
+    let n_boundary_vertices = (0..cx.n_vertices() as u32)
+        .filter(|&v| cx.is_boundary_vertex(v))
+        .count();
     let boundary_simplices = (js.n_boundary() + n_boundary_vertices) as u64;
     // A vertex is singular iff a central edge is Jacobi.
     let mut singular = vec![false; cx.n_vertices()];
@@ -296,10 +395,18 @@ pub fn classify_with_progress(
             singular[v as usize] = true;
         }
     }
-    let vertices: Vec<u32> = (0..cx.n_vertices() as u32).filter(|&v| singular[v as usize] && !cx.is_boundary_vertex(v)).collect();
+    let vertices: Vec<u32> = (0..cx.n_vertices() as u32)
+        .filter(|&v| singular[v as usize] && !cx.is_boundary_vertex(v))
+        .collect();
     let total = (vertices.len() + jac.len() + xs.len()) as u64;
     let done = AtomicU64::new(0);
-    let tick = || progress(Stage::Neighbourhoods, done.fetch_add(1, Ordering::Relaxed) + 1, total);
+    let tick = || {
+        progress(
+            Stage::Neighbourhoods,
+            done.fetch_add(1, Ordering::Relaxed) + 1,
+            total,
+        )
+    };
     let k_of = |e: u32| js.k(e);
     let mut locals: Vec<Local> = vertices
         .par_iter()
@@ -311,7 +418,13 @@ pub fn classify_with_progress(
                 Some(l) => {
                     let outer = vertex_outer_walked(&mesh, v)?;
                     let labels = l.jacobi_labels();
-                    Some(Local::Vertex { center: v, sphere: l.sphere, dtp: l.dtp, labels, partner: outer.partner })
+                    Some(Local::Vertex {
+                        center: v,
+                        sphere: l.sphere,
+                        dtp: l.dtp,
+                        labels,
+                        partner: outer.partner,
+                    })
                 }
             };
             tick();
@@ -325,10 +438,15 @@ pub fn classify_with_progress(
         jac.par_iter()
             .map(|&e| {
                 let ty = &js.edges[e as usize];
-                let k = ty.k.ok_or_else(|| Error::Internal(format!("Jacobi edge {e} has no type")))?;
+                let k =
+                    ty.k.ok_or_else(|| Error::Internal(format!("Jacobi edge {e} has no type")))?;
                 let outer = edge_outer_walked(&mesh, ty)?;
                 tick();
-                Ok(Local::Edge { edge: ty.link.edge, k, partner: outer.partner })
+                Ok(Local::Edge {
+                    edge: ty.link.edge,
+                    k,
+                    partner: outer.partner,
+                })
             })
             .collect::<Result<Vec<_>>>()?,
     );
@@ -358,7 +476,11 @@ pub fn classify_with_progress(
 /// [`edge_outer`] and [`crossing_outer`] — the data [`crate::bivariate::neighbourhood::survey`] hands to `verify`,
 /// without its walk probes. O(T) per simplex: the reference for tests; use
 /// [`classify`].
-pub fn classify_reference(cx: &Complex, map: &BivariateMap, cat: Option<&Catalogue>) -> Result<Census> {
+pub fn classify_reference(
+    cx: &Complex,
+    map: &BivariateMap,
+    cat: Option<&Catalogue>,
+) -> Result<Census> {
     let mesh = BivariateMesh::new(cx, map)?;
     let k_of = |e: u32| edge_type(&mesh, e).k;
     let mut locals = Vec::new();
@@ -371,15 +493,31 @@ pub fn classify_reference(cx: &Complex, map: &BivariateMap, cat: Option<&Catalog
         let outer = vertex_outer(&mesh, v)?;
         if let Some(l) = vertex_local(&mesh, &outer.link, &k_of)? {
             let labels = l.jacobi_labels();
-            locals.push(Local::Vertex { center: v, sphere: l.sphere, dtp: l.dtp, labels, partner: outer.partner });
+            locals.push(Local::Vertex {
+                center: v,
+                sphere: l.sphere,
+                dtp: l.dtp,
+                labels,
+                partner: outer.partner,
+            });
         }
     }
-    let types: Vec<_> = (0..cx.n_edges() as u32).map(|e| edge_type(&mesh, e)).collect();
+    let types: Vec<_> = (0..cx.n_edges() as u32)
+        .map(|e| edge_type(&mesh, e))
+        .collect();
     boundary += types.iter().filter(|t| t.k.is_none()).count() as u64;
-    let jac: Vec<u32> = types.iter().filter(|t| t.is_jacobi()).map(|t| t.edge).collect();
+    let jac: Vec<u32> = types
+        .iter()
+        .filter(|t| t.is_jacobi())
+        .map(|t| t.edge)
+        .collect();
     for &e in &jac {
         let o = edge_outer(&mesh, e)?;
-        locals.push(Local::Edge { edge: o.ty.link.edge, k: o.ty.k.unwrap_or(0), partner: o.partner });
+        locals.push(Local::Edge {
+            edge: o.ty.link.edge,
+            k: o.ty.k.unwrap_or(0),
+            partner: o.partner,
+        });
     }
     for c in crossings(&mesh, &jac) {
         let o = crossing_outer(&mesh, &c)?;

@@ -7,7 +7,9 @@
 use reebcat::bivariate::fiber::BivariateMesh;
 use reebcat::bivariate::jacobi::JacobiSet;
 use reebcat::bivariate::outer::{crossing_outer, edge_outer, vertex_outer, Partner};
-use reebcat::bivariate::outer_walk::{crossing_outer_walked, edge_outer_walked, vertex_outer_walked};
+use reebcat::bivariate::outer_walk::{
+    crossing_outer_walked, edge_outer_walked, vertex_outer_walked,
+};
 use reebcat::classify::{classify, classify_reference, Census, Outcome};
 use reebcat::generate::{freudenthal_box, random_map, MapKind, Rng};
 use reebcat::map::BivariateMap;
@@ -34,11 +36,19 @@ fn compare(name: &str, cx: &Complex, map: &BivariateMap, seen: &mut Seen) {
         (Ok(f), Ok(s)) => {
             assert_census_eq(name, &f, &s);
             seen.items += f.items.len();
-            seen.reaching_boundary += f.items.iter().filter(|i| i.outcome == Outcome::ReachesBoundary).count();
+            seen.reaching_boundary += f
+                .items
+                .iter()
+                .filter(|i| i.outcome == Outcome::ReachesBoundary)
+                .count();
             seen.separated += f.separated_crossings;
         }
         (Err(_), Err(_)) => seen.both_failed += 1,
-        (f, s) => panic!("{name}: fast {:?} but reference {:?}", f.map(|c| c.items.len()), s.map(|c| c.items.len())),
+        (f, s) => panic!(
+            "{name}: fast {:?} but reference {:?}",
+            f.map(|c| c.items.len()),
+            s.map(|c| c.items.len())
+        ),
     }
 }
 
@@ -65,7 +75,10 @@ fn compare_pairings(name: &str, cx: &Complex, map: &BivariateMap, seen: &mut See
     }
     let jac = js.jacobi_edges();
     for &e in &jac {
-        match (edge_outer_walked(&mesh, &js.edges[e as usize]), edge_outer(&mesh, e)) {
+        match (
+            edge_outer_walked(&mesh, &js.edges[e as usize]),
+            edge_outer(&mesh, e),
+        ) {
             (Ok(a), Ok(b)) => assert_eq!(a, b, "{name}: edge {e}"),
             (Err(_), Err(_)) => {}
             (a, b) => panic!("{name}: edge {e}: walked {a:?}, whole fiber {b:?}"),
@@ -74,7 +87,10 @@ fn compare_pairings(name: &str, cx: &Complex, map: &BivariateMap, seen: &mut See
     }
     for c in reebcat::bivariate::crossing::crossings(&mesh, &jac) {
         let (t1, t2) = (&js.edges[c.e1 as usize], &js.edges[c.e2 as usize]);
-        match (crossing_outer_walked(&mesh, &c, t1, t2), crossing_outer(&mesh, &c)) {
+        match (
+            crossing_outer_walked(&mesh, &c, t1, t2),
+            crossing_outer(&mesh, &c),
+        ) {
             (Ok(a), Ok(b)) => assert_eq!(a, b, "{name}: {c:?}"),
             (Err(_), Err(_)) => {}
             (a, b) => panic!("{name}: {c:?}: walked {a:?}, whole fiber {b:?}"),
@@ -121,7 +137,10 @@ fn fast_census_equals_the_reference_census_on_random_closed_meshes() {
         .collect();
     assert!(meshes.len() >= 150, "{}", meshes.len());
     let seen = run_all(meshes, 4);
-    assert!(seen.items > 3000 && seen.separated > 0 && seen.pairings > 1000, "{seen:?}");
+    assert!(
+        seen.items > 3000 && seen.separated > 0 && seen.pairings > 1000,
+        "{seen:?}"
+    );
     assert!(seen.both_failed * 10 < seen.meshes, "{seen:?}");
 }
 
@@ -133,14 +152,23 @@ fn fast_census_equals_the_reference_census_on_boxes_with_boundary() {
             let dims = [2 + rng.below(2), 2 + rng.below(2), 1 + rng.below(2)];
             let raw = freudenthal_box(dims[0], dims[1], dims[2]).unwrap();
             let cx = Complex::new(raw.n_vertices, raw.tets).unwrap();
-            let kind = if i % 3 == 0 { MapKind::Float } else { MapKind::Int { max: 2 + rng.below(5) as u32 } };
+            let kind = if i % 3 == 0 {
+                MapKind::Float
+            } else {
+                MapKind::Int {
+                    max: 2 + rng.below(5) as u32,
+                }
+            };
             let (f, g) = random_map(cx.n_vertices(), kind, rng.next_u64());
             let map = BivariateMap::from_fields(&f, &g).unwrap();
             (format!("box {dims:?} #{i} ({kind:?})"), cx, map)
         })
         .collect();
     let seen = run_all(meshes, 3);
-    assert!(seen.items > 100 && seen.reaching_boundary > 10 && seen.pairings > 100, "{seen:?}");
+    assert!(
+        seen.items > 100 && seen.reaching_boundary > 10 && seen.pairings > 100,
+        "{seen:?}"
+    );
     assert!(seen.both_failed * 10 < seen.meshes, "{seen:?}");
 }
 
@@ -159,7 +187,11 @@ fn a_box_lists_what_reaches_the_boundary_and_counts_boundary_simplices() {
     let map = BivariateMap::from_fields(&f, &g).unwrap();
     let census = classify(&cx, &map, None).unwrap();
     assert_eq!(census.boundary_simplices as usize, vertices + edges);
-    let reach: Vec<_> = census.items.iter().filter(|i| i.outcome == Outcome::ReachesBoundary).collect();
+    let reach: Vec<_> = census
+        .items
+        .iter()
+        .filter(|i| i.outcome == Outcome::ReachesBoundary)
+        .collect();
     assert_eq!(reach.len() as u64, census.reaches_boundary);
     assert!(!reach.is_empty());
     // Each listed simplex is interior, and some arc from it really ends on the boundary.
@@ -170,12 +202,18 @@ fn a_box_lists_what_reaches_the_boundary_and_counts_boundary_simplices() {
         if words[0] == "vertex" {
             let v: u32 = words[1].parse().unwrap();
             assert!(!cx.is_boundary_vertex(v));
-            assert!(vertex_outer(&mesh, v).unwrap().partner.contains(&Partner::Boundary));
+            assert!(vertex_outer(&mesh, v)
+                .unwrap()
+                .partner
+                .contains(&Partner::Boundary));
         } else if words[0] == "edge" {
             let (x, y) = words[1].split_once('-').unwrap();
             let e = cx.edge_id(x.parse().unwrap(), y.parse().unwrap()).unwrap();
             assert!(!cx.is_boundary_edge(e));
-            assert!(edge_outer(&mesh, e as u32).unwrap().partner.contains(&Partner::Boundary));
+            assert!(edge_outer(&mesh, e as u32)
+                .unwrap()
+                .partner
+                .contains(&Partner::Boundary));
         }
     }
     // The JSON names the outcome.

@@ -79,7 +79,10 @@ pub fn crossings(mesh: &BivariateMesh, edges: &[u32]) -> Vec<Crossing> {
     let side = (2.0 * n.sqrt()).ceil().max(1.0);
     let hx = mean(0, 1).max((x1 - x0) / side).max(f64::MIN_POSITIVE);
     let hy = mean(2, 3).max((y1 - y0) / side).max(f64::MIN_POSITIVE);
-    let (max_x, max_y) = (((x1 - x0) / hx).ceil() as i64, ((y1 - y0) / hy).ceil() as i64);
+    let (max_x, max_y) = (
+        ((x1 - x0) / hx).ceil() as i64,
+        ((y1 - y0) / hy).ceil() as i64,
+    );
     // Cell indices are monotone in the coordinate (rounding is monotone), so two
     // closed boxes that touch share a cell: no crossing, however degenerate, is lost.
     let cell = |v: f64, v0: f64, h: f64, max: i64| (((v - v0) / h).floor() as i64).clamp(0, max);
@@ -102,7 +105,10 @@ pub fn crossings(mesh: &BivariateMesh, edges: &[u32]) -> Vec<Crossing> {
                     if bi[1] < bj[0] || bj[1] < bi[0] || bi[3] < bj[2] || bj[3] < bi[2] {
                         continue;
                     }
-                    let corner = (cell(bi[0].max(bj[0]), x0, hx, max_x), cell(bi[2].max(bj[2]), y0, hy, max_y));
+                    let corner = (
+                        cell(bi[0].max(bj[0]), x0, hx, max_x),
+                        cell(bi[2].max(bj[2]), y0, hy, max_y),
+                    );
                     if corner != *at {
                         continue;
                     }
@@ -162,7 +168,12 @@ mod tests {
                 _ => BivariateMap::new(
                     pos.iter()
                         .enumerate()
-                        .map(|(i, p)| [p[0] + 0.3 * ((i * 7 + seed as usize) % 5) as f64, p[1] - p[2] * 0.5])
+                        .map(|(i, p)| {
+                            [
+                                p[0] + 0.3 * ((i * 7 + seed as usize) % 5) as f64,
+                                p[1] - p[2] * 0.5,
+                            ]
+                        })
                         .collect(),
                 )
                 .unwrap(),

@@ -472,12 +472,10 @@ impl Probe {
             to_f64(&(x.constant_term() / &wc)),
             to_f64(&(y.constant_term() / &wc)),
         ];
-        Ok(Probe::from_base(
-            Base::Point { x, y, w },
-            approx,
-            format!("{a}-{b}x{c}-{d}"),
+        Ok(
+            Probe::from_base(Base::Point { x, y, w }, approx, format!("{a}-{b}x{c}-{d}"))
+                .on_lines(&[[a, b], [c, d]]),
         )
-        .on_lines(&[[a, b], [c, d]]))
     }
 
     /// A fixed rational point (not moved by the perturbation).
@@ -727,7 +725,10 @@ mod tests {
                 }
             }
         }
-        assert!(checked >= 120 + 4 * crossings && crossings >= 5, "{checked} {crossings}");
+        assert!(
+            checked >= 120 + 4 * crossings && crossings >= 5,
+            "{checked} {crossings}"
+        );
     }
 
     #[test]

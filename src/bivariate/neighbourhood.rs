@@ -41,8 +41,8 @@ use super::outer::{
 };
 use crate::dtp::Dtp;
 use crate::error::{Error, Result};
-use crate::predicates::Sign;
 use crate::mesh::VertexLink;
+use crate::predicates::Sign;
 use crate::sphere::Sphere;
 
 pub use crate::signature::{JacobiRegion, RawSignature, RegularRegion};
@@ -299,7 +299,10 @@ impl VertexLocal {
     /// The types of the Jacobi central edges in clockwise order (the signature's
     /// Jacobi labels up to rotation and reversal).
     pub fn jacobi_labels(&self) -> Vec<u8> {
-        self.jacobi_rays.iter().map(|&l| self.central_types[l as usize] as u8).collect()
+        self.jacobi_rays
+            .iter()
+            .map(|&l| self.central_types[l as usize] as u8)
+            .collect()
     }
 }
 
@@ -333,7 +336,10 @@ fn local_and_angular(
         return Ok(None);
     }
     let jacobi_rays: Vec<u32> = ang.jacobi_idx.iter().map(|&j| ang.order[j]).collect();
-    let types: Vec<u32> = jacobi_rays.iter().map(|&l| ang.central_types[l as usize]).collect();
+    let types: Vec<u32> = jacobi_rays
+        .iter()
+        .map(|&l| ang.central_types[l as usize])
+        .collect();
     let local = VertexLocal {
         sphere,
         dtp_raw,
@@ -356,8 +362,15 @@ pub fn vertex_neighbourhood(mesh: &BivariateMesh, v: u32) -> Result<Option<Verte
     let Some((local, ang)) = local_and_angular(mesh, vlink, &|e| edge_type(mesh, e).k)? else {
         return Ok(None);
     };
-    let VertexLocal { sphere, dtp_raw, dtp, dtp_mirrored, central_types, jacobi_rays, jacobi_type } =
-        local;
+    let VertexLocal {
+        sphere,
+        dtp_raw,
+        dtp,
+        dtp_mirrored,
+        central_types,
+        jacobi_rays,
+        jacobi_type,
+    } = local;
     let (order, jacobi_idx) = (ang.order, ang.jacobi_idx);
     let star = closed_star(mesh, cx.vertex_tets(v).iter().copied());
     let ex = mesh.exact();

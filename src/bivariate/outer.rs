@@ -118,7 +118,10 @@ struct WholeFiber<'m> {
 
 impl<'m> WholeFiber<'m> {
     fn over(mesh: &'m BivariateMesh<'m>, probe: &Probe) -> WholeFiber<'m> {
-        WholeFiber { mesh, fib: fiber(mesh, probe) }
+        WholeFiber {
+            mesh,
+            fib: fiber(mesh, probe),
+        }
     }
 }
 

@@ -98,7 +98,9 @@ impl FiberView for Walk<'_> {
         self.faces(t).to_vec()
     }
     fn is_active(&mut self, f: Face) -> bool {
-        self.incident(f).into_iter().any(|t| self.faces(t).contains(&f))
+        self.incident(f)
+            .into_iter()
+            .any(|t| self.faces(t).contains(&f))
     }
     fn partners(
         &mut self,
@@ -139,9 +141,9 @@ impl FiberView for Walk<'_> {
             for &j in &ex {
                 done[j] = true;
             }
-            let boundary = arc.iter().any(|g| {
-                matches!(g, Face::Triangle(t) if cx.triangle_tets()[*t as usize][1] == NONE)
-            });
+            let boundary = arc.iter().any(
+                |g| matches!(g, Face::Triangle(t) if cx.triangle_tets()[*t as usize][1] == NONE),
+            );
             arcs.push((ex, boundary));
         }
         match_arcs(exit_faces.len(), forced, arcs, what)
@@ -216,7 +218,11 @@ mod tests {
             let js = crate::bivariate::jacobi::JacobiSet::new(&mesh);
             for v in (0..cx.n_vertices() as u32).filter(|&v| !cx.is_boundary_vertex(v)) {
                 let w = vertex_outer_walked(&mesh, v).unwrap();
-                to_boundary += w.partner.iter().filter(|p| **p == Partner::Boundary).count();
+                to_boundary += w
+                    .partner
+                    .iter()
+                    .filter(|p| **p == Partner::Boundary)
+                    .count();
                 assert_eq!(w, vertex_outer(&mesh, v).unwrap(), "vertex {v}");
                 compared[0] += 1;
             }

@@ -33,8 +33,14 @@ pub struct ClassifyArgs {
 pub fn run(a: ClassifyArgs) -> Result<i32> {
     let (data, map) = load(&a.mesh, &a.map)?;
     let default = Path::new("catalog/v1/catalogue.json");
-    let cat_path = a.catalog.clone().or_else(|| default.exists().then(|| default.to_path_buf()));
-    let cat = cat_path.as_deref().map(reebcat::catalog::json::load).transpose()?;
+    let cat_path = a
+        .catalog
+        .clone()
+        .or_else(|| default.exists().then(|| default.to_path_buf()));
+    let cat = cat_path
+        .as_deref()
+        .map(reebcat::catalog::json::load)
+        .transpose()?;
     // Drawn only when stderr is a terminal, and only once a run takes a while.
     let bar = ProgressBar::with_draw_target(None, ProgressDrawTarget::stderr());
     bar.set_style(
@@ -56,9 +62,14 @@ pub fn run(a: ClassifyArgs) -> Result<i32> {
     let census = classify_with_progress(&data.complex, &map, cat.as_ref(), &report);
     bar.finish_and_clear();
     let census = census?;
-    let missing = census.items.iter().filter(|i| i.outcome == Outcome::Missing).count();
+    let missing = census
+        .items
+        .iter()
+        .filter(|i| i.outcome == Outcome::Missing)
+        .count();
     if a.json {
-        let s = serde_json::to_string_pretty(&census).map_err(|e| reebcat::Error::Internal(e.to_string()))?;
+        let s = serde_json::to_string_pretty(&census)
+            .map_err(|e| reebcat::Error::Internal(e.to_string()))?;
         println!("{s}");
         return Ok(i32::from(missing > 0));
     }
@@ -66,7 +77,10 @@ pub fn run(a: ClassifyArgs) -> Result<i32> {
         Some(p) => println!("catalogue: {}", p.display()),
         None => println!("no catalogue (pass --catalog FILE): signatures only"),
     }
-    println!("{:>7}  {:<34} {:<22} signature", "count", "kind, parameters, type", "outcome");
+    println!(
+        "{:>7}  {:<34} {:<22} signature",
+        "count", "kind, parameters, type", "outcome"
+    );
     for ((kind, sig, what), n) in census.counts() {
         println!("{n:>7}  {kind:<34} {what:<22} {sig}");
     }
@@ -75,9 +89,21 @@ pub fn run(a: ClassifyArgs) -> Result<i32> {
             println!("{:<28} {:?}", it.simplex, it.outcome);
         }
     }
-    let found = census.items.iter().filter(|i| matches!(i.outcome, Outcome::Found(_))).count();
-    let beyond = census.items.iter().filter(|i| i.outcome == Outcome::BeyondBounds).count();
-    let unchecked = census.items.iter().filter(|i| i.outcome == Outcome::Unchecked).count();
+    let found = census
+        .items
+        .iter()
+        .filter(|i| matches!(i.outcome, Outcome::Found(_)))
+        .count();
+    let beyond = census
+        .items
+        .iter()
+        .filter(|i| i.outcome == Outcome::BeyondBounds)
+        .count();
+    let unchecked = census
+        .items
+        .iter()
+        .filter(|i| i.outcome == Outcome::Unchecked)
+        .count();
     println!(
         "{} neighbourhoods classified: {found} in the catalogue, {beyond} beyond its bounds, {missing} missing, \
          {unchecked} unchecked; {} separated crossings; {} interior simplices whose outer fiber reaches the boundary; \
@@ -87,18 +113,41 @@ pub fn run(a: ClassifyArgs) -> Result<i32> {
         census.reaches_boundary,
         census.boundary_simplices
     );
-    for it in census.items.iter().filter(|i| i.outcome == Outcome::Missing) {
-        println!("MISSING {} ({} {:?}): {}", it.simplex, it.kind.as_str(), it.params, it.signature);
+    for it in census
+        .items
+        .iter()
+        .filter(|i| i.outcome == Outcome::Missing)
+    {
+        println!(
+            "MISSING {} ({} {:?}): {}",
+            it.simplex,
+            it.kind.as_str(),
+            it.params,
+            it.signature
+        );
     }
     if !a.ids {
         // The full list is in --ids and --json; name the first few here.
         const SHOWN: usize = 10;
-        let reach: Vec<_> = census.items.iter().filter(|i| i.outcome == Outcome::ReachesBoundary).collect();
+        let reach: Vec<_> = census
+            .items
+            .iter()
+            .filter(|i| i.outcome == Outcome::ReachesBoundary)
+            .collect();
         for it in reach.iter().take(SHOWN) {
-            println!("REACHES BOUNDARY {} ({} {:?}, {})", it.simplex, it.kind.as_str(), it.params, it.jacobi_type);
+            println!(
+                "REACHES BOUNDARY {} ({} {:?}, {})",
+                it.simplex,
+                it.kind.as_str(),
+                it.params,
+                it.jacobi_type
+            );
         }
         if reach.len() > SHOWN {
-            println!("... and {} more reaching the boundary (--ids lists every simplex)", reach.len() - SHOWN);
+            println!(
+                "... and {} more reaching the boundary (--ids lists every simplex)",
+                reach.len() - SHOWN
+            );
         }
     }
     Ok(i32::from(missing > 0))
