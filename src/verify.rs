@@ -149,7 +149,7 @@ pub fn verify_mesh(cx: &Complex, map: &BivariateMap, cat: Option<&Membership>) -
             continue;
         };
         r.vertices += 1;
-        let sf = StarFiber::new(&v.sphere, &v.dtp);
+        let sf = StarFiber::new(&v.local.sphere, &v.local.dtp);
         let name = format!("vertex {}", v.outer.center);
         if sf.exits.iter().map(|&t| t as usize).collect::<Vec<_>>() != v.outer.exit_triangles {
             r.disagreements.push(Failure { simplex: name, what: "exit triangles differ".into() });
@@ -163,8 +163,8 @@ pub fn verify_mesh(cx: &Complex, map: &BivariateMap, cat: Option<&Membership>) -
         if cx.is_orientable() && !joins_opposite(&o, |x| sf.exit_positive[x]) {
             r.disagreements.push(Failure { simplex: name.clone(), what: "non-orientable outer pairing in an orientable mesh".into() });
         }
-        let jt = crate::jacobi::VertexType::canonical(&v.jacobi_type.iter().map(|&k| k as u8).collect::<Vec<_>>());
-        check(&mut r, name, Kind::Vertex, v.sphere.n() as u32, 0, engine, &v.signature, format!("vertex n={} {jt}", v.sphere.n()));
+        let jt = crate::jacobi::VertexType::canonical(&v.local.jacobi_type.iter().map(|&k| k as u8).collect::<Vec<_>>());
+        check(&mut r, name, Kind::Vertex, v.local.sphere.n() as u32, 0, engine, &v.signature, format!("vertex n={} {jt}", v.local.sphere.n()));
     }
     for e in &sv.edges {
         let Some(o) = partner_array(&e.outer.partner) else {

@@ -252,7 +252,7 @@ fn edges_vertices_and_crossings_agree_with_the_theory_on_closed_meshes() {
                     seen_vertices += 1;
                     let sig = &nb.signature;
                     sig.validate().unwrap();
-                    assert_eq!(sig.jacobi.len(), nb.jacobi_rays.len());
+                    assert_eq!(sig.jacobi.len(), nb.local.jacobi_rays.len());
                     for (i, r) in sig.regular.iter().enumerate() {
                         let m = sig.jacobi.len();
                         let before = sig.jacobi[(i + m - 1) % m].nodes;
@@ -266,8 +266,9 @@ fn edges_vertices_and_crossings_agree_with_the_theory_on_closed_meshes() {
                     // do not change the topology), equal to the region's node count.
                     let n = nb.sector_counts.len();
                     let mut order: Vec<u32> = (0..n as u32).collect();
-                    order.sort_by_key(|&i| nb.dtp_raw.slot(i));
+                    order.sort_by_key(|&i| nb.local.dtp_raw.slot(i));
                     let jpos: Vec<usize> = nb
+                        .local
                         .jacobi_rays
                         .iter()
                         .map(|r| order.iter().position(|x| x == r).unwrap())
@@ -284,8 +285,8 @@ fn edges_vertices_and_crossings_agree_with_the_theory_on_closed_meshes() {
                             }
                         }
                     }
-                    assert_eq!(nb.dtp.n(), n);
-                    assert!(nb.dtp.is_canonical());
+                    assert_eq!(nb.local.dtp.n(), n);
+                    assert!(nb.local.dtp.is_canonical());
                 }
             }
         }
@@ -497,7 +498,7 @@ fn survey_covers_every_singular_simplex_with_and_without_boundary() {
             );
             for nb in &s.vertices {
                 assert_eq!(
-                    nb.jacobi_type,
+                    nb.local.jacobi_type,
                     vertex_jacobi_type(&mesh, nb.outer.center).unwrap().unwrap()
                 );
             }

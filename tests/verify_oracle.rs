@@ -47,7 +47,7 @@ fn the_oracle_detects_the_shortcut() {
             let o: Option<Vec<u8>> =
                 v.outer.partner.iter().map(|p| match p { Partner::Exit(j) => Some(*j as u8), _ => None }).collect();
             let Some(o) = o else { continue };
-            let sf = StarFiber::new(&v.sphere, &v.dtp);
+            let sf = StarFiber::new(&v.local.sphere, &v.local.dtp);
             let short = shortcut_signature(&sf, &o).unwrap();
             if short.canonical() != v.signature.canonical() {
                 disagreements += 1;

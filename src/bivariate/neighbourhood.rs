@@ -146,20 +146,10 @@ pub struct VertexNeighbourhood {
     /// Link, exit triangles (indices into `outer.link.triangles`), their signs, and
     /// the outer pairing read off the mesh.
     pub outer: VertexOuter,
-    /// The link as a sphere with local labels (`outer.link.vertices[i]` is label `i`).
-    pub sphere: Sphere,
-    /// The DTP as read: slot of each local label's ray, `r_0` at slot 0.
-    pub dtp_raw: Dtp,
-    /// `dtp_raw.canonical()`; equal to `dtp_raw`, or to its mirror when `dtp_mirrored`
-    /// (then clockwise walk order becomes counterclockwise: reverse the signature).
-    pub dtp: Dtp,
-    pub dtp_mirrored: bool,
-    /// Jacobi type `k` of each central edge `C v_i`, by local label.
-    pub central_types: Vec<u32>,
-    /// Local labels of the Jacobi central edges in walk (clockwise) order: `J_0, J_1, …`.
-    pub jacobi_rays: Vec<u32>,
-    /// The vertex Jacobi type: the canonical cyclic list of their types.
-    pub jacobi_type: Vec<u32>,
+    /// Sphere (labels as in `outer.link`), DTP, central edge types, Jacobi rays in
+    /// walk (clockwise) order. When `local.dtp_mirrored`, clockwise walk order is
+    /// counterclockwise for the canonical DTP: reverse the signature.
+    pub local: VertexLocal,
     /// Components meeting the closed star in each elementary sector, clockwise from
     /// the sector just after `r_0`.
     pub sector_counts: Vec<usize>,
@@ -362,15 +352,6 @@ pub fn vertex_neighbourhood(mesh: &BivariateMesh, v: u32) -> Result<Option<Verte
     let Some((local, ang)) = local_and_angular(mesh, vlink, &|e| edge_type(mesh, e).k)? else {
         return Ok(None);
     };
-    let VertexLocal {
-        sphere,
-        dtp_raw,
-        dtp,
-        dtp_mirrored,
-        central_types,
-        jacobi_rays,
-        jacobi_type,
-    } = local;
     let (order, jacobi_idx) = (ang.order, ang.jacobi_idx);
     let star = closed_star(mesh, cx.vertex_tets(v).iter().copied());
     let ex = mesh.exact();
@@ -426,7 +407,7 @@ pub fn vertex_neighbourhood(mesh: &BivariateMesh, v: u32) -> Result<Option<Verte
         let at_j = link(&ccw[next], &ray[next], &what)?;
         let right: Vec<u32> = cur.iter().map(|&x| at_j[x as usize]).collect();
         regular.push(RegularRegion { left, right });
-        let label = central_types[order[next] as usize];
+        let label = local.central_types[order[next] as usize];
         jacobi.push(JacobiRegion {
             label: label as u8,
             nodes: ray[next].n() as u32,
@@ -434,13 +415,7 @@ pub fn vertex_neighbourhood(mesh: &BivariateMesh, v: u32) -> Result<Option<Verte
     }
     Ok(Some(VertexNeighbourhood {
         outer,
-        sphere,
-        dtp_raw,
-        dtp,
-        dtp_mirrored,
-        central_types,
-        jacobi_rays,
-        jacobi_type,
+        local,
         sector_counts,
         signature: RawSignature { regular, jacobi },
     }))
@@ -713,8 +688,8 @@ mod tests {
         .unwrap();
         let mesh = BivariateMesh::new(&cx, &map).unwrap();
         let nb = vertex_neighbourhood(&mesh, 4).unwrap().unwrap();
-        assert_eq!(nb.central_types, vec![0, 1, 1, 0]);
-        assert_eq!(nb.jacobi_type, vec![0, 0]);
+        assert_eq!(nb.local.central_types, vec![0, 1, 1, 0]);
+        assert_eq!(nb.local.jacobi_type, vec![0, 0]);
         assert!(nb.outer.exit_triangles.is_empty());
         let sig = &nb.signature;
         assert_eq!(
@@ -731,7 +706,7 @@ mod tests {
         assert_eq!((full.left.clone(), full.right.clone()), (vec![0], vec![0]));
         // The walk is clockwise and J_0 is the first Jacobi ray clockwise from r_0
         // (30°): J_0 = v0, J_1 = v3; R_1 (from v0 clockwise to v3) is the empty one.
-        assert_eq!(nb.jacobi_rays, vec![0, 3]);
+        assert_eq!(nb.local.jacobi_rays, vec![0, 3]);
         assert_eq!(regular_counts(sig), vec![1, 0]);
     }
 
