@@ -142,6 +142,17 @@ fn main() -> reebcat::Result<()> {
         per_edge * 1e3,
         sample.len()
     );
+    // The reference path: one whole-mesh fiber per simplex.
+    let t = Instant::now();
+    let few = &sample[..sample.len().min(5)];
+    for &v in few {
+        reebcat::bivariate::outer::vertex_outer(&mesh, v)?;
+    }
+    println!(
+        "whole-fiber outer pairing (bivariate::outer, the reference) {:.1} ms per vertex (sample of {})",
+        secs(t) * 1e3 / few.len().max(1) as f64,
+        few.len()
+    );
     let vertices_and_edges = singular.len() as f64 * per_vertex + jac.len() as f64 * per_edge;
     if estimate > CROSSING_LIMIT {
         println!(
