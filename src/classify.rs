@@ -154,6 +154,20 @@ enum Local {
     },
 }
 
+impl Local {
+    /// `vertex 12`, `edge 3-7`, `crossing 3-7 x 1-9`.
+    fn name(&self) -> String {
+        match self {
+            Local::Vertex { center, .. } => format!("vertex {center}"),
+            Local::Edge { edge: [a, b], .. } => format!("edge {a}-{b}"),
+            Local::Crossing {
+                edges: [[a, b], [p, q]],
+                ..
+            } => format!("crossing {a}-{b} x {p}-{q}"),
+        }
+    }
+}
+
 /// What a [`Local`] contributes to the census.
 enum Entry {
     Item(Item),
@@ -215,6 +229,7 @@ impl<'c> Lookup<'c> {
 
 /// The engine's signature of one simplex and its catalogue outcome.
 fn assess(local: Local, lookup: &Lookup) -> Entry {
+    let simplex = local.name();
     let item = |kind, simplex, params, jacobi_type, sig: Option<&RawSignature>, outcome| {
         Entry::Item(Item {
             kind,
@@ -227,14 +242,13 @@ fn assess(local: Local, lookup: &Lookup) -> Entry {
     };
     match local {
         Local::Vertex {
-            center,
+            center: _,
             sphere,
             dtp,
             labels,
             partner,
         } => {
             let n = sphere.n() as u32;
-            let simplex = format!("vertex {center}");
             let Some(o) = partner_array(&partner) else {
                 let jt = crate::catalog::build::jacobi_type(&labels);
                 return item(
@@ -256,11 +270,10 @@ fn assess(local: Local, lookup: &Lookup) -> Entry {
             item(Kind::Vertex, simplex, vec![n], jt, Some(&sig), outcome)
         }
         Local::Edge {
-            edge: [a, b],
+            edge: _,
             k,
             partner,
         } => {
-            let simplex = format!("edge {a}-{b}");
             let Some(o) = partner_array(&partner) else {
                 return item(
                     Kind::Edge,
@@ -293,12 +306,11 @@ fn assess(local: Local, lookup: &Lookup) -> Entry {
             )
         }
         Local::Crossing {
-            edges: [[a, b], [p, q]],
+            edges: _,
             k,
             m,
             partner,
         } => {
-            let simplex = format!("crossing {a}-{b} x {p}-{q}");
             let (k1, m1) = (k.min(m), k.max(m));
             let Some(o) = partner_array(&partner) else {
                 return item(
@@ -332,7 +344,24 @@ fn assess(local: Local, lookup: &Lookup) -> Entry {
 }
 
 /// Assesses `locals` in parallel (order kept) into a census.
-fn assemble(locals: Vec<Local>, cat: Option<&Catalogue>, boundary_simplices: u64) -> Census {
+fn assemble(
+    locals: Vec<Local>,
+    cat: Option<&Catalogue>,
+    boundary_simplices: u64,
+) -> Result<Census> {
+    // The engine indexes exit points by u8.
+    for l in &locals {
+        let (Local::Vertex { partner, .. }
+        | Local::Edge { partner, .. }
+        | Local::Crossing { partner, .. }) = l;
+        if partner.len() > 256 {
+            return Err(Error::Input(format!(
+                "{}: {} exit points; the engine's outer pairings hold at most 256",
+                l.name(),
+                partner.len()
+            )));
+        }
+    }
     let lookup = Lookup::new(cat);
     let entries: Vec<Entry> = locals.into_par_iter().map(|l| assess(l, &lookup)).collect();
     let mut census = Census {
@@ -351,7 +380,7 @@ fn assemble(locals: Vec<Local>, cat: Option<&Catalogue>, boundary_simplices: u64
             Entry::Nothing => {}
         }
     }
-    census
+    Ok(census)
 }
 
 /// Stages of [`classify_with_progress`], reported with `(done, total)`.
@@ -466,7 +495,7 @@ pub fn classify_with_progress(
             .collect::<Result<Vec<_>>>()?,
     );
     progress(Stage::Signatures, 0, 1);
-    let census = assemble(locals, cat, boundary_simplices);
+    let census = assemble(locals, cat, boundary_simplices)?;
     progress(Stage::Signatures, 1, 1);
     Ok(census)
 }
@@ -529,5 +558,5 @@ pub fn classify_reference(
             partner: o.partner,
         });
     }
-    Ok(assemble(locals, cat, boundary))
+    assemble(locals, cat, boundary)
 }
