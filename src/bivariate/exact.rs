@@ -26,7 +26,7 @@
 //! expansion runs only on exact ties, with O(t²) work for t terms.
 
 use std::collections::{BTreeMap, HashMap};
-use std::sync::{Arc, Mutex};
+use std::sync::{Arc, Mutex, OnceLock};
 
 use num_bigint::{BigInt, BigUint};
 use num_rational::BigRational;
@@ -300,6 +300,23 @@ pub enum Base {
     /// A point in homogeneous coordinates `(X/W, Y/W)` with `W > 0`, built from
     /// perturbed vertex images (or constant).
     Point { x: Poly, y: Poly, w: Poly },
+    /// The crossing point of the perturbed images of edges `ab` and `cd`
+    /// (`[a, b, c, d]`) when their unperturbed images cross in one point (`W` has a
+    /// nonzero constant term): the same point as [`Probe::crossing`]'s `Point`,
+    /// whose polynomials are built only when an exact tie needs them — with SoS
+    /// exponents of `2v` bits they cost far more than the filter's constant terms.
+    Crossing([u32; 4]),
+}
+
+/// The homogeneous polynomials of a lazily expanded crossing base, built once and
+/// shared by every probe offset from it; never affects equality.
+#[derive(Clone, Debug, Default)]
+struct LazyPolys(Arc<OnceLock<[Poly; 3]>>);
+
+impl PartialEq for LazyPolys {
+    fn eq(&self, _: &LazyPolys) -> bool {
+        true
+    }
 }
 
 /// A probe point `q = p + ε u_1 + ε δ u_2 + …` of the range plane, exact.
@@ -329,6 +346,8 @@ pub struct Probe {
     /// `orient(F(x), F(y), base)` is identically zero, which the polynomial
     /// expansion would find only at great cost.
     lines: Vec<[u32; 2]>,
+    /// `X, Y, W` of a [`Base::Crossing`], once expanded.
+    lazy: LazyPolys,
 }
 
 /// A cache of exact base orientations keyed by `(x, y)`; it never affects
@@ -361,11 +380,19 @@ impl BaseMemo {
 impl Probe {
     fn from_base(base: Base, approx: Point, label: String) -> Probe {
         let base_const = match &base {
-            Base::Vertex(_) => None,
             Base::Point { x, y, w } => {
                 Some([x.constant_term(), y.constant_term(), w.constant_term()])
             }
+            Base::Vertex(_) | Base::Crossing(_) => None,
         };
+        Probe::from_parts(base, base_const, approx, label)
+    }
+    fn from_parts(
+        base: Base,
+        base_const: Option<[Rational; 3]>,
+        approx: Point,
+        label: String,
+    ) -> Probe {
         let filter = base_const.as_ref().and_then(|c| certify_approx(c, approx));
         Probe {
             base,
@@ -377,6 +404,7 @@ impl Probe {
             label,
             base_memo: BaseMemo::default(),
             lines: Vec::new(),
+            lazy: LazyPolys::default(),
         }
     }
     fn on_lines(mut self, lines: &[[u32; 2]]) -> Probe {
@@ -427,55 +455,33 @@ impl Probe {
                 "the images of edges {a}-{b} and {c}-{d} do not cross"
             )));
         }
-        let oa = exact.orient_poly(c, d, a);
-        let ob = exact.orient_poly(c, d, b);
-        let (pa, pb) = (exact.vertex(a), exact.vertex(b));
-        let mut x = oa.mul(&pb[0]).sub(&ob.mul(&pa[0]));
-        let mut y = oa.mul(&pb[1]).sub(&ob.mul(&pa[1]));
-        let mut w = oa.sub(&ob);
-        // W has the sign of O(c,d,a) (the two orientations differ); keep W > 0.
-        if w.sign() == Sign::Negative {
-            x = x.neg();
-            y = y.neg();
-            w = w.neg();
-        }
-        if w.sign() != Sign::Positive {
-            return Err(Error::Internal(format!(
-                "degenerate crossing of {a}-{b} and {c}-{d}"
-            )));
-        }
-        // When the unperturbed images are collinear and overlap, X, Y and W all
-        // vanish at ε_s = 0 and the crossing point is the ratio of their leading
-        // terms, which can be anywhere on the overlap (an endpoint of either edge,
-        // not necessarily F(a)). Dividing X, Y, W by the leading power of W (a
-        // positive factor: the point is unchanged) gives W a nonzero constant term,
-        // so the constant terms are the limit point as ε_s → 0: the `f64`
-        // approximation used for bounding-box culling, and the base of the fast
-        // path and the floating-point filter. X and Y have no lower-order terms
-        // than W because the point stays on the bounded segment.
-        let lead = w
-            .lowest_exponent()
-            .cloned()
-            .expect("W is positive, so nonzero");
-        let shifted = (
-            x.divide_by_power(&lead),
-            y.divide_by_power(&lead),
-            w.divide_by_power(&lead),
-        );
-        let (Some(x), Some(y), Some(w)) = shifted else {
-            return Err(Error::Internal(format!(
-                "crossing of {a}-{b} and {c}-{d}: the homogeneous crossing point is unbounded as ε → 0"
-            )));
+        let label = format!("{a}-{b}x{c}-{d}");
+        // Unperturbed O(c,d,a), O(c,d,b): the constant terms of the polynomials.
+        let o = |p: u32| {
+            let (ec, ed, ep) = (exact.exact(c), exact.exact(d), exact.exact(p));
+            (&ed[0] - &ec[0]) * (&ep[1] - &ec[1]) - (&ed[1] - &ec[1]) * (&ep[0] - &ec[0])
         };
+        let (oa, ob) = (o(a), o(b));
+        let w = &oa - &ob;
+        if !w.is_zero() {
+            // W's lowest term is its constant term: no division by a power of ε_s,
+            // and the sign normalisation is that of the constant term.
+            let (ea, eb) = (exact.exact(a), exact.exact(b));
+            let mut k = [&oa * &eb[0] - &ob * &ea[0], &oa * &eb[1] - &ob * &ea[1], w];
+            if k[2].is_negative() {
+                k = k.map(|x| -x);
+            }
+            let approx = [to_f64(&(&k[0] / &k[2])), to_f64(&(&k[1] / &k[2]))];
+            let base = Base::Crossing([a, b, c, d]);
+            return Ok(Probe::from_parts(base, Some(k), approx, label).on_lines(&[[a, b], [c, d]]));
+        }
+        let [x, y, w] = crossing_polys(exact, a, b, c, d)?;
         let wc = w.constant_term();
         let approx = [
             to_f64(&(x.constant_term() / &wc)),
             to_f64(&(y.constant_term() / &wc)),
         ];
-        Ok(
-            Probe::from_base(Base::Point { x, y, w }, approx, format!("{a}-{b}x{c}-{d}"))
-                .on_lines(&[[a, b], [c, d]]),
-        )
+        Ok(Probe::from_base(Base::Point { x, y, w }, approx, label).on_lines(&[[a, b], [c, d]]))
     }
 
     /// A fixed rational point (not moved by the perturbation).
@@ -539,6 +545,21 @@ impl Probe {
         &self.label
     }
 
+    /// `X, Y, W` of a point base (expanded on first use for a crossing).
+    fn base_polys(&self, exact: &ExactMap) -> [&Poly; 3] {
+        match &self.base {
+            Base::Point { x, y, w } => [x, y, w],
+            Base::Crossing([a, b, c, d]) => {
+                let [x, y, w] = self.lazy.0.get_or_init(|| {
+                    crossing_polys(exact, *a, *b, *c, *d)
+                        .expect("a crossing with W's constant term nonzero expands")
+                });
+                [x, y, w]
+            }
+            Base::Vertex(_) => unreachable!("vertex bases have no polynomials"),
+        }
+    }
+
     /// Exact sign of `orient2d(F(x), F(y), q)` (see the module doc for the order of
     /// the infinitesimals). Zero only when `q` is on the line by construction.
     pub fn orient(&self, exact: &ExactMap, x: u32, y: u32) -> Sign {
@@ -550,8 +571,12 @@ impl Probe {
                     exact.orient(x, y, *v)
                 }
             }
-            Base::Point { .. } if self.lines.contains(&[x.min(y), x.max(y)]) => Sign::Zero,
-            Base::Point { x: px, y: py, w } => 'point: {
+            Base::Point { .. } | Base::Crossing(_)
+                if self.lines.contains(&[x.min(y), x.max(y)]) =>
+            {
+                Sign::Zero
+            }
+            Base::Point { .. } | Base::Crossing(_) => 'point: {
                 if let Some(delta) = self.filter {
                     let v = exact.values();
                     if let Some(s) =
@@ -573,6 +598,7 @@ impl Probe {
                     s
                 } else {
                     self.base_memo.get_or((x, y), || {
+                        let [px, py, w] = self.base_polys(exact);
                         let (vx, vy) = (exact.vertex(x), exact.vertex(y));
                         let dx = vy[0].sub(&vx[0]);
                         let dy = vy[1].sub(&vx[1]);
@@ -601,6 +627,53 @@ impl Probe {
         }
         Sign::Zero
     }
+}
+
+/// `X, Y, W` (with `W > 0`) of the crossing point of the perturbed images of `ab`
+/// and `cd`: `P = O(c,d,a)·F(b) − O(c,d,b)·F(a)`, `W = O(c,d,a) − O(c,d,b)`, divided
+/// by the leading power of `W`. O(t²) polynomial work for t terms.
+fn crossing_polys(exact: &ExactMap, a: u32, b: u32, c: u32, d: u32) -> Result<[Poly; 3]> {
+    let oa = exact.orient_poly(c, d, a);
+    let ob = exact.orient_poly(c, d, b);
+    let (pa, pb) = (exact.vertex(a), exact.vertex(b));
+    let mut x = oa.mul(&pb[0]).sub(&ob.mul(&pa[0]));
+    let mut y = oa.mul(&pb[1]).sub(&ob.mul(&pa[1]));
+    let mut w = oa.sub(&ob);
+    // W has the sign of O(c,d,a) (the two orientations differ); keep W > 0.
+    if w.sign() == Sign::Negative {
+        x = x.neg();
+        y = y.neg();
+        w = w.neg();
+    }
+    if w.sign() != Sign::Positive {
+        return Err(Error::Internal(format!(
+            "degenerate crossing of {a}-{b} and {c}-{d}"
+        )));
+    }
+    // When the unperturbed images are collinear and overlap, X, Y and W all
+    // vanish at ε_s = 0 and the crossing point is the ratio of their leading
+    // terms, which can be anywhere on the overlap (an endpoint of either edge,
+    // not necessarily F(a)). Dividing X, Y, W by the leading power of W (a
+    // positive factor: the point is unchanged) gives W a nonzero constant term,
+    // so the constant terms are the limit point as ε_s → 0: the `f64`
+    // approximation used for bounding-box culling, and the base of the fast
+    // path and the floating-point filter. X and Y have no lower-order terms
+    // than W because the point stays on the bounded segment.
+    let lead = w
+        .lowest_exponent()
+        .cloned()
+        .expect("W is positive, so nonzero");
+    let shifted = (
+        x.divide_by_power(&lead),
+        y.divide_by_power(&lead),
+        w.divide_by_power(&lead),
+    );
+    let (Some(x), Some(y), Some(w)) = shifted else {
+        return Err(Error::Internal(format!(
+            "crossing of {a}-{b} and {c}-{d}: the homogeneous crossing point is unbounded as ε → 0"
+        )));
+    };
+    Ok([x, y, w])
 }
 
 /// Half-widths `δ` such that the exact point `(X/W, Y/W)` lies within `approx ± δ`,
@@ -693,6 +766,46 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn lazy_crossings_agree_with_expanded_crossings() {
+        // Tie-rich data: the lazily expanded crossing base against the same point
+        // with its polynomials built up front, on every pair and with an offset.
+        let mut seed = 5u64;
+        let mut lazy_seen = 0;
+        for _ in 0..80 {
+            let vals: Vec<Point> = (0..7)
+                .map(|_| [(lcg(&mut seed) % 4) as f64, (lcg(&mut seed) % 4) as f64])
+                .collect();
+            let map = BivariateMap::new(vals).unwrap();
+            let ex = ExactMap::new(&map);
+            let Ok(p) = Probe::crossing(&ex, 0, 1, 2, 3) else {
+                continue;
+            };
+            if !matches!(p.base(), Base::Crossing(_)) {
+                continue;
+            }
+            lazy_seen += 1;
+            let [x, y, w] = crossing_polys(&ex, 0, 1, 2, 3).unwrap();
+            let eager = Probe::from_base(Base::Point { x, y, w }, p.approx(), p.label().into())
+                .on_lines(&p.lines);
+            assert_eq!(eager.base_const, p.base_const);
+            let u = SymVec::from_to(&ex, 4, 5);
+            for (q, r) in [
+                (p.clone(), eager.clone()),
+                (p.offset(u.clone()), eager.offset(u)),
+            ] {
+                for i in 0..7 {
+                    for j in 0..7 {
+                        if i != j {
+                            assert_eq!(q.orient(&ex, i, j), r.orient(&ex, i, j), "{i} {j}");
+                        }
+                    }
+                }
+            }
+        }
+        assert!(lazy_seen > 10, "{lazy_seen}");
     }
 
     #[test]
