@@ -220,3 +220,47 @@ fn a_box_lists_what_reaches_the_boundary_and_counts_boundary_simplices() {
     let json = serde_json::to_string(&census).unwrap();
     assert!(json.contains("\"outcome\":\"reaches_boundary\""));
 }
+
+#[test]
+fn the_cli_lists_neighbourhoods_that_reach_the_boundary() {
+    let bin = env!("CARGO_BIN_EXE_reebcat");
+    let dir = std::env::temp_dir().join(format!("reebcat-classify-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mesh = dir.join("box.vtu");
+    let run = |args: &[&str]| {
+        let out = std::process::Command::new(bin).args(args).output().unwrap();
+        assert!(
+            out.status.success(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        String::from_utf8(out.stdout).unwrap()
+    };
+    let m = mesh.to_str().unwrap();
+    run(&[
+        "mesh", "generate", "grid", "--dims", "3,3,2", "--map", "float", "--seed", "2", "--out", m,
+    ]);
+    let json: serde_json::Value =
+        serde_json::from_str(&run(&["classify", m, "--fields", "f,g", "--json"])).unwrap();
+    let items = json["items"].as_array().unwrap();
+    let reach: Vec<_> = items
+        .iter()
+        .filter(|i| i["outcome"] == "reaches_boundary")
+        .collect();
+    assert!(!reach.is_empty());
+    assert_eq!(
+        json["reaches_boundary"].as_u64().unwrap(),
+        reach.len() as u64
+    );
+    // Boundary of a 3 x 3 x 2 box: 4(9 + 6 + 6) = 84 triangles, 126 edges, 44 vertices.
+    assert_eq!(json["boundary_simplices"].as_u64().unwrap(), 126 + 44);
+    let text = run(&["classify", m, "--fields", "f,g"]);
+    let first = reach[0]["simplex"].as_str().unwrap();
+    assert!(
+        text.contains(&format!("REACHES BOUNDARY {first} (")),
+        "{text}"
+    );
+    let ids = run(&["classify", m, "--fields", "f,g", "--ids"]);
+    assert_eq!(ids.matches("ReachesBoundary").count(), reach.len());
+    std::fs::remove_dir_all(&dir).ok();
+}
