@@ -293,7 +293,7 @@ pub fn steered_mesh(seed: u64, i: u64, e: &Entry, tries: usize) -> Result<Option
             crate::bivariate::outer::Partner::Exit(j) => Some(*j as u8),
             crate::bivariate::outer::Partner::Boundary => None,
         }).collect::<Option<Vec<u8>>>() else { continue };
-        let sf = StarFiber::new(&nb.sphere, &nb.dtp);
+        let sf = StarFiber::new(&nb.local.sphere, &nb.local.dtp);
         let Some(sig) = VertexEvaluator::new(&sf).signature(&o) else { continue };
         if sig.canonical() == want {
             drop(mesh);

@@ -1,0 +1,266 @@
+//! The fast census (`classify`: Jacobi set, angular local data, outer pairings by
+//! walking the fiber arcs) against the reference
+//! (`classify_reference`: whole-mesh fibers, as `survey` reads them), and walked outer pairings against
+//! `bivariate::outer`'s union-find over the whole fiber — on random closed meshes
+//! (`verify::nth_mesh`) and on Freudenthal boxes, which have boundary.
+
+use reebcat::bivariate::fiber::BivariateMesh;
+use reebcat::bivariate::jacobi::JacobiSet;
+use reebcat::bivariate::outer::{crossing_outer, edge_outer, vertex_outer, Partner};
+use reebcat::bivariate::outer_walk::{
+    crossing_outer_walked, edge_outer_walked, vertex_outer_walked,
+};
+use reebcat::classify::{classify, classify_reference, Census, Outcome};
+use reebcat::generate::{freudenthal_box, random_map, MapKind, Rng};
+use reebcat::map::BivariateMap;
+use reebcat::mesh::Complex;
+
+use rayon::prelude::*;
+
+/// Totals over the meshes compared, to check that the comparison saw something.
+#[derive(Default, Debug)]
+struct Seen {
+    meshes: usize,
+    both_failed: usize,
+    items: usize,
+    reaching_boundary: usize,
+    separated: u64,
+    pairings: usize,
+}
+
+fn compare(name: &str, cx: &Complex, map: &BivariateMap, seen: &mut Seen) {
+    let fast = classify(cx, map, None);
+    let slow = classify_reference(cx, map, None);
+    seen.meshes += 1;
+    match (fast, slow) {
+        (Ok(f), Ok(s)) => {
+            assert_census_eq(name, &f, &s);
+            seen.items += f.items.len();
+            seen.reaching_boundary += f
+                .items
+                .iter()
+                .filter(|i| i.outcome == Outcome::ReachesBoundary)
+                .count();
+            seen.separated += f.separated_crossings;
+        }
+        (Err(_), Err(_)) => seen.both_failed += 1,
+        (f, s) => panic!(
+            "{name}: fast {:?} but reference {:?}",
+            f.map(|c| c.items.len()),
+            s.map(|c| c.items.len())
+        ),
+    }
+}
+
+fn assert_census_eq(name: &str, f: &Census, s: &Census) {
+    assert_eq!(f.items.len(), s.items.len(), "{name}: item counts");
+    for (a, b) in f.items.iter().zip(&s.items) {
+        assert_eq!(a, b, "{name}");
+    }
+    assert_eq!(f, s, "{name}: totals");
+}
+
+/// Every interior vertex (singular or not), Jacobi edge and crossing: the walked
+/// outer pairing equals the whole-fiber one, field for field.
+fn compare_pairings(name: &str, cx: &Complex, map: &BivariateMap, seen: &mut Seen) {
+    let mesh = BivariateMesh::new(cx, map).unwrap();
+    let js = JacobiSet::new(&mesh);
+    for v in (0..cx.n_vertices() as u32).filter(|&v| !cx.is_boundary_vertex(v)) {
+        match (vertex_outer_walked(&mesh, v), vertex_outer(&mesh, v)) {
+            (Ok(a), Ok(b)) => assert_eq!(a, b, "{name}: vertex {v}"),
+            (Err(_), Err(_)) => {}
+            (a, b) => panic!("{name}: vertex {v}: walked {a:?}, whole fiber {b:?}"),
+        }
+        seen.pairings += 1;
+    }
+    let jac = js.jacobi_edges();
+    for &e in &jac {
+        match (
+            edge_outer_walked(&mesh, &js.edges[e as usize]),
+            edge_outer(&mesh, e),
+        ) {
+            (Ok(a), Ok(b)) => assert_eq!(a, b, "{name}: edge {e}"),
+            (Err(_), Err(_)) => {}
+            (a, b) => panic!("{name}: edge {e}: walked {a:?}, whole fiber {b:?}"),
+        }
+        seen.pairings += 1;
+    }
+    for c in reebcat::bivariate::crossing::crossings(&mesh, &jac) {
+        let (t1, t2) = (&js.edges[c.e1 as usize], &js.edges[c.e2 as usize]);
+        match (
+            crossing_outer_walked(&mesh, &c, t1, t2),
+            crossing_outer(&mesh, &c),
+        ) {
+            (Ok(a), Ok(b)) => assert_eq!(a, b, "{name}: {c:?}"),
+            (Err(_), Err(_)) => {}
+            (a, b) => panic!("{name}: {c:?}: walked {a:?}, whole fiber {b:?}"),
+        }
+        seen.pairings += 1;
+    }
+}
+
+/// Runs `compare` (and every `pairings_every`-th mesh `compare_pairings`) on the
+/// meshes in parallel; the totals are summed.
+fn run_all(meshes: Vec<(String, Complex, BivariateMap)>, pairings_every: usize) -> Seen {
+    let parts: Vec<Seen> = meshes
+        .par_iter()
+        .enumerate()
+        .map(|(i, (name, cx, map))| {
+            let mut seen = Seen::default();
+            compare(name, cx, map, &mut seen);
+            if i % pairings_every == 0 {
+                compare_pairings(name, cx, map, &mut seen);
+            }
+            seen
+        })
+        .collect();
+    let mut t = Seen::default();
+    for s in parts {
+        t.meshes += s.meshes;
+        t.both_failed += s.both_failed;
+        t.items += s.items;
+        t.reaching_boundary += s.reaching_boundary;
+        t.separated += s.separated;
+        t.pairings += s.pairings;
+    }
+    t
+}
+
+#[test]
+fn fast_census_equals_the_reference_census_on_random_closed_meshes() {
+    // The reference costs one whole-mesh fiber per simplex, and the crossing
+    // probes of tie-rich integer maps need the polynomial expansion often: the
+    // meshes of fewer than 60 tetrahedra among the first 600 keep this test short.
+    let meshes: Vec<_> = (0..600)
+        .map(|i| reebcat::verify::nth_mesh(11, i).unwrap())
+        .filter(|(_, cx, _)| cx.n_tets() < 60)
+        .collect();
+    assert!(meshes.len() >= 150, "{}", meshes.len());
+    let seen = run_all(meshes, 4);
+    assert!(
+        seen.items > 3000 && seen.separated > 0 && seen.pairings > 1000,
+        "{seen:?}"
+    );
+    assert!(seen.both_failed * 10 < seen.meshes, "{seen:?}");
+}
+
+#[test]
+fn fast_census_equals_the_reference_census_on_boxes_with_boundary() {
+    let mut rng = Rng::new(7);
+    let meshes: Vec<_> = (0..50)
+        .map(|i| {
+            let dims = [2 + rng.below(2), 2 + rng.below(2), 1 + rng.below(2)];
+            let raw = freudenthal_box(dims[0], dims[1], dims[2]).unwrap();
+            let cx = Complex::new(raw.n_vertices, raw.tets).unwrap();
+            let kind = if i % 3 == 0 {
+                MapKind::Float
+            } else {
+                MapKind::Int {
+                    max: 2 + rng.below(5) as u32,
+                }
+            };
+            let (f, g) = random_map(cx.n_vertices(), kind, rng.next_u64());
+            let map = BivariateMap::from_fields(&f, &g).unwrap();
+            (format!("box {dims:?} #{i} ({kind:?})"), cx, map)
+        })
+        .collect();
+    let seen = run_all(meshes, 3);
+    assert!(
+        seen.items > 100 && seen.reaching_boundary > 10 && seen.pairings > 100,
+        "{seen:?}"
+    );
+    assert!(seen.both_failed * 10 < seen.meshes, "{seen:?}");
+}
+
+#[test]
+fn a_box_lists_what_reaches_the_boundary_and_counts_boundary_simplices() {
+    // Independent counts: the boundary of a Freudenthal box of a x b x c cubes has
+    // 2(ab + bc + ca) squares, each cut into 2 triangles; its vertices and edges
+    // follow from Euler (a 2-sphere: V - E + F = 2, 3F = 2E).
+    let (a, b, c) = (4usize, 3, 3);
+    let raw = freudenthal_box(a, b, c).unwrap();
+    let cx = Complex::new(raw.n_vertices, raw.tets).unwrap();
+    let faces = 4 * (a * b + b * c + c * a);
+    let edges = 3 * faces / 2;
+    let vertices = 2 + edges - faces;
+    let (f, g) = random_map(cx.n_vertices(), MapKind::Float, 5);
+    let map = BivariateMap::from_fields(&f, &g).unwrap();
+    let census = classify(&cx, &map, None).unwrap();
+    assert_eq!(census.boundary_simplices as usize, vertices + edges);
+    let reach: Vec<_> = census
+        .items
+        .iter()
+        .filter(|i| i.outcome == Outcome::ReachesBoundary)
+        .collect();
+    assert_eq!(reach.len() as u64, census.reaches_boundary);
+    assert!(!reach.is_empty());
+    // Each listed simplex is interior, and some arc from it really ends on the boundary.
+    let mesh = BivariateMesh::new(&cx, &map).unwrap();
+    for it in &reach {
+        assert!(it.signature.is_empty());
+        let words: Vec<&str> = it.simplex.split_whitespace().collect();
+        if words[0] == "vertex" {
+            let v: u32 = words[1].parse().unwrap();
+            assert!(!cx.is_boundary_vertex(v));
+            assert!(vertex_outer(&mesh, v)
+                .unwrap()
+                .partner
+                .contains(&Partner::Boundary));
+        } else if words[0] == "edge" {
+            let (x, y) = words[1].split_once('-').unwrap();
+            let e = cx.edge_id(x.parse().unwrap(), y.parse().unwrap()).unwrap();
+            assert!(!cx.is_boundary_edge(e));
+            assert!(edge_outer(&mesh, e as u32)
+                .unwrap()
+                .partner
+                .contains(&Partner::Boundary));
+        }
+    }
+    // The JSON names the outcome.
+    let json = serde_json::to_string(&census).unwrap();
+    assert!(json.contains("\"outcome\":\"reaches_boundary\""));
+}
+
+#[test]
+fn the_cli_lists_neighbourhoods_that_reach_the_boundary() {
+    let bin = env!("CARGO_BIN_EXE_reebcat");
+    let dir = std::env::temp_dir().join(format!("reebcat-classify-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mesh = dir.join("box.vtu");
+    let run = |args: &[&str]| {
+        let out = std::process::Command::new(bin).args(args).output().unwrap();
+        assert!(
+            out.status.success(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        String::from_utf8(out.stdout).unwrap()
+    };
+    let m = mesh.to_str().unwrap();
+    run(&[
+        "mesh", "generate", "grid", "--dims", "3,3,2", "--map", "float", "--seed", "2", "--out", m,
+    ]);
+    let json: serde_json::Value =
+        serde_json::from_str(&run(&["classify", m, "--fields", "f,g", "--json"])).unwrap();
+    let items = json["items"].as_array().unwrap();
+    let reach: Vec<_> = items
+        .iter()
+        .filter(|i| i["outcome"] == "reaches_boundary")
+        .collect();
+    assert!(!reach.is_empty());
+    assert_eq!(
+        json["reaches_boundary"].as_u64().unwrap(),
+        reach.len() as u64
+    );
+    // Boundary of a 3 x 3 x 2 box: 4(9 + 6 + 6) = 84 triangles, 126 edges, 44 vertices.
+    assert_eq!(json["boundary_simplices"].as_u64().unwrap(), 126 + 44);
+    let text = run(&["classify", m, "--fields", "f,g"]);
+    let first = reach[0]["simplex"].as_str().unwrap();
+    assert!(
+        text.contains(&format!("REACHES BOUNDARY {first} (")),
+        "{text}"
+    );
+    let ids = run(&["classify", m, "--fields", "f,g", "--ids"]);
+    assert_eq!(ids.matches("ReachesBoundary").count(), reach.len());
+    std::fs::remove_dir_all(&dir).ok();
+}
