@@ -85,3 +85,38 @@ fn search_finds_witnesses_that_pass_the_check() {
         assert_eq!(check(w, &cat, &m), Ok(()), "{}", w.entry);
     }
 }
+
+#[test]
+fn cli_checks_the_committed_witnesses_against_the_published_catalogue() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_reebcat"))
+        .args(["witness", "check", "--catalog"])
+        .arg(root.join("catalog/v1/catalogue.json"))
+        .arg(root.join("proofs/witnesses"))
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(0), "{stdout}{}", String::from_utf8_lossy(&out.stderr));
+    let n = committed().len();
+    assert!(stdout.contains(&format!("{n} witnesses re-verified, 0 failed")), "{stdout}");
+    assert!(stdout.contains("| **all** | | **97** |"), "{stdout}");
+    // A folder with a broken witness fails with exit 1 and names the file.
+    let dir = std::env::temp_dir().join(format!("reebcat-witness-test-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (_, w) = committed().into_iter().next().unwrap();
+    let mut bad = w.clone();
+    bad.f.swap(0, 1);
+    bad.g.swap(0, 2);
+    bad.simplex = "vertex 99999".into();
+    std::fs::write(dir.join(format!("{}.json", w.entry)), serde_json::to_string(&bad).unwrap()).unwrap();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_reebcat"))
+        .args(["witness", "check", "--catalog"])
+        .arg(root.join("catalog/v1/catalogue.json"))
+        .arg(&dir)
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(1), "{stdout}");
+    assert!(stdout.contains("FAILED") && stdout.contains(&w.entry), "{stdout}");
+    std::fs::remove_dir_all(&dir).ok();
+}
