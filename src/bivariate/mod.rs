@@ -23,6 +23,7 @@
 //! | outer pairings of vertices, edges, crossings | [`outer`] |
 //! | signature graphs from walk fibers | [`neighbourhood`] |
 //! | fiber surfaces and Cartesian fiber surfaces | [`fiber_surface`] |
+//! | signature graphs from the Reeb graph of the angle on a fiber surface (second oracle) | [`reeb_oracle`] |
 
 pub mod crossing;
 pub mod exact;
@@ -31,6 +32,7 @@ pub mod fiber_surface;
 pub mod jacobi;
 pub mod neighbourhood;
 pub mod outer;
+pub mod reeb_oracle;
 
 use crate::map::BivariateMap;
 
