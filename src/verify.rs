@@ -11,6 +11,7 @@ use std::collections::{BTreeMap, HashSet};
 use crate::bivariate::outer::Partner;
 use crate::bivariate::fiber::BivariateMesh;
 use crate::bivariate::neighbourhood::survey;
+use crate::bivariate::reeb_oracle::{reeb_signature, Centre, Outcome};
 use crate::catalog::{Catalogue, Kind};
 use crate::enumerate::crossing::{counts_direct, crossing_signature};
 use crate::enumerate::edge::edge_signature;
@@ -47,9 +48,17 @@ pub struct Report {
     pub beyond_bounds: u64,
     pub disagreements: Vec<Failure>,
     pub not_in_catalogue: Vec<Failure>,
-    /// Meshes on which the geometric oracle itself failed (an internal check of
-    /// the oracle did not hold); counted as failures of the run.
+    /// Meshes (or, for the Reeb-graph oracle, simplices) on which a geometric oracle
+    /// itself failed (an internal check of the oracle did not hold); counted as
+    /// failures of the run.
     pub oracle_errors: Vec<Failure>,
+    /// Neighbourhoods on which the Reeb-graph oracle ([`crate::bivariate::reeb_oracle`])
+    /// agrees with the engine (disagreements go to `disagreements`).
+    pub reeb_checked: u64,
+    /// Neighbourhoods the Reeb-graph oracle cannot check: the map is not in general
+    /// position near the simplex (a concrete polygon cannot reproduce the symbolic
+    /// perturbation).
+    pub reeb_not_checkable: u64,
     /// Catalogue entry ids seen.
     pub entries_seen: HashSet<String>,
     /// Neighbourhoods seen, by kind and Jacobi type.
@@ -70,6 +79,8 @@ impl Report {
         self.separated_crossings += o.separated_crossings;
         self.skipped += o.skipped;
         self.beyond_bounds += o.beyond_bounds;
+        self.reeb_checked += o.reeb_checked;
+        self.reeb_not_checkable += o.reeb_not_checkable;
         self.disagreements.extend(o.disagreements);
         self.not_in_catalogue.extend(o.not_in_catalogue);
         self.oracle_errors.extend(o.oracle_errors);
@@ -119,6 +130,25 @@ fn partner_array(p: &[Partner]) -> Option<Vec<u8>> {
     p.iter().map(|x| match x { Partner::Exit(j) => Some(*j as u8), Partner::Boundary => None }).collect()
 }
 
+/// Runs the Reeb-graph oracle on one neighbourhood and compares it with the engine.
+fn reeb_check(r: &mut Report, mesh: &BivariateMesh, centre: Centre, engine: &RawSignature, simplex: &str) {
+    match reeb_signature(mesh, &centre) {
+        Ok(Outcome::Signature(s)) => {
+            let (e, g) = (engine.canonical(), s.canonical());
+            if e == g {
+                r.reeb_checked += 1;
+            } else {
+                r.disagreements.push(Failure {
+                    simplex: simplex.to_string(),
+                    what: format!("engine predicts {} but the Reeb graph of the angle gives {}", e.to_text(), g.to_text()),
+                });
+            }
+        }
+        Ok(Outcome::NotCheckable(_)) => r.reeb_not_checkable += 1,
+        Err(e) => r.oracle_errors.push(Failure { simplex: simplex.to_string(), what: format!("Reeb-graph oracle: {e}") }),
+    }
+}
+
 /// Compares engine and oracle on every singular simplex of one mesh.
 pub fn verify_mesh(cx: &Complex, map: &BivariateMap, cat: Option<&Membership>) -> Result<Report> {
     let mesh = BivariateMesh::new(cx, map)?;
@@ -164,6 +194,7 @@ pub fn verify_mesh(cx: &Complex, map: &BivariateMap, cat: Option<&Membership>) -
             r.disagreements.push(Failure { simplex: name.clone(), what: "non-orientable outer pairing in an orientable mesh".into() });
         }
         let jt = crate::jacobi::VertexType::canonical(&v.jacobi_type.iter().map(|&k| k as u8).collect::<Vec<_>>());
+        reeb_check(&mut r, &mesh, Centre::Vertex(v.outer.center), &engine, &name);
         check(&mut r, name, Kind::Vertex, v.sphere.n() as u32, 0, engine, &v.signature, format!("vertex n={} {jt}", v.sphere.n()));
     }
     for e in &sv.edges {
@@ -182,6 +213,7 @@ pub fn verify_mesh(cx: &Complex, map: &BivariateMap, cat: Option<&Membership>) -
         if cx.is_orientable() && k > 0 && !(0..o.len()).all(|x| x % 2 != o[x] as usize % 2) {
             r.disagreements.push(Failure { simplex: format!("edge {a}-{b}"), what: "non-orientable outer pairing in an orientable mesh".into() });
         }
+        reeb_check(&mut r, &mesh, Centre::Edge(e.outer.ty.edge), &engine, &format!("edge {a}-{b}"));
         check(&mut r, format!("edge {a}-{b}"), Kind::Edge, k as u32, 0, engine, &e.signature, format!("edge k={k}"));
     }
     for c in &sv.crossings {
@@ -211,7 +243,9 @@ pub fn verify_mesh(cx: &Complex, map: &BivariateMap, cat: Option<&Membership>) -
         }
         r.crossings += 1;
         let (k1, m1) = (k.min(m), k.max(m));
-        check(&mut r, name, Kind::Crossing, k1 as u32, m1 as u32, crossing_signature(k as u8, m as u8, &counts), &c.signature, format!("crossing ({k1},{m1})"));
+        let engine = crossing_signature(k as u8, m as u8, &counts);
+        reeb_check(&mut r, &mesh, Centre::Crossing(c.outer.edges[0].edge, c.outer.edges[1].edge), &engine, &name);
+        check(&mut r, name, Kind::Crossing, k1 as u32, m1 as u32, engine, &c.signature, format!("crossing ({k1},{m1})"));
     }
     Ok(r)
 }

@@ -49,6 +49,10 @@ pub fn run(a: VerifyArgs) -> Result<i32> {
     if let Some(c) = &cat {
         println!("catalogue entries seen: {} of {}", r.entries_seen.len(), c.entries.len());
     }
+    println!(
+        "reeb-graph oracle: {} agree with the engine, {} not checkable (map not in general position near the simplex)",
+        r.reeb_checked, r.reeb_not_checkable
+    );
     let limit = if a.all { usize::MAX } else { 10 };
     for f in r.disagreements.iter().take(limit) {
         println!("DISAGREEMENT {}: {}", f.simplex, f.what);

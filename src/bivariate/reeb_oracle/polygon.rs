@@ -245,10 +245,17 @@ pub fn small_polygon(mesh: &BivariateMesh, centre: &Centre) -> Result<SmallPolyg
             d2 = d2.min(dist2_segment(cf, vals[a as usize], vals[b as usize]));
         }
     }
+    // An obstacle at (floating-point) distance zero: a vertex image at c or an edge
+    // image through it (integer maps), or closer than the search goes.
+    if !(d2 > 0.0) {
+        return Err("a vertex or non-central edge image passes through the centre".into());
+    }
     // |corner − c| ≤ 1500 h for every shape: start with 1500 h below a quarter of it.
     let est = d2.sqrt() / 6000.0;
-    let mut exp = if est > 0.0 && est.is_finite() { est.log2().floor() as i32 } else { -1000 };
-    exp = exp.clamp(-1000, 60);
+    let exp = est.log2().floor() as i32;
+    if !(-200..=60).contains(&exp) {
+        return Err(format!("the nearest obstacle is at distance {:e}, beyond the search", d2.sqrt()));
+    }
     let mut last = String::from("no admissible shape");
     'shape: for shape in &SHAPES {
         let dirs: Vec<Pt> = shape.iter().map(|w| [Rational::from_integer(w[0].into()), Rational::from_integer(w[1].into())]).collect();
@@ -266,8 +273,26 @@ pub fn small_polygon(mesh: &BivariateMesh, centre: &Centre) -> Result<SmallPolyg
         }
         for attempt in 0..12 {
             let h = pow2(exp - attempt);
-            let corners: Vec<Pt> = dirs.iter().map(|w| [&c[0] + &w[0] * &h, &c[1] + &w[1] * &h]).collect();
+            // Corners are dyadic (the surface is computed in scaled integers): around
+            // c rounded down to a dyadic point at most h/4096 away (only a crossing
+            // point is not dyadic already), which must stay strictly inside.
+            let g = pow2(exp - attempt - 12);
+            let c0: Pt = [(&c[0] / &g).floor() * &g, (&c[1] / &g).floor() * &g];
+            let corners: Vec<Pt> = dirs.iter().map(|w| [&c0[0] + &w[0] * &h, &c0[1] + &w[1] * &h]).collect();
             let poly = SmallPolygon { centre: c.clone(), corners, central: central.clone(), rays: rays.clone() };
+            let n = poly.n();
+            if (0..n).any(|i| !orient(&poly.corners[i], &poly.corners[(i + 1) % n], &c).is_negative()) {
+                return Err("the centre is not inside the polygon".into());
+            }
+            // With c0 ≠ c a corner might fall on a central line after all.
+            if rays.iter().any(|&(e, _)| {
+                let [a, b] = cx.edges()[e as usize];
+                let (pa, pb) = (image(mesh, a), image(mesh, b));
+                poly.corners.iter().any(|q| orient(&pa, &pb, q).is_zero())
+            }) {
+                last = "a corner on a central edge line".into();
+                continue;
+            }
             match obstacle(mesh, &poly, centre_vertex) {
                 None => {
                     for &(_, far) in &rays {

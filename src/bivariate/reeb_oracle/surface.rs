@@ -25,11 +25,12 @@
 
 use std::collections::HashMap;
 
+use num_bigint::BigInt;
 use num_traits::{Signed, ToPrimitive, Zero};
 
 use super::super::exact::Rational;
 use super::super::fiber::BivariateMesh;
-use super::polygon::{image, orient, Pt, SmallPolygon};
+use super::polygon::{image, Pt, SmallPolygon};
 use crate::error::{Error, Result};
 use crate::fiber::union_find::UnionFind;
 
@@ -54,14 +55,24 @@ pub struct AngleSurface {
     pub tri_tet: Vec<u32>,
 }
 
-fn affine(lambda: &[Rational; 4], w: &[Rational; 4]) -> Rational {
-    lambda.iter().zip(w).fold(Rational::zero(), |acc, (l, x)| acc + l * x)
+/// A point in homogeneous barycentric coordinates `n / d` (`d > 0`), integers.
+#[derive(Clone, Debug, PartialEq)]
+struct HPoint {
+    n: [BigInt; 4],
+    d: BigInt,
 }
 
-/// Keeps the part of a convex polygon where the affine function `w` is `≥ 0`.
-fn clip(poly: &[[Rational; 4]], w: &[Rational; 4]) -> Vec<[Rational; 4]> {
+/// `Σ n_k w_k`: the numerator of an affine function at the point (same sign, as `d > 0`).
+fn eval(p: &HPoint, w: &[BigInt; 4]) -> BigInt {
+    p.n.iter().zip(w).fold(BigInt::zero(), |acc, (a, b)| acc + a * b)
+}
+
+/// Keeps the part of a convex polygon where the affine function `w` is `≥ 0`
+/// (Sutherland–Hodgman; a vertex on the line is kept, and a crossing point is added
+/// only between strictly opposite signs, so nothing is duplicated).
+fn clip(poly: &[HPoint], w: &[BigInt; 4]) -> Vec<HPoint> {
     let n = poly.len();
-    let vals: Vec<Rational> = poly.iter().map(|p| affine(p, w)).collect();
+    let vals: Vec<BigInt> = poly.iter().map(|p| eval(p, w)).collect();
     let mut out = Vec::with_capacity(n + 1);
     for i in 0..n {
         let j = (i + 1) % n;
@@ -70,40 +81,45 @@ fn clip(poly: &[[Rational; 4]], w: &[Rational; 4]) -> Vec<[Rational; 4]> {
             out.push(poly[i].clone());
         }
         if (a.is_positive() && b.is_negative()) || (a.is_negative() && b.is_positive()) {
-            let s = a / (a - b);
-            let p: [Rational; 4] = std::array::from_fn(|k| &poly[i][k] + (&poly[j][k] - &poly[i][k]) * &s);
-            out.push(p);
+            // X = (b P − a Q)/(b − a) with the values a/d_P, b/d_Q.
+            let (p, q) = (&poly[i], &poly[j]);
+            let mut x = HPoint {
+                n: std::array::from_fn(|k| b * &p.n[k] - a * &q.n[k]),
+                d: b * &p.d - a * &q.d,
+            };
+            if x.d.is_negative() {
+                x.n.iter_mut().for_each(|v| *v = -&*v);
+                x.d = -x.d;
+            }
+            out.push(x);
         }
-    }
-    out.dedup();
-    if out.len() > 1 && out.first() == out.last() {
-        out.pop();
     }
     out
 }
 
 /// The plane section `Σ λ_j l_j = 0` of the tetrahedron, as a convex polygon in
 /// barycentric coordinates (cyclic order), and whether a whole face lies in it.
-fn section(l: &[Rational; 4]) -> (Vec<[Rational; 4]>, bool) {
-    let unit = |i: usize| -> [Rational; 4] {
-        std::array::from_fn(|k| if k == i { Rational::from_integer(1.into()) } else { Rational::zero() })
+fn section(l: &[BigInt; 4]) -> (Vec<HPoint>, bool) {
+    let unit = |i: usize| HPoint {
+        n: std::array::from_fn(|k| BigInt::from((k == i) as u8)),
+        d: BigInt::from(1u8),
     };
     let zeros: Vec<usize> = (0..4).filter(|&i| l[i].is_zero()).collect();
     let pos: Vec<usize> = (0..4).filter(|&i| l[i].is_positive()).collect();
     let neg: Vec<usize> = (0..4).filter(|&i| l[i].is_negative()).collect();
-    let cut = |i: usize, j: usize| -> [Rational; 4] {
-        let d = &l[j] - &l[i];
-        let mut p: [Rational; 4] = std::array::from_fn(|_| Rational::zero());
-        p[i] = &l[j] / &d;
-        p[j] = -&l[i] / &d;
-        p
+    // On edge ij with l_i > 0 > l_j: λ_i = −l_j/(l_i − l_j), λ_j = l_i/(l_i − l_j).
+    let cut = |i: usize, j: usize| {
+        let mut n: [BigInt; 4] = std::array::from_fn(|_| BigInt::zero());
+        n[i] = -&l[j];
+        n[j] = l[i].clone();
+        HPoint { n, d: &l[i] - &l[j] }
     };
     if pos.len() == 2 && neg.len() == 2 {
         let (p1, p2, n1, n2) = (pos[0], pos[1], neg[0], neg[1]);
         // Consecutive crossing points share a face: p1n1, p1n2, p2n2, p2n1.
         return (vec![cut(p1, n1), cut(p1, n2), cut(p2, n2), cut(p2, n1)], false);
     }
-    let mut pts: Vec<[Rational; 4]> = zeros.iter().map(|&i| unit(i)).collect();
+    let mut pts: Vec<HPoint> = zeros.iter().map(|&i| unit(i)).collect();
     for &i in &pos {
         for &j in &neg {
             pts.push(cut(i, j));
@@ -111,6 +127,27 @@ fn section(l: &[Rational; 4]) -> (Vec<[Rational; 4]>, bool) {
     }
     // At most three points remain: any order is cyclic.
     (pts, zeros.len() >= 3)
+}
+
+/// The exponent `K` with every coordinate an integer multiple of `2^-K`, and the
+/// scaled integer coordinates of `pts`.
+fn to_integers(pts: &[&Pt]) -> Result<(usize, Vec<[BigInt; 2]>)> {
+    let mut k = 0usize;
+    for p in pts {
+        for x in p.iter() {
+            let d = x.denom();
+            let tz = d.trailing_zeros().unwrap_or(0) as usize;
+            if (d >> tz) != BigInt::from(1u8) {
+                return Err(Error::Internal(format!("coordinate {x} is not dyadic")));
+            }
+            k = k.max(tz);
+        }
+    }
+    let scaled = pts
+        .iter()
+        .map(|p| std::array::from_fn(|i| (p[i].numer() << k) / p[i].denom()))
+        .collect();
+    Ok((k, scaled))
 }
 
 /// Builds the cut fiber surface of `poly` over the whole mesh.
@@ -125,9 +162,30 @@ pub fn angle_surface(mesh: &BivariateMesh, poly: &SmallPolygon) -> Result<AngleS
     }
     let m = |x: f64| 1e-9 * (1.0 + x.abs());
     let bb = [bb[0] - m(bb[0]), bb[1] + m(bb[1]), bb[2] - m(bb[2]), bb[3] + m(bb[3])];
-    let sides: Vec<(Pt, Pt, Rational)> = (0..n)
+    // The tetrahedra whose image may meet P (conservative boxes).
+    let tets: Vec<usize> = (0..cx.n_tets())
+        .filter(|&t| {
+            let p = cx.tets()[t].map(|v| vals[v as usize]);
+            let lo = |i: usize| p.iter().map(|q| q[i]).fold(f64::INFINITY, f64::min);
+            let hi = |i: usize| p.iter().map(|q| q[i]).fold(f64::NEG_INFINITY, f64::max);
+            !(lo(0) > bb[1] || hi(0) < bb[0] || lo(1) > bb[3] || hi(1) < bb[2])
+        })
+        .collect();
+    // Exact integer coordinates on a common dyadic scale (vertex values are f64, the
+    // corners dyadic): every predicate below is integer arithmetic, rationals are
+    // formed once per surface vertex.
+    let mut verts: Vec<u32> = tets.iter().flat_map(|&t| cx.tets()[t]).collect();
+    verts.sort_unstable();
+    verts.dedup();
+    let images: Vec<Pt> = verts.iter().map(|&v| image(mesh, v)).collect();
+    let mut all: Vec<&Pt> = poly.corners.iter().collect();
+    all.extend(images.iter());
+    let (_, ints) = to_integers(&all)?;
+    let corner = &ints[..n];
+    let vimg = |v: u32| &ints[n + verts.binary_search(&v).unwrap_or(0)];
+    let sides: Vec<([BigInt; 2], [BigInt; 2], BigInt)> = (0..n)
         .map(|i| {
-            let (a, b) = (poly.corners[i].clone(), poly.corners[(i + 1) % n].clone());
+            let (a, b) = (corner[i].clone(), corner[(i + 1) % n].clone());
             let len2 = (&b[0] - &a[0]) * (&b[0] - &a[0]) + (&b[1] - &a[1]) * (&b[1] - &a[1]);
             (a, b, len2)
         })
@@ -141,16 +199,12 @@ pub fn angle_surface(mesh: &BivariateMesh, poly: &SmallPolygon) -> Result<AngleS
         tri_tet: Vec::new(),
     };
     let mut index: HashMap<Key, u32> = HashMap::new();
-    for (t, tet) in cx.tets().iter().enumerate() {
-        let p = tet.map(|v| vals[v as usize]);
-        let (x0, x1) = (p.iter().map(|q| q[0]).fold(f64::INFINITY, f64::min), p.iter().map(|q| q[0]).fold(f64::NEG_INFINITY, f64::max));
-        let (y0, y1) = (p.iter().map(|q| q[1]).fold(f64::INFINITY, f64::min), p.iter().map(|q| q[1]).fold(f64::NEG_INFINITY, f64::max));
-        if x0 > bb[1] || x1 < bb[0] || y0 > bb[3] || y1 < bb[2] {
-            continue;
-        }
-        let img: [Pt; 4] = tet.map(|v| image(mesh, v));
+    for &t in &tets {
+        let tet = cx.tets()[t];
+        let img: [&[BigInt; 2]; 4] = tet.map(vimg);
         for (i, (a, b, len2)) in sides.iter().enumerate() {
-            let l: [Rational; 4] = std::array::from_fn(|j| orient(a, b, &img[j]));
+            let e = [&b[0] - &a[0], &b[1] - &a[1]];
+            let l: [BigInt; 4] = std::array::from_fn(|j| &e[0] * (&img[j][1] - &a[1]) - &e[1] * (&img[j][0] - &a[0]));
             if l.iter().all(|x| x.is_positive()) || l.iter().all(|x| x.is_negative()) {
                 continue;
             }
@@ -158,9 +212,8 @@ pub fn angle_surface(mesh: &BivariateMesh, poly: &SmallPolygon) -> Result<AngleS
             if sec.len() < 3 {
                 continue;
             }
-            let mu: [Rational; 4] =
-                std::array::from_fn(|j| (&img[j][0] - &a[0]) * (&b[0] - &a[0]) + (&img[j][1] - &a[1]) * (&b[1] - &a[1]));
-            let rest: [Rational; 4] = std::array::from_fn(|j| len2 - &mu[j]);
+            let mu: [BigInt; 4] = std::array::from_fn(|j| (&img[j][0] - &a[0]) * &e[0] + (&img[j][1] - &a[1]) * &e[1]);
+            let rest: [BigInt; 4] = std::array::from_fn(|j| len2 - &mu[j]);
             let piece = clip(&clip(&sec, &mu), &rest);
             if piece.len() < 3 {
                 continue;
@@ -171,12 +224,14 @@ pub fn angle_surface(mesh: &BivariateMesh, poly: &SmallPolygon) -> Result<AngleS
                 )));
             }
             let mut ids = Vec::with_capacity(piece.len());
-            for lam in &piece {
-                let m = affine(lam, &mu);
-                let top = i == n - 1 && &m == len2;
-                let theta = Rational::from_integer(i.into()) + &m / len2;
-                let mut sup: Vec<(u32, Rational)> =
-                    (0..4).filter(|&j| !lam[j].is_zero()).map(|j| (tet[j], lam[j].clone())).collect();
+            for p in &piece {
+                let num = eval(p, &mu);
+                let top = i == n - 1 && num == &p.d * len2;
+                let theta = Rational::from_integer(i.into()) + Rational::new(num, &p.d * len2);
+                let mut sup: Vec<(u32, Rational)> = (0..4)
+                    .filter(|&j| !p.n[j].is_zero())
+                    .map(|j| (tet[j], Rational::new(p.n[j].clone(), p.d.clone())))
+                    .collect();
                 sup.sort();
                 let key = (top, sup);
                 let id = match index.get(&key) {
@@ -285,23 +340,30 @@ impl AngleSurface {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::bivariate::exact::ratio;
+
+    fn int(x: i64) -> BigInt {
+        BigInt::from(x)
+    }
+
+    fn value(p: &HPoint, w: &[BigInt; 4]) -> Rational {
+        Rational::new(eval(p, w), p.d.clone())
+    }
 
     #[test]
     fn sections_of_a_tetrahedron_by_hand() {
         // Two vertices on each side: a quadrilateral whose consecutive corners share faces.
-        let l = [ratio(1, 1), ratio(2, 1), ratio(-1, 1), ratio(-3, 1)];
+        let l = [int(1), int(2), int(-1), int(-3)];
         let (q, flat) = section(&l);
         assert!(!flat);
         assert_eq!(q.len(), 4);
+        let ones = [int(1), int(1), int(1), int(1)];
         for p in &q {
-            assert_eq!(affine(p, &l), Rational::zero());
-            assert_eq!(p.iter().fold(Rational::zero(), |a, x| a + x), ratio(1, 1));
+            assert_eq!(value(p, &l), Rational::zero());
+            assert_eq!(value(p, &ones), Rational::from_integer(int(1)));
         }
+        let sup = |p: &HPoint| (0..4).filter(|&k| !p.n[k].is_zero()).collect::<Vec<_>>();
         for i in 0..4 {
-            // Consecutive points: their supports (2 vertices each) share one vertex, so
-            // together they span 3 vertices: a face.
-            let sup = |p: &[Rational; 4]| (0..4).filter(|&k| !p[k].is_zero()).collect::<Vec<_>>();
+            // Consecutive points: two supports of two vertices sharing one: a face.
             let mut u = sup(&q[i]);
             u.extend(sup(&q[(i + 1) % 4]));
             u.sort();
@@ -309,20 +371,34 @@ mod tests {
             assert_eq!(u.len(), 3);
         }
         // One vertex on the plane, the rest on one side: a single point, no piece.
-        let (p, _) = section(&[ratio(0, 1), ratio(1, 1), ratio(2, 1), ratio(3, 1)]);
+        let (p, _) = section(&[int(0), int(1), int(2), int(3)]);
         assert_eq!(p.len(), 1);
     }
 
     #[test]
     fn clipping_a_triangle_by_hand() {
         // The face e0 e1 e2 clipped to λ0 ≥ λ1: e0, the midpoint of e0e1, and e2.
-        let e = |i: usize| -> [Rational; 4] { std::array::from_fn(|k| ratio((k == i) as i64, 1)) };
+        let e = |i: usize| HPoint { n: std::array::from_fn(|k| int((k == i) as i64)), d: int(1) };
         let tri = vec![e(0), e(1), e(2)];
-        let w = [ratio(1, 1), ratio(-1, 1), Rational::zero(), Rational::zero()];
-        let mid = [ratio(1, 2), ratio(1, 2), Rational::zero(), Rational::zero()];
-        assert_eq!(clip(&tri, &w), vec![e(0), mid, e(2)]);
-        // Clipping away everything but an edge leaves two points (no piece).
-        let w2 = [ratio(-1, 1), ratio(-1, 1), Rational::zero(), Rational::zero()];
-        assert_eq!(clip(&tri, &w2), vec![e(2)]);
+        let w = [int(1), int(-1), int(0), int(0)];
+        let got = clip(&tri, &w);
+        assert_eq!(got.len(), 3);
+        assert_eq!((got[0].clone(), got[2].clone()), (e(0), e(2)));
+        let half = Rational::new(int(1), int(2));
+        let coord = |k: usize| Rational::new(got[1].n[k].clone(), got[1].d.clone());
+        assert_eq!([coord(0), coord(1), coord(2)], [half.clone(), half, Rational::zero()]);
+        // Clipping away everything but a vertex leaves one point (no piece).
+        assert_eq!(clip(&tri, &[int(-1), int(-1), int(0), int(0)]), vec![e(2)]);
+    }
+
+    #[test]
+    fn dyadic_scaling_is_exact() {
+        let a: Pt = [Rational::new(int(3), int(8)), Rational::from_integer(int(-5))];
+        let b: Pt = [Rational::new(int(1), int(2)), Rational::new(int(7), int(32))];
+        let (k, xs) = to_integers(&[&a, &b]).unwrap();
+        assert_eq!(k, 5);
+        assert_eq!(xs, vec![[int(12), int(-160)], [int(16), int(7)]]);
+        let c: Pt = [Rational::new(int(1), int(3)), Rational::zero()];
+        assert!(to_integers(&[&c]).is_err());
     }
 }
