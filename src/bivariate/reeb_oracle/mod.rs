@@ -97,7 +97,12 @@ fn star_tets(mesh: &BivariateMesh, centre: &Centre) -> Vec<u32> {
     let mut t: Vec<u32> = match *centre {
         Centre::Vertex(v) => cx.vertex_tets(v).to_vec(),
         Centre::Edge(e) => cx.edge_tets(e as usize).to_vec(),
-        Centre::Crossing(a, b) => cx.edge_tets(a as usize).iter().chain(cx.edge_tets(b as usize)).copied().collect(),
+        Centre::Crossing(a, b) => cx
+            .edge_tets(a as usize)
+            .iter()
+            .chain(cx.edge_tets(b as usize))
+            .copied()
+            .collect(),
     };
     t.sort_unstable();
     t.dedup();
@@ -106,7 +111,10 @@ fn star_tets(mesh: &BivariateMesh, centre: &Centre) -> Vec<u32> {
 
 /// Builds the polygon and the restricted fiber surface; `Ok(Err(reason))` when the
 /// simplex is not checkable.
-pub fn reeb_oracle(mesh: &BivariateMesh, centre: &Centre) -> Result<std::result::Result<ReebOracle, String>> {
+pub fn reeb_oracle(
+    mesh: &BivariateMesh,
+    centre: &Centre,
+) -> Result<std::result::Result<ReebOracle, String>> {
     let cx = mesh.complex();
     let poly = match small_polygon(mesh, centre) {
         Ok(p) => p,
@@ -116,24 +124,41 @@ pub fn reeb_oracle(mesh: &BivariateMesh, centre: &Centre) -> Result<std::result:
     let surface = full.restricted(&star_tets(mesh, centre));
     let mut crossings = Vec::new();
     for &(e, far) in &poly.rays {
-        let (side, t) = poly
-            .exit_point(&polygon::image(mesh, far))
-            .ok_or_else(|| Error::Internal(format!("edge {e}: a central half-edge does not leave the polygon")))?;
+        let (side, t) = poly.exit_point(&polygon::image(mesh, far)).ok_or_else(|| {
+            Error::Internal(format!(
+                "edge {e}: a central half-edge does not leave the polygon"
+            ))
+        })?;
         let theta = Rational::from_integer(side.into()) + t;
         let ty = edge_type(mesh, e);
-        let k = ty.k.ok_or_else(|| Error::Input(format!("edge {e} is on the boundary")))?;
+        let k =
+            ty.k.ok_or_else(|| Error::Input(format!("edge {e} is on the boundary")))?;
         let on = surface.on_edge(cx.edges()[e as usize]);
-        let vertex = on.into_iter().find(|&v| surface.theta[v as usize] == theta).ok_or_else(|| {
-            Error::Internal(format!("edge {e}: no surface vertex where the edge image crosses the polygon"))
-        })?;
-        crossings.push(Crossing { edge: e, k, theta, vertex });
+        let vertex = on
+            .into_iter()
+            .find(|&v| surface.theta[v as usize] == theta)
+            .ok_or_else(|| {
+                Error::Internal(format!(
+                    "edge {e}: no surface vertex where the edge image crosses the polygon"
+                ))
+            })?;
+        crossings.push(Crossing {
+            edge: e,
+            k,
+            theta,
+            vertex,
+        });
     }
     crossings.sort_by(|a, b| a.theta.cmp(&b.theta));
     if crossings.windows(2).any(|w| w[0].theta == w[1].theta) {
-        return Ok(Err("two central edge images cross the polygon at one point".into()));
+        return Ok(Err(
+            "two central edge images cross the polygon at one point".into(),
+        ));
     }
     if !surface.is_closed() {
-        return Err(Error::Internal(format!("{centre:?}: the fiber surface is not closed")));
+        return Err(Error::Internal(format!(
+            "{centre:?}: the fiber surface is not closed"
+        )));
     }
     let chi = surface.euler_characteristic();
     let expected: i64 = crossings.iter().map(|c| 1 - c.k as i64).sum();
@@ -142,7 +167,11 @@ pub fn reeb_oracle(mesh: &BivariateMesh, centre: &Centre) -> Result<std::result:
             "{centre:?}: the fiber surface has Euler characteristic {chi}, the Jacobi crossings predict {expected}"
         )));
     }
-    Ok(Ok(ReebOracle { polygon: poly, surface, crossings }))
+    Ok(Ok(ReebOracle {
+        polygon: poly,
+        surface,
+        crossings,
+    }))
 }
 
 /// A component of a level set of the circle-valued Reeb graph: a node exactly at a
@@ -182,8 +211,16 @@ impl ReebOracle {
             return Err(what("no Jacobi edge crosses the polygon"));
         }
         let r: Vec<f64> = jac.iter().map(|c| values[c.vertex as usize]).collect();
-        let node_of: HashMap<u32, usize> = rg.nodes.iter().enumerate().map(|(i, n)| (n.vertex, i)).collect();
-        let x: Vec<Option<usize>> = jac.iter().map(|c| node_of.get(&c.vertex).copied()).collect();
+        let node_of: HashMap<u32, usize> = rg
+            .nodes
+            .iter()
+            .enumerate()
+            .map(|(i, n)| (n.vertex, i))
+            .collect();
+        let x: Vec<Option<usize>> = jac
+            .iter()
+            .map(|c| node_of.get(&c.vertex).copied())
+            .collect();
         // Every node is at a Jacobi level or at the cut.
         for n in &rg.nodes {
             if n.value != 0.0 && n.value != top && !r.contains(&n.value) {
@@ -259,14 +296,22 @@ impl ReebOracle {
                 if !((starts_at || lo(a) < r[p]) && r[p] < hi(a)) {
                     continue;
                 }
-                let l = if starts_at { jnodes[p][&Item::Node(rg.arcs[a][0])] } else { jnodes[p][&Item::Arc(a)] };
+                let l = if starts_at {
+                    jnodes[p][&Item::Node(rg.arcs[a][0])]
+                } else {
+                    jnodes[p][&Item::Arc(a)]
+                };
                 let rr = if i == 0 {
                     // Across the cut: from the top of a circle to its bottom.
                     if hi(a) != top {
-                        return Err(what("a critical point between the last Jacobi level and the cut"));
+                        return Err(what(
+                            "a critical point between the last Jacobi level and the cut",
+                        ));
                     }
                     let c = circles.find(s.twin[rg.nodes[rg.arcs[a][1]].vertex as usize]);
-                    let b = *bottom_root.get(&c).ok_or_else(|| what("a cut circle with no arc above it"))?;
+                    let b = *bottom_root
+                        .get(&c)
+                        .ok_or_else(|| what("a cut circle with no arc above it"))?;
                     up_to(b, 0)
                 } else {
                     up_to(a, i)
@@ -276,7 +321,12 @@ impl ReebOracle {
             }
             regular.push(RegularRegion { left, right });
         }
-        let jacobi = (0..m).map(|j| JacobiRegion { label: jac[j].k as u8, nodes: jnodes[j].len() as u32 }).collect();
+        let jacobi = (0..m)
+            .map(|j| JacobiRegion {
+                label: jac[j].k as u8,
+                nodes: jnodes[j].len() as u32,
+            })
+            .collect();
         let sig = RawSignature { regular, jacobi };
         sig.validate().map_err(|e| what(&e))?;
         Ok(sig)
@@ -307,7 +357,14 @@ mod tests {
         // 150°. By hand: two definite rays (v0, v3), one region with a circle over the
         // top, an empty one below, each definite ray one point.
         let cx = simplex();
-        let map = BivariateMap::new(vec![[87.0, 50.0], [50.0, 87.0], [-50.0, 87.0], [-87.0, 50.0], [0.0, 0.0]]).unwrap();
+        let map = BivariateMap::new(vec![
+            [87.0, 50.0],
+            [50.0, 87.0],
+            [-50.0, 87.0],
+            [-87.0, 50.0],
+            [0.0, 0.0],
+        ])
+        .unwrap();
         let mesh = BivariateMesh::new(&cx, &map).unwrap();
         let o = reeb_oracle(&mesh, &Centre::Vertex(4)).unwrap().unwrap();
         // Two extrema of the angle: a sphere.
@@ -326,12 +383,22 @@ mod tests {
         // the point on the edge plus nothing else nearby.
         let cx = simplex();
         let e = cx.edge_id(3, 4).unwrap() as u32;
-        let map = BivariateMap::new(vec![[0.3, 1.0], [0.5, 2.0], [0.7, 1.5], [0.0, 0.0], [1.0, 0.0]]).unwrap();
+        let map = BivariateMap::new(vec![
+            [0.3, 1.0],
+            [0.5, 2.0],
+            [0.7, 1.5],
+            [0.0, 0.0],
+            [1.0, 0.0],
+        ])
+        .unwrap();
         let mesh = BivariateMesh::new(&cx, &map).unwrap();
         assert_eq!(edge_type(&mesh, e).k, Some(0));
         let s = sig(&mesh, Centre::Edge(e));
         let by_hand = RawSignature::from_text("R[0-0] J0:1 R[] J0:1").unwrap();
         assert_eq!(s.canonical(), by_hand.canonical());
-        assert_eq!(s.canonical(), edge_neighbourhood(&mesh, e).unwrap().signature.canonical());
+        assert_eq!(
+            s.canonical(),
+            edge_neighbourhood(&mesh, e).unwrap().signature.canonical()
+        );
     }
 }

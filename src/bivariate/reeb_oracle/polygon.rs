@@ -137,9 +137,15 @@ impl SmallPolygon {
     }
 }
 
+/// The centre point, the central edges, and the half-edges as (edge, far end).
+type Configuration = (Pt, Vec<u32>, Vec<(u32, u32)>);
+
 /// The centre point, central edges and half-edges of a simplex, after the
 /// general-position checks; `Err(reason)` when the simplex is not checkable.
-fn configuration(mesh: &BivariateMesh, centre: &Centre) -> Result<(Pt, Vec<u32>, Vec<(u32, u32)>), String> {
+fn configuration(
+    mesh: &BivariateMesh,
+    centre: &Centre,
+) -> Result<Configuration, String> {
     let cx = mesh.complex();
     let val = |v: u32| -> Point { mesh.values()[v as usize] };
     match *centre {
@@ -187,7 +193,12 @@ fn configuration(mesh: &BivariateMesh, centre: &Centre) -> Result<(Pt, Vec<u32>,
             }
             let [a, b] = cx.edges()[e1 as usize];
             let [p, q] = cx.edges()[e2 as usize];
-            let (pa, pb, pp, pq) = (image(mesh, a), image(mesh, b), image(mesh, p), image(mesh, q));
+            let (pa, pb, pp, pq) = (
+                image(mesh, a),
+                image(mesh, b),
+                image(mesh, p),
+                image(mesh, q),
+            );
             let d1 = [&pb[0] - &pa[0], &pb[1] - &pa[1]];
             let d2 = [&pq[0] - &pp[0], &pq[1] - &pp[1]];
             let den = &d1[0] * &d2[1] - &d1[1] * &d2[0];
@@ -216,7 +227,11 @@ fn to_f64(x: &Rational) -> f64 {
 fn dist2_segment(q: Point, a: Point, b: Point) -> f64 {
     let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
     let l = dx * dx + dy * dy;
-    let t = if l > 0.0 { (((q[0] - a[0]) * dx + (q[1] - a[1]) * dy) / l).clamp(0.0, 1.0) } else { 0.0 };
+    let t = if l > 0.0 {
+        (((q[0] - a[0]) * dx + (q[1] - a[1]) * dy) / l).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
     let (x, y) = (a[0] + t * dx - q[0], a[1] + t * dy - q[1]);
     x * x + y * y
 }
@@ -247,18 +262,29 @@ pub fn small_polygon(mesh: &BivariateMesh, centre: &Centre) -> Result<SmallPolyg
     }
     // An obstacle at (floating-point) distance zero: a vertex image at c or an edge
     // image through it (integer maps), or closer than the search goes.
-    if !(d2 > 0.0) {
+    if d2.is_nan() || d2 <= 0.0 {
         return Err("a vertex or non-central edge image passes through the centre".into());
     }
     // |corner − c| ≤ 1500 h for every shape: start with 1500 h below a quarter of it.
     let est = d2.sqrt() / 6000.0;
     let exp = est.log2().floor() as i32;
     if !(-200..=60).contains(&exp) {
-        return Err(format!("the nearest obstacle is at distance {:e}, beyond the search", d2.sqrt()));
+        return Err(format!(
+            "the nearest obstacle is at distance {:e}, beyond the search",
+            d2.sqrt()
+        ));
     }
     let mut last = String::from("no admissible shape");
     'shape: for shape in &SHAPES {
-        let dirs: Vec<Pt> = shape.iter().map(|w| [Rational::from_integer(w[0].into()), Rational::from_integer(w[1].into())]).collect();
+        let dirs: Vec<Pt> = shape
+            .iter()
+            .map(|w| {
+                [
+                    Rational::from_integer(w[0].into()),
+                    Rational::from_integer(w[1].into()),
+                ]
+            })
+            .collect();
         // Corners on a central edge's line: the line passes through c, so this does not
         // depend on the size; try the next shape.
         let origin = [Rational::zero(), Rational::zero()];
@@ -278,10 +304,20 @@ pub fn small_polygon(mesh: &BivariateMesh, centre: &Centre) -> Result<SmallPolyg
             // point is not dyadic already), which must stay strictly inside.
             let g = pow2(exp - attempt - 12);
             let c0: Pt = [(&c[0] / &g).floor() * &g, (&c[1] / &g).floor() * &g];
-            let corners: Vec<Pt> = dirs.iter().map(|w| [&c0[0] + &w[0] * &h, &c0[1] + &w[1] * &h]).collect();
-            let poly = SmallPolygon { centre: c.clone(), corners, central: central.clone(), rays: rays.clone() };
+            let corners: Vec<Pt> = dirs
+                .iter()
+                .map(|w| [&c0[0] + &w[0] * &h, &c0[1] + &w[1] * &h])
+                .collect();
+            let poly = SmallPolygon {
+                centre: c.clone(),
+                corners,
+                central: central.clone(),
+                rays: rays.clone(),
+            };
             let n = poly.n();
-            if (0..n).any(|i| !orient(&poly.corners[i], &poly.corners[(i + 1) % n], &c).is_negative()) {
+            if (0..n)
+                .any(|i| !orient(&poly.corners[i], &poly.corners[(i + 1) % n], &c).is_negative())
+            {
                 return Err("the centre is not inside the polygon".into());
             }
             // With c0 ≠ c a corner might fall on a central line after all.
@@ -320,18 +356,33 @@ fn pow2(e: i32) -> Rational {
 }
 
 /// The first vertex or non-central edge image in the closed polygon, if any.
-fn obstacle(mesh: &BivariateMesh, poly: &SmallPolygon, centre_vertex: Option<u32>) -> Option<String> {
+fn obstacle(
+    mesh: &BivariateMesh,
+    poly: &SmallPolygon,
+    centre_vertex: Option<u32>,
+) -> Option<String> {
     let cx = mesh.complex();
     let vals = mesh.values();
     // A conservative floating-point box around P: exact tests only near it.
-    let mut bb = [f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY];
+    let mut bb = [
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    ];
     for p in &poly.corners {
         let (x, y) = (to_f64(&p[0]), to_f64(&p[1]));
         bb = [bb[0].min(x), bb[1].max(x), bb[2].min(y), bb[3].max(y)];
     }
     let m = |x: f64| 1e-9 * (1.0 + x.abs());
-    let bb = [bb[0] - m(bb[0]), bb[1] + m(bb[1]), bb[2] - m(bb[2]), bb[3] + m(bb[3])];
-    let near = |lo: Point, hi: Point| lo[0] <= bb[1] && hi[0] >= bb[0] && lo[1] <= bb[3] && hi[1] >= bb[2];
+    let bb = [
+        bb[0] - m(bb[0]),
+        bb[1] + m(bb[1]),
+        bb[2] - m(bb[2]),
+        bb[3] + m(bb[3]),
+    ];
+    let near =
+        |lo: Point, hi: Point| lo[0] <= bb[1] && hi[0] >= bb[0] && lo[1] <= bb[3] && hi[1] >= bb[2];
     for v in 0..cx.n_vertices() as u32 {
         let p = vals[v as usize];
         if Some(v) != centre_vertex && near(p, p) && poly.contains(&image(mesh, v)) {
@@ -343,7 +394,10 @@ fn obstacle(mesh: &BivariateMesh, poly: &SmallPolygon, centre_vertex: Option<u32
             continue;
         }
         let (p, q) = (vals[a as usize], vals[b as usize]);
-        let (lo, hi) = ([p[0].min(q[0]), p[1].min(q[1])], [p[0].max(q[0]), p[1].max(q[1])]);
+        let (lo, hi) = (
+            [p[0].min(q[0]), p[1].min(q[1])],
+            [p[0].max(q[0]), p[1].max(q[1])],
+        );
         if near(lo, hi) && poly.meets_segment(&image(mesh, a), &image(mesh, b)) {
             return Some(format!("the image of edge {a}-{b} meets the polygon"));
         }

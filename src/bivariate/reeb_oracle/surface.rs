@@ -64,7 +64,9 @@ struct HPoint {
 
 /// `Σ n_k w_k`: the numerator of an affine function at the point (same sign, as `d > 0`).
 fn eval(p: &HPoint, w: &[BigInt; 4]) -> BigInt {
-    p.n.iter().zip(w).fold(BigInt::zero(), |acc, (a, b)| acc + a * b)
+    p.n.iter()
+        .zip(w)
+        .fold(BigInt::zero(), |acc, (a, b)| acc + a * b)
 }
 
 /// Keeps the part of a convex polygon where the affine function `w` is `≥ 0`
@@ -112,12 +114,18 @@ fn section(l: &[BigInt; 4]) -> (Vec<HPoint>, bool) {
         let mut n: [BigInt; 4] = std::array::from_fn(|_| BigInt::zero());
         n[i] = -&l[j];
         n[j] = l[i].clone();
-        HPoint { n, d: &l[i] - &l[j] }
+        HPoint {
+            n,
+            d: &l[i] - &l[j],
+        }
     };
     if pos.len() == 2 && neg.len() == 2 {
         let (p1, p2, n1, n2) = (pos[0], pos[1], neg[0], neg[1]);
         // Consecutive crossing points share a face: p1n1, p1n2, p2n2, p2n1.
-        return (vec![cut(p1, n1), cut(p1, n2), cut(p2, n2), cut(p2, n1)], false);
+        return (
+            vec![cut(p1, n1), cut(p1, n2), cut(p2, n2), cut(p2, n1)],
+            false,
+        );
     }
     let mut pts: Vec<HPoint> = zeros.iter().map(|&i| unit(i)).collect();
     for &i in &pos {
@@ -155,13 +163,23 @@ pub fn angle_surface(mesh: &BivariateMesh, poly: &SmallPolygon) -> Result<AngleS
     let cx = mesh.complex();
     let n = poly.n();
     let vals = mesh.values();
-    let mut bb = [f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY];
+    let mut bb = [
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    ];
     for p in &poly.corners {
         let (x, y) = (p[0].to_f64().unwrap_or(0.0), p[1].to_f64().unwrap_or(0.0));
         bb = [bb[0].min(x), bb[1].max(x), bb[2].min(y), bb[3].max(y)];
     }
     let m = |x: f64| 1e-9 * (1.0 + x.abs());
-    let bb = [bb[0] - m(bb[0]), bb[1] + m(bb[1]), bb[2] - m(bb[2]), bb[3] + m(bb[3])];
+    let bb = [
+        bb[0] - m(bb[0]),
+        bb[1] + m(bb[1]),
+        bb[2] - m(bb[2]),
+        bb[3] + m(bb[3]),
+    ];
     // The tetrahedra whose image may meet P (conservative boxes).
     let tets: Vec<usize> = (0..cx.n_tets())
         .filter(|&t| {
@@ -204,7 +222,9 @@ pub fn angle_surface(mesh: &BivariateMesh, poly: &SmallPolygon) -> Result<AngleS
         let img: [&[BigInt; 2]; 4] = tet.map(vimg);
         for (i, (a, b, len2)) in sides.iter().enumerate() {
             let e = [&b[0] - &a[0], &b[1] - &a[1]];
-            let l: [BigInt; 4] = std::array::from_fn(|j| &e[0] * (&img[j][1] - &a[1]) - &e[1] * (&img[j][0] - &a[0]));
+            let l: [BigInt; 4] = std::array::from_fn(|j| {
+                &e[0] * (&img[j][1] - &a[1]) - &e[1] * (&img[j][0] - &a[0])
+            });
             if l.iter().all(|x| x.is_positive()) || l.iter().all(|x| x.is_negative()) {
                 continue;
             }
@@ -212,7 +232,9 @@ pub fn angle_surface(mesh: &BivariateMesh, poly: &SmallPolygon) -> Result<AngleS
             if sec.len() < 3 {
                 continue;
             }
-            let mu: [BigInt; 4] = std::array::from_fn(|j| (&img[j][0] - &a[0]) * &e[0] + (&img[j][1] - &a[1]) * &e[1]);
+            let mu: [BigInt; 4] = std::array::from_fn(|j| {
+                (&img[j][0] - &a[0]) * &e[0] + (&img[j][1] - &a[1]) * &e[1]
+            });
             let rest: [BigInt; 4] = std::array::from_fn(|j| len2 - &mu[j]);
             let piece = clip(&clip(&sec, &mu), &rest);
             if piece.len() < 3 {
@@ -274,7 +296,10 @@ pub fn angle_surface(mesh: &BivariateMesh, poly: &SmallPolygon) -> Result<AngleS
 impl AngleSurface {
     /// The triangles of the glued (uncut) surface.
     pub fn glued_triangles(&self) -> Vec<[u32; 3]> {
-        self.triangles.iter().map(|t| t.map(|v| self.twin[v as usize])).collect()
+        self.triangles
+            .iter()
+            .map(|t| t.map(|v| self.twin[v as usize]))
+            .collect()
     }
 
     /// Keeps the connected components (of the glued surface) that contain a triangle
@@ -333,7 +358,9 @@ impl AngleSurface {
     /// Surface vertices on mesh edge `[a, b]` (sorted), with their angles.
     pub fn on_edge(&self, ab: [u32; 2]) -> Vec<u32> {
         let key = [ab[0].min(ab[1]), ab[0].max(ab[1])];
-        (0..self.theta.len() as u32).filter(|&v| self.support[v as usize] == key).collect()
+        (0..self.theta.len() as u32)
+            .filter(|&v| self.support[v as usize] == key)
+            .collect()
     }
 }
 
@@ -378,7 +405,10 @@ mod tests {
     #[test]
     fn clipping_a_triangle_by_hand() {
         // The face e0 e1 e2 clipped to λ0 ≥ λ1: e0, the midpoint of e0e1, and e2.
-        let e = |i: usize| HPoint { n: std::array::from_fn(|k| int((k == i) as i64)), d: int(1) };
+        let e = |i: usize| HPoint {
+            n: std::array::from_fn(|k| int((k == i) as i64)),
+            d: int(1),
+        };
         let tri = vec![e(0), e(1), e(2)];
         let w = [int(1), int(-1), int(0), int(0)];
         let got = clip(&tri, &w);
@@ -386,15 +416,24 @@ mod tests {
         assert_eq!((got[0].clone(), got[2].clone()), (e(0), e(2)));
         let half = Rational::new(int(1), int(2));
         let coord = |k: usize| Rational::new(got[1].n[k].clone(), got[1].d.clone());
-        assert_eq!([coord(0), coord(1), coord(2)], [half.clone(), half, Rational::zero()]);
+        assert_eq!(
+            [coord(0), coord(1), coord(2)],
+            [half.clone(), half, Rational::zero()]
+        );
         // Clipping away everything but a vertex leaves one point (no piece).
         assert_eq!(clip(&tri, &[int(-1), int(-1), int(0), int(0)]), vec![e(2)]);
     }
 
     #[test]
     fn dyadic_scaling_is_exact() {
-        let a: Pt = [Rational::new(int(3), int(8)), Rational::from_integer(int(-5))];
-        let b: Pt = [Rational::new(int(1), int(2)), Rational::new(int(7), int(32))];
+        let a: Pt = [
+            Rational::new(int(3), int(8)),
+            Rational::from_integer(int(-5)),
+        ];
+        let b: Pt = [
+            Rational::new(int(1), int(2)),
+            Rational::new(int(7), int(32)),
+        ];
         let (k, xs) = to_integers(&[&a, &b]).unwrap();
         assert_eq!(k, 5);
         assert_eq!(xs, vec![[int(12), int(-160)], [int(16), int(7)]]);
