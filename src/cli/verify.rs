@@ -64,7 +64,7 @@ pub fn run(a: VerifyArgs) -> Result<i32> {
         println!("ORACLE ERROR {}: {}", f.simplex, f.what);
     }
     if !r.oracle_errors.is_empty() {
-        println!("{} meshes where the geometric oracle failed", r.oracle_errors.len());
+        println!("{} meshes (or simplices, for the Reeb-graph oracle) where a geometric oracle failed", r.oracle_errors.len());
     }
     println!(
         "checked {} neighbourhoods in {} meshes: {} disagreements, {} not in catalogue",

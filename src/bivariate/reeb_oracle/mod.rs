@@ -377,7 +377,7 @@ mod tests {
     }
 
     #[test]
-    fn definite_and_indefinite_edges_by_hand() {
+    fn a_definite_edge_by_hand() {
         // Edge 3-4 of the 4-simplex boundary has link 0 1 2. All three link images
         // above its image: definite (a circle is born); the fiber over the midpoint is
         // the point on the edge plus nothing else nearby.
@@ -400,5 +400,49 @@ mod tests {
             s.canonical(),
             edge_neighbourhood(&mesh, e).unwrap().signature.canonical()
         );
+    }
+    #[test]
+    fn an_indefinite_edge_where_two_arcs_become_one_by_hand() {
+        // S³ as the join of the 3-cycle a b w and the 4-cycle v1 v2 v3 v4 (12 tetrahedra);
+        // edge ab has link v1..v4, alternately above and below its image: type 2.
+        let (a, b, w) = (0u32, 1, 2);
+        let mut tets = Vec::new();
+        for (x, y) in [(a, b), (b, w), (w, a)] {
+            for i in 0..4u32 {
+                tets.push([x, y, 3 + i, 3 + (i + 1) % 4]);
+            }
+        }
+        let cx = Complex::new(7, tets).unwrap();
+        let map = BivariateMap::new(vec![
+            [-1.0, 0.0],
+            [1.0, 0.0],
+            [0.0, 5.0],
+            [0.2, 1.0],
+            [0.1, -1.0],
+            [-0.2, 1.1],
+            [-0.1, -0.9],
+        ])
+        .unwrap();
+        let mesh = BivariateMesh::new(&cx, &map).unwrap();
+        let e = cx.edge_id(a, b).unwrap() as u32;
+        assert_eq!(edge_type(&mesh, e).k, Some(2));
+        // By hand, over the midpoint (0, 0): the segments v1v2 and v4v1 cross the axis
+        // right of it, v2v3 and v3v4 left, so the fiber leaves tetrahedra abv1v2 and
+        // abv4v1 through faces with a, the other two through faces with b. Outside the
+        // star it runs a v1 v2 → w a v2 → w v2 v3 → b v2 v3 and b v3 v4 → b w v4 →
+        // w v4 v1 → a v4 v1 (tetrahedra w a v3 v4 and b w v1 v2 stay inactive): the
+        // outer pairing is {(1,2), (3,4)}. With the inner pairings {(1,2),(3,4)} on one
+        // side and {(2,3),(4,1)} on the other: two components on one side, one on the
+        // other, all through the single singular fiber.
+        let by_hand = RawSignature::from_text("R[0-0,0-0] J2:1 R[0-0] J2:1").unwrap();
+        let s = sig(&mesh, Centre::Edge(e));
+        assert_eq!(s.canonical(), by_hand.canonical());
+        assert_eq!(
+            s.canonical(),
+            edge_neighbourhood(&mesh, e).unwrap().signature.canonical()
+        );
+        // A saddle of multiplicity 1 at each of the two Jacobi crossings of the edge.
+        let o = reeb_oracle(&mesh, &Centre::Edge(e)).unwrap().unwrap();
+        assert_eq!(o.surface.euler_characteristic(), -2);
     }
 }

@@ -142,10 +142,7 @@ type Configuration = (Pt, Vec<u32>, Vec<(u32, u32)>);
 
 /// The centre point, central edges and half-edges of a simplex, after the
 /// general-position checks; `Err(reason)` when the simplex is not checkable.
-fn configuration(
-    mesh: &BivariateMesh,
-    centre: &Centre,
-) -> Result<Configuration, String> {
+fn configuration(mesh: &BivariateMesh, centre: &Centre) -> Result<Configuration, String> {
     let cx = mesh.complex();
     let val = |v: u32| -> Point { mesh.values()[v as usize] };
     match *centre {
