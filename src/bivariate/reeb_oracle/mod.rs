@@ -353,15 +353,16 @@ mod tests {
 
     #[test]
     fn a_fold_through_a_vertex_by_hand() {
-        // As in `neighbourhood`: vertex 4 at the origin, link images at 30°, 60°, 120°,
-        // 150°. By hand: two definite rays (v0, v3), one region with a circle over the
-        // top, an empty one below, each definite ray one point.
+        // Vertex 4 at the origin, link images in the upper half-plane at about 20°, 70°,
+        // 110°, 160°. By hand: the extreme rays' edges have every other link vertex on one
+        // side (definite), the middle ones are regular; one regular region holds a circle
+        // (over the top), the other nothing, each definite ray one point.
         let cx = simplex();
         let map = BivariateMap::new(vec![
-            [87.0, 50.0],
-            [50.0, 87.0],
-            [-50.0, 87.0],
-            [-87.0, 50.0],
+            [94.0, 34.0],
+            [34.0, 94.0],
+            [-34.0, 94.0],
+            [-94.0, 34.0],
             [0.0, 0.0],
         ])
         .unwrap();

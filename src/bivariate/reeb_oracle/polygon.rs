@@ -84,6 +84,28 @@ impl SmallPolygon {
         self.corners.len()
     }
 
+    /// A floating-point box `[x_lo, x_hi, y_lo, y_hi]` that certainly contains the
+    /// polygon (the corners rounded, widened by far more than the rounding).
+    pub fn approx_box(&self) -> [f64; 4] {
+        let mut bb = [
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        ];
+        for p in &self.corners {
+            let (x, y) = (to_f64(&p[0]), to_f64(&p[1]));
+            bb = [bb[0].min(x), bb[1].max(x), bb[2].min(y), bb[3].max(y)];
+        }
+        let m = |x: f64| 1e-9 * (1.0 + x.abs());
+        [
+            bb[0] - m(bb[0]),
+            bb[1] + m(bb[1]),
+            bb[2] - m(bb[2]),
+            bb[3] + m(bb[3]),
+        ]
+    }
+
     /// Whether `p` is in the closed polygon.
     pub fn contains(&self, p: &Pt) -> bool {
         let n = self.n();
@@ -360,24 +382,8 @@ fn obstacle(
 ) -> Option<String> {
     let cx = mesh.complex();
     let vals = mesh.values();
-    // A conservative floating-point box around P: exact tests only near it.
-    let mut bb = [
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-    ];
-    for p in &poly.corners {
-        let (x, y) = (to_f64(&p[0]), to_f64(&p[1]));
-        bb = [bb[0].min(x), bb[1].max(x), bb[2].min(y), bb[3].max(y)];
-    }
-    let m = |x: f64| 1e-9 * (1.0 + x.abs());
-    let bb = [
-        bb[0] - m(bb[0]),
-        bb[1] + m(bb[1]),
-        bb[2] - m(bb[2]),
-        bb[3] + m(bb[3]),
-    ];
+    // Exact tests only near P.
+    let bb = poly.approx_box();
     let near =
         |lo: Point, hi: Point| lo[0] <= bb[1] && hi[0] >= bb[0] && lo[1] <= bb[3] && hi[1] >= bb[2];
     for v in 0..cx.n_vertices() as u32 {

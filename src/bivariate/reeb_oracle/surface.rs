@@ -26,7 +26,7 @@
 use std::collections::HashMap;
 
 use num_bigint::BigInt;
-use num_traits::{Signed, ToPrimitive, Zero};
+use num_traits::{Signed, Zero};
 
 use super::super::exact::Rational;
 use super::super::fiber::BivariateMesh;
@@ -163,23 +163,7 @@ pub fn angle_surface(mesh: &BivariateMesh, poly: &SmallPolygon) -> Result<AngleS
     let cx = mesh.complex();
     let n = poly.n();
     let vals = mesh.values();
-    let mut bb = [
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-    ];
-    for p in &poly.corners {
-        let (x, y) = (p[0].to_f64().unwrap_or(0.0), p[1].to_f64().unwrap_or(0.0));
-        bb = [bb[0].min(x), bb[1].max(x), bb[2].min(y), bb[3].max(y)];
-    }
-    let m = |x: f64| 1e-9 * (1.0 + x.abs());
-    let bb = [
-        bb[0] - m(bb[0]),
-        bb[1] + m(bb[1]),
-        bb[2] - m(bb[2]),
-        bb[3] + m(bb[3]),
-    ];
+    let bb = poly.approx_box();
     // The tetrahedra whose image may meet P (conservative boxes).
     let tets: Vec<usize> = (0..cx.n_tets())
         .filter(|&t| {
