@@ -1,6 +1,8 @@
 //! The small control polygon around the image of a singular simplex (THEORY §7,
-//! third bullet): a convex polygon `P` with exact rational corners that sees, of the
-//! whole mesh, only what an infinitesimal walk around `c` sees.
+//! third bullet): a convex quadrilateral `P` with exact dyadic corners `c + h w_k`
+//! (`h` a power of two, `w_k` fixed integer directions; for a crossing, whose point
+//! is not dyadic, `c` rounded within `h/4096` and required to stay strictly inside)
+//! that sees, of the whole mesh, only what an infinitesimal walk around `c` sees.
 //!
 //! `P` is *admissible* when, checked exactly (no epsilons):
 //!
@@ -19,7 +21,10 @@
 //! edges non-parallel and crossing at interior points. The concrete polygon cannot
 //! reproduce a symbolic perturbation, so otherwise the simplex is *not checkable*.
 //! With those conditions, every exclusion above holds for small enough `P` (the
-//! obstacles are at positive distance), so halving terminates.
+//! obstacles are at positive distance). The search starts from a floating-point
+//! estimate of the nearest obstacle and halves at most 12 times (for each of three
+//! corner shapes, tried when a corner direction is parallel to a central edge); a
+//! simplex for which it finds nothing is counted as not checkable too.
 //!
 //! Complexity: O(V + E) floating-point distance estimates per simplex, then O(1)
 //! exact tests for the few vertices and edges whose bounding boxes come near `P`.
