@@ -55,6 +55,8 @@ pub struct Report {
     /// Neighbourhoods on which the Reeb-graph oracle ([`crate::bivariate::reeb_oracle`])
     /// agrees with the engine (disagreements go to `disagreements`).
     pub reeb_checked: u64,
+    /// Of those: vertices, edges, crossings.
+    pub reeb_checked_by_kind: [u64; 3],
     /// Neighbourhoods the Reeb-graph oracle cannot check: the map is not in general
     /// position near the simplex (a concrete polygon cannot reproduce the symbolic
     /// perturbation).
@@ -80,6 +82,9 @@ impl Report {
         self.skipped += o.skipped;
         self.beyond_bounds += o.beyond_bounds;
         self.reeb_checked += o.reeb_checked;
+        for k in 0..3 {
+            self.reeb_checked_by_kind[k] += o.reeb_checked_by_kind[k];
+        }
         self.reeb_not_checkable += o.reeb_not_checkable;
         self.disagreements.extend(o.disagreements);
         self.not_in_catalogue.extend(o.not_in_catalogue);
@@ -137,6 +142,12 @@ fn reeb_check(r: &mut Report, mesh: &BivariateMesh, centre: Centre, engine: &Raw
             let (e, g) = (engine.canonical(), s.canonical());
             if e == g {
                 r.reeb_checked += 1;
+                let kind = match centre {
+                    Centre::Vertex(_) => 0,
+                    Centre::Edge(_) => 1,
+                    Centre::Crossing(..) => 2,
+                };
+                r.reeb_checked_by_kind[kind] += 1;
             } else {
                 r.disagreements.push(Failure {
                     simplex: simplex.to_string(),

@@ -49,8 +49,9 @@ pub fn run(a: VerifyArgs) -> Result<i32> {
     if let Some(c) = &cat {
         println!("catalogue entries seen: {} of {}", r.entries_seen.len(), c.entries.len());
     }
+    let [rv, re, rc] = r.reeb_checked_by_kind;
     println!(
-        "reeb-graph oracle: {} agree with the engine, {} not checkable (map not in general position near the simplex)",
+        "reeb-graph oracle: {} agree with the engine ({rv} vertices, {re} edges, {rc} crossings), {} not checkable (map not in general position near the simplex)",
         r.reeb_checked, r.reeb_not_checkable
     );
     let limit = if a.all { usize::MAX } else { 10 };
