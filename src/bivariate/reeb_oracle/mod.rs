@@ -70,7 +70,7 @@ pub enum Outcome {
 
 /// A crossing of `∂P` with a central half-edge.
 #[derive(Clone, Debug)]
-pub struct Crossing {
+pub struct CentralCrossing {
     /// The edge id.
     pub edge: u32,
     /// Its Jacobi type (1 for a regular edge).
@@ -84,11 +84,12 @@ pub struct Crossing {
 /// The fiber surface of one simplex with everything the signature is read from.
 #[derive(Clone, Debug)]
 pub struct ReebOracle {
+    /// The admissible polygon around `c`.
     pub polygon: SmallPolygon,
     /// The surface restricted to components meeting the closed star.
     pub surface: AngleSurface,
     /// Crossings of `∂P` with central half-edges, by increasing angle.
-    pub crossings: Vec<Crossing>,
+    pub crossings: Vec<CentralCrossing>,
 }
 
 /// The tetrahedra of the closed star of the simplex.
@@ -142,7 +143,7 @@ pub fn reeb_oracle(
                     "edge {e}: no surface vertex where the edge image crosses the polygon"
                 ))
             })?;
-        crossings.push(Crossing {
+        crossings.push(CentralCrossing {
             edge: e,
             k,
             theta,
@@ -205,7 +206,7 @@ impl ReebOracle {
         let values: Vec<f64> = s.theta.iter().map(rank).collect();
         let top = (sorted.len() - 1) as f64;
         let rg = reeb_graph(s.theta.len(), &s.triangles, &values)?;
-        let jac: Vec<&Crossing> = self.crossings.iter().filter(|c| c.k != 1).collect();
+        let jac: Vec<&CentralCrossing> = self.crossings.iter().filter(|c| c.k != 1).collect();
         let m = jac.len();
         if m == 0 {
             return Err(what("no Jacobi edge crosses the polygon"));
