@@ -24,6 +24,7 @@
 //! | the same, output-sensitive, by walking the fiber arcs | [`outer_walk`] |
 //! | signature graphs from walk fibers | [`neighbourhood`] |
 //! | fiber surfaces and Cartesian fiber surfaces | [`fiber_surface`] |
+//! | signature graphs from the Reeb graph of the angle on a fiber surface (second oracle) | [`reeb_oracle`] |
 
 pub mod crossing;
 pub mod exact;
@@ -33,6 +34,7 @@ pub mod jacobi;
 pub mod neighbourhood;
 pub mod outer;
 pub mod outer_walk;
+pub mod reeb_oracle;
 
 use crate::map::BivariateMap;
 

@@ -49,6 +49,11 @@ pub fn run(a: VerifyArgs) -> Result<i32> {
     if let Some(c) = &cat {
         println!("catalogue entries seen: {} of {}", r.entries_seen.len(), c.entries.len());
     }
+    let [rv, re, rc] = r.reeb_checked_by_kind;
+    println!(
+        "reeb-graph oracle: {} agree with the engine ({rv} vertices, {re} edges, {rc} crossings), {} not checkable (map not in general position near the simplex)",
+        r.reeb_checked, r.reeb_not_checkable
+    );
     let limit = if a.all { usize::MAX } else { 10 };
     for f in r.disagreements.iter().take(limit) {
         println!("DISAGREEMENT {}: {}", f.simplex, f.what);
@@ -60,7 +65,7 @@ pub fn run(a: VerifyArgs) -> Result<i32> {
         println!("ORACLE ERROR {}: {}", f.simplex, f.what);
     }
     if !r.oracle_errors.is_empty() {
-        println!("{} meshes where the geometric oracle failed", r.oracle_errors.len());
+        println!("{} meshes (or simplices, for the Reeb-graph oracle) where a geometric oracle failed", r.oracle_errors.len());
     }
     println!(
         "checked {} neighbourhoods in {} meshes: {} disagreements, {} not in catalogue",
