@@ -258,7 +258,7 @@ pub fn steered_mesh(seed: u64, i: u64, e: &Entry, tries: usize) -> Result<Option
     let target = crate::sphere::text::parse_triangles(&e.representative.domain)?;
     let dtp: Dtp = e.representative.dtp.parse()?;
     let want = e.signature.graph.canonical();
-    let mut rng = Rng::new(seed ^ i.wrapping_mul(0xD1B5_4A32_D192_ED03) ^ 0x5354_4545_52);
+    let mut rng = Rng::new(seed ^ i.wrapping_mul(0xD1B5_4A32_D192_ED03) ^ 0x0053_5445_4552);
     let (origin, cx) = loop_mesh(&mut rng, e.orientable, target.n())?;
     let mut chosen = None;
     for v in 0..cx.n_vertices() as u32 {
@@ -319,7 +319,7 @@ pub fn steered_crossing_mesh(seed: u64, i: u64, e: &Entry, tries: usize) -> Resu
     use crate::enumerate::crossing::{counts_direct, crossing_signature};
     let (k, m) = (e.k.unwrap_or(0) as usize, e.m.unwrap_or(0) as usize);
     let want = e.signature.graph.canonical();
-    let mut rng = Rng::new(seed ^ i.wrapping_mul(0x94D0_49BB_1331_11EB) ^ 0x4352_4f53_53);
+    let mut rng = Rng::new(seed ^ i.wrapping_mul(0x94D0_49BB_1331_11EB) ^ 0x0043_524f_5353);
     let (origin, cx) = loop_mesh(&mut rng, e.orientable, 2 * m)?;
     let edges = cx.edges();
     let interior = |d: usize, x: usize| !cx.is_boundary_edge(x) && cx.edge_degree(x) >= d;

@@ -89,21 +89,27 @@ fn search_finds_witnesses_that_pass_the_check() {
 #[test]
 fn cli_checks_the_committed_witnesses_against_the_published_catalogue() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    // Three of the committed witnesses (all of them are re-verified by the library
+    // test above; the CLI is what is under test here).
+    let dir = std::env::temp_dir().join(format!("reebcat-witness-test-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut ws = committed();
+    ws.sort_by_key(|(_, w)| w.n_tets());
+    for (file, w) in &ws[..3] {
+        std::fs::copy(file, dir.join(format!("{}.json", w.entry))).unwrap();
+    }
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_reebcat"))
         .args(["witness", "check", "--catalog"])
         .arg(root.join("catalog/v1/catalogue.json"))
-        .arg(root.join("proofs/witnesses"))
+        .arg(&dir)
         .output()
         .unwrap();
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert_eq!(out.status.code(), Some(0), "{stdout}{}", String::from_utf8_lossy(&out.stderr));
-    let n = committed().len();
-    assert!(stdout.contains(&format!("{n} witnesses re-verified, 0 failed")), "{stdout}");
-    assert!(stdout.contains("| **all** | | **97** |"), "{stdout}");
+    assert!(stdout.contains("3 witnesses re-verified, 0 failed"), "{stdout}");
+    assert!(stdout.contains("| **all** | | **97** | **3** |"), "{stdout}");
     // A folder with a broken witness fails with exit 1 and names the file.
-    let dir = std::env::temp_dir().join(format!("reebcat-witness-test-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let (_, w) = committed().into_iter().next().unwrap();
+    let w = ws[0].1.clone();
     let mut bad = w.clone();
     bad.f.swap(0, 1);
     bad.g.swap(0, 2);
