@@ -312,6 +312,11 @@ fn assess(local: Local, lookup: &Lookup) -> Entry {
             partner,
         } => {
             let (k1, m1) = (k.min(m), k.max(m));
+            // A definite edge's singular fiber is a point: separate from the other
+            // edge's, wherever the outer fiber runs.
+            if k == 0 || m == 0 {
+                return Entry::Separated;
+            }
             let Some(o) = partner_array(&partner) else {
                 return item(
                     Kind::Crossing,
@@ -322,9 +327,6 @@ fn assess(local: Local, lookup: &Lookup) -> Entry {
                     Outcome::ReachesBoundary,
                 );
             };
-            if k == 0 || m == 0 {
-                return Entry::Separated;
-            }
             let counts = counts_direct(k as usize, m as usize, &o);
             if !counts.connected() {
                 return Entry::Separated;
