@@ -34,7 +34,7 @@ use crate::bivariate::crossing::crossings;
 use crate::bivariate::fiber::BivariateMesh;
 use crate::bivariate::jacobi::{edge_type, JacobiSet};
 use crate::bivariate::neighbourhood::vertex_local;
-use crate::bivariate::outer::{crossing_outer, edge_outer, vertex_outer, Partner};
+use crate::bivariate::outer::{crossing_outer, edge_outer, partner_array, vertex_outer, Partner};
 use crate::bivariate::outer_walk::{crossing_outer_walked, edge_outer_walked, vertex_outer_walked};
 use crate::catalog::{Catalogue, Kind};
 use crate::dtp::Dtp;
@@ -174,15 +174,6 @@ enum Entry {
     Separated,
     /// A vertex the engine sees no Jacobi edge at (not listed, as before).
     Nothing,
-}
-
-fn partner_array(p: &[Partner]) -> Option<Vec<u8>> {
-    p.iter()
-        .map(|x| match x {
-            Partner::Exit(j) => Some(*j as u8),
-            Partner::Boundary => None,
-        })
-        .collect()
 }
 
 /// Catalogue lookup by (kind, parameters, canonical signature).

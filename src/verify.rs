@@ -8,7 +8,7 @@
 
 use std::collections::{BTreeMap, HashSet};
 
-use crate::bivariate::outer::Partner;
+use crate::bivariate::outer::partner_array;
 use crate::bivariate::fiber::BivariateMesh;
 use crate::bivariate::neighbourhood::survey;
 use crate::bivariate::reeb_oracle::{reeb_signature, Centre, Outcome};
@@ -129,10 +129,6 @@ impl<'a> Membership<'a> {
             Kind::Vertex => a <= bd.vertex_degree,
         }
     }
-}
-
-fn partner_array(p: &[Partner]) -> Option<Vec<u8>> {
-    p.iter().map(|x| match x { Partner::Exit(j) => Some(*j as u8), Partner::Boundary => None }).collect()
 }
 
 /// Runs the Reeb-graph oracle on one neighbourhood and compares it with the engine.

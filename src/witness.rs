@@ -22,6 +22,7 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
+use crate::bivariate::outer::partner_array;
 use crate::catalog::{Catalogue, Entry, Kind};
 use crate::classify::{classify, Outcome};
 use crate::error::{Error, Result};
@@ -272,13 +273,7 @@ pub fn steered_mesh(seed: u64, i: u64, e: &Entry, tries: usize) -> Result<Option
     let Some((v, link_vertices, iso)) = chosen else { return Ok(None) };
     let pts = realise(&dtp);
     for t in 0..tries {
-        let (mut f, mut g) = random_map(cx.n_vertices(), MapKind::Float, rng.next_u64());
-        // The star's coordinates are at most 26 in absolute value; outside values
-        // from near to far give the rest of the mesh different ways to pair the exits.
-        let scale = [40.0, 120.0, 400.0][t % 3];
-        for x in f.iter_mut().chain(g.iter_mut()) {
-            *x = (*x - 0.5) * scale;
-        }
+        let (mut f, mut g) = outside_values(cx.n_vertices(), t, &mut rng);
         f[v as usize] = 0.0;
         g[v as usize] = 0.0;
         for (local, &w) in link_vertices.iter().enumerate() {
@@ -289,10 +284,7 @@ pub fn steered_mesh(seed: u64, i: u64, e: &Entry, tries: usize) -> Result<Option
         let map = BivariateMap::from_fields(&f, &g)?;
         let mesh = BivariateMesh::new(&cx, &map)?;
         let Some(nb) = vertex_neighbourhood(&mesh, v)? else { continue };
-        let Some(o) = nb.outer.partner.iter().map(|p| match p {
-            crate::bivariate::outer::Partner::Exit(j) => Some(*j as u8),
-            crate::bivariate::outer::Partner::Boundary => None,
-        }).collect::<Option<Vec<u8>>>() else { continue };
+        let Some(o) = partner_array(&nb.outer.partner) else { continue };
         let sf = StarFiber::new(&nb.local.sphere, &nb.local.dtp);
         let Some(sig) = VertexEvaluator::new(&sf).signature(&o) else { continue };
         if sig.canonical() == want {
@@ -335,11 +327,7 @@ pub fn steered_crossing_mesh(seed: u64, i: u64, e: &Entry, tries: usize) -> Resu
         if [a, b].iter().any(|x| *x == p || *x == q) {
             continue;
         }
-        let (mut f, mut g) = random_map(cx.n_vertices(), MapKind::Float, rng.next_u64());
-        let scale = [40.0, 120.0, 400.0][t % 3];
-        for x in f.iter_mut().chain(g.iter_mut()) {
-            *x = (*x - 0.5) * scale;
-        }
+        let (mut f, mut g) = outside_values(cx.n_vertices(), t, &mut rng);
         // Sides with exactly 2j changes around a cycle of length d: cut the cycle
         // into 2j runs at random positions and alternate.
         let sides = |d: usize, j: usize, rng: &mut Rng| -> Vec<bool> {
@@ -383,10 +371,7 @@ pub fn steered_crossing_mesh(seed: u64, i: u64, e: &Entry, tries: usize) -> Resu
         }
         let Some(c) = crossings(&mesh, &[e1 as u32, e2 as u32]).into_iter().next() else { continue };
         let nb = crossing_neighbourhood(&mesh, &c)?;
-        let Some(o) = nb.outer.partner.iter().map(|p| match p {
-            crate::bivariate::outer::Partner::Exit(j) => Some(*j as u8),
-            crate::bivariate::outer::Partner::Boundary => None,
-        }).collect::<Option<Vec<u8>>>() else { continue };
+        let Some(o) = partner_array(&nb.outer.partner) else { continue };
         let (k1, m1) = (nb.outer.edges[0].k.unwrap_or(0) as usize, nb.outer.edges[1].k.unwrap_or(0) as usize);
         let counts = counts_direct(k1, m1, &o);
         if !counts.connected() {
@@ -398,6 +383,19 @@ pub fn steered_crossing_mesh(seed: u64, i: u64, e: &Entry, tries: usize) -> Resu
         }
     }
     Ok(None)
+}
+
+/// Random float values centred on 0 for the vertices outside a steered star, at
+/// scale 40, 120 or 400 by try `t`: the star's coordinates are at most 30 in
+/// absolute value, so near and far values give the rest of the mesh different
+/// ways to pair the exit points.
+fn outside_values(n: usize, t: usize, rng: &mut Rng) -> (Vec<f64>, Vec<f64>) {
+    let (mut f, mut g) = random_map(n, MapKind::Float, rng.next_u64());
+    let scale = [40.0, 120.0, 400.0][t % 3];
+    for x in f.iter_mut().chain(g.iter_mut()) {
+        *x = (*x - 0.5) * scale;
+    }
+    (f, g)
 }
 
 /// A random closed mesh for steering: a bistellar sphere (orientable) or a

@@ -39,6 +39,18 @@ pub enum Partner {
     Boundary,
 }
 
+/// The outer pairing as the engine takes it: `partner[i]` is the exit point
+/// joined to exit point `i`; `None` when some arc runs into the boundary.
+pub fn partner_array(partner: &[Partner]) -> Option<Vec<u8>> {
+    partner
+        .iter()
+        .map(|x| match x {
+            Partner::Exit(j) => Some(*j as u8),
+            Partner::Boundary => None,
+        })
+        .collect()
+}
+
 /// The outer pairing as pairs `(i, partner)` with `i < j` for `Exit(j)`, sorted.
 pub fn pairs(partner: &[Partner]) -> Vec<(usize, Partner)> {
     let mut out = Vec::new();

@@ -59,7 +59,7 @@ impl<'a> Tokens<'a> {
     }
 
     /// The next token, or an error saying `what` was expected.
-    pub(crate) fn expect(&mut self, what: &str) -> Result<(&'a str, usize)> {
+    pub(crate) fn require(&mut self, what: &str) -> Result<(&'a str, usize)> {
         let last = self.last_line;
         self.next_token().ok_or_else(|| {
             Error::parse(
@@ -72,7 +72,7 @@ impl<'a> Tokens<'a> {
 
     /// The next token as a non-negative integer.
     pub(crate) fn usize(&mut self, what: &str) -> Result<usize> {
-        let (t, line) = self.expect(what)?;
+        let (t, line) = self.require(what)?;
         t.parse::<usize>().map_err(|_| {
             Error::parse(
                 self.file,
@@ -84,7 +84,7 @@ impl<'a> Tokens<'a> {
 
     /// The next token as a vertex id below `n`, with its line.
     pub(crate) fn vertex_id(&mut self, n: usize, what: &str) -> Result<(u32, usize)> {
-        let (t, line) = self.expect(what)?;
+        let (t, line) = self.require(what)?;
         let v: u64 = t.parse().map_err(|_| {
             Error::parse(
                 self.file,
@@ -104,7 +104,7 @@ impl<'a> Tokens<'a> {
 
     /// The next token as a finite number (NaN and infinities are errors).
     pub(crate) fn finite(&mut self, what: &str) -> Result<f64> {
-        let (t, line) = self.expect(what)?;
+        let (t, line) = self.require(what)?;
         parse_finite(t).map_err(|m| Error::parse(self.file, line, format!("{what}: {m}")))
     }
 }
