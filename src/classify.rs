@@ -24,7 +24,7 @@
 //! crossing search, then per singular simplex O(n log n) for the local data plus
 //! the length of its outer fiber arcs, and the engine's signature.
 
-use std::collections::{BTreeMap, HashMap};
+use std::collections::BTreeMap;
 use std::sync::atomic::{AtomicU64, Ordering};
 
 use rayon::prelude::*;
@@ -36,17 +36,13 @@ use crate::bivariate::jacobi::{edge_type, JacobiSet};
 use crate::bivariate::neighbourhood::vertex_local;
 use crate::bivariate::outer::{crossing_outer, edge_outer, partner_array, vertex_outer, Partner};
 use crate::bivariate::outer_walk::{crossing_outer_walked, edge_outer_walked, vertex_outer_walked};
-use crate::catalog::{Catalogue, Kind};
+use crate::catalog::lookup::{Index, Placement};
+use crate::catalog::{Kind, Site};
 use crate::dtp::Dtp;
-use crate::enumerate::crossing::{counts_direct, crossing_signature};
-use crate::enumerate::edge::edge_signature;
-use crate::enumerate::vertex::VertexEvaluator;
 use crate::error::{Error, Result};
-use crate::fiber::edge::{inner_above, inner_below};
-use crate::fiber::star::StarFiber;
 use crate::map::BivariateMap;
 use crate::mesh::Complex;
-use crate::pairing::count_cycles;
+use crate::predict::{predict, LocalData, Prediction};
 use crate::signature::RawSignature;
 use crate::sphere::Sphere;
 
@@ -56,8 +52,12 @@ use crate::sphere::Sphere;
 pub enum Outcome {
     /// In the catalogue: the entry's id.
     Found(String),
-    /// Beyond the catalogue's bounds (degree or type too large).
-    BeyondBounds,
+    /// Beyond the catalogue's bounds (degree or type too large), but its class
+    /// (degree-independent id) is an entry at other degrees or kinds: the class
+    /// and those entries' ids.
+    KnownClass { class: String, entries: Vec<String> },
+    /// Beyond the catalogue's bounds, and a class no entry has.
+    New,
     /// Within the bounds but not in the catalogue: a completeness failure.
     Missing,
     /// No catalogue was given.
@@ -72,7 +72,10 @@ impl Outcome {
     pub fn describe(&self) -> String {
         match self {
             Outcome::Found(id) => format!("entry {id}"),
-            Outcome::BeyondBounds => "beyond bounds".into(),
+            Outcome::KnownClass { class, entries } => {
+                format!("beyond bounds, class {class} (entries {})", entries.join(", "))
+            }
+            Outcome::New => "beyond bounds, new class".into(),
             Outcome::Missing => "MISSING".into(),
             Outcome::Unchecked => "unchecked".into(),
             Outcome::ReachesBoundary => "reaches the boundary".into(),
@@ -176,170 +179,74 @@ enum Entry {
     Nothing,
 }
 
-/// Catalogue lookup by (kind, parameters, canonical signature).
-struct Lookup<'c> {
-    cat: Option<&'c Catalogue>,
-    index: HashMap<(Kind, u32, u32, RawSignature), String>,
-}
-
-impl<'c> Lookup<'c> {
-    fn new(cat: Option<&'c Catalogue>) -> Self {
-        let index = cat
-            .map(|c| {
-                c.entries
-                    .iter()
-                    .map(|e| {
-                        let (a, b) = match e.kind {
-                            Kind::Edge => (e.k.unwrap_or(0), 0),
-                            Kind::Crossing => (e.k.unwrap_or(0), e.m.unwrap_or(0)),
-                            Kind::Vertex => (e.n.unwrap_or(0), 0),
-                        };
-                        ((e.kind, a, b, e.signature.graph.clone()), e.id.clone())
-                    })
-                    .collect()
-            })
-            .unwrap_or_default();
-        Lookup { cat, index }
-    }
-    fn outcome(&self, kind: Kind, a: u32, b: u32, sig: &RawSignature) -> Outcome {
-        let Some(c) = self.cat else {
-            return Outcome::Unchecked;
-        };
-        let within = match kind {
-            Kind::Edge => a == 0 || 2 * a <= c.bounds.edge_degree,
-            Kind::Crossing => b <= c.bounds.crossing_type,
-            Kind::Vertex => a <= c.bounds.vertex_degree,
-        };
-        match self.index.get(&(kind, a, b, sig.clone())) {
-            Some(id) => Outcome::Found(id.clone()),
-            None if within => Outcome::Missing,
-            None => Outcome::BeyondBounds,
-        }
+/// The catalogue outcome of a canonical signature at `site`.
+fn outcome(index: Option<&Index>, site: &Site, canon: &RawSignature) -> Outcome {
+    let Some(index) = index else {
+        return Outcome::Unchecked;
+    };
+    match index.place(site, canon) {
+        Placement::Entry(e) => Outcome::Found(e.id.clone()),
+        Placement::KnownClass { class, entries } => Outcome::KnownClass {
+            class: class.to_string(),
+            entries: entries.iter().map(|e| e.id.clone()).collect(),
+        },
+        Placement::New => Outcome::New,
+        Placement::Missing => Outcome::Missing,
     }
 }
 
 /// The engine's signature of one simplex and its catalogue outcome.
-fn assess(local: Local, lookup: &Lookup) -> Entry {
+fn assess(local: Local, index: Option<&Index>) -> Result<Entry> {
     let simplex = local.name();
-    let item = |kind, simplex, params, jacobi_type, sig: Option<&RawSignature>, outcome| {
+    let item = |site: Site, simplex, jacobi_type, sig: Option<&RawSignature>, outcome| {
         Entry::Item(Item {
-            kind,
+            kind: site.kind(),
             simplex,
-            params,
+            params: site.params(),
             jacobi_type,
             signature: sig.map(|s| s.to_text()).unwrap_or_default(),
             outcome,
         })
     };
-    match local {
-        Local::Vertex {
-            center: _,
-            sphere,
-            dtp,
-            labels,
-            partner,
-        } => {
-            let n = sphere.n() as u32;
-            let Some(o) = partner_array(&partner) else {
-                let jt = crate::catalog::build::jacobi_type(&labels);
-                return item(
-                    Kind::Vertex,
-                    simplex,
-                    vec![n],
-                    jt,
-                    None,
-                    Outcome::ReachesBoundary,
-                );
-            };
-            let sf = StarFiber::new(&sphere, &dtp);
-            let Some(sig) = VertexEvaluator::new(&sf).signature(&o) else {
-                return Entry::Nothing;
-            };
-            let sig = sig.canonical();
-            let jt = crate::catalog::build::jacobi_type(&sig.labels());
-            let outcome = lookup.outcome(Kind::Vertex, n, 0, &sig);
-            item(Kind::Vertex, simplex, vec![n], jt, Some(&sig), outcome)
+    let (site, jacobi_type, partner) = match &local {
+        Local::Vertex { sphere, labels, partner, .. } => {
+            (Site::Vertex { n: sphere.n() as u32 }, crate::catalog::build::jacobi_type(labels), partner)
         }
-        Local::Edge {
-            edge: _,
-            k,
-            partner,
-        } => {
-            let Some(o) = partner_array(&partner) else {
-                return item(
-                    Kind::Edge,
-                    simplex,
-                    vec![k],
-                    format!("k={k}"),
-                    None,
-                    Outcome::ReachesBoundary,
-                );
-            };
-            let ku = k as usize;
-            let sig = if k == 0 {
-                edge_signature(0, 1, 0)
-            } else {
-                edge_signature(
-                    k as u8,
-                    count_cycles(&inner_above(ku), &o),
-                    count_cycles(&inner_below(ku), &o),
-                )
-            }
-            .canonical();
-            let outcome = lookup.outcome(Kind::Edge, k, 0, &sig);
-            item(
-                Kind::Edge,
-                simplex,
-                vec![k],
-                format!("k={k}"),
-                Some(&sig),
-                outcome,
-            )
-        }
-        Local::Crossing {
-            edges: _,
-            k,
-            m,
-            partner,
-        } => {
-            let (k1, m1) = (k.min(m), k.max(m));
+        Local::Edge { k, partner, .. } => (Site::Edge { k: *k }, format!("k={k}"), partner),
+        Local::Crossing { k, m, partner, .. } => {
+            let site = Site::crossing(*k, *m);
+            let Site::Crossing { k: k1, m: m1 } = site else { unreachable!("a crossing site") };
             // A definite edge's singular fiber is a point: separate from the other
             // edge's, wherever the outer fiber runs.
-            if k == 0 || m == 0 {
-                return Entry::Separated;
+            if *k == 0 || *m == 0 {
+                return Ok(Entry::Separated);
             }
-            let Some(o) = partner_array(&partner) else {
-                return item(
-                    Kind::Crossing,
-                    simplex,
-                    vec![k1, m1],
-                    format!("({k1},{m1})"),
-                    None,
-                    Outcome::ReachesBoundary,
-                );
-            };
-            let counts = counts_direct(k as usize, m as usize, &o);
-            if !counts.connected() {
-                return Entry::Separated;
-            }
-            let sig = crossing_signature(k as u8, m as u8, &counts).canonical();
-            let outcome = lookup.outcome(Kind::Crossing, k1, m1, &sig);
-            item(
-                Kind::Crossing,
-                simplex,
-                vec![k1, m1],
-                format!("({k1},{m1})"),
-                Some(&sig),
-                outcome,
-            )
+            (site, format!("({k1},{m1})"), partner)
         }
-    }
+    };
+    let Some(o) = partner_array(partner) else {
+        return Ok(item(site, simplex, jacobi_type, None, Outcome::ReachesBoundary));
+    };
+    let data = match &local {
+        Local::Vertex { sphere, dtp, .. } => LocalData::Vertex { sphere, dtp },
+        Local::Edge { k, .. } => LocalData::Edge { k: *k },
+        Local::Crossing { k, m, .. } => LocalData::Crossing { k: *k, m: *m },
+    };
+    let sig = match predict(&data, &o).map_err(|e| Error::Input(format!("{simplex}: {e}")))? {
+        Prediction::Singular { graph, .. } => graph.canonical(),
+        Prediction::Regular => return Ok(Entry::Nothing),
+        Prediction::Separated => return Ok(Entry::Separated),
+    };
+    // A vertex's Jacobi type is read off its signature's labels.
+    let jacobi_type = if let Site::Vertex { .. } = site { crate::catalog::build::jacobi_type(&sig.labels()) } else { jacobi_type };
+    let out = outcome(index, &site, &sig);
+    Ok(item(site, simplex, jacobi_type, Some(&sig), out))
 }
 
 /// Assesses `locals` in parallel (order kept) into a census.
 fn assemble(
     locals: Vec<Local>,
-    cat: Option<&Catalogue>,
+    cat: Option<&Index>,
     boundary_simplices: u64,
 ) -> Result<Census> {
     // The engine indexes exit points by u8.
@@ -355,8 +262,7 @@ fn assemble(
             )));
         }
     }
-    let lookup = Lookup::new(cat);
-    let entries: Vec<Entry> = locals.into_par_iter().map(|l| assess(l, &lookup)).collect();
+    let entries: Vec<Entry> = locals.into_par_iter().map(|l| assess(l, cat)).collect::<Result<_>>()?;
     let mut census = Census {
         boundary_simplices,
         ..Census::default()
@@ -388,7 +294,7 @@ pub enum Stage {
 }
 
 /// Classifies every singular neighbourhood of `(cx, map)` against `cat`.
-pub fn classify(cx: &Complex, map: &BivariateMap, cat: Option<&Catalogue>) -> Result<Census> {
+pub fn classify(cx: &Complex, map: &BivariateMap, cat: Option<&Index>) -> Result<Census> {
     classify_with_progress(cx, map, cat, &|_, _, _| {})
 }
 
@@ -396,7 +302,7 @@ pub fn classify(cx: &Complex, map: &BivariateMap, cat: Option<&Catalogue>) -> Re
 pub fn classify_with_progress(
     cx: &Complex,
     map: &BivariateMap,
-    cat: Option<&Catalogue>,
+    cat: Option<&Index>,
     progress: &(dyn Fn(Stage, u64, u64) + Sync),
 ) -> Result<Census> {
     let mesh = BivariateMesh::new(cx, map)?;
@@ -501,7 +407,7 @@ pub fn classify_with_progress(
 pub fn classify_reference(
     cx: &Complex,
     map: &BivariateMap,
-    cat: Option<&Catalogue>,
+    cat: Option<&Index>,
 ) -> Result<Census> {
     let mesh = BivariateMesh::new(cx, map)?;
     let k_of = |e: u32| edge_type(&mesh, e).k;

@@ -2,7 +2,10 @@
 //!
 //! Enumerates, certifies and catalogues every local structure a Reeb space of a
 //! generic bivariate PL map on a closed 3-manifold can have (thesis Part IV; the
-//! specification is THEORY.md, summarised in ARCHITECTURE.md).
+//! specification is `docs/THEORY.md`, summarised in ARCHITECTURE.md).
+//! Doc comments cite it as "THEORY §x.y" and the thesis — P. Hristov, *Hypersweeps,
+//! Convective Clouds and Reeb Spaces*, PhD thesis, University of Leeds, 2022 — by its
+//! lemma, section and figure numbers.
 //!
 //! The pipeline, one module per stage:
 //!
@@ -18,8 +21,12 @@
 //! | mesh file formats | [`io`] |
 //! | geometric oracles: fibers, Jacobi sets, outer pairings, fiber surfaces | [`bivariate`] |
 //! | mesh and map generators | [`generate`] |
+//! | union-find: fiber tracking and every sweep | [`union_find`] |
 //! | scalar fields: contour trees, branch decompositions, hypersweeps, Reeb graphs | [`scalar`] |
+//! | which neighbourhood: kinds and parameters | [`site`] |
+//! | the engine's entry point: signature from local data and outer pairing | [`predict`] |
 //! | the catalogue: file format, lookup, simplification, verify, pictures | [`catalog`] |
+//! | graphs for other tools (DOT through petgraph) | [`export`] |
 //! | witnesses: small meshes realising catalogue entries, re-verified | [`witness`] |
 
 // Index loops over several parallel arrays (partner arrays, per-vertex tables) read
@@ -32,6 +39,7 @@ pub mod classify;
 pub mod dtp;
 pub mod enumerate;
 pub mod error;
+pub mod export;
 pub mod fiber;
 pub mod generate;
 pub mod io;
@@ -41,9 +49,12 @@ pub mod mesh;
 pub mod pairing;
 pub mod pattern;
 pub mod predicates;
+pub mod predict;
 pub mod signature;
+pub mod site;
 pub mod scalar;
 pub mod sphere;
+pub mod union_find;
 pub mod verify;
 pub mod witness;
 

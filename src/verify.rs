@@ -12,16 +12,12 @@ use crate::bivariate::outer::partner_array;
 use crate::bivariate::fiber::BivariateMesh;
 use crate::bivariate::neighbourhood::survey;
 use crate::bivariate::reeb_oracle::{reeb_signature, Centre, Outcome};
-use crate::catalog::{Catalogue, Kind};
-use crate::enumerate::crossing::{counts_direct, crossing_signature};
-use crate::enumerate::edge::edge_signature;
-use crate::enumerate::vertex::VertexEvaluator;
+use crate::catalog::lookup::{Index, Placement};
 use crate::error::Result;
-use crate::fiber::edge::{inner_above, inner_below};
 use crate::fiber::star::StarFiber;
 use crate::map::BivariateMap;
 use crate::mesh::Complex;
-use crate::pairing::{count_cycles, joins_opposite};
+use crate::predict::{predict, LocalData, Prediction};
 use crate::signature::RawSignature;
 
 /// One disagreement or completeness failure.
@@ -96,41 +92,6 @@ impl Report {
     }
 }
 
-/// Catalogue lookup by (kind, parameter, canonical signature).
-pub struct Membership<'a> {
-    cat: &'a Catalogue,
-    index: std::collections::HashMap<(Kind, u32, u32, RawSignature), usize>,
-}
-
-impl<'a> Membership<'a> {
-    /// Indexes `cat`.
-    pub fn new(cat: &'a Catalogue) -> Self {
-        let index = cat
-            .entries
-            .iter()
-            .enumerate()
-            .map(|(i, e)| {
-                let key = match e.kind {
-                    Kind::Edge => (Kind::Edge, e.k.unwrap_or(0), 0),
-                    Kind::Crossing => (Kind::Crossing, e.k.unwrap_or(0), e.m.unwrap_or(0)),
-                    Kind::Vertex => (Kind::Vertex, e.n.unwrap_or(0), 0),
-                };
-                ((key.0, key.1, key.2, e.signature.graph.clone()), i)
-            })
-            .collect();
-        Membership { cat, index }
-    }
-
-    fn within(&self, kind: Kind, a: u32, b: u32) -> bool {
-        let bd = &self.cat.bounds;
-        match kind {
-            Kind::Edge => a == 0 || 2 * a <= bd.edge_degree,
-            Kind::Crossing => b <= bd.crossing_type,
-            Kind::Vertex => a <= bd.vertex_degree,
-        }
-    }
-}
-
 /// Runs the Reeb-graph oracle on one neighbourhood and compares it with the engine.
 fn reeb_check(r: &mut Report, mesh: &BivariateMesh, centre: Centre, engine: &RawSignature, simplex: &str) {
     match reeb_signature(mesh, &centre) {
@@ -156,8 +117,10 @@ fn reeb_check(r: &mut Report, mesh: &BivariateMesh, centre: Centre, engine: &Raw
     }
 }
 
-/// Compares engine and oracle on every singular simplex of one mesh.
-pub fn verify_mesh(cx: &Complex, map: &BivariateMap, cat: Option<&Membership>) -> Result<Report> {
+/// Compares engine and oracle on every singular simplex of one mesh: full
+/// canonical signature graphs, singular marks included (THEORY §4.5), and the
+/// oracle's graphs must satisfy the passing-node rule.
+pub fn verify_mesh(cx: &Complex, map: &BivariateMap, cat: Option<&Index>) -> Result<Report> {
     let mesh = BivariateMesh::new(cx, map)?;
     let sv = survey(&mesh)?;
     let mut r = Report {
@@ -166,7 +129,37 @@ pub fn verify_mesh(cx: &Complex, map: &BivariateMap, cat: Option<&Membership>) -
         separated_crossings: sv.definite_crossings as u64,
         ..Report::default()
     };
-    let check = |r: &mut Report, simplex: String, kind: Kind, a: u32, b: u32, engine: RawSignature, oracle: &RawSignature, label: String| {
+    let orientable_mesh = cx.is_orientable();
+    // One neighbourhood: the engine's prediction against the walk fibers, the
+    // Reeb graph of the angle, orientability and catalogue membership.
+    let check = |r: &mut Report, simplex: String, local: LocalData, o: &[u8], oracle: &RawSignature, centre: Centre, label: String| {
+        let (engine, orientable) = match predict(&local, o) {
+            Ok(Prediction::Singular { graph, orientable }) => (graph, orientable),
+            Ok(Prediction::Separated) => {
+                r.separated_crossings += 1;
+                return;
+            }
+            Ok(Prediction::Regular) => {
+                r.disagreements.push(Failure { simplex, what: "the engine sees no Jacobi edge".into() });
+                return;
+            }
+            Err(e) => {
+                r.disagreements.push(Failure { simplex, what: format!("the engine refuses the oracle's local data: {e}") });
+                return;
+            }
+        };
+        match local {
+            LocalData::Vertex { .. } => r.vertices += 1,
+            LocalData::Edge { .. } => r.edges += 1,
+            LocalData::Crossing { .. } => r.crossings += 1,
+        }
+        if orientable_mesh && !orientable {
+            r.disagreements.push(Failure { simplex: simplex.clone(), what: "non-orientable outer pairing in an orientable mesh".into() });
+        }
+        if let Err(m) = oracle.check_passing_nodes() {
+            r.oracle_errors.push(Failure { simplex: simplex.clone(), what: format!("walk fibers: {m}") });
+        }
+        reeb_check(r, &mesh, centre, &engine, &simplex);
         let (e, g) = (engine.canonical(), oracle.canonical());
         if e != g {
             r.disagreements.push(Failure {
@@ -175,13 +168,16 @@ pub fn verify_mesh(cx: &Complex, map: &BivariateMap, cat: Option<&Membership>) -
             });
         }
         *r.by_type.entry(label).or_default() += 1;
-        if let Some(m) = cat {
-            if !m.within(kind, a, b) {
-                r.beyond_bounds += 1;
-            } else if let Some(&i) = m.index.get(&(kind, a, b, g.clone())) {
-                r.entries_seen.insert(m.cat.entries[i].id.clone());
-            } else {
-                r.not_in_catalogue.push(Failure { simplex, what: format!("{} is within the bounds but not in the catalogue", g.to_text()) });
+        if let Some(index) = cat {
+            match index.place(&local.site(), &g) {
+                Placement::Entry(entry) => {
+                    r.entries_seen.insert(entry.id.clone());
+                }
+                Placement::Missing => r.not_in_catalogue.push(Failure {
+                    simplex,
+                    what: format!("{} is within the bounds but not in the catalogue", g.to_text()),
+                }),
+                Placement::KnownClass { .. } | Placement::New => r.beyond_bounds += 1,
             }
         }
     };
@@ -190,74 +186,47 @@ pub fn verify_mesh(cx: &Complex, map: &BivariateMap, cat: Option<&Membership>) -
             r.skipped += 1;
             continue;
         };
-        r.vertices += 1;
-        let sf = StarFiber::new(&v.local.sphere, &v.local.dtp);
         let name = format!("vertex {}", v.outer.center);
-        if sf.exits.iter().map(|&t| t as usize).collect::<Vec<_>>() != v.outer.exit_triangles {
+        let exits = StarFiber::new(&v.local.sphere, &v.local.dtp).exits;
+        if exits.iter().map(|&t| t as usize).collect::<Vec<_>>() != v.outer.exit_triangles {
             r.disagreements.push(Failure { simplex: name, what: "exit triangles differ".into() });
             continue;
         }
-        let mut ev = VertexEvaluator::new(&sf);
-        let Some(engine) = ev.signature(&o) else {
-            r.disagreements.push(Failure { simplex: name, what: "engine sees no Jacobi edge".into() });
-            continue;
-        };
-        if cx.is_orientable() && !joins_opposite(&o, |x| sf.exit_positive[x]) {
-            r.disagreements.push(Failure { simplex: name.clone(), what: "non-orientable outer pairing in an orientable mesh".into() });
-        }
         let jt = crate::jacobi::VertexType::canonical(&v.local.jacobi_type.iter().map(|&k| k as u8).collect::<Vec<_>>());
-        reeb_check(&mut r, &mesh, Centre::Vertex(v.outer.center), &engine, &name);
-        check(&mut r, name, Kind::Vertex, v.local.sphere.n() as u32, 0, engine, &v.signature, format!("vertex n={} {jt}", v.local.sphere.n()));
+        let local = LocalData::Vertex { sphere: &v.local.sphere, dtp: &v.local.dtp };
+        let label = format!("vertex n={} {jt}", v.local.sphere.n());
+        check(&mut r, name, local, &o, &v.signature, Centre::Vertex(v.outer.center), label);
     }
     for e in &sv.edges {
         let Some(o) = partner_array(&e.outer.partner) else {
             r.skipped += 1;
             continue;
         };
-        let k = e.outer.ty.k.unwrap_or(0) as usize;
-        r.edges += 1;
+        let k = e.outer.ty.k.unwrap_or(0);
         let [a, b] = e.outer.ty.link.edge;
-        let engine = if k == 0 {
-            edge_signature(0, 1, 0)
-        } else {
-            edge_signature(k as u8, count_cycles(&inner_above(k), &o), count_cycles(&inner_below(k), &o))
-        };
-        if cx.is_orientable() && k > 0 && !(0..o.len()).all(|x| x % 2 != o[x] as usize % 2) {
-            r.disagreements.push(Failure { simplex: format!("edge {a}-{b}"), what: "non-orientable outer pairing in an orientable mesh".into() });
-        }
-        reeb_check(&mut r, &mesh, Centre::Edge(e.outer.ty.edge), &engine, &format!("edge {a}-{b}"));
-        check(&mut r, format!("edge {a}-{b}"), Kind::Edge, k as u32, 0, engine, &e.signature, format!("edge k={k}"));
+        check(&mut r, format!("edge {a}-{b}"), LocalData::Edge { k }, &o, &e.signature, Centre::Edge(e.outer.ty.edge), format!("edge k={k}"));
     }
     for c in &sv.crossings {
         let Some(o) = partner_array(&c.outer.partner) else {
             r.skipped += 1;
             continue;
         };
-        let (k, m) = (c.outer.edges[0].k.unwrap_or(0) as usize, c.outer.edges[1].k.unwrap_or(0) as usize);
-        let [a, b] = c.outer.edges[0].link.edge;
-        let [p, q] = c.outer.edges[1].link.edge;
+        let [t1, t2] = &c.outer.edges;
+        let (k, m) = (t1.k.unwrap_or(0), t2.k.unwrap_or(0));
+        let ([a, b], [p, q]) = (t1.link.edge, t2.link.edge);
         let name = format!("crossing {a}-{b} x {p}-{q}");
-        if k == 0 || m == 0 {
-            r.separated_crossings += 1;
-            continue;
-        }
-        let counts = counts_direct(k, m, &o);
-        if counts.connected() != (c.outer.center_components == 1) {
+        let local = LocalData::Crossing { k, m };
+        // The engine's separation rule against the fiber over the crossing point.
+        let joined = matches!(predict(&local, &o), Ok(Prediction::Singular { .. }));
+        if joined != (c.outer.center_components == 1) {
             r.disagreements.push(Failure {
                 simplex: name,
-                what: format!("engine says connected = {}, the fiber over the crossing has {} components", counts.connected(), c.outer.center_components),
+                what: format!("engine says connected = {joined}, the fiber over the crossing has {} components", c.outer.center_components),
             });
             continue;
         }
-        if !counts.connected() {
-            r.separated_crossings += 1;
-            continue;
-        }
-        r.crossings += 1;
-        let (k1, m1) = (k.min(m), k.max(m));
-        let engine = crossing_signature(k as u8, m as u8, &counts);
-        reeb_check(&mut r, &mesh, Centre::Crossing(c.outer.edges[0].edge, c.outer.edges[1].edge), &engine, &name);
-        check(&mut r, name, Kind::Crossing, k1 as u32, m1 as u32, engine, &c.signature, format!("crossing ({k1},{m1})"));
+        let label = format!("crossing ({},{})", k.min(m), k.max(m));
+        check(&mut r, name, local, &o, &c.signature, Centre::Crossing(t1.edge, t2.edge), label);
     }
     Ok(r)
 }
@@ -316,17 +285,16 @@ pub type NamedMesh = (String, Complex, BivariateMap);
 pub fn run(
     count: u64,
     seed: u64,
-    cat: Option<&Catalogue>,
+    cat: Option<&Index>,
     progress: &(dyn Fn(u64) + Sync),
 ) -> Result<(Report, Vec<NamedMesh>)> {
     use rayon::prelude::*;
-    let membership = cat.map(Membership::new);
     let done = std::sync::atomic::AtomicU64::new(0);
     let results: Vec<Result<(Report, Option<NamedMesh>)>> = (0..count)
         .into_par_iter()
         .map(|i| {
             let (name, cx, map) = nth_mesh(seed, i)?;
-            let mut r = match verify_mesh(&cx, &map, membership.as_ref()) {
+            let mut r = match verify_mesh(&cx, &map, cat) {
                 Ok(r) => r,
                 Err(e) => Report {
                     meshes: 1,

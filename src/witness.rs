@@ -29,7 +29,8 @@ use crate::error::{Error, Result};
 use crate::generate::{random_map, random_sphere, random_walk, sphere_bundle, MapKind, RawMesh, Rng, Walk};
 use crate::map::BivariateMap;
 use crate::mesh::Complex;
-use crate::verify::{verify_mesh, Membership, CENSUS};
+use crate::catalog::lookup::Index;
+use crate::verify::{verify_mesh, CENSUS};
 
 /// One witness: a closed mesh, a map, and the simplex where the entry occurs.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -139,8 +140,9 @@ fn better(entry: &Entry, a: &Witness, b: &Witness) -> bool {
 }
 
 /// The witnesses for the goal entries found in one mesh.
-fn candidates(cat: &Catalogue, goal: &Goal, origin: &str, cx: &Complex, map: &BivariateMap) -> Result<Vec<Witness>> {
-    let census = classify(cx, map, Some(cat))?;
+fn candidates(index: &Index, goal: &Goal, origin: &str, cx: &Complex, map: &BivariateMap) -> Result<Vec<Witness>> {
+    let cat = index.catalogue();
+    let census = classify(cx, map, Some(index))?;
     let by_id: BTreeMap<&str, &Entry> = cat.entries.iter().map(|e| (e.id.as_str(), e)).collect();
     let mut out: BTreeMap<String, Witness> = BTreeMap::new();
     for it in census.items {
@@ -177,7 +179,7 @@ pub const STEER_TRIES: usize = 400;
 /// Deterministic: candidates are merged in mesh order. Returns the number of
 /// witnesses added or improved.
 pub fn search(
-    cat: &Catalogue,
+    index: &Index,
     goal: &Goal,
     count: u64,
     seed: u64,
@@ -185,6 +187,7 @@ pub fn search(
     progress: &(dyn Fn(u64) + Sync),
 ) -> Result<usize> {
     use rayon::prelude::*;
+    let cat = index.catalogue();
     let entries: BTreeMap<&str, &Entry> = cat.entries.iter().map(|e| (e.id.as_str(), e)).collect();
     let mut changed = 0;
     let chunk = 64u64;
@@ -213,7 +216,7 @@ pub fn search(
                 } else {
                     witness_mesh(seed, i)?
                 };
-                candidates(cat, goal, &origin, &cx, &map)
+                candidates(index, goal, &origin, &cx, &map)
             })
             .collect();
         for ws in batch {
@@ -417,7 +420,7 @@ fn loop_mesh(rng: &mut Rng, orientable: bool, degree: usize) -> Result<(String, 
 /// Re-verifies a witness against `cat`: a closed mesh of the stated
 /// orientability, engine and walk-fiber oracle agreeing on every singular simplex,
 /// and the named simplex classified as the named entry.
-pub fn check(w: &Witness, cat: &Catalogue, membership: &Membership) -> std::result::Result<(), String> {
+pub fn check(w: &Witness, index: &Index) -> std::result::Result<(), String> {
     let (cx, map) = w.mesh().map_err(|e| e.to_string())?;
     if !cx.is_closed() {
         return Err("the mesh has boundary".into());
@@ -425,14 +428,14 @@ pub fn check(w: &Witness, cat: &Catalogue, membership: &Membership) -> std::resu
     if cx.is_orientable() != w.orientable {
         return Err(format!("the mesh is {}orientable, the file says otherwise", if cx.is_orientable() { "" } else { "non-" }));
     }
-    let r = verify_mesh(&cx, &map, Some(membership)).map_err(|e| e.to_string())?;
+    let r = verify_mesh(&cx, &map, Some(index)).map_err(|e| e.to_string())?;
     if let Some(d) = r.disagreements.first() {
         return Err(format!("engine and oracle disagree at {}: {}", d.simplex, d.what));
     }
     if let Some(d) = r.not_in_catalogue.first() {
         return Err(format!("{}: {}", d.simplex, d.what));
     }
-    let census = classify(&cx, &map, Some(cat)).map_err(|e| e.to_string())?;
+    let census = classify(&cx, &map, Some(index)).map_err(|e| e.to_string())?;
     let it = census
         .items
         .iter()
@@ -443,6 +446,25 @@ pub fn check(w: &Witness, cat: &Catalogue, membership: &Membership) -> std::resu
         Outcome::Found(id) => Err(format!("{} classifies as {id}, not {}", w.simplex, w.entry)),
         other => Err(format!("{} classifies as {other:?}, not {}", w.simplex, w.entry)),
     }
+}
+
+/// The witness re-keyed to the entry of `index` that its simplex classifies as,
+/// with that entry's name: how a witness folder follows a change of ids (schema
+/// 1 to 2). An error when the simplex is in no entry; the result still has to
+/// pass [`check`].
+pub fn rekey(w: &Witness, index: &Index) -> std::result::Result<Witness, String> {
+    let (cx, map) = w.mesh().map_err(|e| e.to_string())?;
+    let census = classify(&cx, &map, Some(index)).map_err(|e| e.to_string())?;
+    let it = census
+        .items
+        .iter()
+        .find(|it| it.simplex == w.simplex)
+        .ok_or_else(|| format!("{} is not a singular simplex of the mesh", w.simplex))?;
+    let Outcome::Found(id) = &it.outcome else {
+        return Err(format!("{} classifies as {:?}", w.simplex, it.outcome));
+    };
+    let e = index.entry(id).ok_or_else(|| format!("no entry {id}"))?;
+    Ok(Witness { entry: id.clone(), name: e.name.clone(), ..w.clone() })
 }
 
 /// Loads every `*.json` witness of `dir`, sorted by file name.
@@ -543,15 +565,14 @@ pub struct CheckReport {
 
 /// Re-verifies every witness (in parallel); a witness of an entry that is not in
 /// `cat` fails.
-pub fn check_all(cat: &Catalogue, witnesses: Vec<(String, Witness)>) -> CheckReport {
+pub fn check_all(index: &Index, witnesses: Vec<(String, Witness)>) -> CheckReport {
     use rayon::prelude::*;
-    let membership = Membership::new(cat);
-    let ids: std::collections::HashSet<&str> = cat.entries.iter().map(|e| e.id.as_str()).collect();
+    let ids: std::collections::HashSet<&str> = index.catalogue().entries.iter().map(|e| e.id.as_str()).collect();
     let results: Vec<(String, Witness, std::result::Result<(), String>)> = witnesses
         .into_par_iter()
         .map(|(file, w)| {
             let r = if ids.contains(w.entry.as_str()) {
-                check(&w, cat, &membership)
+                check(&w, index)
             } else {
                 Err(format!("entry {} is not in the catalogue", w.entry))
             };

@@ -5,7 +5,7 @@ use std::path::Path;
 use proptest::prelude::*;
 use reebcat::bivariate::exact::{ratio, Probe};
 use reebcat::bivariate::fiber::{fiber, BivariateMesh, Face};
-use reebcat::bivariate::random_integer_map;
+use reebcat::generate::random_integer_map;
 use reebcat::io::read_mesh;
 use reebcat::mesh::Complex;
 

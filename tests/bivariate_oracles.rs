@@ -13,7 +13,7 @@ use reebcat::bivariate::neighbourhood::{
     crossing_neighbourhood, edge_neighbourhood, regular_counts, vertex_neighbourhood,
 };
 use reebcat::bivariate::outer::{vertex_outer, Partner};
-use reebcat::bivariate::random_integer_map;
+use reebcat::generate::random_integer_map;
 use reebcat::io::read_mesh;
 use reebcat::mesh::Complex;
 use reebcat::predicates::Sign;

@@ -104,7 +104,7 @@ fn lookup_simplify_draw_verify_and_their_exit_codes() {
     assert_eq!(code, 0);
     assert!(out.contains("irreducible"), "{out}");
     // A catalogue whose entry was edited (and resealed) fails verify with the entry's id.
-    let mut cat = reebcat::catalog::json::load(&p).unwrap();
+    let mut cat = reebcat::catalog::load(&p).unwrap();
     cat.entries[1].representative.dtp.push('x');
     reebcat::catalog::json::seal(&mut cat);
     let bad = p.with_file_name("bad.json");

@@ -9,7 +9,8 @@
 use std::path::{Path, PathBuf};
 
 use reebcat::catalog::{codec, json, Bounds, Catalogue};
-use reebcat::enumerate::{run, Config};
+use reebcat::catalog::build::enumerate as run;
+use reebcat::enumerate::Config;
 use reebcat::Error;
 use serde_json::Value;
 
@@ -151,7 +152,7 @@ fn validate(root: &Value, schema: &Value, v: &Value, at: &str) -> Result<(), Str
 }
 
 fn schema() -> Value {
-    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("catalog/v1/catalogue.schema.json");
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("catalog/v2/catalogue.schema.json");
     serde_json::from_str(&std::fs::read_to_string(p).expect("schema file")).expect("schema is JSON")
 }
 
@@ -177,7 +178,7 @@ fn schema_rejects_broken_catalogues() {
     v["entries"][0]["transitions"][0]["regular"] = 1.into();
     assert!(validate(&s, &s, &v, "$").is_err());
     let mut v = good.clone();
-    v["schema_version"] = 2.into();
+    v["schema_version"] = 1.into();
     assert!(validate(&s, &s, &v, "$").is_err());
     let mut v = good;
     v["entries"][0]["extra"] = 1.into();
@@ -187,8 +188,8 @@ fn schema_rejects_broken_catalogues() {
 /// The published catalogue validates against the schema.
 #[test]
 fn published_catalogue_validates() {
-    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("catalog/v1/catalogue.json");
-    let text = std::fs::read_to_string(&p).expect("catalog/v1/catalogue.json is committed");
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("catalog/v2/catalogue.json");
+    let text = std::fs::read_to_string(&p).expect("catalog/v2/catalogue.json is committed");
     let s = schema();
     let v: Value = serde_json::from_str(&text).unwrap();
     validate(&s, &s, &v, "$").unwrap();
@@ -203,7 +204,7 @@ fn tmp(name: &str) -> PathBuf {
 }
 
 fn catalog_error(path: &Path) -> String {
-    match json::load(path) {
+    match reebcat::catalog::load(path) {
         Err(Error::Catalog(m)) => {
             assert!(
                 m.contains(&path.display().to_string()),
@@ -235,14 +236,14 @@ fn binary_round_trips_exactly() {
     assert_eq!(codec::encode(&back), bytes);
     let p = tmp("rt.bin");
     codec::save(&p, &c).unwrap();
-    assert_eq!(json::load(&p).unwrap(), c);
+    assert_eq!(reebcat::catalog::load(&p).unwrap(), c);
 }
 
 #[test]
 fn unknown_schema_version_is_refused() {
     let c = small();
     let p = tmp("v99.json");
-    let text = json::to_json(&c).replacen("\"schema_version\": 1", "\"schema_version\": 99", 1);
+    let text = json::to_json(&c).replacen("\"schema_version\": 2", "\"schema_version\": 99", 1);
     std::fs::write(&p, text).unwrap();
     assert!(catalog_error(&p).contains("schema version 99"));
     let mut bytes = codec::encode(&c);
@@ -347,14 +348,40 @@ fn every_schema_field_is_documented() {
 
 /// The published catalogue loads (hash and structure checks) in both forms, and a
 /// fresh enumeration reproduces its vertex entries up to degree 7 (the full check is
-/// `reebcat catalog verify catalog/v1/catalogue.json`, minutes long).
+/// `reebcat catalog verify catalog/v2/catalogue.json`, minutes long).
 #[test]
 fn published_catalogue_reproduces_in_part() {
     use reebcat::catalog::verify::{verify, VerifyOptions};
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("catalog/v1");
-    let cat = json::load(&dir.join("catalogue.json")).unwrap();
-    let bin = json::load(&dir.join("catalogue.bin")).unwrap();
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("catalog/v2");
+    let cat = reebcat::catalog::load(&dir.join("catalogue.json")).unwrap();
+    let bin = reebcat::catalog::load(&dir.join("catalogue.bin")).unwrap();
     assert_eq!(cat, bin);
     let opts = VerifyOptions { subset: Some(reebcat::catalog::Kind::Vertex), max_vertex_degree: Some(7), certificates: None };
-    verify(&cat, "catalog/v1/catalogue.json", &opts).unwrap();
+    verify(&cat, "catalog/v2/catalogue.json", &opts).unwrap();
+}
+
+/// The schema-1 catalogue still loads, in both forms, for inspection and
+/// migration, refuses to serve as a current one, and every v1 class maps to at
+/// least one v2 class (the mark only refines).
+#[test]
+fn the_v1_catalogue_loads_and_maps_into_v2() {
+    use reebcat::catalog::json::Loaded;
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let v1 = match reebcat::catalog::load_any(&root.join("catalog/v1/catalogue.json")).unwrap() {
+        Loaded::V1(c) => c,
+        Loaded::Current(_) => panic!("catalog/v1 is schema 1"),
+    };
+    let Loaded::V1(bin) = reebcat::catalog::load_any(&root.join("catalog/v1/catalogue.bin")).unwrap() else {
+        panic!("catalog/v1/catalogue.bin is schema 1")
+    };
+    assert_eq!(v1, bin);
+    let err = reebcat::catalog::load(&root.join("catalog/v1/catalogue.json")).unwrap_err().to_string();
+    assert!(err.contains("predates the singular-node mark"), "{err}");
+    let v2 = reebcat::catalog::load(&root.join("catalog/v2/catalogue.json")).unwrap();
+    let map = reebcat::catalog::legacy::id_map(&v1, &v2);
+    assert_eq!(map.len(), v1.entries.len());
+    assert!(map.iter().all(|m| !m.ids.is_empty()));
+    let targets: std::collections::BTreeSet<&String> = map.iter().flat_map(|m| &m.ids).collect();
+    assert_eq!(targets.len(), v2.entries.len(), "every v2 entry comes from one v1 entry");
+    assert!(map.iter().any(|m| m.ids.len() > 1), "some v1 class splits");
 }

@@ -4,7 +4,8 @@
 use std::collections::HashSet;
 
 use reebcat::catalog::{build, json, Bounds, Catalogue, Kind};
-use reebcat::enumerate::{run, Config};
+use reebcat::catalog::build::enumerate as run;
+use reebcat::enumerate::Config;
 use reebcat::signature::RawSignature;
 
 const BOUNDS: Bounds = Bounds {

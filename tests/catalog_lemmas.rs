@@ -6,10 +6,11 @@ use std::collections::BTreeMap;
 use reebcat::catalog::lookup::Index;
 use reebcat::catalog::{Bounds, Kind};
 use reebcat::enumerate::crossing::{counts_direct, crossing_signature};
-use reebcat::enumerate::{run, Config};
+use reebcat::catalog::build::enumerate as run;
+use reebcat::enumerate::Config;
 use reebcat::fiber::edge::{inner_above, inner_below};
 use reebcat::fiber::star::StarFiber;
-use reebcat::fiber::union_find::UnionFind;
+use reebcat::union_find::UnionFind;
 use reebcat::pairing::for_each_matching;
 use reebcat::predicates::{orient2d, Point, Sign};
 use reebcat::signature::{JacobiRegion, RawSignature, RegularRegion};
@@ -357,6 +358,8 @@ fn crossing_decomposition_matches_generic_union_find() {
                     .map(|j| JacobiRegion {
                         label: if jacobi[j].0 == 1 { k as u8 } else { m as u8 },
                         nodes: jn[j],
+                        // The singular node holds the crossed edge's exit points.
+                        singular: jcomp[j][if jacobi[j].0 == 1 { 0 } else { 2 * k }],
                     })
                     .collect(),
             };

@@ -5,7 +5,7 @@
 use proptest::prelude::*;
 use reebcat::io::read_tet;
 use reebcat::mesh::Complex;
-use reebcat::scalar::grid::SplitMix64;
+use reebcat::generate::SplitMix64;
 use reebcat::scalar::level_set::{count_components, regular_values};
 use reebcat::scalar::*;
 

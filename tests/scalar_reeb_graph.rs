@@ -3,7 +3,7 @@
 //! torus = genus) and against the contour tree on spheres.
 
 use reebcat::mesh::Complex;
-use reebcat::scalar::grid::SplitMix64;
+use reebcat::generate::SplitMix64;
 use reebcat::scalar::level_set::{count_components, regular_values};
 use reebcat::scalar::*;
 

@@ -7,7 +7,10 @@ use reebcat::signature::{JacobiRegion, RawSignature, RegularRegion};
 
 fn arb_signature(max_m: usize, max_j: u32, max_r: usize) -> impl Strategy<Value = RawSignature> {
     (1..=max_m)
-        .prop_flat_map(move |m| (prop::collection::vec((0u8..3, 1..=max_j), m), Just(m)))
+        .prop_flat_map(move |m| {
+            let region = (0u8..3, 1..=max_j).prop_flat_map(|(label, nodes)| (Just(label), Just(nodes), 0..nodes));
+            (prop::collection::vec(region, m), Just(m))
+        })
         .prop_flat_map(move |(js, m)| {
             let regs: Vec<_> = (0..m)
                 .map(|i| {
@@ -26,7 +29,7 @@ fn arb_signature(max_m: usize, max_j: u32, max_r: usize) -> impl Strategy<Value 
                     right: nodes.iter().map(|p| p.1).collect(),
                 })
                 .collect(),
-            jacobi: js.into_iter().map(|(label, nodes)| JacobiRegion { label, nodes }).collect(),
+            jacobi: js.into_iter().map(|(label, nodes, singular)| JacobiRegion { label, nodes, singular }).collect(),
         })
 }
 
@@ -44,7 +47,7 @@ fn normal(s: &RawSignature) -> Vec<Vec<(u32, u32)>> {
 }
 
 /// Isomorphism by brute force: every rotation, reversal and permutation of the
-/// Jacobi nodes of every region.
+/// Jacobi nodes of every region; the singular marks must correspond.
 fn isomorphic(a: &RawSignature, b: &RawSignature) -> bool {
     if a.m() != b.m() {
         return false;
@@ -55,7 +58,8 @@ fn isomorphic(a: &RawSignature, b: &RawSignature) -> bool {
     for base in [a.clone(), rev] {
         for s in 0..m {
             let t = base.rotated(s);
-            if t.jacobi != b.jacobi || t.sheets() != b.sheets() {
+            let shape = |s: &RawSignature| s.jacobi.iter().map(|j| (j.label, j.nodes)).collect::<Vec<_>>();
+            if shape(&t) != shape(b) || t.sheets() != b.sheets() {
                 continue;
             }
             let perms: Vec<Vec<Vec<u32>>> = t
@@ -66,7 +70,8 @@ fn isomorphic(a: &RawSignature, b: &RawSignature) -> bool {
             for choice in perms.iter().multi_cartesian_product() {
                 let jperm: Vec<Vec<u32>> = choice.into_iter().cloned().collect();
                 let rperm: Vec<Vec<u32>> = t.regular.iter().map(|r| (0..r.nodes()).collect()).collect();
-                if normal(&t.permuted(&jperm, &rperm)) == target {
+                let p = t.permuted(&jperm, &rperm);
+                if p.jacobi == b.jacobi && normal(&p) == target {
                     return true;
                 }
             }
@@ -134,13 +139,18 @@ fn exhaustive_small_graphs() {
                 for r1 in 0..=2usize {
                     for a in nodes0.iter().combinations_with_replacement(r0) {
                         for b in nodes1.iter().combinations_with_replacement(r1) {
-                            all.push(RawSignature {
-                                regular: vec![
-                                    RegularRegion { left: a.iter().map(|p| p.0).collect(), right: a.iter().map(|p| p.1).collect() },
-                                    RegularRegion { left: b.iter().map(|p| p.0).collect(), right: b.iter().map(|p| p.1).collect() },
-                                ],
-                                jacobi: vec![JacobiRegion { label: 2, nodes: j0 }, JacobiRegion { label: 2, nodes: j1 }],
-                            });
+                            for (s0, s1) in (0..j0).cartesian_product(0..j1) {
+                                all.push(RawSignature {
+                                    regular: vec![
+                                        RegularRegion { left: a.iter().map(|p| p.0).collect(), right: a.iter().map(|p| p.1).collect() },
+                                        RegularRegion { left: b.iter().map(|p| p.0).collect(), right: b.iter().map(|p| p.1).collect() },
+                                    ],
+                                    jacobi: vec![
+                                        JacobiRegion { label: 2, nodes: j0, singular: s0 },
+                                        JacobiRegion { label: 2, nodes: j1, singular: s1 },
+                                    ],
+                                });
+                            }
                         }
                     }
                 }
@@ -157,7 +167,38 @@ fn exhaustive_small_graphs() {
 
 #[test]
 fn text_round_trip() {
-    let s = RawSignature::from_text("R[0-0,1-0] J2:1 R[0-0,0-1] J0:2").unwrap();
+    let s = RawSignature::from_text("R[0-0,1-0] J2:1 R[0-0,0-1] J0:2@1").unwrap();
+    assert_eq!(s.jacobi[1].singular, 1);
     assert_eq!(RawSignature::from_text(&s.to_text()).unwrap(), s);
+    assert_eq!(s.to_text(), "R[0-0,1-0] J2:1 R[0-0,0-1] J0:2@1");
     assert!(RawSignature::from_text("R[0-5] J2:1").is_err());
+    // A region of several nodes must say which is singular, and in range.
+    assert!(RawSignature::from_text("R[0-0,1-0] J2:1 R[0-0,0-1] J0:2").is_err());
+    assert!(RawSignature::from_text("R[0-0,1-0] J2:1 R[0-0,0-1] J0:2@2").is_err());
+    assert_eq!(RawSignature::from_text("R[0-0] J2:1@0 R[0-0] J2:1").unwrap().to_text(), "R[0-0] J2:1 R[0-0] J2:1");
+}
+
+/// The cusp with its singular node on the circle's side and on the passing sheet:
+/// equal without the mark, different classes with it.
+#[test]
+fn the_mark_separates_classes() {
+    let a = RawSignature::from_text("R[0-0] J2:1 R[0-0,0-1] J0:2@1").unwrap();
+    let b = a.with_singular(1, 0);
+    assert_ne!(a.canonical(), b.canonical());
+    assert!(!isomorphic(&a, &b));
+    assert_eq!(reebcat::signature::unmarked_canonical_form(&a), reebcat::signature::unmarked_canonical_form(&b));
+    // Only the first is a neighbourhood: node 0 of J1 in `b` has partners (1, 1)
+    // but node 1, not singular there, has one partner only.
+    assert!(a.check_passing_nodes().is_ok());
+    assert!(b.check_passing_nodes().is_err());
+}
+
+/// Hostile node counts are refused before anything is allocated.
+#[test]
+fn huge_node_counts_are_refused() {
+    for text in ["R[0-0] J2:4294967295 R[0-0] J2:1", "R[0-0] J2:4097@0 R[0-0] J2:1", "R[0-0] J2:99999999999 R[0-0] J2:1"] {
+        assert!(RawSignature::from_text(text).is_err(), "{text}");
+    }
+    let many = (0..5000).map(|_| "R[] J2:1").collect::<Vec<_>>().join(" ");
+    assert!(RawSignature::from_text(&many).is_err());
 }

@@ -6,9 +6,11 @@ use reebcat::bivariate::neighbourhood::survey;
 use reebcat::bivariate::outer::Partner;
 use reebcat::catalog::Bounds;
 use reebcat::enumerate::shortcut::shortcut_signature;
-use reebcat::enumerate::{run, Config};
+use reebcat::catalog::build::enumerate as run;
+use reebcat::enumerate::Config;
 use reebcat::fiber::star::StarFiber;
-use reebcat::verify::{nth_mesh, verify_mesh, Membership};
+use reebcat::catalog::lookup::Index;
+use reebcat::verify::{nth_mesh, verify_mesh};
 
 #[test]
 fn engine_agrees_with_walk_fibers_and_catalogue_is_complete() {
@@ -17,7 +19,7 @@ fn engine_agrees_with_walk_fibers_and_catalogue_is_complete() {
         &|_, _| {},
     )
     .unwrap();
-    let m = Membership::new(&cat);
+    let m = Index::new(cat);
     let mut checked = 0;
     let mut kinds = [0u64; 3];
     for i in [0u64, 1, 3, 4, 5, 6, 7, 8, 9, 11] {
@@ -55,4 +57,38 @@ fn the_oracle_detects_the_shortcut() {
         }
     }
     assert!(disagreements > 0);
+}
+
+/// The comparison sees the singular mark (THEORY §4.5): with the engine's mark
+/// moved to another node of a Jacobi region, its prediction disagrees with the
+/// walk fibers on some neighbourhoods of these meshes, and the marks the walk
+/// fibers give satisfy the passing-node rule everywhere.
+#[test]
+fn a_moved_singular_mark_is_a_disagreement() {
+    use reebcat::predict::{predict, LocalData};
+    let (mut moved, mut multi) = (0, 0);
+    for i in [0u64, 1, 5, 6, 8, 9] {
+        let (_, cx, map) = nth_mesh(1, i).unwrap();
+        let mesh = BivariateMesh::new(&cx, &map).unwrap();
+        for v in survey(&mesh).unwrap().vertices {
+            let o: Option<Vec<u8>> =
+                v.outer.partner.iter().map(|p| match p { Partner::Exit(j) => Some(*j as u8), _ => None }).collect();
+            let Some(o) = o else { continue };
+            v.signature.check_passing_nodes().unwrap();
+            let local = LocalData::Vertex { sphere: &v.local.sphere, dtp: &v.local.dtp };
+            let engine = predict(&local, &o).unwrap().graph().unwrap().clone();
+            assert_eq!(engine.canonical(), v.signature.canonical());
+            for (j, region) in engine.jacobi.iter().enumerate() {
+                if region.nodes < 2 {
+                    continue;
+                }
+                multi += 1;
+                let wrong = engine.with_singular(j, (region.singular + 1) % region.nodes);
+                if wrong.canonical() != v.signature.canonical() {
+                    moved += 1;
+                }
+            }
+        }
+    }
+    assert!(multi > 0 && moved > 0, "{moved} of {multi} moved marks detected");
 }

@@ -6,8 +6,9 @@ use std::collections::BTreeMap;
 use std::path::Path;
 
 use reebcat::catalog::{Bounds, Catalogue, Kind};
-use reebcat::enumerate::{run, Config};
-use reebcat::verify::Membership;
+use reebcat::catalog::build::enumerate as run;
+use reebcat::enumerate::Config;
+use reebcat::catalog::lookup::Index;
 use reebcat::witness::{check, check_all, load_dir, search, Coverage, Goal, Witness};
 
 fn catalogue() -> Catalogue {
@@ -28,7 +29,7 @@ fn committed_witnesses_reverify() {
     for (file, w) in &ws {
         assert!(file.ends_with(&format!("{}.json", w.entry)), "{file} holds a witness of {}", w.entry);
     }
-    let rep = check_all(&cat, ws);
+    let rep = check_all(&Index::new(cat.clone()), ws);
     assert!(rep.failures.is_empty(), "{:?}", rep.failures);
     assert_eq!(rep.passed.len(), n);
     // The coverage table counts what a direct filter of the entries counts.
@@ -44,37 +45,37 @@ fn committed_witnesses_reverify() {
 #[test]
 fn tampered_witnesses_fail() {
     let cat = catalogue();
-    let m = Membership::new(&cat);
+    let m = Index::new(cat.clone());
     let ws = committed();
     let (_, w) = ws.iter().min_by_key(|(_, w)| w.n_tets()).unwrap();
-    assert_eq!(check(w, &cat, &m), Ok(()));
+    assert_eq!(check(w, &m), Ok(()));
     let kind = cat.entries.iter().find(|e| e.id == w.entry).unwrap().kind;
     // Another entry of the same kind.
     let other = cat.entries.iter().find(|e| e.kind == kind && e.id != w.entry).unwrap();
     let mut bad = w.clone();
     bad.entry = other.id.clone();
-    assert!(check(&bad, &cat, &m).is_err());
+    assert!(check(&bad, &m).is_err());
     // The wrong orientability.
     let mut bad = w.clone();
     bad.orientable = !bad.orientable;
-    assert!(check(&bad, &cat, &m).unwrap_err().contains("orientable"));
+    assert!(check(&bad, &m).unwrap_err().contains("orientable"));
     // A simplex the mesh does not have.
     let mut bad = w.clone();
     bad.simplex = format!("vertex {}", w.n_vertices + 5);
-    assert!(check(&bad, &cat, &m).is_err());
+    assert!(check(&bad, &m).is_err());
     // A mesh with a hole.
     let mut bad = w.clone();
     bad.tets.pop();
-    assert!(check(&bad, &cat, &m).is_err());
+    assert!(check(&bad, &m).is_err());
 }
 
 #[test]
 fn search_finds_witnesses_that_pass_the_check() {
     let cat = catalogue();
-    let m = Membership::new(&cat);
+    let m = Index::new(cat.clone());
     let goal = Goal { vertex_degree: 5, edge_degree: 4, crossing_type: 2 };
     let mut found = BTreeMap::new();
-    search(&cat, &goal, 24, 7, &mut found, &|_| {}).unwrap();
+    search(&m, &goal, 24, 7, &mut found, &|_| {}).unwrap();
     assert!(found.len() >= 5, "{:?}", found.keys().collect::<Vec<_>>());
     let kinds: std::collections::BTreeSet<Kind> =
         found.keys().map(|id| cat.entries.iter().find(|e| &e.id == id).unwrap().kind).collect();
@@ -82,7 +83,7 @@ fn search_finds_witnesses_that_pass_the_check() {
     for w in found.values() {
         let e = cat.entries.iter().find(|e| e.id == w.entry).unwrap();
         assert!(goal.contains(e));
-        assert_eq!(check(w, &cat, &m), Ok(()), "{}", w.entry);
+        assert_eq!(check(w, &m), Ok(()), "{}", w.entry);
     }
 }
 
@@ -100,7 +101,7 @@ fn cli_checks_the_committed_witnesses_against_the_published_catalogue() {
     }
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_reebcat"))
         .args(["witness", "check", "--catalog"])
-        .arg(root.join("catalog/v1/catalogue.json"))
+        .arg(root.join("catalog/v2/catalogue.json"))
         .arg(&dir)
         .output()
         .unwrap();
@@ -117,7 +118,7 @@ fn cli_checks_the_committed_witnesses_against_the_published_catalogue() {
     std::fs::write(dir.join(format!("{}.json", w.entry)), serde_json::to_string(&bad).unwrap()).unwrap();
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_reebcat"))
         .args(["witness", "check", "--catalog"])
-        .arg(root.join("catalog/v1/catalogue.json"))
+        .arg(root.join("catalog/v2/catalogue.json"))
         .arg(&dir)
         .output()
         .unwrap();

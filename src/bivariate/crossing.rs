@@ -163,8 +163,8 @@ mod tests {
         let all: Vec<u32> = (0..cx.n_edges() as u32).collect();
         for seed in 0..4u64 {
             let map = match seed {
-                0 => crate::bivariate::random_integer_map(cx.n_vertices(), seed, 4),
-                1 => crate::bivariate::random_integer_map(cx.n_vertices(), seed, 1000),
+                0 => crate::generate::random_integer_map(cx.n_vertices(), seed, 4),
+                1 => crate::generate::random_integer_map(cx.n_vertices(), seed, 1000),
                 _ => BivariateMap::new(
                     pos.iter()
                         .enumerate()

@@ -99,15 +99,6 @@ impl<'a> BivariateMesh<'a> {
     pub fn tet_edges(&self, t: u32) -> &[u32; 6] {
         &self.tet_edges[t as usize]
     }
-    /// Dense id of a face: vertices, then edges, then triangles.
-    pub fn face_id(&self, f: Face) -> u32 {
-        let (nv, ne) = (self.cx.n_vertices() as u32, self.cx.n_edges() as u32);
-        match f {
-            Face::Vertex(v) => v,
-            Face::Edge(e) => nv + e,
-            Face::Triangle(t) => nv + ne + t,
-        }
-    }
     /// The vertices of a face.
     pub fn face_vertices(&self, f: Face) -> Vec<u32> {
         match f {

@@ -35,24 +35,3 @@ pub mod neighbourhood;
 pub mod outer;
 pub mod outer_walk;
 pub mod reeb_oracle;
-
-use crate::map::BivariateMap;
-
-/// A seeded random map with integer values in `0..range` (splitmix64), for tests
-/// and for `--random-map` on meshes without fields. Small ranges make ties and
-/// collinearities common, which exercises simulation of simplicity.
-pub fn random_integer_map(n_vertices: usize, seed: u64, range: u64) -> BivariateMap {
-    let mut s = seed;
-    let mut next = || {
-        s = s.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = s;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    };
-    let range = range.max(1);
-    let values = (0..n_vertices)
-        .map(|_| [(next() % range) as f64, (next() % range) as f64])
-        .collect();
-    BivariateMap::new(values).expect("integer values are finite")
-}

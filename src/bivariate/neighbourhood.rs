@@ -80,6 +80,15 @@ impl LocalFiber {
     fn node_of_component(&self, c: u32) -> Option<u32> {
         self.comps.binary_search(&c).ok().map(|i| i as u32)
     }
+    /// The node through edge `e`: at a Jacobi probe, the edge crossed is active and
+    /// its component is the region's singular node (THEORY §4.5).
+    fn singular_node(&self, e: u32, what: &str) -> Result<u32> {
+        let i = self.fib.face_index(Face::Edge(e)).ok_or_else(|| {
+            Error::Internal(format!("{what}: the Jacobi edge is not active over its own image"))
+        })?;
+        self.node_of_component(self.fib.component[i])
+            .ok_or_else(|| Error::Internal(format!("{what}: the Jacobi edge's component misses the star")))
+    }
 }
 
 /// For each node of `from`, the node of `to` sharing its active faces. Fails if a
@@ -408,9 +417,13 @@ pub fn vertex_neighbourhood(mesh: &BivariateMesh, v: u32) -> Result<Option<Verte
         let right: Vec<u32> = cur.iter().map(|&x| at_j[x as usize]).collect();
         regular.push(RegularRegion { left, right });
         let label = local.central_types[order[next] as usize];
+        let central = cx
+            .edge_id(v, vlink.vertices[order[next] as usize])
+            .expect("link vertices are neighbours") as u32;
         jacobi.push(JacobiRegion {
             label: label as u8,
             nodes: ray[next].n() as u32,
+            singular: ray[next].singular_node(central, &what)?,
         });
     }
     Ok(Some(VertexNeighbourhood {
@@ -463,10 +476,12 @@ pub fn edge_neighbourhood(mesh: &BivariateMesh, e: u32) -> Result<EdgeNeighbourh
         JacobiRegion {
             label: k as u8,
             nodes: to_b.n() as u32,
+            singular: to_b.singular_node(e, &what)?,
         },
         JacobiRegion {
             label: k as u8,
             nodes: to_a.n() as u32,
+            singular: to_a.singular_node(e, &what)?,
         },
     ];
     Ok(EdgeNeighbourhood {
@@ -555,10 +570,11 @@ pub fn crossing_neighbourhood(mesh: &BivariateMesh, c: &Crossing) -> Result<Cros
             right: link(&fibs[r], &fibs[jnext], &what)?,
         });
         quadrants.push((d1.cross_sign(&dirs[r]), d2.cross_sign(&dirs[r])));
-        let label = if i % 2 == 0 { k1 } else { k2 };
+        let (label, crossed) = if i % 2 == 0 { (k1, t1.edge) } else { (k2, t2.edge) };
         jacobi.push(JacobiRegion {
             label: label as u8,
             nodes: fibs[jnext].n() as u32,
+            singular: fibs[jnext].singular_node(crossed, &what)?,
         });
     }
     Ok(CrossingNeighbourhood {
@@ -709,8 +725,8 @@ mod tests {
         assert_eq!(
             sig.jacobi,
             vec![
-                JacobiRegion { label: 0, nodes: 1 },
-                JacobiRegion { label: 0, nodes: 1 }
+                JacobiRegion { label: 0, nodes: 1, singular: 0 },
+                JacobiRegion { label: 0, nodes: 1, singular: 0 }
             ]
         );
         let mut counts = regular_counts(sig);

@@ -202,7 +202,7 @@ pub fn crossing_outer_walked(
 mod tests {
     use super::*;
     use crate::bivariate::outer::{crossing_outer, edge_outer, vertex_outer};
-    use crate::bivariate::random_integer_map;
+    use crate::generate::random_integer_map;
     use crate::mesh::Complex;
 
     #[test]

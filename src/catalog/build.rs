@@ -7,12 +7,16 @@ use super::json::{seal, sha256_hex};
 use super::model::*;
 use crate::enumerate::edge::edge_signature;
 use crate::enumerate::tally::{ClassCount, Example, Tally};
+pub use crate::enumerate::GroupKey;
 use crate::error::{Error, Result};
 use crate::signature::RawSignature;
 
-/// Which tally an entry belongs to: `(kind, a, b)` = edge `(k, 0)`, crossing
-/// `(k, m)`, vertex `(n, 0)`.
-pub type GroupKey = (Kind, u32, u32);
+/// Runs the enumeration ([`crate::enumerate::run`]) and seals its tallies into
+/// a catalogue.
+pub fn enumerate(cfg: &crate::enumerate::Config, progress: crate::enumerate::Progress) -> Result<Catalogue> {
+    let e = crate::enumerate::run(cfg, progress)?;
+    Ok(build(e.bounds, e.part, &e.tallies, e.certificates))
+}
 
 /// Degree-independent class id of a canonical signature.
 pub fn class_id(sig: &RawSignature) -> String {
@@ -140,13 +144,14 @@ pub fn build(
 pub fn conventions() -> Vec<String> {
     [
         "walk: clockwise around the singular point; regions R0, J0, R1, J1, ...; J_i lies between R_i and R_{i+1}",
-        "signature text: each regular region as R[l-r,...] listing every regular node's partner in the Jacobi region before (l) and after (r) it; each Jacobi region as J<label>:<nodes>",
+        "signature text: each regular region as R[l-r,...] listing every regular node's partner in the Jacobi region before (l) and after (r) it; each Jacobi region as J<label>:<nodes>, followed by @<s> when it has more than one node, s being its singular node",
+        "singular node: every Jacobi region has exactly one, the fiber component through the point of the edge crossed (graph field jacobi[i].singular); the other nodes pass through with one partner on each side; schema 1 predates the mark",
         "labels: Jacobi type of the edge crossed, 0 definite, k>=2 indefinite of type k",
-        "equivalence: rotation by whole R-J steps, reversal of the walk, permutation of nodes within a region; the canonical form is the minimum over the 2m rotations/reversals of a colour-refinement/individualisation labelling",
+        "equivalence: rotation by whole R-J steps, reversal of the walk, permutation of nodes within a region (the singular mark moves with its node); the canonical form is the minimum over the 2m rotations/reversals of a colour-refinement/individualisation labelling",
         "edges: R0 above, J0 the edge towards b, R1 below, J1 the edge towards a; classes by {cycles(A+O), cycles(B+O)} (pair swap, Lemma 7.3)",
         "crossings: e1 horizontal, e2 vertical; R0=(above,above), J0 on e1, R1=(below,above), J1 on e2, R2=(below,below), J2 on e1, R3=(above,below), J3 on e2; only crossings where some outer arc joins e1 to e2 are entries (otherwise the two singular fibers are separate Reeb space points), the others are counted as 'separated' in the certificates",
         "vertices: classes per vertex degree n; a vertex whose signature is that of a point on a Jacobi edge records the edge entry in equivalent_to",
-        "transitions: removing the sheet R<region>.<node> of the canonical signature deletes that regular node, then the partnerless singular nodes of the two Jacobi regions it touched; a touched Jacobi region whose singular nodes all have one partner on each side becomes regular and its neighbouring regular regions merge; result lists every entry with the resulting canonical signature, regular=true when a single regular sheet is left; permitted iff regular or result is non-empty",
+        "transitions: removing the sheet R<region>.<node> of the canonical signature deletes that regular node, then the partnerless nodes of the two Jacobi regions it touched (a deleted singular node takes the region's singular point with it); a touched Jacobi region whose remaining nodes all have one partner on each side becomes regular and its neighbouring regular regions merge; a touched region that lost its singular node without becoming regular leaves no local neighbourhood (not permitted); result lists every entry with the resulting canonical signature, regular=true when a single regular sheet is left; permitted iff regular or result is non-empty",
         "multiplicity: raw configurations (labelled link sphere types x labelled canonical DTPs x outer pairings for vertices; outer pairings for edges and crossings), split by orientability of the outer pairing",
     ]
     .iter()

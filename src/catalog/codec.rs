@@ -2,9 +2,8 @@
 //! of the same [`Catalogue`] value as the JSON. This is the only module that
 //! names bincode, so the codec can be swapped without touching anything else.
 
-use super::json::content_hash;
-
-use super::model::{Catalogue, SCHEMA_VERSION};
+use super::json::{checked, unsupported, Loaded};
+use super::model::{Catalogue, GraphForm, SCHEMA_VERSION};
 use crate::error::{Error, Result};
 
 /// File magic: `REEBCAT` and a format byte.
@@ -25,8 +24,14 @@ pub fn encode(cat: &Catalogue) -> Vec<u8> {
     out
 }
 
-/// Decodes and checks (schema version, complete body, content hash).
+/// Decodes and checks a current-schema file (schema version, complete body,
+/// content hash); a schema-1 file is refused.
 pub fn decode(bytes: &[u8], name: &str) -> Result<Catalogue> {
+    decode_any(bytes, name)?.current(name)
+}
+
+/// Decodes and checks a file of any schema this build reads.
+pub fn decode_any(bytes: &[u8], name: &str) -> Result<Loaded> {
     if !is_binary(bytes) || bytes.len() < MAGIC.len() + 4 {
         return Err(Error::Catalog(format!(
             "{name}: not a binary reebcat catalogue"
@@ -34,13 +39,15 @@ pub fn decode(bytes: &[u8], name: &str) -> Result<Catalogue> {
     }
     let mut v = [0u8; 4];
     v.copy_from_slice(&bytes[8..12]);
-    let version = u32::from_le_bytes(v);
-    if version != SCHEMA_VERSION {
-        return Err(Error::Catalog(format!(
-            "{name}: schema version {version} is not supported (this reebcat reads version {SCHEMA_VERSION})"
-        )));
+    match u32::from_le_bytes(v) {
+        1 => Ok(Loaded::V1(body(bytes, name)?)),
+        SCHEMA_VERSION => Ok(Loaded::Current(body(bytes, name)?)),
+        v => Err(unsupported(u64::from(v), name)),
     }
-    let (cat, used): (Catalogue, usize) =
+}
+
+fn body<G: GraphForm>(bytes: &[u8], name: &str) -> Result<Catalogue<G>> {
+    let (cat, used): (Catalogue<G>, usize) =
         bincode::serde::decode_from_slice(&bytes[12..], bincode::config::standard()).map_err(
             |e| {
                 Error::Catalog(format!(
@@ -54,13 +61,7 @@ pub fn decode(bytes: &[u8], name: &str) -> Result<Catalogue> {
             bytes.len() - 12 - used
         )));
     }
-    if content_hash(&cat) != cat.content_sha256 {
-        return Err(Error::Catalog(format!(
-            "{name}: content hash mismatch: the file was modified or corrupted"
-        )));
-    }
-    super::json::check_structure(&cat, name)?;
-    Ok(cat)
+    checked(cat, name)
 }
 
 /// Writes the binary form atomically.

@@ -9,8 +9,35 @@ use std::path::Path;
 
 use sha2::{Digest, Sha256};
 
-use super::model::{Catalogue, SCHEMA_VERSION};
+use super::legacy::V1Catalogue;
+use super::model::{Catalogue, GraphForm, SCHEMA_VERSION};
 use crate::error::{Error, Result};
+
+/// A catalogue file of any schema this build reads.
+#[derive(Clone, Debug)]
+pub enum Loaded {
+    /// Schema 2, the current one.
+    Current(Catalogue),
+    /// Schema 1: graphs without the singular mark ([`super::legacy`]).
+    V1(V1Catalogue),
+}
+
+/// The error for a schema-1 file where schema 2 is needed.
+pub fn predates_mark(name: &str) -> Error {
+    Error::Catalog(format!(
+        "{name}: schema version 1 predates the singular-node mark of signature graphs, so its classes and ids are coarser than today's; use a schema-2 catalogue (catalog/v2/catalogue.json), and catalog/v2/from-v1.json to translate stored v1 ids"
+    ))
+}
+
+impl Loaded {
+    /// The current-schema catalogue, or [`predates_mark`].
+    pub fn current(self, name: &str) -> Result<Catalogue> {
+        match self {
+            Loaded::Current(c) => Ok(c),
+            Loaded::V1(_) => Err(predates_mark(name)),
+        }
+    }
+}
 
 /// Lower-case hex SHA-256 of `bytes`.
 pub fn sha256_hex(bytes: &[u8]) -> String {
@@ -19,7 +46,7 @@ pub fn sha256_hex(bytes: &[u8]) -> String {
 }
 
 /// The content hash of `cat` (ignoring its current `content_sha256`).
-pub fn content_hash(cat: &Catalogue) -> String {
+pub fn content_hash<G: GraphForm>(cat: &Catalogue<G>) -> String {
     let mut c = cat.clone();
     c.content_sha256 = String::new();
     let bytes = serde_json::to_vec(&c).expect("catalogue serialises");
@@ -31,15 +58,52 @@ pub fn seal(cat: &mut Catalogue) {
     cat.content_sha256 = content_hash(cat);
 }
 
-/// Pretty, stable JSON text (entries are already sorted; keys are in struct order).
+/// Stable JSON text, keys in struct order (entries are already sorted): the
+/// file's fields one per line, and each convention, certificate record and
+/// entry compact on a line of its own, so the file greps and diffs by entry
+/// and stays a third of the size of fully indented JSON. The content hash does
+/// not depend on this layout.
 pub fn to_json(cat: &Catalogue) -> String {
-    let mut s = serde_json::to_string_pretty(cat).expect("catalogue serialises");
-    s.push('\n');
-    s
+    fn compact<T: serde::Serialize + ?Sized>(x: &T) -> String {
+        serde_json::to_string(x).expect("catalogue serialises")
+    }
+    fn list<T: serde::Serialize>(items: &[T], indent: &str) -> String {
+        if items.is_empty() {
+            return "[]".into();
+        }
+        let lines: Vec<String> = items.iter().map(|x| format!("{indent}  {}", compact(x))).collect();
+        format!("[\n{}\n{indent}]", lines.join(",\n"))
+    }
+    let c = &cat.certificates;
+    let fields = [
+        ("schema_version", compact(&cat.schema_version)),
+        ("generator", compact(&cat.generator)),
+        ("bounds", compact(&cat.bounds)),
+        ("part", compact(&cat.part)),
+        ("conventions", list(&cat.conventions, "  ")),
+        (
+            "certificates",
+            format!(
+                "{{\n    \"edges\": {},\n    \"crossings\": {},\n    \"vertices\": {}\n  }}",
+                list(&c.edges, "    "),
+                list(&c.crossings, "    "),
+                list(&c.vertices, "    ")
+            ),
+        ),
+        ("entries", list(&cat.entries, "  ")),
+        ("content_sha256", compact(&cat.content_sha256)),
+    ];
+    let body: Vec<String> = fields.iter().map(|(k, v)| format!("  \"{k}\": {v}")).collect();
+    format!("{{\n{}\n}}\n", body.join(",\n"))
 }
 
-/// Parses and checks a catalogue from JSON text; `name` labels errors.
+/// Parses and checks a current-schema catalogue from JSON text; `name` labels errors.
 pub fn from_json(text: &str, name: &str) -> Result<Catalogue> {
+    from_json_any(text, name)?.current(name)
+}
+
+/// Parses and checks a catalogue of any schema this build reads.
+pub fn from_json_any(text: &str, name: &str) -> Result<Loaded> {
     let value: serde_json::Value = serde_json::from_str(text).map_err(|e| {
         let what = if e.is_eof() { "truncated" } else { "malformed" };
         Error::Catalog(format!(
@@ -49,19 +113,29 @@ pub fn from_json(text: &str, name: &str) -> Result<Catalogue> {
         ))
     })?;
     match value.get("schema_version").and_then(|v| v.as_u64()) {
-        Some(v) if v == SCHEMA_VERSION as u64 => {}
-        Some(v) => {
-            return Err(Error::Catalog(format!(
-                "{name}: schema version {v} is not supported (this reebcat reads version {SCHEMA_VERSION})"
-            )))
-        }
-        None => return Err(Error::Catalog(format!("{name}: no schema_version: not a reebcat catalogue"))),
+        Some(1) => Ok(Loaded::V1(checked_value(value, 1, name)?)),
+        Some(v) if v == SCHEMA_VERSION as u64 => Ok(Loaded::Current(checked_value(value, SCHEMA_VERSION, name)?)),
+        Some(v) => Err(unsupported(v, name)),
+        None => Err(Error::Catalog(format!("{name}: no schema_version: not a reebcat catalogue"))),
     }
-    let cat: Catalogue = serde_json::from_value(value).map_err(|e| {
-        Error::Catalog(format!(
-            "{name}: does not match schema {SCHEMA_VERSION}: {e}"
-        ))
+}
+
+/// The error for a schema version this build does not read.
+pub fn unsupported(v: u64, name: &str) -> Error {
+    Error::Catalog(format!(
+        "{name}: schema version {v} is not supported (this reebcat reads versions 1 and {SCHEMA_VERSION})"
+    ))
+}
+
+fn checked_value<G: GraphForm>(value: serde_json::Value, version: u32, name: &str) -> Result<Catalogue<G>> {
+    let cat: Catalogue<G> = serde_json::from_value(value).map_err(|e| {
+        Error::Catalog(format!("{name}: does not match schema {version}: {e}"))
     })?;
+    checked(cat, name)
+}
+
+/// Checks the content hash, then [`check_structure`].
+pub fn checked<G: GraphForm>(cat: Catalogue<G>, name: &str) -> Result<Catalogue<G>> {
     let h = content_hash(&cat);
     if h != cat.content_sha256 {
         return Err(Error::Catalog(format!(
@@ -77,15 +151,15 @@ pub fn from_json(text: &str, name: &str) -> Result<Catalogue> {
 /// (partners in range, so later code may index by them), its text is its graph's,
 /// and ids are unique. A file with a valid hash can still have been written by a
 /// different program, so this runs on every load. Complexity: O(file size).
-pub fn check_structure(cat: &Catalogue, name: &str) -> Result<()> {
+pub fn check_structure<G: GraphForm>(cat: &Catalogue<G>, name: &str) -> Result<()> {
     let mut ids = std::collections::HashSet::new();
     for (i, e) in cat.entries.iter().enumerate() {
         let bad = |m: String| Error::Catalog(format!("{name}: entry {i} ({}): {m}", e.id));
         e.signature
             .graph
-            .validate()
+            .check()
             .map_err(|m| bad(format!("invalid signature graph: {m}")))?;
-        if e.signature.graph.to_text() != e.signature.text {
+        if e.signature.graph.text() != e.signature.text {
             return Err(bad("signature text and graph disagree".into()));
         }
         if !ids.insert(e.id.as_str()) {
@@ -93,18 +167,6 @@ pub fn check_structure(cat: &Catalogue, name: &str) -> Result<()> {
         }
     }
     Ok(())
-}
-
-/// Loads a catalogue file (JSON, or the binary form when it starts with the codec's magic).
-pub fn load(path: &Path) -> Result<Catalogue> {
-    let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
-    let name = path.display().to_string();
-    if super::codec::is_binary(&bytes) {
-        return super::codec::decode(&bytes, &name);
-    }
-    let text =
-        String::from_utf8(bytes).map_err(|_| Error::Catalog(format!("{name}: not UTF-8 text")))?;
-    from_json(&text, &name)
 }
 
 /// Writes the JSON form atomically.

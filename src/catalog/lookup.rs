@@ -1,11 +1,15 @@
-//! Looking neighbourhoods up in a catalogue: "which entry is this?".
+//! Looking neighbourhoods up in a catalogue: "which entry is this?" — the one
+//! catalogue index of `lookup`, `classify`, `verify` and `witness`.
 //!
 //! [`Index`] loads a catalogue once and hashes every entry's canonical signature
-//! graph. A query is a signature graph (any labelling: it is canonicalised), or the
-//! raw input that produces one: a vertex star `(sphere, DTP, outer pairing)` or an
-//! edge `(k, outer pairing)`. One class can be several entries — once per vertex
-//! degree, and as an edge entry next to the vertex entries `equivalent_to` it — so
-//! every query returns all of them, in catalogue order.
+//! graph, per [`Site`] and across sites. A query is a signature graph (any
+//! labelling: it is canonicalised), or the raw input that produces one: a vertex
+//! star `(sphere, DTP, outer pairing)` or an edge `(k, outer pairing)`. One class
+//! can be several entries — once per vertex degree, and as an edge entry next to
+//! the vertex entries `equivalent_to` it — so class queries return all of them, in
+//! catalogue order. [`Index::place`] answers for a neighbourhood of a given site:
+//! its entry, or — beyond the catalogue's bounds — the entries of the same class
+//! at other sites, or that the class is new.
 //!
 //! Complexity: a query costs one canonical form (small: the graphs have a few dozen
 //! nodes) plus one hash lookup; docs/PERFORMANCE.md has measured times.
@@ -13,47 +17,77 @@
 use std::collections::HashMap;
 use std::path::Path;
 
-use super::model::{Catalogue, Entry};
+use super::model::{Catalogue, Entry, Site};
 use crate::dtp::Dtp;
-use crate::enumerate::edge::edge_signature;
-use crate::enumerate::vertex::VertexEvaluator;
 use crate::error::{Error, Result};
-use crate::fiber::edge::{inner_above, inner_below};
-use crate::fiber::star::StarFiber;
-use crate::pairing::count_cycles;
+use crate::predict::{predict, LocalData};
 use crate::signature::RawSignature;
 use crate::sphere::Sphere;
 
-/// A loaded catalogue with a hash index on canonical signatures and on ids.
+/// A loaded catalogue with hash indexes on ids, on canonical signatures, and on
+/// (site, canonical signature).
 #[derive(Clone, Debug)]
 pub struct Index {
     cat: Catalogue,
     by_signature: HashMap<RawSignature, Vec<usize>>,
+    by_site: HashMap<(Site, RawSignature), usize>,
     by_id: HashMap<String, usize>,
+}
+
+/// Where a neighbourhood of a given site stands in the catalogue.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Placement<'a> {
+    /// The entry of its site and class.
+    Entry(&'a Entry),
+    /// Beyond the bounds, but its class is an entry at other sites (degrees or
+    /// kinds): the class id and those entries.
+    KnownClass { class: &'a str, entries: Vec<&'a Entry> },
+    /// Beyond the bounds, and its class is in no entry.
+    New,
+    /// Within the bounds but no entry: a completeness failure.
+    Missing,
 }
 
 impl Index {
     /// Indexes `cat`. Complexity: O(entries).
     pub fn new(cat: Catalogue) -> Index {
         let mut by_signature: HashMap<RawSignature, Vec<usize>> = HashMap::new();
+        let mut by_site = HashMap::new();
         let mut by_id = HashMap::new();
         for (i, e) in cat.entries.iter().enumerate() {
             by_signature
                 .entry(e.signature.graph.clone())
                 .or_default()
                 .push(i);
+            by_site.insert((e.site(), e.signature.graph.clone()), i);
             by_id.insert(e.id.clone(), i);
         }
         Index {
             cat,
             by_signature,
+            by_site,
             by_id,
         }
     }
 
-    /// Loads (with all of [`super::json::load`]'s checks) and indexes a catalogue file.
+    /// Loads (with all of [`super::load`]'s checks) and indexes a catalogue file.
     pub fn load(path: &Path) -> Result<Index> {
-        Ok(Index::new(super::json::load(path)?))
+        Ok(Index::new(super::load(path)?))
+    }
+
+    /// Where a neighbourhood of `site` with canonical signature `canon` stands.
+    pub fn place(&self, site: &Site, canon: &RawSignature) -> Placement<'_> {
+        if let Some(&i) = self.by_site.get(&(*site, canon.clone())) {
+            return Placement::Entry(&self.cat.entries[i]);
+        }
+        if self.cat.bounds.contains(site) {
+            return Placement::Missing;
+        }
+        let entries = self.by_canonical(canon);
+        match entries.first() {
+            Some(e) => Placement::KnownClass { class: &e.class, entries },
+            None => Placement::New,
+        }
     }
 
     /// The catalogue.
@@ -184,31 +218,17 @@ pub fn vertex_signature(sphere: &str, dtp: &str, pairing: &str) -> Result<Option
             s.n()
         )));
     }
-    let sf = StarFiber::new(&s, &d);
-    let o = parse_pairing(pairing, sf.n_exits())?;
-    Ok(VertexEvaluator::new(&sf).signature(&o))
+    let exits = crate::fiber::star::StarFiber::new(&s, &d).n_exits();
+    let o = parse_pairing(pairing, exits)?;
+    Ok(predict(&LocalData::Vertex { sphere: &s, dtp: &d }, &o)?.graph().cloned())
 }
 
 /// The signature graph of an edge of type `k` with outer pairing `pairing` on its
 /// `2k` exit points (pair swap, Lemma 7.3); `k = 0` is the definite edge (empty
 /// pairing). `None` for `k = 1`, a regular edge.
 pub fn edge_signature_of(k: u32, pairing: &str) -> Result<Option<RawSignature>> {
-    if k > crate::enumerate::MAX_EDGE_DEGREE / 2 {
-        return Err(Error::Input(format!(
-            "edge type {k} is beyond what reebcat supports"
-        )));
-    }
-    let k = k as usize;
-    let o = parse_pairing(pairing, 2 * k)?;
-    Ok(match k {
-        0 => Some(edge_signature(0, 1, 0)),
-        1 => None,
-        _ => Some(edge_signature(
-            k as u8,
-            count_cycles(&inner_above(k), &o),
-            count_cycles(&inner_below(k), &o),
-        )),
-    })
+    let o = parse_pairing(pairing, 2 * k as usize)?;
+    Ok(predict(&LocalData::Edge { k }, &o)?.graph().cloned())
 }
 
 #[cfg(test)]

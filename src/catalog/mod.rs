@@ -1,7 +1,8 @@
 //! The catalogue: one entry per class of local Reeb space neighbourhood, with
 //! counting certificates (THEORY §5, §6). Schema: docs/CATALOG.md.
 //!
-//! * [`model`]: the file's data types (schema version 1).
+//! * [`model`]: the file's data types (schema version 2).
+//! * [`legacy`]: schema-1 files (before the singular mark): loading and the id map.
 //! * [`build`]: entries from the enumeration's tallies: ids, names, sorting.
 //! * [`json`]: the JSON form with its SHA-256 content hash; loading checks both.
 //! * [`codec`]: the binary form (bincode 2), the only place bincode is named.
@@ -17,9 +18,35 @@ pub mod codec;
 pub mod draw;
 pub mod html;
 pub mod json;
+pub mod legacy;
 pub mod lookup;
 pub mod model;
 pub mod simplify;
 pub mod verify;
 
 pub use model::*;
+
+use std::path::Path;
+
+use crate::error::{Error, Result};
+use json::Loaded;
+
+/// Loads a current-schema catalogue file (JSON, or the binary form when it
+/// starts with the codec's magic); a schema-1 file is refused with
+/// [`json::predates_mark`].
+pub fn load(path: &Path) -> Result<Catalogue> {
+    load_any(path)?.current(&path.display().to_string())
+}
+
+/// Loads a catalogue file of any schema this build reads.
+pub fn load_any(path: &Path) -> Result<Loaded> {
+    let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
+    let name = path.display().to_string();
+    if codec::is_binary(&bytes) {
+        return codec::decode_any(&bytes, &name);
+    }
+    let text =
+        String::from_utf8(bytes).map_err(|_| Error::Catalog(format!("{name}: not UTF-8 text")))?;
+    json::from_json_any(&text, &name)
+}
+

@@ -2,17 +2,43 @@
 //!
 //! Every field is always present (no skipped fields) so the binary codec, which
 //! is positional, reads exactly what the JSON says.
+//!
+//! The file types are generic over the signature graph `G` only so that schema-1
+//! files, whose graphs predate the singular mark, load through the same code
+//! ([`super::legacy`]); everything else uses the default, [`RawSignature`].
 
+use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 
 use crate::signature::RawSignature;
+pub use crate::site::{Kind, Site};
 
-/// The schema version this build reads and writes.
-pub const SCHEMA_VERSION: u32 = 1;
+/// What loading needs of a stored signature graph: a structural check and its
+/// text form (which the file repeats and loading compares).
+pub trait GraphForm: Serialize + DeserializeOwned + Clone {
+    /// Partners and marks in range (see [`RawSignature::validate`]).
+    fn check(&self) -> Result<(), String>;
+    /// The text form stored beside the graph.
+    fn text(&self) -> String;
+}
+
+impl GraphForm for RawSignature {
+    fn check(&self) -> Result<(), String> {
+        self.validate()
+    }
+    fn text(&self) -> String {
+        self.to_text()
+    }
+}
+
+/// The schema version this build writes. Version 2 marks the singular node of
+/// every Jacobi region (THEORY §4.5); version 1 files are read by
+/// [`super::legacy`] for inspection and migration.
+pub const SCHEMA_VERSION: u32 = 2;
 
 /// A whole catalogue file.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
-pub struct Catalogue {
+pub struct Catalogue<G = RawSignature> {
     /// Always [`SCHEMA_VERSION`].
     pub schema_version: u32,
     /// The program that wrote it.
@@ -26,7 +52,7 @@ pub struct Catalogue {
     /// Counting certificates (THEORY §6).
     pub certificates: Certificates,
     /// The entries, sorted by kind, parameters and canonical signature.
-    pub entries: Vec<Entry>,
+    pub entries: Vec<Entry<G>>,
     /// SHA-256 (hex) of the canonical JSON of every other field.
     pub content_sha256: String,
 }
@@ -49,22 +75,14 @@ pub struct Bounds {
     pub crossing_type: u32,
 }
 
-/// Kind of neighbourhood.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Kind {
-    Edge,
-    Crossing,
-    Vertex,
-}
-
-impl Kind {
-    /// The kind's name in the file.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Kind::Edge => "edge",
-            Kind::Crossing => "crossing",
-            Kind::Vertex => "vertex",
+impl Bounds {
+    /// Whether an enumeration with these bounds covers `site`: every class of a
+    /// covered site is an entry (the catalogue is complete there).
+    pub fn contains(&self, site: &Site) -> bool {
+        match *site {
+            Site::Edge { k } => k == 0 || 2 * u64::from(k) <= u64::from(self.edge_degree),
+            Site::Crossing { m, .. } => m <= self.crossing_type,
+            Site::Vertex { n } => n <= self.vertex_degree,
         }
     }
 }
@@ -78,11 +96,11 @@ pub struct Multiplicity {
 
 /// The canonical signature graph, in text and structured form.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
-pub struct Signature {
+pub struct Signature<G = RawSignature> {
     /// [`RawSignature::to_text`] of the canonical form.
     pub text: String,
     /// The canonical form itself.
-    pub graph: RawSignature,
+    pub graph: G,
 }
 
 /// One representative input that produces the class.
@@ -98,7 +116,7 @@ pub struct Representative {
 
 /// One catalogue entry: a class of local neighbourhood.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
-pub struct Entry {
+pub struct Entry<G = RawSignature> {
     /// Stable id derived from kind, parameters and canonical signature.
     pub id: String,
     /// Readable name in the thesis's style.
@@ -122,11 +140,22 @@ pub struct Entry {
     /// For a vertex whose neighbourhood is that of a point on a Jacobi edge (a
     /// Jacobi curve passing through the vertex), the edge entry's id.
     pub equivalent_to: Option<String>,
-    pub signature: Signature,
+    pub signature: Signature<G>,
     pub representative: Representative,
     /// What removing each sheet turns the entry into (THEORY §5, thesis Fig. 11.1),
     /// one record per regular node of the canonical signature, in walk order.
     pub transitions: Vec<Transition>,
+}
+
+impl<G> Entry<G> {
+    /// The entry's kind and parameters.
+    pub fn site(&self) -> Site {
+        match self.kind {
+            Kind::Edge => Site::Edge { k: self.k.unwrap_or(0) },
+            Kind::Crossing => Site::crossing(self.k.unwrap_or(0), self.m.unwrap_or(0)),
+            Kind::Vertex => Site::Vertex { n: self.n.unwrap_or(0) },
+        }
+    }
 }
 
 /// The simplification transition of removing one sheet: the regular node `node`

@@ -4,17 +4,24 @@
 //! Removing a sheet deletes one regular node `x` of `R_i` from a signature graph.
 //! Then, in the two Jacobi regions that lost a partner (`J_{i-1}` and `J_i`):
 //!
-//! 1. every singular node left with no partner at all is deleted;
-//! 2. if every singular node of such a region has exactly one partner on each
-//!    side, the region has become regular: it is removed and its two neighbouring
-//!    regular regions merge into one, each node's partners composed through it.
+//! 1. every node left with no partner at all is deleted; when that is the
+//!    singular node, the region has lost its singular point;
+//! 2. if every node still in such a region has exactly one partner on each side,
+//!    the region has become regular: it is removed and its two neighbouring
+//!    regular regions merge into one, each node's partners composed through it
+//!    (a singular node left with one partner per side is then a plain passage,
+//!    and its mark goes with the region);
+//! 3. a touched region that is not merged keeps its singular node and mark; one
+//!    that lost its singular node without becoming regular leaves no
+//!    neighbourhood of one point ([`Removal::NotLocal`], not permitted).
 //!
 //! Only the regions touched by the removal are tested in step 2: a Jacobi region
-//! that already had one partner per side (the `k = 2: 1-1` edge, for instance) is
-//! a genuine Jacobi crossing of the entry and stays one. When no Jacobi region is
-//! left, the remaining sheets close up into cycles; exactly one cycle is a
-//! *regular sheet* (permitted, reported as `regular`), none or several are no local
-//! neighbourhood of one point (not permitted).
+//! whose singular node already had one partner per side (the `k = 2: 1-1` edge,
+//! for instance) is a genuine Jacobi crossing of the entry and stays one. When no
+//! Jacobi region is left, the remaining sheets close up into cycles; exactly one
+//! cycle is a *regular sheet* (permitted, reported as `regular`), none or several
+//! are no local neighbourhood of one point (not permitted). THEORY §5 states the
+//! rule for marked graphs.
 //!
 //! Complexity: O(N log N) for N nodes, plus one canonical form.
 
@@ -31,13 +38,26 @@ pub enum Removal {
     /// No Jacobi region left: this many sheets, closed up into cycles
     /// (1 = a regular point).
     Sheets(u32),
+    /// A Jacobi region lost its singular node without becoming regular.
+    NotLocal,
+}
+
+/// One Jacobi region while sheets are removed.
+#[derive(Clone, Copy)]
+struct Region {
+    label: u8,
+    nodes: u32,
+    /// `None` once the singular node has been deleted.
+    singular: Option<u32>,
+    /// Lost a partner through the removal.
+    touched: bool,
 }
 
 /// Working form: region `i` holds the regular nodes `(left, right)` of `R_i` and
-/// the Jacobi region `J_i` after it, with a flag for "touched by the removal".
+/// the Jacobi region `J_i` after it.
 struct Work {
     reg: Vec<Vec<(u32, u32)>>,
-    jac: Vec<(u8, u32, bool)>,
+    jac: Vec<Region>,
 }
 
 impl Work {
@@ -48,7 +68,7 @@ impl Work {
     /// Partner counts of each node of `J_j`: (in `R_j`, in `R_{j+1}`).
     fn partner_counts(&self, j: usize) -> Vec<(u32, u32)> {
         let m = self.m();
-        let mut c = vec![(0u32, 0u32); self.jac[j].1 as usize];
+        let mut c = vec![(0u32, 0u32); self.jac[j].nodes as usize];
         for &(_, r) in &self.reg[j] {
             c[r as usize].0 += 1;
         }
@@ -70,7 +90,8 @@ impl Work {
                 next += 1;
             }
         }
-        self.jac[j].1 = next;
+        self.jac[j].nodes = next;
+        self.jac[j].singular = self.jac[j].singular.and_then(|s| (rename[s as usize] != u32::MAX).then(|| rename[s as usize]));
         for node in &mut self.reg[j] {
             node.1 = rename[node.1 as usize];
         }
@@ -141,13 +162,13 @@ pub fn remove_sheet(sig: &RawSignature, region: usize, node: usize) -> Option<Re
         jac: sig
             .jacobi
             .iter()
-            .map(|j| (j.label, j.nodes, false))
+            .map(|j| Region { label: j.label, nodes: j.nodes, singular: Some(j.singular), touched: false })
             .collect(),
     };
     w.reg[region].remove(node);
     let before = (region + m - 1) % m;
-    w.jac[before].2 = true;
-    w.jac[region].2 = true;
+    w.jac[before].touched = true;
+    w.jac[region].touched = true;
     w.drop_isolated(before);
     if region != before {
         w.drop_isolated(region);
@@ -157,7 +178,7 @@ pub fn remove_sheet(sig: &RawSignature, region: usize, node: usize) -> Option<Re
     loop {
         let m = w.m();
         let ready =
-            (0..m).find(|&j| w.jac[j].2 && w.partner_counts(j).iter().all(|&c| c == (1, 1)));
+            (0..m).find(|&j| w.jac[j].touched && w.partner_counts(j).iter().all(|&c| c == (1, 1)));
         let Some(j) = ready else { break };
         w.rotate_to(j);
         if let Some(cycles) = w.merge_first() {
@@ -173,11 +194,15 @@ pub fn remove_sheet(sig: &RawSignature, region: usize, node: usize) -> Option<Re
                 right: r.iter().map(|p| p.1).collect(),
             })
             .collect(),
-        jacobi: w
+        jacobi: match w
             .jac
             .iter()
-            .map(|&(label, nodes, _)| JacobiRegion { label, nodes })
-            .collect(),
+            .map(|r| r.singular.map(|singular| JacobiRegion { label: r.label, nodes: r.nodes, singular }))
+            .collect::<Option<Vec<_>>>()
+        {
+            Some(j) => j,
+            None => return Some(Removal::NotLocal),
+        },
     };
     debug_assert!(out.validate().is_ok(), "sheet removal keeps a valid graph");
     Some(Removal::Graph(out.canonical()))
@@ -205,7 +230,7 @@ pub fn transitions_of(
             let (result, regular) = match remove_sheet(sig, i, x) {
                 Some(Removal::Graph(g)) => (ids.get(&g).cloned().unwrap_or_default(), false),
                 Some(Removal::Sheets(c)) => (Vec::new(), c == 1),
-                None => (Vec::new(), false),
+                Some(Removal::NotLocal) | None => (Vec::new(), false),
             };
             out.push(Transition {
                 region: i as u32,

@@ -221,7 +221,7 @@ pub fn verify(cat: &Catalogue, name: &str, opts: &VerifyOptions) -> Result<Verif
         Some(Kind::Crossing) => (b.vertex_degree, b.edge_degree) = (0, 0),
         None => {}
     }
-    let rerun = enumerate::run(
+    let rerun = super::build::enumerate(
         &Config {
             bounds: b,
             part: None,

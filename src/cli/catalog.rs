@@ -13,7 +13,7 @@ use reebcat::{Error, Result};
 use super::enumerate::print_summary;
 
 /// The published catalogue, the default for commands that read one.
-const DEFAULT_CATALOG: &str = "catalog/v1/catalogue.json";
+const DEFAULT_CATALOG: &str = "catalog/v2/catalogue.json";
 
 /// `reebcat catalog …`.
 #[derive(Args, Debug)]
@@ -42,10 +42,31 @@ enum CatalogCommand {
         #[arg(long)]
         binary: bool,
     },
-    /// Print the summary table of a catalogue file.
+    /// Print a catalogue file's schema version, bounds and summary table (schema 1
+    /// files too).
     Summary {
         /// The catalogue (JSON or binary).
         file: PathBuf,
+    },
+    /// Rewrite a catalogue in the other form: JSON to binary (OUT ending in .bin)
+    /// or binary to JSON; the content (and its hash) is unchanged.
+    Convert {
+        /// The catalogue (JSON or binary).
+        file: PathBuf,
+        /// Output file: `.bin` for the binary form, anything else for JSON.
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// Map the ids of a schema-1 catalogue to those of a current one (JSON), as in
+    /// catalog/v2/from-v1.json.
+    Migrate {
+        /// The schema-1 catalogue.
+        old: PathBuf,
+        /// The current catalogue.
+        new: PathBuf,
+        /// Output JSON file.
+        #[arg(long)]
+        out: PathBuf,
     },
     /// Re-run the enumeration and check that it reproduces the file exactly, and
     /// recheck its certificates and transitions.
@@ -114,6 +135,10 @@ pub struct LookupArgs {
     /// An edge of type K (0 = definite), with --pairing.
     #[arg(long)]
     edge: Option<u32>,
+    /// Print the signature graph of each entry found as Graphviz DOT (nodes
+    /// R<i>.<x> and J<i>.<y>; the singular node of each Jacobi region white).
+    #[arg(long)]
+    dot: bool,
 }
 
 /// `reebcat simplify`.
@@ -143,7 +168,23 @@ pub struct DrawArgs {
 }
 
 fn load(path: &Path) -> Result<Catalogue> {
-    catalog::json::load(path)
+    catalog::load(path)
+}
+
+/// Schema version, bounds, entry count and part of a catalogue file.
+fn print_header<G>(cat: &Catalogue<G>) {
+    let b = &cat.bounds;
+    println!(
+        "schema {}, written by {} {}; bounds: vertex degree {}, edge degree {}, crossing type {}; {} entries{}",
+        cat.schema_version,
+        cat.generator.name,
+        cat.generator.version,
+        b.vertex_degree,
+        b.edge_degree,
+        b.crossing_type,
+        cat.entries.len(),
+        cat.part.as_deref().map(|p| format!("; part {p} of a split run")).unwrap_or_default()
+    );
 }
 
 /// Runs `reebcat catalog …`.
@@ -165,7 +206,51 @@ pub fn run_catalog(a: CatalogArgs) -> Result<i32> {
                 cats.len()
             );
         }
-        CatalogCommand::Summary { file } => print_summary(&load(&file)?),
+        CatalogCommand::Summary { file } => match catalog::load_any(&file)? {
+            catalog::json::Loaded::Current(cat) => {
+                print_header(&cat);
+                print_summary(&cat);
+            }
+            catalog::json::Loaded::V1(cat) => {
+                print_header(&cat);
+                println!("note: schema 1 predates the singular-node mark; its classes merge some of schema 2's (see catalog/v2/from-v1.json)");
+                print_summary(&cat);
+            }
+        },
+        CatalogCommand::Convert { file, out } => {
+            let cat = load(&file)?;
+            if out.extension().is_some_and(|e| e == "bin") {
+                catalog::codec::save(&out, &cat)?;
+            } else {
+                catalog::json::save(&out, &cat)?;
+            }
+            println!("wrote {} ({} entries)", out.display(), cat.entries.len());
+        }
+        CatalogCommand::Migrate { old, new, out } => {
+            let name = old.display().to_string();
+            let old = match catalog::load_any(&old)? {
+                catalog::json::Loaded::V1(c) => c,
+                catalog::json::Loaded::Current(_) => {
+                    return Err(Error::Input(format!("{name} is not a schema-1 catalogue")))
+                }
+            };
+            let new_cat = load(&new)?;
+            let map = catalog::legacy::id_map(&old, &new_cat);
+            let doc = catalog::legacy::MigrationFile::new(&old, &new_cat, map);
+            reebcat::io::write_atomic(&out, doc.to_json().as_bytes())?;
+            let vanished = doc.map.iter().filter(|m| m.ids.is_empty()).count();
+            println!("{:<20} {:<28} {:>10} {:>10}", "site", "Jacobi type", "v1 classes", "v2 classes");
+            for ((site, jt), (a, b)) in catalog::legacy::class_counts(&old, &new_cat) {
+                if a != b {
+                    println!("{:<20} {:<28} {a:>10} {b:>10}", site.to_string(), jt);
+                }
+            }
+            println!("(sites and types not listed have the same classes in both)");
+            println!("wrote {} ({} v1 ids; split into parts: {:?})", out.display(), doc.map.len(), doc.splits);
+            if vanished > 0 {
+                return Err(Error::Catalog(format!("{vanished} v1 classes have no counterpart in {}", new.display())));
+            }
+        }
         CatalogCommand::Verify {
             file,
             subset,
@@ -286,7 +371,12 @@ pub fn run_lookup(a: LookupArgs) -> Result<i32> {
         return Ok(1);
     }
     for e in found {
-        print_entry(e);
+        if a.dot {
+            println!("// {} {}", e.id, e.name);
+            print!("{}", reebcat::export::signature_dot(&e.signature.graph));
+        } else {
+            print_entry(e);
+        }
     }
     Ok(0)
 }
@@ -314,6 +404,10 @@ pub fn run_simplify(a: SimplifyArgs) -> Result<i32> {
         Removal::Sheets(1) => println!("{} minus R{i}.{x}: a regular sheet (permitted)", e.id),
         Removal::Sheets(c) => println!(
             "{} minus R{i}.{x}: {c} sheets and no Jacobi region: not permitted",
+            e.id
+        ),
+        Removal::NotLocal => println!(
+            "{} minus R{i}.{x}: a Jacobi region loses its singular point but stays singular: not permitted",
             e.id
         ),
         Removal::Graph(g) => {

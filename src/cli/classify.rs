@@ -32,14 +32,14 @@ pub struct ClassifyArgs {
 /// bounds is missing from it (a completeness failure).
 pub fn run(a: ClassifyArgs) -> Result<i32> {
     let (data, map) = load(&a.mesh, &a.map)?;
-    let default = Path::new("catalog/v1/catalogue.json");
+    let default = Path::new("catalog/v2/catalogue.json");
     let cat_path = a
         .catalog
         .clone()
         .or_else(|| default.exists().then(|| default.to_path_buf()));
     let cat = cat_path
         .as_deref()
-        .map(reebcat::catalog::json::load)
+        .map(reebcat::catalog::lookup::Index::load)
         .transpose()?;
     // Drawn only when stderr is a terminal, and only once a run takes a while.
     let bar = ProgressBar::with_draw_target(None, ProgressDrawTarget::stderr());
@@ -94,10 +94,15 @@ pub fn run(a: ClassifyArgs) -> Result<i32> {
         .iter()
         .filter(|i| matches!(i.outcome, Outcome::Found(_)))
         .count();
-    let beyond = census
+    let known = census
         .items
         .iter()
-        .filter(|i| i.outcome == Outcome::BeyondBounds)
+        .filter(|i| matches!(i.outcome, Outcome::KnownClass { .. }))
+        .count();
+    let new = census
+        .items
+        .iter()
+        .filter(|i| i.outcome == Outcome::New)
         .count();
     let unchecked = census
         .items
@@ -105,7 +110,8 @@ pub fn run(a: ClassifyArgs) -> Result<i32> {
         .filter(|i| i.outcome == Outcome::Unchecked)
         .count();
     println!(
-        "{} neighbourhoods classified: {found} in the catalogue, {beyond} beyond its bounds, {missing} missing, \
+        "{} neighbourhoods classified: {found} in the catalogue, {known} beyond its bounds of a class it has at other degrees, \
+         {new} of new classes, {missing} missing, \
          {unchecked} unchecked; {} separated crossings; {} interior simplices whose outer fiber reaches the boundary; \
          {} boundary simplices not classified",
         census.items.len() as u64 - census.reaches_boundary,

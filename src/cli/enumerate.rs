@@ -109,7 +109,7 @@ pub fn run_enumerate(a: EnumerateArgs) -> Result<()> {
         bar.set_position(done);
     };
     let start = std::time::Instant::now();
-    let cat = with_threads(a.threads, || enumerate::run(&cfg, &progress))??;
+    let cat = with_threads(a.threads, || catalog::build::enumerate(&cfg, &progress))??;
     bar.finish_and_clear();
     let secs = start.elapsed().as_secs_f64();
     catalog::json::save(&out, &cat)?;
@@ -124,7 +124,7 @@ pub fn run_enumerate(a: EnumerateArgs) -> Result<()> {
 }
 
 /// The summary table: kind, parameters, classes, orientable, non-orientable-only, raw.
-pub fn print_summary(cat: &Catalogue) {
+pub fn print_summary<G>(cat: &Catalogue<G>) {
     println!("{:<9} {:<12} {:>8} {:>11} {:>21} {:>16}", "kind", "parameters", "classes", "orientable", "non-orientable-only", "raw configs");
     // (kind, parameters) -> (classes, orientable, non-orientable only, raw configurations).
     type Row = (u64, u64, u64, u64);

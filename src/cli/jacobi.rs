@@ -10,7 +10,7 @@ use reebcat::bivariate::fiber::BivariateMesh;
 use reebcat::bivariate::jacobi::JacobiSet;
 use reebcat::bivariate::neighbourhood::{regular_counts, vertex_jacobi_type, vertex_neighbourhood};
 use reebcat::bivariate::outer::crossing_outer;
-use reebcat::bivariate::random_integer_map;
+use reebcat::generate::random_integer_map;
 use reebcat::io::{read_mesh, MeshData};
 use reebcat::map::BivariateMap;
 use reebcat::{Error, Result};

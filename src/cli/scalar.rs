@@ -56,6 +56,9 @@ pub struct ContourTreeArgs {
     /// Print phase timings to stderr.
     #[arg(long)]
     pub timings: bool,
+    /// Print the contour tree's supertree as Graphviz DOT instead of a summary.
+    #[arg(long, conflicts_with = "json")]
+    pub dot: bool,
 }
 
 struct Timer {
@@ -177,6 +180,10 @@ pub fn run(args: ContourTreeArgs) -> Result<()> {
     };
     let wd = w_diameter(&st);
     let count = |k: NodeKind| st.nodes.iter().filter(|&&v| ct.kind(v) == k).count();
+    if args.dot {
+        print!("{}", reebcat::export::supertree_dot(&ct, &st));
+        return Ok(());
+    }
     if args.json {
         let node_json = |i: usize, v: u32| json!({"id": i, "vertex": v, "value": ct.values[v as usize], "kind": ct.kind(v).as_str()});
         let nodes: Vec<Value> = if args.augmented {

@@ -31,13 +31,14 @@ pub struct VerifyArgs {
 
 /// Runs `reebcat verify`; exits nonzero on any disagreement or completeness failure.
 pub fn run(a: VerifyArgs) -> Result<i32> {
-    let cat = a.catalog.as_deref().map(reebcat::catalog::json::load).transpose()?;
+    let index = a.catalog.as_deref().map(reebcat::catalog::lookup::Index::load).transpose()?;
     let bar = ProgressBar::with_draw_target(Some(a.count), indicatif::ProgressDrawTarget::stderr());
     bar.set_style(
         ProgressStyle::with_template("{bar:40} {pos}/{len} meshes  {per_sec}  ETA {eta}")
             .unwrap_or_else(|_| ProgressStyle::default_bar()),
     );
-    let (r, failing) = reebcat::verify::run(a.count, a.seed, cat.as_ref(), &|d| bar.set_position(d))?;
+    let (r, failing) = reebcat::verify::run(a.count, a.seed, index.as_ref(), &|d| bar.set_position(d))?;
+    let cat = index.as_ref().map(|i| i.catalogue());
     bar.finish_and_clear();
     for (kind, n) in &r.by_type {
         println!("  {kind:<28} {n:>8}");
@@ -46,7 +47,7 @@ pub fn run(a: VerifyArgs) -> Result<i32> {
         "vertices {}, edges {}, crossings {} (separated crossings {}, skipped {}, beyond the catalogue's bounds {})",
         r.vertices, r.edges, r.crossings, r.separated_crossings, r.skipped, r.beyond_bounds
     );
-    if let Some(c) = &cat {
+    if let Some(c) = cat {
         println!("catalogue entries seen: {} of {}", r.entries_seen.len(), c.entries.len());
     }
     let [rv, re, rc] = r.reeb_checked_by_kind;

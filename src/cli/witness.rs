@@ -6,9 +6,10 @@ use std::path::{Path, PathBuf};
 use clap::{Args, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
 
+use reebcat::catalog::lookup::Index;
 use reebcat::catalog::Catalogue;
 use reebcat::witness::{self, Coverage, Goal, Witness};
-use reebcat::Result;
+use reebcat::{Error, Result};
 
 /// Arguments of `reebcat witness`.
 #[derive(Args, Debug)]
@@ -57,6 +58,16 @@ enum WitnessCommand {
         #[command(flatten)]
         goal: GoalArgs,
     },
+    /// Re-key every witness in DIR whose entry id is not in the catalogue to the
+    /// entry its simplex classifies as (after a change of ids, e.g. schema 1 to 2),
+    /// re-verify it, and rename its file; exit 1 when one cannot be re-keyed.
+    Migrate {
+        /// The catalogue (JSON or binary).
+        #[arg(long)]
+        catalog: PathBuf,
+        /// The witness folder.
+        dir: PathBuf,
+    },
     /// Re-verify every witness in DIR and print the coverage; exit 1 on a failure.
     Check {
         /// The catalogue (JSON or binary).
@@ -73,10 +84,11 @@ enum WitnessCommand {
 pub fn run(a: WitnessArgs) -> Result<i32> {
     match a.command {
         WitnessCommand::Search { catalog, dir, count, seed, goal } => {
-            let cat = reebcat::catalog::json::load(&catalog)?;
+            let index = Index::load(&catalog)?;
+            let cat = index.catalogue();
             let goal: Goal = goal.into();
             let existing = if dir.is_dir() { witness::load_dir(&dir)? } else { Vec::new() };
-            let checked = witness::check_all(&cat, existing);
+            let checked = witness::check_all(&index, existing);
             for (file, why) in &checked.failures {
                 println!("dropping {file}: {why}");
             }
@@ -87,7 +99,7 @@ pub fn run(a: WitnessArgs) -> Result<i32> {
                 ProgressStyle::with_template("{bar:40} {pos}/{len} meshes  {per_sec}  ETA {eta}")
                     .unwrap_or_else(|_| ProgressStyle::default_bar()),
             );
-            witness::search(&cat, &goal, count, seed, &mut found, &|d| bar.set_position(d))?;
+            witness::search(&index, &goal, count, seed, &mut found, &|d| bar.set_position(d))?;
             bar.finish_and_clear();
             // Every new witness is re-verified by the full check before it is kept.
             let new: Vec<(String, Witness)> = found
@@ -96,7 +108,7 @@ pub fn run(a: WitnessArgs) -> Result<i32> {
                 .map(|(id, w)| (id.clone(), w.clone()))
                 .collect();
             let n_new = new.len();
-            let rep = witness::check_all(&cat, new);
+            let rep = witness::check_all(&index, new);
             for (id, why) in &rep.failures {
                 println!("candidate for {id} failed its check: {why}");
                 match before.get(id) {
@@ -106,18 +118,45 @@ pub fn run(a: WitnessArgs) -> Result<i32> {
             }
             witness::save_dir(&dir, &found)?;
             println!("{} new or smaller witnesses of {n_new} candidates kept", rep.passed.len());
-            let cov = Coverage::new(&cat, &goal, &found);
+            let cov = Coverage::new(cat, &goal, &found);
             write_coverage(&dir, &cov, &goal, &format!("reebcat witness search --catalog {} --dir {} --count {count} --seed {seed}", catalog.display(), dir.display()))?;
             print_coverage(&cov, &found);
             Ok(i32::from(!rep.failures.is_empty()))
         }
+        WitnessCommand::Migrate { catalog, dir } => {
+            let index = Index::load(&catalog)?;
+            let (mut kept, mut moved, mut failed) = (0, 0, 0);
+            for (file, w) in witness::load_dir(&dir)? {
+                if index.entry(&w.entry).is_some() {
+                    kept += 1;
+                    continue;
+                }
+                match witness::rekey(&w, &index).and_then(|n| witness::check(&n, &index).map(|()| n)) {
+                    Ok(n) => {
+                        let mut found = BTreeMap::new();
+                        found.insert(n.entry.clone(), n.clone());
+                        witness::save_dir(&dir, &found)?;
+                        std::fs::remove_file(&file).map_err(|e| Error::io(Path::new(&file), e))?;
+                        println!("{} -> {}", w.entry, n.entry);
+                        moved += 1;
+                    }
+                    Err(why) => {
+                        println!("FAILED {file}: {why}");
+                        failed += 1;
+                    }
+                }
+            }
+            println!("{kept} witnesses kept, {moved} re-keyed, {failed} failed");
+            Ok(i32::from(failed > 0))
+        }
         WitnessCommand::Check { catalog, dir, goal } => {
-            let cat = reebcat::catalog::json::load(&catalog)?;
-            let rep = witness::check_all(&cat, witness::load_dir(&dir)?);
+            let index = Index::load(&catalog)?;
+            let cat = index.catalogue();
+            let rep = witness::check_all(&index, witness::load_dir(&dir)?);
             for (file, why) in &rep.failures {
                 println!("FAILED {file}: {why}");
             }
-            let cov = Coverage::new(&cat, &goal.into(), &rep.passed);
+            let cov = Coverage::new(cat, &goal.into(), &rep.passed);
             print_coverage(&cov, &rep.passed);
             println!("{} witnesses re-verified, {} failed", rep.passed.len(), rep.failures.len());
             Ok(i32::from(!rep.failures.is_empty()))
@@ -165,7 +204,7 @@ fn write_coverage(dir: &Path, cov: &Coverage, goal: &Goal, command: &str) -> Res
 /// Loads a catalogue for `catalog verify --witnesses` and checks the witnesses;
 /// returns whether all passed.
 pub fn verify_witnesses(cat: &Catalogue, dir: &Path) -> Result<bool> {
-    let rep = witness::check_all(cat, witness::load_dir(dir)?);
+    let rep = witness::check_all(&Index::new(cat.clone()), witness::load_dir(dir)?);
     for (file, why) in &rep.failures {
         println!("FAILED witness {file}: {why}");
     }

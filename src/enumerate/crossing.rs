@@ -28,7 +28,7 @@ use rayon::prelude::*;
 use super::cycle_dfs::{dfs_from, Tracker};
 use super::tally::{pairs_of, Example, Tally};
 use crate::fiber::edge::{inner_above, inner_below};
-use super::vertex::FxBuild;
+use super::fxhash::FxBuild;
 use crate::pairing::{close_group, dihedral, for_each_matching_orbit, matchings_count};
 use crate::signature::{JacobiRegion, RawSignature, RegularRegion};
 
@@ -49,14 +49,6 @@ impl CrossingCounts {
     pub fn connected(&self) -> bool {
         self.z[0] > 0
     }
-    /// Component counts of the four quadrants in walk order (the thesis's names).
-    pub fn quadrant_counts(&self) -> [u8; 4] {
-        let mut q = [0; 4];
-        for (i, &(s1, s2)) in QUADRANTS.iter().enumerate() {
-            q[i] = self.x[s1] + self.y[s2] + self.z[i];
-        }
-        q
-    }
 }
 
 /// The signature graph of a crossing of types `k` (e1) and `m` (e2).
@@ -64,10 +56,10 @@ pub fn crossing_signature(k: u8, m: u8, c: &CrossingCounts) -> RawSignature {
     // Jacobi regions: J0 = e1 (s2=a), J1 = e2 (s1=b), J2 = e1 (s2=b), J3 = e2 (s1=a).
     // Node 0 is the singular component; nodes 1.. are passing cycles.
     let jacobi = vec![
-        JacobiRegion { label: k, nodes: 1 + c.y[0] as u32 },
-        JacobiRegion { label: m, nodes: 1 + c.x[1] as u32 },
-        JacobiRegion { label: k, nodes: 1 + c.y[1] as u32 },
-        JacobiRegion { label: m, nodes: 1 + c.x[0] as u32 },
+        JacobiRegion { label: k, nodes: 1 + c.y[0] as u32 , singular: 0 },
+        JacobiRegion { label: m, nodes: 1 + c.x[1] as u32 , singular: 0 },
+        JacobiRegion { label: k, nodes: 1 + c.y[1] as u32 , singular: 0 },
+        JacobiRegion { label: m, nodes: 1 + c.x[0] as u32 , singular: 0 },
     ];
     let mut regular = Vec::with_capacity(4);
     for (i, &(s1, s2)) in QUADRANTS.iter().enumerate() {

@@ -22,7 +22,7 @@ pub fn edge_signature(k: u8, above: u32, below: u32) -> RawSignature {
     let region = |n: u32| RegularRegion { left: vec![0; n as usize], right: vec![0; n as usize] };
     RawSignature {
         regular: vec![region(above), region(below)],
-        jacobi: vec![JacobiRegion { label: k, nodes: 1 }, JacobiRegion { label: k, nodes: 1 }],
+        jacobi: vec![JacobiRegion { label: k, nodes: 1, singular: 0 }, JacobiRegion { label: k, nodes: 1, singular: 0 }],
     }
 }
 
@@ -30,7 +30,9 @@ pub fn edge_signature(k: u8, above: u32, below: u32) -> RawSignature {
 /// and the lexicographically first one.
 pub type EdgeCounts = std::collections::BTreeMap<(u32, u32, bool), (u64, Vec<u8>)>;
 
-fn orientable_edge_pairing(o: &[u8]) -> bool {
+/// Whether an edge's outer pairing is orientable: it joins odd to even exit
+/// points (THEORY §2, inner arcs join consecutive ones).
+pub fn edge_orientable(o: &[u8]) -> bool {
     (0..o.len()).all(|x| x % 2 != o[x] as usize % 2)
 }
 
@@ -53,7 +55,7 @@ pub fn count_pairings(k: usize) -> EdgeCounts {
             let mut example: Vec<Option<Vec<u8>>> = vec![None; slots];
             dfs_from(q, first, &mut tr, &mut |t, o| {
                 let (ca, cb) = (t[0].closed[1] as usize, t[1].closed[1] as usize);
-                let i = (ca * (q + 1) + cb) * 2 + usize::from(orientable_edge_pairing(o));
+                let i = (ca * (q + 1) + cb) * 2 + usize::from(edge_orientable(o));
                 count[i] += 1;
                 // DFS order is lexicographic, so the first hit is the smallest.
                 if example[i].is_none() {
@@ -106,7 +108,7 @@ pub fn count_pairings_by_orbits(k: usize) -> (UnorderedCounts, u64, u64) {
     let (mut sum, mut orbits) = (0u64, 0u64);
     for_each_matching_orbit(q, &g, |o, size| {
         let (ca, cb) = (count_cycles(&a, o), count_cycles(&b, o));
-        *counts.entry((ca.min(cb), ca.max(cb), orientable_edge_pairing(o))).or_default() += size;
+        *counts.entry((ca.min(cb), ca.max(cb), edge_orientable(o))).or_default() += size;
         sum += size;
         orbits += 1;
     });

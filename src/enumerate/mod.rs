@@ -5,11 +5,13 @@
 //! * [`crossing`]: crossings of two Jacobi edges.
 //! * [`vertex`]: vertex stars — sphere types × DTP orbits × outer pairings.
 //! * [`run`] drives all three (in parallel with rayon, optionally one part of a
-//!   split run) and returns the catalogue with its counting certificates.
+//!   split run) and returns their tallies with counting certificates, which
+//!   [`crate::catalog::build`] turns into a sealed catalogue.
 
 pub mod crossing;
 pub mod cycle_dfs;
 pub mod edge;
+pub mod fxhash;
 pub mod shortcut;
 pub mod tally;
 pub mod vertex;
@@ -20,8 +22,7 @@ use rayon::prelude::*;
 
 pub use tally::{ClassCount, Example, Tally};
 
-use crate::catalog::build::{build, GroupKey};
-use crate::catalog::{Bounds, Catalogue, Certificates, CrossingCert, EdgeCert, Kind, SphereCert, VertexCert};
+use crate::catalog::{Bounds, Certificates, CrossingCert, EdgeCert, Kind, SphereCert, VertexCert};
 use crate::error::{Error, Result};
 use crate::fiber::star::{StarFiber, StarShape};
 use crate::pairing::matchings_count;
@@ -96,11 +97,26 @@ pub const MAX_EDGE_DEGREE: u32 = 26;
 /// Largest crossing type accepted.
 pub const MAX_CROSSING_TYPE: u32 = 7;
 
-/// Runs the enumeration and builds the (sealed) catalogue.
+/// Which tally an entry belongs to: `(kind, a, b)` = edge `(k, 0)`, crossing
+/// `(k, m)`, vertex `(n, 0)`.
+pub type GroupKey = (Kind, u32, u32);
+
+/// What a run found: the classes per group with their counts, and the
+/// certificates.
+#[derive(Clone, Debug)]
+pub struct Enumeration {
+    pub bounds: Bounds,
+    /// `"I/N"` for one part of a split run.
+    pub part: Option<String>,
+    pub tallies: BTreeMap<GroupKey, Tally>,
+    pub certificates: Certificates,
+}
+
+/// Runs the enumeration.
 ///
 /// Output is independent of the number of threads: tallies are merged by
 /// canonical signature and examples are chosen by a total order.
-pub fn run(cfg: &Config, progress: Progress) -> Result<Catalogue> {
+pub fn run(cfg: &Config, progress: Progress) -> Result<Enumeration> {
     let b = cfg.bounds;
     if b.vertex_degree > MAX_VERTEX_DEGREE || b.edge_degree > MAX_EDGE_DEGREE || b.crossing_type > MAX_CROSSING_TYPE {
         return Err(Error::Input(format!(
@@ -299,7 +315,7 @@ pub fn run(cfg: &Config, progress: Progress) -> Result<Catalogue> {
         check_certificates(&certs)?;
     }
     let part = cfg.part.map(|(i, n)| format!("{i}/{n}"));
-    Ok(build(b, part, &tallies, certs))
+    Ok(Enumeration { bounds: b, part, tallies, certificates: certs })
 }
 
 /// A sphere as its sorted triangles `a b c;d e f;…` (the fixtures' format).

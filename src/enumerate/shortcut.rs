@@ -76,7 +76,9 @@ pub fn shortcut_signature(sf: &StarFiber, o: &[u8]) -> Option<RawSignature> {
         if circles_pass {
             next += a.circles.len() as u32;
         }
-        jacobi.push(JacobiRegion { label: sf.jacobi[i].label, nodes: next });
+        // The merged node is the singular one; when nothing merges the shortcut
+        // has no way to name it and guesses node 0 (a disagreement when wrong).
+        jacobi.push(JacobiRegion { label: sf.jacobi[i].label, nodes: next, singular: 0 });
     }
     // Regular region R_j lies between J_{j-1} and J_j.
     let regular = (0..m)

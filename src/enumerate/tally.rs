@@ -3,7 +3,7 @@
 use std::collections::HashMap;
 
 use crate::signature::RawSignature;
-use super::vertex::FxBuild;
+use super::fxhash::FxBuild;
 
 /// How many raw configurations produce one class, split by whether their outer
 /// pairing is orientable (THEORY §2, §4.5), plus one representative input.

@@ -7,40 +7,12 @@
 //! `O`) plus the circles; links follow shared faces (THEORY §4.5, the reference
 //! linking rule).
 
+use super::fxhash::FxBuild;
 use super::tally::Tally;
 use crate::fiber::star::StarFiber;
-use crate::fiber::union_find::UnionFind;
+use crate::union_find::UnionFind;
 use crate::pairing::{for_each_matching, joins_opposite};
 use crate::signature::{JacobiRegion, RawSignature, RegularRegion};
-
-/// A fast, non-cryptographic hasher for the memo (keys are short byte strings
-/// under our control, so hash flooding is no concern).
-#[derive(Default, Clone, Copy)]
-pub struct FxBuild;
-
-/// The FxHash function (as in rustc): multiply-rotate per word.
-#[derive(Default)]
-pub struct FxHasher(u64);
-
-impl std::hash::BuildHasher for FxBuild {
-    type Hasher = FxHasher;
-    fn build_hasher(&self) -> FxHasher {
-        FxHasher(0)
-    }
-}
-
-impl std::hash::Hasher for FxHasher {
-    fn write(&mut self, bytes: &[u8]) {
-        for chunk in bytes.chunks(8) {
-            let mut w = [0u8; 8];
-            w[..chunk.len()].copy_from_slice(chunk);
-            self.0 = (self.0.rotate_left(5) ^ u64::from_le_bytes(w)).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
-        }
-    }
-    fn finish(&self) -> u64 {
-        self.0
-    }
-}
 
 /// Evaluates signature graphs of one `(L, DTP)` for many outer pairings, reusing
 /// its buffers.
@@ -113,6 +85,7 @@ impl<'a> VertexEvaluator<'a> {
             let (jl, jr) = (&sf.jacobi[prev], &sf.jacobi[i]);
             key.push(jr.label);
             key.push(j_nodes[i]);
+            key.push(self.node_of_comp[i][jr.singular as usize] as u8);
             let count_at = key.len();
             key.push(0);
             let mut count = 0u8;
@@ -152,16 +125,17 @@ impl<'a> VertexEvaluator<'a> {
 }
 
 /// Decodes a key written by [`VertexEvaluator::key`]: `m`, then per region
-/// `J label, |J|, |R|` and the `(left, right)` partners of each regular node.
+/// `J label, |J|, J's singular node, |R|` and the `(left, right)` partners of each
+/// regular node.
 pub fn decode_key(key: &[u8]) -> RawSignature {
     let m = key[0] as usize;
     let mut at = 1;
     let mut regular = Vec::with_capacity(m);
     let mut jacobi = Vec::with_capacity(m);
     for _ in 0..m {
-        jacobi.push(JacobiRegion { label: key[at], nodes: key[at + 1] as u32 });
-        let c = key[at + 2] as usize;
-        at += 3;
+        jacobi.push(JacobiRegion { label: key[at], nodes: key[at + 1] as u32, singular: key[at + 2] as u32 });
+        let c = key[at + 3] as usize;
+        at += 4;
         let mut r = RegularRegion { left: Vec::with_capacity(c), right: Vec::with_capacity(c) };
         for _ in 0..c {
             r.left.push(key[at] as u32);

@@ -7,4 +7,3 @@
 
 pub mod edge;
 pub mod star;
-pub mod union_find;

@@ -18,7 +18,7 @@
 //! The components of a region with `O` added are then found with a union-find on at
 //! most `2n − 4` exit points, without revisiting the star.
 
-use super::union_find::UnionFind;
+use crate::union_find::UnionFind;
 use crate::dtp::sector::Dir;
 use crate::dtp::Dtp;
 use crate::sphere::Sphere;
@@ -43,6 +43,9 @@ pub struct JacobiPart {
     pub comp_of_exit: Vec<u32>,
     /// Number of star components at this direction (with and without exits).
     pub n_comps: u32,
+    /// The star component through the central edge `C v` itself: the singular
+    /// node of this region (THEORY §4.5).
+    pub singular: u32,
 }
 
 /// The star fiber of `(L, DTP)`, reduced per region (see the module docs).
@@ -288,11 +291,15 @@ impl StarFiber {
             for &jr in &jac {
                 let f = &ray_fibers[jr];
                 let v = rays[jr].1;
+                // Node ids: triangles, then link edges (inner triangles), then link
+                // vertices (inner edges `C v`), as in `Star::fiber`.
+                let inner_edge = sphere.triangles().len() + shape.edges.len() + v as usize;
                 jacobi.push(JacobiPart {
                     vertex: v,
                     label: edge_types[v as usize],
                     comp_of_exit: exits.iter().map(|&t| f.comp[t as usize]).collect(),
                     n_comps: f.n_comps,
+                    singular: f.comp[inner_edge],
                 });
             }
             for i in 0..m {

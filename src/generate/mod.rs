@@ -19,8 +19,8 @@ pub mod simplex;
 pub use bistellar::{random_sphere, random_walk, Walk};
 pub use bundle::sphere_bundle;
 pub use grid::freudenthal_box;
-pub use maps::{random_map, MapKind};
-pub use rng::Rng;
+pub use maps::{random_integer_map, random_map, MapKind};
+pub use rng::{Rng, SplitMix64};
 pub use simplex::boundary_4simplex;
 
 use crate::error::Result;

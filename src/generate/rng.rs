@@ -1,5 +1,7 @@
-//! A small seeded PRNG (xoshiro256** seeded by splitmix64, Blackman & Vigna),
-//! so generated meshes are reproducible from a seed without extra crates.
+//! The project's one family of seeded generators, so meshes, maps and volumes are
+//! reproducible from a seed without extra crates: [`Rng`] (xoshiro256**,
+//! Blackman & Vigna) for the generators, seeded by [`SplitMix64`] (Steele et al.
+//! 2014), which also serves alone where one 64-bit stream is enough.
 
 /// xoshiro256**: fast, 256 bits of state, good statistical quality.
 #[derive(Clone, Debug)]
@@ -7,27 +9,30 @@ pub struct Rng {
     s: [u64; 4],
 }
 
-/// One step of splitmix64, used to expand a 64-bit seed into the state.
-fn splitmix64(x: &mut u64) -> u64 {
-    *x = x.wrapping_add(0x9e37_79b9_7f4a_7c15);
-    let mut z = *x;
-    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-    z ^ (z >> 31)
+/// SplitMix64: 64 bits of state, one multiply-xorshift chain per output.
+#[derive(Clone, Debug)]
+pub struct SplitMix64(pub u64);
+
+impl SplitMix64 {
+    /// Next 64 random bits.
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^ (z >> 31)
+    }
+    /// Uniform in `[0, 1)` with 53 random bits.
+    pub fn next_f64(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
 }
 
 impl Rng {
     /// A generator determined by `seed`.
     pub fn new(seed: u64) -> Rng {
-        let mut x = seed;
-        Rng {
-            s: [
-                splitmix64(&mut x),
-                splitmix64(&mut x),
-                splitmix64(&mut x),
-                splitmix64(&mut x),
-            ],
-        }
+        let mut x = SplitMix64(seed);
+        Rng { s: [x.next_u64(), x.next_u64(), x.next_u64(), x.next_u64()] }
     }
 
     /// The next 64 random bits.

@@ -50,7 +50,7 @@ impl MeshData {
 /// A mesh file format.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Format {
-    /// `.tet`: header and tetrahedra (the fixtures of `shared/fixtures/meshes`).
+    /// `.tet`: header and tetrahedra (the census fixtures of `fixtures/meshes/`).
     Tet,
     /// `.rsd`: the thesis's Reeb space data file (Figure 9.2).
     Rsd,

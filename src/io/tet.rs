@@ -1,4 +1,4 @@
-//! The plain `.tet` format of `shared/fixtures/meshes`: a header line
+//! The plain `.tet` format of the census fixtures (`fixtures/meshes/`): a header line
 //! `n_vertices n_tets orientable(0/1) name`, then one tetrahedron per line as four
 //! 0-based vertex ids. Blank lines and `#` comments are ignored.
 

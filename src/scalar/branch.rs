@@ -36,7 +36,7 @@ use std::collections::BinaryHeap;
 
 use super::contour_tree::{ContourTree, SuperTree};
 use super::hypersweep::{Side, SubtreeMeasures};
-use crate::fiber::union_find::UnionFind;
+use crate::union_find::UnionFind;
 use super::NONE;
 use crate::error::{Error, Result};
 

@@ -242,25 +242,7 @@ pub fn read_raw(path: &Path, grid: Grid, dtype: Dtype) -> Result<Vec<f64>> {
     parse_raw(&bytes, grid, dtype, &path.display().to_string())
 }
 
-/// SplitMix64 (Steele et al. 2014): a tiny seeded generator, so synthetic data is
-/// reproducible without a dependency.
-#[derive(Clone, Debug)]
-pub struct SplitMix64(pub u64);
-
-impl SplitMix64 {
-    /// Next 64 random bits.
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    /// Uniform in `[0, 1)`.
-    pub fn next_f64(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
+use crate::generate::rng::SplitMix64;
 
 /// A synthetic benchmark volume: `n_gaussians` Gaussian bumps of random centre,
 /// width and sign, plus uniform noise of amplitude `noise`, all from `seed`.

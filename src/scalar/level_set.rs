@@ -10,7 +10,7 @@
 
 use std::collections::HashMap;
 
-use crate::fiber::union_find::UnionFind;
+use crate::union_find::UnionFind;
 
 /// Number of components of the level set at `c` of the PL function `values` on
 /// the cells `cells` (tetrahedra `[u32; 4]` or triangles `[u32; 3]`).

@@ -39,7 +39,7 @@ pub use grid::{Dtype, Grid};
 pub use hypersweep::{subtree_measures, subtree_measures_naive, Side, SubtreeMeasures};
 pub use join_split::{join_tree, merge_trees_of, split_tree, MergeKind, MergeTree};
 pub use order::VertexOrder;
-pub use reeb_graph::{reeb_graph, ReebGraph, ReebNode};
+pub use reeb_graph::{reeb_graph, reeb_graph_keeping, ReebGraph, ReebNode};
 
 /// Marker for "no vertex / no node / no arc".
 pub const NONE: u32 = u32::MAX;

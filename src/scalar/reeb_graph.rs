@@ -30,7 +30,7 @@
 
 use super::contour_tree::NodeKind;
 use super::order::VertexOrder;
-use crate::fiber::union_find::UnionFind;
+use crate::union_find::UnionFind;
 use super::NONE;
 use crate::error::{Error, Result};
 
@@ -41,7 +41,8 @@ pub struct ReebNode {
     pub vertex: u32,
     /// Its value.
     pub value: f64,
-    /// Minimum, maximum or saddle (never regular).
+    /// Minimum, maximum or saddle; regular only for a vertex the caller asked to
+    /// keep ([`reeb_graph_keeping`]).
     pub kind: NodeKind,
 }
 
@@ -98,6 +99,19 @@ impl ReebGraph {
 /// assert_eq!(rg.betti1(), 0);
 /// ```
 pub fn reeb_graph(n_vertices: usize, triangles: &[[u32; 3]], values: &[f64]) -> Result<ReebGraph> {
+    reeb_graph_keeping(n_vertices, triangles, values, &[])
+}
+
+/// [`reeb_graph`], keeping the vertices `keep` as nodes even where they are
+/// regular (one arc in, one out). The Reeb-graph oracle keeps the surface vertex
+/// on each Jacobi edge: it is the singular node of its level even when the level
+/// set passes it one to one (a type-2 edge's `1→1` transition, THEORY §4.5).
+pub fn reeb_graph_keeping(
+    n_vertices: usize,
+    triangles: &[[u32; 3]],
+    values: &[f64],
+    keep: &[u32],
+) -> Result<ReebGraph> {
     if values.len() != n_vertices {
         return Err(Error::Input(format!(
             "{} values for {n_vertices} vertices",
@@ -223,11 +237,17 @@ pub fn reeb_graph(n_vertices: usize, triangles: &[[u32; 3]], values: &[f64]) -> 
         (1, 1) => NodeKind::Regular,
         _ => NodeKind::Saddle,
     };
+    let mut kept = vec![false; n_vertices];
+    for &v in keep {
+        if let Some(k) = kept.get_mut(v as usize) {
+            *k = true;
+        }
+    }
     let mut node_of = vec![usize::MAX; n_vertices];
     let mut nodes = Vec::new();
     for &v in &order.sorted {
         let vi = v as usize;
-        if used[vi] && kind(vi) != NodeKind::Regular {
+        if used[vi] && (kept[vi] || kind(vi) != NodeKind::Regular) {
             node_of[vi] = nodes.len();
             nodes.push(ReebNode {
                 vertex: v,

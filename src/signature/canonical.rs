@@ -2,7 +2,8 @@
 //! individualisation (the method of nauty/bliss, specialised to signature graphs).
 //!
 //! With the region order fixed, a signature graph is a vertex-coloured directed
-//! multigraph: its vertices are the Jacobi nodes (coloured by region), and every
+//! multigraph: its vertices are the Jacobi nodes (coloured by region, and the
+//! singular node of each region by a colour of its own, THEORY §4.5), and every
 //! regular node of `R_i` is an arc labelled `i` from its left partner in `J_{i-1}`
 //! to its right partner in `J_i`. We canonically label each connected component by
 //! individualisation–refinement (the minimum certificate over the leaves of the
@@ -13,16 +14,36 @@
 //! Complexity: O(m · (N + A) log N) per refinement for N nodes and A arcs; the
 //! search tree is small in practice because components are split off first.
 
-use super::{RawSignature, RegularRegion};
+use super::{JacobiRegion, RawSignature, RegularRegion};
 
 /// Canonical form of `sig` under rotation, reversal and permutations within regions.
 pub fn canonical_form(sig: &RawSignature) -> RawSignature {
+    canonical_with(sig, true)
+}
+
+/// The canonical form with the singular marks ignored, every `singular` set to 0:
+/// the form of catalogue schema 1, which predates the mark. Two graphs of one
+/// schema-1 class have the same unmarked form; used to map schema-1 ids to
+/// schema-2 ids.
+pub fn unmarked_canonical_form(sig: &RawSignature) -> RawSignature {
+    let mut s = sig.clone();
+    for j in &mut s.jacobi {
+        j.singular = 0;
+    }
+    let mut c = canonical_with(&s, false);
+    for j in &mut c.jacobi {
+        j.singular = 0;
+    }
+    c
+}
+
+fn canonical_with(sig: &RawSignature, marked: bool) -> RawSignature {
     let m = sig.m();
     let mut best: Option<RawSignature> = None;
     let rev = sig.reversed();
     for base in [sig, &rev] {
         for s in 0..m {
-            let c = canonical_fixed(&base.rotated(s));
+            let c = canonical_fixed(&base.rotated(s), marked);
             if best.as_ref().is_none_or(|b| c < *b) {
                 best = Some(c);
             }
@@ -34,15 +55,23 @@ pub fn canonical_form(sig: &RawSignature) -> RawSignature {
 /// An arc of the multigraph: (label = regular region, other endpoint, outgoing?).
 type Adj = Vec<Vec<(u32, u32, bool)>>;
 
-/// Canonical form under permutations within regions only.
-pub(crate) fn canonical_fixed(sig: &RawSignature) -> RawSignature {
+/// Canonical form under permutations within regions only; with `marked`, each
+/// region's singular node is coloured apart from the others.
+fn canonical_fixed(sig: &RawSignature, marked: bool) -> RawSignature {
     let m = sig.m();
     let mut offset = vec![0u32; m + 1];
     for i in 0..m {
         offset[i + 1] = offset[i] + sig.jacobi[i].nodes;
     }
     let nv = offset[m] as usize;
-    let colour: Vec<u32> = (0..m).flat_map(|i| std::iter::repeat_n(i as u32, sig.jacobi[i].nodes as usize)).collect();
+    // Colour 2i for the singular node of J_i, 2i + 1 for its other nodes.
+    let colour: Vec<u32> = (0..m)
+        .flat_map(|i| {
+            let j = &sig.jacobi[i];
+            (0..j.nodes).map(move |x| 2 * i as u32 + u32::from(!(marked && x == j.singular)))
+        })
+        .collect();
+    let region = |v: usize| colour[v] as usize / 2;
     let mut arcs: Vec<(u32, u32, u32)> = Vec::new();
     for (i, r) in sig.regular.iter().enumerate() {
         let prev = (i + m - 1) % m;
@@ -87,11 +116,17 @@ pub(crate) fn canonical_fixed(sig: &RawSignature) -> RawSignature {
     let mut new_name = vec![0u32; nv];
     for (_, order) in &labelled {
         for &v in order {
-            let i = colour[v as usize] as usize;
+            let i = region(v as usize);
             new_name[v as usize] = next[i];
             next[i] += 1;
         }
     }
+    let jacobi = (0..m)
+        .map(|i| {
+            let j = &sig.jacobi[i];
+            JacobiRegion { singular: new_name[(offset[i] + j.singular) as usize], ..j.clone() }
+        })
+        .collect();
     let regular = (0..m)
         .map(|i| {
             let prev = (i + m - 1) % m;
@@ -108,7 +143,7 @@ pub(crate) fn canonical_fixed(sig: &RawSignature) -> RawSignature {
             RegularRegion { left: nodes.iter().map(|p| p.0).collect(), right: nodes.iter().map(|p| p.1).collect() }
         })
         .collect();
-    RawSignature { regular, jacobi: sig.jacobi.clone() }
+    RawSignature { regular, jacobi }
 }
 
 /// Individualisation–refinement on one component; returns the minimum certificate

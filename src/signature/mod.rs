@@ -11,22 +11,36 @@
 //! Walk order: `R_0, J_0, R_1, J_1, …, R_{m-1}, J_{m-1}`, so `R_i` lies between
 //! `J_{i-1}` and `J_i` (indices mod `m`). Two signature graphs are equivalent under
 //! rotation of the region cycle by whole `R–J` steps, reversal of the walk, and
-//! permutations of the nodes inside each region; [`RawSignature::canonical`]
-//! computes a canonical representative, so that equivalent means equal.
+//! permutations of the nodes inside each region (the mark travels with its node);
+//! [`RawSignature::canonical`] computes a canonical representative, so that
+//! equivalent means equal.
+//!
+//! Text form ([`RawSignature::to_text`]): `R[l-r,…] Jk:n` per region pair, and
+//! `Jk:n@s` when a Jacobi region has `n > 1` nodes of which node `s` is singular,
+//! e.g. `R[0-0] J2:1 R[0-0,0-1] J0:2@1`.
 
 mod canonical;
 
 use serde::{Deserialize, Serialize};
 
-pub use canonical::canonical_form;
+pub use canonical::{canonical_form, unmarked_canonical_form};
+
+/// Largest number of Jacobi nodes, and of regular nodes, a signature graph may
+/// have in all: generous for every neighbourhood reebcat can enumerate or meet in
+/// a mesh (a vertex of degree `n` has at most `2n − 4` exit points and `n` Jacobi
+/// regions), small enough that a hostile text or file cannot make the canonical
+/// form allocate or run without bound.
+pub const MAX_NODES: u32 = 4096;
 
 /// A Jacobi region: where the walk crosses the image of a Jacobi edge.
 #[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 pub struct JacobiRegion {
     /// The Jacobi type of the edge crossed: 0 definite, `k >= 2` indefinite.
     pub label: u8,
-    /// Number of singular fiber components over this point of the walk.
+    /// Number of fiber components over this point of the walk.
     pub nodes: u32,
+    /// The singular node: the component through the point of the edge crossed.
+    pub singular: u32,
 }
 
 /// A regular region: one node per regular fiber component.
@@ -47,7 +61,8 @@ impl RegularRegion {
 
 /// A signature graph as computed, with regions and nodes in any order.
 ///
-/// Invariants: `regular.len() == jacobi.len() >= 1`; partners are in range.
+/// Invariants: `regular.len() == jacobi.len() >= 1`; partners and singular nodes
+/// are in range.
 #[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 pub struct RawSignature {
     /// `R_0 … R_{m-1}`.
@@ -67,6 +82,21 @@ impl RawSignature {
         let m = self.jacobi.len();
         if m == 0 || self.regular.len() != m {
             return Err(format!("{} regular and {} Jacobi regions", self.regular.len(), m));
+        }
+        let total_j: u64 = self.jacobi.iter().map(|j| u64::from(j.nodes)).sum();
+        let total_r: u64 = self.regular.iter().map(|r| r.left.len() as u64).sum();
+        if total_j > u64::from(MAX_NODES) || total_r > u64::from(MAX_NODES) {
+            return Err(format!(
+                "{total_j} Jacobi and {total_r} regular nodes (at most {MAX_NODES} of each)"
+            ));
+        }
+        for (i, j) in self.jacobi.iter().enumerate() {
+            if j.nodes == 0 {
+                return Err(format!("J{i} has no node"));
+            }
+            if j.singular >= j.nodes {
+                return Err(format!("J{i}: singular node {} of {}", j.singular, j.nodes));
+            }
         }
         for (i, r) in self.regular.iter().enumerate() {
             if r.left.len() != r.right.len() {
@@ -94,6 +124,41 @@ impl RawSignature {
     /// The canonical representative of this graph's equivalence class.
     pub fn canonical(&self) -> RawSignature {
         canonical_form(self)
+    }
+
+    /// Checks the rule of THEORY §4.5 that only the singular node of a Jacobi
+    /// region can change the fiber: every other node has exactly one regular
+    /// partner on each side. The geometric oracles must satisfy it; a violation
+    /// names the region and node.
+    pub fn check_passing_nodes(&self) -> Result<(), String> {
+        let m = self.m();
+        for j in 0..m {
+            let mut count = vec![(0u32, 0u32); self.jacobi[j].nodes as usize];
+            for &r in &self.regular[j].right {
+                count[r as usize].0 += 1;
+            }
+            for &l in &self.regular[(j + 1) % m].left {
+                count[l as usize].1 += 1;
+            }
+            for (x, &c) in count.iter().enumerate() {
+                if x as u32 != self.jacobi[j].singular && c != (1, 1) {
+                    return Err(format!(
+                        "J{j}: node {x} is not singular but has {} partner(s) before and {} after",
+                        c.0, c.1
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The same graph with the singular node of `J_j` moved to node `to`: a graph
+    /// of another class whenever the two nodes are not symmetric. Tests use it to
+    /// show that comparisons see the mark.
+    pub fn with_singular(&self, j: usize, to: u32) -> RawSignature {
+        let mut s = self.clone();
+        s.jacobi[j].singular = to;
+        s
     }
 
     /// Rotation by `s` whole `R–J` steps: `R_i` becomes `R_{i-s}`.
@@ -137,11 +202,15 @@ impl RawSignature {
                 RegularRegion { left, right }
             })
             .collect();
-        RawSignature { regular, jacobi: self.jacobi.clone() }
+        let jacobi = (0..m)
+            .map(|i| JacobiRegion { singular: jperm[i][self.jacobi[i].singular as usize], ..self.jacobi[i].clone() })
+            .collect();
+        RawSignature { regular, jacobi }
     }
 
     /// A compact, human-readable text form of the graph, e.g.
-    /// `R[0-0,0-0] J2:1 R[0-0] J2:1` (each regular node as `left-right`).
+    /// `R[0-0,0-0] J2:1 R[0-0] J2:1` (each regular node as `left-right`), with
+    /// `@s` after a Jacobi region of several nodes whose node `s` is singular.
     pub fn to_text(&self) -> String {
         let mut s = String::new();
         for (r, j) in self.regular.iter().zip(&self.jacobi) {
@@ -156,17 +225,23 @@ impl RawSignature {
                 s.push_str(&format!("{}-{}", r.left[x], r.right[x]));
             }
             s.push_str(&format!("] J{}:{}", j.label, j.nodes));
+            if j.nodes > 1 {
+                s.push_str(&format!("@{}", j.singular));
+            }
         }
         s
     }
 
-    /// Parses [`RawSignature::to_text`] output.
+    /// Parses [`RawSignature::to_text`] output. A Jacobi region of several nodes
+    /// must name its singular node (`J2:3@1`); `@0` may be written for one node.
+    /// Node counts are limited to [`MAX_NODES`] before anything is allocated.
     pub fn from_text(text: &str) -> Result<RawSignature, String> {
         let toks: Vec<&str> = text.split_whitespace().collect();
         if toks.is_empty() || toks.len() % 2 != 0 {
             return Err("expected pairs 'R[..] Jk:n'".into());
         }
         let mut sig = RawSignature { regular: Vec::new(), jacobi: Vec::new() };
+        let (mut total_j, mut total_r) = (0u64, 0usize);
         for pair in toks.chunks(2) {
             let r = pair[0]
                 .strip_prefix("R[")
@@ -179,11 +254,35 @@ impl RawSignature {
                 reg.right.push(b.parse().map_err(|_| format!("bad node '{node}'"))?);
             }
             let j = pair[1].strip_prefix('J').ok_or_else(|| format!("bad Jacobi region '{}'", pair[1]))?;
-            let (l, n) = j.split_once(':').ok_or_else(|| format!("bad Jacobi region '{}'", pair[1]))?;
+            let (l, rest) = j.split_once(':').ok_or_else(|| format!("bad Jacobi region '{}'", pair[1]))?;
+            let (n, at) = match rest.split_once('@') {
+                Some((n, s)) => (n, Some(s)),
+                None => (rest, None),
+            };
+            let nodes: u32 = n.parse().map_err(|_| format!("bad node count in '{}'", pair[1]))?;
+            if nodes == 0 {
+                return Err(format!("'{}': a Jacobi region has at least one node", pair[1]));
+            }
+            let singular = match at {
+                Some(s) => s.parse().map_err(|_| format!("bad singular node in '{}'", pair[1]))?,
+                None if nodes == 1 => 0,
+                None => {
+                    return Err(format!(
+                        "'{}': which of the {nodes} nodes is singular? write e.g. '{}@0'",
+                        pair[1], pair[1]
+                    ))
+                }
+            };
+            total_j += u64::from(nodes);
+            total_r += reg.left.len();
+            if total_j > u64::from(MAX_NODES) || total_r > MAX_NODES as usize {
+                return Err(format!("more than {MAX_NODES} Jacobi or regular nodes"));
+            }
             sig.regular.push(reg);
             sig.jacobi.push(JacobiRegion {
                 label: l.parse().map_err(|_| format!("bad label in '{}'", pair[1]))?,
-                nodes: n.parse().map_err(|_| format!("bad node count in '{}'", pair[1]))?,
+                nodes,
+                singular,
             });
         }
         sig.validate()?;

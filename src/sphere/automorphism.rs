@@ -91,10 +91,6 @@ impl Sphere {
         canonical_data(&SphereRot::new(self)).canon.hits.len()
     }
 
-    /// Whether the sphere has an orientation-reversing automorphism (is achiral).
-    pub fn is_achiral(&self) -> bool {
-        self.automorphisms().iter().any(|g| g.orientation_reversing)
-    }
 
     /// An isomorphism from `self` onto `other` (`perm[v]` = image of `v`), if the
     /// two are of the same type; every isomorphism is this one composed with an

@@ -99,6 +99,8 @@ impl Tri {
         Tri::from_rotation(&[vec![1, 2, 3], vec![0, 3, 2], vec![0, 1, 3], vec![0, 2, 1]])
     }
 
+    /// The rotation lists (tests compare them with other generators).
+    #[cfg(test)]
     fn rotation(&self) -> Vec<Vec<u32>> {
         (0..self.n)
             .map(|v| self.adj[v][..self.deg[v] as usize].iter().map(|&w| w as u32).collect())
@@ -738,25 +740,6 @@ pub fn count_spheres(n: usize, part: Part) -> Result<u64> {
         .sum())
 }
 
-/// Calls `f` on every sphere of `part` as rotation lists (counterclockwise,
-/// generation labelling, *not* canonical), sequentially in deterministic order.
-/// Cheaper than [`spheres_in_part`] when canonical labels are not needed.
-pub fn for_each_rotation(n: usize, part: Part, mut f: impl FnMut(&[Vec<u32>])) -> Result<()> {
-    check_n(n)?;
-    let mut w = Work::default();
-    for root in part_roots(n, part) {
-        if root.tri.n == n {
-            f(&root.tri.rotation());
-        } else {
-            expand(&root, n, true, &mut w, &mut |t| {
-                if let Some(t) = t {
-                    f(&t.rotation())
-                }
-            });
-        }
-    }
-    Ok(())
-}
 
 /// A lazy iterator over the spheres of one part, canonical labelling, in the same
 /// order as [`spheres_in_part`]; holds one subtree's output at a time.

@@ -52,8 +52,8 @@ use super::exact::Rational;
 use super::fiber::BivariateMesh;
 use super::jacobi::edge_type;
 use crate::error::{Error, Result};
-use crate::fiber::union_find::UnionFind;
-use crate::scalar::reeb_graph;
+use crate::union_find::UnionFind;
+use crate::scalar::reeb_graph_keeping;
 use crate::signature::{JacobiRegion, RawSignature, RegularRegion};
 
 pub use polygon::{small_polygon, Centre, SmallPolygon};
@@ -205,8 +205,11 @@ impl ReebOracle {
         let rank = |q: &Rational| sorted.binary_search(&q).unwrap_or(0) as f64;
         let values: Vec<f64> = s.theta.iter().map(rank).collect();
         let top = (sorted.len() - 1) as f64;
-        let rg = reeb_graph(s.theta.len(), &s.triangles, &values)?;
         let jac: Vec<&CentralCrossing> = self.crossings.iter().filter(|c| c.k != 1).collect();
+        // The surface vertex on a Jacobi edge is the singular node of its level:
+        // keep it as a node even where the level set passes it one to one.
+        let keep: Vec<u32> = jac.iter().map(|c| c.vertex).collect();
+        let rg = reeb_graph_keeping(s.theta.len(), &s.triangles, &values, &keep)?;
         let m = jac.len();
         if m == 0 {
             return Err(what("no Jacobi edge crosses the polygon"));
@@ -322,10 +325,15 @@ impl ReebOracle {
             }
             regular.push(RegularRegion { left, right });
         }
+        if x.iter().any(Option::is_none) {
+            return Err(what("the surface vertex on a Jacobi edge is no node of the Reeb graph"));
+        }
+        // The node at the Jacobi edge's vertex is item 0 of its level (see `jnodes`).
         let jacobi = (0..m)
             .map(|j| JacobiRegion {
                 label: jac[j].k as u8,
                 nodes: jnodes[j].len() as u32,
+                singular: 0,
             })
             .collect();
         let sig = RawSignature { regular, jacobi };

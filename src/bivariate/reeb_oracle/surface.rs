@@ -32,7 +32,7 @@ use super::super::exact::Rational;
 use super::super::fiber::BivariateMesh;
 use super::polygon::{image, Pt, SmallPolygon};
 use crate::error::{Error, Result};
-use crate::fiber::union_find::UnionFind;
+use crate::union_find::UnionFind;
 
 /// A vertex of the fiber surface: (top copy of corner 0, support vertices sorted, their weights).
 type Key = (bool, Vec<(u32, Rational)>);
