@@ -8,7 +8,8 @@
 //! image, and no three edge images pass through one point.
 //!
 //! `orient2d` on raw `f64` coordinates uses Shewchuk's adaptive predicate from the
-//! `robust` crate, which returns the exact sign of the determinant of its inputs.
+//! `robust` crate inside the exponent range where its expansions are exact, and
+//! big integers outside it, so the sign is exact for every finite input.
 
 use std::cmp::Ordering;
 
@@ -70,14 +71,69 @@ impl Sign {
 
 /// Exact sign of `orient2d(a, b, c)`: positive when `a, b, c` turn counterclockwise.
 ///
-/// Complexity: O(1); adaptive, so exact arithmetic is used only near degeneracy.
+/// Shewchuk's adaptive predicate is exact only while its floating-point expansions
+/// neither overflow nor underflow: a map scaled by `2^511` overflows the products
+/// and one scaled by `2^-540` underflows them, and the filter then reports a wrong
+/// sign (collinear triangles that are not). So inputs outside [`SAFE_RANGE`] go to
+/// [`orient2d_exact`], which is exact for every finite `f64`.
+///
+/// Complexity: O(1); adaptive, so exact arithmetic is used only near degeneracy or
+/// at extreme magnitudes.
 pub fn orient2d(a: Point, b: Point, c: Point) -> Sign {
+    if ![a, b, c].iter().flatten().all(|&x| in_safe_range(x)) {
+        return orient2d_exact(a, b, c);
+    }
     let d = robust::orient2d(
         robust::Coord { x: a[0], y: a[1] },
         robust::Coord { x: b[0], y: b[1] },
         robust::Coord { x: c[0], y: c[1] },
     );
     Sign::of(d)
+}
+
+/// Magnitudes `[2^-300, 2^500]` (and zero) for which every intermediate of the
+/// adaptive `orient2d` stays a normal, finite `f64`: inputs are multiples of
+/// `2^-352`, so exact products of differences and tails are multiples of `2^-704`
+/// and the error bounds (about `2^-110` times those) stay above `2^-1022`; the
+/// differences are below `2^501`, their products and sums below `2^1010`.
+pub const SAFE_RANGE: (f64, f64) = (f64::from_bits((1023 - 300) << 52), f64::from_bits((1023 + 500) << 52));
+
+/// Whether `x` is zero or in [`SAFE_RANGE`] (false for NaN and infinities).
+fn in_safe_range(x: f64) -> bool {
+    x == 0.0 || (SAFE_RANGE.0..=SAFE_RANGE.1).contains(&x.abs())
+}
+
+/// Exact sign of `orient2d(a, b, c)` in big integers, for every finite input.
+///
+/// Every finite `f64` is `m · 2^e` with an integer `m` and `e ≥ −1074`; shifting all
+/// six coordinates to the smallest exponent among them multiplies the determinant
+/// by a positive power of two, which keeps its sign. Non-finite inputs (refused by
+/// [`crate::map::BivariateMap`]) give [`Sign::Zero`], as the adaptive path does.
+pub fn orient2d_exact(a: Point, b: Point, c: Point) -> Sign {
+    use num_bigint::BigInt;
+    use num_traits::{Float, Signed, Zero};
+    let coords = [a[0], a[1], b[0], b[1], c[0], c[1]];
+    if coords.iter().any(|x| !x.is_finite()) {
+        return Sign::Zero;
+    }
+    let parts = coords.map(|x| x.integer_decode());
+    let emin = parts.iter().map(|p| p.1).min().unwrap_or(0);
+    let [ax, ay, bx, by, cx, cy] = parts.map(|(m, e, s)| {
+        let v = BigInt::from(m) << ((e - emin) as usize);
+        if s < 0 {
+            -v
+        } else {
+            v
+        }
+    });
+    let d = (&ax - &cx) * (&by - &cy) - (&ay - &cy) * (&bx - &cx);
+    if d.is_zero() {
+        Sign::Zero
+    } else if d.is_positive() {
+        Sign::Positive
+    } else {
+        Sign::Negative
+    }
 }
 
 /// Exact sign of the cross product `u × v` of two direction vectors.
@@ -190,6 +246,34 @@ mod tests {
         assert_eq!(orient2d(a, b, c), Sign::Zero);
         let c2 = [24.0, 24.000000000000004];
         assert_eq!(orient2d(a, b, c2), Sign::Positive);
+    }
+
+    /// Scaling by an exact power of two never changes a sign, at any magnitude
+    /// (the adaptive filter alone overflows at `2^511` and underflows at `2^-540`).
+    #[test]
+    fn orientation_is_exact_at_every_magnitude() {
+        let cases: [[Point; 3]; 4] = [
+            [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]],
+            [[0.5, 0.5], [12.0, 12.0], [24.0, 24.0]],
+            [[0.5, 0.5], [12.0, 12.0], [24.0, 24.000000000000004]],
+            [[3.0, -1.0], [-2.0, 5.0], [1.0, 1.0 + f64::EPSILON]],
+        ];
+        for pts in cases {
+            let want = orient2d_exact(pts[0], pts[1], pts[2]);
+            assert_eq!(orient2d(pts[0], pts[1], pts[2]), want);
+            for k in [-1074 + 60, -700, -540, -301, -300, 300, 500, 501, 511, 900, 970] {
+                let s = 2f64.powi(k);
+                let [a, b, c] = pts.map(|p| [p[0] * s, p[1] * s]);
+                if [a, b, c].iter().flatten().zip(pts.iter().flatten()).all(|(x, y)| x / s == *y) {
+                    assert_eq!(orient2d(a, b, c), want, "scale 2^{k}, points {pts:?}");
+                }
+            }
+        }
+        // Subnormal and near-overflow inputs mixed with ordinary ones.
+        let tiny = f64::from_bits(1);
+        assert_eq!(orient2d([0.0, 0.0], [tiny, 0.0], [0.0, tiny]), Sign::Positive);
+        assert_eq!(orient2d([0.0, 0.0], [f64::MAX, 0.0], [0.0, tiny]), Sign::Positive);
+        assert_eq!(orient2d([-f64::MAX, -f64::MAX], [0.0, 0.0], [f64::MAX, f64::MAX]), Sign::Zero);
     }
 
     #[test]

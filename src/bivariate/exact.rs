@@ -686,7 +686,12 @@ fn certify_approx(c: &[Rational; 3], approx: Point) -> Option<[f64; 2]> {
     let mut delta = [0.0; 2];
     for (k, num) in [x, y].into_iter().enumerate() {
         let d = approx[k].abs() * 2f64.powi(-40) + 2f64.powi(-1000);
-        let (lo, hi) = (rational(approx[k] - d), rational(approx[k] + d));
+        let (lo, hi) = (approx[k] - d, approx[k] + d);
+        // Near f64::MAX the interval overflows; `rational` would read ∞ as 0.
+        if !lo.is_finite() || !hi.is_finite() {
+            return None;
+        }
+        let (lo, hi) = (rational(lo), rational(hi));
         // lo <= num / w <= hi, with w > 0.
         if &(lo * w) > num || &(hi * w) < num {
             return None;
@@ -704,10 +709,14 @@ fn filtered_orient(x: Point, y: Point, q: Point, delta: [f64; 2]) -> Option<Sign
     let (tx, ty) = (q[0] - x[0], q[1] - x[1]);
     let d = dx * ty - dy * tx;
     // |true − computed| ≤ |dx|δy + |dy|δx (the base's uncertainty) plus the
-    // rounding of this evaluation (a few ulps of the terms; 1e-15 is generous).
+    // rounding of this evaluation (a few ulps of the terms; 1e-15 is generous),
+    // plus 2^-1000 for products that underflow (each loses at most 2^-1075
+    // absolutely, which no relative bound covers: tiny maps must not get a sign
+    // from rounding noise).
     let bound = dx.abs() * delta[1]
         + dy.abs() * delta[0]
-        + 1e-15 * (dx.abs() * ty.abs() + dy.abs() * tx.abs());
+        + 1e-15 * (dx.abs() * ty.abs() + dy.abs() * tx.abs())
+        + 2f64.powi(-1000);
     if !d.is_finite() || !bound.is_finite() {
         return None;
     }

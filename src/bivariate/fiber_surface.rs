@@ -115,7 +115,22 @@ fn on_segment(a: Point, b: Point, q: Point) -> bool {
         && q[1] <= a[1].max(b[1])
 }
 
+/// The distance from `q` to the segment `ab`, computed on copies scaled by a power
+/// of two (exact) so that squares neither overflow nor underflow at any magnitude:
+/// a map scaled by `2^k` gets distances scaled by `2^k`, not ∞ or 0.
 fn segment_distance(a: Point, b: Point, q: Point) -> f64 {
+    let big = [a, b, q].iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
+    if big == 0.0 || !big.is_finite() {
+        return unscaled_segment_distance(a, b, q);
+    }
+    // 2^-e with 2^e ≥ big / 2, so every scaled coordinate is below 2 in magnitude.
+    let e = (big.log2().floor() as i32).clamp(-1000, 1000);
+    let (down, up) = (2f64.powi(-e), 2f64.powi(e));
+    let s = |p: Point| [p[0] * down, p[1] * down];
+    unscaled_segment_distance(s(a), s(b), s(q)) * up
+}
+
+fn unscaled_segment_distance(a: Point, b: Point, q: Point) -> f64 {
     let d = [b[0] - a[0], b[1] - a[1]];
     let len2 = d[0] * d[0] + d[1] * d[1];
     let t = if len2 > 0.0 {
@@ -189,7 +204,9 @@ pub fn marching_tets(cx: &Complex, inside: &[bool], dist: &[f64]) -> Surface {
         let key = [a.min(b), a.max(b)];
         *vid.entry(key).or_insert_with(|| {
             let (da, db) = (dist[key[0] as usize].abs(), dist[key[1] as usize].abs());
-            let t = if da + db > 0.0 { da / (da + db) } else { 0.5 };
+            // Divided by the larger first, so t is the same at every scale.
+            let m = da.max(db);
+            let t = if m > 0.0 && m.is_finite() { (da / m) / (da / m + db / m) } else { 0.5 };
             vertices.push((key, t));
             (vertices.len() - 1) as u32
         })

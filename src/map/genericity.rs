@@ -89,13 +89,16 @@ fn in_box(p: Point, a: Point, b: Point) -> bool {
 /// determinant is certainly nonzero (its magnitude exceeds the rounding error
 /// bound `(3 + 16u)u · (|l| + |r|)`, u = 2^-53). Saves the call into the exact
 /// predicate for the vast majority of candidates, which are far from collinear.
+/// The bound is relative, so it only holds without underflow: products that
+/// underflow lose up to 2^-1075 each, covered by the absolute `f64::MIN_POSITIVE`
+/// term (overflow makes `det` infinite or NaN, and the comparison false).
 #[inline]
 fn surely_nonzero(a: Point, b: Point, c: Point) -> bool {
     const U: f64 = f64::EPSILON / 2.0;
     let l = (a[0] - c[0]) * (b[1] - c[1]);
     let r = (a[1] - c[1]) * (b[0] - c[0]);
     let det = l - r;
-    det.abs() > (3.0 + 16.0 * U) * U * (l.abs() + r.abs())
+    det.is_finite() && det.abs() > (3.0 + 16.0 * U) * U * (l.abs() + r.abs()) + f64::MIN_POSITIVE
 }
 
 /// Computes the report. `map` must have one value per vertex of `cx`.
@@ -189,9 +192,12 @@ fn vertices_on_edges(
     }
     let g = ((classes.len() as f64).sqrt().ceil() as usize).clamp(1, 4096);
     let scale: [f64; 2] = std::array::from_fn(|k| {
+        // A width that overflows (huge images) or whose reciprocal does (tiny
+        // ones) gets one column: cell coordinates must stay finite and small.
         let w = hi[k] - lo[k];
-        if w > 0.0 && w.is_finite() {
-            g as f64 / w
+        let s = g as f64 / w;
+        if w > 0.0 && w.is_finite() && s.is_finite() {
+            s
         } else {
             0.0
         }
