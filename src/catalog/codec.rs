@@ -40,14 +40,13 @@ pub fn decode(bytes: &[u8], name: &str) -> Result<Catalogue> {
             "{name}: schema version {version} is not supported (this reebcat reads version {SCHEMA_VERSION})"
         )));
     }
-    let (cat, used): (Catalogue, usize) =
-        bincode::serde::decode_from_slice(&bytes[12..], bincode::config::standard()).map_err(
-            |e| {
-                Error::Catalog(format!(
-                    "{name}: truncated or corrupt binary catalogue: {e}"
-                ))
-            },
-        )?;
+    let (cat, used): (Catalogue, usize) = decode_limited(&bytes[12..]).map_err(|e| match e {
+        bincode::error::DecodeError::LimitExceeded => Error::Catalog(format!(
+            "{name}: corrupt binary catalogue: a length field claims more data than the file's {} bytes hold",
+            bytes.len()
+        )),
+        e => Error::Catalog(format!("{name}: truncated or corrupt binary catalogue: {e}")),
+    })?;
     if used != bytes.len() - 12 {
         return Err(Error::Catalog(format!(
             "{name}: {} trailing bytes after the catalogue",
@@ -61,6 +60,30 @@ pub fn decode(bytes: &[u8], name: &str) -> Result<Catalogue> {
     }
     super::json::check_structure(&cat, name)?;
     Ok(cat)
+}
+
+/// Decodes `body` with a bincode byte limit tied to its length, so that a corrupt
+/// length field (a string of `u64::MAX` or `2^40` bytes) is an error before
+/// anything is allocated, not a capacity-overflow panic or a terabyte allocation.
+///
+/// bincode claims, per decoded value, its in-memory size: at most 16 bytes for a
+/// primitive (which took at least one byte of input) and `len` bytes for a string
+/// of `len` input bytes, so a valid body never claims more than `16 · len`
+/// (sequences are not claimed up front; serde caps their preallocation). The limit
+/// is a const generic, so the smallest power-of-two tier above that is chosen.
+fn decode_limited(body: &[u8]) -> std::result::Result<(Catalogue, usize), bincode::error::DecodeError> {
+    fn with<const N: usize>(body: &[u8]) -> std::result::Result<(Catalogue, usize), bincode::error::DecodeError> {
+        bincode::serde::decode_from_slice(body, bincode::config::standard().with_limit::<N>())
+    }
+    match body.len().saturating_mul(16) {
+        n if n <= 1 << 16 => with::<{ 1 << 16 }>(body),
+        n if n <= 1 << 20 => with::<{ 1 << 20 }>(body),
+        n if n <= 1 << 24 => with::<{ 1 << 24 }>(body),
+        n if n <= 1 << 28 => with::<{ 1 << 28 }>(body),
+        n if n <= 1 << 32 => with::<{ 1 << 32 }>(body),
+        n if n <= 1 << 36 => with::<{ 1 << 36 }>(body),
+        _ => with::<{ 1 << 40 }>(body),
+    }
 }
 
 /// Writes the binary form atomically.
