@@ -4,12 +4,14 @@
 //! Every reader returns a [`MeshData`]: the validated [`Complex`], optional domain
 //! positions, and named per-vertex scalar fields. Errors name the file and line.
 
+mod atomic;
 mod rsd;
 pub mod tet;
 mod tokens;
 mod vtk;
 mod vtu;
 
+pub use atomic::write_atomic;
 pub use rsd::{format_rsd, parse_rsd, read_rsd, write_rsd};
 pub use tet::{parse_tet, read_tet, write_tet};
 pub use vtk::{format_vtk, parse_vtk, read_vtk, write_vtk};
@@ -126,21 +128,6 @@ pub(crate) fn build_complex(n_vertices: usize, tets: Vec<[u32; 4]>, lines: &[usi
         Some(&line) => Error::NonManifold { context: format!("{file}:{line}"), msg: d.to_string() },
         None => d.into_error(file),
     })
-}
-
-/// Writes `contents` to `path` atomically: a temporary file in the same folder,
-/// then a rename, so an interrupted run never leaves a truncated file.
-pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<()> {
-    use std::io::Write;
-    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
-    let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("out");
-    let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
-    let mut f = std::fs::File::create(&tmp).map_err(|e| Error::io(&tmp, e))?;
-    f.write_all(contents).map_err(|e| Error::io(&tmp, e))?;
-    f.sync_all().map_err(|e| Error::io(&tmp, e))?;
-    drop(f);
-    std::fs::rename(&tmp, path).map_err(|e| Error::io(path, e))
 }
 
 /// The 1-based line of byte offset `pos` in `bytes` (for errors in binary-capable readers).
