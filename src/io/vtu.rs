@@ -315,8 +315,11 @@ fn decode_value(b: &[u8], ty: &str, big: bool) -> f64 {
 
 /// Unpacks one binary array (`header + data`) starting at `data[0]`. Returns the
 /// payload bytes. `base` is the file offset of `data[0]` for messages (`None` when
-/// the bytes came from base64).
-fn unpack(data: &[u8], lay: Layout) -> std::result::Result<Vec<u8>, String> {
+/// the bytes came from base64). `expected` is the payload size the array's declared
+/// tuple count and type require: a header claiming anything else is refused before
+/// a byte is inflated, so a small file cannot make the reader inflate a gigabyte
+/// only to find the size wrong.
+fn unpack(data: &[u8], lay: Layout, expected: usize) -> std::result::Result<Vec<u8>, String> {
     let hs = if lay.header64 { 8 } else { 4 };
     let word = |i: usize| -> std::result::Result<u64, String> {
         data.get(i * hs..(i + 1) * hs)
@@ -341,6 +344,16 @@ fn unpack(data: &[u8], lay: Layout) -> std::result::Result<Vec<u8>, String> {
     if nb > data.len() {
         return Err(format!(
             "header promises {nb} compressed blocks, more than the data can hold"
+        ));
+    }
+    let total = match nb {
+        0 => Some(0),
+        _ => (nb - 1).checked_mul(block).and_then(|t| t.checked_add(if last != 0 { last } else { block })),
+    };
+    if total != Some(expected) {
+        return Err(format!(
+            "the block header declares {} uncompressed bytes, the array needs {expected}",
+            total.map_or("more than 2^64".to_string(), |t| t.to_string())
         ));
     }
     let mut sizes = Vec::with_capacity(nb);
@@ -485,23 +498,26 @@ pub fn parse_vtu(bytes: &[u8], file: &str) -> Result<MeshData> {
     let conn_line = doc.line_at(doc.elems[conn_el].at);
     let mut tets = Vec::with_capacity(nc);
     let mut prev = 0usize;
-    for (i, &o) in offsets.iter().enumerate() {
-        let o = o as usize;
-        if o != prev + 4 {
+    for (i, &of) in offsets.iter().enumerate() {
+        // Compared as f64: an offset that is not an integer (NaN, 4.5 in a float
+        // array) is never prev + 4, and `as usize` would truncate it to one that is.
+        if of != (prev + 4) as f64 {
             return Err(doc.err(
                 doc.elems[off_el].at,
-                format!(
-                    "offsets: cell {i} has {} vertices; a tetrahedron has 4",
-                    o as i64 - prev as i64
-                ),
+                format!("offsets: cell {i} has {} vertices; a tetrahedron has 4", of - prev as f64),
             ));
         }
+        let o = prev + 4;
         let t = [conn[prev], conn[prev + 1], conn[prev + 2], conn[prev + 3]];
-        if let Some(&v) = t.iter().find(|&&v| v < 0.0 || v >= nv as f64) {
+        if let Some(&v) = t.iter().find(|&&v| !is_index(v, nv)) {
             return Err(Error::parse(
                 file,
                 conn_line,
-                format!("connectivity: cell {i}: vertex id {v} out of range 0..{nv}"),
+                if v.fract() == 0.0 {
+                    format!("connectivity: cell {i}: vertex id {v} out of range 0..{nv}")
+                } else {
+                    format!("connectivity: cell {i}: vertex id {v} is not an integer")
+                },
             ));
         }
         tets.push(t.map(|v| v as u32));
@@ -532,6 +548,19 @@ pub fn parse_vtu(bytes: &[u8], file: &str) -> Result<MeshData> {
         fields,
         name: file.to_string(),
     })
+}
+
+/// An ASCII value of an integer-typed array: `nan` or `0.5` in a connectivity
+/// array must not become vertex 0.
+fn parse_integer(tok: &str, ty: &str) -> std::result::Result<f64, String> {
+    tok.parse::<i128>()
+        .map(|v| v as f64)
+        .map_err(|_| format!("expected an integer ({ty}), found '{tok}'"))
+}
+
+/// Whether `v` is an index in `0..n` (an integer: NaN and fractions are not).
+fn is_index(v: f64, n: usize) -> bool {
+    v >= 0.0 && v < n as f64 && v.fract() == 0.0
 }
 
 /// Reads one `DataArray` with `n_tuples` tuples: (name, components, values).
@@ -595,9 +624,12 @@ fn read_array(
             if out.len() == n {
                 return Err(doc.err(p, format!("{label}: more than the {n} values expected")));
             }
-            let x = parse_finite(tok)
-                .or_else(|m| tok.parse::<f64>().map_err(|_| m))
-                .map_err(|m| doc.err(p, format!("{label}, value {}: {m}", out.len())))?;
+            let x = if ty.contains("Int") {
+                parse_integer(tok, ty)
+            } else {
+                parse_finite(tok).or_else(|m| tok.parse::<f64>().map_err(|_| m))
+            }
+            .map_err(|m| doc.err(p, format!("{label}, value {}: {m}", out.len())))?;
             check(x).map_err(|m| doc.err(p, format!("{label}, value {}: {m}", out.len())))?;
             out.push(x);
         }
@@ -606,13 +638,16 @@ fn read_array(
         }
         return Ok((name, ncomp, out));
     }
+    let expected = n
+        .checked_mul(size)
+        .ok_or_else(|| doc.err(at, format!("{label}: too many values")))?;
     let (payload, base) = match format {
         "binary" => {
             let (s, t) = doc.elems[e].content;
             let raw =
                 base64_concat(&doc.b[s..t]).map_err(|m| doc.err(at, format!("{label}: {m}")))?;
             (
-                unpack(&raw, lay).map_err(|m| {
+                unpack(&raw, lay, expected).map_err(|m| {
                     doc.err(at, format!("{label} (base64 at byte offset {s}): {m}"))
                 })?,
                 None,
@@ -642,7 +677,7 @@ fn read_array(
                 )
             })?;
             (
-                unpack(data, lay).map_err(|m| {
+                unpack(data, lay, expected).map_err(|m| {
                     doc.err(
                         at,
                         format!("{label} (appended data at byte offset {pos}): {m}"),

@@ -201,7 +201,7 @@ impl Dtype {
 }
 
 /// Decodes a raw little-endian volume; `file` names it in errors. Errors on a
-/// byte count that is not `nx·ny·nz·size` and on NaN samples (naming the sample).
+/// byte count that is not `nx·ny·nz·size` and on NaN or infinite samples (naming the sample).
 pub fn parse_raw(bytes: &[u8], grid: Grid, dtype: Dtype, file: &str) -> Result<Vec<f64>> {
     let n = grid.n_vertices();
     let want = n * dtype.size();
@@ -227,10 +227,13 @@ pub fn parse_raw(bytes: &[u8], grid: Grid, dtype: Dtype, file: &str) -> Result<V
             .map(|c| f64::from_le_bytes([c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]]))
             .collect(),
     };
-    if let Some(i) = values.iter().position(|v| v.is_nan()) {
+    // ±∞ is refused like NaN: sweeps and the contour tree need finite values, and
+    // an infinite sample is a corrupt volume, not data.
+    if let Some(i) = values.iter().position(|v| !v.is_finite()) {
         let [x, y, z] = grid.coords(i as u32);
+        let what = if values[i].is_nan() { "NaN" } else { "infinite" };
         return Err(Error::Input(format!(
-            "{file}: sample {i} at (x, y, z) = ({x}, {y}, {z}) is NaN"
+            "{file}: sample {i} at (x, y, z) = ({x}, {y}, {z}) is {what} (only finite samples are allowed)"
         )));
     }
     Ok(values)
@@ -358,6 +361,12 @@ mod tests {
         }
         let e = parse_raw(&b, g, Dtype::F32, "v.raw").unwrap_err();
         assert!(e.to_string().contains("(1, 0, 0) is NaN"), "{e}");
+        let mut b = Vec::new();
+        for v in [1.0f64, 0.0, f64::NEG_INFINITY, 2.0] {
+            b.extend_from_slice(&v.to_le_bytes());
+        }
+        let e = parse_raw(&b, g, Dtype::F64, "v.raw").unwrap_err();
+        assert!(e.to_string().contains("sample 2 at (x, y, z) = (0, 1, 0) is infinite"), "{e}");
         let b: Vec<u8> = [258u16, 1, 2, 3]
             .iter()
             .flat_map(|v| v.to_le_bytes())
