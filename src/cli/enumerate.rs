@@ -27,8 +27,8 @@ pub struct EnumerateArgs {
     /// Also write the binary (bincode) form next to the JSON, as .bin.
     #[arg(long)]
     binary: bool,
-    /// Worker threads [default: all cores].
-    #[arg(long)]
+    /// Worker threads [default: all cores; at most 1024].
+    #[arg(long, value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(1..=MAX_THREADS))]
     threads: Option<usize>,
     /// Run only part I of N (e.g. 2/8), to be combined with `reebcat catalog merge`.
     #[arg(long)]
@@ -40,6 +40,10 @@ pub struct EnumerateArgs {
     #[arg(long, short)]
     quiet: bool,
 }
+
+/// The most worker threads `--threads` accepts: far above any machine's cores, and
+/// below what makes spawning the pool itself hang (`2^64 − 1` did).
+const MAX_THREADS: u64 = 1024;
 
 fn with_threads<T: Send>(threads: Option<usize>, f: impl FnOnce() -> T + Send) -> Result<T> {
     match threads {

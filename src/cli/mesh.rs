@@ -170,7 +170,7 @@ fn build(
             walk(
                 generate::boundary_4simplex(),
                 target,
-                moves.unwrap_or(10 * target),
+                moves.unwrap_or(target.saturating_mul(10)),
             )
         }
         Kind::Simplex => walk(

@@ -11,8 +11,9 @@ use reebcat::Result;
 /// Arguments of `reebcat verify`.
 #[derive(Args, Debug)]
 pub struct VerifyArgs {
-    /// Number of random meshes.
-    #[arg(long, default_value_t = 100)]
+    /// Number of random meshes (at most 10^6: every result is kept until the end,
+    /// about 600 bytes each).
+    #[arg(long, default_value_t = 100, value_parser = clap::value_parser!(u64).range(..=1_000_000))]
     count: u64,
     /// Seed of the run (the same seed gives the same meshes and maps).
     #[arg(long, default_value_t = 1)]

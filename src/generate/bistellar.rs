@@ -315,6 +315,13 @@ impl Moves {
     }
 }
 
+/// The largest vertex target of [`random_walk`]: vertex ids are `u32`, and 2^24
+/// vertices (about 100 million tetrahedra) is far beyond any test mesh; a larger
+/// target is an input error, not a walk that looks "stuck".
+pub const MAX_WALK_VERTICES: usize = 1 << 24;
+/// The most moves of [`random_walk`] (ten per vertex at the largest target).
+pub const MAX_WALK_MOVES: usize = 10 << 24;
+
 /// Applies random bistellar moves to the closed complex `mesh` until it has at
 /// least `walk.target_vertices` vertices and `walk.moves` moves were made.
 ///
@@ -326,13 +333,19 @@ impl Moves {
 /// and occasional 4-1 moves remove vertices. Returns the new complex and the number of moves of each kind.
 /// Complexity: O(moves) expected (each attempt is O(1); attempts are capped).
 pub fn random_walk(mesh: &RawMesh, walk: Walk) -> Result<(RawMesh, MoveCounts)> {
+    if walk.target_vertices > MAX_WALK_VERTICES || walk.moves > MAX_WALK_MOVES {
+        return Err(Error::Input(format!(
+            "a random walk to {} vertices with {} moves is too large: at most {MAX_WALK_VERTICES} vertices and {MAX_WALK_MOVES} moves",
+            walk.target_vertices, walk.moves
+        )));
+    }
     let mut m = Moves::new(mesh)?;
     let mut rng = Rng::new(walk.seed);
     let mut counts = [0usize; 4];
     let want = walk
         .moves
         .saturating_add(walk.target_vertices.saturating_sub(m.n_vertices()));
-    let max_attempts = 1000 + 200usize.saturating_mul(want);
+    let max_attempts = 200usize.saturating_mul(want).saturating_add(1000);
     let mut attempts = 0;
     while m.n_vertices() < walk.target_vertices || counts.iter().sum::<usize>() < walk.moves {
         attempts += 1;

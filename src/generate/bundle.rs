@@ -38,12 +38,22 @@ fn reflect(v: u32) -> u32 {
     }
 }
 
+/// The most layers [`sphere_bundle`] builds: 2^20 layers are 6.3 million vertices
+/// and 25 million tetrahedra (a few GB once validated). Above that the request is
+/// a mistake (2^64 − 1 overflowed the allocation, 10^8 asked for 38 GB).
+pub const MAX_LAYERS: usize = 1 << 20;
+
 /// `S^2 × S^1` (`twisted = false`) or `S^2 ×~ S^1` (`twisted = true`) with
 /// `layers` layers: `6 L` vertices, `24 L` tetrahedra. Complexity: O(L).
 pub fn sphere_bundle(layers: usize, twisted: bool) -> Result<RawMesh> {
     if layers < 3 {
         return Err(Error::Input(format!(
             "a sphere bundle needs at least 3 layers to be simplicial, not {layers}"
+        )));
+    }
+    if layers > MAX_LAYERS {
+        return Err(Error::Input(format!(
+            "{layers} layers is too many: at most {MAX_LAYERS} (6 vertices and 24 tetrahedra per layer)"
         )));
     }
     let id = |copy: usize, v: u32| (copy * 6) as u32 + v;
