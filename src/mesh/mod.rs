@@ -159,6 +159,19 @@ impl Complex {
         if tets.is_empty() {
             return Err(MeshDefect::Empty);
         }
+        // Before any per-vertex table is allocated: T tetrahedra touch at most 4T
+        // vertices, so a vertex count from a file (a witness's `n_vertices`, a
+        // header) above that names an isolated vertex below 4T + 1, found in O(T).
+        if n_vertices > 4 * tets.len() {
+            let mut used = vec![false; 4 * tets.len() + 1];
+            for &v in tets.iter().flatten() {
+                if let Some(u) = used.get_mut(v as usize) {
+                    *u = true;
+                }
+            }
+            let vertex = used.iter().position(|&u| !u).unwrap_or(used.len()) as u32;
+            return Err(MeshDefect::IsolatedVertex { vertex });
+        }
         for (t, tet) in tets.iter().enumerate() {
             for &v in tet {
                 if v as usize >= n_vertices {
