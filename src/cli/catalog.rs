@@ -151,8 +151,17 @@ pub fn run_catalog(a: CatalogArgs) -> Result<i32> {
     match a.command {
         CatalogCommand::Merge { parts, out, binary } => {
             let cats: Vec<Catalogue> = parts.iter().map(|p| load(p)).collect::<Result<_>>()?;
+            let named: Vec<(String, &Catalogue)> = parts.iter().map(|p| p.display().to_string()).zip(&cats).collect();
+            catalog::partition::check_split(&named)?;
             let merged = catalog::build::merge(&cats)?;
-            reebcat::enumerate::check_certificates(&merged.certificates)?;
+            // Each part was checked against its own work, so a failure here means
+            // the parts' counts were altered consistently: the input's fault.
+            reebcat::enumerate::check_certificates(&merged.certificates).map_err(|e| match e {
+                Error::Internal(m) => Error::Input(format!(
+                    "the merged parts fail the whole-run certificates ({m}): a part file was altered"
+                )),
+                e => e,
+            })?;
             catalog::json::save(&out, &merged)?;
             if binary {
                 catalog::codec::save(&out.with_extension("bin"), &merged)?;

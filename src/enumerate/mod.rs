@@ -48,8 +48,9 @@ pub fn parse_part(s: &str) -> Result<(u32, u32)> {
     Ok((i, n))
 }
 
-/// Vertex work items split the DTPs of one sphere by the slots of `v1, v2`.
-const PREFIX_LEN: usize = 2;
+/// Vertex work items split the DTPs of one sphere by the slots of `v1, v2`
+/// (public for `catalog::partition`, which recomputes what each part owns).
+pub const PREFIX_LEN: usize = 2;
 
 /// Work items, numbered globally so that parts can take every `n`-th one.
 #[derive(Clone, Debug)]
