@@ -369,10 +369,14 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: 12, ..ProptestConfig::default() })]
 
     /// Library level: the genericity report and the census are invariant under
-    /// scaling the map by 2^k, |k| ≤ 600 (random small spheres with integer maps,
-    /// which are full of the ties where inexact predicates go wrong).
+    /// scaling the map by 2^k, |k| ≤ 600, biased to the magnitudes where the
+    /// adaptive filter alone overflows or underflows (random small spheres with
+    /// integer maps, which are full of the ties where inexact predicates go wrong).
     #[test]
-    fn scaling_leaves_genericity_and_census_unchanged(seed in 0u64..1000, k in -600i32..=600) {
+    fn scaling_leaves_genericity_and_census_unchanged(
+        seed in 0u64..1000,
+        k in prop_oneof![-600i32..=-520, 500i32..=600, -600i32..=600],
+    ) {
         let walk = reebcat::generate::Walk { target_vertices: 12, moves: 60, seed };
         let raw = reebcat::generate::random_sphere(walk).unwrap();
         let cx = Complex::new(raw.n_vertices, raw.tets).unwrap();
