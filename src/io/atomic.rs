@@ -184,6 +184,33 @@ mod tests {
         assert!(leftovers(&d).is_empty());
     }
 
+    /// Runs in a child process (re-executing this test binary): creates a
+    /// registered temporary file, then signals itself.
+    #[test]
+    #[cfg(unix)]
+    fn signal_child() {
+        let Ok(path) = std::env::var("REEBCAT_SIGNAL_CHILD") else { return };
+        let (_tmp, _f) = TempFile::create(PathBuf::from(&path)).unwrap();
+        assert!(Path::new(&path).exists());
+        // SAFETY: raise is always safe to call.
+        unsafe { libc::raise(libc::SIGTERM) };
+        unreachable!("SIGTERM exits");
+    }
+
+    #[test]
+    #[cfg(unix)]
+    fn sigterm_removes_registered_temporaries_and_exits_143() {
+        let d = scratch("signal");
+        let path = d.join(".out.json.1.tmp");
+        let st = std::process::Command::new(std::env::current_exe().unwrap())
+            .args(["--exact", "io::atomic::tests::signal_child", "--test-threads=1"])
+            .env("REEBCAT_SIGNAL_CHILD", &path)
+            .output()
+            .unwrap();
+        assert_eq!(st.status.code(), Some(143), "{}", String::from_utf8_lossy(&st.stdout));
+        assert!(!path.exists(), "the handler removed the temporary file");
+    }
+
     #[test]
     fn a_regular_file_is_replaced() {
         let d = scratch("file");
