@@ -558,9 +558,10 @@ fn parse_integer(tok: &str, ty: &str) -> std::result::Result<f64, String> {
         .map_err(|_| format!("expected an integer ({ty}), found '{tok}'"))
 }
 
-/// Whether `v` is an index in `0..n` (an integer: NaN and fractions are not).
+/// Whether `v` is a vertex id in `0..n` (an integer that fits the `u32` ids:
+/// NaN, fractions and ids that `as u32` would truncate are not).
 fn is_index(v: f64, n: usize) -> bool {
-    v >= 0.0 && v < n as f64 && v.fract() == 0.0
+    v >= 0.0 && v < n as f64 && v <= u32::MAX as f64 && v.fract() == 0.0
 }
 
 /// Reads one `DataArray` with `n_tuples` tuples: (name, components, values).
