@@ -74,7 +74,7 @@ impl Sign {
 /// Shewchuk's adaptive predicate is exact only while its floating-point expansions
 /// neither overflow nor underflow: a map scaled by `2^511` overflows the products
 /// and one scaled by `2^-540` underflows them, and the filter then reports a wrong
-/// sign (collinear triangles that are not). So inputs outside [`SAFE_RANGE`] go to
+/// sign (collinear triangles that are not). So inputs outside [`SAFE_EXPONENTS`] go to
 /// [`orient2d_exact`], which is exact for every finite `f64`.
 ///
 /// Complexity: O(1); adaptive, so exact arithmetic is used only near degeneracy or
@@ -91,16 +91,19 @@ pub fn orient2d(a: Point, b: Point, c: Point) -> Sign {
     Sign::of(d)
 }
 
-/// Magnitudes `[2^-300, 2^500]` (and zero) for which every intermediate of the
-/// adaptive `orient2d` stays a normal, finite `f64`: inputs are multiples of
-/// `2^-352`, so exact products of differences and tails are multiples of `2^-704`
-/// and the error bounds (about `2^-110` times those) stay above `2^-1022`; the
-/// differences are below `2^501`, their products and sums below `2^1010`.
-pub const SAFE_RANGE: (f64, f64) = (f64::from_bits((1023 - 300) << 52), f64::from_bits((1023 + 500) << 52));
+/// Binary exponents `−300 … 500` (magnitudes in `[2^-300, 2^501)`), and zero, for
+/// which every intermediate of the adaptive `orient2d` stays a normal, finite
+/// `f64`: inputs are multiples of `2^-352`, so exact products of differences and
+/// tails are multiples of `2^-704` and the error bounds (about `2^-110` times
+/// those) stay above `2^-1022`; the differences are below `2^502`, their products
+/// and sums below `2^1010`.
+pub const SAFE_EXPONENTS: std::ops::RangeInclusive<i32> = -300..=500;
 
-/// Whether `x` is zero or in [`SAFE_RANGE`] (false for NaN and infinities).
+/// Whether `x` is zero or has an exponent in [`SAFE_EXPONENTS`] (false for NaN,
+/// infinities and subnormals).
 fn in_safe_range(x: f64) -> bool {
-    x == 0.0 || (SAFE_RANGE.0..=SAFE_RANGE.1).contains(&x.abs())
+    let biased = ((x.to_bits() >> 52) & 0x7ff) as i32;
+    x == 0.0 || SAFE_EXPONENTS.contains(&(biased - 1023))
 }
 
 /// Exact sign of `orient2d(a, b, c)` in big integers, for every finite input.
