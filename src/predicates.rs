@@ -114,7 +114,7 @@ fn in_safe_range(x: f64) -> bool {
 /// [`crate::map::BivariateMap`]) give [`Sign::Zero`], as the adaptive path does.
 pub fn orient2d_exact(a: Point, b: Point, c: Point) -> Sign {
     use num_bigint::BigInt;
-    use num_traits::{Float, Signed, Zero};
+    use num_traits::{Float, Zero};
     let coords = [a[0], a[1], b[0], b[1], c[0], c[1]];
     if coords.iter().any(|x| !x.is_finite()) {
         return Sign::Zero;
@@ -130,13 +130,7 @@ pub fn orient2d_exact(a: Point, b: Point, c: Point) -> Sign {
         }
     });
     let d = (&ax - &cx) * (&by - &cy) - (&ay - &cy) * (&bx - &cx);
-    if d.is_zero() {
-        Sign::Zero
-    } else if d.is_positive() {
-        Sign::Positive
-    } else {
-        Sign::Negative
-    }
+    Sign::of_ordering(d.cmp(&BigInt::zero()))
 }
 
 /// Exact sign of the cross product `u × v` of two direction vectors.

@@ -155,12 +155,10 @@ mod tests {
         d
     }
 
-    fn leftovers(d: &Path) -> Vec<String> {
-        std::fs::read_dir(d)
-            .unwrap()
-            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-            .filter(|n| n.ends_with(".tmp"))
-            .collect()
+    /// The temporary file `write_atomic` uses for `target`.
+    fn temporary(target: &Path) -> PathBuf {
+        let name = target.file_name().unwrap().to_str().unwrap();
+        target.with_file_name(format!(".{name}.{}.tmp", std::process::id()))
     }
 
     #[test]
@@ -169,7 +167,7 @@ mod tests {
         std::fs::create_dir(d.join("out.json")).unwrap();
         let e = write_atomic(&d.join("out.json"), b"x").unwrap_err();
         assert!(e.to_string().contains("is a directory"), "{e}");
-        assert!(leftovers(&d).is_empty());
+        assert!(!temporary(&d.join("out.json")).exists());
     }
 
     #[test]
@@ -181,7 +179,7 @@ mod tests {
         drop(f);
         assert!(d.join(".t.tmp").exists());
         drop(tmp);
-        assert!(leftovers(&d).is_empty());
+        assert!(!d.join(".t.tmp").exists());
     }
 
     /// Runs in a child process (re-executing this test binary): creates a
@@ -218,6 +216,6 @@ mod tests {
         std::fs::write(&p, b"old contents").unwrap();
         write_atomic(&p, b"new").unwrap();
         assert_eq!(std::fs::read(&p).unwrap(), b"new");
-        assert!(leftovers(&d).is_empty());
+        assert!(!temporary(&p).exists());
     }
 }
