@@ -15,7 +15,7 @@ use super::jacobi::{load, MapSource};
 pub struct ClassifyArgs {
     /// The mesh (.tet, .rsd, .vtk, .vtu).
     mesh: PathBuf,
-    /// The catalogue to look neighbourhoods up in [default: catalog/v1/catalogue.json if present].
+    /// The catalogue to look neighbourhoods up in [default: catalog/v2/catalogue.json if present].
     #[arg(long)]
     catalog: Option<PathBuf>,
     #[command(flatten)]
