@@ -435,17 +435,22 @@ pub fn check(w: &Witness, index: &Index) -> std::result::Result<(), String> {
     if let Some(d) = r.not_in_catalogue.first() {
         return Err(format!("{}: {}", d.simplex, d.what));
     }
-    let census = classify(&cx, &map, Some(index)).map_err(|e| e.to_string())?;
-    let it = census
-        .items
-        .iter()
-        .find(|it| it.simplex == w.simplex)
-        .ok_or_else(|| format!("{} is not a singular simplex of the mesh", w.simplex))?;
-    match &it.outcome {
+    match &outcome_of(w, &cx, &map, index)? {
         Outcome::Found(id) if *id == w.entry => Ok(()),
         Outcome::Found(id) => Err(format!("{} classifies as {id}, not {}", w.simplex, w.entry)),
         other => Err(format!("{} classifies as {other:?}, not {}", w.simplex, w.entry)),
     }
+}
+
+/// How the witness's simplex classifies in its mesh.
+fn outcome_of(w: &Witness, cx: &Complex, map: &BivariateMap, index: &Index) -> std::result::Result<Outcome, String> {
+    let census = classify(cx, map, Some(index)).map_err(|e| e.to_string())?;
+    census
+        .items
+        .into_iter()
+        .find(|it| it.simplex == w.simplex)
+        .map(|it| it.outcome)
+        .ok_or_else(|| format!("{} is not a singular simplex of the mesh", w.simplex))
 }
 
 /// The witness re-keyed to the entry of `index` that its simplex classifies as,
@@ -454,14 +459,9 @@ pub fn check(w: &Witness, index: &Index) -> std::result::Result<(), String> {
 /// pass [`check`].
 pub fn rekey(w: &Witness, index: &Index) -> std::result::Result<Witness, String> {
     let (cx, map) = w.mesh().map_err(|e| e.to_string())?;
-    let census = classify(&cx, &map, Some(index)).map_err(|e| e.to_string())?;
-    let it = census
-        .items
-        .iter()
-        .find(|it| it.simplex == w.simplex)
-        .ok_or_else(|| format!("{} is not a singular simplex of the mesh", w.simplex))?;
-    let Outcome::Found(id) = &it.outcome else {
-        return Err(format!("{} classifies as {:?}", w.simplex, it.outcome));
+    let outcome = outcome_of(w, &cx, &map, index)?;
+    let Outcome::Found(id) = &outcome else {
+        return Err(format!("{} classifies as {outcome:?}", w.simplex));
     };
     let e = index.entry(id).ok_or_else(|| format!("no entry {id}"))?;
     Ok(Witness { entry: id.clone(), name: e.name.clone(), ..w.clone() })

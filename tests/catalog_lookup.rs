@@ -209,12 +209,18 @@ fn transitions_of_hand_checked_entries() {
         t,
         vec![(0, 0, false, true), (1, 0, true, true), (1, 1, true, true)]
     );
-    // The cusp (0,2): R0 one sheet from the fold J1 to the type-2 region J0; R1 two
-    // sheets from J0 to the two fold nodes. Removing the sheet R1.1 makes both
-    // regions one-to-one: a regular sheet. R1.0 leaves a sheet born and dying on
-    // the same fold, R0.0 a type-2 region with sheets on one side: no entries.
-    let cusp = by_text("R[0-0] J2:1 R[0-0,0-1] J0:2")[0];
+    // The cusp (0,2), by hand: R0 one sheet from the fold's passing node to the
+    // type-2 region, R1 two sheets from the type-2 region to the fold, one to its
+    // passing node, one to its singular point. Canonically it reads
+    // R[0-1] J0:2@0 R[0-0,1-0] J2:1: R0 from J1 (type 2) to the passing node 1 of
+    // the fold J0, R1 from the fold's nodes 0 (singular) and 1 to J1. Removing
+    // R1.0, the sheet ending at the singular fold point, deletes that point and
+    // makes both regions one-to-one: a regular sheet. R1.1 leaves the fold's
+    // passing node with a partner on one side only, R0.0 a type-2 region with
+    // sheets on one side: no entries.
+    let cusp = by_text("R[0-0] J2:1 R[0-0,0-1] J0:2@1")[0];
     assert_eq!(cusp.name, "(0,2)");
+    assert_eq!(cusp.signature.text, "R[0-1] J0:2@0 R[0-0,1-0] J2:1");
     let t: Vec<(u32, u32, bool, bool)> = cusp
         .transitions
         .iter()
@@ -222,12 +228,14 @@ fn transitions_of_hand_checked_entries() {
         .collect();
     assert_eq!(
         t,
-        vec![(0, 0, false, true), (1, 0, false, true), (1, 1, true, true)]
+        vec![(0, 0, false, true), (1, 0, true, true), (1, 1, false, true)]
     );
+    // With the mark on the passing node instead, the graph is no neighbourhood.
+    assert!(idx.by_text("R[0-0] J2:1 R[0-0,0-1] J0:2@0").unwrap().is_empty());
     // (0,0,0,2): removing R2.0 makes J1 and J2 one-to-one (J2 loses its node 0),
     // leaving a sheet born at J0 and dying at J3: the definite fold, which is the
     // k = 0 edge and the (0,0) vertices of every degree.
-    let v = by_text("R[] J0:1 R[0-0] J2:1 R[0-0,0-1] J0:2 R[1-0] J0:1")[0];
+    let v = by_text("R[] J0:1 R[0-0] J2:1 R[0-0,0-1] J0:2@0 R[1-0] J0:1")[0];
     let fold = edge_signature(0, 1, 0).canonical();
     let fold_ids: Vec<String> = idx
         .by_canonical(&fold)

@@ -264,3 +264,46 @@ fn the_cli_lists_neighbourhoods_that_reach_the_boundary() {
     assert_eq!(ids.matches("ReachesBoundary").count(), reach.len());
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// Beyond the catalogue's bounds, `classify` names the class when some entry of
+/// another degree or kind has it, and says "new" only when none has: checked
+/// against a direct scan of the entries, on the census torus T³ whose vertices
+/// have degrees up to 14, against a catalogue of vertex degree ≤ 6.
+#[test]
+fn known_classes_beyond_the_bounds_are_named() {
+    use reebcat::catalog::build::enumerate;
+    use reebcat::catalog::lookup::Index;
+    use reebcat::catalog::Bounds;
+    use reebcat::enumerate::Config;
+    let cat = enumerate(
+        &Config { bounds: Bounds { vertex_degree: 6, edge_degree: 6, crossing_type: 3 }, part: None, force: false },
+        &|_, _| {},
+    )
+    .unwrap();
+    let index = Index::new(cat.clone());
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/fixtures/meshes/T3.tet")).unwrap();
+    let cx = reebcat::io::tet::parse_tet(&text, "T3").unwrap().complex;
+    let (mut known, mut new) = (0, 0);
+    for seed in 1..=4 {
+        let map = reebcat::generate::random_integer_map(cx.n_vertices(), seed, 1000);
+        let census = classify(&cx, &map, Some(&index)).unwrap();
+        for it in &census.items {
+            let same: Vec<&str> =
+                cat.entries.iter().filter(|e| e.signature.text == it.signature).map(|e| e.id.as_str()).collect();
+            match &it.outcome {
+                Outcome::KnownClass { class, entries } => {
+                    known += 1;
+                    assert_eq!(entries, &same, "{}", it.simplex);
+                    assert!(cat.entries.iter().any(|e| &e.class == class && e.signature.text == it.signature));
+                }
+                Outcome::New => {
+                    new += 1;
+                    assert!(same.is_empty(), "{} is called new but is {same:?}", it.simplex);
+                }
+                Outcome::Found(id) => assert!(same.contains(&id.as_str())),
+                other => panic!("{}: {other:?}", it.simplex),
+            }
+        }
+    }
+    assert!(known > 0 && new > 0, "{known} known, {new} new");
+}

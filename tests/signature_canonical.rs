@@ -202,3 +202,34 @@ fn huge_node_counts_are_refused() {
     let many = (0..5000).map(|_| "R[] J2:1").collect::<Vec<_>>().join(" ");
     assert!(RawSignature::from_text(&many).is_err());
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+
+    /// The unmarked form (schema 1's) is an invariant of the graph without its
+    /// marks: moving marks around or applying a symmetry does not change it.
+    #[test]
+    fn unmarked_form_ignores_the_marks(s in arb_signature(4, 3, 4), seed in any::<u64>(), marks in prop::collection::vec(any::<u32>(), 4)) {
+        use reebcat::signature::unmarked_canonical_form;
+        let mut t = random_symmetry(&s, seed);
+        for (j, r) in t.jacobi.iter_mut().enumerate() {
+            r.singular = marks[j % marks.len()] % r.nodes;
+        }
+        prop_assert_eq!(unmarked_canonical_form(&s), unmarked_canonical_form(&t));
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(256))]
+
+    /// The text parser on arbitrary tokens of its alphabet (the fuzz target
+    /// `signature_text`, bounded): an error or a valid graph that round-trips.
+    #[test]
+    fn signature_text_parser_never_panics(text in "(R\\[[0-9,\\-]{0,12}\\] J[0-9]{1,3}:[0-9]{1,11}(@[0-9]{1,11})? ?){1,4}") {
+        if let Ok(sig) = RawSignature::from_text(&text) {
+            prop_assert!(sig.validate().is_ok());
+            let c = sig.canonical();
+            prop_assert_eq!(RawSignature::from_text(&c.to_text()).unwrap(), c);
+        }
+    }
+}

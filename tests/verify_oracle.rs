@@ -2,7 +2,7 @@
 //! `reebcat verify` runs the same comparison over many more meshes.
 
 use reebcat::bivariate::fiber::BivariateMesh;
-use reebcat::bivariate::neighbourhood::survey;
+use reebcat::bivariate::neighbourhood::{survey, VertexNeighbourhood};
 use reebcat::bivariate::outer::Partner;
 use reebcat::catalog::Bounds;
 use reebcat::enumerate::shortcut::shortcut_signature;
@@ -42,21 +42,32 @@ fn engine_agrees_with_walk_fibers_and_catalogue_is_complete() {
 #[test]
 fn the_oracle_detects_the_shortcut() {
     let mut disagreements = 0;
-    for i in [0u64, 1, 5, 6] {
+    for (v, o) in singular_vertices(&[0, 1, 5, 6]) {
+        let sf = StarFiber::new(&v.local.sphere, &v.local.dtp);
+        let short = shortcut_signature(&sf, &o).unwrap();
+        if short.canonical() != v.signature.canonical() {
+            disagreements += 1;
+        }
+    }
+    assert!(disagreements > 0);
+}
+
+/// The singular vertices of meshes `nth_mesh(1, i)` whose outer fiber is closed,
+/// with their outer pairings.
+fn singular_vertices(meshes: &[u64]) -> Vec<(VertexNeighbourhood, Vec<u8>)> {
+    let mut out = Vec::new();
+    for &i in meshes {
         let (_, cx, map) = nth_mesh(1, i).unwrap();
         let mesh = BivariateMesh::new(&cx, &map).unwrap();
         for v in survey(&mesh).unwrap().vertices {
             let o: Option<Vec<u8>> =
                 v.outer.partner.iter().map(|p| match p { Partner::Exit(j) => Some(*j as u8), _ => None }).collect();
-            let Some(o) = o else { continue };
-            let sf = StarFiber::new(&v.local.sphere, &v.local.dtp);
-            let short = shortcut_signature(&sf, &o).unwrap();
-            if short.canonical() != v.signature.canonical() {
-                disagreements += 1;
+            if let Some(o) = o {
+                out.push((v, o));
             }
         }
     }
-    assert!(disagreements > 0);
+    out
 }
 
 /// The comparison sees the singular mark (THEORY §4.5): with the engine's mark
@@ -67,26 +78,19 @@ fn the_oracle_detects_the_shortcut() {
 fn a_moved_singular_mark_is_a_disagreement() {
     use reebcat::predict::{predict, LocalData};
     let (mut moved, mut multi) = (0, 0);
-    for i in [0u64, 1, 5, 6, 8, 9] {
-        let (_, cx, map) = nth_mesh(1, i).unwrap();
-        let mesh = BivariateMesh::new(&cx, &map).unwrap();
-        for v in survey(&mesh).unwrap().vertices {
-            let o: Option<Vec<u8>> =
-                v.outer.partner.iter().map(|p| match p { Partner::Exit(j) => Some(*j as u8), _ => None }).collect();
-            let Some(o) = o else { continue };
-            v.signature.check_passing_nodes().unwrap();
-            let local = LocalData::Vertex { sphere: &v.local.sphere, dtp: &v.local.dtp };
-            let engine = predict(&local, &o).unwrap().graph().unwrap().clone();
-            assert_eq!(engine.canonical(), v.signature.canonical());
-            for (j, region) in engine.jacobi.iter().enumerate() {
-                if region.nodes < 2 {
-                    continue;
-                }
-                multi += 1;
-                let wrong = engine.with_singular(j, (region.singular + 1) % region.nodes);
-                if wrong.canonical() != v.signature.canonical() {
-                    moved += 1;
-                }
+    for (v, o) in singular_vertices(&[0, 1, 5, 6, 8, 9]) {
+        v.signature.check_passing_nodes().unwrap();
+        let local = LocalData::Vertex { sphere: &v.local.sphere, dtp: &v.local.dtp };
+        let engine = predict(&local, &o).unwrap().graph().unwrap().clone();
+        assert_eq!(engine.canonical(), v.signature.canonical());
+        for (j, region) in engine.jacobi.iter().enumerate() {
+            if region.nodes < 2 {
+                continue;
+            }
+            multi += 1;
+            let wrong = engine.with_singular(j, (region.singular + 1) % region.nodes);
+            if wrong.canonical() != v.signature.canonical() {
+                moved += 1;
             }
         }
     }

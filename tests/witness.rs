@@ -108,7 +108,9 @@ fn cli_checks_the_committed_witnesses_against_the_published_catalogue() {
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert_eq!(out.status.code(), Some(0), "{stdout}{}", String::from_utf8_lossy(&out.stderr));
     assert!(stdout.contains("3 witnesses re-verified, 0 failed"), "{stdout}");
-    assert!(stdout.contains("| **all** | | **97** | **3** |"), "{stdout}");
+    let published = reebcat::catalog::load(&root.join("catalog/v2/catalogue.json")).unwrap();
+    let goal_entries = published.entries.iter().filter(|e| Goal::default().contains(e)).count();
+    assert!(stdout.contains(&format!("| **all** | | **{goal_entries}** | **3** |")), "{stdout}");
     // A folder with a broken witness fails with exit 1 and names the file.
     let w = ws[0].1.clone();
     let mut bad = w.clone();

@@ -30,11 +30,7 @@ pub fn unmarked_canonical_form(sig: &RawSignature) -> RawSignature {
     for j in &mut s.jacobi {
         j.singular = 0;
     }
-    let mut c = canonical_with(&s, false);
-    for j in &mut c.jacobi {
-        j.singular = 0;
-    }
-    c
+    canonical_with(&s, false)
 }
 
 fn canonical_with(sig: &RawSignature, marked: bool) -> RawSignature {
@@ -121,10 +117,13 @@ fn canonical_fixed(sig: &RawSignature, marked: bool) -> RawSignature {
             next[i] += 1;
         }
     }
+    // Unmarked, the field is zeroed here, before candidates are compared: a name
+    // that means nothing must not decide between rotations.
     let jacobi = (0..m)
         .map(|i| {
             let j = &sig.jacobi[i];
-            JacobiRegion { singular: new_name[(offset[i] + j.singular) as usize], ..j.clone() }
+            let singular = if marked { new_name[(offset[i] + j.singular) as usize] } else { 0 };
+            JacobiRegion { singular, ..j.clone() }
         })
         .collect();
     let regular = (0..m)
