@@ -62,11 +62,6 @@ impl Sign {
             self
         }
     }
-
-    /// As `-1`, `0` or `1`.
-    pub fn as_i32(self) -> i32 {
-        self as i32
-    }
 }
 
 /// Exact sign of `orient2d(a, b, c)`: positive when `a, b, c` turn counterclockwise.
@@ -200,24 +195,6 @@ fn sos_sorted(pi: Point, pj: Point, pk: Point) -> Sign {
 /// Sign of `a − b`, exactly.
 fn cmp(a: f64, b: f64) -> Sign {
     Sign::of_ordering(a.partial_cmp(&b).expect("coordinates are never NaN"))
-}
-
-/// Compares the perturbed coordinate `axis` (0 = f, 1 = g) of vertices `i` and `j`.
-///
-/// The symbolic term of the lower index dominates, so on a tie the vertex with the
-/// *smaller* index has the larger perturbed value. Returns the sign of `v_i − v_j`.
-pub fn compare_sos(points: &[Point], axis: usize, i: u32, j: u32) -> Sign {
-    if i == j {
-        return Sign::Zero;
-    }
-    let s = cmp(points[i as usize][axis], points[j as usize][axis]);
-    if s != Sign::Zero {
-        s
-    } else if i < j {
-        Sign::Positive
-    } else {
-        Sign::Negative
-    }
 }
 
 /// Whether the images of the segments `ab` and `cd` cross, under simulation of

@@ -8,7 +8,7 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use reebcat::classify::{classify_with_progress, Outcome, Stage};
 use reebcat::Result;
 
-use super::jacobi::{load, MapSource};
+use super::input::{load, MapSource};
 
 /// Arguments of `reebcat classify`.
 #[derive(Args, Debug)]

@@ -8,7 +8,7 @@ use reebcat::bivariate::fiber_surface::{fiber_surface, Polygon};
 use reebcat::io::write_atomic;
 use reebcat::{Error, Result};
 
-use super::jacobi::{load, MapSource};
+use super::input::{load, MapSource};
 
 /// Arguments of `reebcat fiber-surface`.
 #[derive(Args, Debug)]

@@ -9,6 +9,7 @@ mod classify;
 mod dtp;
 mod enumerate;
 mod fiber_surface;
+mod input;
 mod jacobi;
 mod spheres;
 mod verify;
