@@ -77,7 +77,7 @@ impl LocalData<'_> {
 /// Complexity: vertices O(n²) for the star fiber plus O(n) per region; edges and
 /// crossings O(k + m).
 pub fn predict(local: &LocalData, o: &[u8]) -> Result<Prediction> {
-    let points = match *local {
+    match *local {
         LocalData::Vertex { sphere, dtp } => {
             if dtp.n() != sphere.n() {
                 return Err(Error::Input(format!("a DTP on {} symbols for a sphere on {} vertices", dtp.n(), sphere.n())));
@@ -86,47 +86,42 @@ pub fn predict(local: &LocalData, o: &[u8]) -> Result<Prediction> {
             check_matching(o, sf.n_exits())?;
             let mut ev = VertexEvaluator::new(&sf);
             let orientable = ev.orientable(o);
-            return Ok(match ev.signature(o) {
+            Ok(match ev.signature(o) {
                 Some(graph) => Prediction::Singular { graph, orientable },
                 None => Prediction::Regular,
-            });
+            })
         }
         LocalData::Edge { k } => {
             check_type(k)?;
-            2 * k as usize
+            check_matching(o, 2 * k as usize)?;
+            let ku = k as usize;
+            Ok(match k {
+                0 => Prediction::Singular { graph: edge_signature(0, 1, 0), orientable: true },
+                1 => Prediction::Regular,
+                _ => Prediction::Singular {
+                    graph: edge_signature(k as u8, count_cycles(&inner_above(ku), o), count_cycles(&inner_below(ku), o)),
+                    orientable: edge_orientable(o),
+                },
+            })
         }
         LocalData::Crossing { k, m } => {
             check_type(k)?;
-            check_type(m)?;
-            2 * (k + m) as usize
-        }
-    };
-    check_matching(o, points)?;
-    Ok(match *local {
-        LocalData::Edge { k: 0 } => Prediction::Singular { graph: edge_signature(0, 1, 0), orientable: true },
-        LocalData::Edge { k: 1 } => Prediction::Regular,
-        LocalData::Edge { k } => {
-            let k = k as usize;
-            Prediction::Singular {
-                graph: edge_signature(k as u8, count_cycles(&inner_above(k), o), count_cycles(&inner_below(k), o)),
-                orientable: edge_orientable(o),
+            check_matching(o, 2 * (k + m) as usize)?;
+            // A definite edge's singular fiber is a point of its own (thesis §7.2).
+            if k == 0 || m == 0 {
+                return Ok(Prediction::Separated);
             }
-        }
-        // A definite edge's singular fiber is a point of its own (thesis §7.2).
-        LocalData::Crossing { k, m } if k == 0 || m == 0 => Prediction::Separated,
-        LocalData::Crossing { k, m } => {
             let counts = counts_direct(k as usize, m as usize, o);
-            if !counts.connected() {
-                Prediction::Separated
-            } else {
+            Ok(if counts.connected() {
                 Prediction::Singular {
                     graph: crossing_signature(k as u8, m as u8, &counts),
                     orientable: crossing_orientable(k as usize, o),
                 }
-            }
+            } else {
+                Prediction::Separated
+            })
         }
-        LocalData::Vertex { .. } => unreachable!("vertices returned above"),
-    })
+    }
 }
 
 fn check_type(k: u32) -> Result<()> {
