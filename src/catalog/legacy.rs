@@ -32,9 +32,10 @@ pub struct V1Graph {
 pub type V1Catalogue = Catalogue<V1Graph>;
 
 impl V1Graph {
-    /// The graph with node 0 of every region standing in for the missing mark:
-    /// meaningful only through [`unmarked_canonical_form`], which ignores marks.
-    pub fn with_placeholder_marks(&self) -> RawSignature {
+    /// The graph as a current one with every mark 0. Schema 1 records no mark,
+    /// and every use here goes through [`unmarked_canonical_form`] (or the node
+    /// range check), which ignores the marks.
+    pub fn as_unmarked(&self) -> RawSignature {
         RawSignature {
             regular: self.regular.clone(),
             jacobi: self.jacobi.iter().map(|j| JacobiRegion { label: j.label, nodes: j.nodes, singular: 0 }).collect(),
@@ -44,11 +45,11 @@ impl V1Graph {
 
 impl GraphForm for V1Graph {
     fn check(&self) -> Result<(), String> {
-        self.with_placeholder_marks().validate()
+        self.as_unmarked().validate()
     }
     /// Schema 1's text form: `J<label>:<nodes>` with no mark.
     fn text(&self) -> String {
-        let t = self.with_placeholder_marks().to_text();
+        let t = self.as_unmarked().to_text();
         t.split(' ').map(|tok| tok.split_once('@').map_or(tok, |(a, _)| a)).collect::<Vec<_>>().join(" ")
     }
 }
@@ -80,7 +81,7 @@ pub fn id_map(old: &V1Catalogue, new: &Catalogue) -> Vec<Migration> {
     old.entries
         .iter()
         .map(|e| {
-            let g = unmarked_canonical_form(&e.signature.graph.with_placeholder_marks());
+            let g = unmarked_canonical_form(&e.signature.graph.as_unmarked());
             let mut ids = by_key.get(&key(e.kind, e.k, e.m, e.n, g)).cloned().unwrap_or_default();
             ids.sort();
             Migration { v1: e.id.clone(), ids }
