@@ -186,6 +186,8 @@ fn outcome(index: Option<&Index>, site: &Site, canon: &RawSignature) -> Outcome 
     };
     match index.place(site, canon) {
         Placement::Entry(e) => Outcome::Found(e.id.clone()),
+        // Edges beyond the file's edge degree: the edge-class theorem's entry.
+        Placement::Theorem(e) => Outcome::Found(e.id),
         Placement::KnownClass { class, entries } => Outcome::KnownClass {
             class: class.to_string(),
             entries: entries.iter().map(|e| e.id.clone()).collect(),

@@ -2,7 +2,7 @@
 //! amortised): the fiber tracker, also used by every sweep of the scalar module.
 
 /// A disjoint-set forest on `0..n`.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Default)]
 pub struct UnionFind {
     parent: Vec<u32>,
     size: Vec<u32>,

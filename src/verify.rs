@@ -173,6 +173,9 @@ pub fn verify_mesh(cx: &Complex, map: &BivariateMap, cat: Option<&Index>) -> Res
                 Placement::Entry(entry) => {
                     r.entries_seen.insert(entry.id.clone());
                 }
+                Placement::Theorem(entry) => {
+                    r.entries_seen.insert(entry.id);
+                }
                 Placement::Missing => r.not_in_catalogue.push(Failure {
                     simplex,
                     what: format!("{} is within the bounds but not in the catalogue", g.to_text()),

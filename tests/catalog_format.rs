@@ -25,6 +25,7 @@ fn small() -> Catalogue {
             bounds,
             part: None,
             force: false,
+            method: Default::default(),
         },
         &|_, _| {},
     )

@@ -20,6 +20,7 @@ fn cat(part: Option<(u32, u32)>) -> Catalogue {
             bounds: BOUNDS,
             part,
             force: false,
+            method: Default::default(),
         },
         &|_, _| {},
     )

@@ -225,6 +225,7 @@ fn edge_orientability_is_the_bicolouring_rule() {
             },
             part: None,
             force: false,
+            method: Default::default(),
         },
         &|_, _| {},
     )

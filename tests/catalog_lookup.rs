@@ -25,6 +25,7 @@ fn catalogue(vertex_degree: u32) -> Catalogue {
             bounds,
             part: None,
             force: false,
+            method: Default::default(),
         },
         &|_, _| {},
     )

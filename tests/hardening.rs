@@ -236,7 +236,7 @@ fn raw_volume_with_infinity_is_refused_with_its_index() {
 const SMALL: reebcat::catalog::Bounds = reebcat::catalog::Bounds { vertex_degree: 5, edge_degree: 6, crossing_type: 3 };
 
 fn small(part: Option<(u32, u32)>) -> Catalogue {
-    run(&Config { bounds: SMALL, part, force: false }, &|_, _| {}).unwrap()
+    run(&Config { bounds: SMALL, part, force: false, method: Default::default() }, &|_, _| {}).unwrap()
 }
 
 fn save(d: &Path, name: &str, mut c: Catalogue) -> PathBuf {
@@ -450,7 +450,7 @@ fn tiny() -> Catalogue {
     static C: OnceLock<Catalogue> = OnceLock::new();
     C.get_or_init(|| {
         let b = reebcat::catalog::Bounds { vertex_degree: 4, edge_degree: 4, crossing_type: 2 };
-        run(&Config { bounds: b, part: None, force: false }, &|_, _| {}).unwrap()
+        run(&Config { bounds: b, part: None, force: false, method: Default::default() }, &|_, _| {}).unwrap()
     })
     .clone()
 }

@@ -273,6 +273,57 @@ pub fn merge(parts: &[Catalogue]) -> Result<Catalogue> {
     Ok(build(first.bounds, None, &tallies, certs))
 }
 
+/// Extends `base` by the vertex degrees of `new` beyond `base`'s: how a higher
+/// vertex degree, enumerated on its own (`--edge-degree 0 --crossing-type 0`), joins
+/// the published catalogue. The degrees both cover must agree class by class and
+/// multiplicity by multiplicity, with equal certificates (a cross-check of the two
+/// runs, which may use different methods); names, letters and transitions are
+/// recomputed over the whole result as a single run would.
+pub fn extend(base: &Catalogue, new: &Catalogue) -> Result<Catalogue> {
+    let (b, d) = (base.bounds, new.bounds.vertex_degree);
+    if d <= b.vertex_degree {
+        return Err(Error::Input(format!(
+            "the new catalogue's vertex degree {d} does not go beyond the base's {}",
+            b.vertex_degree
+        )));
+    }
+    if base.part.is_some() || new.part.is_some() {
+        return Err(Error::Input("merge the parts of a split run first (catalog merge)".into()));
+    }
+    let mut tallies = tallies_of(base);
+    let counts = |t: &Tally| -> BTreeMap<RawSignature, (u64, u64)> {
+        t.classes.iter().map(|(s, c)| (s.clone(), (c.orientable, c.non_orientable))).collect()
+    };
+    for (key, t) in tallies_of(new) {
+        if key.0 != Kind::Vertex {
+            continue;
+        }
+        if key.1 <= b.vertex_degree {
+            let same = tallies.get(&key).is_some_and(|bt| counts(bt) == counts(&t));
+            if !same {
+                return Err(Error::Catalog(format!(
+                    "vertex degree {}: the two catalogues disagree on classes or multiplicities",
+                    key.1
+                )));
+            }
+        } else {
+            tallies.insert(key, t);
+        }
+    }
+    let mut certs = base.certificates.clone();
+    for v in &new.certificates.vertices {
+        match base.certificates.vertices.iter().find(|x| x.n == v.n) {
+            Some(x) if x != v => {
+                return Err(Error::Catalog(format!("vertex degree {}: the two catalogues' certificates differ", v.n)))
+            }
+            Some(_) => {}
+            None => certs.vertices.push(v.clone()),
+        }
+    }
+    certs.vertices.sort_by_key(|c| c.n);
+    Ok(build(Bounds { vertex_degree: d, ..b }, None, &tallies, certs))
+}
+
 fn merge_vertex_cert(x: &mut VertexCert, v: &VertexCert) {
     x.raw_configurations += v.raw_configurations;
     x.jacobi_free += v.jacobi_free;

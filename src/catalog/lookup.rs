@@ -46,6 +46,9 @@ pub enum Placement<'a> {
     New,
     /// Within the bounds but no entry: a completeness failure.
     Missing,
+    /// An edge beyond the catalogue's edge degree whose class the edge-class
+    /// theorem gives ([`Index::theorem_edge_entry`]).
+    Theorem(Box<Entry>),
 }
 
 impl Index {
@@ -75,6 +78,20 @@ impl Index {
         Ok(Index::new(super::load(path)?))
     }
 
+    /// Loads only the shards `want(kind, vertex degree)` selects of a split
+    /// catalogue (a manifest or its folder, [`super::shards`]); any other file is
+    /// loaded whole. An index of some shards answers queries about their entries
+    /// only: [`Index::place`] needs the whole catalogue.
+    pub fn load_selected(path: &Path, want: &dyn Fn(super::Kind, Option<u32>) -> bool) -> Result<Index> {
+        let manifest = path.is_dir()
+            || std::fs::read(path).map(|b| super::shards::is_manifest(&b)).unwrap_or(false);
+        if manifest {
+            Ok(Index::new(super::shards::load(path, want)?.0))
+        } else {
+            Index::load(path)
+        }
+    }
+
     /// Where a neighbourhood of `site` with canonical signature `canon` stands.
     pub fn place(&self, site: &Site, canon: &RawSignature) -> Placement<'_> {
         if let Some(&i) = self.by_site.get(&(*site, canon.clone())) {
@@ -82,6 +99,11 @@ impl Index {
         }
         if self.cat.bounds.contains(site) {
             return Placement::Missing;
+        }
+        if let Site::Edge { k } = *site {
+            if let Some(e) = self.theorem_edge_entry(k, canon) {
+                return Placement::Theorem(Box::new(e));
+            }
         }
         let entries = self.by_canonical(canon);
         match entries.first() {
@@ -129,6 +151,28 @@ impl Index {
         })
     }
 
+    /// The entry of an edge of type `k ≥ 2` whose canonical signature is `canon`,
+    /// built from the edge-class theorem (`enumerate::edge_classes`,
+    /// proofs/edge-classes.md) rather than read from the file: its id, name, class
+    /// and transitions are those an enumeration would give; its representative is
+    /// the theorem's construction and its multiplicities are not counted (0, 0).
+    /// `None` when `canon` is no edge class of type `k`.
+    pub fn theorem_edge_entry(&self, k: u32, canon: &RawSignature) -> Option<Entry> {
+        theorem_edge_entry(k, canon, &|g| self.by_canonical(g).into_iter().map(|e| e.id.clone()).collect())
+    }
+
+    /// Every edge class of type `k ≥ 2` by the theorem, as entries (see
+    /// [`Index::theorem_edge_entry`]).
+    pub fn theorem_edge_entries(&self, k: u32) -> Vec<Entry> {
+        if k < 2 || k > THEOREM_MAX_K {
+            return Vec::new();
+        }
+        crate::enumerate::edge_classes::classes(k)
+            .into_iter()
+            .filter_map(|c| self.theorem_edge_entry(k, &edge_class_signature(k, c.a, c.b)))
+            .collect()
+    }
+
     /// Entries for an edge of type `k`; see [`edge_signature_of`].
     pub fn by_edge(&self, k: u32, pairing: &str) -> Result<Vec<&Entry>> {
         Ok(match edge_signature_of(k, pairing)? {
@@ -136,6 +180,81 @@ impl Index {
             None => Vec::new(),
         })
     }
+}
+
+/// Largest edge type the theorem answers for: partner arrays and labels are bytes.
+pub const THEOREM_MAX_K: u32 = 127;
+
+/// The canonical signature of the edge class `{above, below}` of type `k`.
+fn edge_class_signature(k: u32, above: u32, below: u32) -> RawSignature {
+    crate::enumerate::edge::edge_signature(k as u8, above, below).canonical()
+}
+
+/// [`Index::theorem_edge_entry`] with `ids` naming the catalogue entries of a
+/// canonical signature (for the transitions).
+fn theorem_edge_entry(k: u32, canon: &RawSignature, ids: &dyn Fn(&RawSignature) -> Vec<String>) -> Option<Entry> {
+    use super::build::{class_id, entry_id, jacobi_type};
+    use super::model::{Multiplicity, Representative, Signature};
+    use crate::catalog::Kind;
+    use crate::enumerate::edge_classes::{classes, representative};
+    if !(2..=THEOREM_MAX_K).contains(&k) || canon.m() != 2 {
+        return None;
+    }
+    let class = classes(k).into_iter().find(|c| edge_class_signature(k, c.a, c.b) == *canon)?;
+    let key = (Kind::Edge, k, 0);
+    // Transitions: removing a sheet leaves another edge class of type k (or none);
+    // its entries are the catalogue's of that class plus the theorem's id.
+    let transitions = canon
+        .regular
+        .iter()
+        .enumerate()
+        .flat_map(|(i, r)| (0..r.nodes() as usize).map(move |x| (i, x)))
+        .map(|(i, x)| {
+            let (result, regular) = match super::simplify::remove_sheet(canon, i, x) {
+                Some(super::simplify::Removal::Graph(g)) => {
+                    let mut result = ids(&g);
+                    let sheets = g.sheets();
+                    let (a, b) = (sheets[0].min(sheets[2]), sheets[0].max(sheets[2]));
+                    if g.m() == 2 && crate::enumerate::edge_classes::realisable(k, a, b).is_some() && edge_class_signature(k, a, b) == g {
+                        let id = entry_id(key, &g);
+                        if !result.contains(&id) {
+                            result.push(id);
+                        }
+                    }
+                    (result, false)
+                }
+                Some(super::simplify::Removal::Sheets(c)) => (Vec::new(), c == 1),
+                Some(super::simplify::Removal::NotLocal) | None => (Vec::new(), false),
+            };
+            super::model::Transition { region: i as u32, node: x as u32, result, regular }
+        })
+        .collect();
+    // The walk reads R_above J R_below J; the canonical form may start at either.
+    let sheets = canon.sheets();
+    let (above, below) = (sheets[0], sheets[2]);
+    let orientable = class.orientable;
+    let o = representative(k, above, below, orientable)?;
+    Some(Entry {
+        id: entry_id(key, canon),
+        name: format!("k={k}: {}-{}", class.a, class.b),
+        kind: Kind::Edge,
+        k: Some(k),
+        m: None,
+        n: None,
+        jacobi_type: jacobi_type(&canon.labels()),
+        sheets,
+        orientable,
+        multiplicity: Multiplicity { orientable: 0, non_orientable: 0 },
+        class: class_id(canon),
+        equivalent_to: None,
+        signature: Signature { text: canon.to_text(), graph: canon.clone() },
+        representative: Representative {
+            domain: format!("edge type {k} (edge-class theorem, proofs/edge-classes.md; multiplicities not counted)"),
+            dtp: String::new(),
+            pairing: crate::enumerate::tally::pairs_of(&o),
+        },
+        transitions,
+    })
 }
 
 /// Parses a sphere given as triangles text (`0 1 2;0 1 3;…`) or as a sphere code

@@ -6,6 +6,7 @@
 //! * [`build`]: entries from the enumeration's tallies: ids, names, sorting.
 //! * [`json`]: the JSON form with its SHA-256 content hash; loading checks both.
 //! * [`codec`]: the binary form (bincode 2), the only place bincode is named.
+//! * [`shards`]: the split form: a manifest and gzip'd shards per kind and degree.
 //! * [`partition`]: what each part of a split run owns; merge checks its parts by it.
 //! * [`simplify`]: removing a sheet, and the transitions table (THEORY §5).
 //! * [`lookup`]: an in-memory index answering "which entry is this?".
@@ -23,6 +24,7 @@ pub mod legacy;
 pub mod lookup;
 pub mod model;
 pub mod partition;
+pub mod shards;
 pub mod simplify;
 pub mod verify;
 
@@ -42,7 +44,13 @@ pub fn load(path: &Path) -> Result<Catalogue> {
 
 /// Loads a catalogue file of any schema this build reads.
 pub fn load_any(path: &Path) -> Result<Loaded> {
+    if path.is_dir() {
+        return Ok(Loaded::Current(shards::load(path, &|_, _| true)?.0));
+    }
     let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
+    if shards::is_manifest(&bytes) {
+        return Ok(Loaded::Current(shards::load(path, &|_, _| true)?.0));
+    }
     let name = path.display().to_string();
     if codec::is_binary(&bytes) {
         return codec::decode_any(&bytes, &name);

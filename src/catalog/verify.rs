@@ -226,6 +226,7 @@ pub fn verify(cat: &Catalogue, name: &str, opts: &VerifyOptions) -> Result<Verif
             bounds: b,
             part: None,
             force: true,
+            method: Default::default(),
         },
         &|_, _| {},
     )?;

@@ -42,6 +42,30 @@ enum CatalogCommand {
         #[arg(long)]
         binary: bool,
     },
+    /// Extend a catalogue by the higher vertex degrees of another (e.g. degree 9 run
+    /// with --edge-degree 0 --crossing-type 0); the degrees both hold must agree.
+    Extend {
+        /// The catalogue to extend.
+        base: PathBuf,
+        /// The catalogue with the higher vertex degrees.
+        new: PathBuf,
+        /// Output: a folder for the split form (manifest.json and shards), or a
+        /// JSON file.
+        #[arg(long)]
+        out: PathBuf,
+        /// Write the split form into the folder OUT.
+        #[arg(long)]
+        split: bool,
+    },
+    /// Write a catalogue in the split form: DIR/manifest.json and one gzip'd shard
+    /// per kind and vertex degree, each with its SHA-256 (docs/CATALOG.md).
+    Split {
+        /// The catalogue (JSON, binary or a manifest).
+        file: PathBuf,
+        /// Output folder.
+        #[arg(long)]
+        out: PathBuf,
+    },
     /// Print a catalogue file's schema version, bounds and summary table (schema 1
     /// files too).
     Summary {
@@ -187,6 +211,13 @@ fn print_header<G>(cat: &Catalogue<G>) {
     );
 }
 
+fn print_split(m: &catalog::shards::Manifest, dir: &std::path::Path) {
+    for s in &m.shards {
+        println!("{:<22} {:>8} entries {:>11} bytes  sha256 {}", s.file, s.entries, s.bytes, &s.sha256[..16]);
+    }
+    println!("wrote {} and {} shards", dir.join("manifest.json").display(), m.shards.len());
+}
+
 /// Runs `reebcat catalog …`.
 pub fn run_catalog(a: CatalogArgs) -> Result<i32> {
     match a.command {
@@ -214,6 +245,19 @@ pub fn run_catalog(a: CatalogArgs) -> Result<i32> {
                 merged.entries.len(),
                 cats.len()
             );
+        }
+        CatalogCommand::Extend { base, new, out, split } => {
+            let cat = catalog::build::extend(&load(&base)?, &load(&new)?)?;
+            if split {
+                print_split(&catalog::shards::split(&cat, &out)?, &out);
+            } else {
+                catalog::json::save(&out, &cat)?;
+                println!("wrote {} ({} entries)", out.display(), cat.entries.len());
+            }
+        }
+        CatalogCommand::Split { file, out } => {
+            let cat = load(&file)?;
+            print_split(&catalog::shards::split(&cat, &out)?, &out);
         }
         CatalogCommand::Summary { file } => match catalog::load_any(&file)? {
             catalog::json::Loaded::Current(cat) => {
@@ -350,7 +394,17 @@ fn print_entry(e: &Entry) {
 
 /// Runs `reebcat lookup`; exit code 1 when nothing matches.
 pub fn run_lookup(a: LookupArgs) -> Result<i32> {
-    let index = Index::load(&a.catalog)?;
+    // Of a split catalogue, an edge or vertex query needs one shard; a signature
+    // query may match entries of any kind.
+    let want: Box<dyn Fn(Kind, Option<u32>) -> bool> = if a.edge.is_some() {
+        Box::new(|kind, _| kind == Kind::Edge)
+    } else if let Some(v) = &a.vertex {
+        let n = reebcat::catalog::lookup::parse_sphere(v).map(|s| s.n() as u32).ok();
+        Box::new(move |kind, degree| kind == Kind::Vertex && (n.is_none() || degree == n))
+    } else {
+        Box::new(|_, _| true)
+    };
+    let index = Index::load_selected(&a.catalog, &*want)?;
     let found = if let Some(t) = &a.signature {
         index.by_text(t)?
     } else if let Some(p) = &a.signature_json {
@@ -373,6 +427,9 @@ pub fn run_lookup(a: LookupArgs) -> Result<i32> {
         index.by_vertex(v, dtp, pairing)?
     } else {
         let k = a.edge.unwrap_or(0);
+        if 2 * k > index.catalogue().bounds.edge_degree {
+            return lookup_edge_by_theorem(&index, k, a.pairing.as_deref(), a.dot);
+        }
         index.by_edge(k, a.pairing.as_deref().unwrap_or(""))?
     };
     if found.is_empty() {
@@ -385,6 +442,50 @@ pub fn run_lookup(a: LookupArgs) -> Result<i32> {
             print!("{}", reebcat::export::signature_dot(&e.signature.graph));
         } else {
             print_entry(e);
+        }
+    }
+    Ok(0)
+}
+
+/// `lookup --edge K` beyond the catalogue's edge degree: the class of the given
+/// pairing, or every class of type `K`, from the edge-class theorem.
+fn lookup_edge_by_theorem(index: &Index, k: u32, pairing: Option<&str>, dot: bool) -> Result<i32> {
+    if k > reebcat::catalog::lookup::THEOREM_MAX_K {
+        return Err(Error::Input(format!(
+            "edge type {k}: the edge-class theorem is answered up to type {}",
+            reebcat::catalog::lookup::THEOREM_MAX_K
+        )));
+    }
+    let entries = match pairing {
+        Some(p) => match reebcat::catalog::lookup::edge_signature_of(k, p)? {
+            Some(sig) => index.theorem_edge_entry(k, &sig.canonical()).into_iter().collect(),
+            None => Vec::new(),
+        },
+        None => index.theorem_edge_entries(k),
+    };
+    println!(
+        "edge type {k} is beyond the catalogue's edge degree {}: answered by the edge-class theorem \
+         (proofs/edge-classes.md); multiplicities are not counted",
+        index.catalogue().bounds.edge_degree
+    );
+    if entries.is_empty() {
+        println!("not an edge class (type {k} is regular or the pairing gives no Jacobi region)");
+        return Ok(1);
+    }
+    for e in &entries {
+        if dot {
+            println!("// {} {}", e.id, e.name);
+            print!("{}", reebcat::export::signature_dot(&e.signature.graph));
+        } else {
+            let (a, b) = (e.sheets[0], e.sheets[2]);
+            let realised = match reebcat::enumerate::edge_classes::realisable(k, a, b) {
+                Some((true, true)) => "orientable and non-orientable pairings",
+                Some((true, false)) => "orientable pairings only",
+                _ => "non-orientable pairings only",
+            };
+            println!("{}  {}  edge k={k}  sheets {:?}  {realised}  class {}", e.id, e.name, e.sheets, e.class);
+            let pairs: Vec<String> = e.representative.pairing.iter().map(|[x, y]| format!("{x}-{y}")).collect();
+            println!("  representative pairing: {}", pairs.join(","));
         }
     }
     Ok(0)

@@ -36,9 +36,20 @@ pub struct EnumerateArgs {
     /// Run even when the estimated cost is huge.
     #[arg(long)]
     force: bool,
+    /// How vertex stars are evaluated: once per reduced star fiber (`reduced`), or
+    /// once per DTP orbit (`reference`, the slower method it is tested against).
+    #[arg(long, value_enum, default_value_t = MethodArg::Reduced)]
+    method: MethodArg,
     /// Print no summary table.
     #[arg(long, short)]
     quiet: bool,
+}
+
+/// `--method` values.
+#[derive(clap::ValueEnum, Clone, Copy, Debug)]
+enum MethodArg {
+    Reduced,
+    Reference,
 }
 
 /// The most worker threads `--threads` accepts: far above any machine's cores, and
@@ -92,7 +103,12 @@ pub fn run_enumerate(a: EnumerateArgs) -> Result<()> {
         crossing_type: a.crossing_type.unwrap_or(a.vertex_degree / 2),
     };
     let part = a.part.as_deref().map(enumerate::parse_part).transpose()?;
-    let cfg = Config { bounds, part, force: a.force };
+    let cfg = Config { bounds, part, force: a.force,
+        method: match a.method {
+            MethodArg::Reduced => enumerate::Method::Reduced,
+            MethodArg::Reference => enumerate::Method::Reference,
+        },
+    };
     let out = a.out.unwrap_or_else(|| {
         let mut name = format!("catalogue-v{}-e{}-x{}", bounds.vertex_degree, bounds.edge_degree, bounds.crossing_type);
         if let Some((i, n)) = part {

@@ -11,7 +11,9 @@
 pub mod crossing;
 pub mod cycle_dfs;
 pub mod edge;
+pub mod edge_classes;
 pub mod fxhash;
+pub mod reduced;
 pub mod shortcut;
 pub mod tally;
 pub mod vertex;
@@ -36,6 +38,20 @@ pub struct Config {
     pub part: Option<(u32, u32)>,
     /// Run even when the estimated cost is huge.
     pub force: bool,
+    /// How vertex stars are evaluated.
+    pub method: Method,
+}
+
+/// How the outer pairings of vertex stars are evaluated. Both give the same
+/// classes, multiplicities and certificates (tests/enumerate_reduced.rs).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Method {
+    /// Once per reduced star fiber ([`reduced`]), shared by the DTP orbits that
+    /// have it.
+    #[default]
+    Reduced,
+    /// Once per DTP orbit: the reference the reduced method is tested against.
+    Reference,
 }
 
 /// Parses `I/N` with `1 <= I <= N`.
@@ -216,15 +232,37 @@ pub fn run(cfg: &Config, progress: Progress) -> Result<Enumeration> {
                 let shape = &shapes[&n][si];
                 let mut reg = vertex::RegularVertexStats::default();
                 let t = tallies.entry((Kind::Vertex, n as u32, 0)).or_default();
-                let (mut orbits, mut weight, mut raw, mut viol) = (0u64, 0u64, 0u64, 0u64);
-                crate::dtp::orbit::for_each_orbit_with_prefix(n, group, &prefixes[&n][pi], |rep, size| {
-                    let sf = StarFiber::with_shape(sphere, shape, rep);
-                    vertex::tally_star(&sf, size, &sphere_texts[&n][si], &rep.to_string(), t, &mut reg, cache);
-                    orbits += 1;
-                    weight += size;
-                    raw += size * matchings_count(sf.n_exits());
-                    viol += (sf.regular_ray_violations + sf.sector_violations) as u64;
-                });
+                let c = match cfg.method {
+                    Method::Reduced => vertex::tally_slice_reduced(
+                        sphere,
+                        shape,
+                        group,
+                        &prefixes[&n][pi],
+                        &sphere_texts[&n][si],
+                        t,
+                        &mut reg,
+                        cache,
+                    ),
+                    Method::Reference => {
+                        let mut c = vertex::SliceCounts::default();
+                        crate::dtp::orbit::for_each_orbit_with_prefix(n, group, &prefixes[&n][pi], |rep, size| {
+                            let sf = StarFiber::with_shape(sphere, shape, rep);
+                            vertex::tally_star(&sf, size, &sphere_texts[&n][si], &rep.to_string(), t, &mut reg, cache);
+                            c.orbits += 1;
+                            c.weight += size;
+                            c.raw += size * matchings_count(sf.n_exits());
+                            c.violations += (sf.regular_ray_violations + sf.sector_violations) as u64;
+                        });
+                        c
+                    }
+                };
+                if c.coder_mismatches > 0 {
+                    return Err(Error::Internal(format!(
+                        "vertex degree {n}: {} star fibers coded differently from the plain computation",
+                        c.coder_mismatches
+                    )));
+                }
+                let (orbits, weight, raw, viol) = (c.orbits, c.weight, c.raw, c.violations);
                 frags.push(Frag::Vertex {
                     n,
                     si,

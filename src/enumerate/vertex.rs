@@ -157,23 +157,48 @@ pub struct RegularVertexStats {
 }
 
 /// A per-thread memo from raw signature keys (the graph as computed, before
-/// canonical labelling) to canonical forms. Most outer pairings of one star give
-/// one of a few raw graphs, so canonical labelling runs rarely.
+/// canonical labelling) to canonical forms, and from reduced star fibers
+/// ([`super::reduced`]) to their evaluated classes. Most outer pairings of one star
+/// give one of a few raw graphs, so canonical labelling runs rarely; many stars
+/// share a reduced fiber, so their outer pairings are evaluated once.
 #[derive(Default)]
 pub struct KeyCache {
     ids: std::collections::HashMap<Box<[u8]>, u32, FxBuild>,
     canon: Vec<RawSignature>,
+    /// Reduced code → index into `evaluated`.
+    fibers: std::collections::HashMap<Box<[u8]>, u32, FxBuild>,
+    evaluated: Vec<Evaluated>,
+    /// A star's fiber code as computed → (its reduced numbering, index into
+    /// `evaluated`): most DTP orbits repeat a star fiber exactly, and this skips
+    /// even the reduction for them.
+    stars: std::collections::HashMap<Box<[u8]>, (Box<[u8]>, u32), FxBuild>,
+    /// Stars evaluated, and stars answered from the reduced-fiber memo.
+    pub stats: MemoStats,
+    coder: crate::fiber::star::FiberCoder,
+}
+
+/// How often the reduced-fiber memo answered.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct MemoStats {
+    /// Stars whose outer pairings were enumerated.
+    pub evaluated: u64,
+    /// Stars answered from the memo.
+    pub reused: u64,
 }
 
 impl KeyCache {
     /// Entries above which the memo is dropped between stars, to bound memory.
     pub const LIMIT: usize = 1 << 20;
 
-    /// Empties the memo if it has grown past [`KeyCache::LIMIT`].
+    /// Empties the memo if it has grown past [`KeyCache::LIMIT`]. Class ids index
+    /// `canon`, so both maps are dropped together.
     pub fn trim(&mut self) {
-        if self.ids.len() > Self::LIMIT {
+        if self.ids.len() > Self::LIMIT || self.stars.len() > Self::LIMIT {
             self.ids.clear();
             self.canon.clear();
+            self.fibers.clear();
+            self.evaluated.clear();
+            self.stars.clear();
         }
     }
 
@@ -188,25 +213,22 @@ impl KeyCache {
     }
 }
 
-/// Adds every outer pairing of `(L, DTP)` to `tally` with weight `weight` (the
-/// DTP orbit size), memoising canonical forms in `cache`.
-///
-/// `domain` and `range` name the configuration in examples; the example of a
-/// class is its lexicographically smallest `(domain, range, pairing)`.
-pub fn tally_star(
-    sf: &StarFiber,
-    weight: u64,
-    domain: &str,
-    range: &str,
-    tally: &mut Tally,
-    regular: &mut RegularVertexStats,
-    cache: &mut KeyCache,
-) {
-    cache.trim();
+/// The classes of one star, unweighted: per class (id in the [`KeyCache`],
+/// orientable pairings, non-orientable pairings, first pairing in lexicographic
+/// order), and the pairings of a vertex without Jacobi edges.
+#[derive(Clone, Debug, Default)]
+pub struct Evaluated {
+    classes: Vec<(u32, u64, u64, Vec<u8>)>,
+    regular: RegularVertexStats,
+}
+
+/// Evaluates every outer pairing of `sf`.
+fn evaluate(sf: &StarFiber, cache: &mut KeyCache) -> Evaluated {
     let mut ev = VertexEvaluator::new(sf);
-    // Per class of this star: (class id, orientable, non-orientable, first pairing).
+    let mut out = Evaluated::default();
     // A star produces few classes, so a linear scan beats hashing.
-    let mut local: Vec<(u32, u64, u64, Vec<u8>)> = Vec::new();
+    let local = &mut out.classes;
+    let regular = &mut out.regular;
     for_each_matching(sf.n_exits(), |o| {
         let orientable = ev.orientable(o);
         match ev.key(o) {
@@ -221,22 +243,171 @@ pub fn tally_star(
                     }
                 };
                 if orientable {
-                    e.1 += weight;
+                    e.1 += 1;
                 } else {
-                    e.2 += weight;
+                    e.2 += 1;
                 }
             }
             None => {
-                regular.configurations += weight;
+                regular.configurations += 1;
                 let cycles = crate::pairing::count_cycles(&sf.regular[0].inner, o) as usize
                     + sf.regular[0].circles.len();
                 if cycles > 1 {
-                    regular.multi_component += weight;
+                    regular.multi_component += 1;
                 }
             }
         }
     });
-    for (id, o, no, first) in local {
-        tally.add_counts(cache.canon[id as usize].clone(), o, no, domain, range, &first);
+    cache.stats.evaluated += 1;
+    out
+}
+
+/// Adds an evaluated star with weight `weight`; `pairing` maps a class's first
+/// pairing to the star's exit numbering.
+#[allow(clippy::too_many_arguments)]
+fn add_evaluated(
+    ev: &Evaluated,
+    weight: u64,
+    domain: &str,
+    range: &str,
+    tally: &mut Tally,
+    regular: &mut RegularVertexStats,
+    cache: &KeyCache,
+    pairing: impl Fn(&[u8]) -> Vec<u8>,
+) {
+    regular.configurations += weight * ev.regular.configurations;
+    regular.multi_component += weight * ev.regular.multi_component;
+    for (id, o, no, first) in &ev.classes {
+        tally.add_counts(cache.canon[*id as usize].clone(), o * weight, no * weight, domain, range, &pairing(first));
     }
+}
+
+/// Adds every outer pairing of `(L, DTP)` to `tally` with weight `weight` (the
+/// DTP orbit size), memoising canonical forms in `cache`: the reference method,
+/// which enumerates the outer pairings of every star.
+///
+/// `domain` and `range` name the configuration in examples; the example of a
+/// class is its lexicographically smallest `(domain, range, pairing)`.
+pub fn tally_star(
+    sf: &StarFiber,
+    weight: u64,
+    domain: &str,
+    range: &str,
+    tally: &mut Tally,
+    regular: &mut RegularVertexStats,
+    cache: &mut KeyCache,
+) {
+    cache.trim();
+    let ev = evaluate(sf, cache);
+    add_evaluated(&ev, weight, domain, range, tally, regular, cache, |o| o.to_vec());
+}
+
+/// What one slice of the DTP orbits of a sphere contributed to the certificates.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct SliceCounts {
+    /// DTP orbits visited.
+    pub orbits: u64,
+    /// Their orbit–stabiliser sum.
+    pub weight: u64,
+    /// Raw configurations: `Σ orbit size · (e − 1)!!`.
+    pub raw: u64,
+    /// Sector-rule and regular-ray violations of the star fibers.
+    pub violations: u64,
+    /// Stars whose [`crate::fiber::star::FiberCoder`] code differed from the plain
+    /// star fiber's (an internal error; always 0).
+    pub coder_mismatches: u64,
+}
+
+/// Tallies the DTP orbits of `sphere` with word prefix `prefix`, evaluating the
+/// outer pairings once per reduced star fiber ([`super::reduced`]).
+///
+/// The counts are the reference method's ([`tally_star`] per orbit): renumbering
+/// the exits is a bijection on outer pairings that preserves classes and
+/// orientability. A class's example is the first orbit of this slice (in
+/// enumeration order) that has it, with the first pairing of the class in the
+/// reduced numbering mapped back to the star's exits; across slices the smallest
+/// `(domain, range, pairing)` wins as before. So examples are valid and
+/// deterministic but need not be the reference method's.
+#[allow(clippy::too_many_arguments)]
+pub fn tally_slice_reduced(
+    sphere: &crate::sphere::Sphere,
+    shape: &crate::fiber::star::StarShape,
+    group: &[Vec<u32>],
+    prefix: &[u16],
+    domain: &str,
+    tally: &mut Tally,
+    regular: &mut RegularVertexStats,
+    cache: &mut KeyCache,
+) -> SliceCounts {
+    // Class ids index the cache, so it is trimmed between slices only.
+    cache.trim();
+    let n = sphere.n();
+    let mut counts = SliceCounts::default();
+    type Local = (u64, u64, Option<(String, Vec<u8>)>);
+    let mut local: std::collections::HashMap<u32, Local, FxBuild> = Default::default();
+    let mut code = Vec::new();
+    let mut coder = std::mem::take(&mut cache.coder);
+    crate::dtp::orbit::for_each_orbit_with_prefix(n, group, prefix, |rep, size| {
+        counts.orbits += 1;
+        counts.weight += size;
+        let Some(coded) = coder.code(sphere, shape, rep, &mut code) else {
+            // Too large for byte codes: evaluate this star on its own.
+            let sf = StarFiber::with_shape(sphere, shape, rep);
+            counts.raw += size * crate::pairing::matchings_count(sf.n_exits());
+            counts.violations += (sf.regular_ray_violations + sf.sector_violations) as u64;
+            let ev = evaluate(&sf, cache);
+            add_evaluated(&ev, size, domain, &rep.to_string(), tally, regular, cache, |o| o.to_vec());
+            return;
+        };
+        counts.raw += size * crate::pairing::matchings_count(coded.exits);
+        counts.violations += coded.violations as u64;
+        let (order, idx) = match cache.stars.get(code.as_slice()) {
+            Some((order, idx)) => {
+                cache.stats.reused += 1;
+                (order.clone(), *idx)
+            }
+            None => {
+                // A new star fiber: build it the plain way and check the coder.
+                let sf = StarFiber::with_shape(sphere, shape, rep);
+                let mut plain = Vec::new();
+                let same = super::reduced::code_of(&sf, &mut plain).is_some()
+                    && plain == code
+                    && (sf.regular_ray_violations + sf.sector_violations) == coded.violations;
+                if !same {
+                    counts.coder_mismatches += 1;
+                }
+                let red = super::reduced::reduce(&sf).expect("the star's own code fits, so do its renumberings");
+                let idx = match cache.fibers.get(&red.code) {
+                    Some(&idx) => idx,
+                    None => {
+                        let ev = evaluate(&red.fiber, cache);
+                        cache.evaluated.push(ev);
+                        let idx = (cache.evaluated.len() - 1) as u32;
+                        cache.fibers.insert(red.code.clone(), idx);
+                        idx
+                    }
+                };
+                let order: Box<[u8]> = red.order.into();
+                cache.stars.insert(code.as_slice().into(), (order.clone(), idx));
+                (order, idx)
+            }
+        };
+        let ev = &cache.evaluated[idx as usize];
+        regular.configurations += size * ev.regular.configurations;
+        regular.multi_component += size * ev.regular.multi_component;
+        for (id, o, no, first) in &ev.classes {
+            let e = local.entry(*id).or_insert((0, 0, None));
+            e.0 += o * size;
+            e.1 += no * size;
+            if e.2.is_none() {
+                e.2 = Some((rep.to_string(), super::reduced::pairing_on_star(&order, first)));
+            }
+        }
+    });
+    cache.coder = coder;
+    for (id, (o, no, example)) in local {
+        let (range, pairing) = example.expect("set with the first count");
+        tally.add_counts(cache.canon[id as usize].clone(), o, no, domain, &range, &pairing);
+    }
+    counts
 }

@@ -1,0 +1,46 @@
+//! Per vertex degree: DTP orbits, distinct star fibers, distinct reduced star
+//! fibers (up to renumbering the exits and rotating the regions), and the outer
+//! pairings each level has to evaluate — issue 13's "measure first", printed as
+//! a row of the table in docs/PERFORMANCE.md.
+//!
+//! `cargo run --release --example reduced_census -- 8`
+use std::collections::{HashMap, HashSet};
+
+use reebcat::enumerate::reduced::reduce;
+use reebcat::fiber::star::{FiberCoder, StarFiber, StarShape};
+use reebcat::pairing::matchings_count;
+
+fn main() {
+    let n: usize = std::env::args().nth(1).and_then(|a| a.parse().ok()).unwrap_or(7);
+    let start = std::time::Instant::now();
+    let (mut orbits, mut pairings) = (0u64, 0u64);
+    let mut exact: HashMap<Vec<u8>, Box<[u8]>> = HashMap::new();
+    let mut reduced: HashSet<Box<[u8]>> = HashSet::new();
+    let (mut pairings_exact, mut pairings_reduced) = (0u64, 0u64);
+    let (mut coder, mut code) = (FiberCoder::default(), Vec::new());
+    for s in reebcat::sphere::generate::all_spheres(n) {
+        let s = reebcat::sphere::Sphere::from_triangles(n, &s.sorted_triangles()).expect("a sphere");
+        let group: Vec<Vec<u32>> = s.automorphisms().into_iter().map(|a| a.perm).collect();
+        let shape = StarShape::new(&s);
+        reebcat::dtp::orbit::for_each_orbit_with_prefix(n, &group, &[], |rep, _| {
+            orbits += 1;
+            let coded = coder.code(&s, &shape, rep, &mut code).expect("small star");
+            let e = matchings_count(coded.exits);
+            pairings += e;
+            if !exact.contains_key(&code) {
+                pairings_exact += e;
+                let red = reduce(&StarFiber::with_shape(&s, &shape, rep)).expect("small star");
+                if reduced.insert(red.code.clone()) {
+                    pairings_reduced += e;
+                }
+                exact.insert(code.clone(), red.code);
+            }
+        });
+    }
+    println!(
+        "| {n} | {orbits} | {} | {} | {pairings} | {pairings_exact} | {pairings_reduced} | {:.1} s |",
+        exact.len(),
+        reduced.len(),
+        start.elapsed().as_secs_f64()
+    );
+}
