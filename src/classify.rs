@@ -112,7 +112,103 @@ pub struct Census {
     pub separated_crossings: u64,
 }
 
+/// The vertex ids of an item's simplex: `[v]`, `[a, b]`, or `[a, b, c, d]` for a
+/// crossing of edges `a-b` and `c-d` (read from [`Item::simplex`]).
+pub fn simplex_vertices(simplex: &str) -> Vec<u32> {
+    simplex
+        .split(|c: char| !c.is_ascii_digit())
+        .filter(|t| !t.is_empty())
+        .filter_map(|t| t.parse().ok())
+        .collect()
+}
+
+/// The census as JSON, the one serialisation `classify --json` (and any other
+/// caller) uses; docs/CATALOG.md ("classify --json") describes it:
+/// `{"items": [...], "totals": {...}}`, every item with `kind`, `simplex` (vertex
+/// ids), `site` (`n=5`, `k=2`, `k=2,m=3`), `params`, `jacobi_type` written as in
+/// the catalogue (edges `(k,k)`), `signature`, and `outcome` always an object
+/// with a `status` (`found` with `entry`, `known_class` with `class` and
+/// `entries`, `new`, `missing`, `unchecked`, `reaches_boundary`).
+pub fn census_json(c: &Census) -> serde_json::Value {
+    use serde_json::json;
+    let items: Vec<serde_json::Value> = c
+        .items
+        .iter()
+        .map(|it| {
+            let p = |i: usize| it.params.get(i).copied().unwrap_or(0);
+            let (site, jacobi_type) = match it.kind {
+                Kind::Vertex => (format!("n={}", p(0)), it.jacobi_type.clone()),
+                Kind::Edge => (format!("k={}", p(0)), format!("({0},{0})", p(0))),
+                Kind::Crossing => (format!("k={},m={}", p(0), p(1)), it.jacobi_type.clone()),
+            };
+            let outcome = match &it.outcome {
+                Outcome::Found(id) => json!({"status": "found", "entry": id}),
+                Outcome::KnownClass { class, entries } => {
+                    json!({"status": "known_class", "class": class, "entries": entries})
+                }
+                Outcome::New => json!({"status": "new"}),
+                Outcome::Missing => json!({"status": "missing"}),
+                Outcome::Unchecked => json!({"status": "unchecked"}),
+                Outcome::ReachesBoundary => json!({"status": "reaches_boundary"}),
+            };
+            json!({
+                "kind": it.kind.as_str(),
+                "simplex": simplex_vertices(&it.simplex),
+                "site": site,
+                "params": it.params,
+                "jacobi_type": jacobi_type,
+                "signature": if it.signature.is_empty() { serde_json::Value::Null } else { json!(it.signature) },
+                "outcome": outcome,
+            })
+        })
+        .collect();
+    let t = c.totals();
+    json!({
+        "items": items,
+        "totals": {
+            "items": c.items.len(),
+            "classified": t.classified,
+            "found": t.found,
+            "known_class": t.known_class,
+            "new": t.new,
+            "missing": t.missing,
+            "unchecked": t.unchecked,
+            "reaches_boundary": c.reaches_boundary,
+            "separated_crossings": c.separated_crossings,
+            "boundary_simplices": c.boundary_simplices,
+        },
+    })
+}
+
+/// How many items had each outcome.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Totals {
+    /// Items minus those whose outer fiber reaches the boundary.
+    pub classified: u64,
+    pub found: u64,
+    pub known_class: u64,
+    pub new: u64,
+    pub missing: u64,
+    pub unchecked: u64,
+}
+
 impl Census {
+    /// How many items had each outcome.
+    pub fn totals(&self) -> Totals {
+        let mut t = Totals { classified: self.items.len() as u64 - self.reaches_boundary, ..Totals::default() };
+        for it in &self.items {
+            match it.outcome {
+                Outcome::Found(_) => t.found += 1,
+                Outcome::KnownClass { .. } => t.known_class += 1,
+                Outcome::New => t.new += 1,
+                Outcome::Missing => t.missing += 1,
+                Outcome::Unchecked => t.unchecked += 1,
+                Outcome::ReachesBoundary => {}
+            }
+        }
+        t
+    }
+
     /// Counts per (kind, name-or-signature, outcome) for printing.
     pub fn counts(&self) -> BTreeMap<(String, String, String), u64> {
         let mut m = BTreeMap::new();

@@ -566,7 +566,19 @@ pub struct CheckReport {
 /// Re-verifies every witness (in parallel); a witness of an entry that is not in
 /// `cat` fails.
 pub fn check_all(index: &Index, witnesses: Vec<(String, Witness)>) -> CheckReport {
+    check_all_with_progress(index, witnesses, &|_, _| {})
+}
+
+/// [`check_all`], reporting (witnesses checked, total) as it goes.
+pub fn check_all_with_progress(
+    index: &Index,
+    witnesses: Vec<(String, Witness)>,
+    progress: &(dyn Fn(u64, u64) + Sync),
+) -> CheckReport {
     use rayon::prelude::*;
+    let total = witnesses.len() as u64;
+    let done = std::sync::atomic::AtomicU64::new(0);
+    progress(0, total);
     let ids: std::collections::HashSet<&str> = index.catalogue().entries.iter().map(|e| e.id.as_str()).collect();
     let results: Vec<(String, Witness, std::result::Result<(), String>)> = witnesses
         .into_par_iter()
@@ -576,6 +588,7 @@ pub fn check_all(index: &Index, witnesses: Vec<(String, Witness)>) -> CheckRepor
             } else {
                 Err(format!("entry {} is not in the catalogue", w.entry))
             };
+            progress(done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1, total);
             (file, w, r)
         })
         .collect();

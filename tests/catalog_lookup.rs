@@ -408,12 +408,22 @@ fn certificate_files_are_written_and_checked() {
 #[test]
 fn page_holds_every_entry_and_links_resolve() {
     let cat = catalogue(5);
-    let page = html::render(&cat);
+    let files = html::site(&cat);
+    assert_eq!(files[0].0, "index.html");
+    assert!(files[0].1.contains("src=\"data/index.js\""));
+    // Every entry once, in one chunk; the page itself holds none.
+    assert_eq!(files[0].1.matches("<div class=\"entry\"").count(), 0);
+    let page: String = files.iter().skip(2).map(|(_, t)| t.as_str()).collect();
+    assert!(files.iter().skip(2).all(|(p, t)| p.starts_with("data/") && t.starts_with("reebcatChunk(")));
     assert_eq!(
-        page.matches("<div class=\"entry\"").count(),
+        page.matches("<div class=\\\"entry\\\"").count(),
         cat.entries.len()
     );
     assert_eq!(page.matches("<svg").count(), cat.entries.len());
+    for e in &cat.entries {
+        assert!(files[1].1.contains(&format!("[\"{}\",", e.id)), "{} in the index", e.id);
+    }
+    let page = page.replace("\\\"", "\"");
     for e in &cat.entries {
         assert!(page.contains(&format!("id=\"{}\"", e.id)));
         for t in &e.transitions {

@@ -5,7 +5,10 @@
 //! white nodes; a regular region carries its sheets as black nodes; every link
 //! between a sheet and its partner on either side is an arc that follows the
 //! walk. Outside the circle each region shows its sheet count (Jacobi regions also
-//! the type of the edge crossed). The title is the entry's name and id.
+//! the type of the edge crossed). Every sheet is labelled with its name
+//! `R<i>.<x>` (as `reebcat simplify --sheet` takes it). The title is the entry's
+//! name and id; stand-alone pictures ([`entry_svg`]) carry a legend below, the
+//! pictures of the site ([`entry_svg_inline`]) share one ([`legend_svg`]).
 //!
 //! Complexity: O(nodes + links); output is deterministic text.
 
@@ -56,16 +59,51 @@ fn arc(a1: f64, r1: f64, a2: f64, r2: f64) -> String {
     format!("M{x1:.1} {y1:.1} Q{cx:.1} {cy:.1} {x2:.1} {y2:.1}")
 }
 
+/// Height of the legend strip of a stand-alone picture.
+const LEGEND_H: f64 = 62.0;
+
+/// The legend's symbols, drawn at vertical offset `y`.
+fn legend_items(y: f64) -> String {
+    let mut s = String::new();
+    let _ = write!(
+        s,
+        r##"<g font-size="10"><circle cx="14" cy="{a:.1}" r="4" fill="black"/><text x="24" y="{at:.1}">sheet R&lt;i&gt;.&lt;x&gt;: node x of regular region R_i (black)</text>
+<circle cx="14" cy="{b:.1}" r="5" fill="#fff" stroke="black" stroke-width="1.5"/><text x="24" y="{bt:.1}">component of a Jacobi region J_i (white, on its spoke); J_i: count (k = edge type)</text>
+<line x1="4" y1="{c:.1}" x2="24" y2="{c:.1}" stroke="#bbb" stroke-dasharray="4 3"/><text x="30" y="{ct:.1}">the walk, clockwise from the top: R0, J0, R1, J1, …; arcs link a sheet to its components</text></g>"##,
+        a = y + 6.0,
+        at = y + 9.5,
+        b = y + 24.0,
+        bt = y + 27.5,
+        c = y + 42.0,
+        ct = y + 45.5
+    );
+    s
+}
+
+/// The legend alone, as a small SVG (the site shows it once).
+pub fn legend_svg() -> String {
+    format!(
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="560" height="54" viewBox="0 0 560 54" font-family="sans-serif">{}</svg>"#,
+        legend_items(0.0)
+    )
+}
+
 /// Draws a signature graph with a title.
 pub fn svg_of(sig: &RawSignature, title: &str, subtitle: &str) -> String {
+    svg_with(sig, title, subtitle, false)
+}
+
+/// Draws a signature graph with a title, with a legend below when `legend`.
+pub fn svg_with(sig: &RawSignature, title: &str, subtitle: &str, legend: bool) -> String {
     let m = sig.m();
     let step = PI / m as f64; // half of one R–J pair
     let angle = |p: usize| -PI / 2.0 + p as f64 * step; // p = 2i for R_i, 2i + 1 for J_i
     let mut s = String::new();
     let _ = write!(
         s,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{SIZE}" height="{h}" viewBox="0 0 {SIZE} {h}" font-family="sans-serif" font-size="11">"#,
-        h = SIZE + 24.0
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="sans-serif" font-size="11">"#,
+        w = if legend { 470.0 } else { SIZE },
+        h = SIZE + 24.0 + if legend { LEGEND_H } else { 0.0 }
     );
     let _ = write!(
         s,
@@ -135,6 +173,12 @@ pub fn svg_of(sig: &RawSignature, title: &str, subtitle: &str) -> String {
                 s,
                 r#"<circle cx="{px:.1}" cy="{py:.1}" r="4.5" fill="black"/>"#
             );
+            // The sheet's name, beside its node (after the walk direction).
+            let (lx, ly) = point(a + 0.09, radius(x, n));
+            let _ = write!(
+                s,
+                r##"<text x="{lx:.1}" y="{ly:.1}" font-size="8" fill="#a33" dominant-baseline="middle" class="sheet">R{i}.{x}</text>"##
+            );
         }
         let (tx, ty) = point(a, WALK + 12.0);
         let _ = write!(
@@ -143,12 +187,25 @@ pub fn svg_of(sig: &RawSignature, title: &str, subtitle: &str) -> String {
             anchor(a)
         );
     }
+    if legend {
+        s.push_str(&legend_items(SIZE + 24.0));
+    }
     s.push_str("</svg>\n");
     s
 }
 
-/// Draws a catalogue entry (its canonical signature), titled by name and id.
+/// Draws a catalogue entry (its canonical signature), titled by name and id, with
+/// a legend: the stand-alone picture of `reebcat draw`.
 pub fn entry_svg(e: &Entry) -> String {
+    entry_picture(e, true)
+}
+
+/// [`entry_svg`] without the legend, for pages that show the legend once.
+pub fn entry_svg_inline(e: &Entry) -> String {
+    entry_picture(e, false)
+}
+
+fn entry_picture(e: &Entry, legend: bool) -> String {
     let title = format!("{} — {}", e.name, e.id);
     let sub = format!(
         "{} {} · {}",
@@ -160,7 +217,7 @@ pub fn entry_svg(e: &Entry) -> String {
             "non-orientable only"
         }
     );
-    svg_of(&e.signature.graph, &title, &sub)
+    svg_with(&e.signature.graph, &title, &sub, legend)
 }
 
 #[cfg(test)]
@@ -177,5 +234,9 @@ mod tests {
         assert_eq!(svg.matches(r#"r="4.5" fill="black""#).count(), 3);
         assert_eq!(svg.matches("<path").count(), 6);
         assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
+        // Every sheet is named on the picture.
+        for name in ["R0.0", "R1.0", "R1.1"] {
+            assert!(svg.contains(&format!(">{name}</text>")), "{name}");
+        }
     }
 }

@@ -1,20 +1,37 @@
-//! A static, browsable page of a whole catalogue: one `index.html` with an inline
-//! SVG per entry (see [`super::draw`]), its multiplicities and simplification
-//! transitions (links to the target entries), and plain-JS filters by kind,
-//! degree, Jacobi type and orientability. No network, no external scripts.
+//! A static, browsable site of a whole catalogue that opens fast from `file://`
+//! whatever its size (docs/CATALOG.md, "The browsable site"):
 //!
-//! Every entry is a `div.entry` with `data-kind`, `data-degree`, `data-jacobi`
-//! and `data-orientable` attributes; the filters hide entries by those, and
-//! `#count` / `body[data-shown]` say how many are shown (scripts/test-html
-//! checks them in headless Chromium).
+//! * `index.html`: the page, small; its filters (kind, degree narrowed by kind,
+//!   orientability), a search box over ids, names, classes and Jacobi types, and
+//!   the legend of the pictures;
+//! * `data/index.js`: the chunks (file, kind, degree) and one short row per
+//!   entry (id, name, class, Jacobi type, orientability, chunk, place in it), loaded by a `<script>` tag after the
+//!   page has painted;
+//! * `data/<kind>-<degree>-<part>.js`: the entries' HTML (picture with the sheet
+//!   names `R<i>.<x>`, multiplicities, transitions) in chunks of at most
+//!   [`CHUNK`] entries of one kind and degree, loaded by `<script>` tags only when
+//!   a page of results needs them (`fetch` of local files is blocked on
+//!   `file://`; a script calling a registered callback is not).
+//!
+//! Degrees are sorted numerically (`k=2` before `k=10`, [`natural_cmp`]); results
+//! are shown [`PAGE`] at a time. Every rendered entry is a `div.entry` with
+//! `data-kind`, `data-degree`, `data-jacobi` and `data-orientable`; `#count` and
+//! `body[data-shown]` say how many entries match, `body[data-rendered]` how many
+//! are on the page; `scripts/test-html` checks them in headless Chromium.
 
-use std::collections::BTreeSet;
+use std::cmp::Ordering;
+use std::collections::BTreeMap;
 use std::fmt::Write;
 use std::path::Path;
 
-use super::draw::{entry_svg, escape};
+use super::draw::{entry_svg_inline, escape, legend_svg};
 use super::model::{Catalogue, Entry, Kind};
-use crate::error::Result;
+use crate::error::{Error, Result};
+
+/// Most entries per data chunk.
+pub const CHUNK: usize = 200;
+/// Entries rendered per page of results.
+pub const PAGE: usize = 60;
 
 /// The degree parameters of an entry as shown and filtered: `k=2`, `k=2,m=3`, `n=5`.
 pub fn degree_of(e: &Entry) -> String {
@@ -25,43 +42,37 @@ pub fn degree_of(e: &Entry) -> String {
     }
 }
 
-fn options(id: &str, label: &str, values: &BTreeSet<String>) -> String {
-    let mut s = format!(r#"<label>{label} <select id="{id}"><option value="">all</option>"#);
-    for v in values {
-        let _ = write!(s, r#"<option value="{0}">{0}</option>"#, escape(v));
+/// Compares text with its digit runs as numbers: `n=4 < n=10`, `k=2,m=3 < k=10,m=1`.
+pub fn natural_cmp(a: &str, b: &str) -> Ordering {
+    fn runs(s: &str) -> Vec<(bool, &str)> {
+        let mut v = Vec::new();
+        let mut start = 0;
+        let b = s.as_bytes();
+        for i in 1..=b.len() {
+            if i == b.len() || b[i].is_ascii_digit() != b[start].is_ascii_digit() {
+                v.push((b[start].is_ascii_digit(), &s[start..i]));
+                start = i;
+            }
+        }
+        v
     }
-    s.push_str("</select></label>\n");
-    s
+    let (ra, rb) = (runs(a), runs(b));
+    for (x, y) in ra.iter().zip(&rb) {
+        let o = match (x, y) {
+            ((true, p), (true, q)) => {
+                let (p, q) = (p.trim_start_matches('0'), q.trim_start_matches('0'));
+                p.len().cmp(&q.len()).then_with(|| p.cmp(q))
+            }
+            ((_, p), (_, q)) => p.cmp(q),
+        };
+        if o != Ordering::Equal {
+            return o;
+        }
+    }
+    ra.len().cmp(&rb.len()).then_with(|| a.cmp(b))
 }
 
-const SCRIPT: &str = r#"
-(function () {
-  var keys = ['kind', 'degree', 'jacobi', 'orientable'];
-  var selects = keys.map(function (k) { return document.getElementById('f-' + k); });
-  var entries = Array.prototype.slice.call(document.querySelectorAll('.entry'));
-  function apply() {
-    var shown = 0;
-    entries.forEach(function (e) {
-      var ok = keys.every(function (k, i) { return !selects[i].value || e.dataset[k] === selects[i].value; });
-      e.style.display = ok ? '' : 'none';
-      if (ok) { shown += 1; }
-    });
-    document.getElementById('count').textContent = shown + ' of ' + entries.length + ' entries shown';
-    document.body.setAttribute('data-shown', String(shown));
-  }
-  selects.forEach(function (s) { s.addEventListener('change', apply); });
-  apply();
-})();
-"#;
-
-const STYLE: &str = "body{font-family:sans-serif;margin:1em 2em;color:#222}\
-#filters{position:sticky;top:0;background:#f4f4f4;padding:.5em;border-bottom:1px solid #ccc;z-index:1}\
-#filters label{margin-right:1em}#count{font-weight:bold}\
-.entry{display:inline-block;vertical-align:top;width:384px;margin:.25em;padding:.4em;border:1px solid #ddd;border-radius:4px}\
-.entry h2{font-size:1em;margin:.2em 0}.entry table{font-size:.85em;border-collapse:collapse}\
-.entry td{padding:0 .4em}.entry code{font-size:.85em}.transitions{font-size:.85em;padding-left:1.2em;margin:.3em 0}\
-.np{color:#999}";
-
+/// One entry's HTML block (picture, table, transitions).
 fn entry_html(e: &Entry) -> String {
     let mut s = String::new();
     let _ = write!(
@@ -73,13 +84,8 @@ fn entry_html(e: &Entry) -> String {
         jt = escape(&e.jacobi_type),
         or = if e.orientable { "yes" } else { "no" }
     );
-    let _ = write!(
-        s,
-        "<h2>{} <code>{}</code></h2>",
-        escape(&e.name),
-        escape(&e.id)
-    );
-    s.push_str(&entry_svg(e));
+    let _ = write!(s, "<h2>{} <code>{}</code></h2>", escape(&e.name), escape(&e.id));
+    s.push_str(&entry_svg_inline(e));
     let _ = write!(
         s,
         "<table><tr><td>kind</td><td>{} {}</td></tr><tr><td>Jacobi type</td><td>{}</td></tr><tr><td>sheets</td><td>{:?}</td></tr>\
@@ -95,11 +101,7 @@ fn entry_html(e: &Entry) -> String {
         escape(&e.class)
     );
     if let Some(eq) = &e.equivalent_to {
-        let _ = write!(
-            s,
-            r##"<tr><td>equivalent to</td><td><a href="#{0}">{0}</a></td></tr>"##,
-            escape(eq)
-        );
+        let _ = write!(s, r##"<tr><td>equivalent to</td><td><a href="#{0}">{0}</a></td></tr>"##, escape(eq));
     }
     let _ = write!(
         s,
@@ -116,37 +118,212 @@ fn entry_html(e: &Entry) -> String {
         } else if t.result.is_empty() {
             s.push_str(r#"<span class="np">not permitted</span>"#);
         } else {
-            let links: Vec<String> = t
-                .result
-                .iter()
-                .map(|id| format!(r##"<a href="#{0}">{0}</a>"##, escape(id)))
-                .collect();
+            let links: Vec<String> =
+                t.result.iter().map(|id| format!(r##"<a href="#{0}">{0}</a>"##, escape(id))).collect();
             s.push_str(&links.join(", "));
         }
         s.push_str("</li>");
     }
-    s.push_str("</ul></div>\n");
+    s.push_str("</ul></div>");
     s
 }
 
-/// The page's HTML text.
-pub fn render(cat: &Catalogue) -> String {
-    let mut kinds = BTreeSet::new();
-    let mut degrees = BTreeSet::new();
-    let mut types = BTreeSet::new();
+/// A JavaScript string literal (JSON, with the two line separators JSON allows
+/// and JavaScript strings did not).
+fn js_string(s: &str) -> String {
+    serde_json::to_string(s).unwrap_or_else(|_| "\"\"".into()).replace('\u{2028}', "\\u2028").replace('\u{2029}', "\\u2029")
+}
+
+const KINDS: [Kind; 3] = [Kind::Edge, Kind::Crossing, Kind::Vertex];
+
+/// The groups of entries by (kind, degree), kinds in the order edge, crossing,
+/// vertex, degrees numerically; entries in file order within a group.
+fn groups(cat: &Catalogue) -> Vec<(Kind, String, Vec<&Entry>)> {
+    let mut by: BTreeMap<(usize, String), Vec<&Entry>> = BTreeMap::new();
     for e in &cat.entries {
-        kinds.insert(e.kind.as_str().to_string());
-        degrees.insert(degree_of(e));
-        types.insert(e.jacobi_type.clone());
+        let k = KINDS.iter().position(|&k| k == e.kind).unwrap_or(0);
+        by.entry((k, degree_of(e))).or_default().push(e);
     }
+    let mut v: Vec<(Kind, String, Vec<&Entry>)> = by.into_iter().map(|((k, d), es)| (KINDS[k], d, es)).collect();
+    v.sort_by(|a, b| {
+        let ka = KINDS.iter().position(|&k| k == a.0);
+        let kb = KINDS.iter().position(|&k| k == b.0);
+        ka.cmp(&kb).then_with(|| natural_cmp(&a.1, &b.1))
+    });
+    v
+}
+
+/// The file name of a chunk: `data/vertex-n8-3.js`.
+fn chunk_file(kind: Kind, degree: &str, part: usize) -> String {
+    let d: String = degree.chars().filter(|c| c.is_ascii_alphanumeric() || *c == ',').map(|c| if c == ',' { '_' } else { c }).collect();
+    format!("data/{}-{d}-{part}.js", kind.as_str())
+}
+
+const STYLE: &str = "body{font-family:sans-serif;margin:1em 2em;color:#222}\
+#filters{position:sticky;top:0;background:#f4f4f4;padding:.5em;border-bottom:1px solid #ccc;z-index:1}\
+#filters label{margin-right:1em}#count{font-weight:bold}#q{width:22em}\
+.entry{display:inline-block;vertical-align:top;width:384px;margin:.25em;padding:.4em;border:1px solid #ddd;border-radius:4px}\
+.entry h2{font-size:1em;margin:.2em 0}.entry table{font-size:.85em;border-collapse:collapse}\
+.entry td{padding:0 .4em}.entry code{font-size:.85em}.transitions{font-size:.85em;padding-left:1.2em;margin:.3em 0}\
+.np{color:#999}#legend{display:flex;align-items:center;gap:1em;font-size:.9em}#more{margin:1em;padding:.4em 1em}";
+
+/// The page script: loads the index, builds the menus, filters and searches it,
+/// loads the chunks a page of results needs and renders them.
+const SCRIPT: &str = r#"
+(function () {
+  'use strict';
+  var PAGE = __PAGE__;
+  var idx = null, rows = [], chunks = {}, waiting = {}, matches = [], rendered = 0, want = 0, token = 0;
+  var $ = function (id) { return document.getElementById(id); };
+  var fk = $('f-kind'), fd = $('f-degree'), fo = $('f-orientable'), q = $('q');
+  window.reebcatChunk = function (n, html) {
+    chunks[n] = html;
+    (waiting[n] || []).forEach(function (f) { f(); });
+    delete waiting[n];
+  };
+  function load(n, done) {
+    if (chunks[n]) { done(); return; }
+    if (waiting[n]) { waiting[n].push(done); return; }
+    waiting[n] = [done];
+    var s = document.createElement('script');
+    s.src = idx.chunks[n].file;
+    s.onerror = function () { $('count').textContent = 'could not load ' + idx.chunks[n].file; };
+    document.head.appendChild(s);
+  }
+  window.reebcatIndex = function (data) {
+    idx = data;
+    rows = data.entries.map(function (r) {
+      return { id: r[0], name: r[1], chunk: r[5], pos: r[6], orientable: r[4] ? 'yes' : 'no',
+               kind: data.chunks[r[5]].kind, degree: data.chunks[r[5]].degree,
+               text: (r[0] + ' ' + r[1] + ' ' + r[2] + ' ' + r[3]).toLowerCase() };
+    });
+    var kinds = [];
+    data.chunks.forEach(function (c) { if (kinds.indexOf(c.kind) < 0) { kinds.push(c.kind); } });
+    kinds.forEach(function (k) { var o = document.createElement('option'); o.value = k; o.textContent = k; fk.appendChild(o); });
+    degrees();
+    [fk, fd, fo].forEach(function (s) { s.addEventListener('change', function () { if (s === fk) { degrees(); } apply(); }); });
+    q.addEventListener('input', apply);
+    $('more').addEventListener('click', function () { show(rendered + PAGE); });
+    window.addEventListener('hashchange', jump);
+    if (location.hash.length > 1) { jump(); } else { apply(); }
+  };
+  // Degree menu: the kind's degrees, in the (numeric) order of the chunks.
+  function degrees() {
+    var keep = fd.value, seen = {};
+    while (fd.options.length > 1) { fd.remove(1); }
+    idx.chunks.forEach(function (c) {
+      if ((fk.value && c.kind !== fk.value) || seen[c.degree]) { return; }
+      seen[c.degree] = 1;
+      var o = document.createElement('option'); o.value = c.degree; o.textContent = fk.value ? c.degree : c.kind + ' ' + c.degree;
+      fd.appendChild(o);
+    });
+    fd.value = seen[keep] ? keep : '';
+  }
+  function apply() {
+    var words = q.value.toLowerCase().split(/\s+/).filter(function (w) { return w; });
+    matches = rows.filter(function (r) {
+      return (!fk.value || r.kind === fk.value) && (!fd.value || r.degree === fd.value) &&
+             (!fo.value || r.orientable === fo.value) &&
+             words.every(function (w) { return r.text.indexOf(w) >= 0; });
+    });
+    $('count').textContent = matches.length + ' of ' + rows.length + ' entries match';
+    document.body.setAttribute('data-shown', String(matches.length));
+    $('entries').innerHTML = '';
+    rendered = 0;
+    token += 1;
+    show(PAGE);
+  }
+  // Renders matches[rendered .. n), loading their chunks first.
+  function show(n, then) {
+    var my = token, upto = Math.min(n, matches.length), need = {}, left = 0;
+    want = upto;
+    for (var i = rendered; i < upto; i++) { need[matches[i].chunk] = 1; }
+    var ns = Object.keys(need);
+    left = ns.length;
+    function ready() {
+      if (my !== token || want !== upto) { return; }
+      var html = [];
+      for (var i = rendered; i < upto; i++) { html.push(chunks[matches[i].chunk][matches[i].pos]); }
+      $('entries').insertAdjacentHTML('beforeend', html.join(''));
+      rendered = upto;
+      document.body.setAttribute('data-rendered', String(rendered));
+      $('more').style.display = rendered < matches.length ? '' : 'none';
+      if (!window.reebcatPainted) { window.reebcatPainted = performance.now(); performance.mark('entries-rendered'); }
+      if (then) { then(); }
+    }
+    if (!left) { ready(); return; }
+    ns.forEach(function (c) { load(+c, function () { left -= 1; if (!left) { ready(); } }); });
+  }
+  // #ID: show that entry (a transition link), clearing the filters.
+  function jump() {
+    var id = decodeURIComponent(location.hash.slice(1));
+    if (!rows.some(function (r) { return r.id === id; })) { apply(); return; }
+    fk.value = ''; degrees(); fo.value = ''; q.value = id;
+    apply();
+    var tries = 0;
+    (function scroll() {
+      var el = document.getElementById(id);
+      if (el) { el.scrollIntoView(); } else if (tries++ < 100) { setTimeout(scroll, 20); }
+    })();
+  }
+})();
+"#;
+
+/// The site's files: `(path relative to the folder, contents)`, `index.html` first.
+pub fn site(cat: &Catalogue) -> Vec<(String, String)> {
     let b = &cat.bounds;
-    let mut s = String::new();
+    let mut files = Vec::new();
+    let mut chunk_meta = String::new();
+    let mut rows = String::new();
+    let mut n_chunk = 0usize;
+    for (kind, degree, entries) in groups(cat) {
+        for (part, block) in entries.chunks(CHUNK).enumerate() {
+            let file = chunk_file(kind, &degree, part);
+            let mut js = format!("reebcatChunk({n_chunk},[\n");
+            for (pos, e) in block.iter().enumerate() {
+                js.push_str(&js_string(&entry_html(e)));
+                js.push_str(",\n");
+                let _ = writeln!(
+                    rows,
+                    "[{},{},{},{},{},{n_chunk},{pos}],",
+                    js_string(&e.id),
+                    js_string(&e.name),
+                    js_string(&e.class),
+                    js_string(&e.jacobi_type),
+                    u8::from(e.orientable)
+                );
+            }
+            js.push_str("]);\n");
+            let _ = writeln!(
+                chunk_meta,
+                "{{\"file\":{},\"kind\":\"{}\",\"degree\":{},\"count\":{}}},",
+                js_string(&file),
+                kind.as_str(),
+                js_string(&degree),
+                block.len()
+            );
+            files.push((file, js));
+            n_chunk += 1;
+        }
+    }
+    let index_js = format!("reebcatIndex({{\"chunks\":[\n{chunk_meta}],\n\"entries\":[\n{rows}]}});\n");
+    let mut page = String::new();
     let _ = write!(
-        s,
-        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>reebcat catalogue</title><style>{STYLE}</style></head>\n<body>\n\
+        page,
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>reebcat catalogue</title><style>{STYLE}</style></head>\n<body data-shown=\"0\" data-rendered=\"0\">\n\
          <h1>Local Reeb space structures: the reebcat catalogue</h1>\n\
          <p>Schema {} · {} {} · vertex degree ≤ {}, edge degree ≤ {}, crossing type ≤ {} · {} entries · content SHA-256 <code>{}</code>. \
-         Black nodes: regular sheets; white nodes on spokes: singular components of a Jacobi region; the walk runs clockwise from the top.</p>\n<div id=\"filters\">\n",
+         Sheets are named <code>R&lt;i&gt;.&lt;x&gt;</code> (node x of regular region R<sub>i</sub>) as <code>reebcat simplify ID --sheet R1.0</code> takes them; \
+         <code>reebcat show ID</code> prints an entry as text.</p>\n\
+         <div id=\"legend\">{}</div>\n<div id=\"filters\">\n\
+         <label>search <input id=\"q\" type=\"search\" placeholder=\"id, name, class or Jacobi type\"></label>\
+         <label>kind <select id=\"f-kind\"><option value=\"\">all</option></select></label>\
+         <label>degree <select id=\"f-degree\"><option value=\"\">all</option></select></label>\
+         <label>orientability <select id=\"f-orientable\"><option value=\"\">all</option>\
+         <option value=\"yes\">orientable</option><option value=\"no\">non-orientable only</option></select></label>\n\
+         <span id=\"count\">loading the index …</span></div>\n<div id=\"entries\"></div>\n\
+         <button id=\"more\" style=\"display:none\">show {PAGE} more</button>\n\
+         <script>{}</script>\n<script src=\"data/index.js\"></script>\n</body></html>\n",
         cat.schema_version,
         escape(&cat.generator.name),
         escape(&cat.generator.version),
@@ -154,24 +331,43 @@ pub fn render(cat: &Catalogue) -> String {
         b.edge_degree,
         b.crossing_type,
         cat.entries.len(),
-        escape(&cat.content_sha256)
+        escape(&cat.content_sha256),
+        legend_svg(),
+        SCRIPT.replace("__PAGE__", &PAGE.to_string())
     );
-    s.push_str(&options("f-kind", "kind", &kinds));
-    s.push_str(&options("f-degree", "degree", &degrees));
-    s.push_str(&options("f-jacobi", "Jacobi type", &types));
-    s.push_str(
-        "<label>orientability <select id=\"f-orientable\"><option value=\"\">all</option>\
-         <option value=\"yes\">orientable</option><option value=\"no\">non-orientable only</option></select></label>\n",
-    );
-    s.push_str("<span id=\"count\"></span></div>\n<div id=\"entries\">\n");
-    for e in &cat.entries {
-        s.push_str(&entry_html(e));
-    }
-    let _ = write!(s, "</div>\n<script>{SCRIPT}</script>\n</body></html>\n");
-    s
+    files.insert(0, ("index.html".to_string(), page));
+    files.insert(1, ("data/index.js".to_string(), index_js));
+    files
 }
 
-/// Writes `DIR/index.html`.
-pub fn write(cat: &Catalogue, dir: &Path) -> Result<()> {
-    crate::io::write_atomic(&dir.join("index.html"), render(cat).as_bytes())
+/// Writes the site into `dir` (each file atomically; stale chunks of an earlier
+/// site in `dir/data` are removed); returns the number of files written.
+pub fn write(cat: &Catalogue, dir: &Path) -> Result<usize> {
+    let files = site(cat);
+    let data = dir.join("data");
+    std::fs::create_dir_all(&data).map_err(|e| Error::io(&data, e))?;
+    let keep: std::collections::HashSet<&str> = files.iter().map(|(p, _)| p.as_str()).collect();
+    if let Ok(rd) = std::fs::read_dir(&data) {
+        for f in rd.flatten() {
+            let name = format!("data/{}", f.file_name().to_string_lossy());
+            if name.ends_with(".js") && !keep.contains(name.as_str()) {
+                let _ = std::fs::remove_file(f.path());
+            }
+        }
+    }
+    use rayon::prelude::*;
+    files.par_iter().try_for_each(|(p, text)| crate::io::write_atomic(&dir.join(p), text.as_bytes()))?;
+    Ok(files.len())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::natural_cmp;
+
+    #[test]
+    fn degrees_sort_numerically() {
+        let mut v = vec!["k=10", "k=2", "n=10", "n=4", "k=2,m=3", "k=10,m=1", "k=2,m=10"];
+        v.sort_by(|a, b| natural_cmp(a, b));
+        assert_eq!(v, ["k=2", "k=2,m=3", "k=2,m=10", "k=10", "k=10,m=1", "n=4", "n=10"]);
+    }
 }

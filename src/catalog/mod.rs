@@ -11,7 +11,8 @@
 //! * [`lookup`]: an in-memory index answering "which entry is this?".
 //! * [`verify`]: re-runs the enumeration and rechecks a file's certificates.
 //! * [`certfiles`]: the certificate data files of `proofs/certificates/`.
-//! * [`draw`]: SVG pictures of entries; [`html`]: the browsable catalogue page.
+//! * [`draw`]: SVG pictures of entries; [`html`]: the browsable catalogue site;
+//!   [`show`]: one entry as text, its sheets by name.
 
 pub mod build;
 pub mod certfiles;
@@ -23,6 +24,7 @@ pub mod legacy;
 pub mod lookup;
 pub mod model;
 pub mod partition;
+pub mod show;
 pub mod simplify;
 pub mod verify;
 

@@ -181,6 +181,16 @@ pub fn check_formulas(c: &Certificates) -> Result<usize> {
 
 /// Verifies `cat` (see the module docs); `name` labels errors.
 pub fn verify(cat: &Catalogue, name: &str, opts: &VerifyOptions) -> Result<VerifyReport> {
+    verify_with_progress(cat, name, opts, &|_, _| {})
+}
+
+/// [`verify`], reporting the re-run's progress as (work items done, total).
+pub fn verify_with_progress(
+    cat: &Catalogue,
+    name: &str,
+    opts: &VerifyOptions,
+    progress: enumerate::Progress,
+) -> Result<VerifyReport> {
     let err = |m: String| Error::Catalog(format!("{name}: {m}"));
     if cat.part.is_some() {
         return Err(err(format!(
@@ -227,7 +237,7 @@ pub fn verify(cat: &Catalogue, name: &str, opts: &VerifyOptions) -> Result<Verif
             part: None,
             force: true,
         },
-        &|_, _| {},
+        progress,
     )?;
     let take = |e: &&Entry| opts.subset.is_none_or(|s| s == e.kind) && in_bounds(e, &b);
     let want: Vec<&Entry> = cat.entries.iter().filter(take).collect();

@@ -6,14 +6,15 @@ use clap::{Args, Subcommand, ValueEnum};
 
 use reebcat::catalog::lookup::Index;
 use reebcat::catalog::simplify::{parse_sheet, remove_sheet, Removal};
-use reebcat::catalog::verify::{verify, VerifyOptions};
+use reebcat::catalog::verify::{verify_with_progress, VerifyOptions};
 use reebcat::catalog::{self, Catalogue, Entry, Kind};
 use reebcat::{Error, Result};
 
 use super::enumerate::print_summary;
+use super::out::{find_catalog, folder_output, is_stdout, note, report, write_output, Progress};
 
-/// The published catalogue, the default for commands that read one.
-const DEFAULT_CATALOG: &str = "catalog/v2/catalogue.json";
+/// The help of every `--catalog` flag.
+pub const CATALOG_HELP: &str = "The catalogue (JSON or binary) [default: $REEBCAT_CATALOG, else the published catalog/v2/catalogue.json found from the working directory, the executable's folder or the source tree]";
 
 /// `reebcat catalog …`.
 #[derive(Args, Debug)]
@@ -35,7 +36,7 @@ enum CatalogCommand {
     Merge {
         /// The part files (JSON or binary).
         parts: Vec<PathBuf>,
-        /// Output JSON file.
+        /// Output JSON file (`-`: standard output).
         #[arg(long)]
         out: PathBuf,
         /// Also write the binary form (.bin).
@@ -47,13 +48,17 @@ enum CatalogCommand {
     Summary {
         /// The catalogue (JSON or binary).
         file: PathBuf,
+        /// Print the header and the table as JSON.
+        #[arg(long)]
+        json: bool,
     },
     /// Rewrite a catalogue in the other form: JSON to binary (OUT ending in .bin)
     /// or binary to JSON; the content (and its hash) is unchanged.
     Convert {
         /// The catalogue (JSON or binary).
         file: PathBuf,
-        /// Output file: `.bin` for the binary form, anything else for JSON.
+        /// Output file: `.bin` for the binary form, anything else (and `-`,
+        /// standard output) for JSON.
         #[arg(long)]
         out: PathBuf,
     },
@@ -64,7 +69,7 @@ enum CatalogCommand {
         old: PathBuf,
         /// The current catalogue.
         new: PathBuf,
-        /// Output JSON file.
+        /// Output JSON file (`-`: standard output; the table then goes to standard error).
         #[arg(long)]
         out: PathBuf,
     },
@@ -86,13 +91,20 @@ enum CatalogCommand {
         /// and report their coverage.
         #[arg(long)]
         witnesses: Option<PathBuf>,
+        /// Print the report as JSON.
+        #[arg(long)]
+        json: bool,
+        /// No progress on standard error.
+        #[arg(long, short)]
+        quiet: bool,
     },
     /// Entries from which no sheet removal is permitted.
     Irreducible {
         /// The catalogue (JSON or binary).
         file: PathBuf,
     },
-    /// Write a static browsable page of the catalogue (DIR/index.html).
+    /// Write a static browsable site of the catalogue: DIR/index.html, one
+    /// script per kind and degree loaded on demand, a search index (works from file://).
     Html {
         /// The catalogue (JSON or binary).
         file: PathBuf,
@@ -114,9 +126,8 @@ enum CatalogCommand {
 #[derive(Args, Debug)]
 #[command(group(clap::ArgGroup::new("query").required(true).args(["signature", "signature_json", "vertex", "edge"])))]
 pub struct LookupArgs {
-    /// The catalogue (JSON or binary).
-    #[arg(long, default_value = DEFAULT_CATALOG)]
-    catalog: PathBuf,
+    #[arg(long, help = CATALOG_HELP)]
+    catalog: Option<PathBuf>,
     /// A signature graph as text, e.g. "R[0-0] J2:1 R[0-0,0-0] J2:1".
     #[arg(long)]
     signature: Option<String>,
@@ -137,8 +148,11 @@ pub struct LookupArgs {
     edge: Option<u32>,
     /// Print the signature graph of each entry found as Graphviz DOT (nodes
     /// R<i>.<x> and J<i>.<y>; the singular node of each Jacobi region white).
-    #[arg(long)]
+    #[arg(long, conflicts_with = "json")]
     dot: bool,
+    /// Print the entries found as JSON (catalogue form), `[]` when none.
+    #[arg(long)]
+    json: bool,
 }
 
 /// `reebcat simplify`.
@@ -146,12 +160,15 @@ pub struct LookupArgs {
 pub struct SimplifyArgs {
     /// The entry's id.
     entry: String,
-    /// The sheet to remove, R<i>.<x>: node x of regular region R_i of the canonical signature.
+    /// The sheet to remove, R<i>.<x>: node x of regular region R_i of the canonical
+    /// signature (`reebcat show ID` lists them).
     #[arg(long)]
     sheet: String,
-    /// The catalogue (JSON or binary).
-    #[arg(long, default_value = DEFAULT_CATALOG)]
-    catalog: PathBuf,
+    #[arg(long, help = CATALOG_HELP)]
+    catalog: Option<PathBuf>,
+    /// Print the result as JSON.
+    #[arg(long)]
+    json: bool,
 }
 
 /// `reebcat draw`.
@@ -159,32 +176,71 @@ pub struct SimplifyArgs {
 pub struct DrawArgs {
     /// The entry's id.
     entry: String,
-    /// The catalogue (JSON or binary).
-    #[arg(long, default_value = DEFAULT_CATALOG)]
-    catalog: PathBuf,
-    /// Output SVG file.
+    #[arg(long, help = CATALOG_HELP)]
+    catalog: Option<PathBuf>,
+    /// Output SVG file (`-`: standard output); `--svg` is an old name for it.
+    #[arg(long, alias = "svg")]
+    out: PathBuf,
+}
+
+/// `reebcat show`.
+#[derive(Args, Debug)]
+pub struct ShowArgs {
+    /// The entry's id.
+    entry: String,
+    #[arg(long, help = CATALOG_HELP)]
+    catalog: Option<PathBuf>,
+    /// Print the entry as JSON (its catalogue form, with the sheet names).
     #[arg(long)]
-    svg: PathBuf,
+    json: bool,
 }
 
 fn load(path: &Path) -> Result<Catalogue> {
     catalog::load(path)
 }
 
-/// Schema version, bounds, entry count and part of a catalogue file.
-fn print_header<G>(cat: &Catalogue<G>) {
+/// Loads the catalogue index of `--catalog`, or of the default catalogue.
+pub fn load_index(explicit: Option<&Path>) -> Result<(PathBuf, Index)> {
+    let path = find_catalog(explicit)?;
+    let index = Index::load(&path)?;
+    Ok((path, index))
+}
+
+/// The catalogue's header as JSON: schema, generator, bounds, entries, part.
+fn header_json<G>(file: &Path, cat: &Catalogue<G>) -> serde_json::Value {
     let b = &cat.bounds;
-    println!(
-        "schema {}, written by {} {}; bounds: vertex degree {}, edge degree {}, crossing type {}; {} entries{}",
-        cat.schema_version,
-        cat.generator.name,
-        cat.generator.version,
+    serde_json::json!({
+        "file": file.display().to_string(),
+        "schema_version": cat.schema_version,
+        "generator": {"name": cat.generator.name, "version": cat.generator.version},
+        "bounds": {"vertex_degree": b.vertex_degree, "edge_degree": b.edge_degree, "crossing_type": b.crossing_type},
+        "entries": cat.entries.len(),
+        "part": cat.part,
+        "content_sha256": cat.content_sha256,
+    })
+}
+
+/// Schema version, bounds, entry count and part of a catalogue file.
+fn print_header<G>(file: &Path, cat: &Catalogue<G>) -> Result<()> {
+    let b = &cat.bounds;
+    outln!("file: {}", file.display());
+    outln!("schema version: {} (written by {} {})", cat.schema_version, cat.generator.name, cat.generator.version);
+    outln!(
+        "bounds: vertex degree <= {}, edge degree <= {}, crossing type <= {}",
         b.vertex_degree,
         b.edge_degree,
-        b.crossing_type,
-        cat.entries.len(),
-        cat.part.as_deref().map(|p| format!("; part {p} of a split run")).unwrap_or_default()
+        b.crossing_type
     );
+    outln!("entries: {}", cat.entries.len());
+    match cat.part.as_deref() {
+        Some(p) => outln!("part: {p} of a split run (merge the parts with `reebcat catalog merge`)"),
+        None => outln!("part: no (a whole run)"),
+    }
+    Ok(())
+}
+
+fn to_json_text(v: &impl serde::Serialize) -> Result<String> {
+    serde_json::to_string_pretty(v).map_err(|e| Error::Internal(e.to_string()))
 }
 
 /// Runs `reebcat catalog …`.
@@ -203,37 +259,48 @@ pub fn run_catalog(a: CatalogArgs) -> Result<i32> {
                 )),
                 e => e,
             })?;
-            catalog::json::save(&out, &merged)?;
+            let piped = is_stdout(&out);
+            if piped && binary {
+                return Err(Error::Input("--binary needs --out FILE (the .bin goes next to it), not -".into()));
+            }
+            write_output(&out, catalog::json::to_json(&merged).as_bytes())?;
             if binary {
                 catalog::codec::save(&out.with_extension("bin"), &merged)?;
             }
-            print_summary(&merged);
-            println!(
-                "wrote {} ({} entries) from {} parts",
-                out.display(),
-                merged.entries.len(),
-                cats.len()
-            );
+            if !piped {
+                print_summary(&merged)?;
+            }
+            note(piped, &format!("wrote {} ({} entries) from {} parts", out.display(), merged.entries.len(), cats.len()))?;
         }
-        CatalogCommand::Summary { file } => match catalog::load_any(&file)? {
-            catalog::json::Loaded::Current(cat) => {
-                print_header(&cat);
-                print_summary(&cat);
+        CatalogCommand::Summary { file, json } => {
+            let loaded = catalog::load_any(&file)?;
+            let (header, rows, v1) = match &loaded {
+                catalog::json::Loaded::Current(cat) => (header_json(&file, cat), super::enumerate::summary_rows(cat), false),
+                catalog::json::Loaded::V1(cat) => (header_json(&file, cat), super::enumerate::summary_rows(cat), true),
+            };
+            if json {
+                let mut v = header;
+                v["rows"] = serde_json::to_value(&rows).map_err(|e| Error::Internal(e.to_string()))?;
+                outln!("{}", to_json_text(&v)?);
+                return Ok(0);
             }
-            catalog::json::Loaded::V1(cat) => {
-                print_header(&cat);
-                println!("note: schema 1 predates the singular-node mark; its classes merge some of schema 2's (see catalog/v2/from-v1.json)");
-                print_summary(&cat);
+            match &loaded {
+                catalog::json::Loaded::Current(cat) => print_header(&file, cat)?,
+                catalog::json::Loaded::V1(cat) => print_header(&file, cat)?,
             }
-        },
+            if v1 {
+                outln!("note: schema 1 predates the singular-node mark; its classes merge some of schema 2's (see catalog/v2/from-v1.json)");
+            }
+            super::enumerate::print_rows(&rows)?;
+        }
         CatalogCommand::Convert { file, out } => {
             let cat = load(&file)?;
             if out.extension().is_some_and(|e| e == "bin") {
                 catalog::codec::save(&out, &cat)?;
             } else {
-                catalog::json::save(&out, &cat)?;
+                write_output(&out, catalog::json::to_json(&cat).as_bytes())?;
             }
-            println!("wrote {} ({} entries)", out.display(), cat.entries.len());
+            note(is_stdout(&out), &format!("wrote {} ({} entries)", out.display(), cat.entries.len()))?;
         }
         CatalogCommand::Migrate { old, new, out } => {
             let name = old.display().to_string();
@@ -246,16 +313,18 @@ pub fn run_catalog(a: CatalogArgs) -> Result<i32> {
             let new_cat = load(&new)?;
             let map = catalog::legacy::id_map(&old, &new_cat);
             let doc = catalog::legacy::MigrationFile::new(&old, &new_cat, map);
-            reebcat::io::write_atomic(&out, doc.to_json().as_bytes())?;
+            let piped = is_stdout(&out);
+            write_output(&out, doc.to_json().as_bytes())?;
             let vanished = doc.map.iter().filter(|m| m.ids.is_empty()).count();
-            println!("{:<20} {:<28} {:>10} {:>10}", "site", "Jacobi type", "v1 classes", "v2 classes");
+            let mut table = format!("{:<20} {:<28} {:>10} {:>10}\n", "site", "Jacobi type", "v1 classes", "v2 classes");
             for ((site, jt), (a, b)) in catalog::legacy::class_counts(&old, &new_cat) {
                 if a != b {
-                    println!("{:<20} {:<28} {a:>10} {b:>10}", site.to_string(), jt);
+                    table += &format!("{:<20} {:<28} {a:>10} {b:>10}\n", site.to_string(), jt);
                 }
             }
-            println!("(sites and types not listed have the same classes in both)");
-            println!("wrote {} ({} v1 ids; split into parts: {:?})", out.display(), doc.map.len(), doc.splits);
+            table += "(sites and types not listed have the same classes in both)";
+            report(piped, &table)?;
+            note(piped, &format!("wrote {} ({} v1 ids; split into parts: {:?})", out.display(), doc.map.len(), doc.splits))?;
             if vanished > 0 {
                 return Err(Error::Catalog(format!("{vanished} v1 classes have no counterpart in {}", new.display())));
             }
@@ -266,6 +335,8 @@ pub fn run_catalog(a: CatalogArgs) -> Result<i32> {
             max_vertex_degree,
             certificates,
             witnesses,
+            json,
+            quiet,
         } => {
             let cat = load(&file)?;
             let subset = subset.map(|s| match s {
@@ -278,10 +349,36 @@ pub fn run_catalog(a: CatalogArgs) -> Result<i32> {
                 max_vertex_degree,
                 certificates,
             };
-            let r = verify(&cat, &file.display().to_string(), &opts)?;
-            println!("{}: {}", file.display(), r.summary());
+            if !json {
+                print_header(&file, &cat)?;
+                outln!(
+                    "re-running the enumeration{}{} and checking certificates and transitions (minutes for the published catalogue)",
+                    subset.map(|k| format!(" of {} entries", k.as_str())).unwrap_or_default(),
+                    max_vertex_degree.map(|n| format!(" up to vertex degree {n}")).unwrap_or_default()
+                );
+            }
+            let bar = Progress::new("catalog verify", "work items", None, quiet);
+            let r = verify_with_progress(&cat, &file.display().to_string(), &opts, &|d, t| bar.set(d, t));
+            bar.finish();
+            let r = r?;
+            if json {
+                let b = &r.bounds;
+                let v = serde_json::json!({
+                    "file": file.display().to_string(),
+                    "verified": true,
+                    "bounds": {"vertex_degree": b.vertex_degree, "edge_degree": b.edge_degree, "crossing_type": b.crossing_type},
+                    "subset": r.subset.map(|k| k.as_str()),
+                    "entries": r.entries,
+                    "certificate_rows": r.certificates,
+                    "transitions": r.transitions,
+                    "certificate_file_rows": r.certificate_file_rows,
+                });
+                outln!("{}", to_json_text(&v)?);
+            } else {
+                outln!("{}: {}", file.display(), r.summary());
+            }
             if let Some(dir) = witnesses {
-                if !super::witness::verify_witnesses(&cat, &dir)? {
+                if !super::witness::verify_witnesses(&cat, &dir, quiet)? {
                     return Ok(1);
                 }
             }
@@ -290,7 +387,7 @@ pub fn run_catalog(a: CatalogArgs) -> Result<i32> {
             let cat = load(&file)?;
             let irr = catalog::simplify::irreducible(&cat.entries);
             for e in &irr {
-                println!(
+                outln!(
                     "{:<16} {:<9} {:<28} sheets {:?}",
                     e.id,
                     e.kind.as_str(),
@@ -298,25 +395,30 @@ pub fn run_catalog(a: CatalogArgs) -> Result<i32> {
                     e.sheets
                 );
             }
-            println!(
+            outln!(
                 "{} of {} entries are irreducible (no sheet removal is permitted)",
                 irr.len(),
                 cat.entries.len()
             );
         }
         CatalogCommand::Html { file, out } => {
+            folder_output(&out, "catalog html")?;
             let cat = load(&file)?;
-            catalog::html::write(&cat, &out)?;
-            println!(
-                "wrote {} ({} entries)",
+            let start = std::time::Instant::now();
+            let files = catalog::html::write(&cat, &out)?;
+            outln!(
+                "wrote {} ({} entries, {} files) in {:.2} s",
                 out.join("index.html").display(),
-                cat.entries.len()
+                cat.entries.len(),
+                files,
+                start.elapsed().as_secs_f64()
             );
         }
         CatalogCommand::Certificates { file, out } => {
+            folder_output(&out, "catalog certificates")?;
             let cat = load(&file)?;
             catalog::certfiles::write(&cat, &out)?;
-            println!(
+            outln!(
                 "wrote {} in {}",
                 catalog::certfiles::FILES.join(", "),
                 out.display()
@@ -326,8 +428,8 @@ pub fn run_catalog(a: CatalogArgs) -> Result<i32> {
     Ok(0)
 }
 
-fn print_entry(e: &Entry) {
-    println!(
+fn print_entry(e: &Entry) -> Result<()> {
+    outln!(
         "{}  {}  {} {}  sheets {:?}  {}  multiplicity {} orientable + {} non-orientable{}",
         e.id,
         e.name,
@@ -346,11 +448,12 @@ fn print_entry(e: &Entry) {
             .map(|x| format!("  (equivalent to {x})"))
             .unwrap_or_default()
     );
+    Ok(())
 }
 
 /// Runs `reebcat lookup`; exit code 1 when nothing matches.
 pub fn run_lookup(a: LookupArgs) -> Result<i32> {
-    let index = Index::load(&a.catalog)?;
+    let (_, index) = load_index(a.catalog.as_deref())?;
     let found = if let Some(t) = &a.signature {
         index.by_text(t)?
     } else if let Some(p) = &a.signature_json {
@@ -375,62 +478,87 @@ pub fn run_lookup(a: LookupArgs) -> Result<i32> {
         let k = a.edge.unwrap_or(0);
         index.by_edge(k, a.pairing.as_deref().unwrap_or(""))?
     };
+    if a.json {
+        outln!("{}", to_json_text(&found)?);
+        return Ok(i32::from(found.is_empty()));
+    }
     if found.is_empty() {
-        println!("not in the catalogue");
+        outln!("not in the catalogue");
         return Ok(1);
     }
     for e in found {
         if a.dot {
-            println!("// {} {}", e.id, e.name);
-            print!("{}", reebcat::export::signature_dot(&e.signature.graph));
+            outln!("// {} {}", e.id, e.name);
+            out!("{}", reebcat::export::signature_dot(&e.signature.graph));
         } else {
-            print_entry(e);
+            print_entry(e)?;
         }
     }
     Ok(0)
 }
 
+fn entry_of<'a>(index: &'a Index, id: &str, path: &Path) -> Result<&'a Entry> {
+    index
+        .entry(id)
+        .ok_or_else(|| Error::Input(format!("no entry '{id}' in {}", path.display())))
+}
+
 /// Runs `reebcat simplify`.
 pub fn run_simplify(a: SimplifyArgs) -> Result<i32> {
-    let index = Index::load(&a.catalog)?;
-    let e = index.entry(&a.entry).ok_or_else(|| {
-        Error::Input(format!("no entry '{}' in {}", a.entry, a.catalog.display()))
-    })?;
+    let (path, index) = load_index(a.catalog.as_deref())?;
+    let e = entry_of(&index, &a.entry, &path)?;
     let (i, x) = parse_sheet(&a.sheet)?;
     let removal = remove_sheet(&e.signature.graph, i, x).ok_or_else(|| {
         Error::Input(format!(
-            "entry {} has no sheet R{i}.{x} (sheets per region: {:?})",
+            "entry {} has no sheet R{i}.{x} (its sheets: {}; `reebcat show {}` draws them)",
             e.id,
-            e.signature
-                .graph
-                .regular
-                .iter()
-                .map(|r| r.nodes())
-                .collect::<Vec<_>>()
+            catalog::show::sheet_names(&e.signature.graph).join(" "),
+            e.id
         ))
     })?;
-    match removal {
-        Removal::Sheets(1) => println!("{} minus R{i}.{x}: a regular sheet (permitted)", e.id),
-        Removal::Sheets(c) => println!(
-            "{} minus R{i}.{x}: {c} sheets and no Jacobi region: not permitted",
-            e.id
-        ),
-        Removal::NotLocal => println!(
-            "{} minus R{i}.{x}: a Jacobi region loses its singular point but stays singular: not permitted",
-            e.id
-        ),
+    let sheet = format!("R{i}.{x}");
+    // (permitted, what, resulting signature, entries)
+    let (permitted, what, graph, found): (bool, &str, Option<String>, Vec<&Entry>) = match &removal {
+        Removal::Sheets(1) => (true, "regular sheet", None, vec![]),
+        Removal::Sheets(_) => (false, "sheets without a Jacobi region", None, vec![]),
+        Removal::NotLocal => (false, "a Jacobi region loses its singular point but stays singular", None, vec![]),
         Removal::Graph(g) => {
-            let found = index.by_canonical(&g);
+            let found = index.by_canonical(g);
+            let what = if found.is_empty() { "not in the catalogue" } else { "entries" };
+            (!found.is_empty(), what, Some(g.to_text()), found)
+        }
+    };
+    if a.json {
+        let v = serde_json::json!({
+            "entry": e.id,
+            "sheet": sheet,
+            "permitted": permitted,
+            "result": what,
+            "sheets": match removal { Removal::Sheets(c) => Some(c), _ => None },
+            "signature": graph,
+            "entries": found.iter().map(|f| f.id.as_str()).collect::<Vec<_>>(),
+        });
+        outln!("{}", to_json_text(&v)?);
+        return Ok(0);
+    }
+    match removal {
+        Removal::Sheets(1) => outln!("{} minus {sheet}: a regular sheet (permitted)", e.id),
+        Removal::Sheets(c) => outln!(
+            "{} minus {sheet}: {c} sheets and no Jacobi region: not permitted",
+            e.id
+        ),
+        Removal::NotLocal => outln!(
+            "{} minus {sheet}: a Jacobi region loses its singular point but stays singular: not permitted",
+            e.id
+        ),
+        Removal::Graph(_) => {
+            let g = graph.unwrap_or_default();
             if found.is_empty() {
-                println!(
-                    "{} minus R{i}.{x}: {} is not in the catalogue: not permitted",
-                    e.id,
-                    g.to_text()
-                );
+                outln!("{} minus {sheet}: {g} is not in the catalogue: not permitted", e.id);
             } else {
-                println!("{} minus R{i}.{x}: {} (permitted)", e.id, g.to_text());
+                outln!("{} minus {sheet}: {g} (permitted)", e.id);
                 for f in found {
-                    print_entry(f);
+                    print_entry(f)?;
                 }
             }
         }
@@ -440,11 +568,23 @@ pub fn run_simplify(a: SimplifyArgs) -> Result<i32> {
 
 /// Runs `reebcat draw`.
 pub fn run_draw(a: DrawArgs) -> Result<i32> {
-    let index = Index::load(&a.catalog)?;
-    let e = index.entry(&a.entry).ok_or_else(|| {
-        Error::Input(format!("no entry '{}' in {}", a.entry, a.catalog.display()))
-    })?;
-    reebcat::io::write_atomic(&a.svg, catalog::draw::entry_svg(e).as_bytes())?;
-    println!("wrote {}", a.svg.display());
+    let (path, index) = load_index(a.catalog.as_deref())?;
+    let e = entry_of(&index, &a.entry, &path)?;
+    write_output(&a.out, catalog::draw::entry_svg(e).as_bytes())?;
+    note(is_stdout(&a.out), &format!("wrote {}", a.out.display()))?;
+    Ok(0)
+}
+
+/// Runs `reebcat show`.
+pub fn run_show(a: ShowArgs) -> Result<i32> {
+    let (path, index) = load_index(a.catalog.as_deref())?;
+    let e = entry_of(&index, &a.entry, &path)?;
+    if a.json {
+        let mut v = serde_json::to_value(e).map_err(|e| Error::Internal(e.to_string()))?;
+        v["sheet_names"] = serde_json::json!(catalog::show::sheet_names(&e.signature.graph));
+        outln!("{}", to_json_text(&v)?);
+        return Ok(0);
+    }
+    out!("{}", catalog::show::entry_text(e));
     Ok(0)
 }

@@ -1,66 +1,65 @@
 //! `reebcat classify`: the census of local neighbourhoods of a mesh.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use clap::Args;
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-
-use reebcat::classify::{classify_with_progress, Outcome, Stage};
+use reebcat::classify::{census_json, classify_with_progress, Outcome, Stage};
 use reebcat::Result;
 
-use super::input::{load, MapSource};
+use super::input::{load, ties, MapSource};
+use super::out::{find_catalog, Progress, CATALOG_ENV};
 
 /// Arguments of `reebcat classify`.
 #[derive(Args, Debug)]
 pub struct ClassifyArgs {
     /// The mesh (.tet, .rsd, .vtk, .vtu).
     mesh: PathBuf,
-    /// The catalogue to look neighbourhoods up in [default: catalog/v2/catalogue.json if present].
+    /// The catalogue to look neighbourhoods up in [default: $REEBCAT_CATALOG, else the
+    /// published catalogue if found; without one, signatures only].
     #[arg(long)]
     catalog: Option<PathBuf>,
     #[command(flatten)]
     map: MapSource,
-    /// Print the census as JSON.
+    /// Print the census as JSON (format: docs/CATALOG.md).
     #[arg(long)]
     json: bool,
     /// List every simplex with its outcome.
     #[arg(long)]
     ids: bool,
+    /// No progress on standard error.
+    #[arg(long, short)]
+    quiet: bool,
 }
 
 /// Runs `reebcat classify`; exits 1 when a neighbourhood within the catalogue's
 /// bounds is missing from it (a completeness failure).
 pub fn run(a: ClassifyArgs) -> Result<i32> {
     let (data, map) = load(&a.mesh, &a.map)?;
-    let default = Path::new("catalog/v2/catalogue.json");
-    let cat_path = a
-        .catalog
-        .clone()
-        .or_else(|| default.exists().then(|| default.to_path_buf()));
+    // An explicit --catalog or $REEBCAT_CATALOG must exist; the published file is optional.
+    let (cat_path, not_found) = match find_catalog(a.catalog.as_deref()) {
+        Ok(p) => (Some(p), None),
+        Err(e) if a.catalog.is_none() && std::env::var_os(CATALOG_ENV).is_none() => (None, Some(e.to_string())),
+        Err(e) => return Err(e),
+    };
     let cat = cat_path
         .as_deref()
         .map(reebcat::catalog::lookup::Index::load)
         .transpose()?;
-    // Drawn only when stderr is a terminal, and only once a run takes a while.
-    let bar = ProgressBar::with_draw_target(None, ProgressDrawTarget::stderr());
-    bar.set_style(
-        ProgressStyle::with_template("{msg:<28} {bar:40} {pos}/{len}  {per_sec}  ETA {eta}")
-            .unwrap_or_else(|_| ProgressStyle::default_bar()),
-    );
+    let ties = ties(&data, &map);
+    let bar = Progress::new("classify", "simplices", None, a.quiet);
     let report = |stage: Stage, done: u64, total: u64| {
         let msg = match stage {
             Stage::JacobiSet => "Jacobi set and crossings",
             Stage::Neighbourhoods => "outer pairings",
             Stage::Signatures => "signatures",
         };
-        if bar.length() != Some(total) || done == 0 {
-            bar.set_message(msg);
-            bar.set_length(total);
+        if done == 0 {
+            bar.stage(msg, total);
         }
-        bar.set_position(done);
+        bar.set(done, total);
     };
     let census = classify_with_progress(&data.complex, &map, cat.as_ref(), &report);
-    bar.finish_and_clear();
+    bar.finish();
     let census = census?;
     let missing = census
         .items
@@ -68,53 +67,49 @@ pub fn run(a: ClassifyArgs) -> Result<i32> {
         .filter(|i| i.outcome == Outcome::Missing)
         .count();
     if a.json {
-        let s = serde_json::to_string_pretty(&census)
+        let mut v = census_json(&census);
+        v["mesh"] = serde_json::json!(a.mesh.display().to_string());
+        v["catalogue"] = serde_json::json!(cat_path.as_ref().map(|p| p.display().to_string()));
+        v["map"] = match (&a.map.fields, a.map.random_map) {
+            (Some(f), _) => serde_json::json!({"fields": f.split(',').map(str::trim).collect::<Vec<_>>()}),
+            (None, seed) => serde_json::json!({"random_map": seed}),
+        };
+        v["ties_broken_symbolically"] = serde_json::json!(ties.iter().map(|(w, n)| serde_json::json!({"what": w, "count": n})).collect::<Vec<_>>());
+        let s = serde_json::to_string_pretty(&v)
             .map_err(|e| reebcat::Error::Internal(e.to_string()))?;
-        println!("{s}");
+        outln!("{s}");
         return Ok(i32::from(missing > 0));
     }
-    match &cat_path {
-        Some(p) => println!("catalogue: {}", p.display()),
-        None => println!("no catalogue (pass --catalog FILE): signatures only"),
+    if !ties.is_empty() {
+        outln!(
+            "note: the map is not generic ({}); the ties were broken symbolically (simulation of simplicity by vertex index, THEORY §1)",
+            ties.iter().map(|(w, n)| format!("{n} {w}")).collect::<Vec<_>>().join(", ")
+        );
     }
-    println!(
+    match &cat_path {
+        Some(p) => outln!("catalogue: {}", p.display()),
+        None => outln!("no catalogue: signatures only ({})", not_found.unwrap_or_default()),
+    }
+    outln!(
         "{:>7}  {:<34} {:<22} signature",
         "count", "kind, parameters, type", "outcome"
     );
     for ((kind, sig, what), n) in census.counts() {
-        println!("{n:>7}  {kind:<34} {what:<22} {sig}");
+        outln!("{n:>7}  {kind:<34} {what:<22} {sig}");
     }
     if a.ids {
         for it in &census.items {
-            println!("{:<28} {:?}", it.simplex, it.outcome);
+            outln!("{:<28} {:?}", it.simplex, it.outcome);
         }
     }
-    let found = census
-        .items
-        .iter()
-        .filter(|i| matches!(i.outcome, Outcome::Found(_)))
-        .count();
-    let known = census
-        .items
-        .iter()
-        .filter(|i| matches!(i.outcome, Outcome::KnownClass { .. }))
-        .count();
-    let new = census
-        .items
-        .iter()
-        .filter(|i| i.outcome == Outcome::New)
-        .count();
-    let unchecked = census
-        .items
-        .iter()
-        .filter(|i| i.outcome == Outcome::Unchecked)
-        .count();
-    println!(
+    let t = census.totals();
+    let (found, known, new, unchecked) = (t.found, t.known_class, t.new, t.unchecked);
+    outln!(
         "{} neighbourhoods classified: {found} in the catalogue, {known} beyond its bounds of a class it has at other degrees, \
          {new} of new classes, {missing} missing, \
          {unchecked} unchecked; {} separated crossings; {} interior simplices whose outer fiber reaches the boundary; \
          {} boundary simplices not classified",
-        census.items.len() as u64 - census.reaches_boundary,
+        t.classified,
         census.separated_crossings,
         census.reaches_boundary,
         census.boundary_simplices
@@ -124,7 +119,7 @@ pub fn run(a: ClassifyArgs) -> Result<i32> {
         .iter()
         .filter(|i| i.outcome == Outcome::Missing)
     {
-        println!(
+        outln!(
             "MISSING {} ({} {:?}): {}",
             it.simplex,
             it.kind.as_str(),
@@ -141,7 +136,7 @@ pub fn run(a: ClassifyArgs) -> Result<i32> {
             .filter(|i| i.outcome == Outcome::ReachesBoundary)
             .collect();
         for it in reach.iter().take(SHOWN) {
-            println!(
+            outln!(
                 "REACHES BOUNDARY {} ({} {:?}, {})",
                 it.simplex,
                 it.kind.as_str(),
@@ -150,7 +145,7 @@ pub fn run(a: ClassifyArgs) -> Result<i32> {
             );
         }
         if reach.len() > SHOWN {
-            println!(
+            outln!(
                 "... and {} more reaching the boundary (--ids lists every simplex)",
                 reach.len() - SHOWN
             );

@@ -101,24 +101,24 @@ fn count(n: usize, sphere: Option<&str>) -> Result<()> {
         }
         None => None,
     };
-    println!("vertices: {n}");
-    println!("labelled canonical DTPs ((n-1)! * 2^(n-2)): {labelled}");
+    outln!("vertices: {n}");
+    outln!("labelled canonical DTPs ((n-1)! * 2^(n-2)): {labelled}");
     let Some(s) = s else { return Ok(()) };
     let g = sphere_group_by_search(&s);
     let o = orbits(n, &g)?;
     let total: u64 = o.iter().map(|x| x.orbit_size).sum();
     let (fix, order) = burnside(n, &g)?;
-    println!("automorphisms (incl. orientation-reversing): {order}");
-    println!("orbits under Aut x mirror: {}", o.len());
-    println!("certificate: sum of orbit sizes = {total} (labelled {labelled})");
-    println!(
+    outln!("automorphisms (incl. orientation-reversing): {order}");
+    outln!("orbits under Aut x mirror: {}", o.len());
+    outln!("certificate: sum of orbit sizes = {total} (labelled {labelled})");
+    outln!(
         "certificate: Burnside sum of fixed points / |G| = {fix} / {order} = {}",
         fix as f64 / order as f64
     );
     if total != labelled || fix % order != 0 || fix / order != o.len() as u64 {
         return Err(Error::Internal("orbit certificates disagree".into()));
     }
-    println!("certificates: ok");
+    outln!("certificates: ok");
     Ok(())
 }
 
@@ -126,15 +126,15 @@ fn list(text: &str) -> Result<()> {
     let s = sphere_arg(text)?;
     let g = sphere_group_by_search(&s);
     let o = orbits(s.n(), &g)?;
-    println!(
+    outln!(
         "# vertices {} automorphisms {} orbits {}",
         s.n(),
         g.len(),
         o.len()
     );
-    println!("# dtp\torbit_size\tstabiliser\tvertex_type");
+    outln!("# dtp\torbit_size\tstabiliser\tvertex_type");
     for x in &o {
-        println!(
+        outln!(
             "{}\t{}\t{}\t{}",
             x.rep,
             x.orbit_size,
@@ -191,16 +191,16 @@ fn show(text: &str, word: &str) -> Result<()> {
             s.n()
         )));
     }
-    println!("dtp: {d}");
-    println!("canonical: {}", d.canonical());
+    outln!("dtp: {d}");
+    outln!("canonical: {}", d.canonical());
     let types = edge_types(&s, &d);
-    println!("central edges:");
+    outln!("central edges:");
     for (i, t) in types.iter().enumerate() {
-        println!("  C v{i}: {t}");
+        outln!("  C v{i}: {t}");
     }
-    println!("vertex Jacobi type: {}", vertex_type(&s, &d));
+    outln!("vertex Jacobi type: {}", vertex_type(&s, &d));
     let exits = exit_triangles(&s, &d);
-    println!(
+    outln!(
         "exit triangles ({}; sign of the image of the oriented link triangle):",
         exits.len()
     );
@@ -210,9 +210,9 @@ fn show(text: &str, word: &str) -> Result<()> {
             Sign::Negative => '-',
             Sign::Zero => '0',
         };
-        println!("  {a} {b} {c} {ch}");
+        outln!("  {a} {b} {c} {ch}");
     }
-    println!(
+    outln!(
         "walk regions, clockwise; active inner simplices (exit tetrahedra are active everywhere):"
     );
     let per: std::collections::HashMap<Region, ActiveSet> = active_per_region(&s, &d)
@@ -237,12 +237,12 @@ fn show(text: &str, word: &str) -> Result<()> {
     for w in walk_regions(&d, &types) {
         match w {
             WalkRegion::Jacobi { vertex } => {
-                println!("  Jacobi region, {}", piece(Region::Ray { vertex }));
+                outln!("  Jacobi region, {}", piece(Region::Ray { vertex }));
             }
             WalkRegion::Regular { pieces } => {
-                println!("  regular region:");
+                outln!("  regular region:");
                 for r in pieces {
-                    println!("    {}", piece(r));
+                    outln!("    {}", piece(r));
                 }
             }
         }

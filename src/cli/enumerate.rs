@@ -3,11 +3,12 @@
 use std::path::PathBuf;
 
 use clap::Args;
-use indicatif::{ProgressBar, ProgressStyle};
 
 use reebcat::catalog::{self, Bounds, Catalogue, Kind};
 use reebcat::enumerate::{self, Config};
 use reebcat::{Error, Result};
+
+use super::out::Progress;
 
 /// Arguments of `reebcat enumerate`.
 #[derive(Args, Debug)]
@@ -21,7 +22,7 @@ pub struct EnumerateArgs {
     /// Largest Jacobi type of crossing edges; default: half the vertex degree.
     #[arg(long)]
     crossing_type: Option<u32>,
-    /// Output JSON file [default: catalog/local/catalogue-v<N>-e<D>-x<K>.json].
+    /// Output JSON file (`-`: standard output) [default: catalog/local/catalogue-v<N>-e<D>-x<K>.json].
     #[arg(long)]
     out: Option<PathBuf>,
     /// Also write the binary (bincode) form next to the JSON, as .bin.
@@ -30,13 +31,14 @@ pub struct EnumerateArgs {
     /// Worker threads [default: all cores; at most 1024].
     #[arg(long, value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(1..=MAX_THREADS))]
     threads: Option<usize>,
-    /// Run only part I of N (e.g. 2/8), to be combined with `reebcat catalog merge`.
+    /// Run only part I of N, counted from 1 (1 <= I <= N, e.g. 2/8; as in `spheres --part`),
+    /// to be combined with `reebcat catalog merge`.
     #[arg(long)]
     part: Option<String>,
     /// Run even when the estimated cost is huge.
     #[arg(long)]
     force: bool,
-    /// Print no summary table.
+    /// No progress and no summary table.
     #[arg(long, short)]
     quiet: bool,
 }
@@ -72,11 +74,11 @@ pub fn run_shortcut(a: ShortcutArgs) -> Result<()> {
     if !(4..=enumerate::MAX_VERTEX_DEGREE).contains(&a.vertex_degree) {
         return Err(Error::Input(format!("--vertex-degree must be in 4..={}", enumerate::MAX_VERTEX_DEGREE)));
     }
-    println!("{:<4} {:>14} {:>14} {:>9}", "n", "configurations", "disagreements", "share");
+    outln!("{:<4} {:>14} {:>14} {:>9}", "n", "configurations", "disagreements", "share");
     for n in 4..=a.vertex_degree as usize {
         let r = enumerate::shortcut::compare_degree(n)?;
         let share = if r.configurations == 0 { 0.0 } else { r.disagreements as f64 / r.configurations as f64 };
-        println!("{:<4} {:>14} {:>14} {:>8.2}%", n, r.configurations, r.disagreements, 100.0 * share);
+        outln!("{:<4} {:>14} {:>14} {:>8.2}%", n, r.configurations, r.disagreements, 100.0 * share);
     }
     Ok(())
 }
@@ -100,39 +102,48 @@ pub fn run_enumerate(a: EnumerateArgs) -> Result<()> {
         }
         PathBuf::from("catalog/local").join(format!("{name}.json"))
     });
-    let bar = ProgressBar::hidden();
-    bar.set_draw_target(indicatif::ProgressDrawTarget::stderr());
-    bar.set_style(
-        ProgressStyle::with_template("{spinner} {bar:40} {pos}/{len} work items  {per_sec}  ETA {eta}")
-            .unwrap_or_else(|_| ProgressStyle::default_bar()),
-    );
-    let progress = |done: u64, total: u64| {
-        if bar.length() != Some(total) {
-            bar.set_length(total);
-        }
-        bar.set_position(done);
-    };
+    let piped = super::out::is_stdout(&out);
+    if piped && a.binary {
+        return Err(Error::Input("--binary needs --out FILE (the .bin goes next to it), not -".into()));
+    }
+    let bar = Progress::new("enumerate", "work items", None, a.quiet);
     let start = std::time::Instant::now();
-    let cat = with_threads(a.threads, || catalog::build::enumerate(&cfg, &progress))??;
-    bar.finish_and_clear();
+    let cat = with_threads(a.threads, || catalog::build::enumerate(&cfg, &|d, t| bar.set(d, t)));
+    bar.finish();
+    let cat = cat??;
     let secs = start.elapsed().as_secs_f64();
-    catalog::json::save(&out, &cat)?;
+    super::out::write_output(&out, catalog::json::to_json(&cat).as_bytes())?;
     if a.binary {
         catalog::codec::save(&out.with_extension("bin"), &cat)?;
     }
     if !a.quiet {
-        print_summary(&cat);
-        println!("wrote {} ({} entries) in {:.2} s", out.display(), cat.entries.len(), secs);
+        // With `--out -` the table would mix with the data: it goes to standard error.
+        if piped {
+            eprint!("{}", rows_text(&summary_rows(&cat)));
+        } else {
+            print_summary(&cat)?;
+        }
+        super::out::note(piped, &format!("wrote {} ({} entries) in {:.2} s", out.display(), cat.entries.len(), secs))?;
     }
     Ok(())
 }
 
-/// The summary table: kind, parameters, classes, orientable, non-orientable-only, raw.
-pub fn print_summary<G>(cat: &Catalogue<G>) {
-    println!("{:<9} {:<12} {:>8} {:>11} {:>21} {:>16}", "kind", "parameters", "classes", "orientable", "non-orientable-only", "raw configs");
+/// One row of the summary table.
+#[derive(Debug, serde::Serialize)]
+pub struct Row {
+    pub kind: &'static str,
+    pub parameters: String,
+    pub classes: u64,
+    pub orientable: u64,
+    pub non_orientable_only: u64,
+    pub raw_configurations: u64,
+}
+
+/// The summary table's rows, by kind and then numerically by parameters.
+pub fn summary_rows<G>(cat: &Catalogue<G>) -> Vec<Row> {
     // (kind, parameters) -> (classes, orientable, non-orientable only, raw configurations).
-    type Row = (u64, u64, u64, u64);
-    let mut groups: std::collections::BTreeMap<(Kind, u32, u32), Row> = Default::default();
+    type Acc = (u64, u64, u64, u64);
+    let mut groups: std::collections::BTreeMap<(Kind, u32, u32), Acc> = Default::default();
     for e in &cat.entries {
         let key = (e.kind, e.k.or(e.n).unwrap_or(0), e.m.unwrap_or(0));
         let g = groups.entry(key).or_default();
@@ -144,12 +155,42 @@ pub fn print_summary<G>(cat: &Catalogue<G>) {
         }
         g.3 += e.multiplicity.orientable + e.multiplicity.non_orientable;
     }
-    for ((kind, a, b), (classes, o, no, raw)) in groups {
-        let params = match kind {
-            Kind::Edge => format!("k={a}"),
-            Kind::Crossing => format!("k={a},m={b}"),
-            Kind::Vertex => format!("n={a}"),
-        };
-        println!("{:<9} {:<12} {:>8} {:>11} {:>21} {:>16}", kind.as_str(), params, classes, o, no, raw);
+    groups
+        .into_iter()
+        .map(|((kind, a, b), (classes, o, no, raw))| Row {
+            kind: kind.as_str(),
+            parameters: match kind {
+                Kind::Edge => format!("k={a}"),
+                Kind::Crossing => format!("k={a},m={b}"),
+                Kind::Vertex => format!("n={a}"),
+            },
+            classes,
+            orientable: o,
+            non_orientable_only: no,
+            raw_configurations: raw,
+        })
+        .collect()
+}
+
+/// The summary table as text.
+pub fn rows_text(rows: &[Row]) -> String {
+    let mut s = format!("{:<9} {:<12} {:>8} {:>11} {:>21} {:>16}\n", "kind", "parameters", "classes", "orientable", "non-orientable-only", "raw configs");
+    for r in rows {
+        s += &format!(
+            "{:<9} {:<12} {:>8} {:>11} {:>21} {:>16}\n",
+            r.kind, r.parameters, r.classes, r.orientable, r.non_orientable_only, r.raw_configurations
+        );
     }
+    s
+}
+
+/// Prints the summary table.
+pub fn print_rows(rows: &[Row]) -> Result<()> {
+    out!("{}", rows_text(rows));
+    Ok(())
+}
+
+/// Prints the summary table of a catalogue.
+pub fn print_summary<G>(cat: &Catalogue<G>) -> Result<()> {
+    print_rows(&summary_rows(cat))
 }

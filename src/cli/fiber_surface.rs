@@ -5,10 +5,10 @@ use std::path::PathBuf;
 use clap::Args;
 
 use reebcat::bivariate::fiber_surface::{fiber_surface, Polygon};
-use reebcat::io::write_atomic;
 use reebcat::{Error, Result};
 
 use super::input::{load, MapSource};
+use super::out::{is_stdout, write_output};
 
 /// Arguments of `reebcat fiber-surface`.
 #[derive(Args, Debug)]
@@ -20,22 +20,29 @@ pub struct FiberSurfaceArgs {
     /// The closed control polygon, e.g. "0,0 1,0 1,1".
     #[arg(long)]
     pub polygon: String,
-    /// Output file: `.obj` (Wavefront) or `.vtk` (legacy VTK polydata).
+    /// Output file: `.obj` (Wavefront) or `.vtk` (legacy VTK polydata); `-` for
+    /// standard output (with --format).
     #[arg(long)]
     pub out: PathBuf,
+    /// The output format, `obj` or `vtk`, when the file name does not say.
+    #[arg(long, value_name = "obj|vtk")]
+    pub format: Option<String>,
 }
 
 /// Runs `reebcat fiber-surface`.
 pub fn run(args: FiberSurfaceArgs) -> Result<()> {
-    let ext = args
-        .out
-        .extension()
-        .and_then(|e| e.to_str())
-        .unwrap_or("")
-        .to_ascii_lowercase();
+    let ext = match &args.format {
+        Some(f) => f.to_ascii_lowercase(),
+        None => args
+            .out
+            .extension()
+            .and_then(|e| e.to_str())
+            .unwrap_or("")
+            .to_ascii_lowercase(),
+    };
     if ext != "obj" && ext != "vtk" {
         return Err(Error::Input(format!(
-            "{}: output must end in .obj or .vtk",
+            "{}: output must end in .obj or .vtk (or give --format obj|vtk)",
             args.out.display()
         )));
     }
@@ -64,8 +71,8 @@ pub fn run(args: FiberSurfaceArgs) -> Result<()> {
     } else {
         s.to_vtk(&positions, &title)
     };
-    write_atomic(&args.out, text.as_bytes())?;
-    println!(
+    write_output(&args.out, text.as_bytes())?;
+    super::out::note(is_stdout(&args.out), &format!(
         "{}: {} vertices, {} triangles, {}, Euler characteristic {} ({note})",
         args.out.display(),
         s.vertices.len(),
@@ -76,6 +83,6 @@ pub fn run(args: FiberSurfaceArgs) -> Result<()> {
             "not closed"
         },
         s.euler_characteristic()
-    );
+    ))?;
     Ok(())
 }

@@ -46,10 +46,35 @@ pub fn load(mesh: &Path, src: &MapSource) -> Result<(MeshData, BivariateMap)> {
         (None, Some(seed)) => random_integer_map(data.complex.n_vertices(), seed, 1000),
         _ => {
             return Err(Error::Input(format!(
-                "{}: give the map with --fields F,G or --random-map SEED",
-                mesh.display()
+                "{}: give the map with --fields F,G or --random-map SEED (the file's point-data arrays: {})",
+                mesh.display(),
+                field_names(&data)
             )))
         }
     };
     Ok((data, map))
+}
+
+/// The names of a mesh's point-data arrays, `none` when it has none.
+pub fn field_names(data: &MeshData) -> String {
+    if data.fields.is_empty() {
+        return "none".into();
+    }
+    data.fields.iter().map(|(n, v)| format!("{n} ({} values)", v.len())).collect::<Vec<_>>().join(", ")
+}
+
+/// What the map's ties cost: the genericity violations (thesis Def. 6.1) that
+/// simulation of simplicity had to break, as `(what, count)`; empty when generic.
+pub fn ties(data: &MeshData, map: &BivariateMap) -> Vec<(&'static str, usize)> {
+    let r = reebcat::map::genericity_report(&data.complex, map);
+    [
+        ("coincident vertex pairs", r.coincident_vertices.count),
+        ("edges with tied first component", r.f_ties_on_edges.count),
+        ("edges with tied second component", r.g_ties_on_edges.count),
+        ("collinear triangles", r.collinear_triangles.count),
+        ("vertices on another edge", r.vertex_on_edge.count),
+    ]
+    .into_iter()
+    .filter(|(_, n)| *n > 0)
+    .collect()
 }

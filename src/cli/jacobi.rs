@@ -122,13 +122,13 @@ pub fn run(args: JacobiArgs) -> Result<()> {
             "crossings": crosses,
             "singular_vertices": verts,
         });
-        println!(
+        outln!(
             "{}",
             serde_json::to_string_pretty(&out).map_err(|e| Error::Internal(e.to_string()))?
         );
         return Ok(());
     }
-    println!(
+    outln!(
         "mesh {}: {} vertices, {} tetrahedra, {}, {}",
         data.name,
         cx.n_vertices(),
@@ -144,34 +144,34 @@ pub fn run(args: JacobiArgs) -> Result<()> {
             "with boundary"
         }
     );
-    println!("edges by type:");
+    outln!("edges by type:");
     for (k, n) in js.counts() {
-        println!("  {:<14} (k = {k}): {n}", type_name(k));
+        outln!("  {:<14} (k = {k}): {n}", type_name(k));
     }
     if js.n_boundary() > 0 {
-        println!("  boundary (unclassified): {}", js.n_boundary());
+        outln!("  boundary (unclassified): {}", js.n_boundary());
     }
-    println!("jacobi edges: {}", jac.len());
-    print!(
+    outln!("jacobi edges: {}", jac.len());
+    out!(
         "crossings of jacobi edge images: {} ({shared} of opposite edges of one tetrahedron)",
         cr.len()
     );
     if args.signatures {
         let one = crossing_rows.iter().filter(|&&n| n == 1).count();
-        print!(", {one} with a connected fiber over the crossing");
+        out!(", {one} with a connected fiber over the crossing");
     }
-    println!();
-    println!("singular vertices: {}", vertices.len());
+    outln!();
+    outln!("singular vertices: {}", vertices.len());
     for (v, deg, t, counts) in &vertices {
         let ts: Vec<String> = t.iter().map(|k| k.to_string()).collect();
-        print!(
+        out!(
             "  vertex {v:>6}  degree {deg:>3}  jacobi type ({})",
             ts.join(",")
         );
         if let Some((_, _, text)) = counts {
-            print!("  walk signature {text}");
+            out!("  walk signature {text}");
         }
-        println!();
+        outln!();
     }
     Ok(())
 }

@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use clap::{Args, Subcommand, ValueEnum};
 use reebcat::generate::{self, MapKind, RawMesh, Walk};
-use reebcat::io::{read_mesh, read_mesh_as, write_mesh, Format, MeshData};
+use reebcat::io::{format_mesh, read_mesh, read_mesh_as, write_mesh, Format, MeshData};
 use reebcat::map::{genericity_report, BivariateMap, GenericityReport};
 use reebcat::mesh::MeshStats;
 use reebcat::{Error, Result};
@@ -62,7 +62,8 @@ enum MeshCommand {
         /// Output format, when the extension does not say.
         #[arg(long)]
         format: Option<String>,
-        /// Output file; the format is chosen by its extension.
+        /// Output file; the format is chosen by its extension (`-`: standard
+        /// output, with --format).
         #[arg(long)]
         out: PathBuf,
     },
@@ -112,8 +113,12 @@ pub fn run(args: MeshArgs) -> Result<()> {
             let raw = build(kind, vertices, moves, layers, &dims, seed)?;
             let name = format!("{kind:?} seed {seed}").to_lowercase();
             let mut mesh = raw.into_mesh_data(&name)?;
+            let piped = super::out::is_stdout(&out);
             let fmt = match format {
                 Some(f) => Format::from_name(&f)?,
+                None if piped => {
+                    return Err(Error::Input("--out - needs --format (tet, rsd, vtk or vtu)".into()))
+                }
                 None => Format::from_path(&out)?,
             };
             if let Some(m) = map {
@@ -130,7 +135,11 @@ pub fn run(args: MeshArgs) -> Result<()> {
                 let (f, g) = generate::random_map(mesh.complex.n_vertices(), kind, seed);
                 mesh.fields = vec![("f".into(), f), ("g".into(), g)];
             }
-            write_mesh(&out, &mesh, fmt)?;
+            if piped {
+                super::out::stdout_bytes(&format_mesh(&mesh, fmt)?)?;
+            } else {
+                write_mesh(&out, &mesh, fmt)?;
+            }
             eprintln!(
                 "wrote {}: {} vertices, {} tetrahedra",
                 out.display(),
@@ -241,13 +250,19 @@ fn info(
         None => None,
     };
     if json {
+        let arrays: Vec<serde_json::Value> = mesh
+            .fields
+            .iter()
+            .map(|(n, v)| serde_json::json!({"name": n, "values": v.len()}))
+            .collect();
         let v = serde_json::json!({
             "file": file.display().to_string(),
             "stats": stats,
+            "point_data": arrays,
             "fields": names.as_ref().map(|(f, g)| [f, g]),
             "genericity": report,
         });
-        println!(
+        outln!(
             "{}",
             serde_json::to_string_pretty(&v).map_err(|e| Error::Internal(e.to_string()))?
         );
@@ -274,6 +289,7 @@ fn info(
         if stats.orientable { "yes" } else { "no" }
     );
     let _ = writeln!(s, "euler characteristic: {}", stats.euler_characteristic);
+    let _ = writeln!(s, "point-data arrays: {}", super::input::field_names(&mesh));
     let _ = writeln!(
         s,
         "edge degrees (degree:count): {}",
@@ -343,6 +359,6 @@ fn info(
         );
         let _ = writeln!(s, "  three edges through one non-vertex point: not checked");
     }
-    print!("{s}");
+    out!("{s}");
     Ok(())
 }

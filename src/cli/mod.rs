@@ -3,7 +3,26 @@
 //! Every capability is a library function first; this layer only parses and
 //! prints. Errors caused by input exit with code 2 and a message naming the file,
 //! line or simplex at fault.
+//!
+//! Conventions shared by every command (see [`out`]): data goes to standard
+//! output through `outln!`, whose errors propagate, so a closed pipe ends the
+//! command with status 0 and nothing on standard error; `--out FILE` names
+//! every output file and `-` means standard output; `-q` silences progress,
+//! which goes to standard error; `--catalog` defaults to `$REEBCAT_CATALOG`,
+//! then the published catalogue (`out::find_catalog`).
 
+/// `println!` that returns the error of a closed pipe (with `?`) instead of panicking.
+macro_rules! outln {
+    () => { $crate::cli::out::stdout_fmt(format_args!(""), true)? };
+    ($($t:tt)*) => { $crate::cli::out::stdout_fmt(format_args!($($t)*), true)? };
+}
+
+/// `print!` that returns the error of a closed pipe (with `?`) instead of panicking.
+macro_rules! out {
+    ($($t:tt)*) => { $crate::cli::out::stdout_fmt(format_args!($($t)*), false)? };
+}
+
+pub mod out;
 mod catalog;
 mod classify;
 mod dtp;
@@ -47,6 +66,9 @@ enum Command {
     Simplify(catalog::SimplifyArgs),
     /// Draw an entry as SVG (thesis Fig. 8.6 style).
     Draw(catalog::DrawArgs),
+    /// One catalogue entry: its picture as text, its sheets by name (R<i>.<x>, as
+    /// `simplify --sheet` takes them) and its transitions.
+    Show(catalog::ShowArgs),
     /// Every triangulated 2-sphere on N vertices, once per type (THEORY §4.1).
     Spheres(spheres::SpheresArgs),
     /// Dihedral top permutations of a vertex link: count, list orbits, show one.
@@ -71,6 +93,7 @@ pub fn run() -> i32 {
         Command::Lookup(a) => catalog::run_lookup(a),
         Command::Simplify(a) => catalog::run_simplify(a),
         Command::Draw(a) => catalog::run_draw(a),
+        Command::Show(a) => catalog::run_show(a),
         Command::Shortcut(a) => enumerate::run_shortcut(a).map(|()| 0),
         Command::Verify(a) => verify::run(a),
         Command::Witness(a) => witness::run(a),
@@ -82,8 +105,16 @@ pub fn run() -> i32 {
         Command::Mesh(a) => mesh::run(a).map(|()| 0),
         Command::ContourTree(a) => scalar::run(a).map(|()| 0),
     };
+    // Output is line-buffered; what is left goes out before the exit code.
+    let result = result.and_then(|code| {
+        std::io::Write::flush(&mut std::io::stdout()).map_err(|e| reebcat::Error::io("<stdout>", e))?;
+        Ok(code)
+    });
     match result {
         Ok(code) => code,
+        // A reader that closed the pipe (`reebcat catalog summary | head`) has
+        // what it wanted: not an error.
+        Err(e) if out::is_broken_pipe(&e) => 0,
         Err(e) => {
             eprintln!("error: {e}");
             e.exit_code()

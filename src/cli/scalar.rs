@@ -19,7 +19,7 @@ use reebcat::scalar::{
 /// Arguments of `reebcat contour-tree`.
 #[derive(Args, Debug)]
 pub struct ContourTreeArgs {
-    /// A mesh (format by extension, see `read_mesh`) or, with --grid, a raw volume.
+    /// A mesh (.tet, .rsd, .vtk or .vtu, by extension) or, with --grid, a raw volume.
     pub file: PathBuf,
     /// The point-data field of the mesh to use.
     #[arg(long)]
@@ -49,8 +49,12 @@ pub struct ContourTreeArgs {
     /// vertices and omit their superarc lists.
     #[arg(long)]
     pub augmented: bool,
-    /// Add the 0-dimensional persistence pairs of the sublevel (split tree) and
-    /// superlevel (join tree) filtrations to the JSON output.
+    /// Add the 0-dimensional persistence pairs [birth, death] of the sublevel and
+    /// superlevel filtrations to the JSON output, and the essential pair (global
+    /// minimum with global maximum, as TTK pairs it; gudhi writes [min, inf]).
+    /// Naming as Carr et al.: reebcat's split tree follows sublevel sets (leaves
+    /// are minima; TTK calls it the join tree, gudhi's lower-star persistence), its
+    /// join tree superlevel sets (leaves are maxima; TTK's split tree).
     #[arg(long)]
     pub pairs: bool,
     /// Print phase timings to stderr.
@@ -101,7 +105,13 @@ fn build<G: Neighbours>(
                 .map(|&(b, d)| [values[b as usize], values[d as usize]])
                 .collect()
         };
-        json!({"sublevel": pairs(&split), "superlevel": pairs(&join)})
+        let (lo, hi) = (order.sorted[0] as usize, order.sorted[order.sorted.len() - 1] as usize);
+        json!({
+            "sublevel": pairs(&split),
+            "superlevel": pairs(&join),
+            "essential": [values[lo], values[hi]],
+            "naming": "sublevel = reebcat's split tree (TTK: join tree; gudhi: lower-star persistence); superlevel = reebcat's join tree (TTK: split tree); essential = [global min, global max] (TTK's pairing; gudhi: [min, inf])",
+        })
     } else {
         Value::Null
     };
@@ -109,6 +119,12 @@ fn build<G: Neighbours>(
     let ct = merge_trees(&join, &split, order, values)?;
     tm.lap("merge");
     Ok((ct, persistence))
+}
+
+/// Grid coordinates `(i, j, k)` of vertex `v` of a volume of `dims` samples, x fastest.
+fn ijk(dims: [usize; 3], v: u32) -> [usize; 3] {
+    let v = v as usize;
+    [v % dims[0], (v / dims[0]) % dims[1], v / (dims[0] * dims[1])]
 }
 
 /// Runs the subcommand.
@@ -125,6 +141,7 @@ pub fn run(args: ContourTreeArgs) -> Result<()> {
             return Err(Error::Input("--threshold is NaN".into()));
         }
     }
+    let mut grid_dims: Option<[usize; 3]> = None;
     let (ct, persistence, domain) = match (&args.grid, &args.field) {
         (Some(_), Some(_)) => {
             return Err(Error::Input(
@@ -135,6 +152,7 @@ pub fn run(args: ContourTreeArgs) -> Result<()> {
             let grid = Grid::parse(spec)?;
             let dtype = Dtype::parse(&args.dtype)?;
             let values = read_raw(&args.file, grid, dtype)?;
+            grid_dims = Some(grid.dims);
             tm.lap("read");
             let (ct, p) = build(&grid, values, args.pairs, &mut tm)?;
             (ct, p, format!("grid {spec} ({})", args.dtype))
@@ -181,11 +199,17 @@ pub fn run(args: ContourTreeArgs) -> Result<()> {
     let wd = w_diameter(&st);
     let count = |k: NodeKind| st.nodes.iter().filter(|&&v| ct.kind(v) == k).count();
     if args.dot {
-        print!("{}", reebcat::export::supertree_dot(&ct, &st));
+        out!("{}", reebcat::export::supertree_dot(&ct, &st));
         return Ok(());
     }
     if args.json {
-        let node_json = |i: usize, v: u32| json!({"id": i, "vertex": v, "value": ct.values[v as usize], "kind": ct.kind(v).as_str()});
+        let node_json = |i: usize, v: u32| {
+            let mut n = json!({"id": i, "vertex": v, "value": ct.values[v as usize], "kind": ct.kind(v).as_str()});
+            if let Some(d) = grid_dims {
+                n["ijk"] = json!(ijk(d, v));
+            }
+            n
+        };
         let nodes: Vec<Value> = if args.augmented {
             (0..ct.n_vertices() as u32)
                 .map(|v| node_json(v as usize, v))
@@ -257,13 +281,13 @@ pub fn run(args: ContourTreeArgs) -> Result<()> {
         if args.pairs {
             out["persistence"] = persistence;
         }
-        println!(
+        outln!(
             "{}",
             serde_json::to_string(&out).map_err(|e| Error::Internal(e.to_string()))?
         );
     } else {
-        println!("{file}: {domain}, {} vertices", ct.n_vertices());
-        println!(
+        outln!("{file}: {domain}, {} vertices", ct.n_vertices());
+        outln!(
             "contour tree: {} nodes ({} min, {} max, {} saddle), {} arcs, W-diameter {wd}",
             st.nodes.len(),
             count(NodeKind::Min),
@@ -276,7 +300,7 @@ pub fn run(args: ContourTreeArgs) -> Result<()> {
                 .map(|h| bd.kept(h))
                 .unwrap_or_else(|| vec![true; bd.branches.len()]);
             let kept = keep.iter().filter(|&&k| k).count();
-            println!(
+            outln!(
                 "branches by {}: {} ({} kept)",
                 measure.as_str(),
                 bd.branches.len(),
@@ -290,8 +314,15 @@ pub fn run(args: ContourTreeArgs) -> Result<()> {
                 .filter(|(i, _)| keep[*i])
                 .take(20)
             {
-                let v = |x: u32| ct.values[x as usize];
-                println!(
+                // Value, and (i, j, k) on a grid.
+                let v = |x: u32| match grid_dims {
+                    Some(d) => {
+                        let [i, j, k] = ijk(d, x);
+                        format!("{} at ({i}, {j}, {k})", ct.values[x as usize])
+                    }
+                    None => ct.values[x as usize].to_string(),
+                };
+                outln!(
                     "  branch {i}: extremum {} ({}) to {} ({}), importance {}, parent {}",
                     b.extremum,
                     v(b.extremum),
@@ -306,7 +337,7 @@ pub fn run(args: ContourTreeArgs) -> Result<()> {
                 );
             }
             if kept > 20 {
-                println!("  ... ({} more)", kept - 20);
+                outln!("  ... ({} more)", kept - 20);
             }
         }
     }

@@ -17,7 +17,8 @@ pub enum SphereFormat {
     Triangles,
     /// plantri's binary planar_code (with header).
     PlanarCode,
-    /// One canonical code per line (`n:lists`, see `Sphere::canonical_code`).
+    /// One canonical code per line (`n:lists`: the vertex count, then each vertex's
+    /// neighbours in canonical order).
     Code,
 }
 
@@ -33,10 +34,11 @@ pub struct SpheresArgs {
     /// Output format.
     #[arg(long, value_enum, default_value = "triangles")]
     format: SphereFormat,
-    /// Only part I of N (0 <= I < N); the parts are disjoint and cover everything.
+    /// Only part I of N, counted from 1 (1 <= I <= N, e.g. 2/8; as in `enumerate
+    /// --part`); the parts are disjoint and cover everything.
     #[arg(long)]
     part: Option<String>,
-    /// Write to this file (atomically) instead of standard output.
+    /// Write to this file (atomically) instead of standard output (`-`: standard output).
     #[arg(long)]
     out: Option<PathBuf>,
     /// Allow N above 16.
@@ -67,14 +69,19 @@ pub fn run(a: SpheresArgs) -> Result<()> {
              pass --force to try up to {MAX_VERTICES}"
         )));
     }
+    // The same base as `enumerate --part`: I counts from 1.
     let part = match &a.part {
-        Some(p) => p.parse::<Part>()?,
+        Some(p) => {
+            let (i, n) = reebcat::enumerate::parse_part(p)?;
+            Part { index: i as usize - 1, count: n as usize }
+        }
         None => Part::WHOLE,
     };
+    let out = a.out.clone().filter(|p| !super::out::is_stdout(p));
     let mut buf: Vec<u8> = Vec::new();
     if a.count {
         writeln!(buf, "{}", generate::count_spheres(n, part)?).map_err(|e| Error::io("<buffer>", e))?;
-        return emit(&a.out, &buf);
+        return emit(&out, &buf);
     }
     // Spheres are encoded as they come (one subtree at a time), so memory holds
     // bytes, not `Sphere` values; standard output is streamed in blocks.
@@ -94,18 +101,18 @@ pub fn run(a: SpheresArgs) -> Result<()> {
                 buf.push(b'\n');
             }
         }
-        if a.out.is_none() && buf.len() >= 1 << 16 {
+        if out.is_none() && buf.len() >= 1 << 16 {
             if !write_stdout(&mut stdout, &buf)? {
                 return Ok(());
             }
             buf.clear();
         }
     }
-    if a.out.is_none() {
+    if out.is_none() {
         write_stdout(&mut stdout, &buf)?;
         return Ok(());
     }
-    emit(&a.out, &buf)
+    emit(&out, &buf)
 }
 
 /// Writes to standard output; `Ok(false)` when the reader closed the pipe

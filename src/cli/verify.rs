@@ -3,10 +3,12 @@
 use std::path::PathBuf;
 
 use clap::Args;
-use indicatif::{ProgressBar, ProgressStyle};
 
 use reebcat::io::{write_mesh, Format, MeshData};
+use reebcat::catalog::html::natural_cmp;
 use reebcat::Result;
+
+use super::out::Progress;
 
 /// Arguments of `reebcat verify`.
 #[derive(Args, Debug)]
@@ -28,54 +30,104 @@ pub struct VerifyArgs {
     /// Print every disagreement (default: the first 10).
     #[arg(long)]
     all: bool,
+    /// Print the report as JSON.
+    #[arg(long)]
+    json: bool,
+    /// No progress on standard error.
+    #[arg(long, short)]
+    quiet: bool,
 }
 
 /// Runs `reebcat verify`; exits nonzero on any disagreement or completeness failure.
 pub fn run(a: VerifyArgs) -> Result<i32> {
     let index = a.catalog.as_deref().map(reebcat::catalog::lookup::Index::load).transpose()?;
-    let bar = ProgressBar::with_draw_target(Some(a.count), indicatif::ProgressDrawTarget::stderr());
-    bar.set_style(
-        ProgressStyle::with_template("{bar:40} {pos}/{len} meshes  {per_sec}  ETA {eta}")
-            .unwrap_or_else(|_| ProgressStyle::default_bar()),
-    );
-    let (r, failing) = reebcat::verify::run(a.count, a.seed, index.as_ref(), &|d| bar.set_position(d))?;
+    let bar = Progress::new("verify", "meshes", Some(a.count), a.quiet);
+    let run = reebcat::verify::run(a.count, a.seed, index.as_ref(), &|d| bar.set(d, a.count));
+    bar.finish();
+    let (r, failing) = run?;
     let cat = index.as_ref().map(|i| i.catalogue());
-    bar.finish_and_clear();
-    for (kind, n) in &r.by_type {
-        println!("  {kind:<28} {n:>8}");
+    // Kinds, then degrees numerically (n=4 before n=10).
+    let mut by_type: Vec<(&String, &u64)> = r.by_type.iter().collect();
+    by_type.sort_by(|x, y| natural_cmp(x.0, y.0));
+    if a.json {
+        let fails = |v: &[reebcat::verify::Failure]| -> Vec<serde_json::Value> {
+            v.iter().map(|f| serde_json::json!({"simplex": f.simplex, "what": f.what})).collect()
+        };
+        let mut seen: Vec<&String> = r.entries_seen.iter().collect();
+        seen.sort();
+        let v = serde_json::json!({
+            "count": a.count,
+            "seed": a.seed,
+            "catalogue": a.catalog.as_ref().map(|p| p.display().to_string()),
+            "meshes": r.meshes,
+            "checked": r.checked(),
+            "vertices": r.vertices,
+            "edges": r.edges,
+            "crossings": r.crossings,
+            "separated_crossings": r.separated_crossings,
+            "skipped": r.skipped,
+            "beyond_bounds": r.beyond_bounds,
+            "by_type": by_type.iter().map(|(k, n)| serde_json::json!({"type": k, "count": n})).collect::<Vec<_>>(),
+            "entries_seen": seen,
+            "reeb_checked": r.reeb_checked,
+            "reeb_not_checkable": r.reeb_not_checkable,
+            "disagreements": fails(&r.disagreements),
+            "not_in_catalogue": fails(&r.not_in_catalogue),
+            "oracle_errors": fails(&r.oracle_errors),
+        });
+        outln!("{}", serde_json::to_string_pretty(&v).map_err(|e| reebcat::Error::Internal(e.to_string()))?);
+    } else {
+        outln!(
+            "verify: {} random meshes, seed {}, catalogue {}",
+            a.count,
+            a.seed,
+            a.catalog.as_ref().map_or("none (engine against geometry only)".to_string(), |p| p.display().to_string())
+        );
+        outln!("  {:<28} {:>8}", "kind, degree, Jacobi type", "checked");
+        for (kind, n) in &by_type {
+            outln!("  {kind:<28} {n:>8}");
+        }
     }
-    println!(
+    if a.json {
+        return finish_failure(&a, failing, r.disagreements.is_empty() && r.not_in_catalogue.is_empty(), true);
+    }
+    outln!(
         "vertices {}, edges {}, crossings {} (separated crossings {}, skipped {}, beyond the catalogue's bounds {})",
         r.vertices, r.edges, r.crossings, r.separated_crossings, r.skipped, r.beyond_bounds
     );
     if let Some(c) = cat {
-        println!("catalogue entries seen: {} of {}", r.entries_seen.len(), c.entries.len());
+        outln!("catalogue entries seen: {} of {}", r.entries_seen.len(), c.entries.len());
     }
     let [rv, re, rc] = r.reeb_checked_by_kind;
-    println!(
+    outln!(
         "reeb-graph oracle: {} agree with the engine ({rv} vertices, {re} edges, {rc} crossings), {} not checkable (map not in general position near the simplex)",
         r.reeb_checked, r.reeb_not_checkable
     );
     let limit = if a.all { usize::MAX } else { 10 };
     for f in r.disagreements.iter().take(limit) {
-        println!("DISAGREEMENT {}: {}", f.simplex, f.what);
+        outln!("DISAGREEMENT {}: {}", f.simplex, f.what);
     }
     for f in r.not_in_catalogue.iter().take(limit) {
-        println!("NOT IN CATALOGUE {}: {}", f.simplex, f.what);
+        outln!("NOT IN CATALOGUE {}: {}", f.simplex, f.what);
     }
     for f in r.oracle_errors.iter().take(limit) {
-        println!("ORACLE ERROR {}: {}", f.simplex, f.what);
+        outln!("ORACLE ERROR {}: {}", f.simplex, f.what);
     }
     if !r.oracle_errors.is_empty() {
-        println!("{} meshes (or simplices, for the Reeb-graph oracle) where a geometric oracle failed", r.oracle_errors.len());
+        outln!("{} meshes (or simplices, for the Reeb-graph oracle) where a geometric oracle failed", r.oracle_errors.len());
     }
-    println!(
+    outln!(
         "checked {} neighbourhoods in {} meshes: {} disagreements, {} not in catalogue",
         r.checked(),
         r.meshes,
         r.disagreements.len(),
         r.not_in_catalogue.len()
     );
+    finish_failure(&a, failing, true, false)
+}
+
+/// Saves the smallest failing mesh; the exit code.
+fn finish_failure(a: &VerifyArgs, failing: Vec<reebcat::verify::NamedMesh>, ok: bool, quiet: bool) -> Result<i32> {
     if let Some((name, cx, map)) = failing.into_iter().next() {
         let md = MeshData {
             complex: cx,
@@ -87,8 +139,13 @@ pub fn run(a: VerifyArgs) -> Result<i32> {
             name: name.clone(),
         };
         write_mesh(&a.save_failure, &md, Format::Vtu)?;
-        println!("smallest failing mesh ({name}) saved to {}", a.save_failure.display());
+        let msg = format!("smallest failing mesh ({name}) saved to {}", a.save_failure.display());
+        if quiet {
+            eprintln!("{msg}");
+        } else {
+            outln!("{msg}");
+        }
         return Ok(1);
     }
-    Ok(0)
+    Ok(i32::from(!ok))
 }

@@ -4,12 +4,14 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use clap::{Args, Subcommand};
-use indicatif::{ProgressBar, ProgressStyle};
 
 use reebcat::catalog::lookup::Index;
 use reebcat::catalog::Catalogue;
 use reebcat::witness::{self, Coverage, Goal, Witness};
 use reebcat::{Error, Result};
+
+use super::catalog::{load_index, CATALOG_HELP};
+use super::out::Progress;
 
 /// Arguments of `reebcat witness`.
 #[derive(Args, Debug)]
@@ -43,9 +45,8 @@ enum WitnessCommand {
     /// Search random and steered meshes for witnesses, improving those in DIR
     /// (each is re-verified before it is written), and write DIR/COVERAGE.md.
     Search {
-        /// The catalogue (JSON or binary).
-        #[arg(long)]
-        catalog: PathBuf,
+        #[arg(long, help = CATALOG_HELP)]
+        catalog: Option<PathBuf>,
         /// The witness folder (e.g. proofs/witnesses).
         #[arg(long)]
         dir: PathBuf,
@@ -57,50 +58,56 @@ enum WitnessCommand {
         seed: u64,
         #[command(flatten)]
         goal: GoalArgs,
+        /// No progress on standard error.
+        #[arg(long, short)]
+        quiet: bool,
     },
     /// Re-key every witness in DIR whose entry id is not in the catalogue to the
     /// entry its simplex classifies as (after a change of ids, e.g. schema 1 to 2),
     /// re-verify it, and rename its file; exit 1 when one cannot be re-keyed.
     Migrate {
-        /// The catalogue (JSON or binary).
-        #[arg(long)]
-        catalog: PathBuf,
+        #[arg(long, help = CATALOG_HELP)]
+        catalog: Option<PathBuf>,
         /// The witness folder.
         dir: PathBuf,
     },
     /// Re-verify every witness in DIR and print the coverage; exit 1 on a failure.
     Check {
-        /// The catalogue (JSON or binary).
-        #[arg(long)]
-        catalog: PathBuf,
+        #[arg(long, help = CATALOG_HELP)]
+        catalog: Option<PathBuf>,
         /// The witness folder.
         dir: PathBuf,
         #[command(flatten)]
         goal: GoalArgs,
+        /// Print the report (failures, coverage) as JSON.
+        #[arg(long)]
+        json: bool,
+        /// No progress on standard error.
+        #[arg(long, short)]
+        quiet: bool,
     },
 }
 
 /// Runs `reebcat witness`.
 pub fn run(a: WitnessArgs) -> Result<i32> {
     match a.command {
-        WitnessCommand::Search { catalog, dir, count, seed, goal } => {
-            let index = Index::load(&catalog)?;
+        WitnessCommand::Search { catalog, dir, count, seed, goal, quiet } => {
+            let (catalog, index) = load_index(catalog.as_deref())?;
             let cat = index.catalogue();
             let goal: Goal = goal.into();
             let existing = if dir.is_dir() { witness::load_dir(&dir)? } else { Vec::new() };
-            let checked = witness::check_all(&index, existing);
+            let bar = Progress::new("witness search: re-checking", "witnesses", None, quiet);
+            let checked = witness::check_all_with_progress(&index, existing, &|d, t| bar.set(d, t));
+            bar.finish();
             for (file, why) in &checked.failures {
-                println!("dropping {file}: {why}");
+                outln!("dropping {file}: {why}");
             }
             let mut found = checked.passed;
             let before = found.clone();
-            let bar = ProgressBar::with_draw_target(Some(count), indicatif::ProgressDrawTarget::stderr());
-            bar.set_style(
-                ProgressStyle::with_template("{bar:40} {pos}/{len} meshes  {per_sec}  ETA {eta}")
-                    .unwrap_or_else(|_| ProgressStyle::default_bar()),
-            );
-            witness::search(&index, &goal, count, seed, &mut found, &|d| bar.set_position(d))?;
-            bar.finish_and_clear();
+            let bar = Progress::new("witness search", "meshes", Some(count), quiet);
+            let searched = witness::search(&index, &goal, count, seed, &mut found, &|d| bar.set(d, count));
+            bar.finish();
+            searched?;
             // Every new witness is re-verified by the full check before it is kept.
             let new: Vec<(String, Witness)> = found
                 .iter()
@@ -110,21 +117,21 @@ pub fn run(a: WitnessArgs) -> Result<i32> {
             let n_new = new.len();
             let rep = witness::check_all(&index, new);
             for (id, why) in &rep.failures {
-                println!("candidate for {id} failed its check: {why}");
+                outln!("candidate for {id} failed its check: {why}");
                 match before.get(id) {
                     Some(old) => found.insert(id.clone(), old.clone()),
                     None => found.remove(id),
                 };
             }
             witness::save_dir(&dir, &found)?;
-            println!("{} new or smaller witnesses of {n_new} candidates kept", rep.passed.len());
+            outln!("{} new or smaller witnesses of {n_new} candidates kept", rep.passed.len());
             let cov = Coverage::new(cat, &goal, &found);
             write_coverage(&dir, &cov, &goal, &format!("reebcat witness search --catalog {} --dir {} --count {count} --seed {seed}", catalog.display(), dir.display()))?;
-            print_coverage(&cov, &found);
+            print_coverage(&cov, &found)?;
             Ok(i32::from(!rep.failures.is_empty()))
         }
         WitnessCommand::Migrate { catalog, dir } => {
-            let index = Index::load(&catalog)?;
+            let (_, index) = load_index(catalog.as_deref())?;
             let (mut kept, mut moved, mut failed) = (0, 0, 0);
             for (file, w) in witness::load_dir(&dir)? {
                 if index.entry(&w.entry).is_some() {
@@ -137,49 +144,67 @@ pub fn run(a: WitnessArgs) -> Result<i32> {
                         found.insert(n.entry.clone(), n.clone());
                         witness::save_dir(&dir, &found)?;
                         std::fs::remove_file(&file).map_err(|e| Error::io(Path::new(&file), e))?;
-                        println!("{} -> {}", w.entry, n.entry);
+                        outln!("{} -> {}", w.entry, n.entry);
                         moved += 1;
                     }
                     Err(why) => {
-                        println!("FAILED {file}: {why}");
+                        outln!("FAILED {file}: {why}");
                         failed += 1;
                     }
                 }
             }
-            println!("{kept} witnesses kept, {moved} re-keyed, {failed} failed");
+            outln!("{kept} witnesses kept, {moved} re-keyed, {failed} failed");
             Ok(i32::from(failed > 0))
         }
-        WitnessCommand::Check { catalog, dir, goal } => {
-            let index = Index::load(&catalog)?;
+        WitnessCommand::Check { catalog, dir, goal, json, quiet } => {
+            let (path, index) = load_index(catalog.as_deref())?;
             let cat = index.catalogue();
-            let rep = witness::check_all(&index, witness::load_dir(&dir)?);
-            for (file, why) in &rep.failures {
-                println!("FAILED {file}: {why}");
-            }
+            let bar = Progress::new("witness check", "witnesses", None, quiet);
+            let rep = witness::check_all_with_progress(&index, witness::load_dir(&dir)?, &|d, t| bar.set(d, t));
+            bar.finish();
             let cov = Coverage::new(cat, &goal.into(), &rep.passed);
-            print_coverage(&cov, &rep.passed);
-            println!("{} witnesses re-verified, {} failed", rep.passed.len(), rep.failures.len());
+            if json {
+                let v = serde_json::json!({
+                    "catalogue": path.display().to_string(),
+                    "folder": dir.display().to_string(),
+                    "passed": rep.passed.keys().collect::<Vec<_>>(),
+                    "failures": rep.failures.iter().map(|(f, why)| serde_json::json!({"file": f, "why": why})).collect::<Vec<_>>(),
+                    "coverage": {
+                        "goal_entries": cov.rows.values().map(|r| r[0]).sum::<usize>(),
+                        "without_witness": cov.missing,
+                        "orientable_without_orientable_witness": cov.not_orientable,
+                    },
+                });
+                outln!("{}", serde_json::to_string_pretty(&v).map_err(|e| Error::Internal(e.to_string()))?);
+                return Ok(i32::from(!rep.failures.is_empty()));
+            }
+            for (file, why) in &rep.failures {
+                outln!("FAILED {file}: {why}");
+            }
+            print_coverage(&cov, &rep.passed)?;
+            outln!("{} witnesses re-verified, {} failed", rep.passed.len(), rep.failures.len());
             Ok(i32::from(!rep.failures.is_empty()))
         }
     }
 }
 
 /// Prints the coverage table and what is missing.
-pub fn print_coverage(cov: &Coverage, found: &BTreeMap<String, Witness>) {
-    print!("{}", cov.to_markdown());
+pub fn print_coverage(cov: &Coverage, found: &BTreeMap<String, Witness>) -> Result<()> {
+    out!("{}", cov.to_markdown());
     if !cov.missing.is_empty() {
-        println!("without a witness: {}", cov.missing.join(" "));
+        outln!("without a witness: {}", cov.missing.join(" "));
     }
     if !cov.not_orientable.is_empty() {
-        println!("orientable entries with only a non-orientable witness: {}", cov.not_orientable.join(" "));
+        outln!("orientable entries with only a non-orientable witness: {}", cov.not_orientable.join(" "));
     }
     let tets: usize = found.values().map(|w| w.n_tets()).max().unwrap_or(0);
-    println!(
+    outln!(
         "coverage: {} goal entries, {} without a witness, {} orientable without an orientable witness (largest witness {tets} tetrahedra)",
         cov.rows.values().map(|r| r[0]).sum::<usize>(),
         cov.missing.len(),
         cov.not_orientable.len()
     );
+    Ok(())
 }
 
 fn write_coverage(dir: &Path, cov: &Coverage, goal: &Goal, command: &str) -> Result<()> {
@@ -203,13 +228,15 @@ fn write_coverage(dir: &Path, cov: &Coverage, goal: &Goal, command: &str) -> Res
 
 /// Loads a catalogue for `catalog verify --witnesses` and checks the witnesses;
 /// returns whether all passed.
-pub fn verify_witnesses(cat: &Catalogue, dir: &Path) -> Result<bool> {
-    let rep = witness::check_all(&Index::new(cat.clone()), witness::load_dir(dir)?);
+pub fn verify_witnesses(cat: &Catalogue, dir: &Path, quiet: bool) -> Result<bool> {
+    let bar = Progress::new("catalog verify: witnesses", "witnesses", None, quiet);
+    let rep = witness::check_all_with_progress(&Index::new(cat.clone()), witness::load_dir(dir)?, &|d, t| bar.set(d, t));
+    bar.finish();
     for (file, why) in &rep.failures {
-        println!("FAILED witness {file}: {why}");
+        outln!("FAILED witness {file}: {why}");
     }
     let cov = Coverage::new(cat, &Goal::default(), &rep.passed);
-    print_coverage(&cov, &rep.passed);
-    println!("{} witnesses re-verified, {} failed", rep.passed.len(), rep.failures.len());
+    print_coverage(&cov, &rep.passed)?;
+    outln!("{} witnesses re-verified, {} failed", rep.passed.len(), rep.failures.len());
     Ok(rep.failures.is_empty())
 }

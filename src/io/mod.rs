@@ -13,7 +13,7 @@ mod vtu;
 
 pub use atomic::write_atomic;
 pub use rsd::{format_rsd, parse_rsd, read_rsd, write_rsd};
-pub use tet::{parse_tet, read_tet, write_tet};
+pub use tet::{format_tet, parse_tet, read_tet, write_tet};
 pub use vtk::{format_vtk, parse_vtk, read_vtk, write_vtk};
 pub use vtu::{format_vtu, parse_vtu, read_vtu, write_vtu, VtuEncoding};
 
@@ -111,6 +111,16 @@ pub fn write_mesh(path: &Path, mesh: &MeshData, format: Format) -> Result<()> {
         Format::Vtk => write_vtk(path, mesh),
         Format::Vtu => write_vtu(path, mesh, VtuEncoding::Ascii),
     }
+}
+
+/// The bytes [`write_mesh`] writes, for writing elsewhere (e.g. standard output).
+pub fn format_mesh(mesh: &MeshData, format: Format) -> Result<Vec<u8>> {
+    Ok(match format {
+        Format::Tet => format_tet(&mesh.complex, &mesh.name).into_bytes(),
+        Format::Rsd => format_rsd(mesh, mesh.field("f")?, mesh.field("g")?)?.into_bytes(),
+        Format::Vtk => format_vtk(mesh)?.into_bytes(),
+        Format::Vtu => format_vtu(mesh, VtuEncoding::Ascii)?,
+    })
 }
 
 /// Validates tetrahedra read from `file`; `lines[t]` is where tetrahedron `t`

@@ -66,6 +66,11 @@ pub fn parse_tet(text: &str, file: &str) -> Result<MeshData> {
 
 /// Writes a complex as `.tet` (atomically).
 pub fn write_tet(path: &Path, complex: &Complex, name: &str) -> Result<()> {
+    write_atomic(path, format_tet(complex, name).as_bytes())
+}
+
+/// The `.tet` text of a complex.
+pub fn format_tet(complex: &Complex, name: &str) -> String {
     let mut s = format!(
         "{} {} {} {}\n",
         complex.n_vertices(),
@@ -76,7 +81,7 @@ pub fn write_tet(path: &Path, complex: &Complex, name: &str) -> Result<()> {
     for t in complex.tets() {
         s.push_str(&format!("{} {} {} {}\n", t[0], t[1], t[2], t[3]));
     }
-    write_atomic(path, s.as_bytes())
+    s
 }
 
 #[cfg(test)]

@@ -1,0 +1,212 @@
+//! What every command shares at the edge: standard output that reports errors
+//! instead of panicking (a closed pipe ends the command quietly, see
+//! [`super::run`]), output files where `-` means standard output, the
+//! default catalogue, and progress on standard error.
+
+use std::io::{IsTerminal, Write};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::time::Instant;
+
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressState, ProgressStyle};
+use reebcat::{Error, Result};
+
+/// Writes formatted text to standard output; the error of a closed pipe goes
+/// up to [`super::run`], which exits 0.
+pub fn stdout_fmt(args: std::fmt::Arguments, newline: bool) -> Result<()> {
+    let mut o = std::io::stdout().lock();
+    o.write_fmt(args)
+        .and_then(|()| if newline { o.write_all(b"\n") } else { Ok(()) })
+        .map_err(|e| Error::io("<stdout>", e))
+}
+
+/// Writes bytes to standard output and flushes.
+pub fn stdout_bytes(bytes: &[u8]) -> Result<()> {
+    let mut o = std::io::stdout().lock();
+    o.write_all(bytes).and_then(|()| o.flush()).map_err(|e| Error::io("<stdout>", e))
+}
+
+/// Whether an error is a reader closing standard output (`| head`): the
+/// reader's choice, not a failure.
+pub fn is_broken_pipe(e: &Error) -> bool {
+    matches!(e, Error::Io { source, .. } if source.kind() == std::io::ErrorKind::BrokenPipe)
+}
+
+/// `--out -`: the data goes to standard output.
+pub fn is_stdout(path: &Path) -> bool {
+    path.as_os_str() == "-"
+}
+
+/// Writes an output file atomically, or to standard output for `-`.
+pub fn write_output(path: &Path, bytes: &[u8]) -> Result<()> {
+    if is_stdout(path) {
+        stdout_bytes(bytes)
+    } else {
+        reebcat::io::write_atomic(path, bytes)
+    }
+}
+
+/// Refuses `-` for an output that is a folder.
+pub fn folder_output(path: &Path, what: &str) -> Result<()> {
+    if is_stdout(path) {
+        return Err(Error::Input(format!("--out -: {what} writes a folder of files, give a folder")));
+    }
+    Ok(())
+}
+
+/// A note about an output written (`wrote FILE`): on standard output, and
+/// left out when standard output carries the data itself.
+pub fn note(to_stdout_data: bool, text: &str) -> Result<()> {
+    if to_stdout_data {
+        return Ok(());
+    }
+    stdout_fmt(format_args!("{text}"), true)
+}
+
+/// A report that goes with an output (a table): on standard output, or on
+/// standard error when standard output carries the data itself.
+pub fn report(to_stdout_data: bool, text: &str) -> Result<()> {
+    if to_stdout_data {
+        eprintln!("{text}");
+        return Ok(());
+    }
+    stdout_fmt(format_args!("{text}"), true)
+}
+
+/// The published catalogue's path inside the repository and next to installed data.
+pub const PUBLISHED: &str = "catalog/v2/catalogue.json";
+
+/// The environment variable naming the default catalogue.
+pub const CATALOG_ENV: &str = "REEBCAT_CATALOG";
+
+/// Where the default catalogue is looked for, in order: `$REEBCAT_CATALOG`,
+/// `catalog/v2/catalogue.json` under the working directory, under every ancestor
+/// of the executable's folder (also as `share/reebcat/catalogue.json`), and in
+/// the source tree the executable was built from.
+pub fn catalog_candidates() -> Vec<PathBuf> {
+    let mut v = vec![PathBuf::from(PUBLISHED)];
+    if let Ok(exe) = std::env::current_exe() {
+        for dir in exe.ancestors().skip(1) {
+            v.push(dir.join(PUBLISHED));
+            v.push(dir.join("share/reebcat/catalogue.json"));
+        }
+    }
+    v.push(Path::new(env!("CARGO_MANIFEST_DIR")).join(PUBLISHED));
+    let mut seen = std::collections::HashSet::new();
+    v.retain(|p| seen.insert(p.clone()));
+    v
+}
+
+/// The catalogue to read: the `--catalog` flag, else `$REEBCAT_CATALOG`, else
+/// the first of [`catalog_candidates`] that exists; the error lists every place
+/// looked at.
+pub fn find_catalog(explicit: Option<&Path>) -> Result<PathBuf> {
+    if let Some(p) = explicit {
+        return Ok(p.to_path_buf());
+    }
+    if let Some(v) = std::env::var_os(CATALOG_ENV) {
+        let p = PathBuf::from(v);
+        if p.is_file() {
+            return Ok(p);
+        }
+        return Err(Error::Input(format!(
+            "no catalogue: {CATALOG_ENV}={} is not a file (give --catalog FILE, or unset {CATALOG_ENV} to search {})",
+            p.display(),
+            catalog_candidates().iter().map(|c| c.display().to_string()).collect::<Vec<_>>().join(", ")
+        )));
+    }
+    let tried = catalog_candidates();
+    tried.iter().find(|p| p.is_file()).cloned().ok_or_else(|| {
+        Error::Input(format!(
+            "no catalogue found; looked at {CATALOG_ENV} (unset), {} (give --catalog FILE or set {CATALOG_ENV})",
+            tried.iter().map(|c| c.display().to_string()).collect::<Vec<_>>().join(", ")
+        ))
+    })
+}
+
+/// Progress of a long command on standard error: a bar on a terminal, else a
+/// plain line at every tenth of the work (so logs show it too); nothing with `-q`.
+pub struct Progress {
+    bar: Option<ProgressBar>,
+    plain: bool,
+    what: String,
+    unit: &'static str,
+    total: AtomicU64,
+    shown: AtomicU64,
+    start: Instant,
+}
+
+impl Progress {
+    /// `what` names the command (`witness check`), `unit` what is counted.
+    pub fn new(what: &str, unit: &'static str, total: Option<u64>, quiet: bool) -> Progress {
+        let terminal = std::io::stderr().is_terminal();
+        let bar = (!quiet && terminal).then(|| {
+            let b = ProgressBar::with_draw_target(total, ProgressDrawTarget::stderr());
+            let style = ProgressStyle::with_template(&format!("{{msg}} {{bar:40}} {{pos}}/{{len}} {unit}  {{rate}}  ETA {{eta}}"))
+                .unwrap_or_else(|_| ProgressStyle::default_bar())
+                .with_key("rate", |s: &ProgressState, w: &mut dyn std::fmt::Write| {
+                    let r = s.per_sec();
+                    let _ = if r >= 10.0 { write!(w, "{r:.0}/s") } else { write!(w, "{r:.1}/s") };
+                });
+            b.set_style(style);
+            b.set_message(what.to_string());
+            b
+        });
+        Progress {
+            bar,
+            plain: !quiet && !terminal,
+            what: what.to_string(),
+            unit,
+            total: AtomicU64::new(total.unwrap_or(0)),
+            shown: AtomicU64::new(u64::MAX),
+            start: Instant::now(),
+        }
+    }
+
+    /// A new stage with its own total (e.g. classify's phases).
+    pub fn stage(&self, msg: &str, total: u64) {
+        self.total.store(total, Ordering::Relaxed);
+        self.shown.store(u64::MAX, Ordering::Relaxed);
+        if let Some(b) = &self.bar {
+            b.set_message(msg.to_string());
+            b.set_length(total);
+            b.set_position(0);
+        }
+    }
+
+    /// `done` of the total are done (callable from any thread).
+    pub fn set(&self, done: u64, total: u64) {
+        if total != self.total.load(Ordering::Relaxed) {
+            self.total.store(total, Ordering::Relaxed);
+            if let Some(b) = &self.bar {
+                b.set_length(total);
+            }
+        }
+        if let Some(b) = &self.bar {
+            b.set_position(done);
+        }
+        if self.plain && total > 0 {
+            let tenth = done.min(total) * 10 / total;
+            let prev = self.shown.swap(tenth, Ordering::Relaxed);
+            if prev != tenth {
+                let secs = self.start.elapsed().as_secs_f64();
+                let rate = if secs > 0.0 { done as f64 / secs } else { 0.0 };
+                eprintln!(
+                    "{}: {done}/{total} {} ({}%), {:.0} s, {}/s",
+                    self.what,
+                    self.unit,
+                    tenth * 10,
+                    secs,
+                    if rate >= 10.0 { format!("{rate:.0}") } else { format!("{rate:.1}") }
+                );
+            }
+        }
+    }
+
+    /// Clears the bar.
+    pub fn finish(&self) {
+        if let Some(b) = &self.bar {
+            b.finish_and_clear();
+        }
+    }
+}
