@@ -126,7 +126,8 @@ pub fn simplex_vertices(simplex: &str) -> Vec<u32> {
 /// caller) uses; docs/CATALOG.md ("classify --json") describes it:
 /// `{"items": [...], "totals": {...}}`, every item with `kind`, `simplex` (vertex
 /// ids), `site` (`n=5`, `k=2`, `k=2,m=3`), `params`, `jacobi_type` written as in
-/// the catalogue (edges `(k,k)`), `signature`, and `outcome` always an object
+/// the catalogue (edges `(k,k)`, crossings `(k,m,k,m)`: the labels of the
+/// walk's Jacobi regions), `signature`, and `outcome` always an object
 /// with a `status` (`found` with `entry`, `known_class` with `class` and
 /// `entries`, `new`, `missing`, `unchecked`, `reaches_boundary`).
 pub fn census_json(c: &Census) -> serde_json::Value {
@@ -139,7 +140,7 @@ pub fn census_json(c: &Census) -> serde_json::Value {
             let (site, jacobi_type) = match it.kind {
                 Kind::Vertex => (format!("n={}", p(0)), it.jacobi_type.clone()),
                 Kind::Edge => (format!("k={}", p(0)), format!("({0},{0})", p(0))),
-                Kind::Crossing => (format!("k={},m={}", p(0), p(1)), it.jacobi_type.clone()),
+                Kind::Crossing => (format!("k={},m={}", p(0), p(1)), format!("({0},{1},{0},{1})", p(0), p(1))),
             };
             let outcome = match &it.outcome {
                 Outcome::Found(id) => json!({"status": "found", "entry": id}),

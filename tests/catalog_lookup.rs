@@ -415,15 +415,11 @@ fn page_holds_every_entry_and_links_resolve() {
     assert_eq!(files[0].1.matches("<div class=\"entry\"").count(), 0);
     let page: String = files.iter().skip(2).map(|(_, t)| t.as_str()).collect();
     assert!(files.iter().skip(2).all(|(p, t)| p.starts_with("data/") && t.starts_with("reebcatChunk(")));
-    assert_eq!(
-        page.matches("<div class=\\\"entry\\\"").count(),
-        cat.entries.len()
-    );
+    assert_eq!(page.matches("<div class=\"entry\"").count(), cat.entries.len());
     assert_eq!(page.matches("<svg").count(), cat.entries.len());
     for e in &cat.entries {
-        assert!(files[1].1.contains(&format!("[\"{}\",", e.id)), "{} in the index", e.id);
+        assert!(files[1].1.contains(&format!("['{}',", e.id)), "{} in the index", e.id);
     }
-    let page = page.replace("\\\"", "\"");
     for e in &cat.entries {
         assert!(page.contains(&format!("id=\"{}\"", e.id)));
         for t in &e.transitions {
@@ -434,8 +430,7 @@ fn page_holds_every_entry_and_links_resolve() {
         let svg = draw::entry_svg(e);
         let nodes: u32 = e.sheets.iter().sum();
         assert_eq!(
-            (svg.matches("fill=\"white\"").count()
-                + svg.matches("r=\"4.5\" fill=\"black\"").count()) as u32,
+            (svg.matches("r=\"5\"/>").count() + svg.matches("r=\"4.5\"/>").count()) as u32,
             nodes
         );
     }

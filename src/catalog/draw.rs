@@ -119,7 +119,8 @@ pub fn svg_with(sig: &RawSignature, title: &str, subtitle: &str, legend: bool) -
         s,
         r##"<circle cx="{CX}" cy="{CY}" r="{WALK}" fill="none" stroke="#bbb" stroke-dasharray="4 3"/>"##
     );
-    // Links first, so nodes are drawn on top.
+    // Links first (one path of arcs, so pictures stay small), nodes on top.
+    let mut links = String::new();
     for (i, r) in sig.regular.iter().enumerate() {
         let n = r.nodes() as usize;
         let prev = (i + m - 1) % m;
@@ -128,18 +129,15 @@ pub fn svg_with(sig: &RawSignature, title: &str, subtitle: &str, legend: bool) -
             let (a, al, ar) = (angle(2 * i), angle(2 * i) - step, angle(2 * i) + step);
             let nl = sig.jacobi[prev].nodes as usize;
             let nr = sig.jacobi[i].nodes as usize;
-            let _ = write!(
-                s,
-                r##"<path d="{}" fill="none" stroke="#333" stroke-width="1.2"/>"##,
-                arc(al, radius(r.left[x] as usize, nl), a, rr)
-            );
-            let _ = write!(
-                s,
-                r##"<path d="{}" fill="none" stroke="#333" stroke-width="1.2"/>"##,
-                arc(a, rr, ar, radius(r.right[x] as usize, nr))
-            );
+            links.push_str(&arc(al, radius(r.left[x] as usize, nl), a, rr));
+            links.push_str(&arc(a, rr, ar, radius(r.right[x] as usize, nr)));
         }
     }
+    if !links.is_empty() {
+        let _ = write!(s, r##"<path d="{links}" fill="none" stroke="#333" stroke-width="1.2"/>"##);
+    }
+    // Nodes in groups that carry their style: white (Jacobi components), black (sheets).
+    let mut white = String::new();
     for (i, j) in sig.jacobi.iter().enumerate() {
         let a = angle(2 * i + 1);
         let (x0, y0) = point(a, 18.0);
@@ -150,10 +148,7 @@ pub fn svg_with(sig: &RawSignature, title: &str, subtitle: &str, legend: bool) -
         );
         for k in 0..j.nodes as usize {
             let (x, y) = point(a, radius(k, j.nodes as usize));
-            let _ = write!(
-                s,
-                r#"<circle cx="{x:.1}" cy="{y:.1}" r="5" fill="white" stroke="black" stroke-width="1.5"/>"#
-            );
+            let _ = write!(white, r#"<circle cx="{x:.1}" cy="{y:.1}" r="5"/>"#);
         }
         let (tx, ty) = point(a, WALK + 12.0);
         let _ = write!(
@@ -164,21 +159,18 @@ pub fn svg_with(sig: &RawSignature, title: &str, subtitle: &str, legend: bool) -
             j.label
         );
     }
+    let _ = write!(s, r#"<g fill="white" stroke="black" stroke-width="1.5">{white}</g>"#);
+    let mut black = String::new();
+    let mut names = String::new();
     for (i, r) in sig.regular.iter().enumerate() {
         let a = angle(2 * i);
         let n = r.nodes() as usize;
         for x in 0..n {
             let (px, py) = point(a, radius(x, n));
-            let _ = write!(
-                s,
-                r#"<circle cx="{px:.1}" cy="{py:.1}" r="4.5" fill="black"/>"#
-            );
+            let _ = write!(black, r#"<circle cx="{px:.1}" cy="{py:.1}" r="4.5"/>"#);
             // The sheet's name, beside its node (after the walk direction).
             let (lx, ly) = point(a + 0.09, radius(x, n));
-            let _ = write!(
-                s,
-                r##"<text x="{lx:.1}" y="{ly:.1}" font-size="8" fill="#a33" dominant-baseline="middle" class="sheet">R{i}.{x}</text>"##
-            );
+            let _ = write!(names, r#"<text x="{lx:.1}" y="{ly:.1}">R{i}.{x}</text>"#);
         }
         let (tx, ty) = point(a, WALK + 12.0);
         let _ = write!(
@@ -186,6 +178,10 @@ pub fn svg_with(sig: &RawSignature, title: &str, subtitle: &str, legend: bool) -
             r#"<text x="{tx:.1}" y="{ty:.1}" text-anchor="{}" dominant-baseline="middle" font-weight="bold">R{i}: {n}</text>"#,
             anchor(a)
         );
+    }
+    let _ = write!(s, r#"<g fill="black">{black}</g>"#);
+    if !names.is_empty() {
+        let _ = write!(s, r##"<g class="sheet" font-size="8" fill="#a33" dominant-baseline="middle">{names}</g>"##);
     }
     if legend {
         s.push_str(&legend_items(SIZE + 24.0));
@@ -230,9 +226,10 @@ mod tests {
         let sig = edge_signature(2, 1, 2);
         let svg = svg_of(&sig, "k=2: 1-2", "edge");
         // 2 white Jacobi nodes + 3 black sheets (plus the dashed walk circle).
-        assert_eq!(svg.matches(r#"fill="white""#).count(), 2);
-        assert_eq!(svg.matches(r#"r="4.5" fill="black""#).count(), 3);
-        assert_eq!(svg.matches("<path").count(), 6);
+        assert_eq!(svg.matches(r#"r="5"/>"#).count(), 2);
+        assert_eq!(svg.matches(r#"r="4.5"/>"#).count(), 3);
+        assert_eq!(svg.matches("<path").count(), 1);
+        assert_eq!(svg.matches(" Q").count(), 6);
         assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
         // Every sheet is named on the picture.
         for name in ["R0.0", "R1.0", "R1.1"] {

@@ -110,28 +110,49 @@ fn entry_html(e: &Entry) -> String {
         escape(&e.representative.dtp),
         e.representative.pairing
     );
+    // Transitions: those to entries one by one, the others by outcome.
     s.push_str(r#"<ul class="transitions">"#);
+    let (mut regular, mut refused) = (Vec::new(), Vec::new());
     for t in &e.transitions {
-        let _ = write!(s, "<li>remove R{}.{} → ", t.region, t.node);
+        let sheet = format!("R{}.{}", t.region, t.node);
         if t.regular {
-            s.push_str("regular sheet");
+            regular.push(sheet);
         } else if t.result.is_empty() {
-            s.push_str(r#"<span class="np">not permitted</span>"#);
+            refused.push(sheet);
         } else {
             let links: Vec<String> =
                 t.result.iter().map(|id| format!(r##"<a href="#{0}">{0}</a>"##, escape(id))).collect();
-            s.push_str(&links.join(", "));
+            let _ = write!(s, "<li>remove {sheet} → {}</li>", links.join(", "));
         }
-        s.push_str("</li>");
+    }
+    if !regular.is_empty() {
+        let _ = write!(s, "<li>remove {} → regular sheet</li>", regular.join(", "));
+    }
+    if !refused.is_empty() {
+        let _ = write!(s, r#"<li>remove {} → <span class="np">not permitted</span></li>"#, refused.join(", "));
     }
     s.push_str("</ul></div>");
     s
 }
 
-/// A JavaScript string literal (JSON, with the two line separators JSON allows
-/// and JavaScript strings did not).
+/// A JavaScript string literal in single quotes (the HTML inside quotes its
+/// attributes with double quotes, which then need no escaping).
 fn js_string(s: &str) -> String {
-    serde_json::to_string(s).unwrap_or_else(|_| "\"\"".into()).replace('\u{2028}', "\\u2028").replace('\u{2029}', "\\u2029")
+    let mut o = String::with_capacity(s.len() + 2);
+    o.push('\'');
+    for c in s.chars() {
+        match c {
+            '\\' => o.push_str("\\\\"),
+            '\'' => o.push_str("\\'"),
+            '\n' => o.push_str("\\n"),
+            '\r' => o.push_str("\\r"),
+            '\u{2028}' => o.push_str("\\u2028"),
+            '\u{2029}' => o.push_str("\\u2029"),
+            c => o.push(c),
+        }
+    }
+    o.push('\'');
+    o
 }
 
 const KINDS: [Kind; 3] = [Kind::Edge, Kind::Crossing, Kind::Vertex];
@@ -273,13 +294,22 @@ const SCRIPT: &str = r#"
 pub fn site(cat: &Catalogue) -> Vec<(String, String)> {
     let b = &cat.bounds;
     let mut files = Vec::new();
-    let mut chunk_meta = String::new();
-    let mut rows = String::new();
-    let mut n_chunk = 0usize;
+    // (kind, degree, part, entries) per chunk, numbered in order.
+    let mut blocks: Vec<(Kind, String, usize, Vec<&Entry>)> = Vec::new();
     for (kind, degree, entries) in groups(cat) {
         for (part, block) in entries.chunks(CHUNK).enumerate() {
-            let file = chunk_file(kind, &degree, part);
+            blocks.push((kind, degree.clone(), part, block.to_vec()));
+        }
+    }
+    use rayon::prelude::*;
+    // Per chunk: (file, script, its line of the chunk list, its index rows).
+    let built: Vec<(String, String, String, String)> = blocks
+        .par_iter()
+        .enumerate()
+        .map(|(n_chunk, (kind, degree, part, block))| {
+            let file = chunk_file(*kind, degree, *part);
             let mut js = format!("reebcatChunk({n_chunk},[\n");
+            let mut rows = String::new();
             for (pos, e) in block.iter().enumerate() {
                 js.push_str(&js_string(&entry_html(e)));
                 js.push_str(",\n");
@@ -294,17 +324,22 @@ pub fn site(cat: &Catalogue) -> Vec<(String, String)> {
                 );
             }
             js.push_str("]);\n");
-            let _ = writeln!(
-                chunk_meta,
-                "{{\"file\":{},\"kind\":\"{}\",\"degree\":{},\"count\":{}}},",
+            let meta = format!(
+                "{{\"file\":{},\"kind\":\"{}\",\"degree\":{},\"count\":{}}},\n",
                 js_string(&file),
                 kind.as_str(),
-                js_string(&degree),
+                js_string(degree),
                 block.len()
             );
-            files.push((file, js));
-            n_chunk += 1;
-        }
+            (file, js, meta, rows)
+        })
+        .collect();
+    let mut chunk_meta = String::new();
+    let mut rows = String::new();
+    for (file, js, meta, r) in built {
+        chunk_meta.push_str(&meta);
+        rows.push_str(&r);
+        files.push((file, js));
     }
     let index_js = format!("reebcatIndex({{\"chunks\":[\n{chunk_meta}],\n\"entries\":[\n{rows}]}});\n");
     let mut page = String::new();

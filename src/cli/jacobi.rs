@@ -18,7 +18,7 @@ use reebcat::{Error, Result};
 /// Arguments of `reebcat jacobi`.
 #[derive(Args, Debug)]
 pub struct JacobiArgs {
-    /// The mesh file (.tet, or any format `read_mesh` knows).
+    /// The mesh file (.tet, .rsd, .vtk or .vtu).
     pub mesh: PathBuf,
     #[command(flatten)]
     pub map: MapSource,
