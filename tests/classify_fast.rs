@@ -245,17 +245,19 @@ fn the_cli_lists_neighbourhoods_that_reach_the_boundary() {
     let items = json["items"].as_array().unwrap();
     let reach: Vec<_> = items
         .iter()
-        .filter(|i| i["outcome"] == "reaches_boundary")
+        .filter(|i| i["outcome"]["status"] == "reaches_boundary")
         .collect();
     assert!(!reach.is_empty());
     assert_eq!(
-        json["reaches_boundary"].as_u64().unwrap(),
+        json["totals"]["reaches_boundary"].as_u64().unwrap(),
         reach.len() as u64
     );
     // Boundary of a 3 x 3 x 2 box: 4(9 + 6 + 6) = 84 triangles, 126 edges, 44 vertices.
-    assert_eq!(json["boundary_simplices"].as_u64().unwrap(), 126 + 44);
+    assert_eq!(json["totals"]["boundary_simplices"].as_u64().unwrap(), 126 + 44);
     let text = run(&["classify", m, "--fields", "f,g"]);
-    let first = reach[0]["simplex"].as_str().unwrap();
+    // `simplex` is the list of vertex ids; the text names it `vertex v` or `edge a-b`.
+    let ids: Vec<String> = reach[0]["simplex"].as_array().unwrap().iter().map(|v| v.to_string()).collect();
+    let first = format!("{} {}", reach[0]["kind"].as_str().unwrap(), ids.join("-"));
     assert!(
         text.contains(&format!("REACHES BOUNDARY {first} (")),
         "{text}"

@@ -74,7 +74,7 @@ fn parts_cover_the_whole() {
     let whole = codes_of_triangle_lines(&stdout(&["spheres", "-n", "9"]));
     let mut union = BTreeSet::new();
     let mut total = 0;
-    for i in 0..4 {
+    for i in 1..=4 {
         let p = format!("{i}/4");
         let text = stdout(&["spheres", "-n", "9", "--part", &p]);
         total += text.lines().count();
@@ -95,7 +95,8 @@ fn bad_arguments_exit_2() {
         &["spheres", "--vertices", "3"][..],
         &["spheres", "--vertices", "20", "--count"],
         &["spheres", "--vertices", "40", "--force", "--count"],
-        &["spheres", "--vertices", "8", "--part", "4/4"],
+        &["spheres", "--vertices", "8", "--part", "5/4"],
+        &["spheres", "--vertices", "8", "--part", "0/4"],
         &["spheres", "--vertices", "8", "--part", "x"],
     ] {
         let o = reebcat(args);

@@ -68,7 +68,6 @@ pub fn run(a: ClassifyArgs) -> Result<i32> {
         .count();
     if a.json {
         let mut v = census_json(&census);
-        v["mesh"] = serde_json::json!(a.mesh.display().to_string());
         v["catalogue"] = serde_json::json!(cat_path.as_ref().map(|p| p.display().to_string()));
         v["map"] = match (&a.map.fields, a.map.random_map) {
             (Some(f), _) => serde_json::json!({"fields": f.split(',').map(str::trim).collect::<Vec<_>>()}),
