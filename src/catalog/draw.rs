@@ -31,8 +31,22 @@ const CX: f64 = SIZE / 2.0;
 const CY: f64 = SIZE / 2.0 + 18.0;
 const WALK: f64 = 112.0;
 
-fn point(angle: f64, r: f64) -> (f64, f64) {
-    (CX + r * angle.cos(), CY + r * angle.sin())
+/// A coordinate, written with one decimal (whatever the format's precision):
+/// integer formatting, several times faster than `{:.1}` of an `f64`, which
+/// matters for the site's tens of thousands of pictures.
+#[derive(Clone, Copy)]
+struct Coord(f64);
+
+impl std::fmt::Display for Coord {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let t = (self.0 * 10.0).round() as i64;
+        let sign = if t < 0 { "-" } else { "" };
+        write!(f, "{sign}{}.{}", t.abs() / 10, t.abs() % 10)
+    }
+}
+
+fn point(angle: f64, r: f64) -> (Coord, Coord) {
+    (Coord(CX + r * angle.cos()), Coord(CY + r * angle.sin()))
 }
 
 /// Text anchor for a label outside the walk at `angle`: away from the circle.
@@ -56,7 +70,7 @@ fn arc(a1: f64, r1: f64, a2: f64, r2: f64) -> String {
     let (x2, y2) = point(a2, r2);
     let half = (a2 - a1) / 2.0;
     let (cx, cy) = point(a1 + half, (r1 + r2) / 2.0 / half.cos().max(0.3));
-    format!("M{x1:.1} {y1:.1} Q{cx:.1} {cy:.1} {x2:.1} {y2:.1}")
+    format!("M{x1} {y1} Q{cx} {cy} {x2} {y2}")
 }
 
 /// Height of the legend strip of a stand-alone picture.

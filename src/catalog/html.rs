@@ -138,19 +138,31 @@ fn entry_html(e: &Entry) -> String {
 /// A JavaScript string literal in single quotes (the HTML inside quotes its
 /// attributes with double quotes, which then need no escaping).
 fn js_string(s: &str) -> String {
+    let b = s.as_bytes();
     let mut o = String::with_capacity(s.len() + 2);
     o.push('\'');
-    for c in s.chars() {
-        match c {
-            '\\' => o.push_str("\\\\"),
-            '\'' => o.push_str("\\'"),
-            '\n' => o.push_str("\\n"),
-            '\r' => o.push_str("\\r"),
-            '\u{2028}' => o.push_str("\\u2028"),
-            '\u{2029}' => o.push_str("\\u2029"),
-            c => o.push(c),
-        }
+    let mut from = 0;
+    let mut i = 0;
+    while i < b.len() {
+        // Every character to escape is ASCII but U+2028 and U+2029 (E2 80 A8/A9).
+        let (esc, len) = match b[i] {
+            b'\\' => ("\\\\", 1),
+            b'\'' => ("\\'", 1),
+            b'\n' => ("\\n", 1),
+            b'\r' => ("\\r", 1),
+            0xE2 if b.get(i + 1) == Some(&0x80) && b.get(i + 2) == Some(&0xA8) => ("\\u2028", 3),
+            0xE2 if b.get(i + 1) == Some(&0x80) && b.get(i + 2) == Some(&0xA9) => ("\\u2029", 3),
+            _ => {
+                i += 1;
+                continue;
+            }
+        };
+        o.push_str(&s[from..i]);
+        o.push_str(esc);
+        i += len;
+        from = i;
     }
+    o.push_str(&s[from..]);
     o.push('\'');
     o
 }

@@ -104,7 +104,13 @@ pub fn from_json(text: &str, name: &str) -> Result<Catalogue> {
 
 /// Parses and checks a catalogue of any schema this build reads.
 pub fn from_json_any(text: &str, name: &str) -> Result<Loaded> {
-    let value: serde_json::Value = serde_json::from_str(text).map_err(|e| {
+    // The version first (a scan that keeps nothing else), then the typed value
+    // straight from the text: several times faster than through a `Value`.
+    #[derive(serde::Deserialize)]
+    struct Version {
+        schema_version: Option<serde_json::Value>,
+    }
+    let version: Version = serde_json::from_str(text).map_err(|e| {
         let what = if e.is_eof() { "truncated" } else { "malformed" };
         Error::Catalog(format!(
             "{name}: {what} JSON at line {} column {}: {e}",
@@ -112,9 +118,11 @@ pub fn from_json_any(text: &str, name: &str) -> Result<Loaded> {
             e.column()
         ))
     })?;
-    match value.get("schema_version").and_then(|v| v.as_u64()) {
-        Some(1) => Ok(Loaded::V1(checked_value(value, 1, name)?)),
-        Some(v) if v == SCHEMA_VERSION as u64 => Ok(Loaded::Current(checked_value(value, SCHEMA_VERSION, name)?)),
+    match version.schema_version.as_ref().and_then(|v| v.as_u64()) {
+        Some(1) => Ok(Loaded::V1(checked_value(serde_json::from_str(text), 1, name)?)),
+        Some(v) if v == SCHEMA_VERSION as u64 => {
+            Ok(Loaded::Current(checked_value(serde_json::from_str(text), SCHEMA_VERSION, name)?))
+        }
         Some(v) => Err(unsupported(v, name)),
         None => Err(Error::Catalog(format!("{name}: no schema_version: not a reebcat catalogue"))),
     }
@@ -127,10 +135,12 @@ pub fn unsupported(v: u64, name: &str) -> Error {
     ))
 }
 
-fn checked_value<G: GraphForm>(value: serde_json::Value, version: u32, name: &str) -> Result<Catalogue<G>> {
-    let cat: Catalogue<G> = serde_json::from_value(value).map_err(|e| {
-        Error::Catalog(format!("{name}: does not match schema {version}: {e}"))
-    })?;
+fn checked_value<G: GraphForm>(
+    parsed: serde_json::Result<Catalogue<G>>,
+    version: u32,
+    name: &str,
+) -> Result<Catalogue<G>> {
+    let cat = parsed.map_err(|e| Error::Catalog(format!("{name}: does not match schema {version}: {e}")))?;
     checked(cat, name)
 }
 
