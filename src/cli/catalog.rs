@@ -11,10 +11,8 @@ use reebcat::catalog::{self, Catalogue, Entry, Kind};
 use reebcat::{Error, Result};
 
 use super::enumerate::print_summary;
-use super::out::{find_catalog, folder_output, is_stdout, note, report, write_output, Progress};
+use super::out::{folder_output, is_stdout, load_index, note, report, write_output, Progress, CATALOG_HELP};
 
-/// The help of every `--catalog` flag.
-pub const CATALOG_HELP: &str = "The catalogue (JSON or binary) [default: $REEBCAT_CATALOG, else the published catalog/v2/catalogue.json found from the working directory, the executable's folder or the source tree]";
 
 /// `reebcat catalog …`.
 #[derive(Args, Debug)]
@@ -197,13 +195,6 @@ pub struct ShowArgs {
 
 fn load(path: &Path) -> Result<Catalogue> {
     catalog::load(path)
-}
-
-/// Loads the catalogue index of `--catalog`, or of the default catalogue.
-pub fn load_index(explicit: Option<&Path>) -> Result<(PathBuf, Index)> {
-    let path = find_catalog(explicit)?;
-    let index = Index::load(&path)?;
-    Ok((path, index))
 }
 
 /// The catalogue's header as JSON: schema, generator, bounds, entries, part.

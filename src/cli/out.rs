@@ -124,6 +124,16 @@ pub fn find_catalog(explicit: Option<&Path>) -> Result<PathBuf> {
     })
 }
 
+/// The help of every `--catalog` flag.
+pub const CATALOG_HELP: &str = "The catalogue (JSON or binary) [default: $REEBCAT_CATALOG, else the published catalog/v2/catalogue.json found from the working directory, the executable's folder or the source tree]";
+
+/// Loads the catalogue index of `--catalog`, or of the default catalogue.
+pub fn load_index(explicit: Option<&Path>) -> Result<(PathBuf, reebcat::catalog::lookup::Index)> {
+    let path = find_catalog(explicit)?;
+    let index = reebcat::catalog::lookup::Index::load(&path)?;
+    Ok((path, index))
+}
+
 /// Progress of a long command on standard error: a bar on a terminal, else a
 /// plain line at every tenth of the work (so logs show it too); nothing with `-q`.
 pub struct Progress {

@@ -10,8 +10,7 @@ use reebcat::catalog::Catalogue;
 use reebcat::witness::{self, Coverage, Goal, Witness};
 use reebcat::{Error, Result};
 
-use super::catalog::{load_index, CATALOG_HELP};
-use super::out::Progress;
+use super::out::{load_index, Progress, CATALOG_HELP};
 
 /// Arguments of `reebcat witness`.
 #[derive(Args, Debug)]
