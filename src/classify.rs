@@ -68,6 +68,19 @@ pub enum Outcome {
 }
 
 impl Outcome {
+    /// The outcome's name, as its tag in the JSON census (`found`, `known_class`,
+    /// `new`, `missing`, `unchecked`, `reaches_boundary`).
+    pub fn name(&self) -> &'static str {
+        match self {
+            Outcome::Found(_) => "found",
+            Outcome::KnownClass { .. } => "known_class",
+            Outcome::New => "new",
+            Outcome::Missing => "missing",
+            Outcome::Unchecked => "unchecked",
+            Outcome::ReachesBoundary => "reaches_boundary",
+        }
+    }
+
     /// The outcome as printed in the census table.
     pub fn describe(&self) -> String {
         match self {
@@ -89,6 +102,10 @@ pub struct Item {
     pub kind: Kind,
     /// `vertex 12`, `edge 3-7`, `crossing 3-7 x 1-9`.
     pub simplex: String,
+    /// The same simplex as vertex ids: `[12]`, `[3, 7]`, `[3, 7, 1, 9]` (the two
+    /// edges of a crossing). Not in the JSON census, which names it by `simplex`.
+    #[serde(skip)]
+    pub vertices: Vec<u32>,
     /// Vertex degree, edge type `k`, or `(k, m)`.
     pub params: Vec<u32>,
     /// The vertex Jacobi type or the labels.
@@ -169,6 +186,15 @@ impl Local {
             } => format!("crossing {a}-{b} x {p}-{q}"),
         }
     }
+
+    /// The simplex as vertex ids, in the order of [`Local::name`].
+    fn vertices(&self) -> Vec<u32> {
+        match self {
+            Local::Vertex { center, .. } => vec![*center],
+            Local::Edge { edge, .. } => edge.to_vec(),
+            Local::Crossing { edges: [e1, e2], .. } => vec![e1[0], e1[1], e2[0], e2[1]],
+        }
+    }
 }
 
 /// What a [`Local`] contributes to the census.
@@ -198,10 +224,12 @@ fn outcome(index: Option<&Index>, site: &Site, canon: &RawSignature) -> Outcome 
 /// The engine's signature of one simplex and its catalogue outcome.
 fn assess(local: Local, index: Option<&Index>) -> Result<Entry> {
     let simplex = local.name();
+    let vertices = local.vertices();
     let item = |site: Site, simplex, jacobi_type, sig: Option<&RawSignature>, outcome| {
         Entry::Item(Item {
             kind: site.kind(),
             simplex,
+            vertices: vertices.clone(),
             params: site.params(),
             jacobi_type,
             signature: sig.map(|s| s.to_text()).unwrap_or_default(),
@@ -296,6 +324,43 @@ pub enum Stage {
 /// Classifies every singular neighbourhood of `(cx, map)` against `cat`.
 pub fn classify(cx: &Complex, map: &BivariateMap, cat: Option<&Index>) -> Result<Census> {
     classify_with_progress(cx, map, cat, &|_, _, _| {})
+}
+
+/// [`classify`] from raw arrays, for callers that hold a mesh in memory rather than
+/// in a file (the Python package): `n_vertices` vertices, tetrahedra as vertex ids,
+/// and the map's components `f` and `g`, one value per vertex. The checks are
+/// those of a file reader: ids in `0..n_vertices`, one value per vertex, a
+/// 3-manifold (errors name the tetrahedron, as `mesh: ...`), finite values.
+pub fn classify_arrays(
+    n_vertices: usize,
+    tets: &[[i64; 4]],
+    f: &[f64],
+    g: &[f64],
+    cat: Option<&Index>,
+) -> Result<Census> {
+    let mut ids = Vec::with_capacity(tets.len());
+    for (t, tet) in tets.iter().enumerate() {
+        let mut ok = [0u32; 4];
+        for (slot, &v) in ok.iter_mut().zip(tet) {
+            *slot = u32::try_from(v).ok().filter(|&v| (v as usize) < n_vertices).ok_or_else(|| {
+                Error::Input(format!(
+                    "mesh: tetrahedron {t} uses vertex {v}, but there are only {n_vertices} vertices"
+                ))
+            })?;
+        }
+        ids.push(ok);
+    }
+    for (name, values) in [("f", f), ("g", g)] {
+        if values.len() != n_vertices {
+            return Err(Error::Input(format!(
+                "mesh: field '{name}' has {} values for {n_vertices} vertices",
+                values.len()
+            )));
+        }
+    }
+    let cx = Complex::build(n_vertices, ids, "mesh")?;
+    let map = BivariateMap::from_fields(f, g)?;
+    classify(&cx, &map, cat)
 }
 
 /// [`classify`], reporting progress as `(stage, done, total)` from worker threads.

@@ -227,16 +227,23 @@ pub fn parse_raw(bytes: &[u8], grid: Grid, dtype: Dtype, file: &str) -> Result<V
             .map(|c| f64::from_le_bytes([c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]]))
             .collect(),
     };
-    // ±∞ is refused like NaN: sweeps and the contour tree need finite values, and
-    // an infinite sample is a corrupt volume, not data.
+    check_samples(&values, grid, file)?;
+    Ok(values)
+}
+
+/// Refuses NaN and infinite samples of a volume on `grid`, naming the first one
+/// and its grid position after `context` (the file, or what holds the values).
+/// ±∞ is refused like NaN: sweeps and the contour tree need finite values, and
+/// an infinite sample is a corrupt volume, not data.
+pub fn check_samples(values: &[f64], grid: Grid, context: &str) -> Result<()> {
     if let Some(i) = values.iter().position(|v| !v.is_finite()) {
         let [x, y, z] = grid.coords(i as u32);
         let what = if values[i].is_nan() { "NaN" } else { "infinite" };
         return Err(Error::Input(format!(
-            "{file}: sample {i} at (x, y, z) = ({x}, {y}, {z}) is {what} (only finite samples are allowed)"
+            "{context}: sample {i} at (x, y, z) = ({x}, {y}, {z}) is {what} (only finite samples are allowed)"
         )));
     }
-    Ok(values)
+    Ok(())
 }
 
 /// Reads a raw volume file (see [`parse_raw`]).
