@@ -1,0 +1,96 @@
+"""reebcat: local Reeb space structures of bivariate PL maps on triangulated 3-manifolds.
+
+The native module ``reebcat._reebcat`` (Rust, PyO3) does all the work; this file
+re-exports it and adds only the conversion of a ``meshio.Mesh`` into arrays.
+
+* ``Catalog.load(path)``: the published catalogue, ``lookup(signature | vertex star | edge)``.
+* ``classify(points, tetrahedra, f, g, catalog=...)`` or ``classify(mesh, "f", "g", catalog=...)``:
+  the census of a mesh's singular neighbourhoods, one ``Record`` per simplex.
+* ``contour_tree(values, shape)``: the contour tree of a scalar field on a grid.
+* ``read_mesh(path)``, ``freudenthal_box(nx, ny, nz)``: meshes as NumPy arrays.
+
+Errors are ``ReebcatError`` (a ``ValueError``) with the library's message verbatim.
+"""
+
+from ._reebcat import (
+    Catalog,
+    Census,
+    ContourTree,
+    Entry,
+    MeshData,
+    Record,
+    ReebcatError,
+    __version__,
+    contour_tree,
+    freudenthal_box,
+    read_mesh,
+)
+from ._reebcat import classify as _classify
+
+__all__ = [
+    "Catalog",
+    "Census",
+    "ContourTree",
+    "Entry",
+    "MeshData",
+    "Record",
+    "ReebcatError",
+    "__version__",
+    "classify",
+    "contour_tree",
+    "freudenthal_box",
+    "from_meshio",
+    "read_mesh",
+]
+
+# meshio cell types of dimension below 3: boundary faces, edges and points that
+# mesh generators store beside the tetrahedra; they are not part of the domain.
+_LOWER_DIMENSIONAL = {
+    "vertex", "line", "line3", "triangle", "triangle6", "triangle7",
+    "quad", "quad8", "quad9", "polygon",
+}
+
+
+def from_meshio(mesh, f, g):
+    """The arrays ``(points, tetrahedra, f values, g values)`` of a ``meshio.Mesh``
+    and the names of two of its point-data fields.
+
+    Cells of dimension below 3 are skipped; any other cell type than ``tetra`` is
+    an error, as in the library's own readers.
+    """
+    import numpy as np
+
+    other = sorted({c.type for c in mesh.cells} - _LOWER_DIMENSIONAL - {"tetra"})
+    if other:
+        raise ReebcatError(
+            f"meshio mesh: cells of type {', '.join(other)}; only tetrahedra (tetra) are supported"
+        )
+    blocks = [np.asarray(c.data) for c in mesh.cells if c.type == "tetra"]
+    if not blocks:
+        raise ReebcatError("meshio mesh: no tetra cells")
+    for name in (f, g):
+        if name not in mesh.point_data:
+            fields = ", ".join(mesh.point_data) or "none"
+            raise ReebcatError(f"meshio mesh: no point-data field '{name}' (fields: {fields})")
+    return mesh.points, np.concatenate(blocks), mesh.point_data[f], mesh.point_data[g]
+
+
+def classify(*args, catalog=None):
+    """classify(points, tetrahedra, f, g, *, catalog=None) -> Census
+    classify(mesh, f_name, g_name, *, catalog=None) -> Census
+
+    The census of every singular neighbourhood (vertex, Jacobi edge, crossing) of
+    a mesh with a bivariate map, as ``reebcat classify``. ``points`` has one row
+    per vertex (only its length is used), ``tetrahedra`` is an (m, 4) integer array,
+    ``f`` and ``g`` hold one value per vertex. A ``meshio.Mesh`` with the names of
+    two point-data fields may stand for the four arrays. Without a ``catalog`` every
+    outcome is ``'unchecked'``.
+    """
+    if len(args) == 3 and hasattr(args[0], "cells") and hasattr(args[0], "point_data"):
+        args = from_meshio(*args)
+    if len(args) != 4:
+        raise TypeError(
+            "classify() takes (points, tetrahedra, f, g) or (meshio.Mesh, f_name, g_name), "
+            f"got {len(args)} positional arguments"
+        )
+    return _classify(*args, catalog=catalog)

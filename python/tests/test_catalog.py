@@ -1,0 +1,78 @@
+"""Catalog.load and lookup against the CLI's `lookup`, and lookups that must
+round-trip through the entries' own data."""
+
+import pytest
+
+import reebcat
+from helpers import CATALOG, ROOT, cli
+
+
+def cli_ids(*query):
+    p = cli("lookup", "--catalog", CATALOG, *query, ok=(0, 1))
+    if p.returncode == 1:
+        assert p.stdout.strip() == "not in the catalogue"
+        return []
+    return [line.split()[0] for line in p.stdout.splitlines()]
+
+
+def ids(entries):
+    return [e.id for e in entries]
+
+
+def test_json_and_binary_catalogues_agree(catalog):
+    js = reebcat.Catalog.load(ROOT / "catalog" / "v2" / "catalogue.json")
+    assert len(js) == len(catalog) > 0
+    assert js.entries == catalog.entries
+    assert js.bounds == catalog.bounds and js.schema_version == catalog.schema_version == 2
+
+
+def test_summary_counts_match_cli(catalog):
+    # `catalog summary` prints the number of entries; count kinds here.
+    out = cli("catalog", "summary", CATALOG).stdout
+    assert str(len(catalog)) in out
+    for kind in ("edge", "crossing", "vertex"):
+        assert any(e.kind == kind for e in catalog.entries)
+
+
+def test_every_entry_is_found_by_its_signature_and_representative(catalog):
+    for e in catalog.entries:
+        assert catalog.entry(e.id) == e
+        found = catalog.lookup(e.signature)
+        assert e in found and all(x.class_id == e.class_id for x in found)
+        domain, dtp, pairing = e.representative
+        text = ",".join(f"{a}-{b}" for a, b in pairing)
+        if e.kind == "vertex":
+            assert e in catalog.lookup(vertex=domain, dtp=dtp, pairing=text)
+        elif e.kind == "edge":
+            assert e in catalog.lookup(edge=e.params[0], pairing=text)
+
+
+@pytest.mark.parametrize(
+    "query",
+    [
+        ("--edge", "2", "--pairing", "0-1,2-3"),
+        ("--edge", "2", "--pairing", "0-2,1-3"),
+        ("--edge", "3", "--pairing", "0-3,1-4,2-5"),
+        ("--edge", "0", "--pairing", ""),
+        ("--edge", "1", "--pairing", "0-1"),
+        ("--signature", "R[0-1] J0:2@0 R[0-0,1-0] J2:1"),
+        ("--signature", "R[0-0] J2:1 R[0-0,0-0] J2:1"),
+    ],
+)
+def test_lookup_matches_cli(catalog, query):
+    flags = dict(zip(query[::2], query[1::2]))
+    if "--edge" in flags:
+        got = catalog.lookup(edge=int(flags["--edge"]), pairing=flags["--pairing"])
+    else:
+        got = catalog.lookup(flags["--signature"])
+    assert ids(got) == cli_ids(*query)
+
+
+def test_vertex_lookup_matches_cli(catalog):
+    vertices = [e for e in catalog.entries if e.kind == "vertex"]
+    for e in vertices[:: max(1, len(vertices) // 4)][:4]:
+        domain, dtp, pairing = e.representative
+        text = ",".join(f"{a}-{b}" for a, b in pairing)
+        got = catalog.lookup(vertex=domain, dtp=dtp, pairing=text)
+        assert ids(got) == cli_ids("--vertex", domain, "--dtp", dtp, "--pairing", text)
+        assert e.id in ids(got)

@@ -1,0 +1,40 @@
+"""examples/census.py (the README's example) runs, and prints the census the CLI
+computes for the same arrays."""
+
+import collections
+import runpy
+import sys
+from pathlib import Path
+
+from helpers import CATALOG, cli_census, cli_outcome
+
+SCRIPT = Path(__file__).resolve().parents[1] / "examples" / "census.py"
+
+
+def describe(outcome):
+    """The CLI's wording of an outcome in its census table."""
+    tag, entry, cls, entries = cli_outcome(outcome)
+    return {
+        "found": f"entry {entry}",
+        "known_class": f"beyond bounds, class {cls} (entries {', '.join(entries)})",
+        "new": "beyond bounds, new class",
+        "missing": "MISSING",
+        "unchecked": "unchecked",
+        "reaches_boundary": "reaches the boundary",
+    }[tag]
+
+
+def test_census_example(tmp_path, capsys, monkeypatch):
+    monkeypatch.setattr(sys, "argv", [str(SCRIPT), str(CATALOG)])
+    ran = runpy.run_path(str(SCRIPT), run_name="__main__")
+    lines = capsys.readouterr().out.rstrip("\n").splitlines()
+    assert lines[-1] == repr(ran["census"])
+    # The script's own arrays, classified by the CLI, tallied here.
+    js = cli_census(tmp_path, ran["points"], ran["tetrahedra"], ran["f"], ran["g"])
+    rows = collections.Counter()
+    for it in js["items"]:
+        kind = f"{it['kind']} {','.join(map(str, it['params']))} {it['jacobi_type']}"
+        rows[(kind, it["signature"], describe(it["outcome"]))] += 1
+    expected = [f"{n:>5}  {kind:<24} {what:<28} {sig}" for (kind, sig, what), n in sorted(rows.items())]
+    assert lines[:-1] == expected
+    assert any(" entry " in line for line in expected)
