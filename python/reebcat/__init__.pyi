@@ -1,20 +1,36 @@
 """Type stubs of reebcat (the native module reebcat._reebcat and the meshio wrapper)."""
 
 from os import PathLike
-from typing import Any, Optional, Sequence, Tuple, Union
+from typing import Any, Optional, Tuple, Union, final
 
 import numpy as np
 import numpy.typing as npt
 
 __version__: str
 
-StrPath = Union[str, "PathLike[str]"]
-ArrayLike = npt.ArrayLike
+__all__ = [
+    "Catalog",
+    "Census",
+    "ContourTree",
+    "Entry",
+    "MeshData",
+    "Record",
+    "ReebcatError",
+    "__version__",
+    "classify",
+    "contour_tree",
+    "freudenthal_box",
+    "from_meshio",
+    "read_mesh",
+]
+
+_StrPath = Union[str, "PathLike[str]"]
 
 class ReebcatError(ValueError):
     """An error reported by the library, with its message verbatim (the CLI
     prints the same message after 'error: ')."""
 
+@final
 class Entry:
     """One catalogue entry: a class of local Reeb space neighbourhood at one site."""
 
@@ -43,11 +59,12 @@ class Entry:
     representative: Tuple[str, str, list[Tuple[int, int]]]
     """A representative input: (domain, DTP half word, outer pairing as pairs of exit points)."""
 
+@final
 class Catalog:
     """A loaded catalogue (JSON or binary) with its lookup index."""
 
     @staticmethod
-    def load(path: StrPath) -> "Catalog":
+    def load(path: _StrPath) -> "Catalog":
         """Loads and indexes a catalogue file, with the library's checks (schema, content hash)."""
     @property
     def path(self) -> str:
@@ -77,6 +94,7 @@ class Catalog:
         ``reebcat lookup``. Empty when nothing matches."""
     def __len__(self) -> int: ...
 
+@final
 class Record:
     """One classified neighbourhood of a mesh."""
 
@@ -102,6 +120,7 @@ class Record:
     entries: list[str]
     """The entries of the class: [entry] when found, those at other sites for a known class."""
 
+@final
 class Census:
     """The census of a mesh."""
 
@@ -117,6 +136,7 @@ class Census:
         """{(kind with parameters and type, signature, outcome): count}, the rows of the CLI's table."""
     def __len__(self) -> int: ...
 
+@final
 class ContourTree:
     """The contour tree of a scalar field on a grid (supernodes and superarcs)."""
 
@@ -132,6 +152,7 @@ class ContourTree:
     """Superarcs (lower node index, upper node index, regular vertices on it)."""
     w_diameter: int
 
+@final
 class MeshData:
     """A mesh read from a file."""
 
@@ -157,12 +178,12 @@ def classify(*args: Any, catalog: Optional[Catalog] = None) -> Census:
 def from_meshio(mesh: Any, f: str, g: str) -> Tuple[Any, Any, Any, Any]:
     """(points, tetrahedra, f values, g values) of a meshio.Mesh and two point-data field names."""
 
-def contour_tree(values: ArrayLike, shape: Tuple[int, int, int]) -> ContourTree:
+def contour_tree(values: npt.ArrayLike, shape: Tuple[int, int, int]) -> ContourTree:
     """The contour tree of values on a grid of shape (nx, ny, nz) samples, x fastest
     (a C-ordered array of shape (nz, ny, nx), or flat), Freudenthal-triangulated,
     as ``reebcat contour-tree --grid NXxNYxNZ``."""
 
-def read_mesh(path: StrPath) -> MeshData:
+def read_mesh(path: _StrPath) -> MeshData:
     """Reads a mesh file (.tet, .rsd, .vtk, .vtu, by extension) with the library's readers."""
 
 def freudenthal_box(nx: int, ny: int, nz: int) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.int64]]:

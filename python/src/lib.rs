@@ -218,27 +218,37 @@ impl Catalog {
 }
 
 /// One classified neighbourhood of a mesh.
-#[pyclass(module = "reebcat", frozen, get_all)]
+#[pyclass(module = "reebcat", frozen)]
 #[derive(Clone)]
 struct Record {
     /// 'vertex', 'edge' or 'crossing'.
+    #[pyo3(get)]
     kind: String,
     /// The simplex as text, as in the CLI: 'vertex 12', 'edge 3-7', 'crossing 3-7 x 1-9'.
+    #[pyo3(get)]
     name: String,
     /// Vertex degree [n], edge type [k], or crossing types [k, m].
+    #[pyo3(get)]
     params: Vec<u32>,
     /// The vertex Jacobi type, or the labels.
+    #[pyo3(get)]
     jacobi_type: String,
     /// Canonical signature text ('' when the outer fiber reaches the boundary).
+    #[pyo3(get)]
     signature: String,
     /// 'found', 'known_class', 'new', 'missing', 'unchecked' or 'reaches_boundary'.
+    #[pyo3(get)]
     outcome: String,
     /// The catalogue entry's id when found, else None.
+    #[pyo3(get)]
     entry: Option<String>,
     /// The class id: of the entry found, or of the known class beyond the bounds.
+    #[pyo3(get)]
     class_id: Option<String>,
     /// The entries of the class: [entry] when found, those at other sites for a known class.
+    #[pyo3(get)]
     entries: Vec<String>,
+    /// Read through the `simplex` getter, as a tuple.
     vertices: Vec<u32>,
 }
 
@@ -260,17 +270,22 @@ impl Record {
 
 /// The census of a mesh: one record per classified simplex, and the counts of
 /// what was not classified.
-#[pyclass(module = "reebcat", frozen, get_all)]
+#[pyclass(module = "reebcat", frozen)]
 struct Census {
     /// Vertices (increasing), then edges, then crossings, as in the CLI's JSON.
+    #[pyo3(get)]
     records: Vec<Record>,
     /// Simplices on the boundary (not classified).
+    #[pyo3(get)]
     boundary_simplices: u64,
     /// Interior simplices whose outer fiber reaches the boundary.
+    #[pyo3(get)]
     reaches_boundary: u64,
     /// Crossings whose two singular fibers are separate Reeb space points.
+    #[pyo3(get)]
     separated_crossings: u64,
-    counts: BTreeMap<(String, String, String), u64>,
+    /// Read through the `counts()` method.
+    table: BTreeMap<(String, String, String), u64>,
 }
 
 #[pymethods]
@@ -278,7 +293,7 @@ impl Census {
     /// The census table: {(kind with parameters and type, signature, outcome): count},
     /// the rows `reebcat classify` prints.
     fn counts(&self) -> BTreeMap<(String, String, String), u64> {
-        self.counts.clone()
+        self.table.clone()
     }
 
     fn __len__(&self) -> usize {
@@ -375,7 +390,7 @@ fn classify(
         boundary_simplices: census.boundary_simplices,
         reaches_boundary: census.reaches_boundary,
         separated_crossings: census.separated_crossings,
-        counts: census.counts(),
+        table: census.counts(),
     })
 }
 

@@ -6,7 +6,7 @@ import runpy
 import sys
 from pathlib import Path
 
-from helpers import CATALOG, cli_census, cli_outcome
+from helpers import CATALOG, ROOT, cli_census, cli_outcome
 
 SCRIPT = Path(__file__).resolve().parents[1] / "examples" / "census.py"
 
@@ -38,3 +38,8 @@ def test_census_example(tmp_path, capsys, monkeypatch):
     expected = [f"{n:>5}  {kind:<24} {what:<28} {sig}" for (kind, sig, what), n in sorted(rows.items())]
     assert lines[:-1] == expected
     assert any(" entry " in line for line in expected)
+
+
+def test_readme_shows_the_example():
+    body = SCRIPT.read_text().split("\n", 1)[1]  # without the docstring line
+    assert f"```python\n{body}```" in (ROOT / "README.md").read_text()
