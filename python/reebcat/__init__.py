@@ -27,21 +27,6 @@ from ._reebcat import (
 )
 from ._reebcat import classify as _classify
 
-__all__ = [
-    "Catalog",
-    "Census",
-    "ContourTree",
-    "Entry",
-    "MeshData",
-    "Record",
-    "ReebcatError",
-    "__version__",
-    "classify",
-    "contour_tree",
-    "freudenthal_box",
-    "from_meshio",
-    "read_mesh",
-]
 
 # meshio cell types of dimension below 3: boundary faces, edges and points that
 # mesh generators store beside the tetrahedra; they are not part of the domain.

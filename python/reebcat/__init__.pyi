@@ -8,21 +8,6 @@ import numpy.typing as npt
 
 __version__: str
 
-__all__ = [
-    "Catalog",
-    "Census",
-    "ContourTree",
-    "Entry",
-    "MeshData",
-    "Record",
-    "ReebcatError",
-    "__version__",
-    "classify",
-    "contour_tree",
-    "freudenthal_box",
-    "from_meshio",
-    "read_mesh",
-]
 
 _StrPath = Union[str, "PathLike[str]"]
 
