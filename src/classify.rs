@@ -154,10 +154,10 @@ pub fn census_json(c: &Census) -> serde_json::Value {
         .iter()
         .map(|it| {
             let p = |i: usize| it.params.get(i).copied().unwrap_or(0);
-            let (site, jacobi_type) = match it.kind {
-                Kind::Vertex => (format!("n={}", p(0)), it.jacobi_type.clone()),
-                Kind::Edge => (format!("k={}", p(0)), format!("({0},{0})", p(0))),
-                Kind::Crossing => (format!("k={},m={}", p(0), p(1)), format!("({0},{1},{0},{1})", p(0), p(1))),
+            let site = match it.kind {
+                Kind::Vertex => format!("n={}", p(0)),
+                Kind::Edge => format!("k={}", p(0)),
+                Kind::Crossing => format!("k={},m={}", p(0), p(1)),
             };
             let outcome = match &it.outcome {
                 Outcome::Found(id) => json!({"status": "found", "entry": id}),
@@ -174,7 +174,7 @@ pub fn census_json(c: &Census) -> serde_json::Value {
                 "simplex": simplex_vertices(&it.simplex),
                 "site": site,
                 "params": it.params,
-                "jacobi_type": jacobi_type,
+                "jacobi_type": it.jacobi_type,
                 "signature": if it.signature.is_empty() { serde_json::Value::Null } else { json!(it.signature) },
                 "outcome": outcome,
             })
@@ -339,7 +339,8 @@ fn assess(local: Local, index: Option<&Index>) -> Result<Entry> {
         Local::Vertex { sphere, labels, partner, .. } => {
             (Site::Vertex { n: sphere.n() as u32 }, crate::catalog::build::jacobi_type(labels), partner)
         }
-        Local::Edge { k, partner, .. } => (Site::Edge { k: *k }, format!("k={k}"), partner),
+        // Jacobi types as the catalogue writes them: the labels read round the walk.
+        Local::Edge { k, partner, .. } => (Site::Edge { k: *k }, format!("({k},{k})"), partner),
         Local::Crossing { k, m, partner, .. } => {
             let site = Site::crossing(*k, *m);
             let Site::Crossing { k: k1, m: m1 } = site else { unreachable!("a crossing site") };
@@ -348,7 +349,7 @@ fn assess(local: Local, index: Option<&Index>) -> Result<Entry> {
             if *k == 0 || *m == 0 {
                 return Ok(Entry::Separated);
             }
-            (site, format!("({k1},{m1})"), partner)
+            (site, format!("({k1},{m1},{k1},{m1})"), partner)
         }
     };
     let Some(o) = partner_array(partner) else {

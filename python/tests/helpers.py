@@ -80,14 +80,15 @@ def parse_simplex(name):
 
 
 def cli_outcome(o):
-    """(outcome, entry, class id, entries) of an outcome in the CLI's JSON."""
-    if isinstance(o, str):
-        return o, None, None, []
-    (tag, value), = o.items()
+    """(outcome, entry, class id, entries) of an outcome in the CLI's JSON (an object
+    with a `status`, docs/CATALOG.md "classify --json")."""
+    tag = o["status"]
     if tag == "found":
-        return tag, value, None, [value]
+        return tag, o["entry"], None, [o["entry"]]
     if tag == "known_class":
-        return tag, None, value["class"], value["entries"]
+        return tag, None, o["class"], o["entries"]
+    if tag in ("new", "missing", "unchecked", "reaches_boundary"):
+        return tag, None, None, []
     raise AssertionError(f"unknown outcome {o}")
 
 

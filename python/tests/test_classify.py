@@ -12,10 +12,10 @@ def records_as_cli(census):
     return [
         {
             "kind": r.kind,
-            "simplex": r.name,
+            "simplex": list(r.simplex),
             "params": r.params,
             "jacobi_type": r.jacobi_type,
-            "signature": r.signature,
+            "signature": r.signature or None,
             "outcome": (r.outcome, r.entry, r.class_id if r.outcome == "known_class" else None, r.entries),
         }
         for r in census.records
@@ -23,16 +23,19 @@ def records_as_cli(census):
 
 
 def cli_records(js):
-    return [dict(it, outcome=cli_outcome(it["outcome"])) for it in js["items"]]
+    keys = ("kind", "simplex", "params", "jacobi_type", "signature", "outcome")
+    return [dict({k: it[k] for k in keys}, outcome=cli_outcome(it["outcome"])) for it in js["items"]]
 
 
 def check_against_cli(tmp_path, points, tets, f, g, catalog):
     census = reebcat.classify(points, tets, f, g, catalog=catalog)
     js = cli_census(tmp_path, points, tets, f, g)
     assert records_as_cli(census) == cli_records(js)
-    assert census.boundary_simplices == js["boundary_simplices"]
-    assert census.reaches_boundary == js["reaches_boundary"]
-    assert census.separated_crossings == js["separated_crossings"]
+    totals = js["totals"]
+    assert census.boundary_simplices == totals["boundary_simplices"]
+    assert census.reaches_boundary == totals["reaches_boundary"]
+    assert census.separated_crossings == totals["separated_crossings"]
+    assert len(census.records) == totals["items"]
     for r in census.records:
         assert r.simplex == parse_simplex(r.name)
         if r.outcome == "found":

@@ -34,7 +34,7 @@ def test_census_example(tmp_path, capsys, monkeypatch):
     rows = collections.Counter()
     for it in js["items"]:
         kind = f"{it['kind']} {','.join(map(str, it['params']))} {it['jacobi_type']}"
-        rows[(kind, it["signature"], describe(it["outcome"]))] += 1
+        rows[(kind, it["signature"] or "", describe(it["outcome"]))] += 1
     expected = [f"{n:>5}  {kind:<24} {what:<28} {sig}" for (kind, sig, what), n in sorted(rows.items())]
     assert lines[:-1] == expected
     assert any(" entry " in line for line in expected)
