@@ -80,6 +80,15 @@ fn entry_difference(a: &Entry, b: &Entry, skip_transitions: bool) -> Option<Stri
         if skip_transitions && k == "transitions" {
             continue;
         }
+        // Examples depend on the method (enumerate::Method): the file's must give
+        // its entry's class, not equal the re-run's.
+        if k == "representative" {
+            match representative_gives_class(a) {
+                Ok(true) => continue,
+                Ok(false) => return Some(format!("entry {}: its representative gives another class", a.id)),
+                Err(e) => return Some(format!("entry {}: its representative: {e}", a.id)),
+            }
+        }
         let y = mb.get(k).unwrap_or(&Value::Null);
         if x != y {
             return Some(format!(
@@ -89,6 +98,24 @@ fn entry_difference(a: &Entry, b: &Entry, skip_transitions: bool) -> Option<Stri
         }
     }
     None
+}
+
+/// Whether an entry's representative input produces the entry's canonical
+/// signature graph (the engine's prediction, `predict`).
+fn representative_gives_class(e: &Entry) -> crate::Result<bool> {
+    let r = &e.representative;
+    let pairs: Vec<String> = r.pairing.iter().map(|[x, y]| format!("{x}-{y}")).collect();
+    let pairs = pairs.join(",");
+    let sig = match e.kind {
+        Kind::Vertex => super::lookup::vertex_signature(&r.domain, &r.dtp, &pairs)?,
+        Kind::Edge => super::lookup::edge_signature_of(e.k.unwrap_or(0), &pairs)?,
+        Kind::Crossing => {
+            let (k, m) = (e.k.unwrap_or(0), e.m.unwrap_or(0));
+            let o = super::lookup::parse_pairing(&pairs, 2 * (k + m) as usize)?;
+            crate::predict::predict(&crate::predict::LocalData::Crossing { k, m }, &o)?.graph().cloned()
+        }
+    };
+    Ok(sig.map(|g| g.canonical()) == Some(e.signature.graph.clone()))
 }
 
 fn certificate_rows(c: &Certificates, b: &Bounds, subset: Option<Kind>) -> Vec<Value> {
