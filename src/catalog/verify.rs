@@ -106,6 +106,9 @@ fn representative_gives_class(e: &Entry) -> crate::Result<bool> {
     let r = &e.representative;
     let pairs: Vec<String> = r.pairing.iter().map(|[x, y]| format!("{x}-{y}")).collect();
     let pairs = pairs.join(",");
+    if e.kind != Kind::Vertex && !r.dtp.is_empty() {
+        return Ok(false);
+    }
     let sig = match e.kind {
         Kind::Vertex => super::lookup::vertex_signature(&r.domain, &r.dtp, &pairs)?,
         Kind::Edge => super::lookup::edge_signature_of(e.k.unwrap_or(0), &pairs)?,
