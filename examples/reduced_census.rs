@@ -3,7 +3,8 @@
 //! pairings each level has to evaluate — issue 13's "measure first", printed as
 //! a row of the table in docs/PERFORMANCE.md.
 //!
-//! `cargo run --release --example reduced_census -- 8`
+//! `cargo run --release --example reduced_census -- 8`; `-- 9 orbits` only counts the
+//! DTP orbits (the full row at n = 9 takes hours).
 use std::collections::{HashMap, HashSet};
 
 use reebcat::enumerate::reduced::reduce;
@@ -12,6 +13,7 @@ use reebcat::pairing::matchings_count;
 
 fn main() {
     let n: usize = std::env::args().nth(1).and_then(|a| a.parse().ok()).unwrap_or(7);
+    let orbits_only = std::env::args().nth(2).as_deref() == Some("orbits");
     let start = std::time::Instant::now();
     let (mut orbits, mut pairings) = (0u64, 0u64);
     let mut exact: HashMap<Vec<u8>, Box<[u8]>> = HashMap::new();
@@ -24,6 +26,9 @@ fn main() {
         let shape = StarShape::new(&s);
         reebcat::dtp::orbit::for_each_orbit_with_prefix(n, &group, &[], |rep, _| {
             orbits += 1;
+            if orbits_only {
+                return;
+            }
             let coded = coder.code(&s, &shape, rep, &mut code).expect("small star");
             let e = matchings_count(coded.exits);
             pairings += e;
@@ -36,6 +41,10 @@ fn main() {
                 exact.insert(code.clone(), red.code);
             }
         });
+    }
+    if orbits_only {
+        println!("| {n} | {orbits} | — | — | — | — | — | {:.1} s (orbits only) |", start.elapsed().as_secs_f64());
+        return;
     }
     println!(
         "| {n} | {orbits} | {} | {} | {pairings} | {pairings_exact} | {pairings_reduced} | {:.1} s |",

@@ -204,31 +204,20 @@ fn theorem_edge_entry(k: u32, canon: &RawSignature, ids: &dyn Fn(&RawSignature) 
     let key = (Kind::Edge, k, 0);
     // Transitions: removing a sheet leaves another edge class of type k (or none);
     // its entries are the catalogue's of that class plus the theorem's id.
-    let transitions = canon
-        .regular
-        .iter()
-        .enumerate()
-        .flat_map(|(i, r)| (0..r.nodes() as usize).map(move |x| (i, x)))
-        .map(|(i, x)| {
-            let (result, regular) = match super::simplify::remove_sheet(canon, i, x) {
-                Some(super::simplify::Removal::Graph(g)) => {
-                    let mut result = ids(&g);
-                    let sheets = g.sheets();
-                    let (a, b) = (sheets[0].min(sheets[2]), sheets[0].max(sheets[2]));
-                    if g.m() == 2 && crate::enumerate::edge_classes::realisable(k, a, b).is_some() && edge_class_signature(k, a, b) == g {
-                        let id = entry_id(key, &g);
-                        if !result.contains(&id) {
-                            result.push(id);
-                        }
-                    }
-                    (result, false)
-                }
-                Some(super::simplify::Removal::Sheets(c)) => (Vec::new(), c == 1),
-                Some(super::simplify::Removal::NotLocal) | None => (Vec::new(), false),
-            };
-            super::model::Transition { region: i as u32, node: x as u32, result, regular }
-        })
-        .collect();
+    let with_theorem = |g: &RawSignature| {
+        let mut result = ids(g);
+        let sheets = g.sheets();
+        let (a, b) = (sheets[0].min(sheets[2]), sheets[0].max(sheets[2]));
+        let id = entry_id(key, g);
+        let is_class = g.m() == 2
+            && crate::enumerate::edge_classes::realisable(k, a, b).is_some()
+            && edge_class_signature(k, a, b) == *g;
+        if is_class && !result.contains(&id) {
+            result.push(id);
+        }
+        result
+    };
+    let transitions = super::simplify::transitions_of(canon, &with_theorem);
     // The walk reads R_above J R_below J; the canonical form may start at either.
     let sheets = canon.sheets();
     let (above, below) = (sheets[0], sheets[2]);

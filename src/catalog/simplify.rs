@@ -220,15 +220,12 @@ pub fn ids_by_signature(entries: &[Entry]) -> HashMap<&RawSignature, Vec<String>
 }
 
 /// The transitions of one canonical signature, every sheet in walk order.
-pub fn transitions_of(
-    sig: &RawSignature,
-    ids: &HashMap<&RawSignature, Vec<String>>,
-) -> Vec<Transition> {
+pub fn transitions_of(sig: &RawSignature, ids: &dyn Fn(&RawSignature) -> Vec<String>) -> Vec<Transition> {
     let mut out = Vec::new();
     for (i, r) in sig.regular.iter().enumerate() {
         for x in 0..r.nodes() as usize {
             let (result, regular) = match remove_sheet(sig, i, x) {
-                Some(Removal::Graph(g)) => (ids.get(&g).cloned().unwrap_or_default(), false),
+                Some(Removal::Graph(g)) => (ids(&g), false),
                 Some(Removal::Sheets(c)) => (Vec::new(), c == 1),
                 Some(Removal::NotLocal) | None => (Vec::new(), false),
             };
@@ -249,7 +246,7 @@ pub fn add_transitions(entries: &mut [Entry]) {
         let ids = ids_by_signature(entries);
         entries
             .iter()
-            .map(|e| transitions_of(&e.signature.graph, &ids))
+            .map(|e| transitions_of(&e.signature.graph, &|g| ids.get(g).cloned().unwrap_or_default()))
             .collect()
     };
     for (e, t) in entries.iter_mut().zip(all) {

@@ -376,7 +376,13 @@ pub fn tally_slice_reduced(
                 if !same {
                     counts.coder_mismatches += 1;
                 }
-                let red = super::reduced::reduce(&sf).expect("the star's own code fits, so do its renumberings");
+                // Renumberings keep every count, so the reduced code fits whenever the
+                // star's own did; evaluate the star directly if it ever does not.
+                let Some(red) = super::reduced::reduce(&sf) else {
+                    let ev = evaluate(&sf, cache);
+                    add_evaluated(&ev, size, domain, &rep.to_string(), tally, regular, cache, |o| o.to_vec());
+                    return;
+                };
                 let idx = match cache.fibers.get(&red.code) {
                     Some(&idx) => idx,
                     None => {
