@@ -4,16 +4,20 @@
 //! a row of the table in docs/PERFORMANCE.md.
 //!
 //! `cargo run --release --example reduced_census -- 8`; `-- 9 orbits` only counts the
-//! DTP orbits (the full row at n = 9 takes hours).
+//! DTP orbits (the full row at n = 9 takes hours); `-- 8 codes` also computes every
+//! orbit's star fiber code and reports the time per orbit.
 use std::collections::{HashMap, HashSet};
 
 use reebcat::enumerate::reduced::reduce;
-use reebcat::fiber::star::{FiberCoder, StarFiber, StarShape};
+use reebcat::fiber::coder::FiberCoder;
+use reebcat::fiber::star::{StarFiber, StarShape};
 use reebcat::pairing::matchings_count;
 
 fn main() {
     let n: usize = std::env::args().nth(1).and_then(|a| a.parse().ok()).unwrap_or(7);
-    let orbits_only = std::env::args().nth(2).as_deref() == Some("orbits");
+    let mode = std::env::args().nth(2);
+    let orbits_only = mode.as_deref() == Some("orbits");
+    let codes_only = mode.as_deref() == Some("codes");
     let start = std::time::Instant::now();
     let (mut orbits, mut pairings) = (0u64, 0u64);
     let mut exact: HashMap<Vec<u8>, Box<[u8]>> = HashMap::new();
@@ -29,6 +33,10 @@ fn main() {
             if orbits_only {
                 return;
             }
+            if codes_only {
+                pairings += coder.code(&s, &shape, rep, &mut code).expect("small star").exits as u64;
+                return;
+            }
             let coded = coder.code(&s, &shape, rep, &mut code).expect("small star");
             let e = matchings_count(coded.exits);
             pairings += e;
@@ -41,6 +49,11 @@ fn main() {
                 exact.insert(code.clone(), red.code);
             }
         });
+    }
+    if codes_only {
+        let secs = start.elapsed().as_secs_f64();
+        println!("n = {n}: {orbits} orbits coded in {secs:.1} s, {:.2} µs per orbit ({pairings} exits)", 1e6 * secs / orbits as f64);
+        return;
     }
     if orbits_only {
         println!("| {n} | {orbits} | — | — | — | — | — | {:.1} s (orbits only) |", start.elapsed().as_secs_f64());

@@ -25,6 +25,7 @@
 //!
 //! Complexity: O(N log N) for N nodes, plus one canonical form.
 
+use rayon::prelude::*;
 use std::collections::HashMap;
 
 use super::model::{Entry, Transition};
@@ -244,8 +245,10 @@ pub fn transitions_of(sig: &RawSignature, ids: &dyn Fn(&RawSignature) -> Vec<Str
 pub fn add_transitions(entries: &mut [Entry]) {
     let all: Vec<Vec<Transition>> = {
         let ids = ids_by_signature(entries);
+        // Each entry's removals are independent canonical forms: the catalogue's
+        // largest cost after the enumeration, so spread over the threads.
         entries
-            .iter()
+            .par_iter()
             .map(|e| transitions_of(&e.signature.graph, &|g| ids.get(g).cloned().unwrap_or_default()))
             .collect()
     };

@@ -168,13 +168,14 @@ pub struct KeyCache {
     /// Reduced code → index into `evaluated`.
     fibers: std::collections::HashMap<Box<[u8]>, u32, FxBuild>,
     evaluated: Vec<Evaluated>,
-    /// A star's fiber code as computed → (its reduced numbering, index into
-    /// `evaluated`): most DTP orbits repeat a star fiber exactly, and this skips
-    /// even the reduction for them.
-    stars: std::collections::HashMap<Box<[u8]>, (Box<[u8]>, u32), FxBuild>,
+    /// A star's fiber code as computed → index into `star_entries`: most DTP orbits
+    /// repeat a star fiber exactly, and this skips even the reduction for them.
+    stars: std::collections::HashMap<Box<[u8]>, u32, FxBuild>,
+    /// Per star fiber: its reduced numbering and index into `evaluated`.
+    star_entries: Vec<(Box<[u8]>, u32)>,
     /// Stars evaluated, and stars answered from the reduced-fiber memo.
     pub stats: MemoStats,
-    coder: crate::fiber::star::FiberCoder,
+    coder: crate::fiber::coder::FiberCoder,
 }
 
 /// How often the reduced-fiber memo answered.
@@ -199,6 +200,7 @@ impl KeyCache {
             self.fibers.clear();
             self.evaluated.clear();
             self.stars.clear();
+            self.star_entries.clear();
         }
     }
 
@@ -313,7 +315,7 @@ pub struct SliceCounts {
     pub raw: u64,
     /// Sector-rule and regular-ray violations of the star fibers.
     pub violations: u64,
-    /// Stars whose [`crate::fiber::star::FiberCoder`] code differed from the plain
+    /// Stars whose [`crate::fiber::coder::FiberCoder`] code differed from the plain
     /// star fiber's (an internal error; always 0).
     pub coder_mismatches: u64,
 }
@@ -343,8 +345,10 @@ pub fn tally_slice_reduced(
     cache.trim();
     let n = sphere.n();
     let mut counts = SliceCounts::default();
-    type Local = (u64, u64, Option<(String, Vec<u8>)>);
-    let mut local: std::collections::HashMap<u32, Local, FxBuild> = Default::default();
+    // Per star of the memo met in this slice: its weight, and the slice's first
+    // orbit with it (in the order met, so first orbits come in enumeration order).
+    let mut met: Vec<(u32, u64, String)> = Vec::new();
+    let mut slot_of_star: std::collections::HashMap<u32, usize, FxBuild> = Default::default();
     let mut code = Vec::new();
     let mut coder = std::mem::take(&mut cache.coder);
     crate::dtp::orbit::for_each_orbit_with_prefix(n, group, prefix, |rep, size| {
@@ -361,10 +365,10 @@ pub fn tally_slice_reduced(
         };
         counts.raw += size * crate::pairing::matchings_count(coded.exits);
         counts.violations += coded.violations as u64;
-        let (order, idx) = match cache.stars.get(code.as_slice()) {
-            Some((order, idx)) => {
+        let star = match cache.stars.get(code.as_slice()) {
+            Some(&star) => {
                 cache.stats.reused += 1;
-                (order.clone(), *idx)
+                star
             }
             None => {
                 // A new star fiber: build it the plain way and check the coder.
@@ -393,25 +397,44 @@ pub fn tally_slice_reduced(
                         idx
                     }
                 };
-                let order: Box<[u8]> = red.order.into();
-                cache.stars.insert(code.as_slice().into(), (order.clone(), idx));
-                (order, idx)
+                cache.star_entries.push((red.order.into(), idx));
+                let star = (cache.star_entries.len() - 1) as u32;
+                cache.stars.insert(code.as_slice().into(), star);
+                star
             }
         };
-        let ev = &cache.evaluated[idx as usize];
-        regular.configurations += size * ev.regular.configurations;
-        regular.multi_component += size * ev.regular.multi_component;
-        for (id, o, no, first) in &ev.classes {
-            let e = local.entry(*id).or_insert((0, 0, None));
-            e.0 += o * size;
-            e.1 += no * size;
-            if e.2.is_none() {
-                e.2 = Some((rep.to_string(), super::reduced::pairing_on_star(&order, first)));
+        match slot_of_star.entry(star) {
+            std::collections::hash_map::Entry::Occupied(o) => met[*o.get()].1 += size,
+            std::collections::hash_map::Entry::Vacant(v) => {
+                v.insert(met.len());
+                met.push((star, size, rep.to_string()));
             }
         }
     });
     cache.coder = coder;
-    for (id, (o, no, example)) in local {
+    // Expand the stars into classes; a class's example is the first orbit that has it.
+    type Local = (u64, u64, Option<(String, Vec<u8>)>);
+    let mut local: std::collections::HashMap<u32, Local, FxBuild> = Default::default();
+    let mut order_of_ids = Vec::new();
+    for (star, weight, first_rep) in met {
+        let (order, idx) = &cache.star_entries[star as usize];
+        let ev = &cache.evaluated[*idx as usize];
+        regular.configurations += weight * ev.regular.configurations;
+        regular.multi_component += weight * ev.regular.multi_component;
+        for (id, o, no, first) in &ev.classes {
+            let e = local.entry(*id).or_insert_with(|| {
+                order_of_ids.push(*id);
+                (0, 0, None)
+            });
+            e.0 += o * weight;
+            e.1 += no * weight;
+            if e.2.is_none() {
+                e.2 = Some((first_rep.clone(), super::reduced::pairing_on_star(order, first)));
+            }
+        }
+    }
+    for id in order_of_ids {
+        let (o, no, example) = local.remove(&id).expect("listed when inserted");
         let (range, pairing) = example.expect("set with the first count");
         tally.add_counts(cache.canon[id as usize].clone(), o, no, domain, &range, &pairing);
     }

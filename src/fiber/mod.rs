@@ -4,6 +4,9 @@
 //! * [`edge`]: inner pairings of an edge's exit points (pair swap, Lemma 7.3).
 //! * [`star`]: the combinatorial fiber of a vertex star `C * L` at every walk
 //!   direction, tracked with union-find, reduced to what the outer pairing acts on.
+//! * [`coder`]: the same fiber's byte code computed on the star's tetrahedra with
+//!   bit sets, the enumeration's per-orbit step.
 
+pub mod coder;
 pub mod edge;
 pub mod star;

@@ -83,6 +83,10 @@ struct Fiber<'b> {
 pub struct StarShape {
     edges: Vec<[u32; 2]>,
     tri_edges: Vec<[u32; 3]>,
+    /// The two triangles on either side of each edge.
+    edge_tris: Vec<[u32; 2]>,
+    /// One triangle at each vertex.
+    tri_at: Vec<u32>,
 }
 
 impl StarShape {
@@ -93,48 +97,43 @@ impl StarShape {
             let key = [a.min(b), a.max(b)];
             edges.binary_search(&key).expect("triangle side is an edge") as u32
         };
-        let tri_edges =
+        let tri_edges: Vec<[u32; 3]> =
             sphere.triangles().iter().map(|t| [id(t[0], t[1]), id(t[1], t[2]), id(t[0], t[2])]).collect();
-        StarShape { edges, tri_edges }
-    }
-}
-
-impl StarShape {
-    /// Writes into `out` everything [`StarFiber::with_shape`] reads from the DTP:
-    /// the clockwise order of the rays, each triangle's exit flag and sign, the
-    /// central edge types, and the active link edges at each of the `2n` walk
-    /// directions (sectors, then rays). Equal keys on one sphere therefore give
-    /// equal star fibers, which lets the enumeration compute the fiber once per key
-    /// rather than once per DTP orbit (`enumerate::vertex`).
-    ///
-    /// Complexity: O(n²), with a small constant (no union-find).
-    pub fn input_key(&self, sphere: &Sphere, dtp: &Dtp, out: &mut Vec<u8>) {
-        let n = sphere.n();
-        out.clear();
-        let rays = dtp.rays_clockwise();
-        out.push(n as u8);
-        out.extend(rays.iter().map(|r| r.1 as u8));
-        for &t in sphere.triangles() {
-            let exit = dtp.is_exit(t);
-            let positive = exit && dtp.exit_sign(t) == crate::predicates::Sign::Positive;
-            out.push(u8::from(exit) | (u8::from(positive) << 1));
-        }
-        out.extend(crate::jacobi::edge_types(sphere, dtp).into_iter().map(|t| t.k()));
-        let dirs = (0..n).map(|s| rays[s].0 + 1).chain(rays.iter().map(|r| r.0));
-        for w in dirs {
-            let mut mask = 0u64;
-            for (e, &[a, b]) in self.edges.iter().enumerate() {
-                if dtp.in_cone2(a, b, w) {
-                    mask |= 1 << e;
-                }
+        let mut edge_tris = vec![[u32::MAX; 2]; edges.len()];
+        for (t, sides) in tri_edges.iter().enumerate() {
+            for &e in sides {
+                let slot = &mut edge_tris[e as usize];
+                slot[usize::from(slot[0] != u32::MAX)] = t as u32;
             }
-            out.extend_from_slice(&mask.to_le_bytes()[..self.edges.len().div_ceil(8)]);
         }
+        let mut tri_at = vec![u32::MAX; sphere.n()];
+        for (t, tri) in sphere.triangles().iter().enumerate().rev() {
+            for &v in tri {
+                tri_at[v as usize] = t as u32;
+            }
+        }
+        StarShape { edges, tri_edges, edge_tris, tri_at }
+    }
+
+    /// The link edges as sorted pairs, sorted.
+    pub fn edges(&self) -> &[[u32; 2]] {
+        &self.edges
+    }
+
+    /// The two triangles on either side of each edge (a sphere's edge has two).
+    pub fn edge_triangles(&self) -> &[[u32; 2]] {
+        &self.edge_tris
+    }
+
+    /// A triangle containing vertex `v`.
+    pub fn triangle_at(&self, v: usize) -> u32 {
+        self.tri_at[v]
     }
 }
 
-/// The star's per-direction fiber computation, with scratch buffers that are
-/// reused for every direction and, through [`FiberCoder`], for every star.
+/// The star's per-direction fiber computation on the faces of the star, with
+/// scratch buffers reused for every direction: the plain construction that
+/// [`super::coder::FiberCoder`] is checked against.
 #[derive(Default)]
 struct Star {
     exit: Vec<bool>,
@@ -405,191 +404,5 @@ impl StarFiber {
     /// Number of exit triangles `e` (even).
     pub fn n_exits(&self) -> usize {
         self.exits.len()
-    }
-}
-
-/// What [`FiberCoder::code`] learnt of a star besides its code.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct CodedStar {
-    /// Number of exit triangles.
-    pub exits: usize,
-    /// `regular_ray_violations + sector_violations` of the star fiber.
-    pub violations: u32,
-}
-
-/// Writes the code of a star fiber ([`crate::enumerate::reduced::code_of`] of
-/// [`StarFiber::with_shape`]) without building the fiber: the same computation,
-/// step for step, on scratch buffers kept from star to star. The enumeration
-/// looks the code up in its memo and builds the [`StarFiber`] only for codes it has
-/// not seen, checking there that both agree (`enumerate::vertex`).
-#[derive(Default)]
-pub struct FiberCoder {
-    star: Star,
-    exits: Vec<u32>,
-    edge_types: Vec<u8>,
-    rays: Vec<(Dir, u32)>,
-    jac: Vec<usize>,
-    comps: Vec<u32>,
-    counts: Vec<u32>,
-    /// Per sector, flattened: inner matchings (`n · e`), representative node of
-    /// each component (`n · nn`, first `counts[s]` used), circle components.
-    inner: Vec<u8>,
-    reps: Vec<u32>,
-    circles: Vec<Vec<u32>>,
-    first: Vec<u8>,
-    count: Vec<u8>,
-    /// Per regular ray `r`: sector `r − 1` component → sector `r` component (`n · nn`).
-    step: Vec<u32>,
-    from_ray_b: Vec<u32>,
-    track: Vec<u32>,
-}
-
-impl FiberCoder {
-    /// Writes the code of `(sphere, dtp)` into `out`; `None` when a count does not
-    /// fit the byte code (then use [`StarFiber::with_shape`]).
-    pub fn code(&mut self, sphere: &Sphere, shape: &StarShape, dtp: &Dtp, out: &mut Vec<u8>) -> Option<CodedStar> {
-        let n = sphere.n();
-        let nn = n_nodes(sphere, shape);
-        let byte = |v: usize| u8::try_from(v).ok();
-        self.star.prepare(sphere, shape, dtp);
-        self.exits.clear();
-        self.exits.extend((0..sphere.triangles().len() as u32).filter(|&t| self.star.exit[t as usize]));
-        let e = self.exits.len();
-        self.edge_types.clear();
-        self.edge_types.extend((0..n as u32).map(|v| {
-            crate::jacobi::EdgeType::from_half_changes(crate::jacobi::sign_changes(sphere, dtp, v) / 2).k()
-        }));
-        self.rays.clear();
-        self.rays.extend((0..n as u32).map(|i| (dtp.ray(i), i)));
-        self.rays.sort_unstable();
-        self.jac.clear();
-        self.jac.extend((0..n).filter(|&r| self.edge_types[self.rays[r].1 as usize] != 1));
-        self.comps.resize(2 * n * nn, 0);
-        self.counts.resize(2 * n, 0);
-        for d in 0..2 * n {
-            let w = if d < n { self.rays[d].0 + 1 } else { self.rays[d - n].0 };
-            self.counts[d] = self.star.fiber(sphere, shape, w, &mut self.comps[d * nn..(d + 1) * nn]);
-        }
-        let mut violations = 0u32;
-        // Sector data, as in `StarFiber::with_shape`.
-        self.inner.resize(n * e, 0);
-        self.reps.resize(n * nn, u32::MAX);
-        self.circles.resize(n, Vec::new());
-        for s in 0..n {
-            let comp = &self.comps[s * nn..(s + 1) * nn];
-            let nc = self.counts[s] as usize;
-            self.first.clear();
-            self.first.resize(nc, u8::MAX);
-            self.count.clear();
-            self.count.resize(nc, 0);
-            let inner = &mut self.inner[s * e..(s + 1) * e];
-            for (i, &t) in self.exits.iter().enumerate() {
-                let c = comp[t as usize] as usize;
-                self.count[c] += 1;
-                if self.first[c] == u8::MAX {
-                    self.first[c] = i as u8;
-                } else {
-                    inner[i] = self.first[c];
-                    inner[self.first[c] as usize] = i as u8;
-                }
-            }
-            violations += self.count.iter().filter(|&&k| k != 0 && k != 2).count() as u32;
-            self.circles[s].clear();
-            self.circles[s].extend((0..nc as u32).filter(|&c| self.count[c as usize] == 0));
-            let reps = &mut self.reps[s * nn..s * nn + nc];
-            reps.iter_mut().for_each(|r| *r = u32::MAX);
-            for (x, &c) in comp.iter().enumerate() {
-                if c != u32::MAX && reps[c as usize] == u32::MAX {
-                    reps[c as usize] = x as u32;
-                }
-            }
-        }
-        // Regular rays: one-to-one maps between neighbouring sectors.
-        self.step.resize(n * nn, u32::MAX);
-        for r in 0..n {
-            if self.edge_types[self.rays[r].1 as usize] != 1 {
-                continue;
-            }
-            let (sa, sb) = ((r + n - 1) % n, r);
-            let (na, nb) = (self.counts[sa] as usize, self.counts[sb] as usize);
-            let ray = &self.comps[(n + r) * nn..(n + r + 1) * nn];
-            let ray_n = self.counts[n + r] as usize;
-            self.from_ray_b.clear();
-            self.from_ray_b.resize(ray_n, u32::MAX);
-            for cb in 0..nb {
-                let rc = ray[self.reps[sb * nn + cb] as usize] as usize;
-                if self.from_ray_b[rc] != u32::MAX {
-                    violations += 1;
-                }
-                self.from_ray_b[rc] = cb as u32;
-            }
-            if na != nb || na != ray_n || self.inner[sa * e..(sa + 1) * e] != self.inner[sb * e..(sb + 1) * e] {
-                violations += 1;
-            }
-            for ca in 0..na {
-                self.step[r * nn + ca] = self.from_ray_b[ray[self.reps[sa * nn + ca] as usize] as usize];
-            }
-        }
-        let m = self.jac.len();
-        out.clear();
-        out.push(byte(e)?);
-        out.push(byte(m.max(1))?);
-        out.push(byte(m)?);
-        if m == 0 {
-            out.extend_from_slice(&self.inner[..e]);
-            out.push(byte(self.circles[0].len())?);
-            for _ in &self.circles[0] {
-                out.extend_from_slice(&[0, 0]);
-            }
-        }
-        for i in 0..m {
-            let start = self.jac[(i + m - 1) % m];
-            let end = self.jac[i];
-            let len = (end + n - start - 1) % n + 1;
-            out.extend_from_slice(&self.inner[start * e..(start + 1) * e]);
-            out.push(byte(self.circles[start].len())?);
-            if !self.circles[start].is_empty() {
-                self.track.clear();
-                self.track.extend(0..self.counts[start]);
-                for t in 1..len {
-                    let r = (start + t) % n;
-                    for c in self.track.iter_mut() {
-                        if *c != u32::MAX {
-                            *c = self.step[r * nn + *c as usize];
-                        }
-                    }
-                }
-                let last = (start + len - 1) % n;
-                let left_ray = &self.comps[(n + start) * nn..(n + start + 1) * nn];
-                let right_ray = &self.comps[(n + end) * nn..(n + end + 1) * nn];
-                for &c in &self.circles[start] {
-                    let lc = left_ray[self.reps[start * nn + c as usize] as usize];
-                    let tc = self.track[c as usize];
-                    let rc = if tc == u32::MAX {
-                        violations += 1;
-                        0
-                    } else {
-                        right_ray[self.reps[last * nn + tc as usize] as usize]
-                    };
-                    out.push(byte(lc as usize)?);
-                    out.push(byte(rc as usize)?);
-                }
-            }
-            // The Jacobi part of the ray `end`.
-            let v = self.rays[end].1;
-            let f = &self.comps[(n + end) * nn..(n + end + 1) * nn];
-            out.push(self.edge_types[v as usize]);
-            out.push(byte(self.counts[n + end] as usize)?);
-            let inner_edge = sphere.triangles().len() + shape.edges.len() + v as usize;
-            out.push(byte(f[inner_edge] as usize)?);
-            for &t in &self.exits {
-                out.push(byte(f[t as usize] as usize)?);
-            }
-        }
-        let tris = sphere.triangles();
-        out.extend(
-            self.exits.iter().map(|&t| u8::from(dtp.exit_sign(tris[t as usize]) == crate::predicates::Sign::Positive)),
-        );
-        Some(CodedStar { exits: e, violations })
     }
 }

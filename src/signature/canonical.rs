@@ -12,7 +12,8 @@
 //! the region cycle.
 //!
 //! Complexity: O(m · (N + A) log N) per refinement for N nodes and A arcs; the
-//! search tree is small in practice because components are split off first.
+//! search tree is small in practice because components are split off first and
+//! twins (nodes with equal arc lists) are branched on once.
 
 use super::{JacobiRegion, RawSignature, RegularRegion};
 
@@ -224,10 +225,22 @@ fn search(col: Vec<u32>, adj: &[Vec<(u32, u32, bool)>], init: &[u32], best: &mut
             }
         }
         Some(c) => {
+            // Twins (equal arc lists) are swapped by an automorphism that fixes
+            // everything else, so their subtrees hold the same certificates: branch
+            // on one of each. Parallel arcs make twins common (every node of a sheet
+            // bundle between two Jacobi nodes), and without this the tree grows as
+            // the factorial of the bundle.
+            let mut branched: Vec<Vec<(u32, u32, bool)>> = Vec::new();
             for v in 0..n {
                 if col[v] != c {
                     continue;
                 }
+                let mut arcs = adj[v].clone();
+                arcs.sort_unstable();
+                if branched.contains(&arcs) {
+                    continue;
+                }
+                branched.push(arcs);
                 let split: Vec<u32> = col
                     .iter()
                     .enumerate()
