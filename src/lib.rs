@@ -15,6 +15,7 @@
 //! | closed 3-manifold meshes, links, orientation | [`mesh`] |
 //! | vertex links: triangulated spheres, canonical codes, automorphisms, generation | [`sphere`] |
 //! | range arrangements: dihedral top permutations, sector rule | [`dtp`] |
+//! | boundary-vertex links: triangulated disks, canonical codes, automorphisms, generation | [`disk`] |
 //! | Jacobi types of the edges at a vertex (Lemma 7.4) | [`jacobi`] |
 //! | regular-like DTP expressions (Lemma 7.5) | [`pattern`] |
 //! | bivariate PL maps | [`map`] |
@@ -36,6 +37,7 @@
 pub mod bivariate;
 pub mod catalog;
 pub mod classify;
+pub mod disk;
 pub mod dtp;
 pub mod enumerate;
 pub mod error;

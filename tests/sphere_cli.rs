@@ -1,8 +1,10 @@
-//! `reebcat spheres` end to end.
+//! `reebcat spheres` and `reebcat disks` (the links of interior and boundary
+//! vertices) end to end.
 
-use std::collections::BTreeSet;
+use std::collections::{BTreeMap, BTreeSet};
 use std::process::Command;
 
+use reebcat::disk::{Disk, DiskCode};
 use reebcat::sphere::{planar_code, Sphere, SphereCode};
 
 fn reebcat(args: &[&str]) -> std::process::Output {
@@ -15,16 +17,20 @@ fn stdout(args: &[&str]) -> String {
     String::from_utf8(o.stdout).unwrap()
 }
 
+/// The triangles of a `triangles` line (`a b c;…`).
+fn triangles_of_line(l: &str) -> Vec<[u32; 3]> {
+    l.split(';')
+        .map(|t| {
+            let v: Vec<u32> = t.split_whitespace().map(|x| x.parse().unwrap()).collect();
+            [v[0], v[1], v[2]]
+        })
+        .collect()
+}
+
 fn codes_of_triangle_lines(text: &str) -> BTreeSet<SphereCode> {
     text.lines()
         .map(|l| {
-            let tris: Vec<[u32; 3]> = l
-                .split(';')
-                .map(|t| {
-                    let v: Vec<u32> = t.split_whitespace().map(|x| x.parse().unwrap()).collect();
-                    [v[0], v[1], v[2]]
-                })
-                .collect();
+            let tris = triangles_of_line(l);
             let n = tris.iter().flatten().max().unwrap() + 1;
             Sphere::from_triangles(n as usize, &tris).unwrap().canonical_code()
         })
@@ -98,9 +104,60 @@ fn bad_arguments_exit_2() {
         &["spheres", "--vertices", "8", "--part", "5/4"],
         &["spheres", "--vertices", "8", "--part", "0/4"],
         &["spheres", "--vertices", "8", "--part", "x"],
+        &["disks", "--vertices", "2"],
+        &["disks", "--vertices", "5", "--boundary", "6"],
+        &["disks", "--vertices", "5", "--boundary", "2", "--count"],
+        &["disks", "--vertices", "20"],
     ] {
         let o = reebcat(args);
         assert_eq!(o.status.code(), Some(2), "{args:?}");
         assert!(String::from_utf8_lossy(&o.stderr).contains("error"), "{args:?}");
     }
+}
+
+/// A `triangles` line read back as a disk (on `n` vertices, all used).
+fn disk_of_line(n: usize, l: &str) -> Disk {
+    Disk::from_triangles(n, &triangles_of_line(l)).unwrap()
+}
+
+/// `reebcat disks`: the listing, the codes and the count table agree with each
+/// other and with disks rebuilt from the printed text.
+#[test]
+fn disks_listing_codes_and_counts_agree() {
+    let n = 7;
+    let lines = stdout(&["disks", "--vertices", "7"]);
+    let disks: Vec<Disk> = lines.lines().map(|l| disk_of_line(n, l)).collect();
+    let codes: BTreeSet<DiskCode> = disks.iter().map(Disk::canonical_code).collect();
+    assert_eq!(codes.len(), disks.len(), "a type is listed twice");
+    let printed: Vec<DiskCode> = stdout(&["disks", "-n", "7", "--format", "code"]).lines().map(|l| l.parse().unwrap()).collect();
+    assert_eq!(printed.iter().cloned().collect::<BTreeSet<_>>(), codes);
+    // The count table, per boundary length, against the listing.
+    let mut per_b: BTreeMap<usize, usize> = BTreeMap::new();
+    for d in &disks {
+        *per_b.entry(d.boundary_len()).or_default() += 1;
+    }
+    let table = stdout(&["disks", "-n", "7", "--count"]);
+    let mut rows = table.lines();
+    assert_eq!(rows.next(), Some("b\ttypes"));
+    for b in 3..=n {
+        let want = format!("{b}\t{}", per_b.get(&b).copied().unwrap_or(0));
+        assert_eq!(rows.next(), Some(want.as_str()));
+    }
+    assert_eq!(rows.next(), Some(format!("total\t{}", disks.len()).as_str()));
+    assert_eq!(rows.next(), None);
+    // --boundary: those disks only, and their number.
+    for b in 3..=n {
+        let only = stdout(&["disks", "-n", "7", "--boundary", &b.to_string()]);
+        let got: BTreeSet<DiskCode> = only.lines().map(|l| disk_of_line(n, l).canonical_code()).collect();
+        let want: BTreeSet<DiskCode> = disks.iter().filter(|d| d.boundary_len() == b).map(Disk::canonical_code).collect();
+        assert_eq!(got, want, "b = {b}");
+        let c = stdout(&["disks", "-n", "7", "--boundary", &b.to_string(), "--count"]);
+        assert_eq!(c.trim(), want.len().to_string());
+    }
+    // --out writes the same text to a file.
+    let dir = std::env::temp_dir().join(format!("reebcat-disks-{}", std::process::id()));
+    let path = dir.join("n7.txt");
+    stdout(&["disks", "-n", "7", "--out", path.to_str().unwrap()]);
+    assert_eq!(std::fs::read_to_string(&path).unwrap(), lines);
+    std::fs::remove_dir_all(&dir).ok();
 }

@@ -25,6 +25,7 @@ macro_rules! out {
 pub mod out;
 mod catalog;
 mod classify;
+mod disks;
 mod dtp;
 mod enumerate;
 mod fiber_surface;
@@ -71,6 +72,8 @@ enum Command {
     Show(catalog::ShowArgs),
     /// Every triangulated 2-sphere on N vertices, once per type (THEORY §4.1).
     Spheres(spheres::SpheresArgs),
+    /// Every triangulated disk on N vertices (boundary-vertex links), once per type (THEORY §9.1).
+    Disks(disks::DisksArgs),
     /// Dihedral top permutations of a vertex link: count, list orbits, show one.
     Dtp(dtp::DtpArgs),
     /// Jacobi edges by type, crossings of their images, and singular vertices with
@@ -99,6 +102,7 @@ pub fn run() -> i32 {
         Command::Witness(a) => witness::run(a),
         Command::Classify(a) => classify::run(a),
         Command::Spheres(a) => spheres::run(a).map(|()| 0),
+        Command::Disks(a) => disks::run(a).map(|()| 0),
         Command::Dtp(a) => dtp::run(a).map(|()| 0),
         Command::Jacobi(a) => jacobi::run(a).map(|()| 0),
         Command::FiberSurface(a) => fiber_surface::run(a).map(|()| 0),

@@ -46,6 +46,38 @@ pub fn write_output(path: &Path, bytes: &[u8]) -> Result<()> {
     }
 }
 
+/// Text output built line by line: to a file, written atomically at the end, or
+/// to standard output a block at a time, so a long listing streams (a closed pipe
+/// ends it through the error, see [`is_broken_pipe`]).
+pub struct Blocks {
+    file: Option<PathBuf>,
+    buf: Vec<u8>,
+}
+
+impl Blocks {
+    /// Output to `out` (`None` or `-`: standard output).
+    pub fn new(out: Option<&Path>) -> Blocks {
+        Blocks { file: out.filter(|p| !is_stdout(p)).map(Path::to_path_buf), buf: Vec::new() }
+    }
+    /// Appends one line (the newline is added).
+    pub fn line(&mut self, text: &str) -> Result<()> {
+        self.buf.extend_from_slice(text.as_bytes());
+        self.buf.push(b'\n');
+        if self.file.is_none() && self.buf.len() >= 1 << 16 {
+            stdout_bytes(&self.buf)?;
+            self.buf.clear();
+        }
+        Ok(())
+    }
+    /// Writes what is left (the whole file, atomically).
+    pub fn finish(self) -> Result<()> {
+        match &self.file {
+            Some(path) => reebcat::io::write_atomic(path, &self.buf),
+            None => stdout_bytes(&self.buf),
+        }
+    }
+}
+
 /// Refuses `-` for an output that is a folder.
 pub fn folder_output(path: &Path, what: &str) -> Result<()> {
     if is_stdout(path) {

@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
 use reebcat::sphere::generate::{self, Part, MAX_VERTICES};
-use reebcat::sphere::{planar_code, Sphere};
+use reebcat::sphere::planar_code;
 use reebcat::{Error, Result};
 
 /// Largest N accepted without `--force` (N = 16 already has 17,490,241 types).
@@ -46,10 +46,10 @@ pub struct SpheresArgs {
     force: bool,
 }
 
-/// The `triangles` line of a sphere: sorted triples, sorted, `;`-separated.
-pub fn triangles_line(s: &Sphere) -> String {
-    let t: Vec<String> = s
-        .sorted_triangles()
+/// The `triangles` line of a sphere or disk from its sorted triangles
+/// (`sorted_triangles()`): sorted triples, sorted, `;`-separated.
+pub fn triangles_line(sorted: &[[u32; 3]]) -> String {
+    let t: Vec<String> = sorted
         .iter()
         .map(|t| format!("{} {} {}", t[0], t[1], t[2]))
         .collect();
@@ -97,7 +97,7 @@ pub fn run(a: SpheresArgs) -> Result<()> {
                 buf.push(b'\n');
             }
             SphereFormat::Triangles => {
-                buf.extend_from_slice(triangles_line(&s).as_bytes());
+                buf.extend_from_slice(triangles_line(&s.sorted_triangles()).as_bytes());
                 buf.push(b'\n');
             }
         }

@@ -306,7 +306,8 @@ impl SphereCode {
     }
 }
 
-const LETTERS: &[u8] = b"abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ";
+/// The vertex letters of the `n:lists` text forms (`n <= 52`).
+pub(crate) const LETTERS: &[u8] = b"abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ";
 
 /// Formats a rotation system (counterclockwise lists) in the `n:lists` text form.
 pub(crate) fn format_rotation(rot: &[Vec<u32>]) -> String {

@@ -79,6 +79,31 @@ pub fn orient_surface(tris: &mut [[u32; 3]]) -> bool {
     ok
 }
 
+/// The edges `[v, w]`, `v < w`, of neighbour lists (`nbrs[v]` = neighbours of
+/// `v`), sorted. Shared with [`crate::disk`].
+pub(crate) fn sorted_edges(nbrs: &[Vec<u32>]) -> Vec<[u32; 2]> {
+    let mut e: Vec<[u32; 2]> = (0..nbrs.len() as u32)
+        .flat_map(|v| nbrs[v as usize].iter().filter(move |&&w| v < w).map(move |&w| [v, w]))
+        .collect();
+    e.sort_unstable();
+    e
+}
+
+/// Triangles as sorted vertex triples, sorted (orientation forgotten). Shared with
+/// [`crate::disk`].
+pub(crate) fn sorted_triples(triangles: &[[u32; 3]]) -> Vec<[u32; 3]> {
+    let mut t: Vec<[u32; 3]> = triangles
+        .iter()
+        .map(|t| {
+            let mut s = *t;
+            s.sort_unstable();
+            s
+        })
+        .collect();
+    t.sort_unstable();
+    t
+}
+
 impl Sphere {
     /// Builds a sphere from unoriented triangles on `0..n`, orienting them coherently
     /// (keeping the orientation of the first triangle).
@@ -194,25 +219,11 @@ impl Sphere {
     }
     /// The edges as sorted pairs, sorted.
     pub fn edges(&self) -> Vec<[u32; 2]> {
-        let mut e: Vec<[u32; 2]> = (0..self.n as u32)
-            .flat_map(|v| self.neighbours(v).iter().filter(move |&&w| v < w).map(move |&w| [v, w]))
-            .collect();
-        e.sort_unstable();
-        e
+        sorted_edges(&self.rotation)
     }
     /// The triangles as sorted vertex triples, sorted (orientation forgotten).
     pub fn sorted_triangles(&self) -> Vec<[u32; 3]> {
-        let mut t: Vec<[u32; 3]> = self
-            .triangles
-            .iter()
-            .map(|t| {
-                let mut s = *t;
-                s.sort_unstable();
-                s
-            })
-            .collect();
-        t.sort_unstable();
-        t
+        sorted_triples(&self.triangles)
     }
     /// The sphere with vertex `v` renamed `perm[v]` (orientation kept).
     pub fn relabel(&self, perm: &[u32]) -> Sphere {

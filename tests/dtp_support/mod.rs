@@ -94,9 +94,15 @@ pub fn random_dtp(n: usize, rng: &mut Rng) -> Dtp {
 /// All vertex permutations preserving the triangle set, by brute force over all `n!`
 /// permutations (Heap's algorithm). Only for `n <= 8`.
 pub fn brute_force_group(s: &Sphere) -> Vec<Vec<u32>> {
-    let n = s.n();
+    triangle_set_group(s.n(), &s.sorted_triangles())
+}
+
+/// All permutations of `0..n` mapping the (unoriented) triangles onto themselves,
+/// by brute force over all `n!` permutations (Heap's algorithm), sorted. Only for
+/// `n <= 8`.
+pub fn triangle_set_group(n: usize, triangles: &[[u32; 3]]) -> Vec<Vec<u32>> {
     assert!(n <= 8);
-    let tris: BTreeSet<[u32; 3]> = s.sorted_triangles().into_iter().collect();
+    let tris: BTreeSet<[u32; 3]> = triangles.iter().map(|&t| sorted(t)).collect();
     let mut out = Vec::new();
     let mut p: Vec<u32> = (0..n as u32).collect();
     let mut c = vec![0usize; n];
