@@ -233,3 +233,21 @@ proptest! {
         }
     }
 }
+
+/// The published catalogue's graphs were canonicalised by earlier versions of the
+/// labelling; every faster version must give the same forms (ids and hashes depend
+/// on them). Each stored graph is its own canonical form, and so is a random
+/// isomorph of it, for every entry of catalog/v2.
+#[test]
+fn published_canonical_forms_are_reproduced() {
+    let p = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("catalog/v2/catalogue.json");
+    let cat = reebcat::catalog::load(&p).expect("catalog/v2/catalogue.json is committed");
+    let mut checked = 0;
+    for (i, e) in cat.entries.iter().enumerate() {
+        let g = &e.signature.graph;
+        assert_eq!(&g.canonical(), g, "{}", e.id);
+        assert_eq!(&random_symmetry(g, i as u64).canonical(), g, "{}", e.id);
+        checked += 1;
+    }
+    assert!(checked > 10_000);
+}
