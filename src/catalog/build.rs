@@ -122,7 +122,12 @@ pub fn build(
             &b.signature.text,
         ))
     });
-    super::simplify::add_transitions(&mut entries);
+    // A part's transitions would name the part's ids, which `merge` renumbers and
+    // then recomputes the transitions over the whole: computing them here (the
+    // largest cost of a part after its enumeration) would be thrown away.
+    if part.is_none() {
+        super::simplify::add_transitions(&mut entries);
+    }
     let mut cat = Catalogue {
         schema_version: SCHEMA_VERSION,
         generator: Generator {
