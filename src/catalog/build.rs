@@ -20,7 +20,13 @@ pub fn enumerate(cfg: &crate::enumerate::Config, progress: crate::enumerate::Pro
 
 /// Degree-independent class id of a canonical signature.
 pub fn class_id(sig: &RawSignature) -> String {
-    format!("S-{}", &sha256_hex(sig.to_text().as_bytes())[..10])
+    class_id_of_text(&sig.to_text())
+}
+
+/// [`class_id`] of a canonical signature given as its text (as a census item
+/// holds it): `S-` and the first 10 hex digits of the text's SHA-256.
+pub fn class_id_of_text(text: &str) -> String {
+    format!("S-{}", &sha256_hex(text.as_bytes())[..10])
 }
 
 /// Stable entry id: derived from the kind, its parameters and the canonical form.

@@ -1,13 +1,33 @@
 //! `reebcat classify`: the census of local neighbourhoods of a mesh.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use clap::Args;
 use reebcat::classify::{census_json, classify_with_progress, Outcome, Stage};
-use reebcat::Result;
+use reebcat::export::census_vtu::{census_grids, write_census_vtu};
+use reebcat::{Error, Result};
 
 use super::input::{load, ties, MapSource};
-use super::out::{find_catalog, Progress, CATALOG_ENV};
+use super::out::{self, find_catalog, is_stdout, Progress, CATALOG_ENV};
+
+/// Refuses a `--out` that is not a `.vtu` file name, before the census is computed.
+fn check_out(out: &Path) -> Result<()> {
+    if is_stdout(out) {
+        return Err(Error::Input(
+            "--out -: the census for ParaView is two files (FILE.vtu and FILE.jacobi.vtu), not standard output; \
+             give a file name ending in .vtu (--json prints the census on standard output)"
+                .into(),
+        ));
+    }
+    if !out.extension().is_some_and(|e| e.eq_ignore_ascii_case("vtu")) {
+        return Err(Error::Input(format!(
+            "--out {}: classify writes .vtu files (the mesh, and FILE.jacobi.vtu with the Jacobi set); \
+             give a name ending in .vtu (--json prints the census as JSON)",
+            out.display()
+        )));
+    }
+    Ok(())
+}
 
 /// Arguments of `reebcat classify`.
 #[derive(Args, Debug)]
@@ -26,7 +46,12 @@ pub struct ClassifyArgs {
     /// List every simplex with its outcome.
     #[arg(long)]
     ids: bool,
-    /// No progress on standard error.
+    /// Also write the census for ParaView and TTK: FILE.vtu, the mesh with per-vertex
+    /// arrays, and FILE.jacobi.vtu, the Jacobi edges and crossings (arrays and codes:
+    /// docs/CATALOG.md).
+    #[arg(long, value_name = "FILE.vtu")]
+    out: Option<PathBuf>,
+    /// No progress on standard error, and no note of the files written.
     #[arg(long, short)]
     quiet: bool,
 }
@@ -34,6 +59,9 @@ pub struct ClassifyArgs {
 /// Runs `reebcat classify`; exits 1 when a neighbourhood within the catalogue's
 /// bounds is missing from it (a completeness failure).
 pub fn run(a: ClassifyArgs) -> Result<i32> {
+    if let Some(out) = &a.out {
+        check_out(out)?;
+    }
     let (data, map) = load(&a.mesh, &a.map)?;
     // An explicit --catalog or $REEBCAT_CATALOG must exist; the published file is optional.
     let (cat_path, not_found) = match find_catalog(a.catalog.as_deref()) {
@@ -66,6 +94,30 @@ pub fn run(a: ClassifyArgs) -> Result<i32> {
         .iter()
         .filter(|i| i.outcome == Outcome::Missing)
         .count();
+    if let Some(file) = &a.out {
+        let grids = census_grids(&data.complex, data.positions.as_deref(), &map, &census)?;
+        let [mesh, jacobi] = write_census_vtu(file, &grids)?;
+        if !a.quiet {
+            let crossings = grids.jacobi.cells.iter().filter(|c| c.0 == 1).count() / 2;
+            let notes = [
+                format!(
+                    "wrote {} (the mesh: {} points, {} tetrahedra, per-vertex census arrays)",
+                    mesh.display(),
+                    grids.mesh.points.len(),
+                    grids.mesh.cells.len()
+                ),
+                format!(
+                    "wrote {} (the Jacobi set: {} edges as lines, {crossings} crossings as two vertices each)",
+                    jacobi.display(),
+                    grids.jacobi.cells.len() - 2 * crossings
+                ),
+            ];
+            for n in notes {
+                // With --json, standard output carries the census itself.
+                out::report(a.json, &n)?;
+            }
+        }
+    }
     if a.json {
         let mut v = census_json(&census);
         v["catalogue"] = serde_json::json!(cat_path.as_ref().map(|p| p.display().to_string()));

@@ -10,12 +10,17 @@ pub mod tet;
 mod tokens;
 mod vtk;
 mod vtu;
+mod vtu_grid;
 
 pub use atomic::write_atomic;
 pub use rsd::{format_rsd, parse_rsd, read_rsd, write_rsd};
 pub use tet::{format_tet, parse_tet, read_tet, write_tet};
 pub use vtk::{format_vtk, parse_vtk, read_vtk, write_vtk};
-pub use vtu::{format_vtu, parse_vtu, read_vtu, write_vtu, VtuEncoding};
+pub use vtu::{parse_vtu, read_vtu, VtuEncoding};
+pub use vtu_grid::{
+    format_vtu, format_vtu_grid, parse_vtu_grid, read_vtu_grid, string_table, write_vtu, write_vtu_grid, DataArray,
+    VtkType, VtuGrid,
+};
 
 use std::path::Path;
 

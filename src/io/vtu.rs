@@ -1,4 +1,6 @@
-//! VTK XML unstructured grids (`.vtu`) of tetrahedra (VTK cell type 10).
+//! Reading VTK XML unstructured grids (`.vtu`): meshes of tetrahedra (VTK cell type
+//! 10) here, grids of any cells with cell and field data in [`super::vtu_grid`],
+//! which also holds the writers, through the scanner and array reader below.
 //!
 //! Read: `DataArray`s in `format="ascii"`, `format="binary"` (base64, with a
 //! `UInt32` or `UInt64` block header as `header_type` says, optionally zlib
@@ -6,25 +8,24 @@
 //! (raw `AppendedData` after the `_` marker), little- or big-endian
 //! (`byte_order`). Point-data arrays become fields (component `k` of a
 //! multi-component array `v` is the field `v[k]`); cell data is ignored.
-//! Write: ASCII, base64, base64 + zlib, or appended raw.
+//! Write ([`super::vtu_grid`]): ASCII, base64, base64 + zlib, or appended raw.
 //!
 //! The XML is read by a small scanner that knows only what VTK writes (elements,
 //! attributes, comments, processing instructions): enough for `.vtu` files, and
 //! every error names the line of the tag (and the byte offset for binary data).
 //! Complexity: linear in the file size, plus [`crate::mesh::Complex::new`].
 
-use std::fmt::Write as _;
-use std::io::{Read, Write as _};
+use std::io::Read;
 use std::path::Path;
 
 use base64::Engine as _;
 
 use super::tokens::parse_finite;
-use super::vtk::{cell_type_name, check_name};
-use super::{build_complex, write_atomic, MeshData};
+use super::vtk::cell_type_name;
+use super::{build_complex, MeshData};
 use crate::error::{Error, Result};
 
-/// How [`format_vtu`] encodes data arrays.
+/// How [`super::format_vtu`] and [`super::format_vtu_grid`] encode data arrays.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum VtuEncoding {
     /// `format="ascii"`.
@@ -55,7 +56,7 @@ struct Elem {
     parent: Option<usize>,
 }
 
-struct Doc<'a> {
+pub(super) struct Doc<'a> {
     b: &'a [u8],
     file: &'a str,
     elems: Vec<Elem>,
@@ -64,24 +65,28 @@ struct Doc<'a> {
 }
 
 impl Doc<'_> {
-    fn line_at(&self, pos: usize) -> usize {
+    pub(super) fn line_at(&self, pos: usize) -> usize {
         super::line_at(self.b, pos)
     }
-    fn err(&self, pos: usize, msg: impl Into<String>) -> Error {
+    pub(super) fn err(&self, pos: usize, msg: impl Into<String>) -> Error {
         Error::parse(self.file, self.line_at(pos), msg)
     }
-    fn attr<'s>(&'s self, e: usize, name: &str) -> Option<&'s str> {
+    pub(super) fn attr<'s>(&'s self, e: usize, name: &str) -> Option<&'s str> {
         self.elems[e]
             .attrs
             .iter()
             .find(|(n, _)| n == name)
             .map(|(_, v)| v.as_str())
     }
-    fn children<'s>(&'s self, e: usize, name: &'s str) -> impl Iterator<Item = usize> + 's {
+    pub(super) fn children<'s>(&'s self, e: usize, name: &'s str) -> impl Iterator<Item = usize> + 's {
         (0..self.elems.len())
             .filter(move |&i| self.elems[i].parent == Some(e) && self.elems[i].name == name)
     }
-    fn child(&self, e: usize, name: &str) -> Result<usize> {
+    /// Where element `e` starts (for errors).
+    pub(super) fn at(&self, e: usize) -> usize {
+        self.elems[e].at
+    }
+    pub(super) fn child(&self, e: usize, name: &str) -> Result<usize> {
         self.children(e, name).next().ok_or_else(|| {
             self.err(
                 self.elems[e].at,
@@ -270,7 +275,7 @@ fn base64_concat(text: &[u8]) -> std::result::Result<Vec<u8>, String> {
 
 /// How binary numbers are laid out.
 #[derive(Clone, Copy)]
-struct Layout {
+pub(super) struct Layout {
     big_endian: bool,
     header64: bool,
     zlib: bool,
@@ -387,8 +392,20 @@ fn unpack(data: &[u8], lay: Layout, expected: usize) -> std::result::Result<Vec<
     Ok(out)
 }
 
-/// Parses the bytes of a `.vtu` file; `file` names it in errors.
-pub fn parse_vtu(bytes: &[u8], file: &str) -> Result<MeshData> {
+/// What every reader of a `.vtu` document needs first: the layout of binary data,
+/// the one `<Piece>` and its counts, and the points.
+pub(super) struct Opened<'a> {
+    pub(super) doc: Doc<'a>,
+    pub(super) lay: Layout,
+    pub(super) grid: usize,
+    pub(super) piece: usize,
+    pub(super) n_points: usize,
+    pub(super) n_cells: usize,
+    pub(super) points: Vec<[f64; 3]>,
+}
+
+/// Scans `bytes` and reads the header, the piece's counts and its points.
+pub(super) fn open<'a>(bytes: &'a [u8], file: &'a str) -> Result<Opened<'a>> {
     let doc = scan(bytes, file)?;
     let root = doc
         .elems
@@ -446,6 +463,7 @@ pub fn parse_vtu(bytes: &[u8], file: &str) -> Result<MeshData> {
             "files with several <Piece>s are not supported",
         ));
     }
+    drop(pieces);
     let count = |name: &str| -> Result<usize> {
         let v = doc
             .attr(piece, name)
@@ -457,21 +475,38 @@ pub fn parse_vtu(bytes: &[u8], file: &str) -> Result<MeshData> {
             )
         })
     };
-    let nv = count("NumberOfPoints")?;
-    let nc = count("NumberOfCells")?;
-
-    let read = |e: usize, n_tuples: usize, finite: bool| -> Result<(String, usize, Vec<f64>)> {
-        read_array(&doc, e, lay, n_tuples, finite)
-    };
+    let n_points = count("NumberOfPoints")?;
+    let n_cells = count("NumberOfCells")?;
     let points_el = doc.child(doc.child(piece, "Points")?, "DataArray")?;
-    let (_, pc, points) = read(points_el, nv, true)?;
+    let (_, pc, points) = read_array(&doc, points_el, lay, n_points, true)?;
     if pc != 3 {
         return Err(doc.err(
             doc.elems[points_el].at,
             format!("Points have {pc} components, expected 3"),
         ));
     }
-    let cells_el = doc.child(piece, "Cells")?;
+    let points = points.chunks_exact(3).map(|p| [p[0], p[1], p[2]]).collect();
+    Ok(Opened { doc, lay, grid, piece, n_points, n_cells, points })
+}
+
+/// The cells of a piece: VTK type and point ids of each.
+pub(super) struct Cells {
+    pub(super) types: Vec<u8>,
+    /// Cell `i`'s point ids are `connectivity[offsets[i - 1]..offsets[i]]`.
+    pub(super) offsets: Vec<usize>,
+    pub(super) connectivity: Vec<u32>,
+    /// The line of the connectivity array (for errors about one cell).
+    pub(super) line: usize,
+}
+
+/// Reads `<Cells>`. With `only_tets` (a mesh reader), any type but the tetrahedron
+/// (10) is refused and every cell must have 4 points; otherwise each cell has at
+/// least one point.
+pub(super) fn read_cells(o: &Opened, only_tets: bool) -> Result<Cells> {
+    let doc = &o.doc;
+    let file = doc.file;
+    let (nv, nc) = (o.n_points, o.n_cells);
+    let cells_el = doc.child(o.piece, "Cells")?;
     let named = |n: &str| -> Result<usize> {
         doc.children(cells_el, "DataArray")
             .find(|&e| doc.attr(e, "Name") == Some(n))
@@ -483,36 +518,46 @@ pub fn parse_vtu(bytes: &[u8], file: &str) -> Result<MeshData> {
             })
     };
     let (conn_el, off_el, ty_el) = (named("connectivity")?, named("offsets")?, named("types")?);
-    let (_, _, types) = read(ty_el, nc, false)?;
-    if let Some((i, &t)) = types.iter().enumerate().find(|(_, &t)| t != 10.0) {
-        return Err(doc.err(
-            doc.elems[ty_el].at,
+    let (_, _, types) = read_array(doc, ty_el, o.lay, nc, false)?;
+    let bad_type = |i: usize, t: f64| match only_tets {
+        true => (t != 10.0).then(|| {
             format!(
                 "cell {i} has VTK type {t} ({}); only tetrahedra (type 10) are supported",
                 cell_type_name(t as i64)
-            ),
-        ));
+            )
+        }),
+        false => (t.fract() != 0.0 || !(0.0..=255.0).contains(&t))
+            .then(|| format!("cell {i} has VTK type {t}, not a cell type")),
+    };
+    if let Some(m) = types.iter().enumerate().find_map(|(i, &t)| bad_type(i, t)) {
+        return Err(doc.err(doc.elems[ty_el].at, m));
     }
-    let (_, _, offsets) = read(off_el, nc, false)?;
-    let (_, _, conn) = read(conn_el, nc.saturating_mul(4), false)?;
-    let conn_line = doc.line_at(doc.elems[conn_el].at);
-    let mut tets = Vec::with_capacity(nc);
+    let (_, _, offsets) = read_array(doc, off_el, o.lay, nc, false)?;
+    let mut ends = Vec::with_capacity(nc);
     let mut prev = 0usize;
     for (i, &of) in offsets.iter().enumerate() {
         // Compared as f64: an offset that is not an integer (NaN, 4.5 in a float
         // array) is never prev + 4, and `as usize` would truncate it to one that is.
-        if of != (prev + 4) as f64 {
-            return Err(doc.err(
-                doc.elems[off_el].at,
-                format!("offsets: cell {i} has {} vertices; a tetrahedron has 4", of - prev as f64),
-            ));
+        let bad = match only_tets {
+            true => (of != (prev + 4) as f64)
+                .then(|| format!("offsets: cell {i} has {} vertices; a tetrahedron has 4", of - prev as f64)),
+            false => (!(of > prev as f64 && of.fract() == 0.0 && of <= u32::MAX as f64))
+                .then(|| format!("offsets: cell {i} ends at {of}, not after the previous cell's end {prev}")),
+        };
+        if let Some(m) = bad {
+            return Err(doc.err(doc.elems[off_el].at, m));
         }
-        let o = prev + 4;
-        let t = [conn[prev], conn[prev + 1], conn[prev + 2], conn[prev + 3]];
-        if let Some(&v) = t.iter().find(|&&v| !is_index(v, nv)) {
+        prev = of as usize;
+        ends.push(prev);
+    }
+    let (_, _, conn) = read_array(doc, conn_el, o.lay, prev, false)?;
+    let line = doc.line_at(doc.elems[conn_el].at);
+    let mut start = 0;
+    for (i, &end) in ends.iter().enumerate() {
+        if let Some(&v) = conn[start..end].iter().find(|&&v| !is_index(v, nv)) {
             return Err(Error::parse(
                 file,
-                conn_line,
+                line,
                 if v.fract() == 0.0 {
                     format!("connectivity: cell {i}: vertex id {v} out of range 0..{nv}")
                 } else {
@@ -520,31 +565,51 @@ pub fn parse_vtu(bytes: &[u8], file: &str) -> Result<MeshData> {
                 },
             ));
         }
-        tets.push(t.map(|v| v as u32));
-        prev = o;
+        start = end;
     }
+    Ok(Cells {
+        types: types.iter().map(|&t| t as u8).collect(),
+        offsets: ends,
+        connectivity: conn.iter().map(|&v| v as u32).collect(),
+        line,
+    })
+}
+
+/// The `DataArray`s of section `name` (`PointData`, `CellData`) of the piece, each
+/// with `n_tuples` tuples: (name, components, values).
+pub(super) fn read_section(o: &Opened, name: &str, n_tuples: usize) -> Result<Vec<(String, usize, Vec<f64>)>> {
+    let mut out = Vec::new();
+    if let Some(sec) = o.doc.children(o.piece, name).next() {
+        for e in o.doc.children(sec, "DataArray") {
+            out.push(read_array(&o.doc, e, o.lay, n_tuples, true)?);
+        }
+    }
+    Ok(out)
+}
+
+/// Parses the bytes of a `.vtu` file; `file` names it in errors.
+pub fn parse_vtu(bytes: &[u8], file: &str) -> Result<MeshData> {
+    let o = open(bytes, file)?;
+    let cells = read_cells(&o, true)?;
+    let tets: Vec<[u32; 4]> = cells.connectivity.chunks_exact(4).map(|t| [t[0], t[1], t[2], t[3]]).collect();
     let mut fields = Vec::new();
-    if let Some(pd) = doc.children(piece, "PointData").next() {
-        for e in doc.children(pd, "DataArray") {
-            let (name, ncomp, vals) = read(e, nv, true)?;
-            if ncomp == 1 {
-                fields.push((name, vals));
-            } else {
-                for k in 0..ncomp {
-                    fields.push((
-                        format!("{name}[{k}]"),
-                        vals.iter().skip(k).step_by(ncomp).copied().collect(),
-                    ));
-                }
+    for (name, ncomp, vals) in read_section(&o, "PointData", o.n_points)? {
+        if ncomp == 1 {
+            fields.push((name, vals));
+        } else {
+            for k in 0..ncomp {
+                fields.push((
+                    format!("{name}[{k}]"),
+                    vals.iter().skip(k).step_by(ncomp).copied().collect(),
+                ));
             }
         }
     }
-    let lines = vec![conn_line; tets.len()];
-    let complex = build_complex(nv, tets, &lines, file)?;
-    let positions = points.chunks_exact(3).map(|p| [p[0], p[1], p[2]]).collect();
+    let lines = vec![cells.line; tets.len()];
+    let complex = build_complex(o.n_points, tets, &lines, file)?;
     Ok(MeshData {
         complex,
-        positions: Some(positions),
+        positions: Some(o.points),
         fields,
         name: file.to_string(),
     })
@@ -565,7 +630,7 @@ fn is_index(v: f64, n: usize) -> bool {
 }
 
 /// Reads one `DataArray` with `n_tuples` tuples: (name, components, values).
-fn read_array(
+pub(super) fn read_array(
     doc: &Doc,
     e: usize,
     lay: Layout,
@@ -713,174 +778,4 @@ fn read_array(
         out.push(x);
     }
     Ok((name, ncomp, out))
-}
-
-/// Little-endian bytes of a sequence of values of one VTK type.
-enum Payload<'a> {
-    F64(&'a [f64]),
-    I64(Vec<i64>),
-    U8(Vec<u8>),
-}
-
-impl Payload<'_> {
-    fn ty(&self) -> &'static str {
-        match self {
-            Payload::F64(_) => "Float64",
-            Payload::I64(_) => "Int64",
-            Payload::U8(_) => "UInt8",
-        }
-    }
-    fn bytes(&self) -> Vec<u8> {
-        match self {
-            Payload::F64(v) => v.iter().flat_map(|x| x.to_le_bytes()).collect(),
-            Payload::I64(v) => v.iter().flat_map(|x| x.to_le_bytes()).collect(),
-            Payload::U8(v) => v.clone(),
-        }
-    }
-    fn ascii(&self) -> String {
-        let mut s = String::new();
-        let mut push = |t: String, i: usize| {
-            s.push_str(&t);
-            s.push(if i % 12 == 11 { '\n' } else { ' ' });
-        };
-        match self {
-            Payload::F64(v) => v
-                .iter()
-                .enumerate()
-                .for_each(|(i, x)| push(x.to_string(), i)),
-            Payload::I64(v) => v
-                .iter()
-                .enumerate()
-                .for_each(|(i, x)| push(x.to_string(), i)),
-            Payload::U8(v) => v
-                .iter()
-                .enumerate()
-                .for_each(|(i, x)| push(x.to_string(), i)),
-        }
-        s
-    }
-}
-
-/// Formats a mesh as a `.vtu` document with every field as point data.
-/// Missing domain positions are written as the origin.
-pub fn format_vtu(mesh: &MeshData, enc: VtuEncoding) -> Result<Vec<u8>> {
-    let cx = &mesh.complex;
-    let n = cx.n_vertices();
-    let pts: Vec<f64> = (0..n)
-        .flat_map(|v| {
-            mesh.positions
-                .as_ref()
-                .and_then(|p| p.get(v))
-                .copied()
-                .unwrap_or([0.0; 3])
-        })
-        .collect();
-    for (name, vals) in &mesh.fields {
-        check_name(name)?;
-        if vals.len() != n || vals.iter().any(|x| !x.is_finite()) {
-            return Err(Error::Input(format!(
-                "field '{name}' needs {n} finite values"
-            )));
-        }
-    }
-    let conn: Vec<i64> = cx.tets().iter().flat_map(|t| t.map(i64::from)).collect();
-    let offs: Vec<i64> = (1..=cx.n_tets() as i64).map(|i| 4 * i).collect();
-    let types = vec![10u8; cx.n_tets()];
-    let mut appended: Vec<u8> = Vec::new();
-    let mut array = |s: &mut String, name: &str, ncomp: usize, p: Payload| {
-        let _ = write!(
-            s,
-            "<DataArray type=\"{}\" Name=\"{name}\" NumberOfComponents=\"{ncomp}\"",
-            p.ty()
-        );
-        let bytes = p.bytes();
-        let b64 = base64::engine::general_purpose::STANDARD;
-        match enc {
-            VtuEncoding::Ascii => {
-                let _ = write!(s, " format=\"ascii\">\n{}\n</DataArray>\n", p.ascii());
-            }
-            VtuEncoding::Base64 => {
-                let mut block = (bytes.len() as u64).to_le_bytes().to_vec();
-                block.extend_from_slice(&bytes);
-                let _ = write!(
-                    s,
-                    " format=\"binary\">\n{}\n</DataArray>\n",
-                    b64.encode(&block)
-                );
-            }
-            VtuEncoding::Base64Zlib => {
-                let mut z =
-                    flate2::write::ZlibEncoder::new(Vec::new(), flate2::Compression::default());
-                // Writing to a Vec cannot fail.
-                let _ = z.write_all(&bytes);
-                let comp = z.finish().unwrap_or_default();
-                let nb: u64 = if bytes.is_empty() { 0 } else { 1 };
-                let header: Vec<u8> = [
-                    nb,
-                    bytes.len() as u64,
-                    bytes.len() as u64,
-                    comp.len() as u64,
-                ][..3 + nb as usize]
-                    .iter()
-                    .flat_map(|x| x.to_le_bytes())
-                    .collect();
-                let body = if nb == 0 {
-                    String::new()
-                } else {
-                    b64.encode(&comp)
-                };
-                let _ = write!(
-                    s,
-                    " format=\"binary\">\n{}{}\n</DataArray>\n",
-                    b64.encode(&header),
-                    body
-                );
-            }
-            VtuEncoding::AppendedRaw => {
-                let _ = writeln!(s, " format=\"appended\" offset=\"{}\"/>", appended.len());
-                appended.extend_from_slice(&(bytes.len() as u64).to_le_bytes());
-                appended.extend_from_slice(&bytes);
-            }
-        }
-    };
-    let mut s = String::new();
-    let comp = if enc == VtuEncoding::Base64Zlib {
-        " compressor=\"vtkZLibDataCompressor\""
-    } else {
-        ""
-    };
-    let _ = writeln!(s, "<?xml version=\"1.0\"?>");
-    let _ = writeln!(s, "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\"{comp}>");
-    let _ = writeln!(
-        s,
-        "<UnstructuredGrid>\n<Piece NumberOfPoints=\"{n}\" NumberOfCells=\"{}\">",
-        cx.n_tets()
-    );
-    if !mesh.fields.is_empty() {
-        s.push_str("<PointData>\n");
-        for (name, vals) in &mesh.fields {
-            array(&mut s, name, 1, Payload::F64(vals));
-        }
-        s.push_str("</PointData>\n");
-    }
-    s.push_str("<Points>\n");
-    array(&mut s, "Points", 3, Payload::F64(&pts));
-    s.push_str("</Points>\n<Cells>\n");
-    array(&mut s, "connectivity", 1, Payload::I64(conn));
-    array(&mut s, "offsets", 1, Payload::I64(offs));
-    array(&mut s, "types", 1, Payload::U8(types));
-    s.push_str("</Cells>\n</Piece>\n</UnstructuredGrid>\n");
-    let mut out = s.into_bytes();
-    if enc == VtuEncoding::AppendedRaw {
-        out.extend_from_slice(b"<AppendedData encoding=\"raw\">\n_");
-        out.extend_from_slice(&appended);
-        out.extend_from_slice(b"\n</AppendedData>\n");
-    }
-    out.extend_from_slice(b"</VTKFile>\n");
-    Ok(out)
-}
-
-/// Writes a mesh as `.vtu` (atomically).
-pub fn write_vtu(path: &Path, mesh: &MeshData, enc: VtuEncoding) -> Result<()> {
-    write_atomic(path, &format_vtu(mesh, enc)?)
 }

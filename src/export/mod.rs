@@ -1,12 +1,15 @@
 //! Graphs for other tools: signature graphs (THEORY §4.5), contour trees and
 //! Reeb graphs (THEORY §8) as [`petgraph`] graphs, and as Graphviz DOT through
 //! petgraph's writer, so they open in Graphviz, Gephi or networkx
-//! (`networkx.nx_pydot.read_dot`).
+//! (`networkx.nx_pydot.read_dot`); censuses as VTK files for ParaView and TTK
+//! ([`census_vtu`]).
 //!
 //! Signature graph nodes are named as `simplify` names sheets: `R<i>.<x>` for
 //! regular node `x` of `R_i`, `J<i>.<y>` for node `y` of `J_i`. Following the
 //! thesis's pictures, regular nodes are black and the singular node of each
 //! Jacobi region is white; passing Jacobi nodes are grey.
+
+pub mod census_vtu;
 
 use petgraph::dot::{Config, Dot};
 use petgraph::graph::{NodeIndex, UnGraph};
