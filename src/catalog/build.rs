@@ -29,11 +29,25 @@ pub fn class_id_of_text(text: &str) -> String {
     format!("S-{}", &sha256_hex(text.as_bytes())[..10])
 }
 
-/// Stable entry id: derived from the kind, its parameters and the canonical form.
+/// Vertex degrees from which entry ids carry [`LONG_ID_DIGITS`] hex digits.
+///
+/// Ten hex digits (40 bits) made every id of catalogue v2 (vertex degree ≤ 8, about
+/// 10⁴ entries) unique, but they collide at degree 9, where the classes run to about
+/// 10⁶ (two degree-9 classes shared `V9-be0ac79910` in the first part of the run):
+/// by the birthday bound, `N` ids of `b` bits collide with probability about
+/// `N² / 2^(b+1)`. Sixteen digits make that about 3·10⁻⁸ at `N = 10⁶`, and no id
+/// of the published degrees changes.
+pub const LONG_ID_FROM_DEGREE: u32 = 9;
+/// Hex digits of the longer entry ids.
+pub const LONG_ID_DIGITS: usize = 16;
+
+/// Stable entry id: derived from the kind, its parameters and the canonical form;
+/// ten hex digits of SHA-256, or [`LONG_ID_DIGITS`] from vertex degree
+/// [`LONG_ID_FROM_DEGREE`] on. Loading checks that ids are unique.
 pub fn entry_id(key: GroupKey, sig: &RawSignature) -> String {
-    let h =
-        &sha256_hex(format!("{}|{}|{}|{}", key.0.as_str(), key.1, key.2, sig.to_text()).as_bytes())
-            [..10];
+    let digits = if key.0 == Kind::Vertex && key.1 >= LONG_ID_FROM_DEGREE { LONG_ID_DIGITS } else { 10 };
+    let h = &sha256_hex(format!("{}|{}|{}|{}", key.0.as_str(), key.1, key.2, sig.to_text()).as_bytes())
+        [..digits];
     match key.0 {
         Kind::Edge => format!("E{}-{h}", key.1),
         Kind::Crossing => format!("X{}.{}-{h}", key.1, key.2),

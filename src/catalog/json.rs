@@ -159,10 +159,13 @@ pub fn checked<G: GraphForm>(cat: Catalogue<G>, name: &str) -> Result<Catalogue<
 
 /// Checks what the types cannot: every entry's signature graph is well formed
 /// (partners in range, so later code may index by them), its text is its graph's,
-/// and ids are unique. A file with a valid hash can still have been written by a
-/// different program, so this runs on every load. Complexity: O(file size).
+/// ids are unique, and one class id names one signature. A file with a valid hash
+/// can still have been written by a different program, so this runs on every load.
+/// The last two also catch collisions of the truncated hashes ids are made of
+/// (`catalog::build::entry_id`, `class_id`). Complexity: O(file size).
 pub fn check_structure<G: GraphForm>(cat: &Catalogue<G>, name: &str) -> Result<()> {
     let mut ids = std::collections::HashSet::new();
+    let mut classes: std::collections::HashMap<&str, &str> = std::collections::HashMap::new();
     for (i, e) in cat.entries.iter().enumerate() {
         let bad = |m: String| Error::Catalog(format!("{name}: entry {i} ({}): {m}", e.id));
         e.signature
@@ -174,6 +177,10 @@ pub fn check_structure<G: GraphForm>(cat: &Catalogue<G>, name: &str) -> Result<(
         }
         if !ids.insert(e.id.as_str()) {
             return Err(bad("duplicate id".into()));
+        }
+        let text = e.signature.text.as_str();
+        if let Some(other) = classes.insert(e.class.as_str(), text).filter(|&t| t != text) {
+            return Err(bad(format!("class id {} also names the signature {other}", e.class)));
         }
     }
     Ok(())

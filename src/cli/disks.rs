@@ -20,7 +20,7 @@ pub enum DiskFormat {
     /// `reebcat spheres`); the boundary is the edges in one triangle.
     Triangles,
     /// One canonical code per line (`n:lists`: each vertex's neighbours
-    /// counterclockwise in the cone over the boundary, `_` for the cone's apex).
+    /// counterclockwise in the cone over the boundary, an underscore for the cone's apex).
     Code,
 }
 
