@@ -302,7 +302,7 @@ fn help_texts_name_no_rust_identifiers() {
             .map(|s| s.split("Options:").next().unwrap_or(""))
             .unwrap_or("")
             .lines()
-            .filter_map(|l| l.trim().split_whitespace().next())
+            .filter_map(|l| l.split_whitespace().next())
             .filter(|w| *w != "help")
             .map(String::from)
             .collect()

@@ -15,7 +15,10 @@ fn published() -> Index {
         .expect("the published catalogue loads")
 }
 
-fn summary(e: &Entry) -> (String, String, String, bool, String, BTreeSet<(u32, u32, Vec<String>, bool)>) {
+/// An entry's fields that the theorem determines, with its transitions as a set.
+type Summary = (String, String, String, bool, String, BTreeSet<(u32, u32, Vec<String>, bool)>);
+
+fn summary(e: &Entry) -> Summary {
     let transitions = e
         .transitions
         .iter()

@@ -164,7 +164,7 @@ impl Index {
     /// Every edge class of type `k ≥ 2` by the theorem, as entries (see
     /// [`Index::theorem_edge_entry`]).
     pub fn theorem_edge_entries(&self, k: u32) -> Vec<Entry> {
-        if k < 2 || k > THEOREM_MAX_K {
+        if !(2..=THEOREM_MAX_K).contains(&k) {
             return Vec::new();
         }
         crate::enumerate::edge_classes::classes(k)

@@ -66,7 +66,10 @@ impl Shard {
     }
 }
 
-fn shard_key(e: &Entry) -> (Kind, Option<u32>) {
+/// A shard's kind and, for vertices, degree.
+type ShardKey = (Kind, Option<u32>);
+
+fn shard_key(e: &Entry) -> ShardKey {
     (e.kind, if e.kind == Kind::Vertex { e.n } else { None })
 }
 
@@ -88,7 +91,7 @@ pub fn is_manifest(bytes: &[u8]) -> bool {
 /// file atomically. Returns the manifest.
 pub fn split(cat: &Catalogue, dir: &Path) -> Result<Manifest> {
     std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
-    let mut groups: Vec<((Kind, Option<u32>), Vec<&Entry>)> = Vec::new();
+    let mut groups: Vec<(ShardKey, Vec<&Entry>)> = Vec::new();
     for e in &cat.entries {
         match groups.last_mut() {
             Some((k, list)) if *k == shard_key(e) => list.push(e),
