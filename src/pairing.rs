@@ -36,6 +36,49 @@ pub fn for_each_matching(points: usize, mut f: impl FnMut(&[u8])) {
     rec(&mut partner, &mut f);
 }
 
+/// Number of partial pairings of `points` exit points, each matched to another or
+/// to the boundary `B` (THEORY §9.1; proofs/boundary.md, Lemma B1): the involutions
+/// of `points` elements, `T(n) = T(n−1) + (n−1)·T(n−2)`, which is
+/// `Σ_j C(n, 2j)·(2j−1)!!`. `None` past `u64`.
+pub fn partial_matchings_count(points: usize) -> Option<u64> {
+    let (mut before, mut t) = (1u64, 1u64);
+    for n in 2..=points as u64 {
+        let next = t.checked_add((n - 1).checked_mul(before)?)?;
+        before = t;
+        t = next;
+    }
+    Some(t)
+}
+
+/// Calls `f` with every partial pairing of `points` exit points as a partner
+/// array in which a point matched to the boundary `B` is its own partner — the
+/// pairing as an involution (proofs/boundary.md, Lemma B1). Lexicographic order of
+/// the arrays; perfect matchings ([`for_each_matching`]) are those without fixed
+/// points.
+pub fn for_each_partial_matching(points: usize, mut f: impl FnMut(&[u8])) {
+    assert!(points < 255);
+    let mut partner = vec![u8::MAX; points];
+    fn rec(partner: &mut [u8], f: &mut impl FnMut(&[u8])) {
+        let Some(x) = partner.iter().position(|&p| p == u8::MAX) else {
+            f(partner);
+            return;
+        };
+        // `x` to B first: its own partner is the smallest value it can take.
+        partner[x] = x as u8;
+        rec(partner, f);
+        for y in x + 1..partner.len() {
+            if partner[y] == u8::MAX {
+                partner[x] = y as u8;
+                partner[y] = x as u8;
+                rec(partner, f);
+                partner[y] = u8::MAX;
+            }
+        }
+        partner[x] = u8::MAX;
+    }
+    rec(&mut partner, &mut f);
+}
+
 /// The dihedral group of order `2q` acting on `q` points in circular order
 /// (rotations first, then reflections), as distinct permutations `g[x]`.
 pub fn dihedral(q: usize) -> Vec<Vec<u8>> {
