@@ -17,23 +17,31 @@ pub fn matchings_count(points: usize) -> u64 {
 /// Complexity: O((2p − 1)!!) calls, O(1) amortised work between them.
 pub fn for_each_matching(points: usize, mut f: impl FnMut(&[u8])) {
     assert!(points % 2 == 0 && points < 255);
-    let mut partner = vec![u8::MAX; points];
-    fn rec(partner: &mut [u8], f: &mut impl FnMut(&[u8])) {
-        let Some(x) = partner.iter().position(|&p| p == u8::MAX) else {
-            f(partner);
-            return;
-        };
-        for y in x + 1..partner.len() {
-            if partner[y] == u8::MAX {
-                partner[x] = y as u8;
-                partner[y] = x as u8;
-                rec(partner, f);
-                partner[x] = u8::MAX;
-                partner[y] = u8::MAX;
-            }
+    pair_from_first_free(&mut vec![u8::MAX; points], false, &mut f);
+}
+
+/// The common recursion of [`for_each_matching`] and [`for_each_partial_matching`]:
+/// the first unmatched point goes to the boundary (its own partner, when
+/// `to_boundary`) and then to every later unmatched point, in that order, which
+/// makes the arrays come in lexicographic order.
+fn pair_from_first_free(partner: &mut [u8], to_boundary: bool, f: &mut impl FnMut(&[u8])) {
+    let Some(x) = partner.iter().position(|&p| p == u8::MAX) else {
+        f(partner);
+        return;
+    };
+    if to_boundary {
+        partner[x] = x as u8;
+        pair_from_first_free(partner, to_boundary, f);
+    }
+    for y in x + 1..partner.len() {
+        if partner[y] == u8::MAX {
+            partner[x] = y as u8;
+            partner[y] = x as u8;
+            pair_from_first_free(partner, to_boundary, f);
+            partner[y] = u8::MAX;
         }
     }
-    rec(&mut partner, &mut f);
+    partner[x] = u8::MAX;
 }
 
 /// Number of partial pairings of `points` exit points, each matched to another or
@@ -57,26 +65,7 @@ pub fn partial_matchings_count(points: usize) -> Option<u64> {
 /// points.
 pub fn for_each_partial_matching(points: usize, mut f: impl FnMut(&[u8])) {
     assert!(points < 255);
-    let mut partner = vec![u8::MAX; points];
-    fn rec(partner: &mut [u8], f: &mut impl FnMut(&[u8])) {
-        let Some(x) = partner.iter().position(|&p| p == u8::MAX) else {
-            f(partner);
-            return;
-        };
-        // `x` to B first: its own partner is the smallest value it can take.
-        partner[x] = x as u8;
-        rec(partner, f);
-        for y in x + 1..partner.len() {
-            if partner[y] == u8::MAX {
-                partner[x] = y as u8;
-                partner[y] = x as u8;
-                rec(partner, f);
-                partner[y] = u8::MAX;
-            }
-        }
-        partner[x] = u8::MAX;
-    }
-    rec(&mut partner, &mut f);
+    pair_from_first_free(&mut vec![u8::MAX; points], true, &mut f);
 }
 
 /// The dihedral group of order `2q` acting on `q` points in circular order

@@ -348,7 +348,9 @@ pub fn tally_slice_reduced(
     // Per star of the memo met in this slice: its weight, and the slice's first
     // orbit with it (in the order met, so first orbits come in enumeration order).
     let mut met: Vec<(u32, u64, String)> = Vec::new();
-    let mut slot_of_star: std::collections::HashMap<u32, usize, FxBuild> = Default::default();
+    // Star index → position in `met` (`usize::MAX`: not met yet); star indices are
+    // dense, so a vector beats hashing on this per-orbit path.
+    let mut slot_of_star: Vec<usize> = Vec::new();
     let mut code = Vec::new();
     let mut coder = std::mem::take(&mut cache.coder);
     crate::dtp::orbit::for_each_orbit_with_prefix(n, group, prefix, |rep, size| {
@@ -403,12 +405,15 @@ pub fn tally_slice_reduced(
                 star
             }
         };
-        match slot_of_star.entry(star) {
-            std::collections::hash_map::Entry::Occupied(o) => met[*o.get()].1 += size,
-            std::collections::hash_map::Entry::Vacant(v) => {
-                v.insert(met.len());
+        if slot_of_star.len() <= star as usize {
+            slot_of_star.resize(cache.star_entries.len(), usize::MAX);
+        }
+        match slot_of_star[star as usize] {
+            usize::MAX => {
+                slot_of_star[star as usize] = met.len();
                 met.push((star, size, rep.to_string()));
             }
+            slot => met[slot].1 += size,
         }
     });
     cache.coder = coder;
