@@ -190,6 +190,24 @@ fn vertex_representatives_reproduce_their_entries() {
 
 // ---------- simplification ----------
 
+/// The catalogue's transitions look results up by fixed-order keys
+/// (`simplify::add_transitions`); a second computation looks each result's
+/// canonical form up among the entries' signatures.
+#[test]
+fn transitions_equal_lookups_by_canonical_form() {
+    let cat = catalogue(7);
+    let ids = reebcat::catalog::simplify::ids_by_signature(&cat.entries);
+    let mut with_result = 0;
+    for e in &cat.entries {
+        let direct = reebcat::catalog::simplify::transitions_of(&e.signature.graph, &|g| {
+            ids.get(g).cloned().unwrap_or_default()
+        });
+        assert_eq!(direct, e.transitions, "{}", e.id);
+        with_result += direct.iter().filter(|t| !t.result.is_empty()).count();
+    }
+    assert!(with_result > 100, "the check looks results up: {with_result}");
+}
+
 #[test]
 fn transitions_of_hand_checked_entries() {
     let cat = catalogue(5);

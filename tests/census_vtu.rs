@@ -99,7 +99,7 @@ struct Row {
 
 fn class_of_signature(sig: &str) -> String {
     let h: String = Sha256::digest(sig.as_bytes()).iter().map(|b| format!("{b:02x}")).collect();
-    format!("S-{}", &h[..10])
+    format!("S-{}", &h[..16])
 }
 
 fn row_of_item(kind: &str, i: usize, it: &Value) -> Row {

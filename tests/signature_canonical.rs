@@ -126,6 +126,49 @@ proptest! {
     }
 }
 
+/// The keys `canonical_form_seeing_keys` shows for `s`.
+fn candidate_keys(s: &RawSignature) -> Vec<Vec<u8>> {
+    let mut keys = Vec::new();
+    reebcat::signature::canonical_form_seeing_keys(s, |k| keys.push(k.to_vec()));
+    keys
+}
+
+fn fixed_key(s: &RawSignature) -> Vec<u8> {
+    let mut k = Vec::new();
+    reebcat::signature::fixed_order_key(s, &mut k);
+    k
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+
+    /// The memo of the enumeration and the transitions' index rely on this: every
+    /// isomorph of a graph has as fixed-order key one of the graph's candidate keys,
+    /// and the form computed while showing them is the canonical form.
+    #[test]
+    fn every_isomorph_has_a_candidate_key(s in arb_signature(4, 3, 4), seed in any::<u64>()) {
+        let keys = candidate_keys(&s);
+        prop_assert_eq!(keys.len(), 2 * s.m());
+        let t = random_symmetry(&s, seed);
+        prop_assert!(keys.contains(&fixed_key(&t)));
+        let mut seen = 0;
+        let form = reebcat::signature::canonical_form_seeing_keys(&s, |_| seen += 1);
+        prop_assert_eq!(form, s.canonical());
+        prop_assert_eq!(seen, 2 * s.m());
+    }
+
+    /// Equal fixed-order keys mean isomorphic graphs (checked by brute force), so a
+    /// key hit never names the wrong class.
+    #[test]
+    fn equal_fixed_order_keys_only_for_isomorphs(a in arb_signature(3, 3, 3), b in arb_signature(3, 3, 3)) {
+        let shared = candidate_keys(&a).iter().any(|k| candidate_keys(&b).contains(k));
+        prop_assert_eq!(shared, isomorphic(&a, &b));
+        if fixed_key(&a) == fixed_key(&b) {
+            prop_assert!(isomorphic(&a, &b));
+        }
+    }
+}
+
 /// Exhaustive check on tiny graphs: two Jacobi regions of at most 2 nodes, label
 /// fixed, at most 2 regular nodes each — every pair compared.
 #[test]

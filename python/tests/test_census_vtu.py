@@ -31,7 +31,7 @@ def decode(mesh, name, codes):
 
 
 def class_id(signature):
-    return "S-" + hashlib.sha256(signature.encode()).hexdigest()[:10] if signature else None
+    return "S-" + hashlib.sha256(signature.encode()).hexdigest()[:16] if signature else None
 
 
 def expected(kind, i, it):

@@ -3,6 +3,8 @@
 
 use std::collections::BTreeMap;
 
+use rayon::prelude::*;
+
 use super::json::{seal, sha256_hex};
 use super::model::*;
 use crate::enumerate::edge::edge_signature;
@@ -24,10 +26,17 @@ pub fn class_id(sig: &RawSignature) -> String {
 }
 
 /// [`class_id`] of a canonical signature given as its text (as a census item
-/// holds it): `S-` and the first 10 hex digits of the text's SHA-256.
+/// holds it): `S-` and the first [`CLASS_ID_DIGITS`] hex digits of the text's SHA-256.
 pub fn class_id_of_text(text: &str) -> String {
-    format!("S-{}", &sha256_hex(text.as_bytes())[..10])
+    format!("S-{}", &sha256_hex(text.as_bytes())[..CLASS_ID_DIGITS])
 }
+
+/// Hex digits of a class id: 64 bits. Classes do not depend on kind or degree, so
+/// one catalogue holds every class of every degree, about 10⁶ with vertex degree 9;
+/// 40 bits (the 10 digits of ids before degree 9 was enumerated) would collide with
+/// probability near one half, 64 bits with about 3·10⁻⁸. A 10-digit class id written
+/// before is the prefix of its class's id now.
+pub const CLASS_ID_DIGITS: usize = 16;
 
 /// Vertex degrees from which entry ids carry [`LONG_ID_DIGITS`] hex digits.
 ///
@@ -111,7 +120,10 @@ pub fn build(
     tallies: &BTreeMap<GroupKey, Tally>,
     certificates: Certificates,
 ) -> Catalogue {
-    let mut entries = Vec::new();
+    // Names are assigned in order; the entries themselves (texts, hashes, the edge
+    // equivalents' canonical forms) are built on all threads — at vertex degree 9
+    // there are about a million.
+    let mut named: Vec<(GroupKey, String, &RawSignature, &ClassCount)> = Vec::new();
     for (&key, tally) in tallies {
         // Group by base name to assign letters in canonical order.
         let mut by_name: BTreeMap<String, Vec<(&RawSignature, &ClassCount)>> = BTreeMap::new();
@@ -129,10 +141,12 @@ pub fn build(
                 } else {
                     name.clone()
                 };
-                entries.push(entry(key, name, sig, count));
+                named.push((key, name, sig, count));
             }
         }
     }
+    let mut entries: Vec<Entry> =
+        named.into_par_iter().map(|(key, name, sig, count)| entry(key, name, sig, count)).collect();
     entries.sort_by(|a, b| {
         (a.kind, a.k.or(a.n), a.m, &a.name, &a.signature.text).cmp(&(
             b.kind,

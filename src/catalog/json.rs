@@ -7,6 +7,7 @@
 
 use std::path::Path;
 
+use rayon::prelude::*;
 use sha2::{Digest, Sha256};
 
 use super::legacy::V1Catalogue;
@@ -46,11 +47,46 @@ pub fn sha256_hex(bytes: &[u8]) -> String {
 }
 
 /// The content hash of `cat` (ignoring its current `content_sha256`).
+///
+/// The JSON of the catalogue with `content_sha256` empty is streamed into the hash:
+/// a degree-9 catalogue is about 2 GB of JSON, too much to clone or buffer.
 pub fn content_hash<G: GraphForm>(cat: &Catalogue<G>) -> String {
-    let mut c = cat.clone();
-    c.content_sha256 = String::new();
-    let bytes = serde_json::to_vec(&c).expect("catalogue serialises");
-    sha256_hex(&bytes)
+    /// `Catalogue`'s fields in its order, with the hash field empty.
+    #[derive(serde::Serialize)]
+    struct Unsealed<'a, G> {
+        schema_version: u32,
+        generator: &'a super::model::Generator,
+        bounds: &'a super::model::Bounds,
+        part: &'a Option<String>,
+        conventions: &'a [String],
+        certificates: &'a super::model::Certificates,
+        entries: &'a [super::model::Entry<G>],
+        content_sha256: &'static str,
+    }
+    struct Hashing(Sha256);
+    impl std::io::Write for Hashing {
+        fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+            self.0.update(buf);
+            Ok(buf.len())
+        }
+        fn flush(&mut self) -> std::io::Result<()> {
+            Ok(())
+        }
+    }
+    let view = Unsealed {
+        schema_version: cat.schema_version,
+        generator: &cat.generator,
+        bounds: &cat.bounds,
+        part: &cat.part,
+        conventions: &cat.conventions,
+        certificates: &cat.certificates,
+        entries: &cat.entries,
+        content_sha256: "",
+    };
+    let mut w = std::io::BufWriter::with_capacity(1 << 16, Hashing(Sha256::new()));
+    serde_json::to_writer(&mut w, &view).expect("catalogue serialises");
+    let Hashing(h) = w.into_inner().map_err(|_| ()).expect("writing into a hash never fails");
+    h.finalize().iter().map(|b| format!("{b:02x}")).collect()
 }
 
 /// Sets `content_sha256`.
@@ -67,11 +103,12 @@ pub fn to_json(cat: &Catalogue) -> String {
     fn compact<T: serde::Serialize + ?Sized>(x: &T) -> String {
         serde_json::to_string(x).expect("catalogue serialises")
     }
-    fn list<T: serde::Serialize>(items: &[T], indent: &str) -> String {
+    fn list<T: serde::Serialize + Sync>(items: &[T], indent: &str) -> String {
         if items.is_empty() {
             return "[]".into();
         }
-        let lines: Vec<String> = items.iter().map(|x| format!("{indent}  {}", compact(x))).collect();
+        // Entries serialise independently; a million of them take seconds on one thread.
+        let lines: Vec<String> = items.par_iter().map(|x| format!("{indent}  {}", compact(x))).collect();
         format!("[\n{}\n{indent}]", lines.join(",\n"))
     }
     let c = &cat.certificates;

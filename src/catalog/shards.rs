@@ -168,7 +168,20 @@ pub fn load(path: &Path, want: &dyn Fn(Kind, Option<u32>) -> bool) -> Result<(Ca
         }
         let file = dir.join(&s.file);
         let name = file.display().to_string();
-        let bytes = std::fs::read(&file).map_err(|e| Error::io(&file, e))?;
+        let bytes = match std::fs::read(&file) {
+            Ok(b) => b,
+            // Shards too large for the repository are listed in its manifest but made
+            // by a script (README, "Catalogue").
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+                return Err(Error::Catalog(format!(
+                    "{name}: this shard of the manifest is not here ({} entries{}); make it with \
+                     scripts/regenerate-degree-9, or load a catalogue without it",
+                    s.entries,
+                    s.degree.map(|d| format!(", {} degree {d}", s.kind.as_str())).unwrap_or_default()
+                )))
+            }
+            Err(e) => return Err(Error::io(&file, e)),
+        };
         let h = sha256_hex(&bytes);
         if h != s.sha256 {
             return Err(Error::Catalog(format!(

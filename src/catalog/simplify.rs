@@ -23,13 +23,16 @@
 //! are no local neighbourhood of one point (not permitted). THEORY §5 states the
 //! rule for marked graphs.
 //!
-//! Complexity: O(N log N) for N nodes, plus one canonical form.
+//! Complexity: O(N log N) for N nodes, plus one canonical form (one labelling with
+//! the region order fixed when a whole catalogue's transitions are computed).
 
 use rayon::prelude::*;
 use std::collections::HashMap;
 
+use crate::enumerate::fxhash::FxBuild;
+
 use super::model::{Entry, Transition};
-use crate::signature::{JacobiRegion, RawSignature, RegularRegion};
+use crate::signature::{fixed_order_key, JacobiRegion, RawSignature, RegularRegion};
 
 /// What removing a sheet leaves.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -143,7 +146,16 @@ impl Work {
 }
 
 /// Removes regular node `node` of `R_region` from `sig`; `None` if there is no such node.
+/// A remaining graph is in canonical form.
 pub fn remove_sheet(sig: &RawSignature, region: usize, node: usize) -> Option<Removal> {
+    remove_sheet_as_built(sig, region, node).map(|r| match r {
+        Removal::Graph(g) => Removal::Graph(g.canonical()),
+        other => other,
+    })
+}
+
+/// [`remove_sheet`] with a remaining graph as the removal builds it, not canonical.
+fn remove_sheet_as_built(sig: &RawSignature, region: usize, node: usize) -> Option<Removal> {
     let m = sig.m();
     if region >= m || node >= sig.regular[region].nodes() as usize {
         return None;
@@ -206,7 +218,7 @@ pub fn remove_sheet(sig: &RawSignature, region: usize, node: usize) -> Option<Re
         },
     };
     debug_assert!(out.validate().is_ok(), "sheet removal keeps a valid graph");
-    Some(Removal::Graph(out.canonical()))
+    Some(Removal::Graph(out))
 }
 
 /// Canonical signature → ids of every entry with it, in catalogue order.
@@ -220,12 +232,18 @@ pub fn ids_by_signature(entries: &[Entry]) -> HashMap<&RawSignature, Vec<String>
     map
 }
 
-/// The transitions of one canonical signature, every sheet in walk order.
+/// The transitions of one canonical signature, every sheet in walk order; `ids`
+/// names the entries of a remaining graph, given in canonical form.
 pub fn transitions_of(sig: &RawSignature, ids: &dyn Fn(&RawSignature) -> Vec<String>) -> Vec<Transition> {
+    transitions_as_built(sig, &|g| ids(&g.canonical()))
+}
+
+/// [`transitions_of`] with `ids` given each remaining graph as the removal built it.
+fn transitions_as_built(sig: &RawSignature, ids: &dyn Fn(&RawSignature) -> Vec<String>) -> Vec<Transition> {
     let mut out = Vec::new();
     for (i, r) in sig.regular.iter().enumerate() {
         for x in 0..r.nodes() as usize {
-            let (result, regular) = match remove_sheet(sig, i, x) {
+            let (result, regular) = match remove_sheet_as_built(sig, i, x) {
                 Some(Removal::Graph(g)) => (ids(&g), false),
                 Some(Removal::Sheets(c)) => (Vec::new(), c == 1),
                 Some(Removal::NotLocal) | None => (Vec::new(), false),
@@ -242,19 +260,97 @@ pub fn transitions_of(sig: &RawSignature, ids: &dyn Fn(&RawSignature) -> Vec<Str
 }
 
 /// Fills in `transitions` of every entry (results are looked up among all of them).
+///
+/// A remaining graph is looked up by its [`fixed_order_key`], in an index holding
+/// the key of every rotation and reversal of every entry's graph: a graph is
+/// equivalent to an entry's exactly when its key is one of them, so each removal
+/// costs one labelling with the region order fixed instead of a canonical form's
+/// `2m` (the catalogue's largest cost after the enumeration at vertex degree 9).
 pub fn add_transitions(entries: &mut [Entry]) {
     let all: Vec<Vec<Transition>> = {
-        let ids = ids_by_signature(entries);
-        // Each entry's removals are independent canonical forms: the catalogue's
-        // largest cost after the enumeration, so spread over the threads.
-        entries
+        // Entries of several kinds and degrees share a graph: key each graph once.
+        let mut group_of: HashMap<&RawSignature, u32, FxBuild> = HashMap::default();
+        let mut groups: Vec<Vec<u32>> = Vec::new();
+        for (i, e) in entries.iter().enumerate() {
+            let g = *group_of.entry(&e.signature.graph).or_insert_with(|| {
+                groups.push(Vec::new());
+                (groups.len() - 1) as u32
+            });
+            groups[g as usize].push(i as u32);
+        }
+        // Per group, its keys end to end: (bytes, end of each key).
+        let keyed: Vec<(Vec<u8>, Vec<usize>)> = groups
             .par_iter()
-            .map(|e| transitions_of(&e.signature.graph, &|g| ids.get(g).cloned().unwrap_or_default()))
-            .collect()
+            .map(|g| {
+                let (mut bytes, mut ends) = (Vec::new(), Vec::new());
+                crate::signature::canonical_form_seeing_keys(&entries[g[0] as usize].signature.graph, |k| {
+                    bytes.extend_from_slice(k);
+                    ends.push(bytes.len());
+                });
+                (bytes, ends)
+            })
+            .collect();
+        let total = keyed.iter().map(|k| k.1.len()).sum();
+        let mut index: HashMap<&[u8], u32, FxBuild> = HashMap::with_capacity_and_hasher(total, FxBuild);
+        for (g, (bytes, ends)) in keyed.iter().enumerate() {
+            let mut from = 0;
+            for &to in ends {
+                // A symmetric graph shows one key for several rotations.
+                index.insert(&bytes[from..to], g as u32);
+                from = to;
+            }
+        }
+        // Most removals (nine in ten at vertex degree 8) leave a graph that is no
+        // entry; their region shapes already say so, without a labelling.
+        let shapes: std::collections::HashSet<Vec<u32>, FxBuild> =
+            groups.iter().map(|g| region_shape(&entries[g[0] as usize].signature.graph)).collect();
+        let ids = |g: &RawSignature| {
+            if !shapes.contains(&region_shape(g)) {
+                return Vec::new();
+            }
+            thread_local! {
+                static KEY: std::cell::RefCell<Vec<u8>> = const { std::cell::RefCell::new(Vec::new()) };
+            }
+            KEY.with(|key| {
+                let mut key = key.borrow_mut();
+                fixed_order_key(g, &mut key);
+                index.get(key.as_slice()).map(|&g| groups[g as usize].iter().map(|&i| entries[i as usize].id.clone()).collect())
+            })
+            .unwrap_or_default()
+        };
+        entries.par_iter().map(|e| transitions_as_built(&e.signature.graph, &ids)).collect()
     };
     for (e, t) in entries.iter_mut().zip(all) {
         e.transitions = t;
     }
+}
+
+/// The walk's regions as the cyclic sequence `R_0, J_0, R_1, …` of (regular node
+/// count) and (label, node count), least over rotations and reversal: equivalent
+/// graphs have equal shapes, so unequal shapes prove two graphs inequivalent.
+fn region_shape(sig: &RawSignature) -> Vec<u32> {
+    let m = sig.m();
+    // Items as triples, an R item tagged 0 and a J item tagged 1.
+    let items: Vec<[u32; 3]> = (0..m)
+        .flat_map(|i| {
+            let j = &sig.jacobi[i];
+            [[0, sig.regular[i].nodes(), 0], [1, u32::from(j.label), j.nodes]]
+        })
+        .collect();
+    let reversed: Vec<[u32; 3]> = items.iter().rev().copied().collect();
+    let mut best: Option<Vec<[u32; 3]>> = None;
+    for list in [&items, &reversed] {
+        for s in 0..list.len() {
+            if list[s][0] != 0 {
+                continue;
+            }
+            let rot: Vec<[u32; 3]> = list[s..].iter().chain(&list[..s]).copied().collect();
+            if best.as_ref().is_none_or(|b| rot < *b) {
+                best = Some(rot);
+            }
+        }
+    }
+    best.unwrap_or_default().into_iter().flatten().collect()
 }
 
 /// Entries from which no sheet removal is permitted, in catalogue order.

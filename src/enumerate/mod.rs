@@ -201,9 +201,19 @@ pub fn run(cfg: &Config, progress: Progress) -> Result<Enumeration> {
         Crossing(CrossingCert),
         Vertex { n: usize, si: usize, orbits: u64, weight: u64, raw: u64, free: u64, multi: u64, viol: u64 },
     }
-    type Acc = (BTreeMap<GroupKey, Tally>, Vec<Frag>, vertex::KeyCache);
+    type Acc = (BTreeMap<GroupKey, Tally>, Vec<Frag>);
+    // One memo per worker thread for the whole run: rayon folds into a fresh
+    // accumulator for every split of the work (17 of them for a 1/256 part of degree
+    // 9 on two threads), and a memo per accumulator recomputed the same canonical forms
+    // and star fibers for each. A thread only ever locks its own memo.
+    let caches: Vec<std::sync::Mutex<vertex::KeyCache>> =
+        (0..rayon::current_num_threads()).map(|_| Default::default()).collect();
     let process = |acc: &mut Acc, item: &Item| -> Result<()> {
-        let (tallies, frags, cache) = acc;
+        let (tallies, frags) = acc;
+        let mut cache = caches[rayon::current_thread_index().unwrap_or(0) % caches.len()]
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        let cache = &mut *cache;
         match *item {
             Item::Edge(k) => {
                 let c = edge::tally_edges(k, tallies.entry((Kind::Edge, k as u32, 0)).or_default())?;
@@ -282,13 +292,12 @@ pub fn run(cfg: &Config, progress: Progress) -> Result<Enumeration> {
     let folded: Result<(BTreeMap<GroupKey, Tally>, Vec<Frag>)> = mine_items
         .par_iter()
         .try_fold(
-            || (BTreeMap::new(), Vec::new(), vertex::KeyCache::default()),
+            || (BTreeMap::new(), Vec::new()),
             |mut acc, item| {
                 process(&mut acc, item)?;
                 Ok(acc)
             },
         )
-        .map(|r| r.map(|(t, f, _)| (t, f)))
         .try_reduce(
             || (BTreeMap::new(), Vec::new()),
             |(mut ta, mut fa), (tb, fb)| {

@@ -164,6 +164,12 @@ pub struct RegularVertexStats {
 #[derive(Default)]
 pub struct KeyCache {
     ids: std::collections::HashMap<Box<[u8]>, u32, FxBuild>,
+    /// [`crate::signature::fixed_order_key`] → index into `canon`, for every rotation
+    /// and reversal of every graph canonicalised: a new raw key costs one labelling
+    /// with its region order fixed, and the full form (`2m` labellings) runs once per
+    /// class.
+    by_fixed_order: std::collections::HashMap<Box<[u8]>, u32, FxBuild>,
+    fixed_key: Vec<u8>,
     canon: Vec<RawSignature>,
     /// Reduced code → index into `evaluated`.
     fibers: std::collections::HashMap<Box<[u8]>, u32, FxBuild>,
@@ -188,19 +194,33 @@ pub struct MemoStats {
 }
 
 impl KeyCache {
-    /// Entries above which the memo is dropped between stars, to bound memory.
-    pub const LIMIT: usize = 1 << 20;
+    /// Entries above which a map of the memo is dropped between slices, to bound memory.
+    pub const LIMIT: usize = 1 << 21;
 
-    /// Empties the memo if it has grown past [`KeyCache::LIMIT`]. Class ids index
-    /// `canon`, so both maps are dropped together.
+    /// Empties the parts of the memo that have grown past [`KeyCache::LIMIT`].
+    /// Class ids index `canon`, and `evaluated` and `star_entries` hold class ids:
+    /// the raw keys and the stars can go on their own, the rest only together.
+    /// The classes themselves (`canon`, a few per class in `by_fixed_order`) are
+    /// bounded by the catalogue's size and kept, so that no canonical form is
+    /// computed twice.
     pub fn trim(&mut self) {
-        if self.ids.len() > Self::LIMIT || self.stars.len() > Self::LIMIT {
+        if self.ids.len() > Self::LIMIT {
             self.ids.clear();
-            self.canon.clear();
-            self.fibers.clear();
-            self.evaluated.clear();
+        }
+        if self.stars.len() > Self::LIMIT || self.evaluated.len() > Self::LIMIT {
             self.stars.clear();
             self.star_entries.clear();
+            self.fibers.clear();
+            self.evaluated.clear();
+        }
+        if self.by_fixed_order.len() > 16 * Self::LIMIT {
+            self.ids.clear();
+            self.by_fixed_order.clear();
+            self.canon.clear();
+            self.stars.clear();
+            self.star_entries.clear();
+            self.fibers.clear();
+            self.evaluated.clear();
         }
     }
 
@@ -208,8 +228,22 @@ impl KeyCache {
         if let Some(&id) = self.ids.get(key) {
             return id;
         }
-        let id = self.canon.len() as u32;
-        self.canon.push(decode_key(key).canonical());
+        let raw = decode_key(key);
+        crate::signature::fixed_order_key(&raw, &mut self.fixed_key);
+        let id = match self.by_fixed_order.get(self.fixed_key.as_slice()) {
+            Some(&id) => id,
+            None => {
+                let id = self.canon.len() as u32;
+                let by_fixed_order = &mut self.by_fixed_order;
+                let canonical = crate::signature::canonical_form_seeing_keys(&raw, |key| {
+                    if !by_fixed_order.contains_key(key) {
+                        by_fixed_order.insert(key.into(), id);
+                    }
+                });
+                self.canon.push(canonical);
+                id
+            }
+        };
         self.ids.insert(key.into(), id);
         id
     }
@@ -228,22 +262,25 @@ pub struct Evaluated {
 fn evaluate(sf: &StarFiber, cache: &mut KeyCache) -> Evaluated {
     let mut ev = VertexEvaluator::new(sf);
     let mut out = Evaluated::default();
-    // A star produces few classes, so a linear scan beats hashing.
     let local = &mut out.classes;
     let regular = &mut out.regular;
+    // Class id → position in `local`: a star of degree 9 can have thousands of
+    // classes, too many for a linear scan per pairing.
+    let mut slot: Vec<u32> = Vec::new();
     for_each_matching(sf.n_exits(), |o| {
         let orientable = ev.orientable(o);
         match ev.key(o) {
             Some(key) => {
-                let id = cache.id(key);
+                let id = cache.id(key) as usize;
+                if slot.len() <= id {
+                    slot.resize(id + 1, u32::MAX);
+                }
                 // Matchings come in lexicographic order: the first is the smallest.
-                let e = match local.iter().position(|e| e.0 == id) {
-                    Some(i) => &mut local[i],
-                    None => {
-                        local.push((id, 0, 0, o.to_vec()));
-                        local.last_mut().expect("just pushed")
-                    }
-                };
+                if slot[id] == u32::MAX {
+                    slot[id] = local.len() as u32;
+                    local.push((id as u32, 0, 0, o.to_vec()));
+                }
+                let e = &mut local[slot[id] as usize];
                 if orientable {
                     e.1 += 1;
                 } else {

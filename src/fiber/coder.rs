@@ -92,23 +92,13 @@ impl Default for FiberCoder {
     }
 }
 
-/// Root of `x` with path halving.
-fn find(parent: &mut [u8; MAX_TRIANGLES], mut x: u8) -> u8 {
-    while parent[x as usize] != x {
-        let g = parent[parent[x as usize] as usize];
-        parent[x as usize] = g;
-        x = g;
-    }
-    x
-}
-
 impl FiberCoder {
     /// Writes the code of `(sphere, dtp)` into `out`; `None` when the star is too
     /// large for the bit sets or a count does not fit the byte code (then use
     /// [`StarFiber::with_shape`](super::star::StarFiber::with_shape)).
     ///
-    /// Complexity: `O(n · (n + α))` with word-sized sets; no allocation once the
-    /// scratch has grown to the largest star.
+    /// Complexity: `O(n²)` word operations (each direction floods each tetrahedron
+    /// once); no allocation once the scratch has grown to the largest star.
     pub fn code(&mut self, sphere: &Sphere, shape: &StarShape, dtp: &Dtp, out: &mut Vec<u8>) -> Option<CodedStar> {
         let n = sphere.n();
         let tris = sphere.triangles();
@@ -137,7 +127,6 @@ impl FiberCoder {
         // vertex, the sign changes that give the central edge types (Lemma 7.4):
         // consecutive neighbours of `v` are the other corners of a triangle at `v`.
         let mut changes = [0u8; MAX_VERTICES];
-        let mut exit_mask = 0u32;
         self.exits.clear();
         for (t, &[a, b, c]) in tris.iter().enumerate() {
             for (v, x, y) in [(a, b, c), (b, c, a), (c, a, b)] {
@@ -146,7 +135,6 @@ impl FiberCoder {
             let mut s = [pos[a as usize] as usize, pos[b as usize] as usize, pos[c as usize] as usize];
             s.sort_unstable();
             if s[1] - s[0] < n && s[2] - s[1] < n && s[0] + n2 - s[2] < n {
-                exit_mask |= 1 << t;
                 self.exits.push(t as u8);
             }
         }
@@ -167,47 +155,50 @@ impl FiberCoder {
             }
         }
         let edge_tris = shape.edge_triangles();
+        // Per tetrahedron, the tetrahedra it shares an active inner triangle with.
+        // Two link triangles share at most one edge, so toggling a bit per edge
+        // keeps these sets exact as the cones open and close.
+        let mut nbr = [0u32; MAX_TRIANGLES];
         let mut mask = 0u64;
         for d in 0..n2 {
-            mask ^= toggle[d];
-            let level = &mut self.levels[d];
-            let mut parent = [0u8; MAX_TRIANGLES];
-            for (t, p) in parent.iter_mut().enumerate().take(nt) {
-                *p = t as u8;
-            }
-            let mut active = exit_mask;
-            let mut bits = mask;
+            let mut bits = toggle[d];
+            mask ^= bits;
             while bits != 0 {
-                let [x, y] = edge_tris[bits.trailing_zeros() as usize].map(|t| t as u8);
+                let [x, y] = edge_tris[bits.trailing_zeros() as usize];
                 bits &= bits - 1;
-                active |= (1 << x) | (1 << y);
-                let (rx, ry) = (find(&mut parent, x), find(&mut parent, y));
-                parent[rx.max(ry) as usize] = rx.min(ry);
+                nbr[x as usize] ^= 1 << y;
+                nbr[y as usize] ^= 1 << x;
             }
+            let level = &mut self.levels[d];
+            level.comp = [NONE; MAX_TRIANGLES];
             // Number components by their first node: exit triangles in order, then
-            // inner triangles in edge order.
-            let mut id_of_root = [NONE; MAX_TRIANGLES];
+            // inner triangles in edge order; each is flooded when first met, so every
+            // tetrahedron is visited once.
             let mut next = 0u8;
-            let mut name = |parent: &mut [u8; MAX_TRIANGLES], t: u8, level: &mut Level| {
-                let r = find(parent, t) as usize;
-                if id_of_root[r] == NONE {
-                    id_of_root[r] = next;
-                    level.rep[next as usize] = t;
-                    next += 1;
+            let mut flood = |t: u8, level: &mut Level| {
+                if level.comp[t as usize] != NONE {
+                    return;
+                }
+                let id = next;
+                next += 1;
+                level.rep[id as usize] = t;
+                let (mut seen, mut todo) = (1u32 << t, 1u32 << t);
+                while todo != 0 {
+                    let u = todo.trailing_zeros() as usize;
+                    todo &= todo - 1;
+                    level.comp[u] = id;
+                    let fresh = nbr[u] & !seen;
+                    seen |= fresh;
+                    todo |= fresh;
                 }
             };
             for &t in &self.exits {
-                name(&mut parent, t, level);
+                flood(t, level);
             }
             let mut bits = mask;
             while bits != 0 {
-                let x = edge_tris[bits.trailing_zeros() as usize][0] as u8;
+                flood(edge_tris[bits.trailing_zeros() as usize][0] as u8, level);
                 bits &= bits - 1;
-                name(&mut parent, x, level);
-            }
-            for t in 0..nt {
-                level.comp[t] =
-                    if active >> t & 1 == 1 { id_of_root[find(&mut parent, t as u8) as usize] } else { NONE };
             }
             level.n_comps = next;
         }

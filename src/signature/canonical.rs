@@ -39,6 +39,50 @@ pub fn unmarked_canonical_form(sig: &RawSignature) -> RawSignature {
     canonical_with(&s, false)
 }
 
+/// Writes into `out` the graph with its region order kept and its nodes renamed
+/// canonically within regions: one of the `2m` candidates of [`canonical_form`],
+/// flattened (`m`, then [`Workspace::encode`]'s encoding, which is faithful: the
+/// graph can be read back from it), each number in LEB128 (one byte below 128, as
+/// nearly all are: the memos hold millions of keys). Two graphs get equal keys
+/// exactly when a permutation of the nodes within each region maps one onto the
+/// other.
+pub fn fixed_order_key(sig: &RawSignature, out: &mut Vec<u8>) {
+    WORKSPACE.with(|ws| {
+        let mut ws = ws.borrow_mut();
+        ws.load(sig, false, 0, true);
+        ws.label();
+        ws.encode(true);
+        write_key(sig.m(), &ws.enc, out);
+    })
+}
+
+/// [`canonical_form`], also giving `seen` the [`fixed_order_key`] of each of the
+/// `2m` rotations and reversals of `sig` — the candidates the form is the minimum
+/// of. A memo keyed by fixed-order keys that records all of them runs the full form
+/// once per class: every other graph of the class has one of these keys.
+pub fn canonical_form_seeing_keys(sig: &RawSignature, mut seen: impl FnMut(&[u8])) -> RawSignature {
+    let mut key = Vec::new();
+    let m = sig.m();
+    WORKSPACE.with(|ws| {
+        ws.borrow_mut().canonical_seeing(sig, true, |enc| {
+            write_key(m, enc, &mut key);
+            seen(&key);
+        })
+    })
+}
+
+/// `m` and the encoding, each number in LEB128.
+fn write_key(m: usize, enc: &[u32], out: &mut Vec<u8>) {
+    out.clear();
+    for mut x in std::iter::once(m as u32).chain(enc.iter().copied()) {
+        while x >= 0x80 {
+            out.push((x as u8 & 0x7f) | 0x80);
+            x >>= 7;
+        }
+        out.push(x as u8);
+    }
+}
+
 fn canonical_with(sig: &RawSignature, marked: bool) -> RawSignature {
     WORKSPACE.with(|ws| ws.borrow_mut().canonical(sig, marked))
 }
@@ -110,6 +154,11 @@ impl Workspace {
     /// The minimum, over the `2m` rotations and reversals, of the canonical form
     /// with the region order fixed ([`Workspace::label`]).
     fn canonical(&mut self, sig: &RawSignature, marked: bool) -> RawSignature {
+        self.canonical_seeing(sig, marked, |_| ())
+    }
+
+    /// [`Workspace::canonical`], showing each candidate's encoding to `seen` first.
+    fn canonical_seeing(&mut self, sig: &RawSignature, marked: bool, mut seen: impl FnMut(&[u32])) -> RawSignature {
         let m = sig.m();
         let mut have = false;
         for rev in [false, true] {
@@ -117,6 +166,7 @@ impl Workspace {
                 self.load(sig, rev, s, marked);
                 self.label();
                 self.encode(marked);
+                seen(&self.enc);
                 if !have || self.enc < self.best {
                     std::mem::swap(&mut self.enc, &mut self.best);
                     have = true;
@@ -312,6 +362,8 @@ struct Search {
     refiner: Refiner,
     /// Colourings along the current branch, one per depth.
     pool: Vec<Vec<u32>>,
+    /// Per depth, the vertices branched on (one per set of twins).
+    branched: Vec<Vec<usize>>,
     count: Vec<u32>,
     order: Vec<u32>,
     cert: Vec<u32>,
@@ -377,7 +429,8 @@ impl Search {
         // everything else, so their subtrees hold the same certificates: branch on
         // one of each. Parallel arcs make twins common, and without this the tree
         // grows as the factorial of a bundle of them.
-        let mut branched: Vec<usize> = Vec::new();
+        let mut branched = self.branched.pop().unwrap_or_default();
+        branched.clear();
         for v in 0..n {
             if col[v] != c || branched.iter().any(|&u| self.sorted.of(u) == self.sorted.of(v)) {
                 continue;
@@ -391,6 +444,7 @@ impl Search {
             self.pool.push(split);
             self.search(child);
         }
+        self.branched.push(branched);
         self.pool.push(col);
     }
 

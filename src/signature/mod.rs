@@ -23,7 +23,7 @@ mod canonical;
 
 use serde::{Deserialize, Serialize};
 
-pub use canonical::{canonical_form, unmarked_canonical_form};
+pub use canonical::{canonical_form, canonical_form_seeing_keys, fixed_order_key, unmarked_canonical_form};
 
 /// Largest number of Jacobi nodes, and of regular nodes, a signature graph may
 /// have in all: generous for every neighbourhood reebcat can enumerate or meet in
