@@ -113,6 +113,29 @@ pub fn for_each_matching_orbit(points: usize, group: &[Vec<u8>], mut f: impl FnM
     });
 }
 
+/// Calls `f(rep, orbit_size)` once per orbit of `group` on the partial pairings
+/// of `points` exit points (involutions, a point sent to `B` its own partner;
+/// proofs/boundary.md, Lemma B1); `rep` is the lexicographically smallest array
+/// of its orbit. A permutation maps a fixed point to a fixed point ([`apply`]
+/// gives `out[g[x]] = g[x]`), so the group acts on partial pairings and the
+/// orbit–stabiliser sum `Σ orbit_size` equals [`partial_matchings_count`]
+/// (proofs/boundary.md, Lemma B4). Complexity: O(T(points) · |G| · points).
+pub fn for_each_partial_matching_orbit(points: usize, group: &[Vec<u8>], mut f: impl FnMut(&[u8], u64)) {
+    let mut img = vec![0u8; points];
+    for_each_partial_matching(points, |o| {
+        let mut stab = 0u64;
+        for g in group {
+            apply(g, o, &mut img);
+            match img.as_slice().cmp(o) {
+                std::cmp::Ordering::Less => return,
+                std::cmp::Ordering::Equal => stab += 1,
+                std::cmp::Ordering::Greater => {}
+            }
+        }
+        f(o, group.len() as u64 / stab);
+    });
+}
+
 /// Number of cycles of the union of two perfect matchings on the same points
 /// (each cycle alternates between them; a shared pair is a 2-cycle).
 pub fn count_cycles(m1: &[u8], m2: &[u8]) -> u32 {

@@ -45,7 +45,7 @@ use crate::mesh::VertexLink;
 use crate::predicates::Sign;
 use crate::sphere::Sphere;
 
-pub use crate::signature::{JacobiRegion, RawSignature, RegularRegion};
+pub use crate::signature::{JacobiRegion, MarkedSignature, RawSignature, RegularRegion};
 
 /// Node counts of the regular regions, in walk order.
 pub fn regular_counts(sig: &RawSignature) -> Vec<usize> {
@@ -76,6 +76,24 @@ impl LocalFiber {
     }
     fn n(&self) -> usize {
         self.comps.len()
+    }
+    /// Per node, whether its component is an arc: whether it passes through a
+    /// boundary triangle (a triangle of one tetrahedron). Over a walk probe the
+    /// fiber is a 1-manifold whose ends lie in boundary triangles, and a circle
+    /// passes through none (proofs/boundary.md, Decided (a)).
+    fn arcs(&self, mesh: &BivariateMesh) -> Vec<bool> {
+        let tri_tets = mesh.complex().triangle_tets();
+        let mut arc = vec![false; self.n()];
+        for (i, f) in self.fib.faces.iter().enumerate() {
+            if let Face::Triangle(t) = *f {
+                if tri_tets[t as usize][1] == crate::mesh::NONE {
+                    if let Some(node) = self.node_of_component(self.fib.component[i]) {
+                        arc[node as usize] = true;
+                    }
+                }
+            }
+        }
+        arc
     }
     fn node_of_component(&self, c: u32) -> Option<u32> {
         self.comps.binary_search(&c).ok().map(|i| i as u32)
@@ -442,6 +460,8 @@ pub struct EdgeNeighbourhood {
     pub outer: EdgeOuter,
     /// Walk order: `R0` above, `J0` toward `b`, `R1` below, `J1` toward `a`.
     pub signature: RawSignature,
+    /// The same graph with each node marked circle or arc (meshes with boundary).
+    pub marked: MarkedSignature,
 }
 
 /// Computes the neighbourhood of edge `e` at the midpoint of its image.
@@ -484,10 +504,13 @@ pub fn edge_neighbourhood(mesh: &BivariateMesh, e: u32) -> Result<EdgeNeighbourh
             singular: to_a.singular_node(e, &what)?,
         },
     ];
-    Ok(EdgeNeighbourhood {
-        outer,
-        signature: RawSignature { regular, jacobi },
-    })
+    let signature = RawSignature { regular, jacobi };
+    let marked = MarkedSignature {
+        graph: signature.clone(),
+        regular_arcs: vec![above.arcs(mesh), below.arcs(mesh)],
+        jacobi_arcs: vec![to_b.arcs(mesh), to_a.arcs(mesh)],
+    };
+    Ok(EdgeNeighbourhood { outer, signature, marked })
 }
 
 /// Everything the oracle knows about a crossing of two Jacobi edge images.
@@ -501,6 +524,8 @@ pub struct CrossingNeighbourhood {
     /// Walk order: `J0` is the half-edge of `e1` toward its larger vertex, then the
     /// walk turns clockwise; `J0, J2` lie on `e1`, `J1, J3` on `e2`.
     pub signature: RawSignature,
+    /// The same graph with each node marked circle or arc (meshes with boundary).
+    pub marked: MarkedSignature,
 }
 
 /// Computes the neighbourhood of a crossing.
@@ -563,6 +588,7 @@ pub fn crossing_neighbourhood(mesh: &BivariateMesh, c: &Crossing) -> Result<Cros
     let mut regular = Vec::new();
     let mut jacobi = Vec::new();
     let mut quadrants = Vec::new();
+    let (mut regular_arcs, mut jacobi_arcs) = (Vec::new(), Vec::new());
     for i in 0..4 {
         let (r, jprev, jnext) = ((2 * i + 7) % 8, (2 * i + 6) % 8, 2 * i);
         regular.push(RegularRegion {
@@ -570,6 +596,8 @@ pub fn crossing_neighbourhood(mesh: &BivariateMesh, c: &Crossing) -> Result<Cros
             right: link(&fibs[r], &fibs[jnext], &what)?,
         });
         quadrants.push((d1.cross_sign(&dirs[r]), d2.cross_sign(&dirs[r])));
+        regular_arcs.push(fibs[r].arcs(mesh));
+        jacobi_arcs.push(fibs[jnext].arcs(mesh));
         let (label, crossed) = if i % 2 == 0 { (k1, t1.edge) } else { (k2, t2.edge) };
         jacobi.push(JacobiRegion {
             label: label as u8,
@@ -577,11 +605,9 @@ pub fn crossing_neighbourhood(mesh: &BivariateMesh, c: &Crossing) -> Result<Cros
             singular: fibs[jnext].singular_node(crossed, &what)?,
         });
     }
-    Ok(CrossingNeighbourhood {
-        outer,
-        quadrants,
-        signature: RawSignature { regular, jacobi },
-    })
+    let signature = RawSignature { regular, jacobi };
+    let marked = MarkedSignature { graph: signature.clone(), regular_arcs, jacobi_arcs };
+    Ok(CrossingNeighbourhood { outer, quadrants, signature, marked })
 }
 
 /// Every singular simplex of a mesh with its oracle data, for `reebcat verify`.

@@ -51,6 +51,19 @@ pub fn partner_array(partner: &[Partner]) -> Option<Vec<u8>> {
         .collect()
 }
 
+/// The outer structure as a partial pairing (proofs/boundary.md, Lemma B1): an
+/// exit point whose arc runs into the boundary is its own partner.
+pub fn partial_partner_array(partner: &[Partner]) -> Vec<u8> {
+    partner
+        .iter()
+        .enumerate()
+        .map(|(i, x)| match x {
+            Partner::Exit(j) => *j as u8,
+            Partner::Boundary => i as u8,
+        })
+        .collect()
+}
+
 /// The outer pairing as pairs `(i, partner)` with `i < j` for `Exit(j)`, sorted.
 pub fn pairs(partner: &[Partner]) -> Vec<(usize, Partner)> {
     let mut out = Vec::new();

@@ -2,6 +2,8 @@
 //! degrees (thesis §8.2; THEORY §2–§6).
 //!
 //! * [`edge`]: edges of type `k` (pair swap, dihedral orbits of outer pairings).
+//! * [`edge_boundary`]: edges of type `k` whose outer fiber reaches `∂M`
+//!   (partial pairings, marked signatures; proofs/boundary.md).
 //! * [`crossing`]: crossings of two Jacobi edges.
 //! * [`vertex`]: vertex stars — sphere types × DTP orbits × outer pairings.
 //! * [`run`] drives all three (in parallel with rayon, optionally one part of a
@@ -11,6 +13,7 @@
 pub mod crossing;
 pub mod cycle_dfs;
 pub mod edge;
+pub mod edge_boundary;
 pub mod edge_classes;
 pub mod fxhash;
 pub mod reduced;

@@ -20,10 +20,12 @@
 //! e.g. `R[0-0] J2:1 R[0-0,0-1] J0:2@1`.
 
 mod canonical;
+pub mod marked;
 
 use serde::{Deserialize, Serialize};
 
 pub use canonical::{canonical_form, unmarked_canonical_form};
+pub use marked::MarkedSignature;
 
 /// Largest number of Jacobi nodes, and of regular nodes, a signature graph may
 /// have in all: generous for every neighbourhood reebcat can enumerate or meet in
