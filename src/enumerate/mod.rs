@@ -5,12 +5,14 @@
 //! * [`edge_boundary`]: edges of type `k` whose outer fiber reaches `∂M`
 //!   (partial pairings, marked signatures; proofs/boundary.md).
 //! * [`crossing`]: crossings of two Jacobi edges.
+//! * [`crossing_boundary`]: crossings whose outer fiber reaches `∂M`.
 //! * [`vertex`]: vertex stars — sphere types × DTP orbits × outer pairings.
 //! * [`run`] drives all three (in parallel with rayon, optionally one part of a
 //!   split run) and returns their tallies with counting certificates, which
 //!   [`crate::catalog::build`] turns into a sealed catalogue.
 
 pub mod crossing;
+pub mod crossing_boundary;
 pub mod cycle_dfs;
 pub mod edge;
 pub mod edge_boundary;
