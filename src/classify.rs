@@ -17,8 +17,11 @@
 //!
 //! Meshes with boundary (THEORY §9): boundary vertices and edges are counted, not
 //! classified; an interior simplex whose outer fiber arc runs into the boundary
-//! has no outer pairing, so no signature: it is listed as
-//! [`Outcome::ReachesBoundary`].
+//! has no outer pairing, so no closed-mesh signature: it is listed as
+//! [`Outcome::ReachesBoundary`]. Interior edges and crossings among them get their
+//! marked signature from the partial pairing ([`Item::boundary_signature`];
+//! proofs/boundary.md, Lemmas B2, B6), and a crossing whose edges no exit–exit
+//! pair joins is separated (Lemma B6 (3)); vertices reaching the boundary have none yet.
 //!
 //! Complexity of [`classify`]: O(T) for the Jacobi set, the output-sensitive
 //! crossing search, then per singular simplex O(n log n) for the local data plus
@@ -113,6 +116,12 @@ pub struct Item {
     /// Canonical signature text (empty when the outer fiber reaches the boundary).
     pub signature: String,
     pub outcome: Outcome,
+    /// For an interior edge or crossing whose outer fiber reaches the boundary: the
+    /// canonical marked signature, arcs marked `*` (proofs/boundary.md, Decided (a);
+    /// [`crate::signature::MarkedSignature`]). Not a catalogue signature: the
+    /// catalogue has no boundary kinds yet.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub boundary_signature: Option<String>,
 }
 
 /// The census of a mesh.
@@ -146,7 +155,9 @@ pub fn simplex_vertices(simplex: &str) -> Vec<u32> {
 /// the catalogue (edges `(k,k)`, crossings `(k,m,k,m)`: the labels of the
 /// walk's Jacobi regions), `signature`, and `outcome` always an object
 /// with a `status` (`found` with `entry`, `known_class` with `class` and
-/// `entries`, `new`, `missing`, `unchecked`, `reaches_boundary`).
+/// `entries`, `new`, `missing`, `unchecked`, `reaches_boundary`), and
+/// `boundary_signature` (the marked signature of a boundary-reaching edge or
+/// crossing, else null).
 pub fn census_json(c: &Census) -> serde_json::Value {
     use serde_json::json;
     let items: Vec<serde_json::Value> = c
@@ -176,6 +187,7 @@ pub fn census_json(c: &Census) -> serde_json::Value {
                 "params": it.params,
                 "jacobi_type": it.jacobi_type,
                 "signature": if it.signature.is_empty() { serde_json::Value::Null } else { json!(it.signature) },
+                "boundary_signature": it.boundary_signature,
                 "outcome": outcome,
             })
         })
@@ -333,6 +345,7 @@ fn assess(local: Local, index: Option<&Index>) -> Result<Entry> {
             jacobi_type,
             signature: sig.map(|s| s.to_text()).unwrap_or_default(),
             outcome,
+            boundary_signature: None,
         })
     };
     let (site, jacobi_type, partner) = match &local {
@@ -353,7 +366,17 @@ fn assess(local: Local, index: Option<&Index>) -> Result<Entry> {
         }
     };
     let Some(o) = partner_array(partner) else {
-        return Ok(item(site, simplex, jacobi_type, None, Outcome::ReachesBoundary));
+        let marked = match boundary_signature(&local) {
+            Ok(Reaching::Marked(text)) => Some(text),
+            Ok(Reaching::Uncovered) => None,
+            Ok(Reaching::Separated) => return Ok(Entry::Separated),
+            Err(e) => return Err(Error::Input(format!("{simplex}: {e}"))),
+        };
+        let mut entry = item(site, simplex, jacobi_type, None, Outcome::ReachesBoundary);
+        if let Entry::Item(it) = &mut entry {
+            it.boundary_signature = marked;
+        }
+        return Ok(entry);
     };
     let data = match &local {
         Local::Vertex { sphere, dtp, .. } => LocalData::Vertex { sphere, dtp },
@@ -369,6 +392,39 @@ fn assess(local: Local, index: Option<&Index>) -> Result<Entry> {
     let jacobi_type = if let Site::Vertex { .. } = site { crate::catalog::build::jacobi_type(&sig.labels()) } else { jacobi_type };
     let out = outcome(index, &site, &sig);
     Ok(item(site, simplex, jacobi_type, Some(&sig), out))
+}
+
+/// What a neighbourhood whose outer fiber reaches the boundary is.
+enum Reaching {
+    /// An edge or a connected crossing: its canonical marked signature text.
+    Marked(String),
+    /// A vertex: not covered yet.
+    Uncovered,
+    /// A crossing whose edges no exit–exit pair joins (Lemma B6 (3)).
+    Separated,
+}
+
+/// The marked signature of a neighbourhood whose outer fiber reaches the boundary
+/// (proofs/boundary.md, Lemmas B2 and B6).
+fn boundary_signature(local: &Local) -> Result<Reaching> {
+    use crate::bivariate::outer::partial_partner_array;
+    use crate::enumerate::{crossing_boundary, edge_boundary};
+    let marked = match local {
+        Local::Vertex { .. } => return Ok(Reaching::Uncovered),
+        Local::Edge { k, partner, .. } => {
+            let e = edge_boundary::evaluate(*k as usize, &partial_partner_array(partner))?;
+            edge_boundary::signature(*k as u8, &e)
+        }
+        Local::Crossing { k, m, partner, .. } => {
+            let c = crossing_boundary::evaluate(*k as usize, *m as usize, &partial_partner_array(partner))?;
+            if !c.connected() {
+                return Ok(Reaching::Separated);
+            }
+            crossing_boundary::signature(*k as u8, *m as u8, &c)
+        }
+    };
+    let canon = marked.canonical().map_err(|e| Error::Internal(format!("marked signature: {e}")))?;
+    Ok(Reaching::Marked(canon.to_text()))
 }
 
 /// Assesses `locals` in parallel (order kept) into a census.

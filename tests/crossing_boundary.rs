@@ -63,16 +63,16 @@ fn brute_quadrant(k: usize, m: usize, s1: usize, s2: usize, o: &[u8]) -> BTreeMa
     for j in 0..m {
         join(&mut parent, 2 * k + (2 * j + s2) % (2 * m), 2 * k + (2 * j + 1 + s2) % (2 * m));
     }
-    for x in 0..q {
-        join(&mut parent, x, o[x] as usize);
+    for (x, &y) in o.iter().enumerate() {
+        join(&mut parent, x, y as usize);
     }
     let mut comp: BTreeMap<usize, (bool, bool, u32)> = BTreeMap::new();
-    for x in 0..q {
+    for (x, &y) in o.iter().enumerate() {
         let r = find(&mut parent, x);
         let c = comp.entry(r).or_default();
         c.0 |= x < 2 * k;
         c.1 |= x >= 2 * k;
-        c.2 += u32::from(o[x] as usize == x);
+        c.2 += u32::from(y as usize == x);
     }
     let mut out = BTreeMap::new();
     for (t1, t2, fixed) in comp.into_values() {

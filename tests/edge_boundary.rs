@@ -61,14 +61,14 @@ fn brute_side(k: usize, shift: usize, o: &[u8]) -> (u32, u32) {
         let (rx, ry) = (find(&mut parent, x), find(&mut parent, y));
         parent[rx] = ry;
     }
-    for x in 0..q {
-        let (rx, ry) = (find(&mut parent, x), find(&mut parent, o[x] as usize));
+    for (x, &y) in o.iter().enumerate() {
+        let (rx, ry) = (find(&mut parent, x), find(&mut parent, y as usize));
         parent[rx] = ry;
     }
     let mut fixed: BTreeMap<usize, u32> = BTreeMap::new();
-    for x in 0..q {
+    for (x, &y) in o.iter().enumerate() {
         let r = find(&mut parent, x);
-        *fixed.entry(r).or_default() += u32::from(o[x] as usize == x);
+        *fixed.entry(r).or_default() += u32::from(y as usize == x);
     }
     assert!(fixed.values().all(|&f| f == 0 || f == 2), "a component with {fixed:?} boundary ends");
     let arcs = fixed.values().filter(|&&f| f == 2).count() as u32;
@@ -172,6 +172,8 @@ struct Seen {
     reaching: u64,
     with_circles_and_arcs: u64,
     all_to_boundary: u64,
+    /// Boundary-reaching edges by `(k, ({c_A, c_B}, h))`.
+    classes: BTreeMap<(usize, (u32, u32, u32)), u64>,
 }
 
 /// For every interior Jacobi edge of type `k >= 2` of `(cx, map)`: the engine's
@@ -202,6 +204,7 @@ fn check_mesh(cx: &Complex, map: &BivariateMap, what: &str, seen: &mut Seen) {
         if reaches {
             seen.reaching += 1;
             let e = evaluate(k, &o).unwrap();
+            *seen.classes.entry((k, e.class())).or_default() += 1;
             if e.above.circles + e.below.circles > 0 {
                 seen.with_circles_and_arcs += 1;
             }
@@ -247,4 +250,47 @@ fn a_wrong_mark_is_seen_by_the_comparison() {
     let i = bad.regular_arcs[0].iter().position(|&a| a).unwrap();
     bad.regular_arcs[0][i] = false;
     assert_ne!(good.canonical().unwrap().to_text(), bad.canonical().unwrap().to_text());
+}
+
+#[test]
+fn classify_gives_boundary_reaching_edges_and_crossings_the_oracle_marked_signature() {
+    use reebcat::bivariate::crossing::crossings;
+    use reebcat::bivariate::neighbourhood::crossing_neighbourhood;
+    use reebcat::catalog::Kind;
+    use reebcat::classify::{classify, Outcome};
+    let (mut edges, mut xs) = (0, 0);
+    for seed in 0..6u64 {
+        let raw = freudenthal_box(4, 3, 3).unwrap();
+        let cx = Complex::new(raw.n_vertices, raw.tets).unwrap();
+        let (f, g) = random_map(cx.n_vertices(), MapKind::Float, seed);
+        let map = BivariateMap::from_fields(&f, &g).unwrap();
+        let census = classify(&cx, &map, None).unwrap();
+        let mesh = BivariateMesh::new(&cx, &map).unwrap();
+        let js = JacobiSet::new(&mesh);
+        let all = crossings(&mesh, &js.jacobi_edges());
+        for it in census.items.iter().filter(|i| i.outcome == Outcome::ReachesBoundary) {
+            assert!(it.signature.is_empty());
+            let v = &it.vertices;
+            match it.kind {
+                Kind::Vertex => assert_eq!(it.boundary_signature, None),
+                Kind::Edge => {
+                    let e = cx.edge_id(v[0], v[1]).unwrap() as u32;
+                    let oracle = edge_neighbourhood(&mesh, e).unwrap().marked.canonical().unwrap();
+                    assert_eq!(it.boundary_signature.as_deref(), Some(oracle.to_text().as_str()), "{}", it.simplex);
+                    edges += 1;
+                }
+                Kind::Crossing => {
+                    let (e1, e2) = (cx.edge_id(v[0], v[1]).unwrap() as u32, cx.edge_id(v[2], v[3]).unwrap() as u32);
+                    let c = all.iter().find(|c| (c.e1, c.e2) == (e1, e2) || (c.e1, c.e2) == (e2, e1)).unwrap();
+                    let nb = crossing_neighbourhood(&mesh, c).unwrap();
+                    // Listed crossings are connected: one component over the crossing point.
+                    assert_eq!(nb.outer.center_components, 1, "{}", it.simplex);
+                    let oracle = nb.marked.canonical().unwrap();
+                    assert_eq!(it.boundary_signature.as_deref(), Some(oracle.to_text().as_str()), "{}", it.simplex);
+                    xs += 1;
+                }
+            }
+        }
+    }
+    assert!(edges > 20 && xs > 5, "{edges} edges, {xs} crossings");
 }

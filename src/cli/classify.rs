@@ -187,8 +187,10 @@ pub fn run(a: ClassifyArgs) -> Result<i32> {
             .filter(|i| i.outcome == Outcome::ReachesBoundary)
             .collect();
         for it in reach.iter().take(SHOWN) {
+            // Edges and crossings carry their marked signature (arcs marked `*`).
+            let marked = it.boundary_signature.as_ref().map(|s| format!(": {s}")).unwrap_or_default();
             outln!(
-                "REACHES BOUNDARY {} ({} {:?}, {})",
+                "REACHES BOUNDARY {} ({} {:?}, {}){marked}",
                 it.simplex,
                 it.kind.as_str(),
                 it.params,

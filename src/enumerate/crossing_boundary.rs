@@ -166,7 +166,7 @@ pub fn signature(k: u8, m: u8, c: &CrossingBoundary) -> MarkedSignature {
         v.resize((s.circles + s.arcs) as usize, true);
         v
     };
-    let n = |s: &Side| (s.circles + s.arcs) as u32;
+    let n = |s: &Side| s.circles + s.arcs;
     // J0 = e1 (s2 = above) passes y[0]; J1 = e2 (s1 = below) passes x[1];
     // J2 = e1 (s2 = below) passes y[1]; J3 = e2 (s1 = above) passes x[0].
     let passing = [c.y[0], c.x[1], c.y[1], c.x[0]];
