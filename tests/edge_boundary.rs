@@ -205,6 +205,9 @@ fn check_mesh(cx: &Complex, map: &BivariateMap, what: &str, seen: &mut Seen) {
             seen.reaching += 1;
             let e = evaluate(k, &o).unwrap();
             *seen.classes.entry((k, e.class())).or_default() += 1;
+            // Theorem B5: in an orientable mesh an h = 1 class needs c_A + c_B + 1 ≡ k.
+            let (a, b, h) = e.class();
+            assert!(h >= 2 || (a + b + 1) % 2 == k as u32 % 2, "{what}, edge: class {:?} of type {k}", e.class());
             if e.above.circles + e.below.circles > 0 {
                 seen.with_circles_and_arcs += 1;
             }
