@@ -5,10 +5,16 @@
 //!
 //! The engine's side uses only combinatorial data handed over by the oracle: the
 //! link sphere, the DTP, the edge type and the pairing as exit-point indices.
+//!
+//! On meshes with boundary, interior edges and crossings whose outer fiber reaches
+//! `∂M` are compared with circle/arc marks: the engine's marked signature from the
+//! partial pairing ([`crate::enumerate::edge_boundary`],
+//! [`crate::enumerate::crossing_boundary`]) against the oracle's marked walk fibers
+//! (proofs/boundary.md). Boundary-reaching vertices are still skipped.
 
 use std::collections::{BTreeMap, HashSet};
 
-use crate::bivariate::outer::partner_array;
+use crate::bivariate::outer::{partial_partner_array, partner_array};
 use crate::bivariate::fiber::BivariateMesh;
 use crate::bivariate::neighbourhood::survey;
 use crate::bivariate::reeb_oracle::{reeb_signature, Centre, Outcome};
@@ -18,7 +24,8 @@ use crate::fiber::star::StarFiber;
 use crate::map::BivariateMap;
 use crate::mesh::Complex;
 use crate::predict::{predict, LocalData, Prediction};
-use crate::signature::RawSignature;
+use crate::enumerate::{crossing_boundary, edge_boundary};
+use crate::signature::{MarkedSignature, RawSignature};
 
 /// One disagreement or completeness failure.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -38,8 +45,13 @@ pub struct Report {
     pub crossings: u64,
     /// Crossings whose singular fibers are separate points (no entry expected).
     pub separated_crossings: u64,
-    /// Simplices whose outer fiber reaches the boundary, or boundary simplices.
+    /// Boundary simplices, and vertices whose outer fiber reaches the boundary.
     pub skipped: u64,
+    /// Interior edges and crossings whose outer fiber reaches the boundary, on which
+    /// engine and oracle agree with circle/arc marks (disagreements go to
+    /// `disagreements`; separated crossings to `separated_crossings`).
+    pub boundary_edges: u64,
+    pub boundary_crossings: u64,
     /// Neighbourhoods beyond the catalogue's bounds (not checked for membership).
     pub beyond_bounds: u64,
     pub disagreements: Vec<Failure>,
@@ -76,6 +88,8 @@ impl Report {
         self.crossings += o.crossings;
         self.separated_crossings += o.separated_crossings;
         self.skipped += o.skipped;
+        self.boundary_edges += o.boundary_edges;
+        self.boundary_crossings += o.boundary_crossings;
         self.beyond_bounds += o.beyond_bounds;
         self.reeb_checked += o.reeb_checked;
         for k in 0..3 {
@@ -114,6 +128,47 @@ fn reeb_check(r: &mut Report, mesh: &BivariateMesh, centre: Centre, engine: &Raw
         }
         Ok(Outcome::NotCheckable(_)) => r.reeb_not_checkable += 1,
         Err(e) => r.oracle_errors.push(Failure { simplex: simplex.to_string(), what: format!("Reeb-graph oracle: {e}") }),
+    }
+}
+
+/// Compares the engine's marked signature of a boundary-reaching edge or crossing
+/// with the oracle's (proofs/boundary.md, Decided (a)), and the parity rule with
+/// `B` ends (Lemma B3) in an orientable mesh.
+fn check_marked(
+    r: &mut Report,
+    simplex: String,
+    engine: Result<MarkedSignature>,
+    oracle: &MarkedSignature,
+    parity_broken: bool,
+    crossing: bool,
+) {
+    let engine = match engine {
+        Ok(s) => s,
+        Err(e) => {
+            r.disagreements.push(Failure { simplex, what: format!("the engine refuses the oracle's partial pairing: {e}") });
+            return;
+        }
+    };
+    if parity_broken {
+        r.disagreements.push(Failure {
+            simplex: simplex.clone(),
+            what: "non-orientable partial pairing in an orientable mesh".into(),
+        });
+    }
+    match (engine.canonical(), oracle.canonical()) {
+        (Ok(e), Ok(g)) if e == g => {
+            if crossing {
+                r.boundary_crossings += 1;
+            } else {
+                r.boundary_edges += 1;
+            }
+        }
+        (Ok(e), Ok(g)) => r.disagreements.push(Failure {
+            simplex,
+            what: format!("engine predicts {} but the walk fibers give {}", e.to_text(), g.to_text()),
+        }),
+        (Err(m), _) => r.disagreements.push(Failure { simplex, what: format!("the engine's marked graph: {m}") }),
+        (_, Err(m)) => r.oracle_errors.push(Failure { simplex, what: format!("walk fibers: {m}") }),
     }
 }
 
@@ -201,23 +256,49 @@ pub fn verify_mesh(cx: &Complex, map: &BivariateMap, cat: Option<&Index>) -> Res
         check(&mut r, name, local, &o, &v.signature, Centre::Vertex(v.outer.center), label);
     }
     for e in &sv.edges {
-        let Some(o) = partner_array(&e.outer.partner) else {
-            r.skipped += 1;
-            continue;
-        };
         let k = e.outer.ty.k.unwrap_or(0);
         let [a, b] = e.outer.ty.link.edge;
+        let Some(o) = partner_array(&e.outer.partner) else {
+            let o = partial_partner_array(&e.outer.partner);
+            let engine = edge_boundary::evaluate(k as usize, &o).map(|x| edge_boundary::signature(k as u8, &x));
+            let parity_broken = orientable_mesh && !edge_boundary::orientable(&o);
+            check_marked(&mut r, format!("edge {a}-{b}"), engine, &e.marked, parity_broken, false);
+            continue;
+        };
         check(&mut r, format!("edge {a}-{b}"), LocalData::Edge { k }, &o, &e.signature, Centre::Edge(e.outer.ty.edge), format!("edge k={k}"));
     }
     for c in &sv.crossings {
-        let Some(o) = partner_array(&c.outer.partner) else {
-            r.skipped += 1;
-            continue;
-        };
         let [t1, t2] = &c.outer.edges;
         let (k, m) = (t1.k.unwrap_or(0), t2.k.unwrap_or(0));
         let ([a, b], [p, q]) = (t1.link.edge, t2.link.edge);
         let name = format!("crossing {a}-{b} x {p}-{q}");
+        let Some(o) = partner_array(&c.outer.partner) else {
+            let o = partial_partner_array(&c.outer.partner);
+            let evaluated = crossing_boundary::evaluate(k as usize, m as usize, &o);
+            // The separation rule with B ends (Lemma B6 (3)) against the fiber over
+            // the crossing point.
+            if let Ok(x) = &evaluated {
+                if x.connected() != (c.outer.center_components == 1) {
+                    r.disagreements.push(Failure {
+                        simplex: name,
+                        what: format!(
+                            "engine says connected = {}, the fiber over the crossing has {} components",
+                            x.connected(),
+                            c.outer.center_components
+                        ),
+                    });
+                    continue;
+                }
+                if !x.connected() {
+                    r.separated_crossings += 1;
+                    continue;
+                }
+            }
+            let engine = evaluated.map(|x| crossing_boundary::signature(k as u8, m as u8, &x));
+            let parity_broken = orientable_mesh && !crossing_boundary::orientable(k as usize, &o);
+            check_marked(&mut r, name, engine, &c.marked, parity_broken, true);
+            continue;
+        };
         let local = LocalData::Crossing { k, m };
         // The engine's separation rule against the fiber over the crossing point.
         let joined = matches!(predict(&local, &o), Ok(Prediction::Singular { .. }));

@@ -297,3 +297,25 @@ fn classify_gives_boundary_reaching_edges_and_crossings_the_oracle_marked_signat
     }
     assert!(edges > 20 && xs > 5, "{edges} edges, {xs} crossings");
 }
+
+#[test]
+fn verify_compares_boundary_reaching_edges_and_crossings_with_marks() {
+    use reebcat::verify::verify_mesh;
+    let mut rng = Rng::new(5);
+    let (mut edges, mut xs, mut skipped) = (0, 0, 0);
+    for i in 0..12 {
+        let dims = [2 + rng.below(3), 2 + rng.below(3), 2 + rng.below(2)];
+        let raw = freudenthal_box(dims[0], dims[1], dims[2]).unwrap();
+        let cx = Complex::new(raw.n_vertices, raw.tets).unwrap();
+        let kind = if i % 2 == 0 { MapKind::Float } else { MapKind::Int { max: 6 } };
+        let (f, g) = random_map(cx.n_vertices(), kind, rng.next_u64());
+        let map = BivariateMap::from_fields(&f, &g).unwrap();
+        let r = verify_mesh(&cx, &map, None).unwrap();
+        let bad: Vec<_> = r.disagreements.iter().chain(&r.oracle_errors).collect();
+        assert!(bad.is_empty(), "box {dims:?} #{i}: {bad:?}");
+        edges += r.boundary_edges;
+        xs += r.boundary_crossings;
+        skipped += r.skipped;
+    }
+    assert!(edges > 20 && xs > 5 && skipped > 0, "{edges} edges, {xs} crossings, {skipped} skipped");
+}

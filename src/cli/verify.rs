@@ -66,6 +66,8 @@ pub fn run(a: VerifyArgs) -> Result<i32> {
             "crossings": r.crossings,
             "separated_crossings": r.separated_crossings,
             "skipped": r.skipped,
+            "boundary_edges": r.boundary_edges,
+            "boundary_crossings": r.boundary_crossings,
             "beyond_bounds": r.beyond_bounds,
             "by_type": by_type.iter().map(|(k, n)| serde_json::json!({"type": k, "count": n})).collect::<Vec<_>>(),
             "entries_seen": seen,
@@ -95,6 +97,12 @@ pub fn run(a: VerifyArgs) -> Result<i32> {
         "vertices {}, edges {}, crossings {} (separated crossings {}, skipped {}, beyond the catalogue's bounds {})",
         r.vertices, r.edges, r.crossings, r.separated_crossings, r.skipped, r.beyond_bounds
     );
+    if r.boundary_edges + r.boundary_crossings > 0 {
+        outln!(
+            "reaching the boundary, checked with circle/arc marks: {} edges, {} crossings",
+            r.boundary_edges, r.boundary_crossings
+        );
+    }
     if let Some(c) = cat {
         outln!("catalogue entries seen: {} of {}", r.entries_seen.len(), c.entries.len());
     }
