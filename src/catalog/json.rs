@@ -100,38 +100,63 @@ pub fn seal(cat: &mut Catalogue) {
 /// and stays a third of the size of fully indented JSON. The content hash does
 /// not depend on this layout.
 pub fn to_json(cat: &Catalogue) -> String {
+    let mut out = Vec::new();
+    write_json(cat, &mut out).expect("writing into memory never fails");
+    String::from_utf8(out).expect("JSON is UTF-8")
+}
+
+/// Writes [`to_json`]'s text to `w` a block of entries at a time: the entries of a
+/// block are serialised on all threads, and the whole text (1.2 GB at vertex degree
+/// 9) is never held in memory.
+pub fn write_json(cat: &Catalogue, w: &mut dyn std::io::Write) -> std::io::Result<()> {
+    /// Entries serialised together before they are written.
+    const BLOCK: usize = 1 << 14;
     fn compact<T: serde::Serialize + ?Sized>(x: &T) -> String {
         serde_json::to_string(x).expect("catalogue serialises")
     }
-    fn list<T: serde::Serialize + Sync>(items: &[T], indent: &str) -> String {
+    fn list<T: serde::Serialize + Sync>(items: &[T], indent: &str, w: &mut dyn std::io::Write) -> std::io::Result<()> {
         if items.is_empty() {
-            return "[]".into();
+            return w.write_all(b"[]");
         }
-        // Entries serialise independently; a million of them take seconds on one thread.
-        let lines: Vec<String> = items.par_iter().map(|x| format!("{indent}  {}", compact(x))).collect();
-        format!("[\n{}\n{indent}]", lines.join(",\n"))
+        w.write_all(b"[\n")?;
+        for (b, block) in items.chunks(BLOCK).enumerate() {
+            let lines: Vec<String> = block.par_iter().map(|x| format!("{indent}  {}", compact(x))).collect();
+            for (i, line) in lines.iter().enumerate() {
+                if b > 0 || i > 0 {
+                    w.write_all(b",\n")?;
+                }
+                w.write_all(line.as_bytes())?;
+            }
+        }
+        write!(w, "\n{indent}]")
     }
     let c = &cat.certificates;
-    let fields = [
-        ("schema_version", compact(&cat.schema_version)),
-        ("generator", compact(&cat.generator)),
-        ("bounds", compact(&cat.bounds)),
-        ("part", compact(&cat.part)),
-        ("conventions", list(&cat.conventions, "  ")),
-        (
-            "certificates",
-            format!(
-                "{{\n    \"edges\": {},\n    \"crossings\": {},\n    \"vertices\": {}\n  }}",
-                list(&c.edges, "    "),
-                list(&c.crossings, "    "),
-                list(&c.vertices, "    ")
-            ),
-        ),
-        ("entries", list(&cat.entries, "  ")),
-        ("content_sha256", compact(&cat.content_sha256)),
-    ];
-    let body: Vec<String> = fields.iter().map(|(k, v)| format!("  \"{k}\": {v}")).collect();
-    format!("{{\n{}\n}}\n", body.join(",\n"))
+    let field = |w: &mut dyn std::io::Write, k: &str, first: bool| -> std::io::Result<()> {
+        write!(w, "{}  \"{k}\": ", if first { "{\n" } else { ",\n" })
+    };
+    field(w, "schema_version", true)?;
+    w.write_all(compact(&cat.schema_version).as_bytes())?;
+    field(w, "generator", false)?;
+    w.write_all(compact(&cat.generator).as_bytes())?;
+    field(w, "bounds", false)?;
+    w.write_all(compact(&cat.bounds).as_bytes())?;
+    field(w, "part", false)?;
+    w.write_all(compact(&cat.part).as_bytes())?;
+    field(w, "conventions", false)?;
+    list(&cat.conventions, "  ", w)?;
+    field(w, "certificates", false)?;
+    w.write_all(b"{\n    \"edges\": ")?;
+    list(&c.edges, "    ", w)?;
+    w.write_all(b",\n    \"crossings\": ")?;
+    list(&c.crossings, "    ", w)?;
+    w.write_all(b",\n    \"vertices\": ")?;
+    list(&c.vertices, "    ", w)?;
+    w.write_all(b"\n  }")?;
+    field(w, "entries", false)?;
+    list(&cat.entries, "  ", w)?;
+    field(w, "content_sha256", false)?;
+    w.write_all(compact(&cat.content_sha256).as_bytes())?;
+    w.write_all(b"\n}\n")
 }
 
 /// Parses and checks a current-schema catalogue from JSON text; `name` labels errors.

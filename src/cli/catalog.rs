@@ -286,7 +286,7 @@ pub fn run_catalog(a: CatalogArgs) -> Result<i32> {
             if piped && binary {
                 return Err(Error::Input("--binary needs --out FILE (the .bin goes next to it), not -".into()));
             }
-            write_output(&out, catalog::json::to_json(&merged).as_bytes())?;
+            super::out::write_catalogue(&out, &merged)?;
             if binary {
                 catalog::codec::save(&out.with_extension("bin"), &merged)?;
             }
@@ -334,7 +334,7 @@ pub fn run_catalog(a: CatalogArgs) -> Result<i32> {
             if out.extension().is_some_and(|e| e == "bin") {
                 catalog::codec::save(&out, &cat)?;
             } else {
-                write_output(&out, catalog::json::to_json(&cat).as_bytes())?;
+                super::out::write_catalogue(&out, &cat)?;
             }
             note(is_stdout(&out), &format!("wrote {} ({} entries)", out.display(), cat.entries.len()))?;
         }

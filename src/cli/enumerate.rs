@@ -128,7 +128,7 @@ pub fn run_enumerate(a: EnumerateArgs) -> Result<()> {
     bar.finish();
     let cat = cat??;
     let secs = start.elapsed().as_secs_f64();
-    super::out::write_output(&out, catalog::json::to_json(&cat).as_bytes())?;
+    super::out::write_catalogue(&out, &cat)?;
     if a.binary {
         catalog::codec::save(&out.with_extension("bin"), &cat)?;
     }

@@ -46,6 +46,16 @@ pub fn write_output(path: &Path, bytes: &[u8]) -> Result<()> {
     }
 }
 
+/// Writes a catalogue's JSON to `path` (or standard output for `-`); a file is
+/// streamed, never assembled in memory ([`reebcat::catalog::json::write_json`]).
+pub fn write_catalogue(path: &Path, cat: &reebcat::catalog::Catalogue) -> Result<()> {
+    if is_stdout(path) {
+        stdout_bytes(reebcat::catalog::json::to_json(cat).as_bytes())
+    } else {
+        reebcat::io::write_atomic_with(path, &mut |w| reebcat::catalog::json::write_json(cat, w))
+    }
+}
+
 /// Text output built line by line: to a file, written atomically at the end, or
 /// to standard output a block at a time, so a long listing streams (a closed pipe
 /// ends it through the error, see [`is_broken_pipe`]).

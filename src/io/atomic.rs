@@ -20,6 +20,12 @@ use crate::error::{Error, Result};
 
 /// Writes `contents` to `path` atomically (see the module doc).
 pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<()> {
+    write_atomic_with(path, &mut |w| w.write_all(contents))
+}
+
+/// Writes what `write` writes to `path` atomically (see the module doc), through
+/// a buffer: for outputs too large to assemble in memory first.
+pub fn write_atomic_with(path: &Path, write: &mut dyn FnMut(&mut dyn Write) -> std::io::Result<()>) -> Result<()> {
     match std::fs::metadata(path) {
         Ok(m) if m.is_dir() => {
             return Err(Error::Input(format!(
@@ -27,7 +33,7 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<()> {
                 path.display()
             )))
         }
-        Ok(m) if !m.is_file() => return write_in_place(path, contents),
+        Ok(m) if !m.is_file() => return write_in_place(path, write),
         _ => {}
     }
     let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
@@ -35,8 +41,10 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<()> {
     let Some(name) = path.file_name().and_then(|n| n.to_str()) else {
         return Err(Error::Input(format!("{}: the output must name a file", path.display())));
     };
-    let (mut tmp, mut f) = TempFile::create(dir.join(format!(".{name}.{}.tmp", std::process::id())))?;
-    f.write_all(contents).map_err(|e| Error::io(&tmp.path, e))?;
+    let (mut tmp, f) = TempFile::create(dir.join(format!(".{name}.{}.tmp", std::process::id())))?;
+    let mut buf = std::io::BufWriter::with_capacity(1 << 20, f);
+    write(&mut buf).map_err(|e| Error::io(&tmp.path, e))?;
+    let f = buf.into_inner().map_err(|e| Error::io(&tmp.path, e.into_error()))?;
     f.sync_all().map_err(|e| Error::io(&tmp.path, e))?;
     drop(f);
     std::fs::rename(&tmp.path, path).map_err(|e| Error::io(path, e))?;
@@ -45,10 +53,11 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<()> {
 }
 
 /// Writes to an existing non-regular file (device, FIFO) without replacing it.
-fn write_in_place(path: &Path, contents: &[u8]) -> Result<()> {
-    let mut f = std::fs::OpenOptions::new().write(true).open(path).map_err(|e| Error::io(path, e))?;
-    f.write_all(contents).map_err(|e| Error::io(path, e))?;
-    f.flush().map_err(|e| Error::io(path, e))
+fn write_in_place(path: &Path, write: &mut dyn FnMut(&mut dyn Write) -> std::io::Result<()>) -> Result<()> {
+    let f = std::fs::OpenOptions::new().write(true).open(path).map_err(|e| Error::io(path, e))?;
+    let mut buf = std::io::BufWriter::with_capacity(1 << 20, f);
+    write(&mut buf).map_err(|e| Error::io(path, e))?;
+    buf.flush().map_err(|e| Error::io(path, e))
 }
 
 /// A temporary file that is removed when dropped, unless it was renamed into place.
