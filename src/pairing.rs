@@ -97,9 +97,17 @@ pub fn apply(g: &[u8], partner: &[u8], out: &mut [u8]) {
 /// `group` must be a group (closed, with identity). The orbit–stabiliser sum
 /// `Σ orbit_size` equals [`matchings_count`] (THEORY §6).
 /// Complexity: O((2p − 1)!! · |G| · p).
-pub fn for_each_matching_orbit(points: usize, group: &[Vec<u8>], mut f: impl FnMut(&[u8], u64)) {
+pub fn for_each_matching_orbit(points: usize, group: &[Vec<u8>], f: impl FnMut(&[u8], u64)) {
+    orbits_of(points, false, group, f);
+}
+
+/// Calls `f(rep, orbit_size)` for every perfect (or, with `partial`, partial)
+/// pairing that is the smallest of its orbit under `group`: the orbit reduction
+/// shared by both kinds.
+fn orbits_of(points: usize, partial: bool, group: &[Vec<u8>], mut f: impl FnMut(&[u8], u64)) {
+    assert!(points < 255 && (partial || points % 2 == 0));
     let mut img = vec![0u8; points];
-    for_each_matching(points, |o| {
+    pair_from_first_free(&mut vec![u8::MAX; points], partial, &mut |o: &[u8]| {
         let mut stab = 0u64;
         for g in group {
             apply(g, o, &mut img);
@@ -120,20 +128,8 @@ pub fn for_each_matching_orbit(points: usize, group: &[Vec<u8>], mut f: impl FnM
 /// gives `out[g[x]] = g[x]`), so the group acts on partial pairings and the
 /// orbit–stabiliser sum `Σ orbit_size` equals [`partial_matchings_count`]
 /// (proofs/boundary.md, Lemma B4). Complexity: O(T(points) · |G| · points).
-pub fn for_each_partial_matching_orbit(points: usize, group: &[Vec<u8>], mut f: impl FnMut(&[u8], u64)) {
-    let mut img = vec![0u8; points];
-    for_each_partial_matching(points, |o| {
-        let mut stab = 0u64;
-        for g in group {
-            apply(g, o, &mut img);
-            match img.as_slice().cmp(o) {
-                std::cmp::Ordering::Less => return,
-                std::cmp::Ordering::Equal => stab += 1,
-                std::cmp::Ordering::Greater => {}
-            }
-        }
-        f(o, group.len() as u64 / stab);
-    });
+pub fn for_each_partial_matching_orbit(points: usize, group: &[Vec<u8>], f: impl FnMut(&[u8], u64)) {
+    orbits_of(points, true, group, f);
 }
 
 /// Number of cycles of the union of two perfect matchings on the same points

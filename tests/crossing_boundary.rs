@@ -15,37 +15,8 @@ use reebcat::generate::{freudenthal_box, random_map, MapKind, Rng};
 use reebcat::map::BivariateMap;
 use reebcat::mesh::Complex;
 
-fn involutions(n: usize) -> Vec<Vec<u8>> {
-    fn go(p: &mut Vec<Option<u8>>, out: &mut Vec<Vec<u8>>) {
-        match p.iter().position(|x| x.is_none()) {
-            None => out.push(p.iter().map(|x| x.unwrap()).collect()),
-            Some(x) => {
-                p[x] = Some(x as u8);
-                go(p, out);
-                for y in x + 1..p.len() {
-                    if p[y].is_none() {
-                        p[x] = Some(y as u8);
-                        p[y] = Some(x as u8);
-                        go(p, out);
-                        p[y] = None;
-                    }
-                }
-                p[x] = None;
-            }
-        }
-    }
-    let mut out = Vec::new();
-    go(&mut vec![None; n], &mut out);
-    out
-}
-
-fn find(parent: &mut [usize], mut x: usize) -> usize {
-    while parent[x] != x {
-        parent[x] = parent[parent[x]];
-        x = parent[x];
-    }
-    x
-}
+mod common;
+use common::{find, involutions};
 
 /// Per quadrant `(s1, s2)` (0 = above: `e1`'s pairs `{2j, 2j+1}`, 1 = below:
 /// `{2j+1, 2j+2}`, the same for `e2` on its own points): counts of components by

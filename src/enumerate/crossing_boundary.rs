@@ -205,14 +205,7 @@ pub fn signature(k: u8, m: u8, c: &CrossingBoundary) -> MarkedSignature {
     MarkedSignature { graph: RawSignature { regular, jacobi }, regular_arcs, jacobi_arcs }
 }
 
-/// Pairings of one marked class: by orientability, and the smallest orbit
-/// representative giving it.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct ClassCount {
-    pub orientable: u64,
-    pub non_orientable: u64,
-    pub example: Vec<u8>,
-}
+pub use super::edge_boundary::ClassCount;
 
 /// Certificate of one pair of types (THEORY §6).
 #[derive(Clone, Debug, PartialEq, Eq)]
