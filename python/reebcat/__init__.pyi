@@ -104,6 +104,8 @@ class Record:
     """The class id: of the entry found, or of the known class beyond the bounds."""
     entries: list[str]
     """The entries of the class: [entry] when found, those at other sites for a known class."""
+    boundary_signature: Optional[str]
+    """For an interior edge or crossing whose outer fiber reaches the boundary: its canonical marked signature (arcs marked '*'), else None."""
 
 @final
 class Census:

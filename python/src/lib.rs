@@ -248,6 +248,10 @@ struct Record {
     /// The entries of the class: [entry] when found, those at other sites for a known class.
     #[pyo3(get)]
     entries: Vec<String>,
+    /// For an interior edge or crossing whose outer fiber reaches the boundary: its
+    /// canonical marked signature (arcs marked '*'), else None.
+    #[pyo3(get)]
+    boundary_signature: Option<String>,
     /// Read through the `simplex` getter, as a tuple.
     vertices: Vec<u32>,
 }
@@ -381,6 +385,7 @@ fn classify(
                 entry,
                 class_id,
                 entries,
+                boundary_signature: it.boundary_signature.clone(),
                 vertices: it.vertices.clone(),
             }
         })

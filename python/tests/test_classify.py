@@ -16,6 +16,7 @@ def records_as_cli(census):
             "params": r.params,
             "jacobi_type": r.jacobi_type,
             "signature": r.signature or None,
+            "boundary_signature": r.boundary_signature,
             "outcome": (r.outcome, r.entry, r.class_id if r.outcome == "known_class" else None, r.entries),
         }
         for r in census.records
@@ -23,7 +24,7 @@ def records_as_cli(census):
 
 
 def cli_records(js):
-    keys = ("kind", "simplex", "params", "jacobi_type", "signature", "outcome")
+    keys = ("kind", "simplex", "params", "jacobi_type", "signature", "boundary_signature", "outcome")
     return [dict({k: it[k] for k in keys}, outcome=cli_outcome(it["outcome"])) for it in js["items"]]
 
 
@@ -58,6 +59,8 @@ def test_freudenthal_box_matches_cli(tmp_path, catalog):
     assert census.boundary_simplices > 0
     kinds = {r.kind for r in census.records}
     assert "edge" in kinds and "vertex" in kinds
+    # Interior edges whose fiber reaches the boundary carry a marked signature.
+    assert any(r.boundary_signature and "*" in r.boundary_signature for r in census.records)
     check_edges(census, tets, f, g)
     # Interior vertices of the box are those off its faces.
     for r in census.records:
