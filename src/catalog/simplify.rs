@@ -338,19 +338,21 @@ fn region_shape(sig: &RawSignature) -> Vec<u32> {
         })
         .collect();
     let reversed: Vec<[u32; 3]> = items.iter().rev().copied().collect();
-    let mut best: Option<Vec<[u32; 3]>> = None;
-    for list in [&items, &reversed] {
-        for s in 0..list.len() {
-            if list[s][0] != 0 {
-                continue;
-            }
-            let rot: Vec<[u32; 3]> = list[s..].iter().chain(&list[..s]).copied().collect();
-            if best.as_ref().is_none_or(|b| rot < *b) {
-                best = Some(rot);
+    // Rotations are compared in place; only the least is copied out.
+    let mut best: Option<(&[[u32; 3]], usize)> = None;
+    for list in [items.as_slice(), reversed.as_slice()] {
+        for s in (0..list.len()).filter(|&s| list[s][0] == 0) {
+            if best.is_none_or(|(b, t)| rotation(list, s).lt(rotation(b, t))) {
+                best = Some((list, s));
             }
         }
     }
-    best.unwrap_or_default().into_iter().flatten().collect()
+    best.map(|(list, s)| rotation(list, s).flatten().collect()).unwrap_or_default()
+}
+
+/// The items of `list` from position `s` on, cyclically.
+fn rotation(list: &[[u32; 3]], s: usize) -> impl Iterator<Item = [u32; 3]> + '_ {
+    list[s..].iter().chain(&list[..s]).copied()
 }
 
 /// Entries from which no sheet removal is permitted, in catalogue order.
