@@ -59,6 +59,39 @@ impl fmt::Display for EdgeType {
     }
 }
 
+/// Flag bit of a Jacobi label that belongs to an edge *in* `∂M` (proofs/boundary.md,
+/// "Boundary edges"): the label of a boundary Jacobi edge with `j` sign changes along
+/// its link path is `BOUNDARY_LABEL | j`, so that it never equals an interior edge's
+/// type `k` (at most [`crate::predict::MAX_TYPE`] `< 0x80`). Text form `b{j}`.
+pub const BOUNDARY_LABEL: u8 = 0x80;
+
+/// The Jacobi label of a boundary edge with `j` sign changes along its link path.
+pub fn boundary_label(j: u8) -> u8 {
+    debug_assert!(j < BOUNDARY_LABEL, "boundary edge type {j} does not fit a label");
+    BOUNDARY_LABEL | j
+}
+
+/// `Some(j)` for the label of a boundary edge, `None` for an interior edge's type.
+pub fn boundary_type_of_label(label: u8) -> Option<u8> {
+    (label & BOUNDARY_LABEL != 0).then_some(label & !BOUNDARY_LABEL)
+}
+
+/// A Jacobi label as text: `k` for an interior edge, `b{j}` for a boundary edge.
+pub fn label_text(label: u8) -> String {
+    match boundary_type_of_label(label) {
+        Some(j) => format!("b{j}"),
+        None => label.to_string(),
+    }
+}
+
+/// Parses [`label_text`].
+pub fn parse_label(text: &str) -> Option<u8> {
+    match text.strip_prefix('b') {
+        Some(j) => j.parse::<u8>().ok().filter(|&j| j < BOUNDARY_LABEL).map(boundary_label),
+        None => text.parse::<u8>().ok().filter(|&k| k < BOUNDARY_LABEL),
+    }
+}
+
 /// Number of sign changes around the link cycle of `C v_i` (always even).
 ///
 /// Complexity: `O(deg v_i)`.
@@ -112,7 +145,7 @@ impl fmt::Display for VertexType {
             if i > 0 {
                 write!(f, ",")?;
             }
-            write!(f, "{k}")?;
+            write!(f, "{}", label_text(*k))?;
         }
         write!(f, ")")
     }
@@ -169,5 +202,26 @@ mod tests {
         // v0's neighbours 1,2,3,4 are all clockwise of v0 within the half-turn.
         assert_eq!(t[0], EdgeType::Definite);
         assert_eq!(t[5], EdgeType::Definite);
+    }
+}
+
+#[cfg(test)]
+mod label_tests {
+    use super::*;
+
+    #[test]
+    fn boundary_labels_round_trip_and_never_meet_interior_types() {
+        for j in 0..BOUNDARY_LABEL {
+            let l = boundary_label(j);
+            assert_eq!(boundary_type_of_label(l), Some(j));
+            assert_eq!(parse_label(&label_text(l)), Some(l));
+        }
+        for k in 0..=crate::predict::MAX_TYPE as u8 {
+            assert_eq!(boundary_type_of_label(k), None);
+            assert_eq!(parse_label(&label_text(k)), Some(k));
+        }
+        assert_eq!(label_text(boundary_label(2)), "b2");
+        assert_eq!(parse_label("b128"), None);
+        assert_eq!(parse_label("200"), None);
     }
 }

@@ -226,7 +226,7 @@ impl RawSignature {
                 }
                 s.push_str(&format!("{}-{}", r.left[x], r.right[x]));
             }
-            s.push_str(&format!("] J{}:{}", j.label, j.nodes));
+            s.push_str(&format!("] J{}:{}", crate::jacobi::label_text(j.label), j.nodes));
             if j.nodes > 1 {
                 s.push_str(&format!("@{}", j.singular));
             }
@@ -282,7 +282,7 @@ impl RawSignature {
             }
             sig.regular.push(reg);
             sig.jacobi.push(JacobiRegion {
-                label: l.parse().map_err(|_| format!("bad label in '{}'", pair[1]))?,
+                label: crate::jacobi::parse_label(l).ok_or_else(|| format!("bad label in '{}'", pair[1]))?,
                 nodes,
                 singular,
             });
