@@ -156,6 +156,52 @@ pub fn count_cycles(m1: &[u8], m2: &[u8]) -> u32 {
     cycles
 }
 
+/// The components of `inner ∪ o` on the same points, where each of `inner` and
+/// `o` is an involution whose fixed points are ends on `∂M` (`inner`: an inner arc
+/// ending on a boundary triangle of the star; `o`: an outer arc running into the
+/// boundary; proofs/boundary.md, Lemma B1 and "Boundary edges"). Every point has
+/// at most one edge of each kind, so a component is a cycle (a circle) or a path
+/// whose two ends are fixed points (an arc). Returns the component of every point,
+/// numbered in order of their smallest points, and per component whether it is an
+/// arc. O(points).
+pub fn open_components(inner: &[u8], o: &[u8]) -> (Vec<u32>, Vec<bool>) {
+    let n = o.len();
+    debug_assert_eq!(inner.len(), n);
+    let mut comp = vec![u32::MAX; n];
+    let mut arc = Vec::new();
+    for s in 0..n {
+        if comp[s] != u32::MAX {
+            continue;
+        }
+        let c = arc.len() as u32;
+        let mut is_arc = false;
+        // Walk both ways from `s`: first along `inner`, then along `o`.
+        for first_inner in [true, false] {
+            let mut x = s;
+            let mut use_inner = first_inner;
+            loop {
+                comp[x] = c;
+                let y = if use_inner { inner[x] } else { o[x] } as usize;
+                if y == x {
+                    is_arc = true;
+                    break;
+                }
+                if y == s {
+                    break;
+                }
+                x = y;
+                use_inner = !use_inner;
+            }
+            if !is_arc {
+                // A cycle is walked whole from one side.
+                break;
+            }
+        }
+        arc.push(is_arc);
+    }
+    (comp, arc)
+}
+
 /// Whether every pair of `partner` joins points of opposite `sign`: the outer
 /// pairing is compatible with an orientation of the fiber (THEORY §2, §4.5).
 pub fn joins_opposite(partner: &[u8], sign: impl Fn(usize) -> bool) -> bool {

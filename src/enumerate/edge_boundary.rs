@@ -117,6 +117,14 @@ pub fn orientable(o: &[u8]) -> bool {
 /// the arcs, every node linked to both singular nodes; the singular node is an arc
 /// iff the sides have arcs.
 pub fn signature(k: u8, e: &EdgeBoundary) -> MarkedSignature {
+    edge_like_signature(k, e, e.above.arcs > 0)
+}
+
+/// The marked graph of an edge-like neighbourhood (walk `R_above, J, R_below, J'`,
+/// one singular node per Jacobi region, every regular node linked to both): the
+/// interior edge of [`signature`] and the boundary edge of
+/// [`super::boundary_edge`], whose singular node lies on `∂M` (`singular_arc`).
+pub fn edge_like_signature(label: u8, e: &EdgeBoundary, singular_arc: bool) -> MarkedSignature {
     let region = |s: &Side| {
         let n = (s.circles + s.arcs) as usize;
         RegularRegion { left: vec![0; n], right: vec![0; n] }
@@ -126,11 +134,10 @@ pub fn signature(k: u8, e: &EdgeBoundary) -> MarkedSignature {
         v.resize((s.circles + s.arcs) as usize, true);
         v
     };
-    let singular_arc = e.above.arcs > 0;
     MarkedSignature {
         graph: RawSignature {
             regular: vec![region(&e.above), region(&e.below)],
-            jacobi: vec![JacobiRegion { label: k, nodes: 1, singular: 0 }; 2],
+            jacobi: vec![JacobiRegion { label, nodes: 1, singular: 0 }; 2],
         },
         regular_arcs: vec![marks(&e.above), marks(&e.below)],
         jacobi_arcs: vec![vec![singular_arc]; 2],

@@ -4,6 +4,8 @@
 //! * [`edge`]: edges of type `k` (pair swap, dihedral orbits of outer pairings).
 //! * [`edge_boundary`]: edges of type `k` whose outer fiber reaches `∂M`
 //!   (partial pairings, marked signatures; proofs/boundary.md).
+//! * [`boundary_edge`]: edges lying in `∂M` whose link path changes side `j ≠ 1`
+//!   times (proofs/boundary.md, Lemmas B7–B8).
 //! * [`crossing`]: crossings of two Jacobi edges.
 //! * [`crossing_boundary`]: crossings whose outer fiber reaches `∂M`.
 //! * [`vertex`]: vertex stars — sphere types × DTP orbits × outer pairings.
@@ -11,6 +13,7 @@
 //!   split run) and returns their tallies with counting certificates, which
 //!   [`crate::catalog::build`] turns into a sealed catalogue.
 
+pub mod boundary_edge;
 pub mod crossing;
 pub mod crossing_boundary;
 pub mod cycle_dfs;
