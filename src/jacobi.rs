@@ -92,6 +92,38 @@ pub fn parse_label(text: &str) -> Option<u8> {
     }
 }
 
+/// Whether a Jacobi label is that of a regular edge: an interior edge of type 1,
+/// or a boundary edge whose link path changes side once (proofs/boundary.md,
+/// Lemma B7).
+pub fn is_regular_label(label: u8) -> bool {
+    label == 1 || label == boundary_label(1)
+}
+
+/// The Jacobi label of every central edge `C v` of a boundary vertex with link
+/// `disk` (proofs/boundary.md, Lemmas B7, B9): for `v` inside the disk its link is
+/// the cycle of `v`'s neighbours and the label is its type `k` (half the sign
+/// changes, as [`edge_types`]); for `v` on the disk's boundary `C v` lies in `∂M`,
+/// its link is the path of `v`'s neighbours, and the label is
+/// [`boundary_label`]`(j)` for the `j` sign changes along the path.
+///
+/// Complexity: `O(n)` overall.
+pub fn disk_edge_labels(disk: &crate::disk::Disk, d: &Dtp) -> Vec<u8> {
+    assert_eq!(disk.n(), d.n(), "disk and DTP must have the same vertices");
+    (0..disk.n() as u32)
+        .map(|i| {
+            let nb = disk.neighbours(i);
+            let m = nb.len();
+            let steps = if disk.is_boundary(i) { m.saturating_sub(1) } else { m };
+            let changes = (0..steps).filter(|&k| d.clockwise_of(i, nb[k]) != d.clockwise_of(i, nb[(k + 1) % m])).count();
+            if disk.is_boundary(i) {
+                boundary_label(u8::try_from(changes).unwrap_or(BOUNDARY_LABEL - 1).min(BOUNDARY_LABEL - 1))
+            } else {
+                EdgeType::from_half_changes(changes / 2).k()
+            }
+        })
+        .collect()
+}
+
 /// Number of sign changes around the link cycle of `C v_i` (always even).
 ///
 /// Complexity: `O(deg v_i)`.

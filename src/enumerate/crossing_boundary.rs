@@ -17,8 +17,9 @@ use std::collections::BTreeMap;
 use super::crossing::QUADRANTS;
 use super::edge_boundary::Side;
 use crate::error::{Error, Result};
+use crate::fiber::boundary_edge::{sides, SideMatching};
 use crate::fiber::edge::{inner_above, inner_below};
-use crate::pairing::{for_each_partial_matching_orbit, matchings_count, partial_matchings_count};
+use crate::pairing::{for_each_partial_matching_orbit, matchings_count, open_components, partial_matchings_count};
 use crate::signature::{JacobiRegion, MarkedSignature, RawSignature, RegularRegion};
 
 /// The components of a crossing with a partial pairing: `x[s1]`, `y[s2]`,
@@ -49,43 +50,53 @@ fn add(s: &mut Side, arc: bool) {
     }
 }
 
-/// Inner matching of quadrant `(s1, s2)` on all `2k + 2m` exit points.
-fn quadrant_inner(k: usize, m: usize, s1: usize, s2: usize) -> Vec<u8> {
-    let m1 = if s1 == 0 { inner_above(k) } else { inner_below(k) };
-    let m2 = if s2 == 0 { inner_above(m) } else { inner_below(m) };
-    m1.into_iter().chain(m2.into_iter().map(|y| y + 2 * k as u8)).collect()
+/// One of the two crossing edges: an interior edge of type `k`, or an edge of
+/// `∂M` with `j` exit points and `v_0` above or not (proofs/boundary.md,
+/// Lemma B7, Lemma B11).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum CrossingEdge {
+    Interior { k: u32 },
+    Boundary { j: u32, first_above: bool },
 }
 
-/// The components of `inner ∪ o` as `(touches e1, touches e2, arc)`, points below
-/// `q1` being `e1`'s: paths from their fixed ends first, then cycles.
-fn components(inner: &[u8], o: &[u8], q1: usize) -> Vec<(bool, bool, bool)> {
-    let n = o.len();
-    let mut seen = vec![false; n];
-    let mut out = Vec::new();
-    for arc in [true, false] {
-        for start in 0..n {
-            if seen[start] || (arc && o[start] as usize != start) {
-                continue;
-            }
-            let (mut t1, mut t2) = (false, false);
-            let mut x = start;
-            loop {
-                let y = inner[x] as usize;
-                for p in [x, y] {
-                    seen[p] = true;
-                    t1 |= p < q1;
-                    t2 |= p >= q1;
-                }
-                let next = o[y] as usize;
-                if next == y || next == start {
-                    break;
-                }
-                x = next;
-            }
-            out.push((t1, t2, arc));
+impl CrossingEdge {
+    /// Number of exit points.
+    pub fn exits(&self) -> usize {
+        match *self {
+            CrossingEdge::Interior { k } => 2 * k as usize,
+            CrossingEdge::Boundary { j, .. } => j as usize,
         }
     }
-    out
+
+    /// The Jacobi label of the edge's regions.
+    pub fn label(&self) -> u8 {
+        match *self {
+            CrossingEdge::Interior { k } => k as u8,
+            CrossingEdge::Boundary { j, .. } => crate::jacobi::boundary_label(j as u8),
+        }
+    }
+
+    /// The inner arcs above and below (the pair swap, or a boundary edge's sides).
+    pub fn sides(&self) -> [SideMatching; 2] {
+        match *self {
+            CrossingEdge::Interior { k } => {
+                let k = k as usize;
+                [SideMatching { partner: inner_above(k), free_arcs: 0 }, SideMatching { partner: inner_below(k), free_arcs: 0 }]
+            }
+            CrossingEdge::Boundary { j, first_above } => sides(j as usize, first_above),
+        }
+    }
+
+    /// Whether the edge's singular fiber lies on `∂M` (the edge does).
+    pub fn on_boundary(&self) -> bool {
+        matches!(self, CrossingEdge::Boundary { .. })
+    }
+
+    /// Whether its singular fiber has exit points at all (a definite edge and a
+    /// fold with `j = 0` have none: a point of their own, THEORY §3).
+    pub fn has_exits(&self) -> bool {
+        self.exits() > 0
+    }
 }
 
 /// Checks that `o` is a partial pairing of `points` exit points.
@@ -104,31 +115,61 @@ fn check(o: &[u8], points: usize) -> Result<()> {
 /// Evaluates a partial pairing of a crossing of types `k` (`e1`) and `m` (`e2`),
 /// both `>= 1`. O(k + m).
 pub fn evaluate(k: usize, m: usize, o: &[u8]) -> Result<CrossingBoundary> {
-    check(o, 2 * (k + m))?;
     if k == 0 || m == 0 {
+        check(o, 2 * (k + m))?;
         return Err(Error::Input("a crossing of a definite edge has no exit points to pair".into()));
     }
-    let q1 = 2 * k;
+    evaluate_edges(CrossingEdge::Interior { k: k as u32 }, CrossingEdge::Interior { k: m as u32 }, o)
+}
+
+/// Evaluates a partial pairing of a crossing of `e1` and `e2`, interior or in
+/// `∂M` (Lemma B6, with Lemma B11 for edges of `∂M`): in quadrant `(s1, s2)` the
+/// components of `M1(s1) ∪ M2(s2) ∪ O`, inner arcs that end on `∂M` included,
+/// plus each side's free arcs, which touch their own edge only. The singular node
+/// on an edge of `∂M` is an arc. Both edges must have exit points. O(q).
+pub fn evaluate_edges(e1: CrossingEdge, e2: CrossingEdge, o: &[u8]) -> Result<CrossingBoundary> {
+    let q1 = e1.exits();
+    check(o, q1 + e2.exits())?;
+    if !e1.has_exits() || !e2.has_exits() {
+        return Err(Error::Input("a crossing of an edge without exit points has nothing to pair".into()));
+    }
+    let (s1, s2) = (e1.sides(), e2.sides());
     let mut c = CrossingBoundary { x: [NO; 2], y: [NO; 2], z: [NO; 4], singular_arc: [false; 4] };
     // Arcs among the components touching e1 (index 0) and e2 (index 1), per quadrant.
     let mut touching_arc = [[false; 2]; 4];
-    for (i, &(s1, s2)) in QUADRANTS.iter().enumerate() {
-        let (mut x, mut y) = (NO, NO);
-        for (t1, t2, arc) in components(&quadrant_inner(k, m, s1, s2), o, q1) {
-            match (t1, t2) {
-                (true, false) => add(&mut x, arc),
-                (false, true) => add(&mut y, arc),
-                _ => add(&mut c.z[i], arc),
-            }
-            touching_arc[i][0] |= t1 && arc;
-            touching_arc[i][1] |= t2 && arc;
+    for (i, &(a, b)) in QUADRANTS.iter().enumerate() {
+        let inner: Vec<u8> =
+            s1[a].partner.iter().copied().chain(s2[b].partner.iter().map(|&y| y + q1 as u8)).collect();
+        let (comp, arc) = open_components(&inner, o);
+        let mut touches = vec![(false, false); arc.len()];
+        for (p, &cc) in comp.iter().enumerate() {
+            let t = &mut touches[cc as usize];
+            t.0 |= p < q1;
+            t.1 |= p >= q1;
         }
+        let (mut x, mut y) = (NO, NO);
+        for (&(t1, t2), &is_arc) in touches.iter().zip(&arc) {
+            match (t1, t2) {
+                (true, false) => add(&mut x, is_arc),
+                (false, true) => add(&mut y, is_arc),
+                _ => add(&mut c.z[i], is_arc),
+            }
+            touching_arc[i][0] |= t1 && is_arc;
+            touching_arc[i][1] |= t2 && is_arc;
+        }
+        // Free arcs of a side of e1 touch e1 only, and likewise for e2.
+        x.arcs += s1[a].free_arcs;
+        y.arcs += s2[b].free_arcs;
+        touching_arc[i][0] |= s1[a].free_arcs > 0;
+        touching_arc[i][1] |= s2[b].free_arcs > 0;
         // x depends on s1 only and y on s2 only (THEORY §3); both quadrants agree.
-        c.x[s1] = x;
-        c.y[s2] = y;
+        c.x[a] = x;
+        c.y[b] = y;
     }
     // J0 on e1 between R0, R1; J1 on e2 between R1, R2; J2 on e1; J3 on e2 (R3, R0).
-    c.singular_arc = [touching_arc[0][0], touching_arc[1][1], touching_arc[2][0], touching_arc[3][1]];
+    let (b1, b2) = (e1.on_boundary(), e2.on_boundary());
+    c.singular_arc =
+        [touching_arc[0][0] || b1, touching_arc[1][1] || b2, touching_arc[2][0] || b1, touching_arc[3][1] || b2];
     Ok(c)
 }
 
@@ -136,7 +177,12 @@ pub fn evaluate(k: usize, m: usize, o: &[u8]) -> Result<CrossingBoundary> {
 /// opposite parities, and for one relative phase so do the pairs between the
 /// edges; points sent to `∂M` impose nothing.
 pub fn orientable(k: usize, o: &[u8]) -> bool {
-    let q1 = 2 * k;
+    orientable_split(2 * k, o)
+}
+
+/// [`orientable`] for a crossing whose first edge has `q1` exit points (interior
+/// or in `∂M`: along either, in and out alternate, Lemmas B3, B8).
+pub fn orientable_split(q1: usize, o: &[u8]) -> bool {
     let mut phase_ok = [true, true];
     for (x, &y) in o.iter().enumerate() {
         let y = y as usize;
@@ -160,6 +206,9 @@ pub fn orientable(k: usize, o: &[u8]) -> bool {
 /// circles before arcs in every group of nodes; the `y` components leave `R_0`
 /// towards `J_0` and enter `R_1` from it in the same order, which is a valid
 /// matching because components with one mark and the same ends are interchangeable.
+///
+/// `k` and `m` are the Jacobi labels of `e1` and `e2` ([`CrossingEdge::label`]):
+/// their types, or for edges of `∂M` their boundary labels.
 pub fn signature(k: u8, m: u8, c: &CrossingBoundary) -> MarkedSignature {
     let marks = |s: &Side| -> Vec<bool> {
         let mut v = vec![false; s.circles as usize];

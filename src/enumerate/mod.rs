@@ -9,6 +9,8 @@
 //! * [`crossing`]: crossings of two Jacobi edges.
 //! * [`crossing_boundary`]: crossings whose outer fiber reaches `∂M`.
 //! * [`vertex`]: vertex stars — sphere types × DTP orbits × outer pairings.
+//! * [`vertex_boundary`]: vertex stars meeting `∂M` (partial pairings, disk links;
+//!   proofs/boundary.md, Lemmas B9–B10).
 //! * [`run`] drives all three (in parallel with rayon, optionally one part of a
 //!   split run) and returns their tallies with counting certificates, which
 //!   [`crate::catalog::build`] turns into a sealed catalogue.
@@ -25,6 +27,7 @@ pub mod reduced;
 pub mod shortcut;
 pub mod tally;
 pub mod vertex;
+pub mod vertex_boundary;
 
 use std::collections::BTreeMap;
 

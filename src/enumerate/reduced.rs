@@ -115,7 +115,16 @@ fn renumbered(sf: &StarFiber, rot: usize, order: &[u8], label: &[u8]) -> StarFib
                 rp.circles.iter().map(|&(lc, rc)| (renames[prev][lc as usize], renames[i][rc as usize])).collect()
             };
             circles.sort_unstable();
-            RegularPart { inner, circles }
+            // Free arcs occur only at boundary vertices, which the enumeration of
+            // sphere links never reduces; they are renamed like circles all the same.
+            let mut free_arcs: Vec<(u32, u32)> = if m == 0 {
+                rp.free_arcs.clone()
+            } else {
+                let prev = (i + m - 1) % m;
+                rp.free_arcs.iter().map(|&(lc, rc)| (renames[prev][lc as usize], renames[i][rc as usize])).collect()
+            };
+            free_arcs.sort_unstable();
+            RegularPart { inner, circles, free_arcs }
         })
         .collect();
     let jacobi = (0..m)
@@ -129,6 +138,13 @@ fn renumbered(sf: &StarFiber, rot: usize, order: &[u8], label: &[u8]) -> StarFib
                 comp_of_exit: order.iter().map(|&x| name[jp.comp_of_exit[x as usize] as usize]).collect(),
                 n_comps: jp.n_comps,
                 singular: name[jp.singular as usize],
+                on_boundary: {
+                    let mut b = vec![false; jp.n_comps as usize];
+                    for (c, &x) in jp.on_boundary.iter().enumerate() {
+                        b[name[c] as usize] = x;
+                    }
+                    b
+                },
             }
         })
         .collect();

@@ -17,19 +17,36 @@
 //!
 //! The components of a region with `O` added are then found with a union-find on at
 //! most `2n − 4` exit points, without revisiting the star.
+//!
+//! **Boundary vertices** (proofs/boundary.md, Lemma B9): the link is a triangulated
+//! disk `D` ([`StarFiber::for_disk`]). The inner triangles `C a b` over boundary
+//! edges `ab` of `D`, and the central edges `C v` over boundary vertices `v`, lie
+//! in `∂M`: a fiber point on one of them is an end of an arc. So a component of the
+//! star fiber in a sector has two ends among the exit triangles and those faces
+//! (or none: a circle), an exit triangle's inner arc may end on `∂M` (it is then its
+//! own partner in [`RegularPart::inner`]), and an arc with both ends on `∂M` and no
+//! exit is a *free arc*, tracked like a circle. A central edge `C v` with `v` on
+//! `∂D` is an edge of `∂M`, typed by the sign changes along its link path
+//! ([`crate::jacobi::disk_edge_labels`]); its ray is a Jacobi direction unless it
+//! changes side once.
 
 use crate::union_find::UnionFind;
 use crate::dtp::sector::Dir;
 use crate::dtp::Dtp;
+use crate::disk::Disk;
+use crate::jacobi::is_regular_label;
 use crate::sphere::Sphere;
 
 /// What one regular region contributes.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct RegularPart {
-    /// Inner matching of the exit triangles (indices into [`StarFiber::exits`]).
+    /// Inner matching of the exit triangles (indices into [`StarFiber::exits`]);
+    /// at a boundary vertex an exit whose inner arc ends on `∂M` is its own partner.
     pub inner: Vec<u8>,
     /// Circles: (star component at the Jacobi region before, at the one after).
     pub circles: Vec<(u32, u32)>,
+    /// Free arcs (both ends on `∂M`, no exit; boundary vertices only), as circles.
+    pub free_arcs: Vec<(u32, u32)>,
 }
 
 /// What one Jacobi region contributes.
@@ -46,6 +63,9 @@ pub struct JacobiPart {
     /// The star component through the central edge `C v` itself: the singular
     /// node of this region (THEORY §4.5).
     pub singular: u32,
+    /// Per star component: whether it meets `∂M` inside the star (boundary
+    /// vertices only; all `false` for a sphere link).
+    pub on_boundary: Vec<bool>,
 }
 
 /// The star fiber of `(L, DTP)`, reduced per region (see the module docs).
@@ -55,7 +75,8 @@ pub struct StarFiber {
     pub exits: Vec<u32>,
     /// Whether the image of each exit triangle is positively oriented.
     pub exit_positive: Vec<bool>,
-    /// Type of every central edge, by link vertex.
+    /// Jacobi label of every central edge, by link vertex: its type `k`, or for an
+    /// edge in `∂M` [`crate::jacobi::boundary_label`]`(j)`.
     pub edge_types: Vec<u8>,
     /// `R_0 … R_{m-1}`; for a vertex with no Jacobi edge, the single region.
     pub regular: Vec<RegularPart>,
@@ -64,8 +85,9 @@ pub struct StarFiber {
     /// Regular-edge directions across which the components did not map one-to-one
     /// (THEORY §4.5 asserts there are none; tests check it).
     pub regular_ray_violations: u32,
-    /// Sectors in which some component had other than 0 or 2 exit triangles
-    /// (impossible by the sector rule; tests check it).
+    /// Sectors in which some component had other than 0 or 2 ends (exit
+    /// triangles and, at a boundary vertex, faces in `∂M`; impossible by the sector
+    /// rule; tests check it).
     pub sector_violations: u32,
 }
 
@@ -81,7 +103,16 @@ struct Fiber<'b> {
 /// of each triangle's sides. Compute once per sphere, reuse for every DTP.
 #[derive(Clone, Debug)]
 pub struct StarShape {
+    /// Number of link vertices and the link triangles (counterclockwise).
+    n: usize,
+    triangles: Vec<[u32; 3]>,
     edges: Vec<[u32; 2]>,
+    /// Per link edge: whether it is on the link's boundary (one triangle), so that
+    /// its inner triangle lies in `∂M`.
+    boundary_edge: Vec<bool>,
+    /// Per link vertex: whether it is on the link's boundary (its central edge
+    /// lies in `∂M`).
+    boundary_vertex: Vec<bool>,
     tri_edges: Vec<[u32; 3]>,
     /// The two triangles on either side of each edge.
     edge_tris: Vec<[u32; 2]>,
@@ -92,13 +123,21 @@ pub struct StarShape {
 impl StarShape {
     /// The shape of `C * sphere`.
     pub fn new(sphere: &Sphere) -> StarShape {
-        let edges = sphere.edges();
+        StarShape::of_link(sphere.n(), sphere.triangles(), sphere.edges())
+    }
+
+    /// The shape of `C * disk`, a boundary vertex's star.
+    pub fn of_disk(disk: &Disk) -> StarShape {
+        StarShape::of_link(disk.n(), disk.triangles(), disk.edges())
+    }
+
+    fn of_link(n: usize, triangles: &[[u32; 3]], edges: Vec<[u32; 2]>) -> StarShape {
         let id = |a: u32, b: u32| -> u32 {
             let key = [a.min(b), a.max(b)];
             edges.binary_search(&key).expect("triangle side is an edge") as u32
         };
         let tri_edges: Vec<[u32; 3]> =
-            sphere.triangles().iter().map(|t| [id(t[0], t[1]), id(t[1], t[2]), id(t[0], t[2])]).collect();
+            triangles.iter().map(|t| [id(t[0], t[1]), id(t[1], t[2]), id(t[0], t[2])]).collect();
         let mut edge_tris = vec![[u32::MAX; 2]; edges.len()];
         for (t, sides) in tri_edges.iter().enumerate() {
             for &e in sides {
@@ -106,13 +145,27 @@ impl StarShape {
                 slot[usize::from(slot[0] != u32::MAX)] = t as u32;
             }
         }
-        let mut tri_at = vec![u32::MAX; sphere.n()];
-        for (t, tri) in sphere.triangles().iter().enumerate().rev() {
+        let mut tri_at = vec![u32::MAX; n];
+        for (t, tri) in triangles.iter().enumerate().rev() {
             for &v in tri {
                 tri_at[v as usize] = t as u32;
             }
         }
-        StarShape { edges, tri_edges, edge_tris, tri_at }
+        let boundary_edge: Vec<bool> = edge_tris.iter().map(|t| t[1] == u32::MAX).collect();
+        let mut boundary_vertex = vec![false; n];
+        for (e, &[a, b]) in edges.iter().enumerate() {
+            if boundary_edge[e] {
+                boundary_vertex[a as usize] = true;
+                boundary_vertex[b as usize] = true;
+            }
+        }
+        StarShape { n, triangles: triangles.to_vec(), edges, boundary_edge, boundary_vertex, tri_edges, edge_tris, tri_at }
+    }
+
+    /// Whether node `x` of the star's face graph (see [`n_nodes`]) lies in `∂M`.
+    fn on_boundary(&self, x: usize) -> bool {
+        let (nf, ne) = (self.triangles.len(), self.edges.len());
+        (nf..nf + ne).contains(&x) && self.boundary_edge[x - nf] || x >= nf + ne && self.boundary_vertex[x - nf - ne]
     }
 
     /// The link edges as sorted pairs, sorted.
@@ -120,7 +173,8 @@ impl StarShape {
         &self.edges
     }
 
-    /// The two triangles on either side of each edge (a sphere's edge has two).
+    /// The two triangles on either side of each edge (a sphere's edge has two; a
+    /// disk's boundary edge has one, then `u32::MAX`).
     pub fn edge_triangles(&self) -> &[[u32; 2]] {
         &self.edge_tris
     }
@@ -148,13 +202,13 @@ struct Star {
 }
 
 impl Star {
-    fn prepare(&mut self, sphere: &Sphere, shape: &StarShape, dtp: &Dtp) {
+    fn prepare(&mut self, shape: &StarShape, dtp: &Dtp) {
         self.exit.clear();
-        self.exit.extend(sphere.triangles().iter().map(|&t| dtp.is_exit(t)));
-        let nn = n_nodes(sphere, shape);
+        self.exit.extend(shape.triangles.iter().map(|&t| dtp.is_exit(t)));
+        let nn = n_nodes(shape);
         // Each inner triangle's cone as (first direction, clockwise length), so that
         // membership is one subtraction (the same closed cone as `Dtp::in_cone2`).
-        let m = 4 * sphere.n();
+        let m = 4 * shape.n;
         self.cones.clear();
         self.cones.extend(shape.edges.iter().map(|&[a, b]| {
             let (ra, rb) = (dtp.ray(a), dtp.ray(b));
@@ -167,7 +221,7 @@ impl Star {
         }));
         self.vertex_at.clear();
         self.vertex_at.resize(m, u32::MAX);
-        for v in 0..sphere.n() as u32 {
+        for v in 0..shape.n as u32 {
             self.vertex_at[dtp.ray(v)] = v;
         }
         self.active.resize(nn, false);
@@ -177,10 +231,10 @@ impl Star {
 
     /// Writes the component of every node at direction `w` into `comp` and returns
     /// the number of components.
-    fn fiber(&mut self, sphere: &Sphere, shape: &StarShape, w: Dir, comp: &mut [u32]) -> u32 {
-        let nf = sphere.triangles().len();
+    fn fiber(&mut self, shape: &StarShape, w: Dir, comp: &mut [u32]) -> u32 {
+        let nf = shape.triangles.len();
         let ne = shape.edges.len();
-        let nn = n_nodes(sphere, shape);
+        let nn = n_nodes(shape);
         let m = self.vertex_at.len();
         self.uf.reset(nn);
         self.active[..nn].iter_mut().for_each(|a| *a = false);
@@ -190,7 +244,7 @@ impl Star {
         }
         // The inner edge `C v` is active exactly on its own ray.
         let ray_vertex = self.vertex_at[w];
-        for (t, tri) in sphere.triangles().iter().enumerate() {
+        for (t, tri) in shape.triangles.iter().enumerate() {
             let mut faces: [u32; 7] = [0; 7];
             let mut k = 0;
             if self.exit[t] {
@@ -235,8 +289,8 @@ impl Star {
 
 /// Nodes of the star's face graph: triangles, then link edges (inner triangles),
 /// then link vertices (inner edges `C v`).
-fn n_nodes(sphere: &Sphere, shape: &StarShape) -> usize {
-    sphere.triangles().len() + shape.edges.len() + sphere.n()
+fn n_nodes(shape: &StarShape) -> usize {
+    shape.triangles.len() + shape.edges.len() + shape.n
 }
 
 impl StarFiber {
@@ -250,26 +304,39 @@ impl StarFiber {
 
     /// [`StarFiber::new`] with the sphere's [`StarShape`] precomputed.
     pub fn with_shape(sphere: &Sphere, shape: &StarShape, dtp: &Dtp) -> StarFiber {
-        let n = sphere.n();
+        let labels: Vec<u8> = crate::jacobi::edge_types(sphere, dtp).into_iter().map(|t| t.k()).collect();
+        StarFiber::build(shape, dtp, labels)
+    }
+
+    /// The reduced star fiber of a boundary vertex with link `disk` (module docs;
+    /// proofs/boundary.md, Lemma B9). Exits index `disk.triangles()`.
+    ///
+    /// Complexity: O(n²), as [`StarFiber::new`].
+    pub fn for_disk(disk: &Disk, dtp: &Dtp) -> StarFiber {
+        StarFiber::build(&StarShape::of_disk(disk), dtp, crate::jacobi::disk_edge_labels(disk, dtp))
+    }
+
+    fn build(shape: &StarShape, dtp: &Dtp, edge_types: Vec<u8>) -> StarFiber {
+        let n = shape.n;
+        assert_eq!(dtp.n(), n, "link and DTP must have the same vertices");
         let mut star = Star::default();
-        star.prepare(sphere, shape, dtp);
-        let nn = n_nodes(sphere, shape);
-        let exits: Vec<u32> = (0..sphere.triangles().len() as u32).filter(|&t| star.exit[t as usize]).collect();
+        star.prepare(shape, dtp);
+        let nn = n_nodes(shape);
+        let exits: Vec<u32> = (0..shape.triangles.len() as u32).filter(|&t| star.exit[t as usize]).collect();
         let e = exits.len();
         let exit_positive: Vec<bool> = exits
             .iter()
-            .map(|&t| dtp.exit_sign(sphere.triangles()[t as usize]) == crate::predicates::Sign::Positive)
+            .map(|&t| dtp.exit_sign(shape.triangles[t as usize]) == crate::predicates::Sign::Positive)
             .collect();
-        let edge_types: Vec<u8> = crate::jacobi::edge_types(sphere, dtp).into_iter().map(|t| t.k()).collect();
         let rays = dtp.rays_clockwise();
         let sector_dir = |s: usize| rays[s % n].0 + 1;
-        let jac: Vec<usize> = (0..n).filter(|&r| edge_types[rays[r].1 as usize] != 1).collect();
+        let jac: Vec<usize> = (0..n).filter(|&r| !is_regular_label(edge_types[rays[r].1 as usize])).collect();
         // All 2n fibers in one buffer: sectors first, then rays.
         let mut comps = vec![0u32; 2 * n * nn];
         let mut counts = vec![0u32; 2 * n];
         for (d, chunk) in comps.chunks_mut(nn).enumerate() {
             let w = if d < n { sector_dir(d) } else { rays[d - n].0 };
-            counts[d] = star.fiber(sphere, shape, w, chunk);
+            counts[d] = star.fiber(shape, w, chunk);
         }
         let view = |d: usize| Fiber { comp: &comps[d * nn..(d + 1) * nn], n_comps: counts[d] };
         let sectors: Vec<Fiber> = (0..n).map(view).collect();
@@ -277,11 +344,13 @@ impl StarFiber {
         let mut sector_violations = 0;
         let mut regular_ray_violations = 0;
 
-        // Per sector: inner matching of the exits (arc components), the circle
-        // components (no exit), and a representative node of every component.
+        // Per sector: inner matching of the exits (arc components; an exit whose arc
+        // ends on ∂M its own partner), the circles and free arcs (no exit), and a
+        // representative node of every component.
         struct SectorData {
             inner: Vec<u8>,
             circles: Vec<u32>,
+            free_arcs: Vec<u32>,
             reps: Vec<u32>,
         }
         let sector_data: Vec<SectorData> = sectors
@@ -290,7 +359,8 @@ impl StarFiber {
                 let nc = f.n_comps as usize;
                 let mut first = vec![u8::MAX; nc];
                 let mut count = vec![0u8; nc];
-                let mut inner = vec![0u8; e];
+                let mut ends_on_boundary = vec![0u8; nc];
+                let mut inner: Vec<u8> = (0..e as u8).collect();
                 for (i, &t) in exits.iter().enumerate() {
                     let c = f.comp[t as usize] as usize;
                     count[c] += 1;
@@ -301,16 +371,23 @@ impl StarFiber {
                         inner[first[c] as usize] = i as u8;
                     }
                 }
-                // By the sector rule every component is an arc (2 exits) or a circle.
-                sector_violations += count.iter().filter(|&&k| k != 0 && k != 2).count() as u32;
-                let circles = (0..nc as u32).filter(|&c| count[c as usize] == 0).collect();
+                for (x, &c) in f.comp.iter().enumerate() {
+                    if c != u32::MAX && shape.on_boundary(x) {
+                        ends_on_boundary[c as usize] += 1;
+                    }
+                }
+                // By the sector rule every component is an arc (2 ends) or a circle.
+                sector_violations +=
+                    (0..nc).filter(|&c| !matches!(count[c] + ends_on_boundary[c], 0 | 2)).count() as u32;
+                let circles = (0..nc as u32).filter(|&c| count[c as usize] + ends_on_boundary[c as usize] == 0).collect();
+                let free_arcs = (0..nc as u32).filter(|&c| count[c as usize] == 0 && ends_on_boundary[c as usize] > 0).collect();
                 let mut reps = vec![u32::MAX; nc];
                 for (x, &c) in f.comp.iter().enumerate() {
                     if c != u32::MAX && reps[c as usize] == u32::MAX {
                         reps[c as usize] = x as u32;
                     }
                 }
-                SectorData { inner, circles, reps }
+                SectorData { inner, circles, free_arcs, reps }
             })
             .collect();
 
@@ -319,7 +396,7 @@ impl StarFiber {
         // node active in a sector is active on its bounding rays (closed cones).
         let mut step = vec![Vec::new(); n];
         for r in 0..n {
-            if edge_types[rays[r].1 as usize] != 1 {
+            if !is_regular_label(edge_types[rays[r].1 as usize]) {
                 continue;
             }
             let (a, b, ray) = (&sector_data[(r + n - 1) % n], &sector_data[r], &ray_fibers[r]);
@@ -342,20 +419,31 @@ impl StarFiber {
         let mut jacobi = Vec::new();
         if m == 0 {
             let d = &sector_data[0];
-            regular.push(RegularPart { inner: d.inner.clone(), circles: d.circles.iter().map(|_| (0, 0)).collect() });
+            regular.push(RegularPart {
+                inner: d.inner.clone(),
+                circles: d.circles.iter().map(|_| (0, 0)).collect(),
+                free_arcs: d.free_arcs.iter().map(|_| (0, 0)).collect(),
+            });
         } else {
             for &jr in &jac {
                 let f = &ray_fibers[jr];
                 let v = rays[jr].1;
                 // Node ids: triangles, then link edges (inner triangles), then link
                 // vertices (inner edges `C v`), as in `Star::fiber`.
-                let inner_edge = sphere.triangles().len() + shape.edges.len() + v as usize;
+                let inner_edge = shape.triangles.len() + shape.edges.len() + v as usize;
+                let mut on_boundary = vec![false; f.n_comps as usize];
+                for (x, &c) in f.comp.iter().enumerate() {
+                    if c != u32::MAX && shape.on_boundary(x) {
+                        on_boundary[c as usize] = true;
+                    }
+                }
                 jacobi.push(JacobiPart {
                     vertex: v,
                     label: edge_types[v as usize],
                     comp_of_exit: exits.iter().map(|&t| f.comp[t as usize]).collect(),
                     n_comps: f.n_comps,
                     singular: f.comp[inner_edge],
+                    on_boundary,
                 });
             }
             for i in 0..m {
@@ -372,22 +460,22 @@ impl StarFiber {
                 }
                 let last = &sector_data[(start + len - 1) % n];
                 let (left_ray, right_ray) = (&ray_fibers[start], &ray_fibers[end]);
-                let circles = d
-                    .circles
-                    .iter()
-                    .map(|&c| {
-                        let lc = left_ray.comp[d.reps[c as usize] as usize];
-                        let tc = track[c as usize];
-                        let rc = if tc == u32::MAX {
-                            regular_ray_violations += 1;
-                            0
-                        } else {
-                            right_ray.comp[last.reps[tc as usize] as usize]
-                        };
-                        (lc, rc)
-                    })
-                    .collect();
-                regular.push(RegularPart { inner: d.inner.clone(), circles });
+                // A circle or free arc, followed from the sector after J_{i-1} to the
+                // one before J_i: its star components at both Jacobi directions.
+                let mut ends = |c: u32| {
+                    let lc = left_ray.comp[d.reps[c as usize] as usize];
+                    let tc = track[c as usize];
+                    let rc = if tc == u32::MAX {
+                        regular_ray_violations += 1;
+                        0
+                    } else {
+                        right_ray.comp[last.reps[tc as usize] as usize]
+                    };
+                    (lc, rc)
+                };
+                let circles = d.circles.iter().map(|&c| ends(c)).collect();
+                let free_arcs = d.free_arcs.iter().map(|&c| ends(c)).collect();
+                regular.push(RegularPart { inner: d.inner.clone(), circles, free_arcs });
             }
         }
         StarFiber {
