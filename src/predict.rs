@@ -9,7 +9,10 @@
 //! in [`StarFiber::exits`] order; edges: exit points in cycle order; crossings:
 //! `e1`'s `2k` exit points, then `e2`'s `2m`).
 
+use crate::disk::Disk;
 use crate::dtp::Dtp;
+use crate::enumerate::crossing_boundary::CrossingEdge;
+use crate::enumerate::{boundary_edge, crossing_boundary, edge_boundary, vertex_boundary};
 use crate::enumerate::crossing::{counts_direct, crossing_orientable, crossing_signature};
 use crate::enumerate::edge::{edge_orientable, edge_signature};
 use crate::enumerate::vertex::VertexEvaluator;
@@ -17,7 +20,7 @@ use crate::error::{Error, Result};
 use crate::fiber::edge::{inner_above, inner_below};
 use crate::fiber::star::StarFiber;
 use crate::pairing::count_cycles;
-use crate::signature::RawSignature;
+use crate::signature::{MarkedSignature, RawSignature};
 use crate::site::Site;
 use crate::sphere::Sphere;
 
@@ -168,5 +171,187 @@ mod tests {
         // Two edges whose exit points pair only among themselves stay apart.
         assert_eq!(predict(&LocalData::Crossing { k: 2, m: 2 }, &[1, 0, 3, 2, 5, 4, 7, 6]).unwrap(), Prediction::Separated);
         assert_eq!(predict(&LocalData::Crossing { k: 0, m: 2 }, &[1, 0, 3, 2]).unwrap(), Prediction::Separated);
+    }
+}
+
+/// The local data of a neighbourhood on a mesh with boundary (proofs/boundary.md):
+/// the closed kinds, whose outer fiber may reach `∂M`, and the simplices of `∂M`.
+#[derive(Clone, Copy, Debug)]
+pub enum MarkedLocal<'a> {
+    /// An interior vertex: its link sphere and DTP.
+    Vertex { sphere: &'a Sphere, dtp: &'a Dtp },
+    /// A vertex of `∂M`: its link disk and DTP (Lemma B9).
+    BoundaryVertex { disk: &'a Disk, dtp: &'a Dtp },
+    /// An interior edge of type `k` (Lemma B2).
+    Edge { k: u32 },
+    /// An edge of `∂M` with `j` exit points, `v_0` above iff `first_above` (Lemma B7).
+    BoundaryEdge { j: u32, first_above: bool },
+    /// A crossing of `e1` and `e2`, each interior or in `∂M` (Lemmas B6, B11).
+    Crossing { e1: CrossingEdge, e2: CrossingEdge },
+}
+
+/// The engine's answer with circle/arc marks.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum MarkedPrediction {
+    /// A singular neighbourhood: its marked graph (not canonicalised) and whether
+    /// the partial pairing is orientable (only exit–exit pairs count, Lemma B3).
+    Singular { graph: MarkedSignature, orientable: bool },
+    /// No Jacobi region.
+    Regular,
+    /// A crossing whose singular fibers stay apart (Lemma B6 (3)).
+    Separated,
+}
+
+impl MarkedPrediction {
+    /// The marked graph of a singular neighbourhood.
+    pub fn graph(&self) -> Option<&MarkedSignature> {
+        match self {
+            MarkedPrediction::Singular { graph, .. } => Some(graph),
+            _ => None,
+        }
+    }
+}
+
+/// The marked signature graph of the neighbourhood with local data `local` and
+/// outer *partial* pairing `o` (a partner array, a point sent to `∂M` its own
+/// partner; Lemma B1). On a closed mesh's data with a perfect `o` the graph is
+/// [`predict`]'s with every node a circle. An input error when `o` does not fit.
+///
+/// Complexity: as [`predict`].
+pub fn predict_marked(local: &MarkedLocal, o: &[u8]) -> Result<MarkedPrediction> {
+    let singular = |graph: Option<MarkedSignature>, orientable: bool| match graph {
+        Some(graph) => MarkedPrediction::Singular { graph, orientable },
+        None => MarkedPrediction::Regular,
+    };
+    match *local {
+        MarkedLocal::Vertex { sphere, dtp } => {
+            if dtp.n() != sphere.n() {
+                return Err(Error::Input(format!("a DTP on {} symbols for a sphere on {} vertices", dtp.n(), sphere.n())));
+            }
+            let sf = StarFiber::new(sphere, dtp);
+            Ok(singular(vertex_boundary::signature(&sf, o)?, vertex_boundary::orientable(&sf, o)))
+        }
+        MarkedLocal::BoundaryVertex { disk, dtp } => {
+            if dtp.n() != disk.n() {
+                return Err(Error::Input(format!("a DTP on {} symbols for a disk on {} vertices", dtp.n(), disk.n())));
+            }
+            let sf = StarFiber::for_disk(disk, dtp);
+            Ok(singular(vertex_boundary::signature(&sf, o)?, vertex_boundary::orientable(&sf, o)))
+        }
+        MarkedLocal::Edge { k } => {
+            check_type(k)?;
+            match k {
+                // A definite edge has no exit points: a circle born, as on a closed mesh.
+                0 => {
+                    edge_boundary::check_partial_pairing(0, o)?;
+                    let graph = MarkedSignature::circles(crate::enumerate::edge::edge_signature(0, 1, 0));
+                    Ok(MarkedPrediction::Singular { graph, orientable: true })
+                }
+                1 => {
+                    edge_boundary::check_partial_pairing(1, o)?;
+                    Ok(MarkedPrediction::Regular)
+                }
+                _ => {
+                    let e = edge_boundary::evaluate(k as usize, o)?;
+                    Ok(MarkedPrediction::Singular {
+                        graph: edge_boundary::signature(k as u8, &e),
+                        orientable: edge_boundary::orientable(o),
+                    })
+                }
+            }
+        }
+        MarkedLocal::BoundaryEdge { j, first_above } => {
+            let e = boundary_edge::evaluate(j as usize, first_above, o)?;
+            Ok(singular(boundary_edge::signature(j as usize, &e), boundary_edge::orientable(o)))
+        }
+        MarkedLocal::Crossing { e1, e2 } => {
+            for e in [e1, e2] {
+                match e {
+                    CrossingEdge::Interior { k } => check_type(k)?,
+                    CrossingEdge::Boundary { j, .. } if j as usize > boundary_edge::MAX_J => {
+                        return Err(Error::Input(format!("boundary edge type {j} is beyond what the engine predicts")))
+                    }
+                    CrossingEdge::Boundary { .. } => {}
+                }
+            }
+            // An edge without exit points has a point as singular fiber, apart from the other's.
+            if !e1.has_exits() || !e2.has_exits() {
+                check_partial(o, e1.exits() + e2.exits())?;
+                return Ok(MarkedPrediction::Separated);
+            }
+            let c = crossing_boundary::evaluate_edges(e1, e2, o)?;
+            if !c.connected() {
+                return Ok(MarkedPrediction::Separated);
+            }
+            Ok(MarkedPrediction::Singular {
+                graph: crossing_boundary::signature(e1.label(), e2.label(), &c),
+                orientable: crossing_boundary::orientable_split(e1.exits(), o),
+            })
+        }
+    }
+}
+
+/// `o` is a partial pairing (an involution) on `points` points.
+fn check_partial(o: &[u8], points: usize) -> Result<()> {
+    if o.len() != points {
+        return Err(Error::Input(format!("an outer pairing of {} points where the neighbourhood has {points} exit points", o.len())));
+    }
+    for (x, &y) in o.iter().enumerate() {
+        if y as usize >= points || o[y as usize] as usize != x {
+            return Err(Error::Input(format!("the outer pairing is no involution at point {x}")));
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod marked_tests {
+    use super::*;
+
+    #[test]
+    fn closed_data_with_perfect_pairings_give_predict_with_circles() {
+        for k in 0..5u32 {
+            crate::pairing::for_each_matching(2 * k as usize, |o| {
+                let plain = predict(&LocalData::Edge { k }, o).unwrap();
+                let marked = predict_marked(&MarkedLocal::Edge { k }, o).unwrap();
+                match (plain, marked) {
+                    (Prediction::Singular { graph, orientable }, MarkedPrediction::Singular { graph: g, orientable: o2 }) => {
+                        assert_eq!(graph.canonical(), g.graph.canonical());
+                        assert!(!g.has_arcs());
+                        assert_eq!(orientable, o2);
+                    }
+                    (Prediction::Regular, MarkedPrediction::Regular) => {}
+                    (p, q) => panic!("k={k} {o:?}: {p:?} vs {q:?}"),
+                }
+            });
+        }
+        for (k, m) in [(2u32, 2u32), (2, 3)] {
+            let (e1, e2) = (CrossingEdge::Interior { k }, CrossingEdge::Interior { k: m });
+            crate::pairing::for_each_matching(2 * (k + m) as usize, |o| {
+                let plain = predict(&LocalData::Crossing { k, m }, o).unwrap();
+                let marked = predict_marked(&MarkedLocal::Crossing { e1, e2 }, o).unwrap();
+                match (plain, marked) {
+                    (Prediction::Singular { graph, orientable }, MarkedPrediction::Singular { graph: g, orientable: o2 }) => {
+                        assert_eq!(graph.canonical(), g.graph.canonical());
+                        assert_eq!(orientable, o2);
+                    }
+                    (Prediction::Separated, MarkedPrediction::Separated) => {}
+                    (p, q) => panic!("({k},{m}) {o:?}: {p:?} vs {q:?}"),
+                }
+            });
+        }
+    }
+
+    #[test]
+    fn boundary_data_that_does_not_fit_is_an_input_error() {
+        assert!(predict_marked(&MarkedLocal::BoundaryEdge { j: 2, first_above: true }, &[0]).is_err());
+        assert!(predict_marked(&MarkedLocal::BoundaryEdge { j: 2, first_above: true }, &[1, 1]).is_err());
+        assert_eq!(
+            predict_marked(&MarkedLocal::BoundaryEdge { j: 1, first_above: true }, &[0]).unwrap(),
+            MarkedPrediction::Regular
+        );
+        let fold = CrossingEdge::Boundary { j: 0, first_above: true };
+        let e = CrossingEdge::Interior { k: 2 };
+        assert_eq!(predict_marked(&MarkedLocal::Crossing { e1: e, e2: fold }, &[0, 1, 2, 3]).unwrap(), MarkedPrediction::Separated);
     }
 }
