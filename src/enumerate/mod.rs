@@ -6,6 +6,8 @@
 //!   (partial pairings, marked signatures; proofs/boundary.md).
 //! * [`boundary_edge`]: edges lying in `∂M` whose link path changes side `j ≠ 1`
 //!   times (proofs/boundary.md, Lemmas B7–B8).
+//! * [`boundary_vertex`]: vertices of `∂M` — disk types × DTP orbits × partial
+//!   pairings (proofs/boundary.md, Lemmas B9–B10).
 //! * [`crossing`]: crossings of two Jacobi edges.
 //! * [`crossing_boundary`]: crossings whose outer fiber reaches `∂M`.
 //! * [`vertex`]: vertex stars — sphere types × DTP orbits × outer pairings.
@@ -16,6 +18,7 @@
 //!   [`crate::catalog::build`] turns into a sealed catalogue.
 
 pub mod boundary_edge;
+pub mod boundary_vertex;
 pub mod crossing;
 pub mod crossing_boundary;
 pub mod cycle_dfs;
