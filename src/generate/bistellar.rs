@@ -397,3 +397,55 @@ pub fn random_walk(mesh: &RawMesh, walk: Walk) -> Result<(RawMesh, MoveCounts)> 
 pub fn random_sphere(walk: Walk) -> Result<RawMesh> {
     random_walk(&super::boundary_4simplex(), walk).map(|(m, _)| m)
 }
+
+/// A 3-ball: a closed 3-manifold `raw` with the open star of vertex `v` removed
+/// (for a 3-sphere, the complement of an open ball). The remaining vertices are
+/// renumbered in order; `v`'s link becomes the boundary. O(T).
+pub fn cut_vertex_star(raw: &RawMesh, v: u32) -> Result<RawMesh> {
+    if v as usize >= raw.n_vertices {
+        return Err(Error::Input(format!("vertex {v} is not in a mesh of {} vertices", raw.n_vertices)));
+    }
+    let tets: Vec<[u32; 4]> = raw.tets.iter().filter(|t| !t.contains(&v)).copied().collect();
+    let mut used = vec![false; raw.n_vertices];
+    for t in &tets {
+        for &x in t {
+            used[x as usize] = true;
+        }
+    }
+    let mut new_id = vec![u32::MAX; raw.n_vertices];
+    let mut n = 0u32;
+    for (x, &u) in used.iter().enumerate() {
+        if u {
+            new_id[x] = n;
+            n += 1;
+        }
+    }
+    let tets = tets.iter().map(|t| t.map(|x| new_id[x as usize])).collect();
+    let positions = raw.positions.as_ref().map(|p| p.iter().enumerate().filter(|(x, _)| used[*x]).map(|(_, &q)| q).collect());
+    Ok(RawMesh { n_vertices: n as usize, tets, positions })
+}
+
+#[cfg(test)]
+mod cut_tests {
+    use super::*;
+    use crate::mesh::Complex;
+
+    #[test]
+    fn cutting_a_vertex_star_from_a_sphere_leaves_a_ball() {
+        for seed in 0..5 {
+            let raw = random_sphere(Walk { target_vertices: 12 + seed as usize, moves: 60, seed }).unwrap();
+            let degree = raw.tets.iter().filter(|t| t.contains(&0)).count();
+            let ball = cut_vertex_star(&raw, 0).unwrap();
+            assert_eq!(ball.tets.len(), raw.tets.len() - degree);
+            let cx = Complex::build(ball.n_vertices, ball.tets.clone(), "ball").unwrap();
+            let (v, e, f, t) = (cx.n_vertices() as i64, cx.n_edges() as i64, cx.n_triangles() as i64, cx.n_tets() as i64);
+            assert_eq!(v - e + f - t, 1);
+            // The boundary is the removed vertex's link, a 2-sphere: χ = 2.
+            let bv = (0..cx.n_vertices() as u32).filter(|&x| cx.is_boundary_vertex(x)).count() as i64;
+            let be = (0..cx.n_edges()).filter(|&x| cx.is_boundary_edge(x)).count() as i64;
+            assert_eq!(bv - be + cx.boundary_triangles().count() as i64, 2);
+            assert_eq!(cx.boundary_triangles().count(), degree);
+        }
+        assert!(cut_vertex_star(&random_sphere(Walk { target_vertices: 8, moves: 10, seed: 1 }).unwrap(), 99).is_err());
+    }
+}

@@ -7,6 +7,8 @@
 //! | random bistellar moves | preserves the input's (`S^3` from the 4-simplex) | [`bistellar`] |
 //! | sphere bundles over `S^1` | `S^2 × S^1`, `S^2 ×~ S^1` | [`bundle`] |
 //! | Freudenthal box | 3-ball (with boundary) | [`grid`] |
+//! | periodic Freudenthal box | solid torus `D² × S¹` (with boundary) | [`grid`] |
+//! | a vertex star cut from a bistellar sphere | 3-ball (with boundary) | [`bistellar`] |
 //! | random maps | integer (ties) or float values | [`maps`] |
 
 pub mod bistellar;
@@ -16,9 +18,9 @@ pub mod maps;
 pub mod rng;
 pub mod simplex;
 
-pub use bistellar::{random_sphere, random_walk, Walk};
+pub use bistellar::{cut_vertex_star, random_sphere, random_walk, Walk};
 pub use bundle::sphere_bundle;
-pub use grid::freudenthal_box;
+pub use grid::{freudenthal_box, freudenthal_solid_torus};
 pub use maps::{random_integer_map, random_map, MapKind};
 pub use rng::{Rng, SplitMix64};
 pub use simplex::boundary_4simplex;
