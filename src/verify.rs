@@ -364,11 +364,65 @@ pub fn nth_mesh(seed: u64, i: u64) -> Result<(String, Complex, BivariateMap)> {
 /// A named mesh with its map.
 pub type NamedMesh = (String, Complex, BivariateMap);
 
+/// Which meshes a verification run draws.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Family {
+    /// Closed 3-manifolds ([`nth_mesh`]).
+    #[default]
+    Closed,
+    /// Meshes with boundary ([`nth_boundary_mesh`]).
+    Boundary,
+}
+
+/// The `i`-th mesh with boundary of a verification run with seed `seed`
+/// (issue 12; proofs/boundary.md): in turn a Freudenthal box of 1–4 cubes a side
+/// with a smooth map `f = x + a·y·z`, `g = sin(b·x) + y + c·z` (random `a, b, c`),
+/// a box of 1–4 cubes a side with a random map, a 3-ball cut from a random
+/// bistellar sphere (the open star of a vertex removed), and a solid torus (a
+/// periodic box of 1–3 × 1–3 × 3–5 cubes); random maps are small integers (ties
+/// everywhere) or floats.
+pub fn nth_boundary_mesh(seed: u64, i: u64) -> Result<NamedMesh> {
+    use crate::generate::{cut_vertex_star, freudenthal_box, freudenthal_solid_torus, random_map, random_sphere, MapKind, Rng, Walk};
+    let mut rng = Rng::new(seed.wrapping_mul(0xD1B5_4A32_D192_ED03) ^ i.rotate_left(17));
+    let mut size = |lo: usize, hi: usize| lo + rng.below(hi - lo + 1);
+    let (name, raw) = match i % 4 {
+        0 | 1 => {
+            let (x, y, z) = (size(1, 4), size(1, 4), size(1, 4));
+            (format!("box {x}x{y}x{z}"), freudenthal_box(x, y, z)?)
+        }
+        2 => {
+            let target = 8 + rng.below(25);
+            let walk = Walk { target_vertices: target, moves: 2 * target + rng.below(4 * target), seed: rng.next_u64() };
+            let sphere = random_sphere(walk)?;
+            let v = rng.below(sphere.n_vertices) as u32;
+            (format!("ball cut from a bistellar S3 ({target} vertices) at vertex {v}"), cut_vertex_star(&sphere, v)?)
+        }
+        _ => {
+            let (x, y, z) = (size(1, 3), size(1, 3), size(3, 5));
+            (format!("solid torus {x}x{y}x{z}"), freudenthal_solid_torus(x, y, z)?)
+        }
+    };
+    let cx = Complex::build(raw.n_vertices, raw.tets, &name)?;
+    let (name, (f, g)) = if i % 4 == 0 {
+        let (a, b, c) = (0.5 + rng.unit(), 0.5 + rng.unit(), rng.unit() - 0.5);
+        let pos = raw.positions.as_ref().ok_or_else(|| crate::Error::Internal("a box without positions".into()))?;
+        let f = pos.iter().map(|p| p[0] + a * p[1] * p[2]).collect();
+        let g = pos.iter().map(|p| (b * p[0]).sin() + p[1] + c * p[2]).collect();
+        (format!("{name}, smooth map #{i}"), (f, g))
+    } else {
+        let kind = if rng.below(3) == 0 { MapKind::Float } else { MapKind::Int { max: 2 + rng.below(6) as u32 } };
+        (format!("{name}, random map #{i}"), random_map(cx.n_vertices(), kind, rng.next_u64()))
+    };
+    let map = BivariateMap::from_fields(&f, &g)?;
+    Ok((name, cx, map))
+}
+
 /// Runs `count` meshes in parallel; `on_failure` receives the name, mesh and map of
 /// every mesh with a disagreement or completeness failure.
 pub fn run(
     count: u64,
     seed: u64,
+    family: Family,
     cat: Option<&Index>,
     progress: &(dyn Fn(u64) + Sync),
 ) -> Result<(Report, Vec<NamedMesh>)> {
@@ -377,7 +431,10 @@ pub fn run(
     let results: Vec<Result<(Report, Option<NamedMesh>)>> = (0..count)
         .into_par_iter()
         .map(|i| {
-            let (name, cx, map) = nth_mesh(seed, i)?;
+            let (name, cx, map) = match family {
+                Family::Closed => nth_mesh(seed, i)?,
+                Family::Boundary => nth_boundary_mesh(seed, i)?,
+            };
             let mut r = match verify_mesh(&cx, &map, cat) {
                 Ok(r) => r,
                 Err(e) => Report {

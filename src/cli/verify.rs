@@ -20,6 +20,10 @@ pub struct VerifyArgs {
     /// Seed of the run (the same seed gives the same meshes and maps).
     #[arg(long, default_value_t = 1)]
     seed: u64,
+    /// Meshes with boundary instead of closed ones: Freudenthal boxes with smooth
+    /// and random maps, balls cut from bistellar spheres, solid tori.
+    #[arg(long)]
+    boundary: bool,
     /// Catalogue to check membership against (JSON or binary); without it only
     /// engine-versus-geometry agreement is checked.
     #[arg(long)]
@@ -42,7 +46,8 @@ pub struct VerifyArgs {
 pub fn run(a: VerifyArgs) -> Result<i32> {
     let index = a.catalog.as_deref().map(reebcat::catalog::lookup::Index::load).transpose()?;
     let bar = Progress::new("verify", "meshes", Some(a.count), a.quiet);
-    let run = reebcat::verify::run(a.count, a.seed, index.as_ref(), &|d| bar.set(d, a.count));
+    let family = if a.boundary { reebcat::verify::Family::Boundary } else { reebcat::verify::Family::Closed };
+    let run = reebcat::verify::run(a.count, a.seed, family, index.as_ref(), &|d| bar.set(d, a.count));
     bar.finish();
     let (r, failing) = run?;
     let cat = index.as_ref().map(|i| i.catalogue());
@@ -58,6 +63,7 @@ pub fn run(a: VerifyArgs) -> Result<i32> {
         let v = serde_json::json!({
             "count": a.count,
             "seed": a.seed,
+            "boundary": a.boundary,
             "catalogue": a.catalog.as_ref().map(|p| p.display().to_string()),
             "meshes": r.meshes,
             "checked": r.checked(),
@@ -80,8 +86,9 @@ pub fn run(a: VerifyArgs) -> Result<i32> {
         outln!("{}", serde_json::to_string_pretty(&v).map_err(|e| reebcat::Error::Internal(e.to_string()))?);
     } else {
         outln!(
-            "verify: {} random meshes, seed {}, catalogue {}",
+            "verify: {} random {}meshes, seed {}, catalogue {}",
             a.count,
+            if a.boundary { "boundary " } else { "" },
             a.seed,
             a.catalog.as_ref().map_or("none (engine against geometry only)".to_string(), |p| p.display().to_string())
         );
