@@ -229,3 +229,49 @@ pub fn enumerate(n: usize) -> Result<(Classes, Certificate)> {
     }
     Ok((classes, cert))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dtp::enumerate::for_each_canonical;
+
+    /// The orbit reduction and the memo by reduced fiber against a plain count:
+    /// every disk type × every canonical DTP × every partial pairing, evaluated on
+    /// the star itself.
+    #[test]
+    fn orbits_and_reduced_fibers_give_the_plain_counts() {
+        for n in 3..=5 {
+            let (classes, cert) = enumerate(n).unwrap();
+            let mut plain: BTreeMap<String, (u64, u64)> = BTreeMap::new();
+            let mut raw = 0u64;
+            for dt in all_disks(n).unwrap() {
+                for_each_canonical(n, |d| {
+                    let sf = StarFiber::for_disk(&dt.disk, d);
+                    for_each_partial_matching(sf.n_exits(), |o| {
+                        raw += 1;
+                        if let Some(g) = signature(&sf, o).unwrap() {
+                            let c = plain.entry(g.canonical().unwrap().to_text()).or_default();
+                            if orientable(&sf, o) {
+                                c.0 += 1;
+                            } else {
+                                c.1 += 1;
+                            }
+                        }
+                    });
+                });
+            }
+            assert_eq!(raw, cert.raw_configurations, "n={n}");
+            let got: BTreeMap<String, (u64, u64)> =
+                classes.iter().map(|(t, c)| (t.clone(), (c.orientable, c.non_orientable))).collect();
+            assert_eq!(got, plain, "n={n}");
+            // Every example reproduces its class on the star it names.
+            for (text, c) in &classes {
+                let disk = crate::disk::Disk::from_code(&c.example.0).unwrap();
+                let d = crate::dtp::Dtp::from_positions(c.example.1.clone()).unwrap();
+                let sf = StarFiber::for_disk(&disk, &d);
+                let g = signature(&sf, &c.example.2).unwrap().unwrap();
+                assert_eq!(&g.canonical().unwrap().to_text(), text);
+            }
+        }
+    }
+}
