@@ -9,11 +9,13 @@
 //! prints, per edge type `k <= K` (first argument, default 6), the partial pairings
 //! `T(2k)`, the dihedral orbits and their sum, the classes with a point to `∂M`,
 //! and per crossing type `2 <= k <= m` with `2k + 2m <= 14` and `m <= M` (second
-//! argument, default 3) the same with the separated pairings.
+//! argument, default 3) the same with the separated pairings; and per type
+//! `j ≤ K + 4` of an edge of `∂M` (Lemma B7) its partial pairings `T(j)`, orbits
+//! under the path's reversal and classes.
 
 use std::time::Instant;
 
-use reebcat::enumerate::{crossing_boundary, edge_boundary};
+use reebcat::enumerate::{boundary_edge, crossing_boundary, edge_boundary};
 
 fn arg(i: usize, default: usize) -> Result<usize, String> {
     match std::env::args().nth(i) {
@@ -34,6 +36,22 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             "       {k}  {}  {}  {}  {}  {}  {ori}  {non}  {:.3}",
             c.partial_pairings,
             c.perfect,
+            c.orbits,
+            c.orbit_sum,
+            classes.len(),
+            t.elapsed().as_secs_f64()
+        );
+    }
+    println!("edges of dM: j  T(j)  group  orbits  orbit_sum  classes  orientable  non-orientable  seconds");
+    for j in (0..=kmax + 4).filter(|&j| j != 1 && j <= boundary_edge::MAX_ENUMERATED) {
+        let t = Instant::now();
+        let (classes, c) = boundary_edge::enumerate(j)?;
+        let ori = classes.values().filter(|x| x.0 > 0).count();
+        let non = classes.values().filter(|x| x.1 > 0).count();
+        println!(
+            "             {j}  {}  {}  {}  {}  {}  {ori}  {non}  {:.3}",
+            c.partial_pairings,
+            c.group_order,
             c.orbits,
             c.orbit_sum,
             classes.len(),
