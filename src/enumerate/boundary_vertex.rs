@@ -1,6 +1,7 @@
 //! Vertices of `∂M` (boundary vertices): every local structure of a boundary
 //! vertex of degree `n` (proofs/boundary.md, Lemmas B9–B10; THEORY §9.1; thesis
-//! §11.3).
+//! §11.3); and, by the same loop over sphere links, every interior vertex whose
+//! outer fiber reaches `∂M` ([`enumerate_reaching`]).
 //!
 //! Disk types on `n` vertices ([`crate::disk::generate`], each once with its
 //! automorphism group) × DTP orbits under the group ([`crate::dtp::orbit`]; the
@@ -27,7 +28,8 @@ use crate::disk::generate::all_disks;
 use crate::dtp::enumerate::canonical_count;
 use crate::dtp::orbit::{burnside, for_each_orbit_with_prefix};
 use crate::error::{Error, Result};
-use crate::fiber::star::StarFiber;
+use crate::dtp::Dtp;
+use crate::fiber::star::{StarFiber, StarShape};
 use crate::pairing::{for_each_partial_matching, partial_matchings_count};
 use crate::signature::MarkedSignature;
 
@@ -73,12 +75,59 @@ pub const MAX_N: usize = 8;
 /// the pairing (on the reduced numbering) of its first occurrence.
 type Evaluated = Vec<(String, u64, u64, Vec<u8>)>;
 
+/// One link type: how to build its star fiber, its group, its text.
+struct Link {
+    star: Box<dyn Fn(&Dtp) -> StarFiber + Sync>,
+    group: Vec<Vec<u32>>,
+    code: String,
+}
+
 /// Every marked class of a boundary vertex of degree `n` (`3 ≤ n ≤ MAX_N`).
 pub fn enumerate(n: usize) -> Result<(Classes, Certificate)> {
     if !(3..=MAX_N).contains(&n) {
         return Err(Error::Input(format!("boundary vertices are enumerated for 3 <= n <= {MAX_N}")));
     }
-    let disks = all_disks(n)?;
+    let links = all_disks(n)?
+        .into_iter()
+        .map(|dt| {
+            let (group, code) = (dt.group(), dt.code().to_string());
+            let shape = StarShape::of_disk(&dt.disk);
+            let disk = dt.disk;
+            Link { star: Box::new(move |d: &Dtp| StarFiber::for_disk_with_shape(&disk, &shape, d)), group, code }
+        })
+        .collect();
+    enumerate_links(n, links, false)
+}
+
+/// Largest degree of interior vertices reaching `∂M` enumerated.
+pub const MAX_N_REACHING: usize = 8;
+
+/// Every marked class of an interior vertex of degree `n` (`4 ≤ n ≤
+/// MAX_N_REACHING`) whose outer fiber reaches `∂M`: sphere types × DTP orbits ×
+/// partial pairings with at least one point sent to `∂M` (Lemma B10; the perfect
+/// pairings are the closed catalogue's vertices). Examples name the sphere by its
+/// canonical code.
+pub fn enumerate_reaching(n: usize) -> Result<(Classes, Certificate)> {
+    if !(4..=MAX_N_REACHING).contains(&n) {
+        return Err(Error::Input(format!("vertices reaching the boundary are enumerated for 4 <= n <= {MAX_N_REACHING}")));
+    }
+    let links = crate::sphere::generate::all_spheres(n)
+        .into_iter()
+        .map(|s| {
+            let group = s.automorphisms().into_iter().map(|a| a.perm).collect();
+            let code = s.canonical_code().to_string();
+            let shape = StarShape::new(&s);
+            Link { star: Box::new(move |d: &Dtp| StarFiber::with_shape(&s, &shape, d)), group, code }
+        })
+        .collect();
+    enumerate_links(n, links, true)
+}
+
+/// The loop shared by both: per link type, DTP orbits, one reduced fiber at a
+/// time, its partial pairings (only those with a point sent to `∂M` when
+/// `reaching`).
+fn enumerate_links(n: usize, links: Vec<Link>, reaching: bool) -> Result<(Classes, Certificate)> {
+    let disks = links;
     let per_disk = canonical_count(n).ok_or_else(|| Error::Internal("DTP count overflows".into()))?;
     struct Part {
         classes: Classes,
@@ -93,9 +142,9 @@ pub fn enumerate(n: usize) -> Result<(Classes, Certificate)> {
     let parts: Vec<Result<Part>> = disks
         .par_iter()
         .map(|dt| {
-            let group = dt.group();
-            let code = dt.code().to_string();
-            let (fixed, order) = burnside(n, &group)?;
+            let group = &dt.group;
+            let code = dt.code.clone();
+            let (fixed, order) = burnside(n, group)?;
             let mut memo: HashMap<Box<[u8]>, Evaluated> = HashMap::new();
             let mut canon: HashMap<MarkedSignature, String> = HashMap::new();
             let mut p = Part {
@@ -110,10 +159,10 @@ pub fn enumerate(n: usize) -> Result<(Classes, Certificate)> {
             };
             let mut key = Vec::new();
             let mut failure = None;
-            for_each_orbit_with_prefix(n, &group, &[], |d, size| {
+            for_each_orbit_with_prefix(n, group, &[], |d, size| {
                 p.orbits += 1;
                 p.orbit_sum += size;
-                let sf = StarFiber::for_disk(&dt.disk, d);
+                let sf = (dt.star)(d);
                 p.violations += u64::from(sf.sector_violations + sf.regular_ray_violations);
                 let pairings = partial_matchings_count(sf.n_exits()).unwrap_or(u64::MAX);
                 p.raw = p.raw.saturating_add(size.saturating_mul(pairings));
@@ -143,6 +192,9 @@ pub fn enumerate(n: usize) -> Result<(Classes, Certificate)> {
                     p.reduced += 1;
                     let mut by_text: BTreeMap<String, (u64, u64, Vec<u8>)> = BTreeMap::new();
                     for_each_partial_matching(red.fiber.n_exits(), |o| {
+                        if reaching && (0..o.len()).all(|x| o[x] as usize != x) {
+                            return;
+                        }
                         let g = match signature(&red.fiber, o) {
                             Ok(Some(g)) => g,
                             Ok(None) => return,
@@ -265,13 +317,52 @@ mod tests {
                 classes.iter().map(|(t, c)| (t.clone(), (c.orientable, c.non_orientable))).collect();
             assert_eq!(got, plain, "n={n}");
             // Every example reproduces its class on the star it names.
-            for (text, c) in &classes {
-                let disk = crate::disk::Disk::from_code(&c.example.0).unwrap();
-                let d = crate::dtp::Dtp::from_positions(c.example.1.clone()).unwrap();
-                let sf = StarFiber::for_disk(&disk, &d);
-                let g = signature(&sf, &c.example.2).unwrap().unwrap();
-                assert_eq!(&g.canonical().unwrap().to_text(), text);
+            check_examples(&classes, |code, d| StarFiber::for_disk(&crate::disk::Disk::from_code(code).unwrap(), d));
+        }
+    }
+
+    /// Every example of `classes` reproduces its class on the star `star(code, dtp)`.
+    fn check_examples(classes: &Classes, star: impl Fn(&str, &crate::dtp::Dtp) -> StarFiber) {
+        for (text, c) in classes {
+            let d = crate::dtp::Dtp::from_positions(c.example.1.clone()).unwrap();
+            let sf = star(&c.example.0, &d);
+            let g = signature(&sf, &c.example.2).unwrap().unwrap();
+            assert_eq!(&g.canonical().unwrap().to_text(), text);
+        }
+    }
+
+    #[test]
+    fn interior_vertices_reaching_the_boundary_give_the_plain_counts() {
+        for n in 4..=6 {
+            let (classes, cert) = enumerate_reaching(n).unwrap();
+            let mut plain: BTreeMap<String, (u64, u64)> = BTreeMap::new();
+            let mut raw = 0u64;
+            for s in crate::sphere::generate::all_spheres(n) {
+                for_each_canonical(n, |d| {
+                    let sf = StarFiber::new(&s, d);
+                    for_each_partial_matching(sf.n_exits(), |o| {
+                        raw += 1;
+                        if (0..o.len()).all(|x| o[x] as usize != x) {
+                            return;
+                        }
+                        if let Some(g) = signature(&sf, o).unwrap() {
+                            let c = plain.entry(g.canonical().unwrap().to_text()).or_default();
+                            if orientable(&sf, o) {
+                                c.0 += 1;
+                            } else {
+                                c.1 += 1;
+                            }
+                        }
+                    });
+                });
             }
+            assert_eq!(raw, cert.raw_configurations, "n={n}");
+            let got: BTreeMap<String, (u64, u64)> =
+                classes.iter().map(|(t, c)| (t.clone(), (c.orientable, c.non_orientable))).collect();
+            assert_eq!(got, plain, "n={n}");
+            // Every class has an arc: some point goes to ∂M.
+            assert!(classes.keys().all(|t| t.contains('*')));
+            check_examples(&classes, |code, d| StarFiber::new(&crate::sphere::Sphere::from_code(code).unwrap(), d));
         }
     }
 }

@@ -313,7 +313,12 @@ impl StarFiber {
     ///
     /// Complexity: O(n²), as [`StarFiber::new`].
     pub fn for_disk(disk: &Disk, dtp: &Dtp) -> StarFiber {
-        StarFiber::build(&StarShape::of_disk(disk), dtp, crate::jacobi::disk_edge_labels(disk, dtp))
+        StarFiber::for_disk_with_shape(disk, &StarShape::of_disk(disk), dtp)
+    }
+
+    /// [`StarFiber::for_disk`] with the disk's [`StarShape`] precomputed.
+    pub fn for_disk_with_shape(disk: &Disk, shape: &StarShape, dtp: &Dtp) -> StarFiber {
+        StarFiber::build(shape, dtp, crate::jacobi::disk_edge_labels(disk, dtp))
     }
 
     fn build(shape: &StarShape, dtp: &Dtp, edge_types: Vec<u8>) -> StarFiber {
