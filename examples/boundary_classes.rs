@@ -80,5 +80,27 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             );
         }
     }
+    println!("crossings with an edge of dM: e1 e2  T(q)  separated  group  orbits  orbit_sum  classes  orientable  seconds");
+    let label = |e: &crossing_boundary::CrossingEdge| match *e {
+        crossing_boundary::CrossingEdge::Interior { k } => format!("{k}"),
+        crossing_boundary::CrossingEdge::Boundary { j, .. } => format!("b{j}"),
+    };
+    for (e1, e2) in crossing_boundary::boundary_crossing_types(2 * (mmax + 2)) {
+        let t = Instant::now();
+        let (classes, c) = crossing_boundary::enumerate_edges(e1, e2)?;
+        let ori = classes.values().filter(|x| x.orientable > 0).count();
+        println!(
+            "           {} {}  {}  {}  {}  {}  {}  {}  {ori}  {:.3}",
+            label(&e1),
+            label(&e2),
+            c.partial_pairings,
+            c.separated,
+            c.group_order,
+            c.orbits,
+            c.orbit_sum,
+            classes.len(),
+            t.elapsed().as_secs_f64()
+        );
+    }
     Ok(())
 }

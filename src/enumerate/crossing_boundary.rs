@@ -344,3 +344,169 @@ pub fn enumerate(k: usize, m: usize) -> Result<(Classes, Certificate)> {
     };
     Ok((classes, cert))
 }
+
+impl CrossingEdge {
+    /// The symmetries of the edge's own star acting on its exit points (Lemma B6
+    /// (4), Lemma B11): the dihedral group of an interior edge; for an edge of `∂M`
+    /// the path's reversal when `j` is even (it keeps the sides: both path ends lie
+    /// on one side), else the identity.
+    pub fn group(&self) -> Vec<Vec<u8>> {
+        match *self {
+            CrossingEdge::Interior { k } => crate::pairing::dihedral(2 * k as usize),
+            CrossingEdge::Boundary { j, .. } => {
+                let mut g = vec![(0..j as u8).collect::<Vec<u8>>()];
+                if j % 2 == 0 && j > 0 {
+                    g.push((0..j as u8).rev().collect());
+                }
+                g
+            }
+        }
+    }
+}
+
+/// Certificate of a crossing with an edge of `∂M`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct EdgesCertificate {
+    pub e1: CrossingEdge,
+    pub e2: CrossingEdge,
+    /// `T(q)` partial pairings of the `q` exit points, and those whose singular
+    /// fibers stay apart.
+    pub partial_pairings: u64,
+    pub separated: u64,
+    pub group_order: u64,
+    pub orbits: u64,
+    pub orbit_sum: u64,
+}
+
+/// Enumerates the crossings of `e1` and `e2`, at least one an edge of `∂M` (with
+/// `v_0` above; exchanging the sides of an edge is a symmetry of the walk), both
+/// with exit points, `q ≤ MAX_POINTS` exit points in all: one partial pairing per
+/// orbit of the product of the edges' groups (with their exchange when `e1 = e2`),
+/// weighted; connected ones tallied by canonical marked text. The orbit sum must be
+/// `T(q)`.
+pub fn enumerate_edges(e1: CrossingEdge, e2: CrossingEdge) -> Result<(Classes, EdgesCertificate)> {
+    let (q1, q) = (e1.exits(), e1.exits() + e2.exits());
+    if !e1.has_exits() || !e2.has_exits() || q > MAX_POINTS || !(e1.on_boundary() || e2.on_boundary()) {
+        return Err(Error::Input(format!(
+            "crossings with an edge of the boundary are enumerated for edges with exit points, {MAX_POINTS} in all"
+        )));
+    }
+    let mut gens: Vec<Vec<u8>> = Vec::new();
+    for g in e1.group() {
+        gens.push(g.iter().copied().chain(q1 as u8..q as u8).collect());
+    }
+    for g in e2.group() {
+        gens.push((0..q1 as u8).chain(g.iter().map(|&y| y + q1 as u8)).collect());
+    }
+    if e1 == e2 {
+        gens.push((0..q as u8).map(|x| if (x as usize) < q1 { x + q1 as u8 } else { x - q1 as u8 }).collect());
+    }
+    let group = crate::pairing::close_group(q, &gens);
+    let (l1, l2) = (e1.label(), e2.label());
+    let mut classes = Classes::new();
+    let (mut orbits, mut sum, mut separated) = (0u64, 0u64, 0u64);
+    let mut failure: Option<Error> = None;
+    for_each_partial_matching_orbit(q, &group, |o, size| {
+        orbits += 1;
+        sum += size;
+        let c = match evaluate_edges(e1, e2, o) {
+            Ok(c) => c,
+            Err(e) => {
+                failure.get_or_insert(e);
+                return;
+            }
+        };
+        if !c.connected() {
+            separated += size;
+            return;
+        }
+        let text = match signature(l1, l2, &c).canonical() {
+            Ok(s) => s.to_text(),
+            Err(e) => {
+                failure.get_or_insert(Error::Internal(format!("crossing {e1:?} x {e2:?}, {o:?}: {e}")));
+                return;
+            }
+        };
+        let cc = classes.entry(text).or_insert_with(|| ClassCount { orientable: 0, non_orientable: 0, example: o.to_vec() });
+        if orientable_split(q1, o) {
+            cc.orientable += size;
+        } else {
+            cc.non_orientable += size;
+        }
+    });
+    if let Some(e) = failure {
+        return Err(e);
+    }
+    let total = partial_matchings_count(q).ok_or_else(|| Error::Internal("T(q) overflows".into()))?;
+    if sum != total {
+        return Err(Error::Internal(format!("crossing {e1:?} x {e2:?}: orbit sum {sum}, want T({q}) = {total}")));
+    }
+    Ok((classes, EdgesCertificate { e1, e2, partial_pairings: total, separated, group_order: group.len() as u64, orbits, orbit_sum: sum }))
+}
+
+/// The pairs of edges [`enumerate_edges`] covers with at most `max_points` exit
+/// points: interior types `k ≥ 2` and types `j ≥ 2` of `∂M`, at least one of `∂M`,
+/// each unordered pair once (interior first, then by type).
+pub fn boundary_crossing_types(max_points: usize) -> Vec<(CrossingEdge, CrossingEdge)> {
+    let mut edges: Vec<CrossingEdge> = (2..=max_points as u32 / 2).map(|k| CrossingEdge::Interior { k }).collect();
+    edges.extend((2..=max_points as u32).map(|j| CrossingEdge::Boundary { j, first_above: true }));
+    let mut out = Vec::new();
+    for (a, &e1) in edges.iter().enumerate() {
+        for &e2 in &edges[a..] {
+            if (e1.on_boundary() || e2.on_boundary()) && e1.exits() + e2.exits() <= max_points {
+                out.push((e1, e2));
+            }
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod edges_tests {
+    use super::*;
+
+    /// The orbit tally against every partial pairing evaluated directly.
+    #[test]
+    fn orbits_of_crossings_with_boundary_edges_give_the_plain_counts() {
+        for (e1, e2) in boundary_crossing_types(8) {
+            let (classes, cert) = enumerate_edges(e1, e2).unwrap();
+            let mut plain: BTreeMap<String, (u64, u64)> = BTreeMap::new();
+            let mut sep = 0u64;
+            crate::pairing::for_each_partial_matching(e1.exits() + e2.exits(), |o| {
+                let c = evaluate_edges(e1, e2, o).unwrap();
+                if !c.connected() {
+                    sep += 1;
+                    return;
+                }
+                let t = signature(e1.label(), e2.label(), &c).canonical().unwrap().to_text();
+                let x = plain.entry(t).or_default();
+                if orientable_split(e1.exits(), o) {
+                    x.0 += 1;
+                } else {
+                    x.1 += 1;
+                }
+            });
+            assert_eq!(sep, cert.separated, "{e1:?} x {e2:?}");
+            let got: BTreeMap<String, (u64, u64)> =
+                classes.iter().map(|(t, c)| (t.clone(), (c.orientable, c.non_orientable))).collect();
+            assert_eq!(got, plain, "{e1:?} x {e2:?}");
+        }
+    }
+
+    #[test]
+    fn a_fold_crossing_an_interior_edge_by_hand() {
+        // e1 interior k = 2 (points 0..4), e2 of ∂M with j = 2 (points 4, 5), v_0 above.
+        // O joins 1 to 4 and sends the rest to ∂M: connected, every quadrant has arcs.
+        let e1 = CrossingEdge::Interior { k: 2 };
+        let e2 = CrossingEdge::Boundary { j: 2, first_above: true };
+        let c = evaluate_edges(e1, e2, &[0, 4, 2, 3, 1, 5]).unwrap();
+        assert!(c.connected());
+        // The singular nodes on the edge of ∂M (J1, J3) are arcs whatever O does.
+        assert!(c.singular_arc[1] && c.singular_arc[3]);
+        let g = signature(e1.label(), e2.label(), &c);
+        g.validate().unwrap();
+        assert!(g.to_text().contains("Jb2"));
+        // Nothing joins the edges: separated.
+        assert!(!evaluate_edges(e1, e2, &[1, 0, 3, 2, 5, 4]).unwrap().connected());
+    }
+}
