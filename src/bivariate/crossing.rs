@@ -129,6 +129,20 @@ pub fn crossings(mesh: &BivariateMesh, edges: &[u32]) -> Vec<Crossing> {
     out
 }
 
+/// All crossings among the images of the Jacobi edges, interior and boundary
+/// ([`super::jacobi::JacobiSet::all_jacobi_edges`]; proofs/boundary.md, "Boundary
+/// edges", THEORY §9.1): the same exact test as for interior edges, so a crossing
+/// of a boundary Jacobi edge with any Jacobi edge is found like any other.
+pub fn jacobi_crossings(mesh: &BivariateMesh, js: &super::jacobi::JacobiSet) -> Vec<Crossing> {
+    crossings(mesh, &js.all_jacobi_edges())
+}
+
+/// Whether one of the crossing's edges lies in `∂M`.
+pub fn involves_boundary(mesh: &BivariateMesh, c: &Crossing) -> bool {
+    let cx = mesh.complex();
+    cx.is_boundary_edge(c.e1 as usize) || cx.is_boundary_edge(c.e2 as usize)
+}
+
 /// All crossings by testing every pair: the reference for [`crossings`]. O(J²).
 pub fn crossings_brute_force(mesh: &BivariateMesh, edges: &[u32]) -> Vec<Crossing> {
     let mut out = Vec::new();

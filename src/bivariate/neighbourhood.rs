@@ -34,11 +34,12 @@ use std::collections::BTreeSet;
 use super::crossing::Crossing;
 use super::exact::{ratio, Probe, SymVec};
 use super::fiber::{fiber, BivariateMesh, Face, Fiber};
-use super::jacobi::{canonical_cyclic, edge_type};
+use super::jacobi::{canonical_cyclic, edge_type, EdgeKind};
 use super::outer::{
     crossing_outer_over, crossing_probe, edge_outer, vertex_outer, CrossingOuter, EdgeOuter,
     VertexOuter,
 };
+use crate::disk::Disk;
 use crate::dtp::Dtp;
 use crate::error::{Error, Result};
 use crate::mesh::VertexLink;
@@ -77,19 +78,20 @@ impl LocalFiber {
     fn n(&self) -> usize {
         self.comps.len()
     }
-    /// Per node, whether its component is an arc: whether it passes through a
-    /// boundary triangle (a triangle of one tetrahedron). Over a walk probe the
-    /// fiber is a 1-manifold whose ends lie in boundary triangles, and a circle
-    /// passes through none (proofs/boundary.md, Decided (a)).
+    /// Per node, whether its component is an arc: whether it passes through a face
+    /// lying in `∂M` — a boundary triangle (a triangle of one tetrahedron), or an
+    /// edge or vertex of `∂M`. Over a regular walk probe the fiber is a 1-manifold
+    /// whose ends lie in boundary triangles, and a circle passes through none
+    /// (proofs/boundary.md, Decided (a)); over a probe on the image of an edge in
+    /// `∂M` (a boundary Jacobi direction) or at a boundary vertex the component
+    /// through that edge or vertex touches `∂M` there, though possibly in no
+    /// boundary triangle's interior (THEORY §9.1).
     fn arcs(&self, mesh: &BivariateMesh) -> Vec<bool> {
-        let tri_tets = mesh.complex().triangle_tets();
         let mut arc = vec![false; self.n()];
         for (i, f) in self.fib.faces.iter().enumerate() {
-            if let Face::Triangle(t) = *f {
-                if tri_tets[t as usize][1] == crate::mesh::NONE {
-                    if let Some(node) = self.node_of_component(self.fib.component[i]) {
-                        arc[node as usize] = true;
-                    }
+            if face_in_boundary(mesh, *f) {
+                if let Some(node) = self.node_of_component(self.fib.component[i]) {
+                    arc[node as usize] = true;
                 }
             }
         }
@@ -106,6 +108,17 @@ impl LocalFiber {
         })?;
         self.node_of_component(self.fib.component[i])
             .ok_or_else(|| Error::Internal(format!("{what}: the Jacobi edge's component misses the star")))
+    }
+}
+
+/// Whether face `f` lies in `∂M`: a triangle of one tetrahedron, or an edge or vertex
+/// of such a triangle.
+fn face_in_boundary(mesh: &BivariateMesh, f: Face) -> bool {
+    let cx = mesh.complex();
+    match f {
+        Face::Triangle(t) => cx.triangle_tets()[t as usize][1] == crate::mesh::NONE,
+        Face::Edge(e) => cx.is_boundary_edge(e as usize),
+        Face::Vertex(v) => cx.is_boundary_vertex(v),
     }
 }
 
@@ -182,6 +195,9 @@ pub struct VertexNeighbourhood {
     pub sector_counts: Vec<usize>,
     /// The signature graph from walk fibers.
     pub signature: RawSignature,
+    /// The same graph with each node marked circle or arc: all circles unless the
+    /// fiber near the vertex reaches `∂M` (proofs/boundary.md, Decided (a)).
+    pub marked: MarkedSignature,
 }
 
 /// The clockwise slots of the `n` rays `F(v_i) − c` among all `2n` rays and their
@@ -238,6 +254,22 @@ struct Angular {
     jacobi_idx: Vec<usize>,
 }
 
+/// The clockwise ray order of the link vertices of `v` and the positions in it of
+/// the rays for which `is_jacobi(local label)` holds. O(n log n) exact orientations.
+fn ray_order(
+    mesh: &BivariateMesh,
+    v: u32,
+    link_vertices: &[u32],
+    is_jacobi: &dyn Fn(usize) -> bool,
+) -> (Vec<u16>, Vec<u32>, Vec<usize>) {
+    let n = link_vertices.len();
+    let slots = ray_slots(mesh, v, link_vertices);
+    let mut order: Vec<u32> = (0..n as u32).collect();
+    order.sort_by_key(|&i| slots[i as usize]);
+    let jacobi_idx: Vec<usize> = (0..n).filter(|&j| is_jacobi(order[j] as usize)).collect();
+    (slots, order, jacobi_idx)
+}
+
 /// Reads the angular data of `v`; `k_of(e)` is the type of edge `e` (`None` on the
 /// boundary), e.g. `edge_type(mesh, e).k` or a precomputed [`super::jacobi::JacobiSet`].
 fn angular_data(
@@ -247,7 +279,6 @@ fn angular_data(
     k_of: &dyn Fn(u32) -> Option<u32>,
 ) -> Result<Angular> {
     let cx = mesh.complex();
-    let n = link_vertices.len();
     let central_types: Vec<u32> = link_vertices
         .iter()
         .map(|&w| {
@@ -257,12 +288,8 @@ fn angular_data(
             })
         })
         .collect::<Result<_>>()?;
-    let slots = ray_slots(mesh, v, link_vertices);
-    let mut order: Vec<u32> = (0..n as u32).collect();
-    order.sort_by_key(|&i| slots[i as usize]);
-    let jacobi_idx: Vec<usize> = (0..n)
-        .filter(|&j| central_types[order[j] as usize] != 1)
-        .collect();
+    let (slots, order, jacobi_idx) =
+        ray_order(mesh, v, link_vertices, &|l| central_types[l] != 1);
     Ok(Angular {
         central_types,
         slots,
@@ -369,17 +396,30 @@ fn local_and_angular(
     Ok(Some((local, ang)))
 }
 
-/// Computes the neighbourhood of vertex `v`; `Ok(None)` when no central edge is
-/// Jacobi (the vertex is regular), an input error when `v` is on the boundary.
-pub fn vertex_neighbourhood(mesh: &BivariateMesh, v: u32) -> Result<Option<VertexNeighbourhood>> {
+/// What the walk round a vertex image gives.
+struct VertexWalk {
+    sector_counts: Vec<usize>,
+    signature: RawSignature,
+    marked: MarkedSignature,
+}
+
+/// The walk round `F(v)` (THEORY §4.5; for a boundary vertex proofs/boundary.md,
+/// "Boundary vertices", THEORY §9.1): one probe on every ray and just clockwise and
+/// counterclockwise of it; the fiber must be the same at both ends of every
+/// elementary sector and map one to one across the regular rays (checked). `order`
+/// lists the local labels in clockwise ray order, `jacobi_idx` the positions in it
+/// of the Jacobi rays (at least one), `labels` the Jacobi label of each central
+/// edge by local label.
+fn walk_vertex(
+    mesh: &BivariateMesh,
+    vlink: &VertexLink,
+    order: &[u32],
+    jacobi_idx: &[usize],
+    labels: &[u8],
+) -> Result<VertexWalk> {
     let cx = mesh.complex();
-    let outer = vertex_outer(mesh, v)?;
-    let vlink = &outer.link;
+    let v = vlink.center;
     let n = vlink.vertices.len();
-    let Some((local, ang)) = local_and_angular(mesh, vlink, &|e| edge_type(mesh, e).k)? else {
-        return Ok(None);
-    };
-    let (order, jacobi_idx) = (ang.order, ang.jacobi_idx);
     let star = closed_star(mesh, cx.vertex_tets(v).iter().copied());
     let ex = mesh.exact();
     let base = Probe::vertex(ex, v);
@@ -406,6 +446,7 @@ pub fn vertex_neighbourhood(mesh: &BivariateMesh, v: u32) -> Result<Option<Verte
     let m = jacobi_idx.len();
     let mut regular = Vec::with_capacity(m);
     let mut jacobi = Vec::with_capacity(m);
+    let (mut regular_arcs, mut jacobi_arcs) = (Vec::with_capacity(m), Vec::with_capacity(m));
     for i in 0..m {
         let (prev, next) = (jacobi_idx[(i + m - 1) % m], jacobi_idx[i]);
         let left = link(&cw[prev], &ray[prev], &what)?;
@@ -434,44 +475,258 @@ pub fn vertex_neighbourhood(mesh: &BivariateMesh, v: u32) -> Result<Option<Verte
         let at_j = link(&ccw[next], &ray[next], &what)?;
         let right: Vec<u32> = cur.iter().map(|&x| at_j[x as usize]).collect();
         regular.push(RegularRegion { left, right });
-        let label = local.central_types[order[next] as usize];
+        // R_i's nodes are the components of the sector just after J_{i-1}.
+        regular_arcs.push(cw[prev].arcs(mesh));
         let central = cx
             .edge_id(v, vlink.vertices[order[next] as usize])
             .expect("link vertices are neighbours") as u32;
         jacobi.push(JacobiRegion {
-            label: label as u8,
+            label: labels[order[next] as usize],
             nodes: ray[next].n() as u32,
             singular: ray[next].singular_node(central, &what)?,
         });
+        jacobi_arcs.push(ray[next].arcs(mesh));
     }
+    let signature = RawSignature { regular, jacobi };
+    let marked = MarkedSignature { graph: signature.clone(), regular_arcs, jacobi_arcs };
+    Ok(VertexWalk { sector_counts, signature, marked })
+}
+
+/// Computes the neighbourhood of vertex `v`; `Ok(None)` when no central edge is
+/// Jacobi (the vertex is regular), an input error when `v` is on the boundary
+/// (then [`boundary_vertex_neighbourhood`]).
+pub fn vertex_neighbourhood(mesh: &BivariateMesh, v: u32) -> Result<Option<VertexNeighbourhood>> {
+    if mesh.complex().is_boundary_vertex(v) {
+        return Err(Error::Input(format!(
+            "vertex {v} is on the boundary: its link is a disk (see boundary_vertex_neighbourhood)"
+        )));
+    }
+    let outer = vertex_outer(mesh, v)?;
+    let Some((local, ang)) = local_and_angular(mesh, &outer.link, &|e| edge_type(mesh, e).k)? else {
+        return Ok(None);
+    };
+    let labels: Vec<u8> = local
+        .central_types
+        .iter()
+        .map(|&k| EdgeKind::Interior(k).label().ok_or_else(|| Error::Input(format!("vertex {v}: a central edge of type {k} does not fit a label"))))
+        .collect::<Result<_>>()?;
+    let walk = walk_vertex(mesh, &outer.link, &ang.order, &ang.jacobi_idx, &labels)?;
     Ok(Some(VertexNeighbourhood {
         outer,
         local,
-        sector_counts,
-        signature: RawSignature { regular, jacobi },
+        sector_counts: walk.sector_counts,
+        signature: walk.signature,
+        marked: walk.marked,
     }))
 }
 
-/// Everything the oracle knows about a Jacobi edge.
+/// The local data of a singular boundary vertex that an engine predicts from
+/// (proofs/boundary.md, "Boundary vertices"; THEORY §9.1): the link disk, the DTP
+/// of all its rays (read exactly as for a sphere, [`ray_slots`]), and the central
+/// edges — interior ones typed by `k` from their link cycle, those in `∂M` by `j`
+/// from their link path. No fibers are computed.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct BoundaryVertexLocal {
+    /// The link as a disk with local labels (`link.vertices[i]` is label `i`), built
+    /// by [`Disk::from_oriented_triangles`] from `link.triangles`, whose order it
+    /// keeps: disk triangle `i` is link triangle `i`, the cone of tetrahedron
+    /// `link.tets[i]` (checked).
+    pub disk: Disk,
+    /// The DTP as read: slot of each local label's ray, `r_0` at slot 0.
+    pub dtp_raw: Dtp,
+    /// `dtp_raw.canonical()` (its mirror when `dtp_mirrored`).
+    pub dtp: Dtp,
+    pub dtp_mirrored: bool,
+    /// Each central edge `C v_i` by local label: `Interior(k)` when `v_i` is
+    /// inside the disk, `Boundary(j)` when it is on the disk's boundary (checked).
+    pub central: Vec<EdgeKind>,
+    /// The Jacobi label of each central edge by local label: `k`, or
+    /// [`crate::jacobi::boundary_label`]`(j)`.
+    pub central_labels: Vec<u8>,
+    /// Local labels of the Jacobi central edges (interior `k ≠ 1`, boundary
+    /// `j ≠ 1`) in clockwise order: `J_0, J_1, …`.
+    pub jacobi_rays: Vec<u32>,
+}
+
+impl BoundaryVertexLocal {
+    /// The labels of the Jacobi central edges in clockwise order (the signature's
+    /// Jacobi labels).
+    pub fn jacobi_labels(&self) -> Vec<u8> {
+        self.jacobi_rays.iter().map(|&l| self.central_labels[l as usize]).collect()
+    }
+}
+
+/// The local data of the boundary vertex whose link is `link` (a disk); `Ok(None)`
+/// when every central edge is regular (`k = 1` or `j = 1`), an input error for an
+/// interior vertex. `kind_of(e)` is the type of edge `e`, e.g. `edge_type(mesh,
+/// e).kind()` or from a [`super::jacobi::JacobiSet`]. O(n log n) exact
+/// orientations for degree `n`, plus `n` calls of `kind_of`.
+pub fn boundary_vertex_local(
+    mesh: &BivariateMesh,
+    link: &VertexLink,
+    kind_of: &dyn Fn(u32) -> EdgeKind,
+) -> Result<Option<BoundaryVertexLocal>> {
+    Ok(boundary_local_and_order(mesh, link, kind_of)?.map(|(l, _, _)| l))
+}
+
+fn boundary_local_and_order(
+    mesh: &BivariateMesh,
+    link: &VertexLink,
+    kind_of: &dyn Fn(u32) -> EdgeKind,
+) -> Result<Option<(BoundaryVertexLocal, Vec<u32>, Vec<usize>)>> {
+    let cx = mesh.complex();
+    let v = link.center;
+    if link.closed {
+        return Err(Error::Input(format!("vertex {v} is interior: its link is a sphere")));
+    }
+    let n = link.vertices.len();
+    let disk = Disk::from_oriented_triangles(n, &link.triangles)
+        .map_err(|e| Error::Input(format!("vertex {v}: the link is not a disk: {e}")))?;
+    // The disk keeps the link's triangles in order, so exit triangles (indices into
+    // link.triangles) index the disk's triangles too.
+    if disk.triangles() != link.triangles.as_slice() {
+        return Err(Error::Internal(format!("vertex {v}: the disk reorders the link triangles")));
+    }
+    let central: Vec<EdgeKind> = link
+        .vertices
+        .iter()
+        .map(|&w| kind_of(cx.edge_id(v, w).expect("link vertices are neighbours") as u32))
+        .collect();
+    for (l, kind) in central.iter().enumerate() {
+        // C v is in ∂M iff v is on the disk's boundary: the cone over the boundary
+        // cycle is the part of ∂M at C.
+        if matches!(kind, EdgeKind::Boundary(_)) != disk.is_boundary(l as u32) {
+            return Err(Error::Internal(format!(
+                "vertex {v}: central edge to {} is {kind:?} but its link vertex is {} the disk's boundary",
+                link.vertices[l],
+                if disk.is_boundary(l as u32) { "on" } else { "off" }
+            )));
+        }
+    }
+    let central_labels: Vec<u8> = central
+        .iter()
+        .map(|kind| {
+            kind.label().ok_or_else(|| {
+                Error::Input(format!("vertex {v}: central edge {kind:?} does not fit a Jacobi label"))
+            })
+        })
+        .collect::<Result<_>>()?;
+    let (slots, order, jacobi_idx) =
+        ray_order(mesh, v, &link.vertices, &|l| !central[l].is_regular());
+    let dtp_raw = Dtp::from_positions(slots)?;
+    let dtp = dtp_raw.canonical();
+    let dtp_mirrored = !dtp_raw.is_canonical();
+    if jacobi_idx.is_empty() {
+        return Ok(None);
+    }
+    let jacobi_rays: Vec<u32> = jacobi_idx.iter().map(|&j| order[j]).collect();
+    let local = BoundaryVertexLocal { disk, dtp_raw, dtp, dtp_mirrored, central, central_labels, jacobi_rays };
+    Ok(Some((local, order, jacobi_idx)))
+}
+
+/// Everything the oracle knows about a singular boundary vertex (proofs/boundary.md,
+/// "Boundary vertices"; THEORY §9.1).
 #[derive(Clone, Debug)]
-pub struct EdgeNeighbourhood {
-    /// Link cycle, sides (`Positive` = above = left of `F(a) → F(b)`, `a < b`), exit
-    /// tetrahedra in cycle order, exit faces and the outer pairing over the midpoint.
-    pub outer: EdgeOuter,
-    /// Walk order: `R0` above, `J0` toward `b`, `R1` below, `J1` toward `a`.
+pub struct BoundaryVertexNeighbourhood {
+    /// The link (`closed == false`), the exit triangles — link triangles whose image
+    /// contains `F(C)`, indices into `outer.link.triangles`, which are
+    /// `local.disk.triangles()` in the same order — their signs, and the outer
+    /// partial pairing over `F(C)` (an arc into `∂M` is [`super::outer::Partner::Boundary`]).
+    pub outer: VertexOuter,
+    /// Disk, DTP, central edge types and labels, Jacobi rays in walk order.
+    pub local: BoundaryVertexLocal,
+    /// Components meeting the closed star in each elementary sector, clockwise from
+    /// the sector just after `r_0`.
+    pub sector_counts: Vec<usize>,
+    /// The signature graph from walk fibers, walk order as for interior vertices.
     pub signature: RawSignature,
-    /// The same graph with each node marked circle or arc (meshes with boundary).
+    /// The same graph with each node marked circle or arc.
     pub marked: MarkedSignature,
 }
 
-/// Computes the neighbourhood of edge `e` at the midpoint of its image.
+impl BoundaryVertexNeighbourhood {
+    /// The outer structure as a partial pairing of the exit triangles (Lemma B1: a
+    /// point sent to `∂M` is its own partner).
+    pub fn partial_pairing(&self) -> Vec<u8> {
+        super::outer::partial_partner_array(&self.outer.partner)
+    }
+}
+
+/// Computes the neighbourhood of boundary vertex `v`: `Ok(None)` when every central
+/// edge is regular, an input error for an interior vertex (then
+/// [`vertex_neighbourhood`]). The walk is that of an interior vertex over all rays
+/// of the link disk, with the Jacobi rays those of central edges of type ≠ 1
+/// (interior `k`, boundary `j`).
+///
+/// Complexity: `3n + 1` fibers, O(T) each, for degree `n`.
+pub fn boundary_vertex_neighbourhood(
+    mesh: &BivariateMesh,
+    v: u32,
+) -> Result<Option<BoundaryVertexNeighbourhood>> {
+    if !mesh.complex().is_boundary_vertex(v) {
+        return Err(Error::Input(format!("vertex {v} is interior (see vertex_neighbourhood)")));
+    }
+    let outer = vertex_outer(mesh, v)?;
+    let Some((local, order, jacobi_idx)) =
+        boundary_local_and_order(mesh, &outer.link, &|e| edge_type(mesh, e).kind())?
+    else {
+        return Ok(None);
+    };
+    let walk = walk_vertex(mesh, &outer.link, &order, &jacobi_idx, &local.central_labels)?;
+    Ok(Some(BoundaryVertexNeighbourhood {
+        outer,
+        local,
+        sector_counts: walk.sector_counts,
+        signature: walk.signature,
+        marked: walk.marked,
+    }))
+}
+
+/// Everything the oracle knows about a Jacobi edge, interior or in `∂M`.
+#[derive(Clone, Debug)]
+pub struct EdgeNeighbourhood {
+    /// Link cycle (interior) or path `v_0 … v_d` (in `∂M`; the direction used is
+    /// `outer.ty.link.vertices`, which in an oriented mesh makes every
+    /// `a b v_i v_{i+1}` positively oriented), sides (`Positive` = above = left of
+    /// `F(a) → F(b)`, `a < b`), exit tetrahedra in cycle resp. path order, exit faces
+    /// and the outer (partial) pairing over the midpoint.
+    pub outer: EdgeOuter,
+    /// Walk order: `R0` above, `J0` toward `b`, `R1` below, `J1` toward `a`. Both
+    /// Jacobi regions carry the label `k`, or `boundary_label(j)` in `∂M`.
+    pub signature: RawSignature,
+    /// The same graph with each node marked circle or arc (meshes with boundary).
+    pub marked: MarkedSignature,
+    /// For an edge in `∂M`, its boundary type and the side of `v_0`.
+    pub boundary: Option<BoundaryEdgeLocal>,
+}
+
+/// The local data of an edge in `∂M` (proofs/boundary.md, "Boundary edges"; THEORY
+/// §9.1), besides its link path, sides and exits in `EdgeOuter::ty`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct BoundaryEdgeLocal {
+    /// Sign changes along the link path, `= outer.ty.exits.len()`: the `j` exit
+    /// points `a b v_i v_{i+1}` (`v_i`, `v_{i+1}` on different sides) in path order.
+    pub j: u32,
+    /// Side of the path's first vertex `v_0` (`Positive` = above = left of
+    /// `F(a) → F(b)`). The sides then alternate at each exit, so `v_d` is on the
+    /// same side iff `j` is even.
+    pub v0_side: Sign,
+}
+
+/// Computes the neighbourhood of edge `e` at the midpoint of its image: an interior
+/// edge of type `k`, or an edge in `∂M` with `j` sign changes along its link path
+/// (then the Jacobi label is `boundary_label(j)` and `boundary` is set).
 pub fn edge_neighbourhood(mesh: &BivariateMesh, e: u32) -> Result<EdgeNeighbourhood> {
     let cx = mesh.complex();
     let outer = edge_outer(mesh, e)?;
-    let k = outer
-        .ty
-        .k
-        .ok_or_else(|| Error::Input(format!("edge {e} is on the boundary")))?;
+    let label = outer.ty.label()?;
+    let boundary = match (outer.ty.boundary_j, outer.ty.v0_side()) {
+        (Some(j), Some(v0_side)) => Some(BoundaryEdgeLocal { j, v0_side }),
+        (Some(_), None) => {
+            return Err(Error::Input(format!("edge {e} lies in ∂M but its link path is empty")))
+        }
+        _ => None,
+    };
     let [a, b] = outer.ty.link.edge;
     let ex = mesh.exact();
     let p = Probe::on_edge(ex, a, b, &ratio(1, 2))?;
@@ -494,12 +749,12 @@ pub fn edge_neighbourhood(mesh: &BivariateMesh, e: u32) -> Result<EdgeNeighbourh
     ];
     let jacobi = vec![
         JacobiRegion {
-            label: k as u8,
+            label,
             nodes: to_b.n() as u32,
             singular: to_b.singular_node(e, &what)?,
         },
         JacobiRegion {
-            label: k as u8,
+            label,
             nodes: to_a.n() as u32,
             singular: to_a.singular_node(e, &what)?,
         },
@@ -510,13 +765,17 @@ pub fn edge_neighbourhood(mesh: &BivariateMesh, e: u32) -> Result<EdgeNeighbourh
         regular_arcs: vec![above.arcs(mesh), below.arcs(mesh)],
         jacobi_arcs: vec![to_b.arcs(mesh), to_a.arcs(mesh)],
     };
-    Ok(EdgeNeighbourhood { outer, signature, marked })
+    Ok(EdgeNeighbourhood { outer, signature, marked, boundary })
 }
 
-/// Everything the oracle knows about a crossing of two Jacobi edge images.
+/// Everything the oracle knows about a crossing of two Jacobi edge images, interior
+/// or in `∂M`.
 #[derive(Clone, Debug)]
 pub struct CrossingNeighbourhood {
-    /// Both edges' data and the pairing over all `2k + 2m` exit points.
+    /// Both edges' data and the (partial) pairing over all exit points: those of
+    /// `e1` (`2k` in cycle order, or `j` in path order for an edge in `∂M`), then
+    /// those of `e2`; `outer.center_components` counts the fiber components over the
+    /// crossing point that meet the two closed stars.
     pub outer: CrossingOuter,
     /// Quadrant of each regular region `R_i`: (side of `e1`, side of `e2`),
     /// `Positive` = above = left of the sorted edge's direction.
@@ -528,21 +787,15 @@ pub struct CrossingNeighbourhood {
     pub marked: MarkedSignature,
 }
 
-/// Computes the neighbourhood of a crossing.
+/// Computes the neighbourhood of a crossing of two edge images (interior Jacobi
+/// edges, or boundary Jacobi edges, proofs/boundary.md, THEORY §9.1).
 pub fn crossing_neighbourhood(mesh: &BivariateMesh, c: &Crossing) -> Result<CrossingNeighbourhood> {
     let cx = mesh.complex();
     let base = crossing_probe(mesh, c)?;
     let outer = crossing_outer_over(mesh, c, &base)?;
     let [t1, t2] = &outer.edges;
-    let (k1, k2) = match (t1.k, t2.k) {
-        (Some(x), Some(y)) => (x, y),
-        _ => {
-            return Err(Error::Input(format!(
-                "crossing of edges {} and {} on the boundary",
-                c.e1, c.e2
-            )))
-        }
-    };
+    // An edge in ∂M carries boundary_label(j) (proofs/boundary.md, "Boundary edges").
+    let (k1, k2) = (t1.label()?, t2.label()?);
     let [a, b] = t1.link.edge;
     let [p, q] = t2.link.edge;
     let ex = mesh.exact();
@@ -600,7 +853,7 @@ pub fn crossing_neighbourhood(mesh: &BivariateMesh, c: &Crossing) -> Result<Cros
         jacobi_arcs.push(fibs[jnext].arcs(mesh));
         let (label, crossed) = if i % 2 == 0 { (k1, t1.edge) } else { (k2, t2.edge) };
         jacobi.push(JacobiRegion {
-            label: label as u8,
+            label,
             nodes: fibs[jnext].n() as u32,
             singular: fibs[jnext].singular_node(crossed, &what)?,
         });
@@ -613,21 +866,36 @@ pub fn crossing_neighbourhood(mesh: &BivariateMesh, c: &Crossing) -> Result<Cros
 /// Every singular simplex of a mesh with its oracle data, for `reebcat verify`.
 #[derive(Clone, Debug)]
 pub struct Survey {
-    /// Interior vertices with a Jacobi central edge, increasing.
+    /// Interior vertices with a Jacobi central edge, increasing (with marks: those
+    /// whose fiber reaches `∂M` have arcs).
     pub vertices: Vec<VertexNeighbourhood>,
     /// Interior Jacobi edges, increasing.
     pub edges: Vec<EdgeNeighbourhood>,
     /// Crossings of Jacobi edge images (both edges interior and indefinite), sorted.
     pub crossings: Vec<CrossingNeighbourhood>,
-    /// Crossings in which one edge is definite (type 0): their singular fibers
-    /// are separate (the definite one is a point), so they are only counted.
+    /// Crossings in which one edge is definite (type 0) and neither lies in `∂M`:
+    /// their singular fibers are separate (the definite one is a point), so they
+    /// are only counted.
     pub definite_crossings: usize,
-    /// Boundary vertices and edges that were skipped (THEORY §9).
+    /// Boundary vertices with a central edge of type ≠ 1, increasing
+    /// (proofs/boundary.md, "Boundary vertices").
+    pub boundary_vertices: Vec<BoundaryVertexNeighbourhood>,
+    /// Boundary Jacobi edges (in `∂M`, `j ≠ 1`), increasing.
+    pub boundary_edges: Vec<EdgeNeighbourhood>,
+    /// Crossings of Jacobi edge images of which at least one edge is a boundary
+    /// Jacobi edge (the other any Jacobi edge, definite or `j = 0` ones included),
+    /// sorted.
+    pub boundary_crossings: Vec<CrossingNeighbourhood>,
+    /// Number of vertices and edges in `∂M`. Every singular one has its
+    /// neighbourhood in `boundary_vertices` / `boundary_edges` (an oracle failure on
+    /// one is an error of [`survey`], not a skip); the count is kept for `verify`,
+    /// whose engine has no prediction for them yet and counts them as skipped.
     pub skipped_boundary: usize,
 }
 
 /// Computes the neighbourhood of every singular simplex: (a) the raw local data and
-/// the outer pairing read off the mesh, (b) the signature from walk fibers.
+/// the outer pairing read off the mesh, (b) the signature from walk fibers — interior
+/// and boundary vertices, interior and boundary Jacobi edges, and their crossings.
 ///
 /// Complexity: O(T) per probe; `3n` probes per singular vertex of degree `n`, 4 per
 /// Jacobi edge, 8 per crossing (plus one fiber each for the outer pairing).
@@ -636,9 +904,13 @@ pub fn survey(mesh: &BivariateMesh) -> Result<Survey> {
     let js = super::jacobi::JacobiSet::new(mesh);
     let mut skipped_boundary = js.n_boundary();
     let mut vertices = Vec::new();
+    let mut boundary_vertices = Vec::new();
     for v in 0..cx.n_vertices() as u32 {
         if cx.is_boundary_vertex(v) {
             skipped_boundary += 1;
+            if let Some(nb) = boundary_vertex_neighbourhood(mesh, v)? {
+                boundary_vertices.push(nb);
+            }
             continue;
         }
         if let Some(nb) = vertex_neighbourhood(mesh, v)? {
@@ -650,18 +922,29 @@ pub fn survey(mesh: &BivariateMesh) -> Result<Survey> {
         .iter()
         .map(|&e| edge_neighbourhood(mesh, e))
         .collect::<Result<Vec<_>>>()?;
+    let bjac = js.boundary_jacobi_edges();
+    let boundary_edges = bjac
+        .iter()
+        .map(|&e| edge_neighbourhood(mesh, e))
+        .collect::<Result<Vec<_>>>()?;
     // A definite edge's singular fiber near the crossing is an isolated point
     // (thesis §7.2), so a crossing with a definite edge joins no sheets: no entry,
     // nothing to compare. Most Jacobi edges of random maps are definite, so this
-    // saves most of the crossings' fibers.
-    let kind: std::collections::HashMap<u32, Option<u32>> =
-        jac.iter().zip(&edges).map(|(&e, nb)| (e, nb.outer.ty.k)).collect();
-    let definite = |e: u32| kind.get(&e).copied().flatten() == Some(0);
-    let all = super::crossing::crossings(mesh, &jac);
-    let definite_crossings = all.iter().filter(|c| definite(c.e1) || definite(c.e2)).count();
-    let crossings = all
+    // saves most of the crossings' fibers. Crossings with an edge in ∂M are all
+    // computed: their classification is not settled yet (THEORY §9.1).
+    let definite = |e: u32| js.edges[e as usize].k == Some(0);
+    let on_boundary = |e: u32| js.edges[e as usize].on_boundary();
+    let all = super::crossing::jacobi_crossings(mesh, &js);
+    let (with_boundary, interior): (Vec<&Crossing>, Vec<&Crossing>) =
+        all.iter().partition(|c| on_boundary(c.e1) || on_boundary(c.e2));
+    let definite_crossings = interior.iter().filter(|c| definite(c.e1) || definite(c.e2)).count();
+    let crossings = interior
         .iter()
         .filter(|c| !(definite(c.e1) || definite(c.e2)))
+        .map(|c| crossing_neighbourhood(mesh, c))
+        .collect::<Result<Vec<_>>>()?;
+    let boundary_crossings = with_boundary
+        .iter()
         .map(|c| crossing_neighbourhood(mesh, c))
         .collect::<Result<Vec<_>>>()?;
     Ok(Survey {
@@ -669,6 +952,9 @@ pub fn survey(mesh: &BivariateMesh) -> Result<Survey> {
         edges,
         crossings,
         definite_crossings,
+        boundary_vertices,
+        boundary_edges,
+        boundary_crossings,
         skipped_boundary,
     })
 }
