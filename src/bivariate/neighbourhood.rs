@@ -883,9 +883,12 @@ pub struct Survey {
     /// Boundary Jacobi edges (in `∂M`, `j ≠ 1`), increasing.
     pub boundary_edges: Vec<EdgeNeighbourhood>,
     /// Crossings of Jacobi edge images of which at least one edge is a boundary
-    /// Jacobi edge (the other any Jacobi edge, definite or `j = 0` ones included),
-    /// sorted.
+    /// Jacobi edge and neither is definite (`k = 0`) or a fold with `j = 0`, sorted.
     pub boundary_crossings: Vec<CrossingNeighbourhood>,
+    /// Crossings with an edge in `∂M` and a definite or `j = 0` edge: separated like
+    /// [`Self::definite_crossings`] (that edge's singular fiber is a point), only
+    /// counted. [`crossing_neighbourhood`] computes them too when asked.
+    pub separated_boundary_crossings: usize,
     /// Number of vertices and edges in `∂M`. Every singular one has its
     /// neighbourhood in `boundary_vertices` / `boundary_edges` (an oracle failure on
     /// one is an error of [`survey`], not a skip); the count is kept for `verify`,
@@ -930,21 +933,29 @@ pub fn survey(mesh: &BivariateMesh) -> Result<Survey> {
     // A definite edge's singular fiber near the crossing is an isolated point
     // (thesis §7.2), so a crossing with a definite edge joins no sheets: no entry,
     // nothing to compare. Most Jacobi edges of random maps are definite, so this
-    // saves most of the crossings' fibers. Crossings with an edge in ∂M are all
-    // computed: their classification is not settled yet (THEORY §9.1).
-    let definite = |e: u32| js.edges[e as usize].k == Some(0);
+    // saves most of the crossings' fibers. A fold of F|∂M with j = 0 is the same:
+    // all its link vertices lie on one side, so over a point of its image the fiber
+    // in its star is the one point on the edge (proofs/boundary.md, "Boundary
+    // edges"), and the edge's image lies on the boundary of the star's image.
+    let point_like = |e: u32| {
+        let t = &js.edges[e as usize];
+        t.k == Some(0) || t.boundary_j == Some(0)
+    };
     let on_boundary = |e: u32| js.edges[e as usize].on_boundary();
     let all = super::crossing::jacobi_crossings(mesh, &js);
     let (with_boundary, interior): (Vec<&Crossing>, Vec<&Crossing>) =
         all.iter().partition(|c| on_boundary(c.e1) || on_boundary(c.e2));
-    let definite_crossings = interior.iter().filter(|c| definite(c.e1) || definite(c.e2)).count();
+    let separated = |c: &&&Crossing| point_like(c.e1) || point_like(c.e2);
+    let definite_crossings = interior.iter().filter(separated).count();
     let crossings = interior
         .iter()
-        .filter(|c| !(definite(c.e1) || definite(c.e2)))
+        .filter(|c| !separated(c))
         .map(|c| crossing_neighbourhood(mesh, c))
         .collect::<Result<Vec<_>>>()?;
+    let separated_boundary_crossings = with_boundary.iter().filter(separated).count();
     let boundary_crossings = with_boundary
         .iter()
+        .filter(|c| !separated(c))
         .map(|c| crossing_neighbourhood(mesh, c))
         .collect::<Result<Vec<_>>>()?;
     Ok(Survey {
@@ -955,6 +966,7 @@ pub fn survey(mesh: &BivariateMesh) -> Result<Survey> {
         boundary_vertices,
         boundary_edges,
         boundary_crossings,
+        separated_boundary_crossings,
         skipped_boundary,
     })
 }
