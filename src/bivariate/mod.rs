@@ -18,7 +18,7 @@
 //! |---|---|
 //! | exact symbolic probe points, SoS expansion | [`exact`] |
 //! | fibers through the whole mesh | [`fiber`] |
-//! | Jacobi edge types (Lemma 7.2) | [`jacobi`] |
+//! | Jacobi edge types (Lemma 7.2), boundary types `j` of edges in `∂M` | [`jacobi`] |
 //! | crossings of Jacobi edge images | [`crossing`] |
 //! | outer pairings of vertices, edges, crossings | [`outer`] |
 //! | the same, output-sensitive, by walking the fiber arcs | [`outer_walk`] |

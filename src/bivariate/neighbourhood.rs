@@ -24,7 +24,17 @@
 //!
 //! The result is a [`RawSignature`] in walk order `R0, J0, R1, J1, …` (`J_i` between
 //! `R_i` and `R_{i+1 mod m}`), together with the raw local data an enumeration
-//! engine needs to predict it (link, DTP, exit points, outer pairing).
+//! engine needs to predict it (link, DTP, exit points, outer pairing), and the same
+//! graph with a circle/arc mark per node ([`MarkedSignature`]: an arc is a
+//! component through a face of `∂M`).
+//!
+//! Meshes with boundary (proofs/boundary.md, "Boundary edges", "Boundary
+//! vertices"; THEORY §9.1): an edge in `∂M` is walked like an interior edge, its
+//! Jacobi label `boundary_label(j)` for `j ≠ 1` sign changes along its link path
+//! ([`BoundaryEdgeLocal`]); a boundary vertex like an interior one over all rays of
+//! its link disk, the Jacobi rays those of central edges of type ≠ 1 (interior `k`,
+//! boundary `j`) ([`boundary_vertex_neighbourhood`]); crossings of boundary Jacobi
+//! edges like any crossing. [`survey`] returns all of them.
 //!
 //! Complexity: one fiber, O(T), per probe: `3n` probes for a vertex of degree `n`,
 //! 4 for an edge, 8 for a crossing.
