@@ -10,7 +10,10 @@
 //! `∂M` are compared with circle/arc marks: the engine's marked signature from the
 //! partial pairing ([`crate::enumerate::edge_boundary`],
 //! [`crate::enumerate::crossing_boundary`]) against the oracle's marked walk fibers
-//! (proofs/boundary.md). Boundary-reaching vertices are still skipped.
+//! (proofs/boundary.md). So are interior vertices whose outer fiber reaches `∂M`,
+//! and the vertices, edges and crossings of `∂M` itself: the engine's
+//! [`predict_marked`] from the oracle's local data (link disk, DTP, types `j`,
+//! sides) against the oracle's marked walk fibers (Lemmas B7–B11).
 
 use std::collections::{BTreeMap, HashSet};
 
@@ -23,7 +26,10 @@ use crate::error::Result;
 use crate::fiber::star::StarFiber;
 use crate::map::BivariateMap;
 use crate::mesh::Complex;
-use crate::predict::{predict, LocalData, Prediction};
+use crate::predict::{predict, predict_marked, LocalData, MarkedLocal, MarkedPrediction, Prediction};
+use crate::bivariate::jacobi::{EdgeKind, EdgeType};
+use crate::enumerate::crossing_boundary::CrossingEdge;
+use crate::predicates::Sign;
 use crate::enumerate::{crossing_boundary, edge_boundary};
 use crate::signature::{MarkedSignature, RawSignature};
 
@@ -45,13 +51,19 @@ pub struct Report {
     pub crossings: u64,
     /// Crossings whose singular fibers are separate points (no entry expected).
     pub separated_crossings: u64,
-    /// Boundary simplices, and vertices whose outer fiber reaches the boundary.
+    /// Neighbourhoods not compared (none since every kind of a mesh with boundary
+    /// has a marked prediction; kept for the report's shape).
     pub skipped: u64,
     /// Interior edges and crossings whose outer fiber reaches the boundary, on which
     /// engine and oracle agree with circle/arc marks (disagreements go to
     /// `disagreements`; separated crossings to `separated_crossings`).
     pub boundary_edges: u64,
     pub boundary_crossings: u64,
+    /// Interior vertices whose outer fiber reaches `∂M`, agreeing with marks.
+    pub reaching_vertices: u64,
+    /// Vertices, edges and crossings of `∂M` (at least one edge in `∂M`) on which
+    /// engine and oracle agree with marks (proofs/boundary.md, Lemmas B7–B11).
+    pub on_boundary: [u64; 3],
     /// Neighbourhoods beyond the catalogue's bounds (not checked for membership).
     pub beyond_bounds: u64,
     pub disagreements: Vec<Failure>,
@@ -78,7 +90,13 @@ pub struct Report {
 impl Report {
     /// Neighbourhoods checked.
     pub fn checked(&self) -> u64 {
-        self.vertices + self.edges + self.crossings
+        self.vertices
+            + self.edges
+            + self.crossings
+            + self.boundary_edges
+            + self.boundary_crossings
+            + self.reaching_vertices
+            + self.on_boundary.iter().sum::<u64>()
     }
     /// Adds another report.
     pub fn absorb(&mut self, o: Report) {
@@ -90,6 +108,10 @@ impl Report {
         self.skipped += o.skipped;
         self.boundary_edges += o.boundary_edges;
         self.boundary_crossings += o.boundary_crossings;
+        self.reaching_vertices += o.reaching_vertices;
+        for k in 0..3 {
+            self.on_boundary[k] += o.on_boundary[k];
+        }
         self.beyond_bounds += o.beyond_bounds;
         self.reeb_checked += o.reeb_checked;
         for k in 0..3 {
@@ -134,13 +156,23 @@ fn reeb_check(r: &mut Report, mesh: &BivariateMesh, centre: Centre, engine: &Raw
 /// Compares the engine's marked signature of a boundary-reaching edge or crossing
 /// with the oracle's (proofs/boundary.md, Decided (a)), and the parity rule with
 /// `B` ends (Lemma B3) in an orientable mesh.
+/// Which counter of [`Report`] an agreement with marks goes to.
+#[derive(Clone, Copy)]
+enum Marked {
+    ReachingEdge,
+    ReachingCrossing,
+    ReachingVertex,
+    /// Vertices (0), edges (1), crossings (2) of `∂M`.
+    OnBoundary(usize),
+}
+
 fn check_marked(
     r: &mut Report,
     simplex: String,
     engine: Result<MarkedSignature>,
     oracle: &MarkedSignature,
     parity_broken: bool,
-    crossing: bool,
+    what: Marked,
 ) {
     let engine = match engine {
         Ok(s) => s,
@@ -156,13 +188,12 @@ fn check_marked(
         });
     }
     match (engine.canonical(), oracle.canonical()) {
-        (Ok(e), Ok(g)) if e == g => {
-            if crossing {
-                r.boundary_crossings += 1;
-            } else {
-                r.boundary_edges += 1;
-            }
-        }
+        (Ok(e), Ok(g)) if e == g => match what {
+            Marked::ReachingEdge => r.boundary_edges += 1,
+            Marked::ReachingCrossing => r.boundary_crossings += 1,
+            Marked::ReachingVertex => r.reaching_vertices += 1,
+            Marked::OnBoundary(k) => r.on_boundary[k] += 1,
+        },
         (Ok(e), Ok(g)) => r.disagreements.push(Failure {
             simplex,
             what: format!("engine predicts {} but the walk fibers give {}", e.to_text(), g.to_text()),
@@ -180,8 +211,9 @@ pub fn verify_mesh(cx: &Complex, map: &BivariateMap, cat: Option<&Index>) -> Res
     let sv = survey(&mesh)?;
     let mut r = Report {
         meshes: 1,
-        skipped: sv.skipped_boundary as u64,
-        separated_crossings: sv.definite_crossings as u64,
+        // Every simplex of ∂M has its neighbourhood now; crossings with a definite or
+        // j = 0 edge are separated (Lemma B11) and only counted.
+        separated_crossings: (sv.definite_crossings + sv.separated_boundary_crossings) as u64,
         ..Report::default()
     };
     let orientable_mesh = cx.is_orientable();
@@ -240,16 +272,18 @@ pub fn verify_mesh(cx: &Complex, map: &BivariateMap, cat: Option<&Index>) -> Res
         }
     };
     for v in &sv.vertices {
-        let Some(o) = partner_array(&v.outer.partner) else {
-            r.skipped += 1;
-            continue;
-        };
         let name = format!("vertex {}", v.outer.center);
         let exits = StarFiber::new(&v.local.sphere, &v.local.dtp).exits;
         if exits.iter().map(|&t| t as usize).collect::<Vec<_>>() != v.outer.exit_triangles {
             r.disagreements.push(Failure { simplex: name, what: "exit triangles differ".into() });
             continue;
         }
+        let Some(o) = partner_array(&v.outer.partner) else {
+            let o = partial_partner_array(&v.outer.partner);
+            let local = MarkedLocal::Vertex { sphere: &v.local.sphere, dtp: &v.local.dtp };
+            check_predicted(&mut r, name, &local, &o, &v.marked, orientable_mesh, Marked::ReachingVertex);
+            continue;
+        };
         let jt = crate::jacobi::VertexType::canonical(&v.local.jacobi_type.iter().map(|&k| k as u8).collect::<Vec<_>>());
         let local = LocalData::Vertex { sphere: &v.local.sphere, dtp: &v.local.dtp };
         let label = format!("vertex n={} {jt}", v.local.sphere.n());
@@ -262,7 +296,7 @@ pub fn verify_mesh(cx: &Complex, map: &BivariateMap, cat: Option<&Index>) -> Res
             let o = partial_partner_array(&e.outer.partner);
             let engine = edge_boundary::evaluate(k as usize, &o).map(|x| edge_boundary::signature(k as u8, &x));
             let parity_broken = orientable_mesh && !edge_boundary::orientable(&o);
-            check_marked(&mut r, format!("edge {a}-{b}"), engine, &e.marked, parity_broken, false);
+            check_marked(&mut r, format!("edge {a}-{b}"), engine, &e.marked, parity_broken, Marked::ReachingEdge);
             continue;
         };
         check(&mut r, format!("edge {a}-{b}"), LocalData::Edge { k }, &o, &e.signature, Centre::Edge(e.outer.ty.edge), format!("edge k={k}"));
@@ -296,7 +330,7 @@ pub fn verify_mesh(cx: &Complex, map: &BivariateMap, cat: Option<&Index>) -> Res
             }
             let engine = evaluated.map(|x| crossing_boundary::signature(k as u8, m as u8, &x));
             let parity_broken = orientable_mesh && !crossing_boundary::orientable(k as usize, &o);
-            check_marked(&mut r, name, engine, &c.marked, parity_broken, true);
+            check_marked(&mut r, name, engine, &c.marked, parity_broken, Marked::ReachingCrossing);
             continue;
         };
         let local = LocalData::Crossing { k, m };
@@ -312,7 +346,97 @@ pub fn verify_mesh(cx: &Complex, map: &BivariateMap, cat: Option<&Index>) -> Res
         let label = format!("crossing ({},{})", k.min(m), k.max(m));
         check(&mut r, name, local, &o, &c.signature, Centre::Crossing(t1.edge, t2.edge), label);
     }
+    // The simplices of ∂M (proofs/boundary.md, Lemmas B7–B11).
+    for v in &sv.boundary_vertices {
+        let name = format!("vertex {}", v.outer.center);
+        let exits = StarFiber::for_disk(&v.local.disk, &v.local.dtp).exits;
+        if exits.iter().map(|&t| t as usize).collect::<Vec<_>>() != v.outer.exit_triangles {
+            r.disagreements.push(Failure { simplex: name, what: "exit triangles of the disk star differ".into() });
+            continue;
+        }
+        let local = MarkedLocal::BoundaryVertex { disk: &v.local.disk, dtp: &v.local.dtp };
+        *r.by_type.entry(format!("boundary vertex n={}", v.local.disk.n())).or_default() += 1;
+        check_predicted(&mut r, name, &local, &v.partial_pairing(), &v.marked, orientable_mesh, Marked::OnBoundary(0));
+    }
+    for e in &sv.boundary_edges {
+        let [a, b] = e.outer.ty.link.edge;
+        let name = format!("edge {a}-{b}");
+        let Some(edge) = crossing_edge(&e.outer.ty) else {
+            r.oracle_errors.push(Failure { simplex: name, what: "an edge of ∂M without its side data".into() });
+            continue;
+        };
+        let CrossingEdge::Boundary { j, first_above } = edge else {
+            r.oracle_errors.push(Failure { simplex: name, what: "listed as an edge of ∂M but interior".into() });
+            continue;
+        };
+        *r.by_type.entry(format!("boundary edge j={j}")).or_default() += 1;
+        let o = partial_partner_array(&e.outer.partner);
+        check_predicted(&mut r, name, &MarkedLocal::BoundaryEdge { j, first_above }, &o, &e.marked, orientable_mesh, Marked::OnBoundary(1));
+    }
+    for c in &sv.boundary_crossings {
+        let [t1, t2] = &c.outer.edges;
+        let ([a, b], [p, q]) = (t1.link.edge, t2.link.edge);
+        let name = format!("crossing {a}-{b} x {p}-{q}");
+        let (Some(e1), Some(e2)) = (crossing_edge(t1), crossing_edge(t2)) else {
+            r.oracle_errors.push(Failure { simplex: name, what: "a crossing edge without its type".into() });
+            continue;
+        };
+        let local = MarkedLocal::Crossing { e1, e2 };
+        let o = partial_partner_array(&c.outer.partner);
+        match predict_marked(&local, &o) {
+            Ok(MarkedPrediction::Separated) => {
+                if c.outer.center_components == 1 {
+                    r.disagreements.push(Failure { simplex: name, what: "engine says separated, the fiber over the crossing is one component".into() });
+                } else {
+                    r.separated_crossings += 1;
+                }
+                continue;
+            }
+            Ok(_) if c.outer.center_components != 1 => {
+                r.disagreements.push(Failure {
+                    simplex: name,
+                    what: format!("engine says connected, the fiber over the crossing has {} components", c.outer.center_components),
+                });
+                continue;
+            }
+            _ => {}
+        }
+        *r.by_type.entry(format!("boundary crossing ({},{})", crate::jacobi::label_text(e1.label()), crate::jacobi::label_text(e2.label()))).or_default() += 1;
+        check_predicted(&mut r, name, &local, &o, &c.marked, orientable_mesh, Marked::OnBoundary(2));
+    }
     Ok(r)
+}
+
+/// A crossing edge as the engine takes it, from the oracle's edge type: interior
+/// with `k`, or in `∂M` with `j` and the side of `v_0`.
+fn crossing_edge(t: &EdgeType) -> Option<CrossingEdge> {
+    match t.kind() {
+        EdgeKind::Interior(k) => Some(CrossingEdge::Interior { k }),
+        EdgeKind::Boundary(j) => Some(CrossingEdge::Boundary { j, first_above: t.v0_side()? == Sign::Positive }),
+    }
+}
+
+/// The engine's marked prediction from the oracle's local data against the
+/// oracle's marked graph, with the parity rule in an orientable mesh.
+fn check_predicted(
+    r: &mut Report,
+    simplex: String,
+    local: &MarkedLocal,
+    o: &[u8],
+    oracle: &MarkedSignature,
+    orientable_mesh: bool,
+    what: Marked,
+) {
+    let (engine, parity_broken) = match predict_marked(local, o) {
+        Ok(MarkedPrediction::Singular { graph, orientable }) => (Ok(graph), orientable_mesh && !orientable),
+        Ok(MarkedPrediction::Regular) => (Err(crate::Error::Internal("the engine sees no Jacobi direction".into())), false),
+        Ok(MarkedPrediction::Separated) => (Err(crate::Error::Internal("the engine sees a separated crossing".into())), false),
+        Err(e) => (Err(e), false),
+    };
+    if let Err(m) = oracle.validate() {
+        r.oracle_errors.push(Failure { simplex: simplex.clone(), what: format!("walk fibers: {m}") });
+    }
+    check_marked(r, simplex, engine, oracle, parity_broken, what);
 }
 
 /// The census meshes embedded in the binary (small closed triangulations made with

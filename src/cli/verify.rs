@@ -74,6 +74,8 @@ pub fn run(a: VerifyArgs) -> Result<i32> {
             "skipped": r.skipped,
             "boundary_edges": r.boundary_edges,
             "boundary_crossings": r.boundary_crossings,
+            "reaching_vertices": r.reaching_vertices,
+            "on_boundary": {"vertices": r.on_boundary[0], "edges": r.on_boundary[1], "crossings": r.on_boundary[2]},
             "beyond_bounds": r.beyond_bounds,
             "by_type": by_type.iter().map(|(k, n)| serde_json::json!({"type": k, "count": n})).collect::<Vec<_>>(),
             "entries_seen": seen,
@@ -104,11 +106,15 @@ pub fn run(a: VerifyArgs) -> Result<i32> {
         "vertices {}, edges {}, crossings {} (separated crossings {}, skipped {}, beyond the catalogue's bounds {})",
         r.vertices, r.edges, r.crossings, r.separated_crossings, r.skipped, r.beyond_bounds
     );
-    if r.boundary_edges + r.boundary_crossings > 0 {
+    if r.boundary_edges + r.boundary_crossings + r.reaching_vertices > 0 {
         outln!(
-            "reaching the boundary, checked with circle/arc marks: {} edges, {} crossings",
-            r.boundary_edges, r.boundary_crossings
+            "interior, reaching the boundary, checked with circle/arc marks: {} vertices, {} edges, {} crossings",
+            r.reaching_vertices, r.boundary_edges, r.boundary_crossings
         );
+    }
+    let [bv, be, bc] = r.on_boundary;
+    if bv + be + bc > 0 {
+        outln!("on the boundary, checked with circle/arc marks: {bv} vertices, {be} edges, {bc} crossings");
     }
     if let Some(c) = cat {
         outln!("catalogue entries seen: {} of {}", r.entries_seen.len(), c.entries.len());
