@@ -17,11 +17,13 @@
 //!
 //! Meshes with boundary (THEORY §9): boundary vertices and edges are counted, not
 //! classified; an interior simplex whose outer fiber arc runs into the boundary
-//! has no outer pairing, so no closed-mesh signature: it is listed as
-//! [`Outcome::ReachesBoundary`]. Interior edges and crossings among them get their
-//! marked signature from the partial pairing ([`Item::boundary_signature`];
-//! proofs/boundary.md, Lemmas B2, B6), and a crossing whose edges no exit–exit
-//! pair joins is separated (Lemma B6 (3)); vertices reaching the boundary have none yet.
+//! has no outer pairing, so no closed-mesh signature. Interior edges and
+//! crossings among them get their marked signature from the partial pairing
+//! ([`Item::boundary_signature`]; proofs/boundary.md, Lemmas B2, B6), looked up
+//! in the catalogue's boundary kinds (`Site::EdgeBoundary`,
+//! `Site::CrossingBoundary`), and a crossing whose edges no exit–exit pair joins
+//! is separated (Lemma B6 (3)); vertices reaching the boundary have no kind yet
+//! and are listed as [`Outcome::ReachesBoundary`].
 //!
 //! Complexity of [`classify`]: O(T) for the Jacobi set, the output-sensitive
 //! crossing search, then per singular simplex O(n log n) for the local data plus
@@ -65,8 +67,9 @@ pub enum Outcome {
     Missing,
     /// No catalogue was given.
     Unchecked,
-    /// An interior simplex whose outer fiber reaches the mesh boundary: it has no
-    /// outer pairing, hence no signature (THEORY §9).
+    /// An interior vertex whose outer fiber reaches the mesh boundary: it has no
+    /// outer pairing, hence no signature, and no catalogue kind yet (THEORY §9;
+    /// edges and crossings reaching the boundary have their boundary kinds).
     ReachesBoundary,
 }
 
@@ -118,8 +121,8 @@ pub struct Item {
     pub outcome: Outcome,
     /// For an interior edge or crossing whose outer fiber reaches the boundary: the
     /// canonical marked signature, arcs marked `*` (proofs/boundary.md, Decided (a);
-    /// [`crate::signature::MarkedSignature`]). Not a catalogue signature: the
-    /// catalogue has no boundary kinds yet.
+    /// [`crate::signature::MarkedSignature`]), the key of the boundary kinds
+    /// `edge_boundary` and `crossing_boundary` in which `outcome` looked it up.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub boundary_signature: Option<String>,
 }
@@ -167,8 +170,8 @@ pub fn census_json(c: &Census) -> serde_json::Value {
             let p = |i: usize| it.params.get(i).copied().unwrap_or(0);
             let site = match it.kind {
                 Kind::Vertex => format!("n={}", p(0)),
-                Kind::Edge => format!("k={}", p(0)),
-                Kind::Crossing => format!("k={},m={}", p(0), p(1)),
+                Kind::Edge | Kind::EdgeBoundary => format!("k={}", p(0)),
+                Kind::Crossing | Kind::CrossingBoundary => format!("k={},m={}", p(0), p(1)),
             };
             let outcome = match &it.outcome {
                 Outcome::Found(id) => json!({"status": "found", "entry": id}),
@@ -203,6 +206,7 @@ pub fn census_json(c: &Census) -> serde_json::Value {
             "new": t.new,
             "missing": t.missing,
             "unchecked": t.unchecked,
+            "marked": t.marked,
             "reaches_boundary": c.reaches_boundary,
             "separated_crossings": c.separated_crossings,
             "boundary_simplices": c.boundary_simplices,
@@ -220,6 +224,10 @@ pub struct Totals {
     pub new: u64,
     pub missing: u64,
     pub unchecked: u64,
+    /// Of the classified items, those classified by their marked signature: the
+    /// interior edges and crossings whose outer fiber reaches the boundary,
+    /// looked up in the boundary kinds (`edge_boundary`, `crossing_boundary`).
+    pub marked: u64,
 }
 
 impl Census {
@@ -227,6 +235,9 @@ impl Census {
     pub fn totals(&self) -> Totals {
         let mut t = Totals { classified: self.items.len() as u64 - self.reaches_boundary, ..Totals::default() };
         for it in &self.items {
+            if it.boundary_signature.is_some() && it.outcome != Outcome::ReachesBoundary {
+                t.marked += 1;
+            }
             match it.outcome {
                 Outcome::Found(_) => t.found += 1,
                 Outcome::KnownClass { .. } => t.known_class += 1,
@@ -316,10 +327,15 @@ enum Entry {
 
 /// The catalogue outcome of a canonical signature at `site`.
 fn outcome(index: Option<&Index>, site: &Site, canon: &RawSignature) -> Outcome {
-    let Some(index) = index else {
-        return Outcome::Unchecked;
-    };
-    match index.place(site, canon) {
+    match index {
+        Some(index) => outcome_of(index.place(site, canon)),
+        None => Outcome::Unchecked,
+    }
+}
+
+/// The catalogue outcome of a placement.
+fn outcome_of(placement: Placement<'_>) -> Outcome {
+    match placement {
         Placement::Entry(e) => Outcome::Found(e.id.clone()),
         // Edges beyond the file's edge degree: the edge-class theorem's entry.
         Placement::Theorem(e) => Outcome::Found(e.id),
@@ -366,13 +382,26 @@ fn assess(local: Local, index: Option<&Index>) -> Result<Entry> {
         }
     };
     let Some(o) = partner_array(partner) else {
-        let marked = match boundary_signature(&local) {
-            Ok(Reaching::Marked(text)) => Some(text),
-            Ok(Reaching::Uncovered) => None,
+        let (marked, out) = match boundary_signature(&local) {
+            // Edges and crossings reaching ∂M are looked up in the boundary kinds
+            // by their canonical marked text; vertices have no kind yet.
+            Ok(Reaching::Marked(text)) => {
+                let boundary_site = match site {
+                    Site::Edge { k } => Site::EdgeBoundary { k },
+                    Site::Crossing { k, m } => Site::CrossingBoundary { k, m },
+                    other => other,
+                };
+                let out = match index {
+                    Some(index) => outcome_of(index.place_marked(&boundary_site, &text)),
+                    None => Outcome::Unchecked,
+                };
+                (Some(text), out)
+            }
+            Ok(Reaching::Uncovered) => (None, Outcome::ReachesBoundary),
             Ok(Reaching::Separated) => return Ok(Entry::Separated),
             Err(e) => return Err(Error::Input(format!("{simplex}: {e}"))),
         };
-        let mut entry = item(site, simplex, jacobi_type, None, Outcome::ReachesBoundary);
+        let mut entry = item(site, simplex, jacobi_type, None, out);
         if let Entry::Item(it) = &mut entry {
             it.boundary_signature = marked;
         }

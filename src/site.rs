@@ -1,6 +1,7 @@
 //! Which neighbourhood: the kind of a singular simplex and its parameters
 //! (THEORY §2 edges of type `k`, §3 crossings of types `k ≤ m`, §4 vertices of
-//! degree `n`). A [`Site`] is what the catalogue is organised by: bounds contain
+//! degree `n`; §9.1 and proofs/boundary.md: interior edges and crossings whose
+//! outer fiber reaches `∂M`). A [`Site`] is what the catalogue is organised by: bounds contain
 //! sites ([`crate::catalog::Bounds::contains`]), entries have one
 //! ([`crate::catalog::Entry::site`]), the catalogue index looks classes up per
 //! site, and the engine ([`crate::predict`]) predicts for one.
@@ -14,11 +15,18 @@ use serde::{Deserialize, Serialize};
 
 /// Kind of neighbourhood, as named in the catalogue file.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
+#[serde(rename_all = "snake_case")]
 pub enum Kind {
     Edge,
     Crossing,
     Vertex,
+    /// An interior edge whose outer fiber reaches `∂M` (a partial outer pairing;
+    /// proofs/boundary.md, Lemma B2, Theorem B5). Declared after the closed kinds,
+    /// so the binary form's variant numbers and the entry order of closed
+    /// catalogues do not change.
+    EdgeBoundary,
+    /// An interior crossing whose outer fiber reaches `∂M` (Lemma B6).
+    CrossingBoundary,
 }
 
 impl Kind {
@@ -28,7 +36,15 @@ impl Kind {
             Kind::Edge => "edge",
             Kind::Crossing => "crossing",
             Kind::Vertex => "vertex",
+            Kind::EdgeBoundary => "edge_boundary",
+            Kind::CrossingBoundary => "crossing_boundary",
         }
+    }
+
+    /// Whether entries of this kind are keyed by a marked signature graph
+    /// (circle/arc marks, proofs/boundary.md, Decided (a)).
+    pub fn is_marked(self) -> bool {
+        matches!(self, Kind::EdgeBoundary | Kind::CrossingBoundary)
     }
 }
 
@@ -41,6 +57,10 @@ pub enum Site {
     Crossing { k: u32, m: u32 },
     /// A vertex of degree `n` with a Jacobi central edge.
     Vertex { n: u32 },
+    /// An interior Jacobi edge of type `k` whose outer fiber reaches `∂M`.
+    EdgeBoundary { k: u32 },
+    /// An interior crossing of types `k ≤ m` whose outer fiber reaches `∂M`.
+    CrossingBoundary { k: u32, m: u32 },
 }
 
 impl Site {
@@ -49,32 +69,42 @@ impl Site {
         Site::Crossing { k: a.min(b), m: a.max(b) }
     }
 
+    /// The boundary-reaching crossing of types `a` and `b` in either order.
+    pub fn crossing_boundary(a: u32, b: u32) -> Site {
+        Site::CrossingBoundary { k: a.min(b), m: a.max(b) }
+    }
+
     /// The site's kind.
     pub fn kind(&self) -> Kind {
         match self {
             Site::Edge { .. } => Kind::Edge,
             Site::Crossing { .. } => Kind::Crossing,
             Site::Vertex { .. } => Kind::Vertex,
+            Site::EdgeBoundary { .. } => Kind::EdgeBoundary,
+            Site::CrossingBoundary { .. } => Kind::CrossingBoundary,
         }
     }
 
     /// Its parameters: `[k]`, `[k, m]` or `[n]`.
     pub fn params(&self) -> Vec<u32> {
         match *self {
-            Site::Edge { k } => vec![k],
-            Site::Crossing { k, m } => vec![k, m],
+            Site::Edge { k } | Site::EdgeBoundary { k } => vec![k],
+            Site::Crossing { k, m } | Site::CrossingBoundary { k, m } => vec![k, m],
             Site::Vertex { n } => vec![n],
         }
     }
 }
 
 impl fmt::Display for Site {
-    /// `edge k=2`, `crossing k=2,m=3`, `vertex n=6`, as in the summary table.
+    /// `edge k=2`, `crossing k=2,m=3`, `vertex n=6`, `edge_boundary k=2`,
+    /// `crossing_boundary k=2,m=3`, as in the summary table.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match *self {
             Site::Edge { k } => write!(f, "edge k={k}"),
             Site::Crossing { k, m } => write!(f, "crossing k={k},m={m}"),
             Site::Vertex { n } => write!(f, "vertex n={n}"),
+            Site::EdgeBoundary { k } => write!(f, "edge_boundary k={k}"),
+            Site::CrossingBoundary { k, m } => write!(f, "crossing_boundary k={k},m={m}"),
         }
     }
 }

@@ -88,6 +88,8 @@ impl Goal {
             Kind::Vertex => e.n.unwrap_or(0) <= self.vertex_degree,
             Kind::Edge => 2 * e.k.unwrap_or(0) <= self.edge_degree,
             Kind::Crossing => e.m.unwrap_or(0) <= self.crossing_type,
+            // Witnesses are closed meshes, whose outer fibers never reach a boundary.
+            Kind::EdgeBoundary | Kind::CrossingBoundary => false,
         }
     }
 }
@@ -514,8 +516,8 @@ impl Coverage {
         for e in cat.entries.iter().filter(|e| goal.contains(e)) {
             let degree = match e.kind {
                 Kind::Vertex => format!("n={}", e.n.unwrap_or(0)),
-                Kind::Edge => format!("k={}", e.k.unwrap_or(0)),
-                Kind::Crossing => format!("({},{})", e.k.unwrap_or(0), e.m.unwrap_or(0)),
+                Kind::Edge | Kind::EdgeBoundary => format!("k={}", e.k.unwrap_or(0)),
+                Kind::Crossing | Kind::CrossingBoundary => format!("({},{})", e.k.unwrap_or(0), e.m.unwrap_or(0)),
             };
             let row = c.rows.entry((e.kind.as_str().to_string(), degree)).or_default();
             let w = found.get(&e.id);

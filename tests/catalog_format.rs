@@ -19,6 +19,8 @@ fn small() -> Catalogue {
         vertex_degree: 5,
         edge_degree: 6,
         crossing_type: 2,
+        edge_boundary_type: 0,
+        crossing_boundary_points: 0,
     };
     run(
         &Config {

@@ -6,12 +6,16 @@ use std::collections::HashSet;
 use reebcat::catalog::{build, json, Bounds, Catalogue, Kind};
 use reebcat::catalog::build::enumerate as run;
 use reebcat::enumerate::Config;
-use reebcat::signature::RawSignature;
+use reebcat::signature::{MarkedSignature, RawSignature};
 
 const BOUNDS: Bounds = Bounds {
     vertex_degree: 6,
     edge_degree: 8,
     crossing_type: 3,
+    // The boundary kinds too: their work items come after the closed ones, and
+    // their ids hash the marked text.
+    edge_boundary_type: 4,
+    crossing_boundary_points: 10,
 };
 
 fn cat(part: Option<(u32, u32)>) -> Catalogue {
@@ -44,11 +48,23 @@ fn regenerating_gives_identical_ids_and_bytes() {
     // Ids are unique, and derived from (kind, parameters, canonical text) alone.
     let set: HashSet<&String> = a.entries.iter().map(|e| &e.id).collect();
     assert_eq!(set.len(), a.entries.len());
-    for e in &a.entries {
+    for e in a.entries.iter().filter(|e| e.kind.is_marked()) {
+        let key = build::group_key(e);
+        let canon = MarkedSignature::from_text(&e.signature.text).unwrap().canonical().unwrap();
+        assert_eq!(canon.to_text(), e.signature.text, "{}: the stored marked text is canonical", e.id);
+        assert_eq!(canon.graph, e.signature.graph, "{}", e.id);
+        assert_eq!(build::entry_id_of_text(key, &e.signature.text), e.id);
+        assert_eq!(build::class_id_of_text(&e.signature.text), e.class);
+        assert!(e.id.starts_with("EB") || e.id.starts_with("XB"), "{}", e.id);
+    }
+    assert!(a.entries.iter().any(|e| e.kind == Kind::EdgeBoundary));
+    assert!(a.entries.iter().any(|e| e.kind == Kind::CrossingBoundary));
+    for e in a.entries.iter().filter(|e| !e.kind.is_marked()) {
         let key = match e.kind {
             Kind::Edge => (Kind::Edge, e.k.unwrap(), 0),
             Kind::Crossing => (Kind::Crossing, e.k.unwrap(), e.m.unwrap()),
             Kind::Vertex => (Kind::Vertex, e.n.unwrap(), 0),
+            _ => unreachable!("marked kinds are checked above"),
         };
         let canon = RawSignature::from_text(&e.signature.text)
             .unwrap()

@@ -222,6 +222,8 @@ fn edge_orientability_is_the_bicolouring_rule() {
                 vertex_degree: 0,
                 edge_degree: 10,
                 crossing_type: 0,
+                edge_boundary_type: 0,
+                crossing_boundary_points: 0,
             },
             part: None,
             force: false,

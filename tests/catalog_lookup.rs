@@ -19,6 +19,8 @@ fn catalogue(vertex_degree: u32) -> Catalogue {
         vertex_degree,
         edge_degree: 8,
         crossing_type: 3,
+        edge_boundary_type: 0,
+        crossing_boundary_points: 0,
     };
     run(
         &Config {

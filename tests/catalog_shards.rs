@@ -7,7 +7,7 @@ use reebcat::catalog::{load, shards, Bounds, Catalogue, Kind};
 use reebcat::enumerate::Config;
 
 fn catalogue(vertex_degree: u32, edge_degree: u32, crossing_type: u32) -> Catalogue {
-    let bounds = Bounds { vertex_degree, edge_degree, crossing_type };
+    let bounds = Bounds { vertex_degree, edge_degree, crossing_type, edge_boundary_type: 0, crossing_boundary_points: 0 };
     run(&Config { bounds, part: None, force: false, method: Default::default() }, &|_, _| {}).unwrap()
 }
 

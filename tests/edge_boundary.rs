@@ -240,7 +240,11 @@ fn classify_gives_boundary_reaching_edges_and_crossings_the_oracle_marked_signat
         let mesh = BivariateMesh::new(&cx, &map).unwrap();
         let js = JacobiSet::new(&mesh);
         let all = crossings(&mesh, &js.jacobi_edges());
-        for it in census.items.iter().filter(|i| i.outcome == Outcome::ReachesBoundary) {
+        // Without a catalogue, boundary-reaching edges and crossings are unchecked
+        // (with their marked signature) and vertices reach the boundary: all of
+        // them have no closed signature.
+        for it in census.items.iter().filter(|i| i.signature.is_empty()) {
+            assert!(matches!(it.outcome, Outcome::ReachesBoundary | Outcome::Unchecked), "{}", it.simplex);
             assert!(it.signature.is_empty());
             let v = &it.vertices;
             match it.kind {
@@ -261,6 +265,7 @@ fn classify_gives_boundary_reaching_edges_and_crossings_the_oracle_marked_signat
                     assert_eq!(it.boundary_signature.as_deref(), Some(oracle.to_text().as_str()), "{}", it.simplex);
                     xs += 1;
                 }
+                Kind::EdgeBoundary | Kind::CrossingBoundary => panic!("{}: census items name the simplex kind", it.simplex),
             }
         }
     }

@@ -9,15 +9,15 @@ use super::json::{seal, sha256_hex};
 use super::model::*;
 use crate::enumerate::edge::edge_signature;
 use crate::enumerate::tally::{ClassCount, Example, Tally};
-pub use crate::enumerate::GroupKey;
+pub use crate::enumerate::{GroupKey, MarkedCount, MarkedTally};
 use crate::error::{Error, Result};
-use crate::signature::RawSignature;
+use crate::signature::{MarkedSignature, RawSignature};
 
 /// Runs the enumeration ([`crate::enumerate::run`]) and seals its tallies into
 /// a catalogue.
 pub fn enumerate(cfg: &crate::enumerate::Config, progress: crate::enumerate::Progress) -> Result<Catalogue> {
     let e = crate::enumerate::run(cfg, progress)?;
-    Ok(build(e.bounds, e.part, &e.tallies, e.certificates))
+    build_marked(e.bounds, e.part, &e.tallies, &e.marked, e.certificates)
 }
 
 /// Degree-independent class id of a canonical signature.
@@ -54,13 +54,22 @@ pub const LONG_ID_DIGITS: usize = 16;
 /// ten hex digits of SHA-256, or [`LONG_ID_DIGITS`] from vertex degree
 /// [`LONG_ID_FROM_DEGREE`] on. Loading checks that ids are unique.
 pub fn entry_id(key: GroupKey, sig: &RawSignature) -> String {
+    entry_id_of_text(key, &sig.to_text())
+}
+
+/// [`entry_id`] of a canonical signature given as text: the canonical marked text
+/// for the boundary kinds (proofs/boundary.md, Decided (a)). The kind's name is
+/// hashed with the text, and the prefixes `EB`, `XB` differ from `E`, `X`, `V`,
+/// so a boundary id never equals a closed one.
+pub fn entry_id_of_text(key: GroupKey, text: &str) -> String {
     let digits = if key.0 == Kind::Vertex && key.1 >= LONG_ID_FROM_DEGREE { LONG_ID_DIGITS } else { 10 };
-    let h = &sha256_hex(format!("{}|{}|{}|{}", key.0.as_str(), key.1, key.2, sig.to_text()).as_bytes())
-        [..digits];
+    let h = &sha256_hex(format!("{}|{}|{}|{}", key.0.as_str(), key.1, key.2, text).as_bytes())[..digits];
     match key.0 {
         Kind::Edge => format!("E{}-{h}", key.1),
         Kind::Crossing => format!("X{}.{}-{h}", key.1, key.2),
         Kind::Vertex => format!("V{}-{h}", key.1),
+        Kind::EdgeBoundary => format!("EB{}-{h}", key.1),
+        Kind::CrossingBoundary => format!("XB{}.{}-{h}", key.1, key.2),
     }
 }
 
@@ -110,16 +119,50 @@ fn base_name(key: GroupKey, sig: &RawSignature) -> String {
             format!("({},{}): {}", key.1, key.2, q.join("-"))
         }
         Kind::Vertex => jacobi_type(&sig.labels()),
+        Kind::EdgeBoundary | Kind::CrossingBoundary => unreachable!("marked kinds are named by marked_base_name"),
     }
 }
 
-/// Builds the sealed catalogue from tallies and certificates.
+/// Names of the boundary kinds (docs/CATALOG.md, "Boundary kinds"): edges
+/// `k=3: 0-1 +2 arcs` (circle counts `c_A-c_B` of the two sides, smaller first,
+/// and `h` arcs on each side: Theorem B5's triple); crossings
+/// `(k,m): a-b-c-d arcs p-q-r-s` (components and, of them, arcs per quadrant
+/// `R0 … R3`).
+fn marked_base_name(key: GroupKey, sig: &MarkedSignature) -> String {
+    let count = |i: usize| sig.arcs_and_circles(i);
+    match key.0 {
+        Kind::EdgeBoundary => {
+            let ((h, a), (_, b)) = (count(0), count(1));
+            format!("k={}: {}-{} +{h} arc{}", key.1, a.min(b), a.max(b), if h == 1 { "" } else { "s" })
+        }
+        _ => {
+            let all: Vec<String> = (0..4).map(|i| sig.regular_arcs[i].len().to_string()).collect();
+            let arcs: Vec<String> = (0..4).map(|i| count(i).0.to_string()).collect();
+            format!("({},{}): {} arcs {}", key.1, key.2, all.join("-"), arcs.join("-"))
+        }
+    }
+}
+
+/// Builds the sealed catalogue of the closed kinds from tallies and certificates.
 pub fn build(
     bounds: Bounds,
     part: Option<String>,
     tallies: &BTreeMap<GroupKey, Tally>,
     certificates: Certificates,
 ) -> Catalogue {
+    build_marked(bounds, part, tallies, &BTreeMap::new(), certificates).expect("no marked classes to parse")
+}
+
+/// Builds the sealed catalogue from the closed kinds' tallies, the boundary
+/// kinds' marked tallies (canonical marked text → counts) and the certificates.
+/// Fails only on a marked text that does not parse (an internal error).
+pub fn build_marked(
+    bounds: Bounds,
+    part: Option<String>,
+    tallies: &BTreeMap<GroupKey, Tally>,
+    marked: &BTreeMap<GroupKey, MarkedTally>,
+    certificates: Certificates,
+) -> Result<Catalogue> {
     // Names are assigned in order; the entries themselves (texts, hashes, the edge
     // equivalents' canonical forms) are built on all threads — at vertex degree 9
     // there are about a million.
@@ -147,6 +190,7 @@ pub fn build(
     }
     let mut entries: Vec<Entry> =
         named.into_par_iter().map(|(key, name, sig, count)| entry(key, name, sig, count)).collect();
+    entries.extend(marked_entries(marked)?);
     entries.sort_by(|a, b| {
         (a.kind, a.k.or(a.n), a.m, &a.name, &a.signature.text).cmp(&(
             b.kind,
@@ -176,7 +220,79 @@ pub fn build(
         content_sha256: String::new(),
     };
     seal(&mut cat);
-    cat
+    Ok(cat)
+}
+
+/// The entries of the boundary kinds, letters per base name in order of marked
+/// text as for the closed kinds. Their `signature.graph` is the graph of the
+/// canonical marked form without marks; `class` hashes the marked text.
+fn marked_entries(marked: &BTreeMap<GroupKey, MarkedTally>) -> Result<Vec<Entry>> {
+    let mut out = Vec::new();
+    for (&key, tally) in marked {
+        let mut by_name: BTreeMap<String, Vec<(MarkedSignature, &str, &MarkedCount)>> = BTreeMap::new();
+        for (text, count) in tally {
+            let sig = MarkedSignature::from_text(text)
+                .map_err(|e| Error::Internal(format!("marked class '{text}': {e}")))?;
+            by_name.entry(marked_base_name(key, &sig)).or_default().push((sig, text, count));
+        }
+        for (name, list) in by_name {
+            let several = list.len() > 1;
+            for (i, (sig, text, count)) in list.into_iter().enumerate() {
+                let name = if several { format!("{name} {}", letter(i)) } else { name.clone() };
+                out.push(marked_entry(key, name, &sig, text, count));
+            }
+        }
+    }
+    Ok(out)
+}
+
+fn marked_entry(key: GroupKey, name: String, sig: &MarkedSignature, text: &str, count: &MarkedCount) -> Entry {
+    let (domain, m) = match key.0 {
+        Kind::EdgeBoundary => (format!("edge type {} reaching the boundary", key.1), None),
+        _ => (format!("crossing of edge types {} and {} reaching the boundary", key.1, key.2), Some(key.2)),
+    };
+    Entry {
+        id: entry_id_of_text(key, text),
+        name,
+        kind: key.0,
+        k: Some(key.1),
+        m,
+        n: None,
+        jacobi_type: jacobi_type(&sig.graph.labels()),
+        sheets: sig.graph.sheets(),
+        orientable: count.orientable > 0,
+        multiplicity: Multiplicity { orientable: count.orientable, non_orientable: count.non_orientable },
+        class: class_id_of_text(text),
+        equivalent_to: None,
+        signature: Signature { text: text.to_string(), graph: sig.graph.clone() },
+        representative: Representative {
+            domain,
+            dtp: String::new(),
+            pairing: partial_pairs_of(&count.example),
+        },
+        transitions: Vec::new(),
+    }
+}
+
+/// The pairs of a partial pairing, each once in increasing order of its first
+/// point; a point sent to `∂M` (its own partner, Lemma B1) as `[x, x]`.
+pub fn partial_pairs_of(partner: &[u8]) -> Vec<[u8; 2]> {
+    (0..partner.len()).filter(|&x| (x as u8) <= partner[x]).map(|x| [x as u8, partner[x]]).collect()
+}
+
+/// The partner array of [`partial_pairs_of`]'s pairs on `points` points; `None`
+/// when they do not pair every point exactly once.
+pub fn partner_of_pairs(pairs: &[[u8; 2]], points: usize) -> Option<Vec<u8>> {
+    let mut o = vec![u8::MAX; points];
+    for &[x, y] in pairs {
+        let (xu, yu) = (x as usize, y as usize);
+        if xu >= points || yu >= points || o[xu] != u8::MAX || o[yu] != u8::MAX {
+            return None;
+        }
+        o[xu] = y;
+        o[yu] = x;
+    }
+    o.iter().all(|&p| p != u8::MAX).then_some(o)
 }
 
 /// The conventions recorded in every file.
@@ -200,8 +316,8 @@ pub fn conventions() -> Vec<String> {
 
 fn entry(key: GroupKey, name: String, sig: &RawSignature, count: &ClassCount) -> Entry {
     let (k, m, n) = match key.0 {
-        Kind::Edge => (Some(key.1), None, None),
-        Kind::Crossing => (Some(key.1), Some(key.2), None),
+        Kind::Edge | Kind::EdgeBoundary => (Some(key.1), None, None),
+        Kind::Crossing | Kind::CrossingBoundary => (Some(key.1), Some(key.2), None),
         Kind::Vertex => (None, None, Some(key.1)),
     };
     let equivalent_to = if key.0 == Kind::Vertex {
@@ -238,18 +354,40 @@ fn entry(key: GroupKey, name: String, sig: &RawSignature, count: &ClassCount) ->
     }
 }
 
-fn group_key(e: &Entry) -> GroupKey {
+/// An entry's tally key: `(kind, k, 0)`, `(kind, k, m)`, `(vertex, n, 0)`.
+pub fn group_key(e: &Entry) -> GroupKey {
     match e.kind {
-        Kind::Edge => (Kind::Edge, e.k.unwrap_or(0), 0),
-        Kind::Crossing => (Kind::Crossing, e.k.unwrap_or(0), e.m.unwrap_or(0)),
+        Kind::Edge | Kind::EdgeBoundary => (e.kind, e.k.unwrap_or(0), 0),
+        Kind::Crossing | Kind::CrossingBoundary => (e.kind, e.k.unwrap_or(0), e.m.unwrap_or(0)),
         Kind::Vertex => (Kind::Vertex, e.n.unwrap_or(0), 0),
     }
 }
 
-/// The tallies a catalogue was built from.
+/// The marked tallies of a catalogue's boundary entries (their representatives
+/// as partner arrays).
+pub fn marked_tallies_of(cat: &Catalogue) -> Result<BTreeMap<GroupKey, MarkedTally>> {
+    let mut t: BTreeMap<GroupKey, MarkedTally> = BTreeMap::new();
+    for e in cat.entries.iter().filter(|e| e.kind.is_marked()) {
+        let key = group_key(e);
+        let points = 2 * (key.1 + key.2) as usize;
+        let example = partner_of_pairs(&e.representative.pairing, points)
+            .ok_or_else(|| Error::Catalog(format!("entry {}: its representative is no partial pairing", e.id)))?;
+        let c = t.entry(key).or_default().entry(e.signature.text.clone()).or_insert(MarkedCount {
+            orientable: 0,
+            non_orientable: 0,
+            example: example.clone(),
+        });
+        c.orientable += e.multiplicity.orientable;
+        c.non_orientable += e.multiplicity.non_orientable;
+        c.example = c.example.clone().min(example);
+    }
+    Ok(t)
+}
+
+/// The tallies a catalogue's closed entries were built from.
 pub fn tallies_of(cat: &Catalogue) -> BTreeMap<GroupKey, Tally> {
     let mut t: BTreeMap<GroupKey, Tally> = BTreeMap::new();
-    for e in &cat.entries {
+    for e in cat.entries.iter().filter(|e| !e.kind.is_marked()) {
         let tally = t.entry(group_key(e)).or_default();
         let ex = Example {
             domain: e.representative.domain.clone(),
@@ -278,6 +416,7 @@ pub fn merge(parts: &[Catalogue]) -> Result<Catalogue> {
         .first()
         .ok_or_else(|| Error::Input("nothing to merge".into()))?;
     let mut tallies: BTreeMap<GroupKey, Tally> = BTreeMap::new();
+    let mut marked: BTreeMap<GroupKey, MarkedTally> = BTreeMap::new();
     let mut certs = Certificates::default();
     let mut seen_parts = Vec::new();
     for p in parts {
@@ -290,6 +429,23 @@ pub fn merge(parts: &[Catalogue]) -> Result<Catalogue> {
         for (k, t) in tallies_of(p) {
             tallies.entry(k).or_default().merge(t);
         }
+        for (k, t) in marked_tallies_of(p)? {
+            let into = marked.entry(k).or_default();
+            for (text, c) in t {
+                match into.get_mut(&text) {
+                    Some(x) => {
+                        x.orientable += c.orientable;
+                        x.non_orientable += c.non_orientable;
+                        x.example = x.example.clone().min(c.example);
+                    }
+                    None => {
+                        into.insert(text, c);
+                    }
+                }
+            }
+        }
+        certs.edge_boundary.extend(p.certificates.edge_boundary.iter().cloned());
+        certs.crossing_boundary.extend(p.certificates.crossing_boundary.iter().cloned());
         certs.edges.extend(p.certificates.edges.iter().cloned());
         certs
             .crossings
@@ -309,7 +465,9 @@ pub fn merge(parts: &[Catalogue]) -> Result<Catalogue> {
     certs.edges.sort_by_key(|c| c.k);
     certs.crossings.sort_by_key(|c| (c.k, c.m));
     certs.vertices.sort_by_key(|c| c.n);
-    Ok(build(first.bounds, None, &tallies, certs))
+    certs.edge_boundary.sort_by_key(|c| c.k);
+    certs.crossing_boundary.sort_by_key(|c| (c.k, c.m));
+    build_marked(first.bounds, None, &tallies, &marked, certs)
 }
 
 /// Extends `base` by the vertex degrees of `new` beyond `base`'s: how a higher
@@ -360,7 +518,8 @@ pub fn extend(base: &Catalogue, new: &Catalogue) -> Result<Catalogue> {
         }
     }
     certs.vertices.sort_by_key(|c| c.n);
-    Ok(build(Bounds { vertex_degree: d, ..b }, None, &tallies, certs))
+    // The boundary kinds are the base's (the new run adds vertex degrees only).
+    build_marked(Bounds { vertex_degree: d, ..b }, None, &tallies, &marked_tallies_of(base)?, certs)
 }
 
 fn merge_vertex_cert(x: &mut VertexCert, v: &VertexCert) {

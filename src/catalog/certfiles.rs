@@ -12,6 +12,10 @@
 //!   (each edge's exit points are matched among themselves);
 //! * the crossing symmetry group `D_2k × D_2m` (× the edge swap when `k = m`):
 //!   `16 k m`, doubled when `k = m`;
+//! * partial pairings of `q` points (proofs/boundary.md, Lemma B1):
+//!   `T(q) = Σ_j C(q, 2j) (2j − 1)!!`, summed here (the engine uses the recurrence);
+//!   crossings reaching the boundary whose edges no exit–exit pair joins:
+//!   `T(2k) T(2m) − (2k − 1)!! (2m − 1)!!`; the dihedral group of an edge: `4k`;
 //! * sphere types on `n` vertices: OEIS A000109;
 //! * a sphere automorphism (orientation-reversing allowed) is fixed by the image of
 //!   one flag, so `|Aut|` divides the `4 (3n − 6)` flags.
@@ -20,11 +24,13 @@ use std::path::Path;
 
 use serde_json::{json, Value};
 
-use super::model::{Catalogue, CrossingCert, EdgeCert, VertexCert};
+use super::model::{Catalogue, CrossingBoundaryCert, CrossingCert, EdgeBoundaryCert, EdgeCert, VertexCert};
 use crate::error::{Error, Result};
 
-/// The files, in the order they are written.
-pub const FILES: [&str; 3] = ["edges.json", "crossings.json", "vertices.json"];
+/// The files, in the order they are written; the last two only for a catalogue
+/// with boundary kinds.
+pub const FILES: [&str; 5] =
+    ["edges.json", "crossings.json", "vertices.json", "edges-boundary.json", "crossings-boundary.json"];
 
 /// OEIS A000109: triangulated 2-spheres (3-connected planar triangulations) on
 /// `n = 4 … 13` vertices.
@@ -33,6 +39,55 @@ pub const A000109: [u64; 10] = [1, 1, 2, 5, 14, 50, 233, 1249, 7595, 49566];
 /// `(q − 1)!!` for an even number `q` of points (1 for `q = 0`).
 pub fn double_factorial_points(q: u64) -> u64 {
     (1..q).step_by(2).product()
+}
+
+/// `T(q) = Σ_j C(q, 2j) (2j − 1)!!`, the partial pairings of `q` points (Lemma B1);
+/// `None` on overflow.
+pub fn partial_pairings_points(q: u64) -> Option<u64> {
+    let mut total: u64 = 0;
+    for j in 0..=q / 2 {
+        // C(q, 2j) by the multiplicative formula, exact at every step.
+        let mut c: u128 = 1;
+        for i in 0..2 * j {
+            c = c * u128::from(q - i) / u128::from(i + 1);
+        }
+        let term = c.checked_mul(u128::from(double_factorial_points(2 * j)))?;
+        total = total.checked_add(u64::try_from(term).ok()?)?;
+    }
+    Some(total)
+}
+
+/// Checks one boundary edge row against the formulas.
+pub fn check_edge_boundary(c: &EdgeBoundaryCert, what: &str) -> Result<()> {
+    let k = c.k as u64;
+    let (t, perfect) = (partial_pairings_points(2 * k), double_factorial_points(2 * k));
+    let name = format!("edge_boundary k={k}");
+    if Some(c.partial_pairings) != t || c.orbit_sum != c.partial_pairings {
+        return Err(fail(what, format!("{name}: {} partial pairings, orbit sum {}, T(2k) = {t:?}", c.partial_pairings, c.orbit_sum)));
+    }
+    if c.perfect != perfect || c.group_order != 4 * k {
+        return Err(fail(what, format!("{name}: perfect {} (want {perfect}), group order {} (want {})", c.perfect, c.group_order, 4 * k)));
+    }
+    Ok(())
+}
+
+/// Checks one boundary crossing row against the formulas.
+pub fn check_crossing_boundary(c: &CrossingBoundaryCert, what: &str) -> Result<()> {
+    let (k, m) = (c.k as u64, c.m as u64);
+    let name = format!("crossing_boundary ({k},{m})");
+    let t = partial_pairings_points(2 * k + 2 * m);
+    let perfect = double_factorial_points(2 * k + 2 * m);
+    let sep = partial_pairings_points(2 * k)
+        .zip(partial_pairings_points(2 * m))
+        .and_then(|(a, b)| a.checked_mul(b))
+        .map(|x| x - double_factorial_points(2 * k) * double_factorial_points(2 * m));
+    if Some(c.partial_pairings) != t || c.orbit_sum != c.partial_pairings || c.perfect != perfect {
+        return Err(fail(what, format!("{name}: {} partial pairings, orbit sum {}, perfect {}; T(2k+2m) = {t:?}, (2k+2m-1)!! = {perfect}", c.partial_pairings, c.orbit_sum, c.perfect)));
+    }
+    if Some(c.separated) != sep || c.group_order != crossing_group_order(k, m) {
+        return Err(fail(what, format!("{name}: separated {} (want {sep:?}), group order {} (want {})", c.separated, c.group_order, crossing_group_order(k, m))));
+    }
+    Ok(())
 }
 
 /// `(n − 1)! 2^(n − 2)`.
@@ -248,7 +303,34 @@ pub fn render(cat: &Catalogue) -> Vec<(&'static str, String)> {
             v
         })
         .collect();
-    vec![
+    let edge_boundary: Vec<Value> = c
+        .edge_boundary
+        .iter()
+        .map(|e| {
+            let mut v = serde_json::to_value(e).expect("serialises");
+            let k = e.k as u64;
+            v["expected_partial_pairings"] = json!(partial_pairings_points(2 * k));
+            v["expected_perfect"] = json!(double_factorial_points(2 * k));
+            v["expected_group_order"] = json!(4 * k);
+            v
+        })
+        .collect();
+    let crossing_boundary: Vec<Value> = c
+        .crossing_boundary
+        .iter()
+        .map(|x| {
+            let mut v = serde_json::to_value(x).expect("serialises");
+            let (k, m) = (x.k as u64, x.m as u64);
+            v["expected_partial_pairings"] = json!(partial_pairings_points(2 * k + 2 * m));
+            v["expected_perfect"] = json!(double_factorial_points(2 * k + 2 * m));
+            v["expected_separated"] = json!(partial_pairings_points(2 * k)
+                .zip(partial_pairings_points(2 * m))
+                .map(|(a, b)| a * b - double_factorial_points(2 * k) * double_factorial_points(2 * m)));
+            v["expected_group_order"] = json!(crossing_group_order(k, m));
+            v
+        })
+        .collect();
+    let mut files = vec![
         ("edges.json", head("edge", "orbit_sum = pairings = (2k-1)!!", Value::Array(edges))),
         (
             "crossings.json",
@@ -266,7 +348,26 @@ pub fn render(cat: &Catalogue) -> Vec<(&'static str, String)> {
                 Value::Array(vertices),
             ),
         ),
-    ]
+    ];
+    if cat.bounds.has_boundary_kinds() {
+        files.push((
+            "edges-boundary.json",
+            head(
+                "edge_boundary",
+                "orbit_sum = partial_pairings = T(2k) = sum_j C(2k,2j)(2j-1)!!; perfect = (2k-1)!!; group_order = 4k; entries' multiplicities sum to partial_pairings - perfect (proofs/boundary.md, Lemmas B1, B4)",
+                Value::Array(edge_boundary),
+            ),
+        ));
+        files.push((
+            "crossings-boundary.json",
+            head(
+                "crossing_boundary",
+                "orbit_sum = partial_pairings = T(2k+2m); perfect = (2k+2m-1)!!; separated = T(2k)T(2m) - (2k-1)!!(2m-1)!!; group_order = |D_2k x D_2m| (x2 if k=m); entries' multiplicities sum to partial_pairings - perfect - separated (Lemma B6)",
+                Value::Array(crossing_boundary),
+            ),
+        ));
+    }
+    files
 }
 
 /// Writes the three files into `dir`.
@@ -298,6 +399,12 @@ pub fn check(cat: &Catalogue, dir: &Path) -> Result<usize> {
                 }
                 "crossings.json" => {
                     check_crossing(&serde_json::from_value(row.clone()).map_err(bad)?, &what)?
+                }
+                "edges-boundary.json" => {
+                    check_edge_boundary(&serde_json::from_value(row.clone()).map_err(bad)?, &what)?
+                }
+                "crossings-boundary.json" => {
+                    check_crossing_boundary(&serde_json::from_value(row.clone()).map_err(bad)?, &what)?
                 }
                 _ => check_vertex(&serde_json::from_value(row.clone()).map_err(bad)?, &what)?,
             }
@@ -334,5 +441,9 @@ mod tests {
         assert_eq!(dtps_per_sphere(8), 322_560);
         assert_eq!(crossing_group_order(2, 3), 96);
         assert_eq!(crossing_group_order(3, 3), 288);
+        // proofs/boundary.md's table: T(4) = 10, T(6) = 76, T(16) = 46206736.
+        assert_eq!(partial_pairings_points(4), Some(10));
+        assert_eq!(partial_pairings_points(6), Some(76));
+        assert_eq!(partial_pairings_points(16), Some(46_206_736));
     }
 }

@@ -1,27 +1,173 @@
 //! The binary catalogue form: a magic header, then bincode 2 (standard config)
 //! of the same [`Catalogue`] value as the JSON. This is the only module that
 //! names bincode, so the codec can be swapped without touching anything else.
+//!
+//! bincode is positional, and the JSON form leaves the boundary bounds and
+//! certificate rows out when empty (`model::Bounds`, `model::Certificates`), so
+//! the binary form goes through the wire types below, which hold every field.
+//! The format byte after `REEBCAT` says which layout follows: 1, the layout
+//! before the boundary kinds (still read: `catalog/v1/catalogue.bin` and any
+//! file written before), 2, with them (written now).
+
+use serde::{Deserialize, Serialize};
 
 use super::json::{checked, unsupported, Loaded};
-use super::model::{Catalogue, GraphForm, SCHEMA_VERSION};
+use super::model::{
+    Bounds, Catalogue, Certificates, CrossingBoundaryCert, CrossingCert, EdgeBoundaryCert, EdgeCert, Entry,
+    Generator, GraphForm, VertexCert, SCHEMA_VERSION,
+};
 use crate::error::{Error, Result};
 
-/// File magic: `REEBCAT` and a format byte.
-pub const MAGIC: &[u8; 8] = b"REEBCAT\x01";
+/// File magic: `REEBCAT` and the format byte written, 2.
+pub const MAGIC: &[u8; 8] = b"REEBCAT\x02";
+/// The magic of format 1 (no boundary fields), still read.
+pub const MAGIC_V1: &[u8; 8] = b"REEBCAT\x01";
 
-/// Whether `bytes` look like the binary form.
+/// Whether `bytes` look like the binary form (either format byte).
 pub fn is_binary(bytes: &[u8]) -> bool {
-    bytes.starts_with(MAGIC)
+    bytes.starts_with(MAGIC) || bytes.starts_with(MAGIC_V1)
 }
 
-/// Encodes `cat`.
+/// The bounds with every field (format 2).
+#[derive(Serialize, Deserialize)]
+struct WireBounds {
+    vertex_degree: u32,
+    edge_degree: u32,
+    crossing_type: u32,
+    edge_boundary_type: u32,
+    crossing_boundary_points: u32,
+}
+
+/// The certificates with every field (format 2).
+#[derive(Serialize, Deserialize)]
+struct WireCertificates<E, X, V, EB, XB> {
+    edges: E,
+    crossings: X,
+    vertices: V,
+    edge_boundary: EB,
+    crossing_boundary: XB,
+}
+
+/// Format 1's bounds and certificates: the closed kinds only.
+#[derive(Serialize, Deserialize)]
+struct WireBounds1 {
+    vertex_degree: u32,
+    edge_degree: u32,
+    crossing_type: u32,
+}
+#[derive(Serialize, Deserialize)]
+struct WireCertificates1 {
+    edges: Vec<EdgeCert>,
+    crossings: Vec<CrossingCert>,
+    vertices: Vec<VertexCert>,
+}
+
+/// `Catalogue`'s fields in its order, bounds and certificates as `B`, `C`.
+#[derive(Serialize, Deserialize)]
+struct Wire<B, C, P, S, N> {
+    schema_version: u32,
+    generator: Generator,
+    bounds: B,
+    part: P,
+    conventions: S,
+    certificates: C,
+    entries: N,
+    content_sha256: String,
+}
+
+/// Encodes `cat` (format 2).
 pub fn encode(cat: &Catalogue) -> Vec<u8> {
     let mut out = MAGIC.to_vec();
     out.extend_from_slice(&SCHEMA_VERSION.to_le_bytes());
-    let body =
-        bincode::serde::encode_to_vec(cat, bincode::config::standard()).expect("catalogue encodes");
+    let (b, c) = (&cat.bounds, &cat.certificates);
+    let wire = Wire {
+        schema_version: cat.schema_version,
+        generator: cat.generator.clone(),
+        bounds: WireBounds {
+            vertex_degree: b.vertex_degree,
+            edge_degree: b.edge_degree,
+            crossing_type: b.crossing_type,
+            edge_boundary_type: b.edge_boundary_type,
+            crossing_boundary_points: b.crossing_boundary_points,
+        },
+        part: &cat.part,
+        conventions: &cat.conventions,
+        certificates: WireCertificates {
+            edges: &c.edges,
+            crossings: &c.crossings,
+            vertices: &c.vertices,
+            edge_boundary: &c.edge_boundary,
+            crossing_boundary: &c.crossing_boundary,
+        },
+        entries: &cat.entries,
+        content_sha256: cat.content_sha256.clone(),
+    };
+    let body = bincode::serde::encode_to_vec(&wire, bincode::config::standard()).expect("catalogue encodes");
     out.extend_from_slice(&body);
     out
+}
+
+type Owned2<G> = Wire<
+    WireBounds,
+    WireCertificates<Vec<EdgeCert>, Vec<CrossingCert>, Vec<VertexCert>, Vec<EdgeBoundaryCert>, Vec<CrossingBoundaryCert>>,
+    Option<String>,
+    Vec<String>,
+    Vec<Entry<G>>,
+>;
+type Owned1<G> = Wire<WireBounds1, WireCertificates1, Option<String>, Vec<String>, Vec<Entry<G>>>;
+
+impl<G> From<Owned2<G>> for Catalogue<G> {
+    fn from(w: Owned2<G>) -> Catalogue<G> {
+        let (b, c) = (w.bounds, w.certificates);
+        Catalogue {
+            schema_version: w.schema_version,
+            generator: w.generator,
+            bounds: Bounds {
+                vertex_degree: b.vertex_degree,
+                edge_degree: b.edge_degree,
+                crossing_type: b.crossing_type,
+                edge_boundary_type: b.edge_boundary_type,
+                crossing_boundary_points: b.crossing_boundary_points,
+            },
+            part: w.part,
+            conventions: w.conventions,
+            certificates: Certificates {
+                edges: c.edges,
+                crossings: c.crossings,
+                vertices: c.vertices,
+                edge_boundary: c.edge_boundary,
+                crossing_boundary: c.crossing_boundary,
+            },
+            entries: w.entries,
+            content_sha256: w.content_sha256,
+        }
+    }
+}
+
+impl<G> From<Owned1<G>> for Catalogue<G> {
+    fn from(w: Owned1<G>) -> Catalogue<G> {
+        let (b, c) = (w.bounds, w.certificates);
+        Catalogue {
+            schema_version: w.schema_version,
+            generator: w.generator,
+            bounds: Bounds {
+                vertex_degree: b.vertex_degree,
+                edge_degree: b.edge_degree,
+                crossing_type: b.crossing_type,
+                ..Bounds::default()
+            },
+            part: w.part,
+            conventions: w.conventions,
+            certificates: Certificates {
+                edges: c.edges,
+                crossings: c.crossings,
+                vertices: c.vertices,
+                ..Certificates::default()
+            },
+            entries: w.entries,
+            content_sha256: w.content_sha256,
+        }
+    }
 }
 
 /// Decodes and checks a current-schema file (schema version, complete body,
@@ -39,15 +185,21 @@ pub fn decode_any(bytes: &[u8], name: &str) -> Result<Loaded> {
     }
     let mut v = [0u8; 4];
     v.copy_from_slice(&bytes[8..12]);
+    let format2 = bytes.starts_with(MAGIC);
     match u32::from_le_bytes(v) {
-        1 => Ok(Loaded::V1(body(bytes, name)?)),
-        SCHEMA_VERSION => Ok(Loaded::Current(body(bytes, name)?)),
+        1 => Ok(Loaded::V1(body(bytes, name, format2)?)),
+        SCHEMA_VERSION => Ok(Loaded::Current(body(bytes, name, format2)?)),
         v => Err(unsupported(u64::from(v), name)),
     }
 }
 
-fn body<G: GraphForm>(bytes: &[u8], name: &str) -> Result<Catalogue<G>> {
-    let (cat, used): (Catalogue<G>, usize) = decode_limited(&bytes[12..]).map_err(|e| match e {
+fn body<G: GraphForm>(bytes: &[u8], name: &str, format2: bool) -> Result<Catalogue<G>> {
+    let decoded = if format2 {
+        decode_limited::<Owned2<G>>(&bytes[12..]).map(|(w, used)| (Catalogue::from(w), used))
+    } else {
+        decode_limited::<Owned1<G>>(&bytes[12..]).map(|(w, used)| (Catalogue::from(w), used))
+    };
+    let (cat, used): (Catalogue<G>, usize) = decoded.map_err(|e| match e {
         bincode::error::DecodeError::LimitExceeded => Error::Catalog(format!(
             "{name}: corrupt binary catalogue: a length field claims more data than the file's {} bytes hold",
             bytes.len()
@@ -72,20 +224,20 @@ fn body<G: GraphForm>(bytes: &[u8], name: &str) -> Result<Catalogue<G>> {
 /// of `len` input bytes, so a valid body never claims more than `16 · len`
 /// (sequences are not claimed up front; serde caps their preallocation). The limit
 /// is a const generic, so the smallest power-of-two tier above that is chosen.
-type Decoded<G> = std::result::Result<(Catalogue<G>, usize), bincode::error::DecodeError>;
+type Decoded<T> = std::result::Result<(T, usize), bincode::error::DecodeError>;
 
-fn decode_limited<G: GraphForm>(body: &[u8]) -> Decoded<G> {
-    fn with<G: GraphForm, const N: usize>(body: &[u8]) -> Decoded<G> {
+fn decode_limited<T: serde::de::DeserializeOwned>(body: &[u8]) -> Decoded<T> {
+    fn with<T: serde::de::DeserializeOwned, const N: usize>(body: &[u8]) -> Decoded<T> {
         bincode::serde::decode_from_slice(body, bincode::config::standard().with_limit::<N>())
     }
     match body.len().saturating_mul(16) {
-        n if n <= 1 << 16 => with::<G, { 1 << 16 }>(body),
-        n if n <= 1 << 20 => with::<G, { 1 << 20 }>(body),
-        n if n <= 1 << 24 => with::<G, { 1 << 24 }>(body),
-        n if n <= 1 << 28 => with::<G, { 1 << 28 }>(body),
-        n if n <= 1 << 32 => with::<G, { 1 << 32 }>(body),
-        n if n <= 1 << 36 => with::<G, { 1 << 36 }>(body),
-        _ => with::<G, { 1 << 40 }>(body),
+        n if n <= 1 << 16 => with::<T, { 1 << 16 }>(body),
+        n if n <= 1 << 20 => with::<T, { 1 << 20 }>(body),
+        n if n <= 1 << 24 => with::<T, { 1 << 24 }>(body),
+        n if n <= 1 << 28 => with::<T, { 1 << 28 }>(body),
+        n if n <= 1 << 32 => with::<T, { 1 << 32 }>(body),
+        n if n <= 1 << 36 => with::<T, { 1 << 36 }>(body),
+        _ => with::<T, { 1 << 40 }>(body),
     }
 }
 

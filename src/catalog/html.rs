@@ -36,8 +36,8 @@ pub const PAGE: usize = 60;
 /// The degree parameters of an entry as shown and filtered: `k=2`, `k=2,m=3`, `n=5`.
 pub fn degree_of(e: &Entry) -> String {
     match e.kind {
-        Kind::Edge => format!("k={}", e.k.unwrap_or(0)),
-        Kind::Crossing => format!("k={},m={}", e.k.unwrap_or(0), e.m.unwrap_or(0)),
+        Kind::Edge | Kind::EdgeBoundary => format!("k={}", e.k.unwrap_or(0)),
+        Kind::Crossing | Kind::CrossingBoundary => format!("k={},m={}", e.k.unwrap_or(0), e.m.unwrap_or(0)),
         Kind::Vertex => format!("n={}", e.n.unwrap_or(0)),
     }
 }
@@ -167,7 +167,7 @@ fn js_string(s: &str) -> String {
     o
 }
 
-const KINDS: [Kind; 3] = [Kind::Edge, Kind::Crossing, Kind::Vertex];
+const KINDS: [Kind; 5] = [Kind::Edge, Kind::Crossing, Kind::Vertex, Kind::EdgeBoundary, Kind::CrossingBoundary];
 
 /// The groups of entries by (kind, degree), kinds in the order edge, crossing,
 /// vertex, degrees numerically; entries in file order within a group.

@@ -151,6 +151,15 @@ pub fn write_json(cat: &Catalogue, w: &mut dyn std::io::Write) -> std::io::Resul
     list(&c.crossings, "    ", w)?;
     w.write_all(b",\n    \"vertices\": ")?;
     list(&c.vertices, "    ", w)?;
+    // The boundary rows only when present, as serde writes them (model::Certificates).
+    if !c.edge_boundary.is_empty() {
+        w.write_all(b",\n    \"edge_boundary\": ")?;
+        list(&c.edge_boundary, "    ", w)?;
+    }
+    if !c.crossing_boundary.is_empty() {
+        w.write_all(b",\n    \"crossing_boundary\": ")?;
+        list(&c.crossing_boundary, "    ", w)?;
+    }
     w.write_all(b"\n  }")?;
     field(w, "entries", false)?;
     list(&cat.entries, "  ", w)?;
@@ -234,7 +243,11 @@ pub fn check_structure<G: GraphForm>(cat: &Catalogue<G>, name: &str) -> Result<(
             .graph
             .check()
             .map_err(|m| bad(format!("invalid signature graph: {m}")))?;
-        if e.signature.graph.text() != e.signature.text {
+        if e.kind.is_marked() {
+            // Boundary kinds store the canonical marked text beside the graph
+            // without marks (docs/CATALOG.md, "Boundary kinds").
+            e.signature.graph.check_marked(&e.signature.text).map_err(|m| bad(format!("marked signature: {m}")))?;
+        } else if e.signature.graph.text() != e.signature.text {
             return Err(bad("signature text and graph disagree".into()));
         }
         if !ids.insert(e.id.as_str()) {

@@ -52,6 +52,9 @@ impl GraphForm for V1Graph {
         let t = self.as_unmarked().to_text();
         t.split(' ').map(|tok| tok.split_once('@').map_or(tok, |(a, _)| a)).collect::<Vec<_>>().join(" ")
     }
+    fn check_marked(&self, _text: &str) -> Result<(), String> {
+        Err("schema 1 has no boundary kinds".into())
+    }
 }
 
 /// One v1 entry and the current entries it splits into.

@@ -21,7 +21,7 @@ use super::model::{Catalogue, Entry, Site};
 use crate::dtp::Dtp;
 use crate::error::{Error, Result};
 use crate::predict::{predict, LocalData};
-use crate::signature::RawSignature;
+use crate::signature::{MarkedSignature, RawSignature};
 use crate::sphere::Sphere;
 
 /// A loaded catalogue with hash indexes on ids, on canonical signatures, and on
@@ -32,6 +32,11 @@ pub struct Index {
     by_signature: HashMap<RawSignature, Vec<usize>>,
     by_site: HashMap<(Site, RawSignature), usize>,
     by_id: HashMap<String, usize>,
+    /// The boundary kinds' entries by canonical marked text, across sites and per
+    /// site (kept apart from the unmarked indexes: a marked class is not the
+    /// closed class of its graph without marks, proofs/boundary.md, Decided (a)).
+    by_marked: HashMap<String, Vec<usize>>,
+    by_marked_site: HashMap<(Site, String), usize>,
 }
 
 /// Where a neighbourhood of a given site stands in the catalogue.
@@ -57,20 +62,55 @@ impl Index {
         let mut by_signature: HashMap<RawSignature, Vec<usize>> = HashMap::new();
         let mut by_site = HashMap::new();
         let mut by_id = HashMap::new();
+        let mut by_marked: HashMap<String, Vec<usize>> = HashMap::new();
+        let mut by_marked_site = HashMap::new();
         for (i, e) in cat.entries.iter().enumerate() {
+            by_id.insert(e.id.clone(), i);
+            if e.kind.is_marked() {
+                by_marked.entry(e.signature.text.clone()).or_default().push(i);
+                by_marked_site.insert((e.site(), e.signature.text.clone()), i);
+                continue;
+            }
             by_signature
                 .entry(e.signature.graph.clone())
                 .or_default()
                 .push(i);
             by_site.insert((e.site(), e.signature.graph.clone()), i);
-            by_id.insert(e.id.clone(), i);
         }
-        Index {
-            cat,
-            by_signature,
-            by_site,
-            by_id,
+        Index { cat, by_signature, by_site, by_id, by_marked, by_marked_site }
+    }
+
+    /// Where a boundary-reaching neighbourhood of `site` (an
+    /// [`Site::EdgeBoundary`] or [`Site::CrossingBoundary`]) with canonical marked
+    /// signature text `canon` ([`MarkedSignature::to_text`] of
+    /// [`MarkedSignature::canonical`]) stands: as [`Index::place`], the class
+    /// being the marked one.
+    pub fn place_marked(&self, site: &Site, canon: &str) -> Placement<'_> {
+        if let Some(&i) = self.by_marked_site.get(&(*site, canon.to_string())) {
+            return Placement::Entry(&self.cat.entries[i]);
         }
+        if self.cat.bounds.contains(site) {
+            return Placement::Missing;
+        }
+        let entries = self.by_marked_canonical(canon);
+        match entries.first() {
+            Some(e) => Placement::KnownClass { class: &e.class, entries },
+            None => Placement::New,
+        }
+    }
+
+    /// Boundary entries whose canonical marked text is `canon`.
+    pub fn by_marked_canonical(&self, canon: &str) -> Vec<&Entry> {
+        self.by_marked.get(canon).map(|v| v.iter().map(|&i| &self.cat.entries[i]).collect()).unwrap_or_default()
+    }
+
+    /// Boundary entries for a marked signature text in any labelling
+    /// ([`MarkedSignature::from_text`], then canonicalised).
+    pub fn by_marked_text(&self, text: &str) -> Result<Vec<&Entry>> {
+        let sig = MarkedSignature::from_text(text)
+            .and_then(|s| s.canonical())
+            .map_err(|e| Error::Input(format!("marked signature '{text}': {e}")))?;
+        Ok(self.by_marked_canonical(&sig.to_text()))
     }
 
     /// Loads (with all of [`super::load`]'s checks) and indexes a catalogue file.
@@ -135,8 +175,13 @@ impl Index {
         self.by_canonical(&sig.canonical())
     }
 
-    /// Entries for the signature text of [`RawSignature::to_text`].
+    /// Entries for the signature text of [`RawSignature::to_text`], or of
+    /// [`MarkedSignature::to_text`] when it marks an arc (`*`).
     pub fn by_text(&self, text: &str) -> Result<Vec<&Entry>> {
+        // A `*` marks an arc: the marked text of a boundary kind.
+        if text.contains('*') {
+            return self.by_marked_text(text);
+        }
         let sig = RawSignature::from_text(text)
             .map_err(|e| Error::Input(format!("signature '{text}': {e}")))?;
         Ok(self.by_signature(&sig))

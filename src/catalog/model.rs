@@ -20,6 +20,10 @@ pub trait GraphForm: Serialize + DeserializeOwned + Clone {
     fn check(&self) -> Result<(), String>;
     /// The text form stored beside the graph.
     fn text(&self) -> String;
+    /// For an entry of a marked kind ([`Kind::is_marked`]), whose stored text is
+    /// the canonical *marked* signature: that `text` parses, is canonical, and
+    /// its graph without marks is `self`.
+    fn check_marked(&self, text: &str) -> Result<(), String>;
 }
 
 impl GraphForm for RawSignature {
@@ -28,6 +32,16 @@ impl GraphForm for RawSignature {
     }
     fn text(&self) -> String {
         self.to_text()
+    }
+    fn check_marked(&self, text: &str) -> Result<(), String> {
+        let m = crate::signature::MarkedSignature::from_text(text)?;
+        if m.graph != *self {
+            return Err("the marked signature text and the graph disagree".into());
+        }
+        if m.canonical()? != m {
+            return Err("the marked signature is not canonical".into());
+        }
+        Ok(())
     }
 }
 
@@ -65,7 +79,11 @@ pub struct Generator {
 }
 
 /// Enumeration bounds.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+///
+/// The two boundary bounds are left out of the JSON form when 0 (no boundary
+/// kinds), so files written before the boundary kinds keep their bytes and content
+/// hash; the binary form always holds them (`catalog::codec`, format byte 2).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Bounds {
     /// Vertices of degree `4..=vertex_degree`.
     pub vertex_degree: u32,
@@ -73,6 +91,18 @@ pub struct Bounds {
     pub edge_degree: u32,
     /// Crossings of edge types `2 <= k <= m <= crossing_type`.
     pub crossing_type: u32,
+    /// Interior edges reaching `∂M` of types `2 <= k <= edge_boundary_type`
+    /// (proofs/boundary.md, Theorem B5); 0: none.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub edge_boundary_type: u32,
+    /// Interior crossings reaching `∂M` of types `2 <= k <= m` with
+    /// `2k + 2m <= crossing_boundary_points` exit points (Lemma B6); 0: none.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub crossing_boundary_points: u32,
+}
+
+fn is_zero(x: &u32) -> bool {
+    *x == 0
 }
 
 impl Bounds {
@@ -83,7 +113,16 @@ impl Bounds {
             Site::Edge { k } => k == 0 || 2 * u64::from(k) <= u64::from(self.edge_degree),
             Site::Crossing { m, .. } => m <= self.crossing_type,
             Site::Vertex { n } => n <= self.vertex_degree,
+            Site::EdgeBoundary { k } => (2..=self.edge_boundary_type).contains(&k),
+            Site::CrossingBoundary { k, m } => {
+                k >= 2 && 2 * (u64::from(k) + u64::from(m)) <= u64::from(self.crossing_boundary_points)
+            }
         }
+    }
+
+    /// Whether any boundary kind is enumerated.
+    pub fn has_boundary_kinds(&self) -> bool {
+        self.edge_boundary_type > 0 || self.crossing_boundary_points > 0
     }
 }
 
@@ -154,6 +193,8 @@ impl<G> Entry<G> {
             Kind::Edge => Site::Edge { k: self.k.unwrap_or(0) },
             Kind::Crossing => Site::crossing(self.k.unwrap_or(0), self.m.unwrap_or(0)),
             Kind::Vertex => Site::Vertex { n: self.n.unwrap_or(0) },
+            Kind::EdgeBoundary => Site::EdgeBoundary { k: self.k.unwrap_or(0) },
+            Kind::CrossingBoundary => Site::crossing_boundary(self.k.unwrap_or(0), self.m.unwrap_or(0)),
         }
     }
 }
@@ -238,10 +279,49 @@ pub struct VertexCert {
     pub regular_ray_violations: u64,
 }
 
-/// All certificates.
+/// Certificates of one edge type with partial outer pairings (proofs/boundary.md,
+/// Lemmas B1, B4).
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct EdgeBoundaryCert {
+    pub k: u32,
+    /// `T(2k)`, the partial pairings (involutions) of the `2k` exit points.
+    pub partial_pairings: u64,
+    /// Of them, the `(2k − 1)!!` perfect pairings (the closed kind `edge`).
+    pub perfect: u64,
+    /// `4k`, the dihedral group's order; its orbits on the partial pairings and
+    /// Σ orbit sizes (must be `partial_pairings`).
+    pub group_order: u64,
+    pub orbits: u64,
+    pub orbit_sum: u64,
+}
+
+/// Certificates of one crossing type pair with partial outer pairings
+/// (proofs/boundary.md, Lemma B6).
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct CrossingBoundaryCert {
+    pub k: u32,
+    pub m: u32,
+    /// `T(2k + 2m)`, of which `(2k + 2m − 1)!!` perfect.
+    pub partial_pairings: u64,
+    pub perfect: u64,
+    /// Pairings with a point to `∂M` whose edges no exit–exit pair joins:
+    /// `T(2k)·T(2m) − (2k − 1)!!(2m − 1)!!` (Lemma B6 (3)).
+    pub separated: u64,
+    /// `|D_2k × D_2m|`, doubled for `k = m`; orbits and Σ orbit sizes.
+    pub group_order: u64,
+    pub orbits: u64,
+    pub orbit_sum: u64,
+}
+
+/// All certificates. The boundary rows are left out of the JSON form when empty
+/// (as [`Bounds`]' boundary fields).
 #[derive(Clone, Debug, PartialEq, Eq, Default, Serialize, Deserialize)]
 pub struct Certificates {
     pub edges: Vec<EdgeCert>,
     pub crossings: Vec<CrossingCert>,
     pub vertices: Vec<VertexCert>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub edge_boundary: Vec<EdgeBoundaryCert>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub crossing_boundary: Vec<CrossingBoundaryCert>,
 }

@@ -25,7 +25,7 @@
 
 use std::collections::{BTreeMap, BTreeSet};
 
-use super::build::{class_id, entry_id};
+use super::build::{class_id, entry_id, entry_id_of_text};
 use super::model::{Bounds, Catalogue, Entry, Kind};
 use crate::enumerate::{parse_part, sphere_text, PREFIX_LEN};
 use crate::error::{Error, Result};
@@ -39,11 +39,16 @@ pub enum WorkItem {
     Crossing(u32, u32),
     /// Vertex degree `n`, the sphere (as its text) and a DTP prefix index.
     Vertex(u32, String, usize),
+    /// Edges of type `k` reaching the boundary.
+    EdgeBoundary(u32),
+    /// Crossings of type `(k, m)` reaching the boundary.
+    CrossingBoundary(u32, u32),
 }
 
 /// The work items of a run with bounds `b`, in the enumeration's order: edge
 /// types `0, 2, …, E/2`, crossing types `(k, m)` with `2 ≤ k ≤ m ≤ X`, then per
-/// vertex degree `4 … V` each sphere type times each DTP prefix. Part `I/N`
+/// vertex degree `4 … V` each sphere type times each DTP prefix, then the
+/// boundary kinds ([`crate::enumerate::boundary_items`]). Part `I/N`
 /// owns the items whose position is `I − 1 (mod N)`.
 pub fn work_items(b: &Bounds) -> Vec<WorkItem> {
     let mut items: Vec<WorkItem> = std::iter::once(0).chain(2..=b.edge_degree / 2).map(WorkItem::Edge).collect();
@@ -61,6 +66,9 @@ pub fn work_items(b: &Bounds) -> Vec<WorkItem> {
             }
         }
     }
+    let (edges, crossings) = crate::enumerate::boundary_items(b);
+    items.extend(edges.into_iter().map(|k| WorkItem::EdgeBoundary(k as u32)));
+    items.extend(crossings.into_iter().map(|(k, m)| WorkItem::CrossingBoundary(k as u32, m as u32)));
     items
 }
 
@@ -69,6 +77,8 @@ pub fn work_items(b: &Bounds) -> Vec<WorkItem> {
 struct Owned {
     edges: BTreeSet<u32>,
     crossings: BTreeSet<(u32, u32)>,
+    edge_boundary: BTreeSet<u32>,
+    crossing_boundary: BTreeSet<(u32, u32)>,
     /// Vertex degree → the spheres with at least one owned item.
     spheres: BTreeMap<u32, BTreeSet<String>>,
 }
@@ -85,6 +95,12 @@ fn owned(items: &[WorkItem], i: u32, n: u32) -> Owned {
             }
             WorkItem::Vertex(d, s, _) => {
                 o.spheres.entry(*d).or_default().insert(s.clone());
+            }
+            WorkItem::EdgeBoundary(k) => {
+                o.edge_boundary.insert(*k);
+            }
+            WorkItem::CrossingBoundary(k, m) => {
+                o.crossing_boundary.insert((*k, *m));
             }
         }
     }
@@ -153,6 +169,14 @@ fn check_certificates(cat: &Catalogue, own: &Owned) -> std::result::Result<(), S
             own.crossings
         ));
     }
+    let eb: Vec<u32> = c.edge_boundary.iter().map(|e| e.k).collect();
+    if eb != own.edge_boundary.iter().copied().collect::<Vec<_>>() {
+        return Err(format!("carries edge_boundary certificates for k = {eb:?}, but owns {:?}", own.edge_boundary));
+    }
+    let xb: Vec<(u32, u32)> = c.crossing_boundary.iter().map(|x| (x.k, x.m)).collect();
+    if xb != own.crossing_boundary.iter().copied().collect::<Vec<_>>() {
+        return Err(format!("carries crossing_boundary certificates for {xb:?}, but owns {:?}", own.crossing_boundary));
+    }
     let degrees: Vec<u32> = c.vertices.iter().map(|v| v.n).collect();
     let want: Vec<u32> = (4..=cat.bounds.vertex_degree).collect();
     if degrees != want {
@@ -182,10 +206,21 @@ fn check_entries(cat: &Catalogue, own: &Owned) -> std::result::Result<(), String
             (Kind::Edge, Some(k), None, None) if own.edges.contains(&k) => (Kind::Edge, k, 0),
             (Kind::Crossing, Some(k), Some(m), None) if own.crossings.contains(&(k, m)) => (Kind::Crossing, k, m),
             (Kind::Vertex, None, None, Some(n)) if own.spheres.contains_key(&n) => (Kind::Vertex, n, 0),
+            (Kind::EdgeBoundary, Some(k), None, None) if own.edge_boundary.contains(&k) => (Kind::EdgeBoundary, k, 0),
+            (Kind::CrossingBoundary, Some(k), Some(m), None) if own.crossing_boundary.contains(&(k, m)) => {
+                (Kind::CrossingBoundary, k, m)
+            }
             _ => return Err(format!("entry {} is of a type this part does not own", e.id)),
         };
         let sig = &e.signature.graph;
-        if e.id != entry_id(key, sig) || e.class != class_id(sig) || sig.canonical() != *sig {
+        let consistent = if e.kind.is_marked() {
+            // Loading checked that the marked text is canonical and its graph is `sig`.
+            let text = &e.signature.text;
+            e.id == entry_id_of_text(key, text) && e.class == super::build::class_id_of_text(text)
+        } else {
+            e.id == entry_id(key, sig) && e.class == class_id(sig) && sig.canonical() == *sig
+        };
+        if !consistent {
             return Err(format!("entry {}: its id, class and signature do not match (the entry was edited)", e.id));
         }
         let m = &e.multiplicity;
@@ -198,6 +233,11 @@ fn check_entries(cat: &Catalogue, own: &Owned) -> std::result::Result<(), String
     expect.extend(c.edges.iter().map(|x| ((Kind::Edge, x.k, 0), Some(x.pairings))));
     expect.extend(c.crossings.iter().map(|x| ((Kind::Crossing, x.k, x.m), x.pairings.checked_sub(x.separated))));
     expect.extend(c.vertices.iter().map(|v| ((Kind::Vertex, v.n, 0), v.raw_configurations.checked_sub(v.jacobi_free))));
+    expect.extend(c.edge_boundary.iter().map(|x| ((Kind::EdgeBoundary, x.k, 0), x.partial_pairings.checked_sub(x.perfect))));
+    expect.extend(c.crossing_boundary.iter().map(|x| {
+        let want = x.partial_pairings.checked_sub(x.perfect).and_then(|t| t.checked_sub(x.separated));
+        ((Kind::CrossingBoundary, x.k, x.m), want)
+    }));
     for (key, want) in expect {
         if want != Some(total(key)) {
             return Err(format!(

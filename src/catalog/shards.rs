@@ -7,8 +7,9 @@
 //!   (schema, generator, bounds, conventions, certificates, the content hash of
 //!   the whole catalogue) and `shards`: `{file, kind, degree, entries, bytes,
 //!   sha256}`.
-//! * `edges.json.gz`, `crossings.json.gz`, `vertices-<n>.json.gz`: a JSON array of
-//!   entries, one per line, in catalogue order.
+//! * `edges.json.gz`, `crossings.json.gz`, `vertices-<n>.json.gz`, and for the
+//!   boundary kinds `edges-boundary.json.gz`, `crossings-boundary.json.gz`: a JSON
+//!   array of entries, one per line, in catalogue order.
 //!
 //! Loading checks every shard's hash before decompressing it, that its entries are
 //! of its kind and degree, and — when every shard is loaded — the content hash of
@@ -78,6 +79,8 @@ fn shard_file(kind: Kind, degree: Option<u32>) -> String {
         (Kind::Edge, _) => "edges.json.gz".into(),
         (Kind::Crossing, _) => "crossings.json.gz".into(),
         (Kind::Vertex, d) => format!("vertices-{}.json.gz", d.unwrap_or(0)),
+        (Kind::EdgeBoundary, _) => "edges-boundary.json.gz".into(),
+        (Kind::CrossingBoundary, _) => "crossings-boundary.json.gz".into(),
     }
 }
 

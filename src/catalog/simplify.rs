@@ -271,7 +271,10 @@ pub fn add_transitions(entries: &mut [Entry]) {
         // Entries of several kinds and degrees share a graph: key each graph once.
         let mut group_of: HashMap<&RawSignature, u32, FxBuild> = HashMap::default();
         let mut groups: Vec<Vec<u32>> = Vec::new();
-        for (i, e) in entries.iter().enumerate() {
+        // The boundary kinds' graphs lack their marks: no closed removal leads to
+        // them, and removing a sheet of a marked graph is not decided yet
+        // (proofs/boundary.md, "Open"), so they are kept out of both sides.
+        for (i, e) in entries.iter().enumerate().filter(|(_, e)| !e.kind.is_marked()) {
             let g = *group_of.entry(&e.signature.graph).or_insert_with(|| {
                 groups.push(Vec::new());
                 (groups.len() - 1) as u32
@@ -318,7 +321,10 @@ pub fn add_transitions(entries: &mut [Entry]) {
             })
             .unwrap_or_default()
         };
-        entries.par_iter().map(|e| transitions_as_built(&e.signature.graph, &ids)).collect()
+        entries
+            .par_iter()
+            .map(|e| if e.kind.is_marked() { Vec::new() } else { transitions_as_built(&e.signature.graph, &ids) })
+            .collect()
     };
     for (e, t) in entries.iter_mut().zip(all) {
         e.transitions = t;

@@ -58,7 +58,14 @@ impl VerifyReport {
             self.bounds.crossing_type,
             self.transitions,
             self.certificate_file_rows
-        )
+        ) + &if self.bounds.has_boundary_kinds() {
+            format!(
+                "; boundary kinds: edge_boundary type <= {}, crossing_boundary points <= {}",
+                self.bounds.edge_boundary_type, self.bounds.crossing_boundary_points
+            )
+        } else {
+            String::new()
+        }
     }
 }
 
@@ -67,6 +74,7 @@ fn in_bounds(e: &Entry, b: &Bounds) -> bool {
         Kind::Edge => e.k.is_some_and(|k| 2 * k <= b.edge_degree.max(1)),
         Kind::Crossing => e.m.is_some_and(|m| m <= b.crossing_type),
         Kind::Vertex => e.n.is_some_and(|n| n <= b.vertex_degree),
+        Kind::EdgeBoundary | Kind::CrossingBoundary => b.contains(&e.site()),
     }
 }
 
@@ -109,7 +117,11 @@ fn representative_gives_class(e: &Entry) -> crate::Result<bool> {
     if e.kind != Kind::Vertex && !r.dtp.is_empty() {
         return Ok(false);
     }
+    if e.kind.is_marked() {
+        return marked_representative_gives_class(e);
+    }
     let sig = match e.kind {
+        Kind::EdgeBoundary | Kind::CrossingBoundary => unreachable!("marked kinds are checked above"),
         Kind::Vertex => super::lookup::vertex_signature(&r.domain, &r.dtp, &pairs)?,
         Kind::Edge => super::lookup::edge_signature_of(e.k.unwrap_or(0), &pairs)?,
         Kind::Crossing => {
@@ -119,6 +131,32 @@ fn representative_gives_class(e: &Entry) -> crate::Result<bool> {
         }
     };
     Ok(sig.map(|g| g.canonical()) == Some(e.signature.graph.clone()))
+}
+
+/// Whether a boundary entry's representative partial pairing gives its
+/// canonical marked signature (proofs/boundary.md, Lemmas B2, B6), recomputed
+/// by the evaluators of `enumerate::edge_boundary` and `crossing_boundary`.
+fn marked_representative_gives_class(e: &Entry) -> crate::Result<bool> {
+    use crate::enumerate::{crossing_boundary, edge_boundary};
+    let (k, m) = (e.k.unwrap_or(0) as usize, e.m.unwrap_or(0) as usize);
+    let points = 2 * (k + m);
+    let Some(o) = super::build::partner_of_pairs(&e.representative.pairing, points) else {
+        return Ok(false);
+    };
+    if o.iter().enumerate().all(|(x, &y)| x != y as usize) {
+        return Ok(false);
+    }
+    let marked = if e.kind == Kind::EdgeBoundary {
+        edge_boundary::signature(k as u8, &edge_boundary::evaluate(k, &o)?)
+    } else {
+        let c = crossing_boundary::evaluate(k, m, &o)?;
+        if !c.connected() {
+            return Ok(false);
+        }
+        crossing_boundary::signature(k as u8, m as u8, &c)
+    };
+    let canon = marked.canonical().map_err(|x| Error::Internal(format!("entry {}: {x}", e.id)))?;
+    Ok(canon.to_text() == e.signature.text)
 }
 
 fn certificate_rows(c: &Certificates, b: &Bounds, subset: Option<Kind>) -> Vec<Value> {
@@ -147,6 +185,16 @@ fn certificate_rows(c: &Certificates, b: &Bounds, subset: Option<Kind>) -> Vec<V
                 .filter(|v| v.n <= b.vertex_degree)
                 .map(|v| serde_json::json!(v)),
         );
+    }
+    if take(Kind::EdgeBoundary) {
+        let inside = |e: &&super::model::EdgeBoundaryCert| b.contains(&super::model::Site::EdgeBoundary { k: e.k });
+        rows.extend(c.edge_boundary.iter().filter(inside).map(|e| serde_json::json!(e)));
+    }
+    if take(Kind::CrossingBoundary) {
+        let inside = |x: &&super::model::CrossingBoundaryCert| {
+            b.contains(&super::model::Site::CrossingBoundary { k: x.k, m: x.m })
+        };
+        rows.extend(c.crossing_boundary.iter().filter(inside).map(|x| serde_json::json!(x)));
     }
     rows
 }
@@ -182,6 +230,27 @@ pub fn check_multiplicities(cat: &Catalogue) -> Result<()> {
             )));
         }
     }
+    // Boundary kinds: every partial pairing with a point sent to ∂M lands in one
+    // entry, except (crossings) the separated ones.
+    for e in &c.edge_boundary {
+        let got = sum(&|x| x.kind == Kind::EdgeBoundary && x.k == Some(e.k));
+        if Some(got) != e.partial_pairings.checked_sub(e.perfect) {
+            return Err(Error::Catalog(format!(
+                "edge_boundary k={}: multiplicities sum to {got}, certificate says {} - {} partial pairings",
+                e.k, e.partial_pairings, e.perfect
+            )));
+        }
+    }
+    for x in &c.crossing_boundary {
+        let got = sum(&|y| y.kind == Kind::CrossingBoundary && y.k == Some(x.k) && y.m == Some(x.m));
+        let want = x.partial_pairings.checked_sub(x.perfect).and_then(|t| t.checked_sub(x.separated));
+        if Some(got) != want {
+            return Err(Error::Catalog(format!(
+                "crossing_boundary ({},{}): multiplicities sum to {got}, certificate says {} - {} - {} separated",
+                x.k, x.m, x.partial_pairings, x.perfect, x.separated
+            )));
+        }
+    }
     for v in &c.vertices {
         let got = sum(&|y| y.kind == Kind::Vertex && y.n == Some(v.n));
         if got + v.jacobi_free != v.raw_configurations {
@@ -205,8 +274,14 @@ pub fn check_formulas(c: &Certificates) -> Result<usize> {
     for v in &c.vertices {
         certfiles::check_vertex(v, "certificates")?;
     }
+    for e in &c.edge_boundary {
+        certfiles::check_edge_boundary(e, "certificates")?;
+    }
+    for x in &c.crossing_boundary {
+        certfiles::check_crossing_boundary(x, "certificates")?;
+    }
     enumerate::check_certificates(c).map_err(|e| Error::Catalog(format!("certificates: {e}")))?;
-    Ok(c.edges.len() + c.crossings.len() + c.vertices.len())
+    Ok(c.edges.len() + c.crossings.len() + c.vertices.len() + c.edge_boundary.len() + c.crossing_boundary.len())
 }
 
 /// Verifies `cat` (see the module docs); `name` labels errors.
@@ -255,11 +330,19 @@ pub fn verify_with_progress(
         }
         b.vertex_degree = n;
     }
-    match opts.subset {
-        Some(Kind::Vertex) => (b.edge_degree, b.crossing_type) = (0, 0),
-        Some(Kind::Edge) => (b.vertex_degree, b.crossing_type) = (0, 0),
-        Some(Kind::Crossing) => (b.vertex_degree, b.edge_degree) = (0, 0),
-        None => {}
+    // A subset re-runs its kind alone: the other kinds' bounds go to 0.
+    if let Some(kind) = opts.subset {
+        let keep = b;
+        b = Bounds { vertex_degree: keep.vertex_degree, ..Bounds::default() };
+        match kind {
+            Kind::Vertex => {}
+            Kind::Edge => (b.vertex_degree, b.edge_degree) = (0, keep.edge_degree),
+            Kind::Crossing => (b.vertex_degree, b.crossing_type) = (0, keep.crossing_type),
+            Kind::EdgeBoundary => (b.vertex_degree, b.edge_boundary_type) = (0, keep.edge_boundary_type),
+            Kind::CrossingBoundary => {
+                (b.vertex_degree, b.crossing_boundary_points) = (0, keep.crossing_boundary_points)
+            }
+        }
     }
     let rerun = super::build::enumerate(
         &Config {

@@ -26,6 +26,10 @@ enum Subset {
     Vertex,
     Edge,
     Crossing,
+    /// Interior edges reaching the boundary.
+    EdgeBoundary,
+    /// Interior crossings reaching the boundary.
+    CrossingBoundary,
 }
 
 #[derive(Subcommand, Debug)]
@@ -379,6 +383,8 @@ pub fn run_catalog(a: CatalogArgs) -> Result<i32> {
                 Subset::Vertex => Kind::Vertex,
                 Subset::Edge => Kind::Edge,
                 Subset::Crossing => Kind::Crossing,
+                Subset::EdgeBoundary => Kind::EdgeBoundary,
+                Subset::CrossingBoundary => Kind::CrossingBoundary,
             });
             let opts = VerifyOptions {
                 subset,

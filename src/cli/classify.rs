@@ -158,9 +158,11 @@ pub fn run(a: ClassifyArgs) -> Result<i32> {
     outln!(
         "{} neighbourhoods classified: {found} in the catalogue, {known} beyond its bounds of a class it has at other degrees, \
          {new} of new classes, {missing} missing, \
-         {unchecked} unchecked; {} separated crossings; {} interior simplices whose outer fiber reaches the boundary; \
+         {unchecked} unchecked ({} of all these: edges and crossings reaching the boundary, by their marked signature); \
+         {} separated crossings; {} interior vertices whose outer fiber reaches the boundary (no catalogue kind yet); \
          {} boundary simplices not classified",
         t.classified,
+        t.marked,
         census.separated_crossings,
         census.reaches_boundary,
         census.boundary_simplices

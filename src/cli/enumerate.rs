@@ -22,6 +22,14 @@ pub struct EnumerateArgs {
     /// Largest Jacobi type of crossing edges; default: half the vertex degree.
     #[arg(long)]
     crossing_type: Option<u32>,
+    /// Largest type of the interior edges reaching the mesh boundary (kind
+    /// `edge_boundary`, types 2..=T; proofs/boundary.md, Theorem B5) [0: none; at most 9].
+    #[arg(long, default_value_t = 0)]
+    edge_boundary_type: u32,
+    /// Most exit points 2k+2m of the crossings reaching the mesh boundary (kind
+    /// `crossing_boundary`, Lemma B6) [0: none; at most 14].
+    #[arg(long, default_value_t = 0)]
+    crossing_boundary_points: u32,
     /// Output JSON file (`-`: standard output) [default: catalog/local/catalogue-v<N>-e<D>-x<K>.json].
     #[arg(long)]
     out: Option<PathBuf>,
@@ -103,6 +111,8 @@ pub fn run_enumerate(a: EnumerateArgs) -> Result<()> {
         vertex_degree: a.vertex_degree,
         edge_degree: a.edge_degree.unwrap_or(a.vertex_degree),
         crossing_type: a.crossing_type.unwrap_or(a.vertex_degree / 2),
+        edge_boundary_type: a.edge_boundary_type,
+        crossing_boundary_points: a.crossing_boundary_points,
     };
     let part = a.part.as_deref().map(enumerate::parse_part).transpose()?;
     let cfg = Config { bounds, part, force: a.force,
@@ -176,8 +186,8 @@ pub fn summary_rows<G>(cat: &Catalogue<G>) -> Vec<Row> {
         .map(|((kind, a, b), (classes, o, no, raw))| Row {
             kind: kind.as_str(),
             parameters: match kind {
-                Kind::Edge => format!("k={a}"),
-                Kind::Crossing => format!("k={a},m={b}"),
+                Kind::Edge | Kind::EdgeBoundary => format!("k={a}"),
+                Kind::Crossing | Kind::CrossingBoundary => format!("k={a},m={b}"),
                 Kind::Vertex => format!("n={a}"),
             },
             classes,
@@ -190,10 +200,10 @@ pub fn summary_rows<G>(cat: &Catalogue<G>) -> Vec<Row> {
 
 /// The summary table as text.
 pub fn rows_text(rows: &[Row]) -> String {
-    let mut s = format!("{:<9} {:<12} {:>8} {:>11} {:>21} {:>16}\n", "kind", "parameters", "classes", "orientable", "non-orientable-only", "raw configs");
+    let mut s = format!("{:<17} {:<12} {:>8} {:>11} {:>21} {:>16}\n", "kind", "parameters", "classes", "orientable", "non-orientable-only", "raw configs");
     for r in rows {
         s += &format!(
-            "{:<9} {:<12} {:>8} {:>11} {:>21} {:>16}\n",
+            "{:<17} {:<12} {:>8} {:>11} {:>21} {:>16}\n",
             r.kind, r.parameters, r.classes, r.orientable, r.non_orientable_only, r.raw_configurations
         );
     }

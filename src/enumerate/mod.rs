@@ -29,7 +29,16 @@ use rayon::prelude::*;
 
 pub use tally::{ClassCount, Example, Tally};
 
-use crate::catalog::{Bounds, Certificates, CrossingCert, EdgeCert, Kind, SphereCert, VertexCert};
+/// Counts of one marked class of a boundary kind, with its least representative
+/// partial pairing (a partner array, a point sent to `∂M` its own partner).
+pub type MarkedCount = edge_boundary::ClassCount;
+/// The marked classes of one boundary site, by canonical marked signature text
+/// (proofs/boundary.md, Decided (a)).
+pub type MarkedTally = BTreeMap<String, MarkedCount>;
+
+use crate::catalog::{
+    Bounds, Certificates, CrossingBoundaryCert, CrossingCert, EdgeBoundaryCert, EdgeCert, Kind, SphereCert, VertexCert,
+};
 use crate::error::{Error, Result};
 use crate::fiber::star::{StarFiber, StarShape};
 use crate::pairing::matchings_count;
@@ -81,6 +90,23 @@ enum Item {
     Crossing(usize, usize),
     /// Vertex degree, sphere index, DTP prefix index (a slice of the DTPs).
     Vertex(usize, usize, usize),
+    /// An edge type with partial outer pairings (`edge_boundary`).
+    EdgeBoundary(usize),
+    /// A crossing type pair with partial outer pairings (`crossing_boundary`).
+    CrossingBoundary(usize, usize),
+}
+
+/// The boundary edge types and crossing type pairs of `b`, in work-item order
+/// (after every closed item, so the closed items keep their numbers and parts).
+pub fn boundary_items(b: &Bounds) -> (Vec<usize>, Vec<(usize, usize)>) {
+    let edges = (2..=b.edge_boundary_type as usize).collect();
+    let mut crossings = Vec::new();
+    for k in 2..=b.crossing_boundary_points as usize / 4 {
+        for m in k..=(b.crossing_boundary_points as usize / 2).saturating_sub(k) {
+            crossings.push((k, m));
+        }
+    }
+    (edges, crossings)
 }
 
 /// Progress reporting: called with (items done, items total).
@@ -107,9 +133,12 @@ pub fn estimated_vertex_configurations(n: u32) -> f64 {
 pub fn estimated_seconds(b: &Bounds) -> f64 {
     let vertex: f64 = (4..=b.vertex_degree).map(estimated_vertex_configurations).sum::<f64>() / 5.0e6;
     let edge = matchings_count(2 * (b.edge_degree as usize / 2)) as f64 / 1.0e8;
+    // Partial pairings: T(16) = 4.6·10⁷ took 6.7 s (proofs/boundary.md).
+    let partial = |q: usize| crate::pairing::partial_matchings_count(q).map_or(f64::INFINITY, |t| t as f64 / 7.0e6);
+    let boundary = partial(2 * b.edge_boundary_type as usize) + partial(b.crossing_boundary_points as usize & !1);
     let k = b.crossing_type as usize;
     let crossing = if k >= 2 { matchings_count(4 * k) as f64 / 3.0e7 } else { 0.0 };
-    vertex + edge + crossing
+    vertex + edge + crossing + boundary
 }
 
 /// Largest bounds accepted at all (beyond them the counts overflow the encodings).
@@ -131,6 +160,8 @@ pub struct Enumeration {
     /// `"I/N"` for one part of a split run.
     pub part: Option<String>,
     pub tallies: BTreeMap<GroupKey, Tally>,
+    /// The boundary kinds' marked classes.
+    pub marked: BTreeMap<GroupKey, MarkedTally>,
     pub certificates: Certificates,
 }
 
@@ -140,9 +171,16 @@ pub struct Enumeration {
 /// canonical signature and examples are chosen by a total order.
 pub fn run(cfg: &Config, progress: Progress) -> Result<Enumeration> {
     let b = cfg.bounds;
-    if b.vertex_degree > MAX_VERTEX_DEGREE || b.edge_degree > MAX_EDGE_DEGREE || b.crossing_type > MAX_CROSSING_TYPE {
+    if b.vertex_degree > MAX_VERTEX_DEGREE
+        || b.edge_degree > MAX_EDGE_DEGREE
+        || b.crossing_type > MAX_CROSSING_TYPE
+        || b.edge_boundary_type as usize > edge_boundary::MAX_K
+        || b.crossing_boundary_points as usize > crossing_boundary::MAX_POINTS
+    {
         return Err(Error::Input(format!(
-            "bounds beyond what reebcat supports (vertex degree <= {MAX_VERTEX_DEGREE}, edge degree <= {MAX_EDGE_DEGREE}, crossing type <= {MAX_CROSSING_TYPE})"
+            "bounds beyond what reebcat supports (vertex degree <= {MAX_VERTEX_DEGREE}, edge degree <= {MAX_EDGE_DEGREE}, crossing type <= {MAX_CROSSING_TYPE}, edge boundary type <= {}, crossing boundary points <= {})",
+            edge_boundary::MAX_K,
+            crossing_boundary::MAX_POINTS
         )));
     }
     let est = estimated_seconds(&b);
@@ -192,6 +230,9 @@ pub fn run(cfg: &Config, progress: Progress) -> Result<Enumeration> {
             }
         }
     }
+    let (boundary_edges, boundary_crossings) = boundary_items(&b);
+    items.extend(boundary_edges.into_iter().map(Item::EdgeBoundary));
+    items.extend(boundary_crossings.into_iter().map(|(k, m)| Item::CrossingBoundary(k, m)));
     let shapes: BTreeMap<usize, Vec<StarShape>> =
         spheres.iter().map(|(&n, l)| (n, l.iter().map(|(s, _)| StarShape::new(s)).collect())).collect();
     let sphere_texts: BTreeMap<usize, Vec<String>> =
@@ -205,6 +246,8 @@ pub fn run(cfg: &Config, progress: Progress) -> Result<Enumeration> {
         Edge(EdgeCert),
         Crossing(CrossingCert),
         Vertex { n: usize, si: usize, orbits: u64, weight: u64, raw: u64, free: u64, multi: u64, viol: u64 },
+        EdgeBoundary(EdgeBoundaryCert, MarkedTally),
+        CrossingBoundary(CrossingBoundaryCert, MarkedTally),
     }
     type Acc = (BTreeMap<GroupKey, Tally>, Vec<Frag>);
     // One memo per worker thread for the whole run: rayon folds into a fresh
@@ -241,6 +284,45 @@ pub fn run(cfg: &Config, progress: Progress) -> Result<Enumeration> {
                     orbits: c.orbits.map(|o| o.1),
                     orbit_sum: c.orbits.map(|o| o.2),
                 }));
+            }
+            Item::EdgeBoundary(k) => {
+                let (classes, c) = edge_boundary::enumerate(k)?;
+                let mut t = MarkedTally::new();
+                for count in classes.into_values() {
+                    let e = edge_boundary::evaluate(k, &count.example)?;
+                    let text = edge_boundary::signature(k as u8, &e)
+                        .canonical()
+                        .map_err(|e| Error::Internal(format!("edge_boundary k={k}: {e}")))?
+                        .to_text();
+                    add_marked(&mut t, text, count);
+                }
+                frags.push(Frag::EdgeBoundary(
+                    EdgeBoundaryCert {
+                        k: c.k,
+                        partial_pairings: c.partial_pairings,
+                        perfect: c.perfect,
+                        group_order: c.group_order,
+                        orbits: c.orbits,
+                        orbit_sum: c.orbit_sum,
+                    },
+                    t,
+                ));
+            }
+            Item::CrossingBoundary(k, m) => {
+                let (classes, c) = crossing_boundary::enumerate(k, m)?;
+                frags.push(Frag::CrossingBoundary(
+                    CrossingBoundaryCert {
+                        k: c.k,
+                        m: c.m,
+                        partial_pairings: c.partial_pairings,
+                        perfect: c.perfect,
+                        separated: c.separated,
+                        group_order: c.group_order,
+                        orbits: c.orbits,
+                        orbit_sum: c.orbit_sum,
+                    },
+                    classes,
+                ));
             }
             Item::Vertex(n, si, pi) => {
                 let (sphere, group) = &spheres[&n][si];
@@ -316,6 +398,7 @@ pub fn run(cfg: &Config, progress: Progress) -> Result<Enumeration> {
     let (tallies, frags) = folded?;
 
     let mut certs = Certificates::default();
+    let mut marked: BTreeMap<GroupKey, MarkedTally> = BTreeMap::new();
     let mut vcerts: BTreeMap<usize, VertexCert> = BTreeMap::new();
     for (&n, list) in &spheres {
         vcerts.insert(
@@ -345,6 +428,14 @@ pub fn run(cfg: &Config, progress: Progress) -> Result<Enumeration> {
         match frag {
             Frag::Edge(c) => certs.edges.push(c),
             Frag::Crossing(c) => certs.crossings.push(c),
+            Frag::EdgeBoundary(c, t) => {
+                marked.insert((Kind::EdgeBoundary, c.k, 0), t);
+                certs.edge_boundary.push(c);
+            }
+            Frag::CrossingBoundary(c, t) => {
+                marked.insert((Kind::CrossingBoundary, c.k, c.m), t);
+                certs.crossing_boundary.push(c);
+            }
             Frag::Vertex { n, si, orbits, weight, raw, free, multi, viol } => {
                 let vc = vcerts.get_mut(&n).expect("degree present");
                 let sc = &mut vc.per_sphere[si];
@@ -363,12 +454,28 @@ pub fn run(cfg: &Config, progress: Progress) -> Result<Enumeration> {
     }
     certs.edges.sort_by_key(|c| c.k);
     certs.crossings.sort_by_key(|c| (c.k, c.m));
+    certs.edge_boundary.sort_by_key(|c| c.k);
+    certs.crossing_boundary.sort_by_key(|c| (c.k, c.m));
     certs.vertices = vcerts.into_values().collect();
     if cfg.part.is_none() {
         check_certificates(&certs)?;
     }
     let part = cfg.part.map(|(i, n)| format!("{i}/{n}"));
-    Ok(Enumeration { bounds: b, part, tallies, certificates: certs })
+    Ok(Enumeration { bounds: b, part, tallies, marked, certificates: certs })
+}
+
+/// Adds one class's counts to a marked tally, keeping the least example.
+fn add_marked(t: &mut MarkedTally, text: String, c: MarkedCount) {
+    match t.get_mut(&text) {
+        Some(x) => {
+            x.orientable += c.orientable;
+            x.non_orientable += c.non_orientable;
+            x.example = x.example.clone().min(c.example);
+        }
+        None => {
+            t.insert(text, c);
+        }
+    }
 }
 
 /// A sphere as its sorted triangles `a b c;d e f;…` (the fixtures' format).
@@ -382,6 +489,25 @@ pub fn check_certificates(c: &Certificates) -> Result<()> {
         let want = matchings_count(2 * e.k as usize);
         if e.pairings != want || e.orbit_sum.is_some_and(|s| s != want) {
             return Err(Error::Internal(format!("edge k={}: pairing certificate fails", e.k)));
+        }
+    }
+    // Boundary kinds: orbit sums against T(2k), T(2k + 2m), the perfect pairings'
+    // weight against (2k − 1)!!, (2k + 2m − 1)!! (proofs/boundary.md, Lemmas B4, B6).
+    for e in &c.edge_boundary {
+        let q = 2 * e.k as usize;
+        let t = crate::pairing::partial_matchings_count(q);
+        if t != Some(e.partial_pairings) || e.orbit_sum != e.partial_pairings || e.perfect != matchings_count(q) {
+            return Err(Error::Internal(format!("edge_boundary k={}: partial pairing certificate fails", e.k)));
+        }
+    }
+    for x in &c.crossing_boundary {
+        let q = 2 * (x.k + x.m) as usize;
+        let t = crate::pairing::partial_matchings_count(q);
+        if t != Some(x.partial_pairings) || x.orbit_sum != x.partial_pairings || x.perfect != matchings_count(q) {
+            return Err(Error::Internal(format!(
+                "crossing_boundary ({},{}): partial pairing certificate fails",
+                x.k, x.m
+            )));
         }
     }
     for x in &c.crossings {

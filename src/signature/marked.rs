@@ -230,6 +230,64 @@ impl MarkedSignature {
     }
 }
 
+impl MarkedSignature {
+    /// Parses [`MarkedSignature::to_text`]'s form (the plain text of
+    /// [`RawSignature::from_text`] with `*` after every arc regular node and
+    /// `*i,j,…` after a Jacobi region with arcs `i, j, …`) and checks the result
+    /// ([`MarkedSignature::validate`]). Errors name the bad token; never panics.
+    pub fn from_text(text: &str) -> Result<MarkedSignature, String> {
+        let toks: Vec<&str> = text.split_whitespace().collect();
+        let mut plain = Vec::with_capacity(toks.len());
+        let mut regular_arcs = Vec::new();
+        let mut jacobi_marks = Vec::new();
+        for (i, tok) in toks.iter().enumerate() {
+            if i % 2 == 0 {
+                let inner = tok
+                    .strip_prefix("R[")
+                    .and_then(|x| x.strip_suffix(']'))
+                    .ok_or_else(|| format!("bad regular region '{tok}'"))?;
+                let mut arcs = Vec::new();
+                let mut nodes = Vec::new();
+                for node in inner.split(',').filter(|x| !x.is_empty()) {
+                    let (n, arc) = match node.strip_suffix('*') {
+                        Some(n) => (n, true),
+                        None => (node, false),
+                    };
+                    arcs.push(arc);
+                    nodes.push(n);
+                }
+                regular_arcs.push(arcs);
+                plain.push(format!("R[{}]", nodes.join(",")));
+            } else {
+                let (j, marks) = match tok.split_once('*') {
+                    Some((j, list)) => {
+                        let v: Vec<usize> = list
+                            .split(',')
+                            .map(|x| x.parse().map_err(|_| format!("bad arc list in '{tok}'")))
+                            .collect::<Result<_, String>>()?;
+                        (j, v)
+                    }
+                    None => (*tok, Vec::new()),
+                };
+                jacobi_marks.push((tok.to_string(), marks));
+                plain.push(j.to_string());
+            }
+        }
+        let graph = RawSignature::from_text(&plain.join(" "))?;
+        let mut jacobi_arcs = Vec::with_capacity(graph.m());
+        for (j, (tok, marks)) in graph.jacobi.iter().zip(jacobi_marks) {
+            let mut v = vec![false; j.nodes as usize];
+            for x in marks {
+                *v.get_mut(x).ok_or_else(|| format!("'{tok}': arc node {x} out of range"))? = true;
+            }
+            jacobi_arcs.push(v);
+        }
+        let s = MarkedSignature { graph, regular_arcs, jacobi_arcs };
+        s.validate()?;
+        Ok(s)
+    }
+}
+
 /// One marked graph with the invariant `key`: singular node 0 in every Jacobi
 /// region, then passing and regular nodes in the order of the sorted chains and
 /// loops (loops start in `R_0`).
@@ -310,6 +368,19 @@ mod tests {
         let d = edge(&[true, true], &[true], true).canonical().unwrap();
         assert_ne!(a, d);
         assert_eq!(a.graph.canonical(), d.graph.canonical());
+    }
+
+    #[test]
+    fn text_round_trips_and_bad_text_is_refused() {
+        let a = edge(&[true, false], &[true], true).canonical().unwrap();
+        let t = a.to_text();
+        assert!(t.contains('*'), "{t}");
+        assert_eq!(MarkedSignature::from_text(&t).unwrap(), a);
+        let plain = MarkedSignature::from_text("R[0-0] J2:1 R[0-0,0-0] J2:1").unwrap();
+        assert!(!plain.has_arcs());
+        for bad in ["", "R[0-0*] J2:1*5 R[0-0*] J2:1*0", "R[0-0*] J2:1*x R[0-0*] J2:1", "R[0-0 J2:1"] {
+            assert!(MarkedSignature::from_text(bad).is_err(), "{bad}");
+        }
     }
 
     #[test]
