@@ -1,0 +1,339 @@
+//! The catalogue's boundary kinds `edge_boundary` and `crossing_boundary`
+//! (proofs/boundary.md, Lemmas B1–B6, Theorem B5; docs/CATALOG.md, "Boundary
+//! kinds"): a catalogue built here for small bounds against a brute force over
+//! every partial pairing (no symmetry, components by union-find written here),
+//! against Theorem B5's class list and orientability rule, its certificates,
+//! its file forms and `catalog verify`, and `classify` on Freudenthal boxes,
+//! which must find an entry for every boundary-reaching edge and crossing
+//! within the bounds.
+
+use std::collections::{BTreeMap, BTreeSet};
+
+use reebcat::bivariate::fiber::BivariateMesh;
+use reebcat::bivariate::neighbourhood::edge_neighbourhood;
+use reebcat::catalog::lookup::Index;
+use reebcat::catalog::{build, codec, json, verify, Bounds, Catalogue, Entry, Kind, Site};
+use reebcat::classify::{classify, Outcome};
+use reebcat::enumerate::{crossing_boundary, Config};
+use reebcat::generate::{freudenthal_box, random_map, MapKind};
+use reebcat::map::BivariateMap;
+use reebcat::mesh::Complex;
+use reebcat::signature::{JacobiRegion, MarkedSignature, RawSignature, RegularRegion};
+
+mod common;
+use common::{find, involutions};
+
+const EDGE_TYPE: u32 = 6;
+const CROSSING_POINTS: u32 = 12;
+
+fn bounds() -> Bounds {
+    Bounds {
+        vertex_degree: 0,
+        edge_degree: 0,
+        crossing_type: 0,
+        edge_boundary_type: EDGE_TYPE,
+        crossing_boundary_points: CROSSING_POINTS,
+    }
+}
+
+fn catalogue() -> Catalogue {
+    let cfg = Config { bounds: bounds(), part: None, force: false, method: Default::default() };
+    build::enumerate(&cfg, &|_, _| {}).expect("the boundary kinds enumerate")
+}
+
+/// (circles, arcs) of the graph on `2k` points with the inner pairs `{x, x^1}`
+/// (above, `shift = 0`) or `{x, x+1}` for odd `x` (below, `shift = 1`) and the
+/// pairs of `o`: a component is an arc iff it holds a point `o` fixes.
+fn brute_side(k: usize, shift: usize, o: &[u8]) -> (u32, u32) {
+    let q = 2 * k;
+    let mut parent: Vec<usize> = (0..q).collect();
+    for j in 0..k {
+        let (x, y) = ((2 * j + shift) % q, (2 * j + 1 + shift) % q);
+        let (rx, ry) = (find(&mut parent, x), find(&mut parent, y));
+        parent[rx] = ry;
+    }
+    for (x, &y) in o.iter().enumerate() {
+        let (rx, ry) = (find(&mut parent, x), find(&mut parent, y as usize));
+        parent[rx] = ry;
+    }
+    let mut fixed: BTreeMap<usize, u32> = BTreeMap::new();
+    for (x, &y) in o.iter().enumerate() {
+        let r = find(&mut parent, x);
+        *fixed.entry(r).or_default() += u32::from(y as usize == x);
+    }
+    let arcs = fixed.values().filter(|&&f| f > 0).count() as u32;
+    (fixed.len() as u32 - arcs, arcs)
+}
+
+/// The marked signature of the edge class (`c_above`, `c_below`, `h`), built
+/// by hand (Lemma B2: every sheet joins the single singular node on both sides).
+fn edge_marked(k: u8, above: u32, below: u32, h: u32) -> MarkedSignature {
+    let side = |c: u32| {
+        let n = (c + h) as usize;
+        (RegularRegion { left: vec![0; n], right: vec![0; n] }, (0..n).map(|x| x >= c as usize).collect::<Vec<_>>())
+    };
+    let ((ra, ma), (rb, mb)) = (side(above), side(below));
+    MarkedSignature {
+        graph: RawSignature { regular: vec![ra, rb], jacobi: vec![JacobiRegion { label: k, nodes: 1, singular: 0 }; 2] },
+        regular_arcs: vec![ma, mb],
+        jacobi_arcs: vec![vec![h > 0]; 2],
+    }
+}
+
+/// Multiplicities per marked text of one site's entries.
+fn by_text(cat: &Catalogue, site: Site) -> BTreeMap<String, (u64, u64)> {
+    cat.entries
+        .iter()
+        .filter(|e| e.site() == site)
+        .map(|e| (e.signature.text.clone(), (e.multiplicity.orientable, e.multiplicity.non_orientable)))
+        .collect()
+}
+
+/// Whether a partial pairing of `2k` points has a point sent to `∂M`.
+fn reaches(o: &[u8]) -> bool {
+    o.iter().enumerate().any(|(x, &y)| x == y as usize)
+}
+
+#[test]
+fn edge_entries_equal_a_brute_force_and_theorem_b5() {
+    let cat = catalogue();
+    for k in 2..=EDGE_TYPE as usize {
+        // Brute force over all T(2k) involutions.
+        let mut want: BTreeMap<String, (u64, u64)> = BTreeMap::new();
+        let (mut all, mut perfect) = (0u64, 0u64);
+        for o in involutions(2 * k) {
+            all += 1;
+            if !reaches(&o) {
+                perfect += 1;
+                continue;
+            }
+            let ((ca, ha), (cb, hb)) = (brute_side(k, 0, &o), brute_side(k, 1, &o));
+            assert_eq!(ha, hb);
+            let text = edge_marked(k as u8, ca, cb, ha).canonical().unwrap().to_text();
+            let ori = (0..2 * k).all(|x| o[x] as usize == x || (x + o[x] as usize) % 2 == 1);
+            let w = want.entry(text).or_default();
+            if ori {
+                w.0 += 1;
+            } else {
+                w.1 += 1;
+            }
+        }
+        assert_eq!(by_text(&cat, Site::EdgeBoundary { k: k as u32 }), want, "k={k}");
+        let cert = cat.certificates.edge_boundary.iter().find(|c| c.k == k as u32).unwrap();
+        assert_eq!((cert.partial_pairings, cert.perfect, cert.orbit_sum), (all, perfect, all), "k={k}");
+        assert_eq!(cert.group_order, 4 * k as u64);
+
+        // Theorem B5: classes ({c_A, c_B}, h), h >= 1, c_A + c_B + h <= k; with an
+        // orientable pairing iff h >= 2 or c_A + c_B + 1 = k (mod 2), with a
+        // non-orientable one iff c_A + c_B + h <= k - 1.
+        let mut theorem: BTreeMap<String, (bool, bool)> = BTreeMap::new();
+        for h in 1..=k as u32 {
+            for a in 0..=k as u32 {
+                for b in a..=k as u32 {
+                    if a + b + h <= k as u32 {
+                        let text = edge_marked(k as u8, a, b, h).canonical().unwrap().to_text();
+                        let ori = h >= 2 || (a + b + 1) % 2 == k as u32 % 2;
+                        theorem.insert(text, (ori, a + b + h < k as u32));
+                    }
+                }
+            }
+        }
+        let got: BTreeMap<String, (bool, bool)> = cat
+            .entries
+            .iter()
+            .filter(|e| e.site() == Site::EdgeBoundary { k: k as u32 })
+            .map(|e| {
+                assert_eq!(e.orientable, e.multiplicity.orientable > 0);
+                (e.signature.text.clone(), (e.multiplicity.orientable > 0, e.multiplicity.non_orientable > 0))
+            })
+            .collect();
+        assert_eq!(got, theorem, "k={k}: Theorem B5");
+        let count: usize = (0..k).map(|s| (s + 2) * (s + 2) / 4).sum();
+        assert_eq!(got.len(), count, "k={k}: Σ floor((s+2)²/4) classes");
+    }
+}
+
+/// Pairings of `o` with a point to `∂M` whose two edges no exit–exit pair joins
+/// (Lemma B6 (3)), counted directly.
+fn separated(k: usize, o: &[u8]) -> bool {
+    let q1 = 2 * k;
+    !o.iter().enumerate().any(|(x, &y)| (x < q1) != ((y as usize) < q1))
+}
+
+#[test]
+fn crossing_entries_equal_the_raw_tally_over_every_partial_pairing() {
+    let cat = catalogue();
+    let mut sites = 0;
+    for k in 2..=(CROSSING_POINTS / 4) as usize {
+        for m in k..=(CROSSING_POINTS as usize / 2 - k) {
+            sites += 1;
+            let mut want: BTreeMap<String, (u64, u64)> = BTreeMap::new();
+            let (mut all, mut perfect, mut sep) = (0u64, 0u64, 0u64);
+            for o in involutions(2 * (k + m)) {
+                all += 1;
+                if !reaches(&o) {
+                    perfect += 1;
+                    continue;
+                }
+                if separated(k, &o) {
+                    sep += 1;
+                    continue;
+                }
+                let c = crossing_boundary::evaluate(k, m, &o).unwrap();
+                assert!(c.connected());
+                let text = crossing_boundary::signature(k as u8, m as u8, &c).canonical().unwrap().to_text();
+                let w = want.entry(text).or_default();
+                if crossing_boundary::orientable(k, &o) {
+                    w.0 += 1;
+                } else {
+                    w.1 += 1;
+                }
+            }
+            let site = Site::CrossingBoundary { k: k as u32, m: m as u32 };
+            assert_eq!(by_text(&cat, site), want, "{site}");
+            let cert = cat.certificates.crossing_boundary.iter().find(|c| (c.k, c.m) == (k as u32, m as u32)).unwrap();
+            assert_eq!((cert.partial_pairings, cert.perfect, cert.separated, cert.orbit_sum), (all, perfect, sep, all));
+        }
+    }
+    // (2,2), (2,3), (2,4), (3,3) and nothing else.
+    assert_eq!(sites, 4);
+    assert_eq!(cat.certificates.crossing_boundary.len(), 4);
+    assert!(cat.entries.iter().all(|e| cat.bounds.contains(&e.site())));
+}
+
+#[test]
+fn ids_names_and_representatives_of_boundary_entries() {
+    let cat = catalogue();
+    let mut classes = BTreeSet::new();
+    for e in cat.entries.iter().filter(|e| e.kind.is_marked()) {
+        // Ids hash the kind with the marked text: never a closed id.
+        assert_eq!(e.id, build::entry_id_of_text(build::group_key(e), &e.signature.text));
+        assert_ne!(e.id, build::entry_id((Kind::Edge, e.k.unwrap(), 0), &e.signature.graph));
+        assert_eq!(e.class, build::class_id_of_text(&e.signature.text));
+        assert_ne!(e.class, build::class_id(&e.signature.graph));
+        assert!(classes.insert(e.class.clone()));
+        assert!(e.transitions.is_empty());
+        // The representative is a partial pairing with a point to ∂M giving the entry.
+        let points = 2 * (e.k.unwrap() + e.m.unwrap_or(0)) as usize;
+        let o = build::partner_of_pairs(&e.representative.pairing, points).unwrap();
+        assert!(reaches(&o), "{}", e.id);
+        let marked = if e.kind == Kind::EdgeBoundary {
+            let k = e.k.unwrap() as usize;
+            let ((ca, h), (cb, _)) = (brute_side(k, 0, &o), brute_side(k, 1, &o));
+            assert_eq!(e.name, format!("k={k}: {}-{} +{h} arc{}", ca.min(cb), ca.max(cb), if h == 1 { "" } else { "s" }));
+            edge_marked(k as u8, ca, cb, h)
+        } else {
+            let (k, m) = (e.k.unwrap() as usize, e.m.unwrap() as usize);
+            crossing_boundary::signature(k as u8, m as u8, &crossing_boundary::evaluate(k, m, &o).unwrap())
+        };
+        assert_eq!(marked.canonical().unwrap().to_text(), e.signature.text, "{}", e.id);
+    }
+    let names: BTreeSet<&str> = cat.entries.iter().map(|e| e.name.as_str()).collect();
+    assert_eq!(names.len(), cat.entries.len(), "names are unique");
+}
+
+#[test]
+fn the_file_forms_hold_the_boundary_kinds_and_verify_checks_them() {
+    let cat = catalogue();
+    let text = json::to_json(&cat);
+    assert!(text.contains("\"edge_boundary_type\": ") || text.contains("\"edge_boundary_type\":"));
+    assert_eq!(json::from_json(&text, "t").unwrap(), cat);
+    let bin = codec::encode(&cat);
+    assert!(bin.starts_with(b"REEBCAT\x02"));
+    assert_eq!(codec::decode(&bin, "t").unwrap(), cat);
+    let dir = std::env::temp_dir().join(format!("reebcat-boundary-split-{}", std::process::id()));
+    let manifest = reebcat::catalog::shards::split(&cat, &dir).unwrap();
+    let files: Vec<&str> = manifest.shards.iter().map(|s| s.file.as_str()).collect();
+    assert_eq!(files, ["edges.json.gz", "edges-boundary.json.gz", "crossings-boundary.json.gz"]);
+    assert_eq!(reebcat::catalog::shards::load(&dir, &|_, _| true).unwrap().0, cat);
+    std::fs::remove_dir_all(&dir).ok();
+
+    let report = verify::verify(&cat, "t", &verify::VerifyOptions::default()).unwrap();
+    assert_eq!(report.entries, cat.entries.len());
+    assert_eq!(report.certificates, 1 + (EDGE_TYPE as usize - 1) + 4);
+    let sub = verify::VerifyOptions { subset: Some(Kind::CrossingBoundary), ..Default::default() };
+    let n = cat.entries.iter().filter(|e| e.kind == Kind::CrossingBoundary).count();
+    assert_eq!(verify::verify(&cat, "t", &sub).unwrap().entries, n);
+
+    // Each of these edits must be caught.
+    let first = cat.entries.iter().position(|e| e.kind == Kind::EdgeBoundary).unwrap();
+    let edits: Vec<Box<dyn Fn(&mut Catalogue)>> = vec![
+        Box::new(move |c| c.entries[first].multiplicity.orientable += 1),
+        Box::new(move |c| {
+            let e = &mut c.entries[first];
+            let other = e.multiplicity.orientable;
+            e.multiplicity.orientable = e.multiplicity.non_orientable;
+            e.multiplicity.non_orientable = other;
+        }),
+        Box::new(move |c| c.entries[first].representative.pairing = vec![[0, 1], [2, 3], [4, 5], [6, 7]]),
+        Box::new(|c| c.certificates.edge_boundary[0].orbit_sum += 1),
+        Box::new(|c| {
+            c.entries.retain(|e| e.kind != Kind::CrossingBoundary || e.k != Some(3));
+        }),
+    ];
+    for (i, edit) in edits.iter().enumerate() {
+        let mut bad = cat.clone();
+        edit(&mut bad);
+        json::seal(&mut bad);
+        if bad == cat {
+            continue;
+        }
+        assert!(verify::verify(&bad, "t", &verify::VerifyOptions::default()).is_err(), "edit {i} passed verify");
+    }
+    // A marked text that is not its graph's is refused on load.
+    let mut bad = cat.clone();
+    let e: &mut Entry = &mut bad.entries[first];
+    e.signature.text = e.signature.text.replacen('*', "", 1);
+    json::seal(&mut bad);
+    assert!(json::from_json(&json::to_json(&bad), "t").is_err());
+}
+
+#[test]
+fn classify_finds_an_entry_for_every_boundary_reaching_edge_and_crossing() {
+    let index = Index::new(catalogue());
+    let (mut edges, mut crossings, mut beyond) = (0, 0, 0);
+    for seed in 0..6u64 {
+        let raw = freudenthal_box(4, 3, 3).unwrap();
+        let cx = Complex::new(raw.n_vertices, raw.tets).unwrap();
+        let (f, g) = random_map(cx.n_vertices(), MapKind::Float, seed);
+        let map = BivariateMap::from_fields(&f, &g).unwrap();
+        let census = classify(&cx, &map, Some(&index)).unwrap();
+        let mesh = BivariateMesh::new(&cx, &map).unwrap();
+        for it in &census.items {
+            let Some(marked) = &it.boundary_signature else {
+                // Vertices are the only items still without a kind.
+                if it.outcome == Outcome::ReachesBoundary {
+                    assert_eq!(it.kind, Kind::Vertex, "{}", it.simplex);
+                }
+                continue;
+            };
+            let site = match it.kind {
+                Kind::Edge => Site::EdgeBoundary { k: it.params[0] },
+                Kind::Crossing => Site::CrossingBoundary { k: it.params[0], m: it.params[1] },
+                _ => panic!("{}: a marked vertex", it.simplex),
+            };
+            if !index.catalogue().bounds.contains(&site) {
+                assert!(matches!(it.outcome, Outcome::New | Outcome::KnownClass { .. }), "{}: {:?}", it.simplex, it.outcome);
+                beyond += 1;
+                continue;
+            }
+            let Outcome::Found(id) = &it.outcome else { panic!("{} ({site}): {:?}", it.simplex, it.outcome) };
+            let e = index.entry(id).unwrap();
+            assert_eq!((e.site(), &e.signature.text), (site, marked), "{}", it.simplex);
+            if it.kind == Kind::Edge {
+                // The entry's marked graph is the walk-fiber oracle's (bivariate::neighbourhood).
+                let eid = cx.edge_id(it.vertices[0], it.vertices[1]).unwrap() as u32;
+                let oracle = edge_neighbourhood(&mesh, eid).unwrap().marked.canonical().unwrap();
+                assert_eq!(oracle.to_text(), e.signature.text, "{}", it.simplex);
+                edges += 1;
+            } else {
+                crossings += 1;
+            }
+        }
+        let t = census.totals();
+        let marked = census.items.iter().filter(|i| i.boundary_signature.is_some()).count() as u64;
+        assert_eq!(t.marked, marked);
+        assert_eq!(t.classified, census.items.len() as u64 - census.reaches_boundary);
+    }
+    assert!(edges > 20 && crossings > 5, "{edges} edges, {crossings} crossings, {beyond} beyond the bounds");
+}
