@@ -214,7 +214,7 @@ pub fn build_marked(
         },
         bounds,
         part,
-        conventions: conventions(),
+        conventions: conventions_for(&bounds),
         certificates,
         entries,
         content_sha256: String::new(),
@@ -294,6 +294,20 @@ pub fn partner_of_pairs(pairs: &[[u8; 2]], points: usize) -> Option<Vec<u8>> {
     }
     o.iter().all(|&p| p != u8::MAX).then_some(o)
 }
+
+/// The conventions recorded in a file with these bounds: [`conventions`], and
+/// for a catalogue with boundary kinds one more, on them (so files without them,
+/// the split form of degree 9 among them, keep theirs).
+pub fn conventions_for(bounds: &Bounds) -> Vec<String> {
+    let mut c = conventions();
+    if bounds.has_boundary_kinds() {
+        c.push(BOUNDARY_CONVENTION.to_string());
+    }
+    c
+}
+
+/// The convention of the boundary kinds (proofs/boundary.md, docs/CATALOG.md).
+pub const BOUNDARY_CONVENTION: &str = "boundary kinds: edge_boundary and crossing_boundary are interior edges and crossings whose outer fiber reaches the mesh boundary (a partial outer pairing, a point sent to the boundary being its own partner, written [x,x] in representatives); signature.text is the canonical marked signature (an arc regular node followed by *, a Jacobi region with arcs by * and their node numbers; equivalence keeps the marks), signature.graph that graph without marks, class the hash of the marked text; crossings only when some exit-exit pair joins the edges; multiplicity counts the partial pairings with a point on the boundary, by orientability (only exit-exit pairs constrain it); no transitions (removal on marked graphs is not decided)";
 
 /// The conventions recorded in every file.
 pub fn conventions() -> Vec<String> {

@@ -250,6 +250,13 @@ fn print_header<G>(file: &Path, cat: &Catalogue<G>) -> Result<()> {
         b.edge_degree,
         b.crossing_type
     );
+    if b.has_boundary_kinds() {
+        outln!(
+            "boundary kinds: edge_boundary types 2..={}, crossing_boundary with 2k+2m <= {} exit points",
+            b.edge_boundary_type,
+            b.crossing_boundary_points
+        );
+    }
     outln!("entries: {}", cat.entries.len());
     match cat.part.as_deref() {
         Some(p) => outln!("part: {p} of a split run (merge the parts with `reebcat catalog merge`)"),

@@ -27,7 +27,7 @@ pub struct EnumerateArgs {
     #[arg(long, default_value_t = 0)]
     edge_boundary_type: u32,
     /// Most exit points 2k+2m of the crossings reaching the mesh boundary (kind
-    /// `crossing_boundary`, Lemma B6) [0: none; at most 14].
+    /// `crossing_boundary`, Lemma B6) [0: none; at most 16].
     #[arg(long, default_value_t = 0)]
     crossing_boundary_points: u32,
     /// Output JSON file (`-`: standard output) [default: catalog/local/catalogue-v<N>-e<D>-x<K>.json].

@@ -225,8 +225,9 @@ pub struct Certificate {
 /// Marked classes with a point sent to `∂M`, by canonical text.
 pub type Classes = BTreeMap<String, ClassCount>;
 
-/// Largest number of exit points enumerated (`T(14)` = 2.4·10⁶ pairings).
-pub const MAX_POINTS: usize = 14;
+/// Largest number of exit points enumerated: `T(16)` = 4.6·10⁷ pairings per
+/// type pair, (2,6), (3,5), (4,4) (`T(18)` = 10⁹ would take about twenty times as long).
+pub const MAX_POINTS: usize = 16;
 
 /// Enumerates the partial pairings of a crossing of types `2 <= k <= m` one per
 /// orbit of the crossing group (`D_2k × D_2m`, with the edge exchange when `k = m`;
