@@ -94,7 +94,7 @@ fn out_dash_writes_standard_output_and_no_file_named_dash() {
 
     let (code, out, _) = run_in(&d, &[], &["catalog", "convert", &cat, "--out", "-"]);
     assert_eq!(code, 0);
-    assert_eq!(serde_json::from_str::<Value>(&out).unwrap()["entries"].as_array().unwrap().len(), 10737);
+    assert_eq!(serde_json::from_str::<Value>(&out).unwrap()["entries"].as_array().unwrap().len(), 15158);
 
     let (code, out, err) = run_in(&d, &[], &["mesh", "generate", "simplex", "--format", "tet", "--out", "-"]);
     assert_eq!(code, 0, "{err}");

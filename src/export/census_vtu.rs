@@ -110,7 +110,12 @@ fn entry_of(it: &Item) -> Option<&str> {
 /// The class id of an item's signature (the catalogue's `class` of it, whatever the
 /// outcome); none without a signature.
 fn class_of(it: &Item) -> Option<String> {
-    (!it.signature.is_empty()).then(|| class_id_of_text(&it.signature))
+    // A boundary-reaching edge or crossing has no closed signature; its class is
+    // that of its marked signature, as the boundary kinds' entries record it.
+    match &it.boundary_signature {
+        Some(marked) if it.signature.is_empty() => Some(class_id_of_text(marked)),
+        _ => (!it.signature.is_empty()).then(|| class_id_of_text(&it.signature)),
+    }
 }
 
 impl Tables {
