@@ -28,6 +28,10 @@ pub fn sheet_names(sig: &RawSignature) -> Vec<String> {
 pub fn entry_text(e: &Entry) -> String {
     let sig = &e.signature.graph;
     let m = sig.m();
+    // The boundary kinds' marks (circle or arc), from the marked text; loading
+    // checked that it parses.
+    let marked = if e.kind.is_marked() { crate::signature::MarkedSignature::from_text(&e.signature.text).ok() } else { None };
+    let arc = |i: usize, x: usize| marked.as_ref().is_some_and(|mk| mk.regular_arcs[i][x]);
     let mut s = String::new();
     let _ = writeln!(s, "{}  {}", e.id, e.name);
     let _ = writeln!(
@@ -56,10 +60,11 @@ pub fn entry_text(e: &Entry) -> String {
         for x in 0..r.nodes() as usize {
             let _ = writeln!(
                 s,
-                "  {:<5} sheet  J{prev}.{} -- R{i}.{x} -- J{i}.{}",
+                "  {:<5} sheet  J{prev}.{} -- R{i}.{x} -- J{i}.{}{}",
                 if x == 0 { format!("R{i}") } else { String::new() },
                 r.left[x],
-                r.right[x]
+                r.right[x],
+                if arc(i, x) { "  (arc: ends on the boundary)" } else { "" }
             );
         }
         let j = &sig.jacobi[i];
@@ -78,7 +83,9 @@ pub fn entry_text(e: &Entry) -> String {
     }
     let _ = writeln!(s, "sheets: {}", sheet_names(sig).join(" "));
     let _ = writeln!(s, "transitions (reebcat simplify {} --sheet R<i>.<x>):", e.id);
-    if e.transitions.is_empty() {
+    if e.kind.is_marked() {
+        let _ = writeln!(s, "  none (removing a sheet of a marked graph is not decided, proofs/boundary.md)");
+    } else if e.transitions.is_empty() {
         let _ = writeln!(s, "  none (no sheets)");
     }
     for t in &e.transitions {
