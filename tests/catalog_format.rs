@@ -385,6 +385,9 @@ fn the_v1_catalogue_loads_and_maps_into_v2() {
     assert_eq!(map.len(), v1.entries.len());
     assert!(map.iter().all(|m| !m.ids.is_empty()));
     let targets: std::collections::BTreeSet<&String> = map.iter().flat_map(|m| &m.ids).collect();
-    assert_eq!(targets.len(), v2.entries.len(), "every v2 entry comes from one v1 entry");
+    // Schema 1 has no boundary kinds: every closed v2 entry comes from one v1 entry.
+    let closed = v2.entries.iter().filter(|e| !e.kind.is_marked()).count();
+    assert_eq!(targets.len(), closed, "every closed v2 entry comes from one v1 entry");
+    assert!(closed < v2.entries.len(), "the published v2 has boundary kinds");
     assert!(map.iter().any(|m| m.ids.len() > 1), "some v1 class splits");
 }

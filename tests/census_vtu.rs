@@ -110,7 +110,8 @@ fn row_of_item(kind: &str, i: usize, it: &Value) -> Row {
         outcome: Some(o["status"].as_str().unwrap().into()),
         jacobi_type: Some(it["jacobi_type"].as_str().unwrap().into()),
         entry: o["entry"].as_str().map(String::from),
-        class: it["signature"].as_str().map(class_of_signature),
+        // A boundary-reaching edge or crossing: the class of its marked signature.
+        class: it["signature"].as_str().or(it["boundary_signature"].as_str()).map(class_of_signature),
     }
 }
 
@@ -230,7 +231,7 @@ fn check(js: &Value, mesh: &VtuGrid, jacobi: &VtuGrid, tets: &[[u32; 4]]) {
     };
     let tables = [
         ("entry_names", distinct(&|it| it["outcome"]["entry"].as_str().map(String::from))),
-        ("class_names", distinct(&|it| it["signature"].as_str().map(class_of_signature))),
+        ("class_names", distinct(&|it| it["signature"].as_str().or(it["boundary_signature"].as_str()).map(class_of_signature))),
         ("jacobi_type_names", distinct(&|it| it["jacobi_type"].as_str().map(String::from))),
     ];
     for (name, want) in tables {

@@ -243,11 +243,20 @@ fn the_cli_lists_neighbourhoods_that_reach_the_boundary() {
     let json: serde_json::Value =
         serde_json::from_str(&run(&["classify", m, "--fields", "f,g", "--json"])).unwrap();
     let items = json["items"].as_array().unwrap();
+    // Edges and crossings reaching the boundary are classified by their marked
+    // signature (the published catalogue's boundary kinds); vertices reach it.
+    let marked = items.iter().filter(|i| i["boundary_signature"].is_string()).count() as u64;
+    assert!(marked > 0);
+    assert_eq!(json["totals"]["marked"].as_u64().unwrap(), marked);
+    assert!(items
+        .iter()
+        .filter(|i| i["boundary_signature"].is_string())
+        .all(|i| i["outcome"]["status"] != "missing" && i["signature"].is_null()));
     let reach: Vec<_> = items
         .iter()
         .filter(|i| i["outcome"]["status"] == "reaches_boundary")
         .collect();
-    assert!(!reach.is_empty());
+    assert!(reach.iter().all(|i| i["kind"] == "vertex"));
     assert_eq!(
         json["totals"]["reaches_boundary"].as_u64().unwrap(),
         reach.len() as u64
@@ -255,13 +264,13 @@ fn the_cli_lists_neighbourhoods_that_reach_the_boundary() {
     // Boundary of a 3 x 3 x 2 box: 4(9 + 6 + 6) = 84 triangles, 126 edges, 44 vertices.
     assert_eq!(json["totals"]["boundary_simplices"].as_u64().unwrap(), 126 + 44);
     let text = run(&["classify", m, "--fields", "f,g"]);
-    // `simplex` is the list of vertex ids; the text names it `vertex v` or `edge a-b`.
-    let ids: Vec<String> = reach[0]["simplex"].as_array().unwrap().iter().map(|v| v.to_string()).collect();
-    let first = format!("{} {}", reach[0]["kind"].as_str().unwrap(), ids.join("-"));
-    assert!(
-        text.contains(&format!("REACHES BOUNDARY {first} (")),
-        "{text}"
-    );
+    // `simplex` is the list of vertex ids; the text names it `vertex v`.
+    if let Some(r) = reach.first() {
+        let ids: Vec<String> = r["simplex"].as_array().unwrap().iter().map(|v| v.to_string()).collect();
+        let first = format!("{} {}", r["kind"].as_str().unwrap(), ids.join("-"));
+        assert!(text.contains(&format!("REACHES BOUNDARY {first} (")), "{text}");
+    }
+    assert!(text.contains(&format!("({marked} of all these: edges and crossings reaching the boundary")), "{text}");
     let ids = run(&["classify", m, "--fields", "f,g", "--ids"]);
     assert_eq!(ids.matches("ReachesBoundary").count(), reach.len());
     std::fs::remove_dir_all(&dir).ok();

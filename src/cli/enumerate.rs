@@ -22,12 +22,12 @@ pub struct EnumerateArgs {
     /// Largest Jacobi type of crossing edges; default: half the vertex degree.
     #[arg(long)]
     crossing_type: Option<u32>,
-    /// Largest type of the interior edges reaching the mesh boundary (kind
-    /// `edge_boundary`, types 2..=T; proofs/boundary.md, Theorem B5) [0: none; at most 9].
+    /// Largest type of the interior edges reaching the mesh boundary (catalogue
+    /// kind edge_boundary, types 2..=T; proofs/boundary.md, Theorem B5) [0: none; at most 9].
     #[arg(long, default_value_t = 0)]
     edge_boundary_type: u32,
-    /// Most exit points 2k+2m of the crossings reaching the mesh boundary (kind
-    /// `crossing_boundary`, Lemma B6) [0: none; at most 16].
+    /// Most exit points 2k+2m of the crossings reaching the mesh boundary (catalogue
+    /// kind crossing_boundary, Lemma B6) [0: none; at most 16].
     #[arg(long, default_value_t = 0)]
     crossing_boundary_points: u32,
     /// Output JSON file (`-`: standard output) [default: catalog/local/catalogue-v<N>-e<D>-x<K>.json].
