@@ -169,9 +169,13 @@ pub fn census_json(c: &Census) -> serde_json::Value {
         .map(|it| {
             let p = |i: usize| it.params.get(i).copied().unwrap_or(0);
             let site = match it.kind {
-                Kind::Vertex => format!("n={}", p(0)),
+                Kind::Vertex | Kind::VertexBoundary | Kind::BoundaryVertex => format!("n={}", p(0)),
                 Kind::Edge | Kind::EdgeBoundary => format!("k={}", p(0)),
+                Kind::BoundaryEdge => format!("j={}", p(0)),
                 Kind::Crossing | Kind::CrossingBoundary => format!("k={},m={}", p(0), p(1)),
+                Kind::BoundaryCrossing => {
+                    format!("{},{}", crate::jacobi::label_text(p(0) as u8), crate::jacobi::label_text(p(1) as u8))
+                }
             };
             let outcome = match &it.outcome {
                 Outcome::Found(id) => json!({"status": "found", "entry": id}),

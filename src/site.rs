@@ -27,6 +27,14 @@ pub enum Kind {
     EdgeBoundary,
     /// An interior crossing whose outer fiber reaches `∂M` (Lemma B6).
     CrossingBoundary,
+    /// An interior vertex whose outer fiber reaches `∂M` (Lemma B10).
+    VertexBoundary,
+    /// A vertex of `∂M` (a disk link; Lemma B9).
+    BoundaryVertex,
+    /// A Jacobi edge of `∂M` (Lemma B7).
+    BoundaryEdge,
+    /// A crossing with an edge of `∂M` (Lemma B11).
+    BoundaryCrossing,
 }
 
 impl Kind {
@@ -38,13 +46,17 @@ impl Kind {
             Kind::Vertex => "vertex",
             Kind::EdgeBoundary => "edge_boundary",
             Kind::CrossingBoundary => "crossing_boundary",
+            Kind::VertexBoundary => "vertex_boundary",
+            Kind::BoundaryVertex => "boundary_vertex",
+            Kind::BoundaryEdge => "boundary_edge",
+            Kind::BoundaryCrossing => "boundary_crossing",
         }
     }
 
     /// Whether entries of this kind are keyed by a marked signature graph
     /// (circle/arc marks, proofs/boundary.md, Decided (a)).
     pub fn is_marked(self) -> bool {
-        matches!(self, Kind::EdgeBoundary | Kind::CrossingBoundary)
+        !matches!(self, Kind::Edge | Kind::Crossing | Kind::Vertex)
     }
 }
 
@@ -61,6 +73,15 @@ pub enum Site {
     EdgeBoundary { k: u32 },
     /// An interior crossing of types `k ≤ m` whose outer fiber reaches `∂M`.
     CrossingBoundary { k: u32, m: u32 },
+    /// An interior vertex of degree `n` whose outer fiber reaches `∂M`.
+    VertexBoundary { n: u32 },
+    /// A vertex of `∂M` of degree `n` with a Jacobi central edge.
+    BoundaryVertex { n: u32 },
+    /// A Jacobi edge of `∂M` of type `j` (`j ≠ 1` side changes along its link path).
+    BoundaryEdge { j: u32 },
+    /// A crossing of edges with Jacobi labels `a ≤ b` (an interior type `k`, or
+    /// [`crate::jacobi::boundary_label`]`(j)` for an edge of `∂M`; at least one).
+    BoundaryCrossing { a: u32, b: u32 },
 }
 
 impl Site {
@@ -82,6 +103,10 @@ impl Site {
             Site::Vertex { .. } => Kind::Vertex,
             Site::EdgeBoundary { .. } => Kind::EdgeBoundary,
             Site::CrossingBoundary { .. } => Kind::CrossingBoundary,
+            Site::VertexBoundary { .. } => Kind::VertexBoundary,
+            Site::BoundaryVertex { .. } => Kind::BoundaryVertex,
+            Site::BoundaryEdge { .. } => Kind::BoundaryEdge,
+            Site::BoundaryCrossing { .. } => Kind::BoundaryCrossing,
         }
     }
 
@@ -90,7 +115,9 @@ impl Site {
         match *self {
             Site::Edge { k } | Site::EdgeBoundary { k } => vec![k],
             Site::Crossing { k, m } | Site::CrossingBoundary { k, m } => vec![k, m],
-            Site::Vertex { n } => vec![n],
+            Site::Vertex { n } | Site::VertexBoundary { n } | Site::BoundaryVertex { n } => vec![n],
+            Site::BoundaryEdge { j } => vec![j],
+            Site::BoundaryCrossing { a, b } => vec![a, b],
         }
     }
 }
@@ -105,6 +132,15 @@ impl fmt::Display for Site {
             Site::Vertex { n } => write!(f, "vertex n={n}"),
             Site::EdgeBoundary { k } => write!(f, "edge_boundary k={k}"),
             Site::CrossingBoundary { k, m } => write!(f, "crossing_boundary k={k},m={m}"),
+            Site::VertexBoundary { n } => write!(f, "vertex_boundary n={n}"),
+            Site::BoundaryVertex { n } => write!(f, "boundary_vertex n={n}"),
+            Site::BoundaryEdge { j } => write!(f, "boundary_edge j={j}"),
+            Site::BoundaryCrossing { a, b } => write!(
+                f,
+                "boundary_crossing {},{}",
+                crate::jacobi::label_text(a as u8),
+                crate::jacobi::label_text(b as u8)
+            ),
         }
     }
 }

@@ -89,7 +89,7 @@ impl Goal {
             Kind::Edge => 2 * e.k.unwrap_or(0) <= self.edge_degree,
             Kind::Crossing => e.m.unwrap_or(0) <= self.crossing_type,
             // Witnesses are closed meshes, whose outer fibers never reach a boundary.
-            Kind::EdgeBoundary | Kind::CrossingBoundary => false,
+            _ => false,
         }
     }
 }
@@ -515,9 +515,11 @@ impl Coverage {
         let mut c = Coverage::default();
         for e in cat.entries.iter().filter(|e| goal.contains(e)) {
             let degree = match e.kind {
-                Kind::Vertex => format!("n={}", e.n.unwrap_or(0)),
-                Kind::Edge | Kind::EdgeBoundary => format!("k={}", e.k.unwrap_or(0)),
-                Kind::Crossing | Kind::CrossingBoundary => format!("({},{})", e.k.unwrap_or(0), e.m.unwrap_or(0)),
+                Kind::Vertex | Kind::VertexBoundary | Kind::BoundaryVertex => format!("n={}", e.n.unwrap_or(0)),
+                Kind::Edge | Kind::EdgeBoundary | Kind::BoundaryEdge => format!("k={}", e.k.unwrap_or(0)),
+                Kind::Crossing | Kind::CrossingBoundary | Kind::BoundaryCrossing => {
+                    format!("({},{})", e.k.unwrap_or(0), e.m.unwrap_or(0))
+                }
             };
             let row = c.rows.entry((e.kind.as_str().to_string(), degree)).or_default();
             let w = found.get(&e.id);

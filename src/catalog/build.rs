@@ -70,6 +70,10 @@ pub fn entry_id_of_text(key: GroupKey, text: &str) -> String {
         Kind::Vertex => format!("V{}-{h}", key.1),
         Kind::EdgeBoundary => format!("EB{}-{h}", key.1),
         Kind::CrossingBoundary => format!("XB{}.{}-{h}", key.1, key.2),
+        Kind::VertexBoundary => format!("VB{}-{h}", key.1),
+        Kind::BoundaryVertex => format!("BV{}-{h}", key.1),
+        Kind::BoundaryEdge => format!("BE{}-{h}", key.1),
+        Kind::BoundaryCrossing => format!("BX{}.{}-{h}", key.1, key.2),
     }
 }
 
@@ -119,7 +123,7 @@ fn base_name(key: GroupKey, sig: &RawSignature) -> String {
             format!("({},{}): {}", key.1, key.2, q.join("-"))
         }
         Kind::Vertex => jacobi_type(&sig.labels()),
-        Kind::EdgeBoundary | Kind::CrossingBoundary => unreachable!("marked kinds are named by marked_base_name"),
+        _ => unreachable!("marked kinds are named by marked_base_name"),
     }
 }
 
@@ -330,9 +334,9 @@ pub fn conventions() -> Vec<String> {
 
 fn entry(key: GroupKey, name: String, sig: &RawSignature, count: &ClassCount) -> Entry {
     let (k, m, n) = match key.0 {
-        Kind::Edge | Kind::EdgeBoundary => (Some(key.1), None, None),
-        Kind::Crossing | Kind::CrossingBoundary => (Some(key.1), Some(key.2), None),
-        Kind::Vertex => (None, None, Some(key.1)),
+        Kind::Edge | Kind::EdgeBoundary | Kind::BoundaryEdge => (Some(key.1), None, None),
+        Kind::Crossing | Kind::CrossingBoundary | Kind::BoundaryCrossing => (Some(key.1), Some(key.2), None),
+        Kind::Vertex | Kind::VertexBoundary | Kind::BoundaryVertex => (None, None, Some(key.1)),
     };
     let equivalent_to = if key.0 == Kind::Vertex {
         edge_equivalent(sig).map(|(ek, es)| entry_id(ek, &es))
@@ -371,9 +375,9 @@ fn entry(key: GroupKey, name: String, sig: &RawSignature, count: &ClassCount) ->
 /// An entry's tally key: `(kind, k, 0)`, `(kind, k, m)`, `(vertex, n, 0)`.
 pub fn group_key(e: &Entry) -> GroupKey {
     match e.kind {
-        Kind::Edge | Kind::EdgeBoundary => (e.kind, e.k.unwrap_or(0), 0),
-        Kind::Crossing | Kind::CrossingBoundary => (e.kind, e.k.unwrap_or(0), e.m.unwrap_or(0)),
-        Kind::Vertex => (Kind::Vertex, e.n.unwrap_or(0), 0),
+        Kind::Edge | Kind::EdgeBoundary | Kind::BoundaryEdge => (e.kind, e.k.unwrap_or(0), 0),
+        Kind::Crossing | Kind::CrossingBoundary | Kind::BoundaryCrossing => (e.kind, e.k.unwrap_or(0), e.m.unwrap_or(0)),
+        Kind::Vertex | Kind::VertexBoundary | Kind::BoundaryVertex => (e.kind, e.n.unwrap_or(0), 0),
     }
 }
 

@@ -37,8 +37,11 @@ pub const PAGE: usize = 60;
 pub fn degree_of(e: &Entry) -> String {
     match e.kind {
         Kind::Edge | Kind::EdgeBoundary => format!("k={}", e.k.unwrap_or(0)),
-        Kind::Crossing | Kind::CrossingBoundary => format!("k={},m={}", e.k.unwrap_or(0), e.m.unwrap_or(0)),
-        Kind::Vertex => format!("n={}", e.n.unwrap_or(0)),
+        Kind::BoundaryEdge => format!("j={}", e.k.unwrap_or(0)),
+        Kind::Crossing | Kind::CrossingBoundary | Kind::BoundaryCrossing => {
+            format!("k={},m={}", e.k.unwrap_or(0), e.m.unwrap_or(0))
+        }
+        Kind::Vertex | Kind::VertexBoundary | Kind::BoundaryVertex => format!("n={}", e.n.unwrap_or(0)),
     }
 }
 

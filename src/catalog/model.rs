@@ -117,6 +117,9 @@ impl Bounds {
             Site::CrossingBoundary { k, m } => {
                 k >= 2 && 2 * (u64::from(k) + u64::from(m)) <= u64::from(self.crossing_boundary_points)
             }
+            // The simplices of ∂M and the vertices reaching it are predicted and
+            // enumerated (proofs/boundary.md) but have no catalogue entries yet.
+            Site::VertexBoundary { .. } | Site::BoundaryVertex { .. } | Site::BoundaryEdge { .. } | Site::BoundaryCrossing { .. } => false,
         }
     }
 
@@ -195,6 +198,10 @@ impl<G> Entry<G> {
             Kind::Vertex => Site::Vertex { n: self.n.unwrap_or(0) },
             Kind::EdgeBoundary => Site::EdgeBoundary { k: self.k.unwrap_or(0) },
             Kind::CrossingBoundary => Site::crossing_boundary(self.k.unwrap_or(0), self.m.unwrap_or(0)),
+            Kind::VertexBoundary => Site::VertexBoundary { n: self.n.unwrap_or(0) },
+            Kind::BoundaryVertex => Site::BoundaryVertex { n: self.n.unwrap_or(0) },
+            Kind::BoundaryEdge => Site::BoundaryEdge { j: self.k.unwrap_or(0) },
+            Kind::BoundaryCrossing => Site::BoundaryCrossing { a: self.k.unwrap_or(0), b: self.m.unwrap_or(0) },
         }
     }
 }

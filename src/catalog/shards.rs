@@ -81,6 +81,10 @@ fn shard_file(kind: Kind, degree: Option<u32>) -> String {
         (Kind::Vertex, d) => format!("vertices-{}.json.gz", d.unwrap_or(0)),
         (Kind::EdgeBoundary, _) => "edges-boundary.json.gz".into(),
         (Kind::CrossingBoundary, _) => "crossings-boundary.json.gz".into(),
+        (Kind::VertexBoundary, d) => format!("vertices-boundary-{}.json.gz", d.unwrap_or(0)),
+        (Kind::BoundaryVertex, d) => format!("boundary-vertices-{}.json.gz", d.unwrap_or(0)),
+        (Kind::BoundaryEdge, _) => "boundary-edges.json.gz".into(),
+        (Kind::BoundaryCrossing, _) => "boundary-crossings.json.gz".into(),
     }
 }
 

@@ -74,7 +74,7 @@ fn in_bounds(e: &Entry, b: &Bounds) -> bool {
         Kind::Edge => e.k.is_some_and(|k| 2 * k <= b.edge_degree.max(1)),
         Kind::Crossing => e.m.is_some_and(|m| m <= b.crossing_type),
         Kind::Vertex => e.n.is_some_and(|n| n <= b.vertex_degree),
-        Kind::EdgeBoundary | Kind::CrossingBoundary => b.contains(&e.site()),
+        _ => b.contains(&e.site()),
     }
 }
 
@@ -121,7 +121,6 @@ fn representative_gives_class(e: &Entry) -> crate::Result<bool> {
         return marked_representative_gives_class(e);
     }
     let sig = match e.kind {
-        Kind::EdgeBoundary | Kind::CrossingBoundary => unreachable!("marked kinds are checked above"),
         Kind::Vertex => super::lookup::vertex_signature(&r.domain, &r.dtp, &pairs)?,
         Kind::Edge => super::lookup::edge_signature_of(e.k.unwrap_or(0), &pairs)?,
         Kind::Crossing => {
@@ -129,6 +128,7 @@ fn representative_gives_class(e: &Entry) -> crate::Result<bool> {
             let o = super::lookup::parse_pairing(&pairs, 2 * (k + m) as usize)?;
             crate::predict::predict(&crate::predict::LocalData::Crossing { k, m }, &o)?.graph().cloned()
         }
+        _ => unreachable!("marked kinds are checked above"),
     };
     Ok(sig.map(|g| g.canonical()) == Some(e.signature.graph.clone()))
 }
@@ -341,6 +341,10 @@ pub fn verify_with_progress(
             Kind::EdgeBoundary => (b.vertex_degree, b.edge_boundary_type) = (0, keep.edge_boundary_type),
             Kind::CrossingBoundary => {
                 (b.vertex_degree, b.crossing_boundary_points) = (0, keep.crossing_boundary_points)
+            }
+            // Kinds without catalogue entries: nothing to re-run.
+            Kind::VertexBoundary | Kind::BoundaryVertex | Kind::BoundaryEdge | Kind::BoundaryCrossing => {
+                b = Bounds::default()
             }
         }
     }

@@ -187,8 +187,9 @@ pub fn summary_rows<G>(cat: &Catalogue<G>) -> Vec<Row> {
             kind: kind.as_str(),
             parameters: match kind {
                 Kind::Edge | Kind::EdgeBoundary => format!("k={a}"),
-                Kind::Crossing | Kind::CrossingBoundary => format!("k={a},m={b}"),
-                Kind::Vertex => format!("n={a}"),
+                Kind::BoundaryEdge => format!("j={a}"),
+                Kind::Crossing | Kind::CrossingBoundary | Kind::BoundaryCrossing => format!("k={a},m={b}"),
+                Kind::Vertex | Kind::VertexBoundary | Kind::BoundaryVertex => format!("n={a}"),
             },
             classes,
             orientable: o,
