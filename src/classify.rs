@@ -15,15 +15,15 @@
 //! types one by one: the reference that `tests/classify_fast.rs` compares
 //! against. Both turn the data into items with the same code.
 //!
-//! Meshes with boundary (THEORY §9): boundary vertices and edges are counted, not
-//! classified; an interior simplex whose outer fiber arc runs into the boundary
-//! has no outer pairing, so no closed-mesh signature. Interior edges and
-//! crossings among them get their marked signature from the partial pairing
-//! ([`Item::boundary_signature`]; proofs/boundary.md, Lemmas B2, B6), looked up
-//! in the catalogue's boundary kinds (`Site::EdgeBoundary`,
-//! `Site::CrossingBoundary`), and a crossing whose edges no exit–exit pair joins
-//! is separated (Lemma B6 (3)); vertices reaching the boundary have no kind yet
-//! and are listed as [`Outcome::ReachesBoundary`].
+//! Meshes with boundary (THEORY §9.1, proofs/boundary.md): every singular simplex
+//! gets a signature. Whatever meets `∂M` — the vertices, Jacobi edges (`j ≠ 1`)
+//! and crossings of `∂M`, and interior simplices whose outer fiber reaches it —
+//! is classified by its marked signature ([`Item::boundary_signature`], from
+//! [`predict_marked`]), with `signature` its unmarked canonical graph. Edges and
+//! crossings reaching `∂M` are looked up in the catalogue's kinds `edge_boundary`
+//! and `crossing_boundary`; the other marked kinds have no entries yet
+//! ([`Outcome::Uncatalogued`]). Crossings with an edge without exit points are
+//! separated (Lemma B11).
 //!
 //! Complexity of [`classify`]: O(T) for the Jacobi set, the output-sensitive
 //! crossing search, then per singular simplex O(n log n) for the local data plus
@@ -35,11 +35,12 @@ use std::sync::atomic::{AtomicU64, Ordering};
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::bivariate::crossing::crossings;
+use crate::bivariate::crossing::{crossings, jacobi_crossings};
 use crate::bivariate::fiber::BivariateMesh;
-use crate::bivariate::jacobi::{edge_type, JacobiSet};
-use crate::bivariate::neighbourhood::vertex_local;
-use crate::bivariate::outer::{crossing_outer, edge_outer, partner_array, vertex_outer, Partner};
+use crate::bivariate::jacobi::{edge_type, EdgeKind, EdgeType, JacobiSet};
+use crate::bivariate::neighbourhood::{boundary_vertex_local, vertex_local};
+use crate::predicates::Sign;
+use crate::bivariate::outer::{crossing_outer, edge_outer, partial_partner_array, partner_array, vertex_outer, Partner};
 use crate::bivariate::outer_walk::{crossing_outer_walked, edge_outer_walked, vertex_outer_walked};
 use crate::catalog::lookup::{Index, Placement};
 use crate::catalog::{Kind, Site};
@@ -47,7 +48,9 @@ use crate::dtp::Dtp;
 use crate::error::{Error, Result};
 use crate::map::BivariateMap;
 use crate::mesh::Complex;
-use crate::predict::{predict, LocalData, Prediction};
+use crate::disk::Disk;
+use crate::enumerate::crossing_boundary::CrossingEdge;
+use crate::predict::{predict, predict_marked, LocalData, MarkedLocal, MarkedPrediction, Prediction};
 use crate::signature::RawSignature;
 use crate::sphere::Sphere;
 
@@ -67,15 +70,15 @@ pub enum Outcome {
     Missing,
     /// No catalogue was given.
     Unchecked,
-    /// An interior vertex whose outer fiber reaches the mesh boundary: it has no
-    /// outer pairing, hence no signature, and no catalogue kind yet (THEORY §9;
-    /// edges and crossings reaching the boundary have their boundary kinds).
-    ReachesBoundary,
+    /// A kind of neighbourhood that has a (marked) signature but no catalogue
+    /// entries yet: the vertices, edges and crossings of `∂M` and the interior
+    /// vertices whose outer fiber reaches it (proofs/boundary.md, Lemmas B7–B11).
+    Uncatalogued,
 }
 
 impl Outcome {
     /// The outcome's name, as its tag in the JSON census (`found`, `known_class`,
-    /// `new`, `missing`, `unchecked`, `reaches_boundary`).
+    /// `new`, `missing`, `unchecked`, `uncatalogued`).
     pub fn name(&self) -> &'static str {
         match self {
             Outcome::Found(_) => "found",
@@ -83,7 +86,7 @@ impl Outcome {
             Outcome::New => "new",
             Outcome::Missing => "missing",
             Outcome::Unchecked => "unchecked",
-            Outcome::ReachesBoundary => "reaches_boundary",
+            Outcome::Uncatalogued => "uncatalogued",
         }
     }
 
@@ -97,7 +100,7 @@ impl Outcome {
             Outcome::New => "beyond bounds, new class".into(),
             Outcome::Missing => "MISSING".into(),
             Outcome::Unchecked => "unchecked".into(),
-            Outcome::ReachesBoundary => "reaches the boundary".into(),
+            Outcome::Uncatalogued => "no catalogue kind yet".into(),
         }
     }
 }
@@ -132,11 +135,9 @@ pub struct Item {
 pub struct Census {
     /// Vertices (increasing), then edges (increasing), then crossings (sorted).
     pub items: Vec<Item>,
-    /// Simplices on the boundary (THEORY §9: not classified).
+    /// Vertices and edges of `∂M`, all examined: the singular ones are items of
+    /// the kinds `boundary_vertex` and `boundary_edge` (proofs/boundary.md).
     pub boundary_simplices: u64,
-    /// Interior simplices whose outer fiber reaches the boundary (the items with
-    /// [`Outcome::ReachesBoundary`]).
-    pub reaches_boundary: u64,
     /// Crossings whose two singular fibers are separate Reeb space points.
     pub separated_crossings: u64,
 }
@@ -158,9 +159,9 @@ pub fn simplex_vertices(simplex: &str) -> Vec<u32> {
 /// the catalogue (edges `(k,k)`, crossings `(k,m,k,m)`: the labels of the
 /// walk's Jacobi regions), `signature`, and `outcome` always an object
 /// with a `status` (`found` with `entry`, `known_class` with `class` and
-/// `entries`, `new`, `missing`, `unchecked`, `reaches_boundary`), and
-/// `boundary_signature` (the marked signature of a boundary-reaching edge or
-/// crossing, else null).
+/// `entries`, `new`, `missing`, `unchecked`, `uncatalogued`), and
+/// `boundary_signature` (the marked signature of anything that meets `∂M`: a
+/// simplex of `∂M` or an interior one whose outer fiber reaches it; else null).
 pub fn census_json(c: &Census) -> serde_json::Value {
     use serde_json::json;
     let items: Vec<serde_json::Value> = c
@@ -185,7 +186,7 @@ pub fn census_json(c: &Census) -> serde_json::Value {
                 Outcome::New => json!({"status": "new"}),
                 Outcome::Missing => json!({"status": "missing"}),
                 Outcome::Unchecked => json!({"status": "unchecked"}),
-                Outcome::ReachesBoundary => json!({"status": "reaches_boundary"}),
+                Outcome::Uncatalogued => json!({"status": "uncatalogued"}),
             };
             json!({
                 "kind": it.kind.as_str(),
@@ -211,7 +212,7 @@ pub fn census_json(c: &Census) -> serde_json::Value {
             "missing": t.missing,
             "unchecked": t.unchecked,
             "marked": t.marked,
-            "reaches_boundary": c.reaches_boundary,
+            "uncatalogued": t.uncatalogued,
             "separated_crossings": c.separated_crossings,
             "boundary_simplices": c.boundary_simplices,
         },
@@ -232,14 +233,16 @@ pub struct Totals {
     /// interior edges and crossings whose outer fiber reaches the boundary,
     /// looked up in the boundary kinds (`edge_boundary`, `crossing_boundary`).
     pub marked: u64,
+    /// Items of kinds without catalogue entries ([`Outcome::Uncatalogued`]).
+    pub uncatalogued: u64,
 }
 
 impl Census {
     /// How many items had each outcome.
     pub fn totals(&self) -> Totals {
-        let mut t = Totals { classified: self.items.len() as u64 - self.reaches_boundary, ..Totals::default() };
+        let mut t = Totals { classified: self.items.len() as u64, ..Totals::default() };
         for it in &self.items {
-            if it.boundary_signature.is_some() && it.outcome != Outcome::ReachesBoundary {
+            if it.boundary_signature.is_some() {
                 t.marked += 1;
             }
             match it.outcome {
@@ -248,7 +251,7 @@ impl Census {
                 Outcome::New => t.new += 1,
                 Outcome::Missing => t.missing += 1,
                 Outcome::Unchecked => t.unchecked += 1,
-                Outcome::ReachesBoundary => {}
+                Outcome::Uncatalogued => t.uncatalogued += 1,
             }
         }
         t
@@ -296,15 +299,39 @@ enum Local {
         m: u32,
         partner: Vec<Partner>,
     },
+    /// A vertex of `∂M`: its link disk and DTP (proofs/boundary.md, Lemma B9).
+    BoundaryVertex {
+        center: u32,
+        disk: Disk,
+        dtp: Dtp,
+        partner: Vec<Partner>,
+    },
+    /// A Jacobi edge of `∂M` of type `j`, `v_0` above or not (Lemma B7).
+    BoundaryEdge {
+        edge: [u32; 2],
+        j: u32,
+        first_above: bool,
+        partner: Vec<Partner>,
+    },
+    /// A crossing with an edge of `∂M` (Lemma B11).
+    BoundaryCrossing {
+        edges: [[u32; 2]; 2],
+        e: [CrossingEdge; 2],
+        partner: Vec<Partner>,
+    },
 }
 
 impl Local {
     /// `vertex 12`, `edge 3-7`, `crossing 3-7 x 1-9`.
     fn name(&self) -> String {
         match self {
-            Local::Vertex { center, .. } => format!("vertex {center}"),
-            Local::Edge { edge: [a, b], .. } => format!("edge {a}-{b}"),
+            Local::Vertex { center, .. } | Local::BoundaryVertex { center, .. } => format!("vertex {center}"),
+            Local::Edge { edge: [a, b], .. } | Local::BoundaryEdge { edge: [a, b], .. } => format!("edge {a}-{b}"),
             Local::Crossing {
+                edges: [[a, b], [p, q]],
+                ..
+            }
+            | Local::BoundaryCrossing {
                 edges: [[a, b], [p, q]],
                 ..
             } => format!("crossing {a}-{b} x {p}-{q}"),
@@ -314,9 +341,11 @@ impl Local {
     /// The simplex as vertex ids, in the order of [`Local::name`].
     fn vertices(&self) -> Vec<u32> {
         match self {
-            Local::Vertex { center, .. } => vec![*center],
-            Local::Edge { edge, .. } => edge.to_vec(),
-            Local::Crossing { edges: [e1, e2], .. } => vec![e1[0], e1[1], e2[0], e2[1]],
+            Local::Vertex { center, .. } | Local::BoundaryVertex { center, .. } => vec![*center],
+            Local::Edge { edge, .. } | Local::BoundaryEdge { edge, .. } => edge.to_vec(),
+            Local::Crossing { edges: [e1, e2], .. } | Local::BoundaryCrossing { edges: [e1, e2], .. } => {
+                vec![e1[0], e1[1], e2[0], e2[1]]
+            }
         }
     }
 }
@@ -368,6 +397,67 @@ fn assess(local: Local, index: Option<&Index>) -> Result<Entry> {
             boundary_signature: None,
         })
     };
+    // Everything that meets ∂M is classified by its marked signature: the
+    // simplices of ∂M, and interior ones whose outer fiber reaches it.
+    let reaches = |p: &[Partner]| p.iter().any(|x| *x == Partner::Boundary);
+    let marked = match &local {
+        Local::Vertex { sphere, dtp, partner, .. } if reaches(partner) => {
+            Some((Site::VertexBoundary { n: sphere.n() as u32 }, MarkedLocal::Vertex { sphere, dtp }, partner))
+        }
+        Local::BoundaryVertex { disk, dtp, partner, .. } => {
+            Some((Site::BoundaryVertex { n: disk.n() as u32 }, MarkedLocal::BoundaryVertex { disk, dtp }, partner))
+        }
+        Local::Edge { k, partner, .. } if reaches(partner) => {
+            Some((Site::EdgeBoundary { k: *k }, MarkedLocal::Edge { k: *k }, partner))
+        }
+        Local::BoundaryEdge { j, first_above, partner, .. } => {
+            Some((Site::BoundaryEdge { j: *j }, MarkedLocal::BoundaryEdge { j: *j, first_above: *first_above }, partner))
+        }
+        Local::Crossing { k, m, partner, .. } if reaches(partner) && *k > 0 && *m > 0 => Some((
+            Site::crossing_boundary(*k, *m),
+            MarkedLocal::Crossing { e1: CrossingEdge::Interior { k: *k }, e2: CrossingEdge::Interior { k: *m } },
+            partner,
+        )),
+        Local::BoundaryCrossing { e: [e1, e2], partner, .. } => {
+            let (a, b) = (u32::from(e1.label()), u32::from(e2.label()));
+            Some((Site::BoundaryCrossing { a: a.min(b), b: a.max(b) }, MarkedLocal::Crossing { e1: *e1, e2: *e2 }, partner))
+        }
+        _ => None,
+    };
+    if let Some((site, data, partner)) = marked {
+        let o = partial_partner_array(partner);
+        let graph = match predict_marked(&data, &o).map_err(|e| Error::Input(format!("{simplex}: {e}")))? {
+            MarkedPrediction::Singular { graph, .. } => graph,
+            MarkedPrediction::Regular => return Ok(Entry::Nothing),
+            MarkedPrediction::Separated => return Ok(Entry::Separated),
+        };
+        let canon = graph.canonical().map_err(|e| Error::Internal(format!("{simplex}: marked signature: {e}")))?;
+        let text = canon.to_text();
+        let plain = canon.graph.canonical();
+        let jacobi_type = match site {
+            Site::Edge { .. } | Site::EdgeBoundary { .. } | Site::BoundaryEdge { .. } => {
+                let l = crate::jacobi::label_text(plain.labels()[0]);
+                format!("({l},{l})")
+            }
+            Site::Crossing { .. } | Site::CrossingBoundary { .. } | Site::BoundaryCrossing { .. } => {
+                let l: Vec<String> = plain.labels().iter().map(|&x| crate::jacobi::label_text(x)).collect();
+                format!("({})", l.join(","))
+            }
+            _ => crate::catalog::build::jacobi_type(&plain.labels()),
+        };
+        // Kinds the catalogue holds are looked up by marked text; the others
+        // (simplices of ∂M, vertices reaching it) are not catalogued yet.
+        let out = match index {
+            None => Outcome::Unchecked,
+            Some(_) if !matches!(site, Site::EdgeBoundary { .. } | Site::CrossingBoundary { .. }) => Outcome::Uncatalogued,
+            Some(index) => outcome_of(index.place_marked(&site, &text)),
+        };
+        let mut entry = item(site, simplex, jacobi_type, Some(&plain), out);
+        if let Entry::Item(it) = &mut entry {
+            it.boundary_signature = Some(text);
+        }
+        return Ok(entry);
+    }
     let (site, jacobi_type, partner) = match &local {
         Local::Vertex { sphere, labels, partner, .. } => {
             (Site::Vertex { n: sphere.n() as u32 }, crate::catalog::build::jacobi_type(labels), partner)
@@ -384,37 +474,16 @@ fn assess(local: Local, index: Option<&Index>) -> Result<Entry> {
             }
             (site, format!("({k1},{m1},{k1},{m1})"), partner)
         }
+        _ => unreachable!("the kinds of ∂M are classified by marked signature above"),
     };
     let Some(o) = partner_array(partner) else {
-        let (marked, out) = match boundary_signature(&local) {
-            // Edges and crossings reaching ∂M are looked up in the boundary kinds
-            // by their canonical marked text; vertices have no kind yet.
-            Ok(Reaching::Marked(text)) => {
-                let boundary_site = match site {
-                    Site::Edge { k } => Site::EdgeBoundary { k },
-                    Site::Crossing { k, m } => Site::CrossingBoundary { k, m },
-                    other => other,
-                };
-                let out = match index {
-                    Some(index) => outcome_of(index.place_marked(&boundary_site, &text)),
-                    None => Outcome::Unchecked,
-                };
-                (Some(text), out)
-            }
-            Ok(Reaching::Uncovered) => (None, Outcome::ReachesBoundary),
-            Ok(Reaching::Separated) => return Ok(Entry::Separated),
-            Err(e) => return Err(Error::Input(format!("{simplex}: {e}"))),
-        };
-        let mut entry = item(site, simplex, jacobi_type, None, out);
-        if let Entry::Item(it) = &mut entry {
-            it.boundary_signature = marked;
-        }
-        return Ok(entry);
+        return Err(Error::Internal(format!("{simplex}: an outer arc to ∂M not classified by its marked signature")));
     };
     let data = match &local {
         Local::Vertex { sphere, dtp, .. } => LocalData::Vertex { sphere, dtp },
         Local::Edge { k, .. } => LocalData::Edge { k: *k },
         Local::Crossing { k, m, .. } => LocalData::Crossing { k: *k, m: *m },
+        _ => unreachable!("the kinds of ∂M are classified by marked signature above"),
     };
     let sig = match predict(&data, &o).map_err(|e| Error::Input(format!("{simplex}: {e}")))? {
         Prediction::Singular { graph, .. } => graph.canonical(),
@@ -427,39 +496,6 @@ fn assess(local: Local, index: Option<&Index>) -> Result<Entry> {
     Ok(item(site, simplex, jacobi_type, Some(&sig), out))
 }
 
-/// What a neighbourhood whose outer fiber reaches the boundary is.
-enum Reaching {
-    /// An edge or a connected crossing: its canonical marked signature text.
-    Marked(String),
-    /// A vertex: not covered yet.
-    Uncovered,
-    /// A crossing whose edges no exit–exit pair joins (Lemma B6 (3)).
-    Separated,
-}
-
-/// The marked signature of a neighbourhood whose outer fiber reaches the boundary
-/// (proofs/boundary.md, Lemmas B2 and B6).
-fn boundary_signature(local: &Local) -> Result<Reaching> {
-    use crate::bivariate::outer::partial_partner_array;
-    use crate::enumerate::{crossing_boundary, edge_boundary};
-    let marked = match local {
-        Local::Vertex { .. } => return Ok(Reaching::Uncovered),
-        Local::Edge { k, partner, .. } => {
-            let e = edge_boundary::evaluate(*k as usize, &partial_partner_array(partner))?;
-            edge_boundary::signature(*k as u8, &e)
-        }
-        Local::Crossing { k, m, partner, .. } => {
-            let c = crossing_boundary::evaluate(*k as usize, *m as usize, &partial_partner_array(partner))?;
-            if !c.connected() {
-                return Ok(Reaching::Separated);
-            }
-            crossing_boundary::signature(*k as u8, *m as u8, &c)
-        }
-    };
-    let canon = marked.canonical().map_err(|e| Error::Internal(format!("marked signature: {e}")))?;
-    Ok(Reaching::Marked(canon.to_text()))
-}
-
 /// Assesses `locals` in parallel (order kept) into a census.
 fn assemble(
     locals: Vec<Local>,
@@ -470,7 +506,10 @@ fn assemble(
     for l in &locals {
         let (Local::Vertex { partner, .. }
         | Local::Edge { partner, .. }
-        | Local::Crossing { partner, .. }) = l;
+        | Local::Crossing { partner, .. }
+        | Local::BoundaryVertex { partner, .. }
+        | Local::BoundaryEdge { partner, .. }
+        | Local::BoundaryCrossing { partner, .. }) = l;
         if partner.len() > 256 {
             return Err(Error::Input(format!(
                 "{}: {} exit points; the engine's outer pairings hold at most 256",
@@ -487,9 +526,6 @@ fn assemble(
     for e in entries {
         match e {
             Entry::Item(it) => {
-                if it.outcome == Outcome::ReachesBoundary {
-                    census.reaches_boundary += 1;
-                }
                 census.items.push(it);
             }
             Entry::Separated => census.separated_crossings += 1,
@@ -564,15 +600,16 @@ pub fn classify_with_progress(
     let js = JacobiSet::new(&mesh);
     progress(Stage::JacobiSet, 1, 2);
     let jac = js.jacobi_edges();
-    let xs = crossings(&mesh, &jac);
+    let bjac = js.boundary_jacobi_edges();
+    let xs = jacobi_crossings(&mesh, &js);
     progress(Stage::JacobiSet, 2, 2);
     let n_boundary_vertices = (0..cx.n_vertices() as u32)
         .filter(|&v| cx.is_boundary_vertex(v))
         .count();
     let boundary_simplices = (js.n_boundary() + n_boundary_vertices) as u64;
-    // A vertex is singular iff a central edge is Jacobi.
+    // A vertex is singular iff a central edge is Jacobi (interior, or of ∂M).
     let mut singular = vec![false; cx.n_vertices()];
-    for &e in &jac {
+    for &e in jac.iter().chain(&bjac) {
         for v in cx.edges()[e as usize] {
             singular[v as usize] = true;
         }
@@ -580,7 +617,10 @@ pub fn classify_with_progress(
     let vertices: Vec<u32> = (0..cx.n_vertices() as u32)
         .filter(|&v| singular[v as usize] && !cx.is_boundary_vertex(v))
         .collect();
-    let total = (vertices.len() + jac.len() + xs.len()) as u64;
+    let bvertices: Vec<u32> = (0..cx.n_vertices() as u32)
+        .filter(|&v| singular[v as usize] && cx.is_boundary_vertex(v))
+        .collect();
+    let total = (vertices.len() + bvertices.len() + jac.len() + bjac.len() + xs.len()) as u64;
     let done = AtomicU64::new(0);
     let tick = || {
         progress(
@@ -590,6 +630,7 @@ pub fn classify_with_progress(
         )
     };
     let k_of = |e: u32| js.k(e);
+    let kind_of = |e: u32| js.edges[e as usize].kind();
     let mut locals: Vec<Local> = vertices
         .par_iter()
         .map(|&v| -> Result<Option<Local>> {
@@ -633,17 +674,42 @@ pub fn classify_with_progress(
             .collect::<Result<Vec<_>>>()?,
     );
     locals.par_extend(
+        bvertices
+            .par_iter()
+            .map(|&v| -> Result<Option<Local>> {
+                let link = cx.vertex_link(v);
+                let out = match boundary_vertex_local(&mesh, &link, &kind_of)? {
+                    None => None,
+                    Some(l) => {
+                        let outer = vertex_outer_walked(&mesh, v)?;
+                        Some(Local::BoundaryVertex { center: v, disk: l.disk, dtp: l.dtp, partner: outer.partner })
+                    }
+                };
+                tick();
+                Ok(out)
+            })
+            .collect::<Result<Vec<_>>>()?
+            .into_iter()
+            .flatten()
+            .collect::<Vec<_>>(),
+    );
+    locals.par_extend(
+        bjac.par_iter()
+            .map(|&e| {
+                let ty = &js.edges[e as usize];
+                let outer = edge_outer_walked(&mesh, ty)?;
+                tick();
+                boundary_edge_local(ty, outer.partner)
+            })
+            .collect::<Result<Vec<_>>>()?,
+    );
+    locals.par_extend(
         xs.par_iter()
             .map(|c| {
                 let (t1, t2) = (&js.edges[c.e1 as usize], &js.edges[c.e2 as usize]);
                 let outer = crossing_outer_walked(&mesh, c, t1, t2)?;
                 tick();
-                Ok(Local::Crossing {
-                    edges: [t1.link.edge, t2.link.edge],
-                    k: t1.k.unwrap_or(0),
-                    m: t2.k.unwrap_or(0),
-                    partner: outer.partner,
-                })
+                crossing_local(t1, t2, outer.partner)
             })
             .collect::<Result<Vec<_>>>()?,
     );
@@ -651,6 +717,38 @@ pub fn classify_with_progress(
     let census = assemble(locals, cat, boundary_simplices)?;
     progress(Stage::Signatures, 1, 1);
     Ok(census)
+}
+
+/// The local data of a Jacobi edge of `∂M` with its outer pairing.
+fn boundary_edge_local(ty: &EdgeType, partner: Vec<Partner>) -> Result<Local> {
+    let [a, b] = ty.link.edge;
+    match (ty.kind(), ty.v0_side()) {
+        (EdgeKind::Boundary(j), Some(side)) => {
+            Ok(Local::BoundaryEdge { edge: ty.link.edge, j, first_above: side == Sign::Positive, partner })
+        }
+        _ => Err(Error::Internal(format!("edge {a}-{b} is listed in ∂M without a link path"))),
+    }
+}
+
+/// The local data of a crossing with its outer pairing: two interior edges, or
+/// at least one edge of `∂M`.
+fn crossing_local(t1: &EdgeType, t2: &EdgeType, partner: Vec<Partner>) -> Result<Local> {
+    let edge = |t: &EdgeType| -> Result<CrossingEdge> {
+        match (t.kind(), t.v0_side()) {
+            (EdgeKind::Interior(k), _) => Ok(CrossingEdge::Interior { k }),
+            (EdgeKind::Boundary(j), Some(side)) => Ok(CrossingEdge::Boundary { j, first_above: side == Sign::Positive }),
+            (EdgeKind::Boundary(_), None) => {
+                let [a, b] = t.link.edge;
+                Err(Error::Internal(format!("edge {a}-{b} is listed in ∂M without a link path")))
+            }
+        }
+    };
+    let (e1, e2) = (edge(t1)?, edge(t2)?);
+    let edges = [t1.link.edge, t2.link.edge];
+    Ok(match (e1, e2) {
+        (CrossingEdge::Interior { k }, CrossingEdge::Interior { k: m }) => Local::Crossing { edges, k, m, partner },
+        _ => Local::BoundaryCrossing { edges, e: [e1, e2], partner },
+    })
 }
 
 /// [`classify`] from whole-mesh fibers: every interior vertex's outer pairing by
@@ -664,15 +762,20 @@ pub fn classify_reference(
     cat: Option<&Index>,
 ) -> Result<Census> {
     let mesh = BivariateMesh::new(cx, map)?;
-    let k_of = |e: u32| edge_type(&mesh, e).k;
+    let types: Vec<_> = (0..cx.n_edges() as u32).map(|e| edge_type(&mesh, e)).collect();
+    let k_of = |e: u32| types[e as usize].k;
+    let kind_of = |e: u32| types[e as usize].kind();
     let mut locals = Vec::new();
     let mut boundary = 0u64;
     for v in 0..cx.n_vertices() as u32 {
+        let outer = vertex_outer(&mesh, v)?;
         if cx.is_boundary_vertex(v) {
             boundary += 1;
+            if let Some(l) = boundary_vertex_local(&mesh, &outer.link, &kind_of)? {
+                locals.push(Local::BoundaryVertex { center: v, disk: l.disk, dtp: l.dtp, partner: outer.partner });
+            }
             continue;
         }
-        let outer = vertex_outer(&mesh, v)?;
         if let Some(l) = vertex_local(&mesh, &outer.link, &k_of)? {
             let labels = l.jacobi_labels();
             locals.push(Local::Vertex {
@@ -684,15 +787,8 @@ pub fn classify_reference(
             });
         }
     }
-    let types: Vec<_> = (0..cx.n_edges() as u32)
-        .map(|e| edge_type(&mesh, e))
-        .collect();
-    boundary += types.iter().filter(|t| t.k.is_none()).count() as u64;
-    let jac: Vec<u32> = types
-        .iter()
-        .filter(|t| t.is_jacobi())
-        .map(|t| t.edge)
-        .collect();
+    boundary += types.iter().filter(|t| t.on_boundary()).count() as u64;
+    let jac: Vec<u32> = types.iter().filter(|t| t.is_jacobi()).map(|t| t.edge).collect();
     for &e in &jac {
         let o = edge_outer(&mesh, e)?;
         locals.push(Local::Edge {
@@ -701,15 +797,16 @@ pub fn classify_reference(
             partner: o.partner,
         });
     }
-    for c in crossings(&mesh, &jac) {
+    let bjac: Vec<u32> = types.iter().filter(|t| t.is_boundary_jacobi()).map(|t| t.edge).collect();
+    for &e in &bjac {
+        let o = edge_outer(&mesh, e)?;
+        locals.push(boundary_edge_local(&o.ty, o.partner)?);
+    }
+    let all: Vec<u32> = jac.iter().chain(&bjac).copied().collect();
+    for c in crossings(&mesh, &all) {
         let o = crossing_outer(&mesh, &c)?;
         let [t1, t2] = &o.edges;
-        locals.push(Local::Crossing {
-            edges: [t1.link.edge, t2.link.edge],
-            k: t1.k.unwrap_or(0),
-            m: t2.k.unwrap_or(0),
-            partner: o.partner,
-        });
+        locals.push(crossing_local(t1, t2, o.partner)?);
     }
     assemble(locals, cat, boundary)
 }

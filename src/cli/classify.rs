@@ -2,6 +2,8 @@
 
 use std::path::{Path, PathBuf};
 
+use std::collections::BTreeMap;
+
 use clap::Args;
 use reebcat::classify::{census_json, classify_with_progress, Outcome, Stage};
 use reebcat::export::census_vtu::{census_grids, write_census_vtu};
@@ -155,16 +157,17 @@ pub fn run(a: ClassifyArgs) -> Result<i32> {
     }
     let t = census.totals();
     let (found, known, new, unchecked) = (t.found, t.known_class, t.new, t.unchecked);
+    let without_signature = census.items.iter().filter(|i| i.signature.is_empty()).count();
     outln!(
-        "{} neighbourhoods classified: {found} in the catalogue, {known} beyond its bounds of a class it has at other degrees, \
-         {new} of new classes, {missing} missing, \
-         {unchecked} unchecked ({} of all these: edges and crossings reaching the boundary, by their marked signature); \
-         {} separated crossings; {} interior vertices whose outer fiber reaches the boundary (no catalogue kind yet); \
-         {} boundary simplices not classified",
+        "{} neighbourhoods classified ({without_signature} without a signature): {found} in the catalogue, \
+         {known} beyond its bounds of a class it has at other degrees, {new} of new classes, {missing} missing, \
+         {unchecked} unchecked, {} of kinds not catalogued yet (on the boundary, or vertices reaching it); \
+         {} classified by their marked signature (meeting the boundary); {} separated crossings; \
+         {} boundary vertices and edges examined",
         t.classified,
+        t.uncatalogued,
         t.marked,
         census.separated_crossings,
-        census.reaches_boundary,
         census.boundary_simplices
     );
     for it in census
@@ -181,29 +184,26 @@ pub fn run(a: ClassifyArgs) -> Result<i32> {
         );
     }
     if !a.ids {
-        // The full list is in --ids and --json; name the first few here.
-        const SHOWN: usize = 10;
-        let reach: Vec<_> = census
-            .items
-            .iter()
-            .filter(|i| i.outcome == Outcome::ReachesBoundary)
-            .collect();
-        for it in reach.iter().take(SHOWN) {
-            // Edges and crossings carry their marked signature (arcs marked `*`).
-            let marked = it.boundary_signature.as_ref().map(|s| format!(": {s}")).unwrap_or_default();
-            outln!(
-                "REACHES BOUNDARY {} ({} {:?}, {}){marked}",
-                it.simplex,
-                it.kind.as_str(),
-                it.params,
-                it.jacobi_type
-            );
+        // The boundary's entries by id, a few per kind: the full list is in --ids and --json.
+        const SHOWN: usize = 5;
+        let mut shown: BTreeMap<&str, usize> = BTreeMap::new();
+        for it in census.items.iter().filter(|i| i.boundary_signature.is_some()) {
+            let n = shown.entry(it.kind.as_str()).or_default();
+            *n += 1;
+            if *n <= SHOWN {
+                outln!(
+                    "BOUNDARY {} ({} {:?}, {}): {} {}",
+                    it.simplex,
+                    it.kind.as_str(),
+                    it.params,
+                    it.jacobi_type,
+                    it.outcome.describe(),
+                    it.boundary_signature.as_deref().unwrap_or_default()
+                );
+            }
         }
-        if reach.len() > SHOWN {
-            outln!(
-                "... and {} more reaching the boundary (--ids lists every simplex)",
-                reach.len() - SHOWN
-            );
+        for (kind, n) in shown.iter().filter(|(_, &n)| n > SHOWN) {
+            outln!("... and {} more of kind {kind} (--ids lists every simplex)", n - SHOWN);
         }
     }
     Ok(i32::from(missing > 0))

@@ -53,7 +53,8 @@ enum MeshCommand {
         /// Seed of the random choices.
         #[arg(long, default_value_t = 0)]
         seed: u64,
-        /// Adds a random map as fields `f`, `g`: integers (`int`, many ties) or floats.
+        /// Adds a map as fields `f`, `g`: random integers (`int`, many ties), random
+        /// floats, or (boxes) the smooth `f = x + y·z`, `g = sin x + y`.
         #[arg(long)]
         map: Option<MapArg>,
         /// Largest integer value of an `int` map.
@@ -87,6 +88,9 @@ enum Kind {
 enum MapArg {
     Int,
     Float,
+    /// `f = x + y·z`, `g = sin x + y` at the vertex positions (a box's grid points;
+    /// the smooth map of issue 12).
+    Smooth,
 }
 
 /// Runs a `mesh` subcommand.
@@ -128,11 +132,16 @@ pub fn run(args: MeshArgs) -> Result<()> {
                         out.display()
                     )));
                 }
-                let kind = match m {
-                    MapArg::Int => MapKind::Int { max: map_max },
-                    MapArg::Float => MapKind::Float,
+                let (f, g) = match m {
+                    MapArg::Smooth => {
+                        let pos = mesh.positions.as_ref().ok_or_else(|| {
+                            Error::Input(format!("--map smooth needs vertex positions, which a generated {kind:?} has not"))
+                        })?;
+                        (pos.iter().map(|p| p[0] + p[1] * p[2]).collect(), pos.iter().map(|p| p[0].sin() + p[1]).collect())
+                    }
+                    MapArg::Int => generate::random_map(mesh.complex.n_vertices(), MapKind::Int { max: map_max }, seed),
+                    MapArg::Float => generate::random_map(mesh.complex.n_vertices(), MapKind::Float, seed),
                 };
-                let (f, g) = generate::random_map(mesh.complex.n_vertices(), kind, seed);
                 mesh.fields = vec![("f".into(), f), ("g".into(), g)];
             }
             if piped {
