@@ -301,16 +301,16 @@ fn classify_finds_an_entry_for_every_boundary_reaching_edge_and_crossing() {
         let mesh = BivariateMesh::new(&cx, &map).unwrap();
         for it in &census.items {
             let Some(marked) = &it.boundary_signature else {
-                // Vertices are the only items still without a kind.
-                if it.outcome == Outcome::ReachesBoundary {
-                    assert_eq!(it.kind, Kind::Vertex, "{}", it.simplex);
-                }
                 continue;
             };
             let site = match it.kind {
-                Kind::Edge => Site::EdgeBoundary { k: it.params[0] },
-                Kind::Crossing => Site::CrossingBoundary { k: it.params[0], m: it.params[1] },
-                _ => panic!("{}: a marked vertex", it.simplex),
+                Kind::EdgeBoundary => Site::EdgeBoundary { k: it.params[0] },
+                Kind::CrossingBoundary => Site::CrossingBoundary { k: it.params[0], m: it.params[1] },
+                // The simplices of ∂M and the vertices reaching it have no entries yet.
+                _ => {
+                    assert_eq!(it.outcome, Outcome::Uncatalogued, "{}", it.simplex);
+                    continue;
+                }
             };
             if !index.catalogue().bounds.contains(&site) {
                 assert!(matches!(it.outcome, Outcome::New | Outcome::KnownClass { .. }), "{}: {:?}", it.simplex, it.outcome);
@@ -320,7 +320,7 @@ fn classify_finds_an_entry_for_every_boundary_reaching_edge_and_crossing() {
             let Outcome::Found(id) = &it.outcome else { panic!("{} ({site}): {:?}", it.simplex, it.outcome) };
             let e = index.entry(id).unwrap();
             assert_eq!((e.site(), &e.signature.text), (site, marked), "{}", it.simplex);
-            if it.kind == Kind::Edge {
+            if it.kind == Kind::EdgeBoundary {
                 // The entry's marked graph is the walk-fiber oracle's (bivariate::neighbourhood).
                 let eid = cx.edge_id(it.vertices[0], it.vertices[1]).unwrap() as u32;
                 let oracle = edge_neighbourhood(&mesh, eid).unwrap().marked.canonical().unwrap();
@@ -333,7 +333,7 @@ fn classify_finds_an_entry_for_every_boundary_reaching_edge_and_crossing() {
         let t = census.totals();
         let marked = census.items.iter().filter(|i| i.boundary_signature.is_some()).count() as u64;
         assert_eq!(t.marked, marked);
-        assert_eq!(t.classified, census.items.len() as u64 - census.reaches_boundary);
+        assert_eq!(t.classified, census.items.len() as u64);
     }
     assert!(edges > 20 && crossings > 5, "{edges} edges, {crossings} crossings, {beyond} beyond the bounds");
 }

@@ -110,8 +110,8 @@ fn row_of_item(kind: &str, i: usize, it: &Value) -> Row {
         outcome: Some(o["status"].as_str().unwrap().into()),
         jacobi_type: Some(it["jacobi_type"].as_str().unwrap().into()),
         entry: o["entry"].as_str().map(String::from),
-        // A boundary-reaching edge or crossing: the class of its marked signature.
-        class: it["signature"].as_str().or(it["boundary_signature"].as_str()).map(class_of_signature),
+        // Whatever meets the boundary: the class of its marked signature.
+        class: it["boundary_signature"].as_str().or(it["signature"].as_str()).map(class_of_signature),
     }
 }
 
@@ -176,9 +176,14 @@ fn check(js: &Value, mesh: &VtuGrid, jacobi: &VtuGrid, tets: &[[u32; 4]]) {
             class: None,
         })
         .collect();
-    for (i, it) in items.iter().enumerate().filter(|(_, it)| it["kind"] == "vertex") {
+    let of = |kinds: &'static [&'static str]| move |it: &&Value| kinds.iter().any(|k| it["kind"] == *k);
+    let is_vertex = of(&["vertex", "vertex_boundary", "boundary_vertex"]);
+    let is_edge = of(&["edge", "edge_boundary", "boundary_edge"]);
+    let is_crossing = of(&["crossing", "crossing_boundary", "boundary_crossing"]);
+    for (i, it) in items.iter().enumerate().filter(|(_, it)| is_vertex(it)) {
         let v = it["simplex"][0].as_u64().unwrap() as usize;
-        assert!(!boundary.contains(&(v as u32)), "census vertices are interior");
+        // A census vertex is of ∂M iff its kind says so.
+        assert_eq!(boundary.contains(&(v as u32)), it["kind"] == "boundary_vertex", "vertex {v}");
         want[v] = row_of_item("vertex", i, it);
     }
     assert_eq!(rows(mesh, &mesh.point_data), want);
@@ -186,8 +191,8 @@ fn check(js: &Value, mesh: &VtuGrid, jacobi: &VtuGrid, tets: &[[u32; 4]]) {
     let vertex = ints(&jacobi.point_data, "vertex");
     let (f, g) = (floats(&mesh.point_data, "f"), floats(&mesh.point_data, "g"));
     let (jf, jg) = (floats(&jacobi.point_data, "f"), floats(&jacobi.point_data, "g"));
-    let edges: Vec<(usize, &Value)> = items.iter().enumerate().filter(|(_, it)| it["kind"] == "edge").collect();
-    let crossings: Vec<(usize, &Value)> = items.iter().enumerate().filter(|(_, it)| it["kind"] == "crossing").collect();
+    let edges: Vec<(usize, &Value)> = items.iter().enumerate().filter(|(_, it)| is_edge(it)).collect();
+    let crossings: Vec<(usize, &Value)> = items.iter().enumerate().filter(|(_, it)| is_crossing(it)).collect();
     assert_eq!(jacobi.cells.len(), edges.len() + 2 * crossings.len());
     let mut want = Vec::new();
     let (ks, ms) = (ints(&jacobi.cell_data, "k"), ints(&jacobi.cell_data, "m"));
@@ -231,7 +236,7 @@ fn check(js: &Value, mesh: &VtuGrid, jacobi: &VtuGrid, tets: &[[u32; 4]]) {
     };
     let tables = [
         ("entry_names", distinct(&|it| it["outcome"]["entry"].as_str().map(String::from))),
-        ("class_names", distinct(&|it| it["signature"].as_str().or(it["boundary_signature"].as_str()).map(class_of_signature))),
+        ("class_names", distinct(&|it| it["boundary_signature"].as_str().or(it["signature"].as_str()).map(class_of_signature))),
         ("jacobi_type_names", distinct(&|it| it["jacobi_type"].as_str().map(String::from))),
     ];
     for (name, want) in tables {
@@ -280,7 +285,7 @@ fn a_box_census_reads_back_as_the_json_says() {
     for kind in ["vertex", "edge", "crossing"] {
         assert!(items.iter().any(|it| it["kind"] == kind), "the box has a {kind}");
     }
-    assert!(items.iter().any(|it| it["outcome"]["status"] == "reaches_boundary"));
+    assert!(items.iter().any(|it| it["outcome"]["status"] == "uncatalogued"));
     // Found entries' classes are the catalogue's.
     let classes = catalogue_classes();
     let class_col = decoded(&jacobi, &jacobi.cell_data, "class");

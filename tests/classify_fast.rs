@@ -39,7 +39,7 @@ fn compare(name: &str, cx: &Complex, map: &BivariateMap, seen: &mut Seen) {
             seen.reaching_boundary += f
                 .items
                 .iter()
-                .filter(|i| i.outcome == Outcome::ReachesBoundary)
+                .filter(|i| i.boundary_signature.is_some())
                 .count();
             seen.separated += f.separated_crossings;
         }
@@ -187,38 +187,36 @@ fn a_box_lists_what_reaches_the_boundary_and_counts_boundary_simplices() {
     let map = BivariateMap::from_fields(&f, &g).unwrap();
     let census = classify(&cx, &map, None).unwrap();
     assert_eq!(census.boundary_simplices as usize, vertices + edges);
-    let reach: Vec<_> = census
-        .items
-        .iter()
-        .filter(|i| i.outcome == Outcome::ReachesBoundary)
-        .collect();
-    assert_eq!(reach.len() as u64, census.reaches_boundary);
+    // Every item has a signature; those meeting ∂M a marked one too.
+    assert!(census.items.iter().all(|i| !i.signature.is_empty()));
+    let reach: Vec<_> = census.items.iter().filter(|i| i.boundary_signature.is_some()).collect();
     assert!(!reach.is_empty());
-    // Each listed simplex is interior, and some arc from it really ends on the boundary.
+    // Each marked simplex lies in ∂M, or is interior and some arc from it really
+    // ends on the boundary (the whole-fiber reader, not the walk classify uses).
     let mesh = BivariateMesh::new(&cx, &map).unwrap();
+    let mut kinds = std::collections::BTreeSet::new();
     for it in &reach {
-        assert!(it.signature.is_empty());
+        kinds.insert(it.kind.as_str());
         let words: Vec<&str> = it.simplex.split_whitespace().collect();
         if words[0] == "vertex" {
             let v: u32 = words[1].parse().unwrap();
-            assert!(!cx.is_boundary_vertex(v));
-            assert!(vertex_outer(&mesh, v)
-                .unwrap()
-                .partner
-                .contains(&Partner::Boundary));
+            assert_eq!(cx.is_boundary_vertex(v), it.kind.as_str() == "boundary_vertex", "{}", it.simplex);
+            if !cx.is_boundary_vertex(v) {
+                assert!(vertex_outer(&mesh, v).unwrap().partner.contains(&Partner::Boundary));
+            }
         } else if words[0] == "edge" {
             let (x, y) = words[1].split_once('-').unwrap();
             let e = cx.edge_id(x.parse().unwrap(), y.parse().unwrap()).unwrap();
-            assert!(!cx.is_boundary_edge(e));
-            assert!(edge_outer(&mesh, e as u32)
-                .unwrap()
-                .partner
-                .contains(&Partner::Boundary));
+            assert_eq!(cx.is_boundary_edge(e), it.kind.as_str() == "boundary_edge", "{}", it.simplex);
+            if !cx.is_boundary_edge(e) {
+                assert!(edge_outer(&mesh, e as u32).unwrap().partner.contains(&Partner::Boundary));
+            }
         }
     }
-    // The JSON names the outcome.
+    // A float map on a box meets the boundary at simplices of ∂M and inside.
+    assert!(kinds.contains("boundary_vertex") && kinds.contains("boundary_edge") && kinds.contains("edge_boundary"), "{kinds:?}");
     let json = serde_json::to_string(&census).unwrap();
-    assert!(json.contains("\"outcome\":\"reaches_boundary\""));
+    assert!(!json.contains("reaches_boundary"));
 }
 
 #[test]
@@ -251,16 +249,13 @@ fn the_cli_lists_neighbourhoods_that_reach_the_boundary() {
     assert!(items
         .iter()
         .filter(|i| i["boundary_signature"].is_string())
-        .all(|i| i["outcome"]["status"] != "missing" && i["signature"].is_null()));
-    let reach: Vec<_> = items
-        .iter()
-        .filter(|i| i["outcome"]["status"] == "reaches_boundary")
-        .collect();
-    assert!(reach.iter().all(|i| i["kind"] == "vertex"));
-    assert_eq!(
-        json["totals"]["reaches_boundary"].as_u64().unwrap(),
-        reach.len() as u64
-    );
+        .all(|i| i["outcome"]["status"] != "missing" && i["signature"].is_string()));
+    // Kinds the catalogue has no entries of are "uncatalogued", and only those.
+    let unc: Vec<_> = items.iter().filter(|i| i["outcome"]["status"] == "uncatalogued").collect();
+    assert!(unc.iter().all(|i| ["boundary_vertex", "boundary_edge", "boundary_crossing", "vertex_boundary"]
+        .contains(&i["kind"].as_str().unwrap())));
+    assert_eq!(json["totals"]["uncatalogued"].as_u64().unwrap(), unc.len() as u64);
+    let reach = unc;
     // Boundary of a 3 x 3 x 2 box: 4(9 + 6 + 6) = 84 triangles, 126 edges, 44 vertices.
     assert_eq!(json["totals"]["boundary_simplices"].as_u64().unwrap(), 126 + 44);
     let text = run(&["classify", m, "--fields", "f,g"]);
@@ -268,11 +263,12 @@ fn the_cli_lists_neighbourhoods_that_reach_the_boundary() {
     if let Some(r) = reach.first() {
         let ids: Vec<String> = r["simplex"].as_array().unwrap().iter().map(|v| v.to_string()).collect();
         let first = format!("{} {}", r["kind"].as_str().unwrap(), ids.join("-"));
-        assert!(text.contains(&format!("REACHES BOUNDARY {first} (")), "{text}");
+        assert!(text.contains(&format!("BOUNDARY {first} (")), "{text}");
     }
-    assert!(text.contains(&format!("({marked} of all these: edges and crossings reaching the boundary")), "{text}");
+    assert!(text.contains("(0 without a signature)"), "{text}");
+    assert!(text.contains(&format!("{marked} classified by their marked signature")), "{text}");
     let ids = run(&["classify", m, "--fields", "f,g", "--ids"]);
-    assert_eq!(ids.matches("ReachesBoundary").count(), reach.len());
+    assert_eq!(ids.matches("Uncatalogued").count(), reach.len());
     std::fs::remove_dir_all(&dir).ok();
 }
 

@@ -178,7 +178,7 @@ fn classify_json_outcomes_are_objects_simplices_are_vertex_lists_with_totals() {
     }
     let t = &v["totals"];
     assert_eq!(t["found"].as_u64().unwrap(), found);
-    let sum: u64 = ["found", "known_class", "new", "missing", "unchecked", "reaches_boundary"]
+    let sum: u64 = ["found", "known_class", "new", "missing", "unchecked", "uncatalogued"]
         .iter()
         .map(|k| t[*k].as_u64().unwrap())
         .sum();

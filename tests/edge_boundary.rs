@@ -243,19 +243,20 @@ fn classify_gives_boundary_reaching_edges_and_crossings_the_oracle_marked_signat
         // Without a catalogue, boundary-reaching edges and crossings are unchecked
         // (with their marked signature) and vertices reach the boundary: all of
         // them have no closed signature.
-        for it in census.items.iter().filter(|i| i.signature.is_empty()) {
-            assert!(matches!(it.outcome, Outcome::ReachesBoundary | Outcome::Unchecked), "{}", it.simplex);
-            assert!(it.signature.is_empty());
+        for it in census.items.iter().filter(|i| i.boundary_signature.is_some()) {
+            assert!(matches!(it.outcome, Outcome::Unchecked), "{}", it.simplex);
+            assert!(!it.signature.is_empty());
             let v = &it.vertices;
             match it.kind {
-                Kind::Vertex => assert_eq!(it.boundary_signature, None),
-                Kind::Edge => {
+                // Checked against the oracle by verify (tests/boundary_engine.rs).
+                Kind::VertexBoundary | Kind::BoundaryVertex | Kind::BoundaryEdge | Kind::BoundaryCrossing => {}
+                Kind::EdgeBoundary => {
                     let e = cx.edge_id(v[0], v[1]).unwrap() as u32;
                     let oracle = edge_neighbourhood(&mesh, e).unwrap().marked.canonical().unwrap();
                     assert_eq!(it.boundary_signature.as_deref(), Some(oracle.to_text().as_str()), "{}", it.simplex);
                     edges += 1;
                 }
-                Kind::Crossing => {
+                Kind::CrossingBoundary => {
                     let (e1, e2) = (cx.edge_id(v[0], v[1]).unwrap() as u32, cx.edge_id(v[2], v[3]).unwrap() as u32);
                     let c = all.iter().find(|c| (c.e1, c.e2) == (e1, e2) || (c.e1, c.e2) == (e2, e1)).unwrap();
                     let nb = crossing_neighbourhood(&mesh, c).unwrap();
@@ -265,7 +266,7 @@ fn classify_gives_boundary_reaching_edges_and_crossings_the_oracle_marked_signat
                     assert_eq!(it.boundary_signature.as_deref(), Some(oracle.to_text().as_str()), "{}", it.simplex);
                     xs += 1;
                 }
-                Kind::EdgeBoundary | Kind::CrossingBoundary => panic!("{}: census items name the simplex kind", it.simplex),
+                Kind::Vertex | Kind::Edge | Kind::Crossing => panic!("{}: a marked item of a closed kind", it.simplex),
             }
         }
     }
@@ -276,7 +277,7 @@ fn classify_gives_boundary_reaching_edges_and_crossings_the_oracle_marked_signat
 fn verify_compares_boundary_reaching_edges_and_crossings_with_marks() {
     use reebcat::verify::verify_mesh;
     let mut rng = Rng::new(5);
-    let (mut edges, mut xs, mut skipped) = (0, 0, 0);
+    let (mut edges, mut xs, mut on_boundary) = (0, 0, 0);
     for i in 0..12 {
         let dims = [2 + rng.below(3), 2 + rng.below(3), 2 + rng.below(2)];
         let raw = freudenthal_box(dims[0], dims[1], dims[2]).unwrap();
@@ -289,7 +290,8 @@ fn verify_compares_boundary_reaching_edges_and_crossings_with_marks() {
         assert!(bad.is_empty(), "box {dims:?} #{i}: {bad:?}");
         edges += r.boundary_edges;
         xs += r.boundary_crossings;
-        skipped += r.skipped;
+        assert_eq!(r.skipped, 0);
+        on_boundary += r.on_boundary.iter().sum::<u64>();
     }
-    assert!(edges > 20 && xs > 5 && skipped > 0, "{edges} edges, {xs} crossings, {skipped} skipped");
+    assert!(edges > 20 && xs > 5 && on_boundary > 0, "{edges} edges, {xs} crossings, {on_boundary} simplices of the boundary");
 }

@@ -97,7 +97,7 @@ class Record:
     signature: str
     """Canonical signature text ('' when the outer fiber reaches the boundary)."""
     outcome: str
-    """'found', 'known_class', 'new', 'missing', 'unchecked' or 'reaches_boundary'."""
+    """'found', 'known_class', 'new', 'missing', 'unchecked' or 'uncatalogued'."""
     entry: Optional[str]
     """The catalogue entry's id when found."""
     class_id: Optional[str]
@@ -114,9 +114,9 @@ class Census:
     records: list[Record]
     """Vertices (increasing), then edges, then crossings, as in the CLI's JSON."""
     boundary_simplices: int
-    """Simplices on the boundary (not classified)."""
-    reaches_boundary: int
-    """Interior simplices whose outer fiber reaches the boundary."""
+    """Vertices and edges of the boundary (all examined; the singular ones are records)."""
+    uncatalogued: int
+    """Records of kinds without catalogue entries yet (outcome 'uncatalogued')."""
     separated_crossings: int
     """Crossings whose two singular fibers are separate Reeb space points."""
     def counts(self) -> dict[Tuple[str, str, str], int]:

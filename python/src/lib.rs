@@ -236,7 +236,7 @@ struct Record {
     /// Canonical signature text ('' when the outer fiber reaches the boundary).
     #[pyo3(get)]
     signature: String,
-    /// 'found', 'known_class', 'new', 'missing', 'unchecked' or 'reaches_boundary'.
+    /// 'found', 'known_class', 'new', 'missing', 'unchecked' or 'uncatalogued'.
     #[pyo3(get)]
     outcome: String,
     /// The catalogue entry's id when found, else None.
@@ -279,12 +279,12 @@ struct Census {
     /// Vertices (increasing), then edges, then crossings, as in the CLI's JSON.
     #[pyo3(get)]
     records: Vec<Record>,
-    /// Simplices on the boundary (not classified).
+    /// Vertices and edges of the boundary (all examined; the singular ones are records).
     #[pyo3(get)]
     boundary_simplices: u64,
-    /// Interior simplices whose outer fiber reaches the boundary.
+    /// Records of kinds without catalogue entries yet (outcome 'uncatalogued').
     #[pyo3(get)]
-    reaches_boundary: u64,
+    uncatalogued: u64,
     /// Crossings whose two singular fibers are separate Reeb space points.
     #[pyo3(get)]
     separated_crossings: u64,
@@ -306,10 +306,10 @@ impl Census {
 
     fn __repr__(&self) -> String {
         format!(
-            "Census({} records, {} boundary simplices, {} reaching the boundary, {} separated crossings)",
+            "Census({} records, {} boundary simplices, {} uncatalogued, {} separated crossings)",
             self.records.len(),
             self.boundary_simplices,
-            self.reaches_boundary,
+            self.uncatalogued,
             self.separated_crossings
         )
     }
@@ -393,7 +393,7 @@ fn classify(
     Ok(Census {
         records,
         boundary_simplices: census.boundary_simplices,
-        reaches_boundary: census.reaches_boundary,
+        uncatalogued: census.totals().uncatalogued,
         separated_crossings: census.separated_crossings,
         table: census.counts(),
     })

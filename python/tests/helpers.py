@@ -87,7 +87,7 @@ def cli_outcome(o):
         return tag, o["entry"], None, [o["entry"]]
     if tag == "known_class":
         return tag, None, o["class"], o["entries"]
-    if tag in ("new", "missing", "unchecked", "reaches_boundary"):
+    if tag in ("new", "missing", "unchecked", "uncatalogued"):
         return tag, None, None, []
     raise AssertionError(f"unknown outcome {o}")
 

@@ -116,4 +116,4 @@ def test_census_vtu_reads_with_meshio_as_the_json_says(tmp_path):
         ("jacobi_type_names", {it["jacobi_type"] for it in items}),
     ]:
         assert strings(m, name) == strings(j, name) == sorted(values)
-    assert strings(m, "outcome_names") == ["found", "known_class", "new", "missing", "unchecked", "reaches_boundary"]
+    assert strings(m, "outcome_names") == ["found", "known_class", "new", "missing", "unchecked", "uncatalogued"]

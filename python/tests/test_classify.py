@@ -34,7 +34,7 @@ def check_against_cli(tmp_path, points, tets, f, g, catalog):
     assert records_as_cli(census) == cli_records(js)
     totals = js["totals"]
     assert census.boundary_simplices == totals["boundary_simplices"]
-    assert census.reaches_boundary == totals["reaches_boundary"]
+    assert census.uncatalogued == totals["uncatalogued"]
     assert census.separated_crossings == totals["separated_crossings"]
     assert len(census.records) == totals["items"]
     for r in census.records:
@@ -45,9 +45,10 @@ def check_against_cli(tmp_path, points, tets, f, g, catalog):
 
 
 def check_edges(census, tets, f, g):
-    """The edge records are exactly the interior edges of type k != 1, with their k."""
+    """The interior edge records (kinds 'edge' and, reaching the boundary,
+    'edge_boundary') are exactly the interior edges of type k != 1, with their k."""
     expected = {e: k for e, k in interior_edge_types(tets, f, g).items() if k != 1}
-    got = {tuple(sorted(r.simplex)): r.params[0] for r in census.records if r.kind == "edge"}
+    got = {tuple(sorted(r.simplex)): r.params[0] for r in census.records if r.kind in ("edge", "edge_boundary")}
     assert got == expected
 
 
@@ -59,12 +60,15 @@ def test_freudenthal_box_matches_cli(tmp_path, catalog):
     assert census.boundary_simplices > 0
     kinds = {r.kind for r in census.records}
     assert "edge" in kinds and "vertex" in kinds
+    # The simplices of the boundary are records too, each with a signature.
+    assert "boundary_vertex" in kinds and "boundary_edge" in kinds
+    assert all(r.signature for r in census.records)
     # Interior edges whose fiber reaches the boundary carry a marked signature.
     assert any(r.boundary_signature and "*" in r.boundary_signature for r in census.records)
     check_edges(census, tets, f, g)
     # Interior vertices of the box are those off its faces.
     for r in census.records:
-        if r.kind == "vertex":
+        if r.kind in ("vertex", "vertex_boundary"):
             x, y, z = points[r.simplex[0]]
             assert 0 < x < 5 and 0 < y < 4 and 0 < z < 4
 
@@ -76,7 +80,7 @@ def test_closed_fixture_matches_cli(tmp_path, catalog, name):
     f, g = rng.random(n), rng.random(n)
     points = np.zeros((n, 3))
     census = check_against_cli(tmp_path, points, tets, f, g, catalog)
-    assert census.boundary_simplices == 0 and census.reaches_boundary == 0
+    assert census.boundary_simplices == 0 and census.uncatalogued == 0
     # Within the catalogue's bounds every neighbourhood is an entry (completeness).
     assert not [r for r in census.records if r.outcome == "missing"]
     assert any(r.outcome == "found" for r in census.records)
@@ -90,7 +94,7 @@ def test_integer_dtypes_and_no_catalogue():
     a = reebcat.classify(points, tets.astype(np.int32), f.astype(np.int16), g)
     b = reebcat.classify(points.tolist(), tets.tolist(), f.astype(float), g.astype(float))
     assert [(r.name, r.signature) for r in a.records] == [(r.name, r.signature) for r in b.records]
-    assert {r.outcome for r in a.records} <= {"unchecked", "reaches_boundary"}
+    assert {r.outcome for r in a.records} <= {"unchecked", "uncatalogued"}
 
 
 def test_library_box_is_the_numpy_box():

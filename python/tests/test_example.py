@@ -20,7 +20,7 @@ def describe(outcome):
         "new": "beyond bounds, new class",
         "missing": "MISSING",
         "unchecked": "unchecked",
-        "reaches_boundary": "reaches the boundary",
+        "uncatalogued": "no catalogue kind yet",
     }[tag]
 
 

@@ -33,9 +33,10 @@ use crate::mesh::Complex;
 
 /// `kind` of a mesh vertex: interior, and no census item (see `kind_names`).
 pub const VERTEX_INTERIOR: i32 = 0;
-/// `kind` of a mesh vertex that is a census item (a singular vertex).
+/// `kind` of a mesh vertex that is a census item (a singular vertex, interior or
+/// of `∂M`).
 pub const VERTEX_ITEM: i32 = 1;
-/// `kind` of a boundary vertex (not classified, THEORY §9).
+/// `kind` of a boundary vertex that is no census item (all its central edges regular).
 pub const VERTEX_BOUNDARY: i32 = 2;
 /// The mesh file's `kind_names`, indexed by the codes above.
 pub const VERTEX_KINDS: [&str; 3] = ["interior", "vertex", "boundary"];
@@ -48,7 +49,7 @@ pub const CELL_CROSSING: i32 = 1;
 pub const CELL_KINDS: [&str; 2] = ["edge", "crossing"];
 
 /// `outcome` codes: the index of [`Outcome::name`] here (`outcome_names`).
-pub const OUTCOMES: [&str; 6] = ["found", "known_class", "new", "missing", "unchecked", "reaches_boundary"];
+pub const OUTCOMES: [&str; 6] = ["found", "known_class", "new", "missing", "unchecked", "uncatalogued"];
 
 /// VTK cell types used.
 const VTK_VERTEX: u8 = 1;
@@ -110,11 +111,11 @@ fn entry_of(it: &Item) -> Option<&str> {
 /// The class id of an item's signature (the catalogue's `class` of it, whatever the
 /// outcome); none without a signature.
 fn class_of(it: &Item) -> Option<String> {
-    // A boundary-reaching edge or crossing has no closed signature; its class is
-    // that of its marked signature, as the boundary kinds' entries record it.
+    // Whatever meets ∂M is classed by its marked signature, as the boundary
+    // kinds' entries record it; the rest by the canonical signature.
     match &it.boundary_signature {
-        Some(marked) if it.signature.is_empty() => Some(class_id_of_text(marked)),
-        _ => (!it.signature.is_empty()).then(|| class_id_of_text(&it.signature)),
+        Some(marked) => Some(class_id_of_text(marked)),
+        None => (!it.signature.is_empty()).then(|| class_id_of_text(&it.signature)),
     }
 }
 
@@ -244,11 +245,19 @@ pub fn census_grids(cx: &Complex, positions: Option<&[[f64; 3]]>, map: &Bivariat
     for (i, it) in census.items.iter().enumerate() {
         let c = tables.codes(it);
         match (it.kind, it.vertices.as_slice()) {
-            (Kind::Vertex, &[v]) if (v as usize) < n => vertex.set(v as usize, VERTEX_ITEM, i, &c),
-            (Kind::Edge, &[a, b]) if a.max(b) < n as u32 => {
+            // Every kind by its simplex: a vertex (interior, reaching ∂M, or of ∂M), an
+            // edge (a Jacobi line, interior or of ∂M), a crossing.
+            (Kind::Vertex | Kind::VertexBoundary | Kind::BoundaryVertex, &[v]) if (v as usize) < n => {
+                vertex.set(v as usize, VERTEX_ITEM, i, &c)
+            }
+            (Kind::Edge | Kind::EdgeBoundary | Kind::BoundaryEdge, &[a, b]) if a.max(b) < n as u32 => {
                 lines.push((i, [mesh_point(a, &mut points), mesh_point(b, &mut points)]));
             }
-            (Kind::Crossing, &[a, b, p, q]) if a.max(b).max(p).max(q) < n as u32 => crossings.push((i, [a, b, p, q])),
+            (Kind::Crossing | Kind::CrossingBoundary | Kind::BoundaryCrossing, &[a, b, p, q])
+                if a.max(b).max(p).max(q) < n as u32 =>
+            {
+                crossings.push((i, [a, b, p, q]))
+            }
             _ => return Err(bad_item(it)),
         }
     }
