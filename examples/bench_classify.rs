@@ -193,13 +193,14 @@ fn main() -> reebcat::Result<()> {
         .map(|i| (i.kind, i.params.clone(), i.signature.clone()))
         .collect();
     println!(
-        "classify (whole, from the map): {t_classify:.2} s: {} items ({} vertices, {} edges, {} crossings; {} distinct signatures), {} reach the boundary, {} separated crossings, {} boundary simplices",
+        "classify (whole, from the map): {t_classify:.2} s: {} items ({} vertices, {} edges, {} crossings; {} distinct signatures), {} meet the boundary ({} of kinds not catalogued yet), {} separated crossings, {} boundary simplices",
         census.items.len(),
         by_kind(reebcat::catalog::Kind::Vertex),
         by_kind(reebcat::catalog::Kind::Edge),
         by_kind(reebcat::catalog::Kind::Crossing),
         classes.len(),
-        count(&Outcome::ReachesBoundary),
+        census.items.iter().filter(|i| i.boundary_signature.is_some()).count(),
+        count(&Outcome::Uncatalogued),
         census.separated_crossings,
         census.boundary_simplices
     );
