@@ -518,6 +518,17 @@ fn assemble(
             )));
         }
     }
+    // Vertices, then edges, then crossings, each by vertex ids, whichever order
+    // they were gathered in (interior and boundary ones are gathered apart).
+    let mut locals = locals;
+    locals.sort_by_cached_key(|l| {
+        let rank = match l {
+            Local::Vertex { .. } | Local::BoundaryVertex { .. } => 0,
+            Local::Edge { .. } | Local::BoundaryEdge { .. } => 1,
+            Local::Crossing { .. } | Local::BoundaryCrossing { .. } => 2,
+        };
+        (rank, l.vertices())
+    });
     let entries: Vec<Entry> = locals.into_par_iter().map(|l| assess(l, cat)).collect::<Result<_>>()?;
     let mut census = Census {
         boundary_simplices,

@@ -260,10 +260,10 @@ fn the_cli_lists_neighbourhoods_that_reach_the_boundary() {
     assert_eq!(json["totals"]["boundary_simplices"].as_u64().unwrap(), 126 + 44);
     let text = run(&["classify", m, "--fields", "f,g"]);
     // `simplex` is the list of vertex ids; the text names it `vertex v`.
-    if let Some(r) = reach.first() {
-        let ids: Vec<String> = r["simplex"].as_array().unwrap().iter().map(|v| v.to_string()).collect();
-        let first = format!("{} {}", r["kind"].as_str().unwrap(), ids.join("-"));
-        assert!(text.contains(&format!("BOUNDARY {first} (")), "{text}");
+    // The first vertex of the boundary is listed by name and kind.
+    if let Some(r) = reach.iter().find(|r| r["kind"] == "boundary_vertex") {
+        let v = r["simplex"][0].as_u64().unwrap();
+        assert!(text.contains(&format!("BOUNDARY vertex {v} (boundary_vertex ")), "{text}");
     }
     assert!(text.contains("(0 without a signature)"), "{text}");
     assert!(text.contains(&format!("{marked} classified by their marked signature")), "{text}");
