@@ -184,7 +184,10 @@ fn classify_json_outcomes_are_objects_simplices_are_vertex_lists_with_totals() {
         .sum();
     assert_eq!(sum, items.len() as u64);
     let (_, text, _) = run(&["classify", m, "--random-map", "1", "--catalog", &cat, "-q"]);
-    assert!(text.contains(&format!("{} neighbourhoods classified: {found} in the catalogue", t["classified"])), "{text}");
+    assert!(
+        text.contains(&format!("{} neighbourhoods classified (0 without a signature): {found} in the catalogue", t["classified"])),
+        "{text}"
+    );
 }
 
 // ---------- -q and progress on stderr ----------
