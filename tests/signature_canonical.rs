@@ -288,6 +288,15 @@ fn published_canonical_forms_are_reproduced() {
     let mut checked = 0;
     for (i, e) in cat.entries.iter().enumerate() {
         let g = &e.signature.graph;
+        if e.kind.is_marked() {
+            // The boundary kinds store the canonical marked form (its graph without
+            // marks need not be the unmarked canonical form): reproduce that.
+            let m = reebcat::signature::MarkedSignature::from_text(&e.signature.text).unwrap();
+            assert_eq!(m.canonical().unwrap(), m, "{}", e.id);
+            assert_eq!(m.rotated(1 + i % 3).reversed().canonical().unwrap(), m, "{}", e.id);
+            assert_eq!(&m.graph, g, "{}", e.id);
+            continue;
+        }
         assert_eq!(&g.canonical(), g, "{}", e.id);
         assert_eq!(&random_symmetry(g, i as u64).canonical(), g, "{}", e.id);
         checked += 1;
