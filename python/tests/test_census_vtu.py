@@ -36,7 +36,8 @@ def class_id(signature):
 
 def expected(kind, i, it):
     o = it["outcome"]
-    return (kind, i, o["status"], it["jacobi_type"], o.get("entry"), class_id(it["signature"]))
+    # Whatever meets the boundary is classed by its marked signature.
+    return (kind, i, o["status"], it["jacobi_type"], o.get("entry"), class_id(it.get("boundary_signature") or it["signature"]))
 
 
 def boundary_vertices(tets):
@@ -74,7 +75,8 @@ def test_census_vtu_reads_with_meshio_as_the_json_says(tmp_path):
     boundary = boundary_vertices(tets)
     want = [("boundary" if v in boundary else "interior", -1, None, None, None, None) for v in range(len(points))]
     for i, it in enumerate(items):
-        if it["kind"] == "vertex":
+        # Every vertex kind is a vertex item: interior, reaching the boundary, or of it.
+        if it["kind"] in ("vertex", "vertex_boundary", "boundary_vertex"):
             want[it["simplex"][0]] = expected("vertex", i, it)
     assert rows(m, m.point_data) == want
     assert any(w[0] == "vertex" for w in want)
@@ -82,8 +84,8 @@ def test_census_vtu_reads_with_meshio_as_the_json_says(tmp_path):
     # The Jacobi file: a line per edge item, two vertex cells per crossing item.
     j = meshio.read(tmp_path / "census.jacobi.vtu")
     blocks = {c.type: (k, c.data) for k, c in enumerate(j.cells)}
-    edges = [(i, it) for i, it in enumerate(items) if it["kind"] == "edge"]
-    crossings = [(i, it) for i, it in enumerate(items) if it["kind"] == "crossing"]
+    edges = [(i, it) for i, it in enumerate(items) if it["kind"] in ("edge", "edge_boundary", "boundary_edge")]
+    crossings = [(i, it) for i, it in enumerate(items) if it["kind"] in ("crossing", "crossing_boundary", "boundary_crossing")]
     assert edges and crossings
     assert [c.type for c in j.cells] == ["line", "vertex"]
     vertex = col(j.point_data["vertex"])
@@ -112,7 +114,7 @@ def test_census_vtu_reads_with_meshio_as_the_json_says(tmp_path):
     # Tables: the census's distinct strings, sorted, the same in both files.
     for name, values in [
         ("entry_names", {it["outcome"].get("entry") for it in items} - {None}),
-        ("class_names", {class_id(it["signature"]) for it in items} - {None}),
+        ("class_names", {class_id(it.get("boundary_signature") or it["signature"]) for it in items} - {None}),
         ("jacobi_type_names", {it["jacobi_type"] for it in items}),
     ]:
         assert strings(m, name) == strings(j, name) == sorted(values)
