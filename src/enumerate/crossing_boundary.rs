@@ -278,6 +278,72 @@ pub type Classes = BTreeMap<String, ClassCount>;
 /// type pair, (2,6), (3,5), (4,4) (`T(18)` = 10⁹ would take about twenty times as long).
 pub const MAX_POINTS: usize = 16;
 
+/// What one pass over the orbits of partial pairings gives.
+struct OrbitTally {
+    classes: Classes,
+    orbits: u64,
+    orbit_sum: u64,
+    /// Weight of the perfect pairings (counted, not tallied, when skipped).
+    perfect: u64,
+    /// Weight of the pairings whose singular fibers stay apart.
+    separated: u64,
+}
+
+/// The loop both crossing enumerations share: one partial pairing per orbit of
+/// `group` on `q` points, weighted by the orbit size; the connected ones tallied by
+/// canonical marked text and split by orientability. With `skip_perfect` the
+/// perfect pairings are only weighed (they are the closed catalogue's crossings).
+fn tally_orbits(
+    q: usize,
+    group: &[Vec<u8>],
+    skip_perfect: bool,
+    evaluate: impl Fn(&[u8]) -> Result<CrossingBoundary>,
+    signature: impl Fn(&CrossingBoundary) -> MarkedSignature,
+    orientable: impl Fn(&[u8]) -> bool,
+    what: impl Fn(&[u8]) -> String,
+) -> Result<OrbitTally> {
+    let mut t = OrbitTally { classes: Classes::new(), orbits: 0, orbit_sum: 0, perfect: 0, separated: 0 };
+    let mut failure: Option<Error> = None;
+    for_each_partial_matching_orbit(q, group, |o, size| {
+        t.orbits += 1;
+        t.orbit_sum += size;
+        if (0..q).all(|x| o[x] as usize != x) {
+            t.perfect += size;
+            if skip_perfect {
+                return;
+            }
+        }
+        let c = match evaluate(o) {
+            Ok(c) => c,
+            Err(e) => {
+                failure.get_or_insert(e);
+                return;
+            }
+        };
+        if !c.connected() {
+            t.separated += size;
+            return;
+        }
+        let text = match signature(&c).canonical() {
+            Ok(s) => s.to_text(),
+            Err(e) => {
+                failure.get_or_insert(Error::Internal(format!("{}: {e}", what(o))));
+                return;
+            }
+        };
+        let cc = t.classes.entry(text).or_insert_with(|| ClassCount { orientable: 0, non_orientable: 0, example: o.to_vec() });
+        if orientable(o) {
+            cc.orientable += size;
+        } else {
+            cc.non_orientable += size;
+        }
+    });
+    match failure {
+        Some(e) => Err(e),
+        None => Ok(t),
+    }
+}
+
 /// Enumerates the partial pairings of a crossing of types `2 <= k <= m` one per
 /// orbit of the crossing group (`D_2k × D_2m`, with the edge exchange when `k = m`;
 /// [`super::crossing::crossing_group`]), weighted by orbit size; tallies the
@@ -291,44 +357,16 @@ pub fn enumerate(k: usize, m: usize) -> Result<(Classes, Certificate)> {
         )));
     }
     let group = super::crossing::crossing_group(k, m);
-    let mut classes = Classes::new();
-    let (mut orbits, mut sum, mut perfect, mut separated) = (0u64, 0u64, 0u64, 0u64);
-    let mut failure: Option<Error> = None;
-    for_each_partial_matching_orbit(q, &group, |o, size| {
-        orbits += 1;
-        sum += size;
-        if (0..q).all(|x| o[x] as usize != x) {
-            perfect += size;
-            return;
-        }
-        let c = match evaluate(k, m, o) {
-            Ok(c) => c,
-            Err(e) => {
-                failure.get_or_insert(e);
-                return;
-            }
-        };
-        if !c.connected() {
-            separated += size;
-            return;
-        }
-        let text = match signature(k as u8, m as u8, &c).canonical() {
-            Ok(s) => s.to_text(),
-            Err(e) => {
-                failure.get_or_insert(Error::Internal(format!("crossing {k},{m}, {o:?}: {e}")));
-                return;
-            }
-        };
-        let cc = classes.entry(text).or_insert_with(|| ClassCount { orientable: 0, non_orientable: 0, example: o.to_vec() });
-        if orientable(k, o) {
-            cc.orientable += size;
-        } else {
-            cc.non_orientable += size;
-        }
-    });
-    if let Some(e) = failure {
-        return Err(e);
-    }
+    let t = tally_orbits(
+        q,
+        &group,
+        true,
+        |o| evaluate(k, m, o),
+        |c| signature(k as u8, m as u8, c),
+        |o| orientable(k, o),
+        |o| format!("crossing {k},{m}, {o:?}"),
+    )?;
+    let (classes, orbits, sum, perfect, separated) = (t.classes, t.orbits, t.orbit_sum, t.perfect, t.separated);
     let total = partial_matchings_count(q).ok_or_else(|| Error::Internal("T(q) overflows".into()))?;
     if sum != total || perfect != matchings_count(q) {
         return Err(Error::Internal(format!("crossing {k},{m}: orbit sum {sum} (want {total}), perfect {perfect}")));
@@ -404,40 +442,16 @@ pub fn enumerate_edges(e1: CrossingEdge, e2: CrossingEdge) -> Result<(Classes, E
     }
     let group = crate::pairing::close_group(q, &gens);
     let (l1, l2) = (e1.label(), e2.label());
-    let mut classes = Classes::new();
-    let (mut orbits, mut sum, mut separated) = (0u64, 0u64, 0u64);
-    let mut failure: Option<Error> = None;
-    for_each_partial_matching_orbit(q, &group, |o, size| {
-        orbits += 1;
-        sum += size;
-        let c = match evaluate_edges(e1, e2, o) {
-            Ok(c) => c,
-            Err(e) => {
-                failure.get_or_insert(e);
-                return;
-            }
-        };
-        if !c.connected() {
-            separated += size;
-            return;
-        }
-        let text = match signature(l1, l2, &c).canonical() {
-            Ok(s) => s.to_text(),
-            Err(e) => {
-                failure.get_or_insert(Error::Internal(format!("crossing {e1:?} x {e2:?}, {o:?}: {e}")));
-                return;
-            }
-        };
-        let cc = classes.entry(text).or_insert_with(|| ClassCount { orientable: 0, non_orientable: 0, example: o.to_vec() });
-        if orientable_split(q1, o) {
-            cc.orientable += size;
-        } else {
-            cc.non_orientable += size;
-        }
-    });
-    if let Some(e) = failure {
-        return Err(e);
-    }
+    let t = tally_orbits(
+        q,
+        &group,
+        false,
+        |o| evaluate_edges(e1, e2, o),
+        |c| signature(l1, l2, c),
+        |o| orientable_split(q1, o),
+        |o| format!("crossing {e1:?} x {e2:?}, {o:?}"),
+    )?;
+    let (classes, orbits, sum, separated) = (t.classes, t.orbits, t.orbit_sum, t.separated);
     let total = partial_matchings_count(q).ok_or_else(|| Error::Internal("T(q) overflows".into()))?;
     if sum != total {
         return Err(Error::Internal(format!("crossing {e1:?} x {e2:?}: orbit sum {sum}, want T({q}) = {total}")));
