@@ -1,4 +1,4 @@
-//! Witnesses (THEORY §7, last bullet): a small closed mesh and map in which a
+//! Witnesses (THEORY §7, last bullet): a small mesh and map in which a
 //! catalogue entry actually occurs, re-verified by the global oracle. The thesis
 //! argues that every enumerated neighbourhood is realisable (§8.2); a witness
 //! proves it for one entry.
@@ -10,9 +10,11 @@
 //!   Vertex entries are also *steered* ([`steered_mesh`]): the DTP of a chosen
 //!   vertex is set to the entry's representative DTP by exact coordinates
 //!   ([`crate::dtp::realise`]), so only the outer pairing is left to chance.
-//! * [`check`] re-verifies one witness: the mesh is a closed 3-manifold of the
-//!   stated orientability, the engine and the walk-fiber oracle agree on *every*
-//!   singular simplex of it ([`crate::verify::verify_mesh`]), and the named simplex
+//! * [`search_boundary`] does the same for the boundary kinds (proofs/boundary.md)
+//!   on the meshes with boundary of `verify --boundary`.
+//! * [`check`] re-verifies one witness: the mesh is a 3-manifold of the stated
+//!   orientability, closed or with boundary as the entry's kind needs, the engine
+//!   and the walk-fiber oracle agree on *every* singular simplex of it ([`crate::verify::verify_mesh`]), and the named simplex
 //!   classifies as the named entry.
 //! * [`Coverage`] tabulates, per kind and degree, how many goal entries have a
 //!   witness and how many orientable entries an orientable one.
@@ -30,7 +32,8 @@ use crate::generate::{random_map, random_sphere, random_walk, sphere_bundle, Map
 use crate::map::BivariateMap;
 use crate::mesh::Complex;
 use crate::catalog::lookup::Index;
-use crate::verify::{verify_mesh, CENSUS};
+use crate::site::Site;
+use crate::verify::{nth_boundary_mesh, verify_mesh, CENSUS};
 
 /// One witness: a closed mesh, a map, and the simplex where the entry occurs.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -67,31 +70,53 @@ impl Witness {
 }
 
 /// Which entries should have witnesses: those within these bounds (the issue's
-/// goal is vertex degree ≤ 6, edge degree ≤ 6 — type k ≤ 3 — and crossing type ≤ 3).
+/// goal is vertex degree ≤ 6, edge degree ≤ 6 — type k ≤ 3 — and crossing type ≤ 3;
+/// for the boundary kinds, proofs/boundary.md, those with few exit points and
+/// boundary vertices of small degree).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Goal {
     pub vertex_degree: u32,
     pub edge_degree: u32,
     pub crossing_type: u32,
+    /// Boundary-kind edges and crossings with at most this many exit points:
+    /// `2k` for `edge_boundary`, `j` for `boundary_edge`, `2k + 2m` for
+    /// `crossing_boundary`, the two edges' together for `boundary_crossing`; 0: none.
+    pub boundary_points: u32,
+    /// `vertex_boundary` and `boundary_vertex` entries up to this degree; 0: none.
+    pub boundary_vertex_degree: u32,
 }
 
 impl Default for Goal {
     fn default() -> Self {
-        Goal { vertex_degree: 6, edge_degree: 6, crossing_type: 3 }
+        Goal { vertex_degree: 6, edge_degree: 6, crossing_type: 3, boundary_points: 8, boundary_vertex_degree: 5 }
     }
 }
 
 impl Goal {
     /// Whether `e` is in the goal.
     pub fn contains(&self, e: &Entry) -> bool {
-        match e.kind {
-            Kind::Vertex => e.n.unwrap_or(0) <= self.vertex_degree,
-            Kind::Edge => 2 * e.k.unwrap_or(0) <= self.edge_degree,
-            Kind::Crossing => e.m.unwrap_or(0) <= self.crossing_type,
-            // Witnesses are closed meshes, whose outer fibers never reach a boundary.
-            _ => false,
+        let exits = |label: u32| match crate::jacobi::boundary_type_of_label(label as u8) {
+            Some(j) => u32::from(j),
+            None => 2 * label,
+        };
+        match e.site() {
+            Site::Vertex { n } => n <= self.vertex_degree,
+            Site::Edge { k } => 2 * k <= self.edge_degree,
+            Site::Crossing { m, .. } => m <= self.crossing_type,
+            Site::EdgeBoundary { k } => 2 * k <= self.boundary_points,
+            Site::BoundaryEdge { j } => j <= self.boundary_points,
+            Site::CrossingBoundary { k, m } => 2 * (k + m) <= self.boundary_points,
+            Site::BoundaryCrossing { a, b } => exits(a) + exits(b) <= self.boundary_points,
+            Site::VertexBoundary { n } | Site::BoundaryVertex { n } => n <= self.boundary_vertex_degree,
         }
     }
+}
+
+/// Whether entries of `kind` live on meshes with boundary (their outer fiber
+/// reaches `∂M`, or their simplex lies in it): their witnesses are meshes with
+/// boundary, those of the closed kinds closed meshes.
+pub fn needs_boundary(kind: Kind) -> bool {
+    !matches!(kind, Kind::Vertex | Kind::Edge | Kind::Crossing)
 }
 
 /// The `i`-th mesh of a witness search with seed `seed`: small random closed
@@ -150,7 +175,7 @@ fn candidates(index: &Index, goal: &Goal, origin: &str, cx: &Complex, map: &Biva
     for it in census.items {
         let Outcome::Found(id) = it.outcome else { continue };
         let Some(e) = by_id.get(id.as_str()) else { continue };
-        if !goal.contains(e) || out.contains_key(&id) {
+        if !goal.contains(e) || needs_boundary(e.kind) == cx.is_closed() || out.contains_key(&id) {
             continue;
         }
         out.insert(
@@ -200,7 +225,7 @@ pub fn search(
         let targets: Vec<&Entry> = cat
             .entries
             .iter()
-            .filter(|e| e.kind != Kind::Edge && goal.contains(e) && needs(e, found.get(&e.id)))
+            .filter(|e| e.kind != Kind::Edge && !needs_boundary(e.kind) && goal.contains(e) && needs(e, found.get(&e.id)))
             .collect();
         let batch: Vec<Result<Vec<Witness>>> = (start..end)
             .into_par_iter()
@@ -221,19 +246,62 @@ pub fn search(
                 candidates(index, goal, &origin, &cx, &map)
             })
             .collect();
-        for ws in batch {
-            for w in ws? {
-                let Some(e) = entries.get(w.entry.as_str()) else { continue };
-                let replace = match found.get(&w.entry) {
-                    None => true,
-                    Some(old) => better(e, &w, old),
-                };
-                if replace {
-                    found.insert(w.entry.clone(), w);
-                    changed += 1;
-                }
+        changed += keep_better(&entries, found, batch)?;
+        progress(end);
+        start = end;
+    }
+    Ok(changed)
+}
+
+/// Merges one batch of candidates into `found` in mesh order, keeping the better
+/// witness of each entry ([`better`]); returns how many were added or improved.
+fn keep_better(
+    entries: &BTreeMap<&str, &Entry>,
+    found: &mut BTreeMap<String, Witness>,
+    batch: Vec<Result<Vec<Witness>>>,
+) -> Result<usize> {
+    let mut changed = 0;
+    for ws in batch {
+        for w in ws? {
+            let Some(e) = entries.get(w.entry.as_str()) else { continue };
+            let replace = match found.get(&w.entry) {
+                None => true,
+                Some(old) => better(e, &w, old),
+            };
+            if replace {
+                found.insert(w.entry.clone(), w);
+                changed += 1;
             }
         }
+    }
+    Ok(changed)
+}
+
+/// Searches `count` meshes with boundary of `verify --boundary`
+/// ([`nth_boundary_mesh`]: boxes with smooth and random maps, balls cut from
+/// bistellar spheres, solid tori) for witnesses of the boundary-kind entries of
+/// the goal, improving `found`. Deterministic, as [`search`].
+pub fn search_boundary(
+    index: &Index,
+    goal: &Goal,
+    count: u64,
+    seed: u64,
+    found: &mut BTreeMap<String, Witness>,
+    progress: &(dyn Fn(u64) + Sync),
+) -> Result<usize> {
+    use rayon::prelude::*;
+    let entries: BTreeMap<&str, &Entry> = index.catalogue().entries.iter().map(|e| (e.id.as_str(), e)).collect();
+    let (mut changed, chunk, mut start) = (0, 64u64, 0);
+    while start < count {
+        let end = (start + chunk).min(count);
+        let batch: Vec<Result<Vec<Witness>>> = (start..end)
+            .into_par_iter()
+            .map(|i| {
+                let (name, cx, map) = nth_boundary_mesh(seed, i)?;
+                candidates(index, goal, &format!("{name}, boundary search seed {seed} mesh {i}"), &cx, &map)
+            })
+            .collect();
+        changed += keep_better(&entries, found, batch)?;
         progress(end);
         start = end;
     }
@@ -419,13 +487,18 @@ fn loop_mesh(rng: &mut Rng, orientable: bool, degree: usize) -> Result<(String, 
     Ok((origin.clone(), Complex::build(raw.n_vertices, raw.tets, &origin)?))
 }
 
-/// Re-verifies a witness against `cat`: a closed mesh of the stated
-/// orientability, engine and walk-fiber oracle agreeing on every singular simplex,
-/// and the named simplex classified as the named entry.
+/// Re-verifies a witness against `cat`: a mesh of the stated orientability,
+/// closed for the closed kinds and with boundary for the boundary kinds
+/// ([`needs_boundary`]), engine and walk-fiber oracle agreeing on every singular
+/// simplex (with the circle/arc marks where they meet `∂M`), and the named
+/// simplex classified as the named entry.
 pub fn check(w: &Witness, index: &Index) -> std::result::Result<(), String> {
     let (cx, map) = w.mesh().map_err(|e| e.to_string())?;
-    if !cx.is_closed() {
-        return Err("the mesh has boundary".into());
+    let kind = index.entry(&w.entry).map(|e| e.kind).ok_or_else(|| format!("entry {} is not in the catalogue", w.entry))?;
+    match (needs_boundary(kind), cx.is_closed()) {
+        (false, false) => return Err("the mesh has boundary".into()),
+        (true, true) => return Err(format!("the mesh is closed, but a {} entry needs a boundary", kind.as_str())),
+        _ => {}
     }
     if cx.is_orientable() != w.orientable {
         return Err(format!("the mesh is {}orientable, the file says otherwise", if cx.is_orientable() { "" } else { "non-" }));

@@ -9,10 +9,10 @@ use reebcat::catalog::{Bounds, Catalogue, Kind};
 use reebcat::catalog::build::enumerate as run;
 use reebcat::enumerate::Config;
 use reebcat::catalog::lookup::Index;
-use reebcat::witness::{check, check_all, load_dir, search, Coverage, Goal, Witness};
+use reebcat::witness::{check, check_all, load_dir, needs_boundary, search, search_boundary, Coverage, Goal, Witness};
 
 fn catalogue() -> Catalogue {
-    run(&Config { bounds: Bounds { vertex_degree: 6, edge_degree: 6, crossing_type: 3, edge_boundary_type: 0, crossing_boundary_points: 0 }, part: None, force: false, method: Default::default() }, &|_, _| {})
+    run(&Config { bounds: Bounds { vertex_degree: 6, edge_degree: 6, crossing_type: 3, edge_boundary_type: 4, crossing_boundary_points: 8 }, part: None, force: false, method: Default::default() }, &|_, _| {})
         .unwrap()
 }
 
@@ -73,7 +73,7 @@ fn tampered_witnesses_fail() {
 fn search_finds_witnesses_that_pass_the_check() {
     let cat = catalogue();
     let m = Index::new(cat.clone());
-    let goal = Goal { vertex_degree: 5, edge_degree: 4, crossing_type: 2 };
+    let goal = Goal { vertex_degree: 5, edge_degree: 4, crossing_type: 2, boundary_points: 0, boundary_vertex_degree: 0 };
     let mut found = BTreeMap::new();
     search(&m, &goal, 24, 7, &mut found, &|_| {}).unwrap();
     assert!(found.len() >= 5, "{:?}", found.keys().collect::<Vec<_>>());
@@ -85,6 +85,29 @@ fn search_finds_witnesses_that_pass_the_check() {
         assert!(goal.contains(e));
         assert_eq!(check(w, &m), Ok(()), "{}", w.entry);
     }
+}
+
+/// Witnesses of the boundary kinds come from meshes with boundary and pass the
+/// same check (engine = oracle on every simplex, with marks); moved onto a closed
+/// mesh, or with the boundary closed up, they fail.
+#[test]
+fn boundary_search_finds_witnesses_that_pass_the_check() {
+    let cat = catalogue();
+    let m = Index::new(cat.clone());
+    let goal = Goal { vertex_degree: 0, edge_degree: 0, crossing_type: 0, boundary_points: 8, boundary_vertex_degree: 5 };
+    let mut found = BTreeMap::new();
+    search_boundary(&m, &goal, 16, 3, &mut found, &|_| {}).unwrap();
+    assert!(!found.is_empty());
+    for w in found.values() {
+        let e = cat.entries.iter().find(|e| e.id == w.entry).unwrap();
+        assert!(goal.contains(e) && needs_boundary(e.kind), "{} {:?}", e.id, e.kind);
+        assert_eq!(check(w, &m), Ok(()), "{}", w.entry);
+    }
+    // A closed-kind witness named as a boundary entry fails on the kind rule.
+    let closed = committed().into_iter().map(|(_, w)| w).min_by_key(|w| w.n_tets()).unwrap();
+    let mut bad = closed.clone();
+    bad.entry = found.keys().next().unwrap().clone();
+    assert!(check(&bad, &m).unwrap_err().contains("needs a boundary"));
 }
 
 #[test]

@@ -31,11 +31,24 @@ struct GoalArgs {
     /// Crossing entries of type up to this need a witness.
     #[arg(long, default_value_t = 3)]
     crossing_type: u32,
+    /// Boundary-kind edge and crossing entries with at most this many exit points
+    /// (2k, j, 2k+2m, or both edges' together) need a witness; 0: none.
+    #[arg(long, default_value_t = 8)]
+    boundary_points: u32,
+    /// Boundary-kind vertex entries (vertex_boundary, boundary_vertex) up to this degree need a witness; 0: none.
+    #[arg(long, default_value_t = 5)]
+    boundary_vertex_degree: u32,
 }
 
 impl From<GoalArgs> for Goal {
     fn from(g: GoalArgs) -> Goal {
-        Goal { vertex_degree: g.vertex_degree, edge_degree: g.edge_degree, crossing_type: g.crossing_type }
+        Goal {
+            vertex_degree: g.vertex_degree,
+            edge_degree: g.edge_degree,
+            crossing_type: g.crossing_type,
+            boundary_points: g.boundary_points,
+            boundary_vertex_degree: g.boundary_vertex_degree,
+        }
     }
 }
 
@@ -55,6 +68,10 @@ enum WitnessCommand {
         /// Seed of the search.
         #[arg(long, default_value_t = 1)]
         seed: u64,
+        /// Search the meshes with boundary of `verify --boundary` for witnesses of
+        /// the boundary kinds (instead of closed meshes for the closed kinds).
+        #[arg(long)]
+        boundary: bool,
         #[command(flatten)]
         goal: GoalArgs,
         /// No progress on standard error.
@@ -90,7 +107,7 @@ enum WitnessCommand {
 /// Runs `reebcat witness`.
 pub fn run(a: WitnessArgs) -> Result<i32> {
     match a.command {
-        WitnessCommand::Search { catalog, dir, count, seed, goal, quiet } => {
+        WitnessCommand::Search { catalog, dir, count, seed, boundary, goal, quiet } => {
             let (catalog, index) = load_index(catalog.as_deref())?;
             let cat = index.catalogue();
             let goal: Goal = goal.into();
@@ -104,7 +121,8 @@ pub fn run(a: WitnessArgs) -> Result<i32> {
             let mut found = checked.passed;
             let before = found.clone();
             let bar = Progress::new("witness search", "meshes", Some(count), quiet);
-            let searched = witness::search(&index, &goal, count, seed, &mut found, &|d| bar.set(d, count));
+            let search = if boundary { witness::search_boundary } else { witness::search };
+            let searched = search(&index, &goal, count, seed, &mut found, &|d| bar.set(d, count));
             bar.finish();
             searched?;
             // Every new witness is re-verified by the full check before it is kept.
@@ -125,7 +143,12 @@ pub fn run(a: WitnessArgs) -> Result<i32> {
             witness::save_dir(&dir, &found)?;
             outln!("{} new or smaller witnesses of {n_new} candidates kept", rep.passed.len());
             let cov = Coverage::new(cat, &goal, &found);
-            write_coverage(&dir, &cov, &goal, &format!("reebcat witness search --catalog {} --dir {} --count {count} --seed {seed}", catalog.display(), dir.display()))?;
+            write_coverage(&dir, &cov, &goal, &format!(
+                    "reebcat witness search --catalog {} --dir {} --count {count} --seed {seed}{}",
+                    catalog.display(),
+                    dir.display(),
+                    if boundary { " --boundary" } else { "" }
+                ))?;
             print_coverage(&cov, &found)?;
             Ok(i32::from(!rep.failures.is_empty()))
         }
@@ -209,11 +232,12 @@ pub fn print_coverage(cov: &Coverage, found: &BTreeMap<String, Witness>) -> Resu
 fn write_coverage(dir: &Path, cov: &Coverage, goal: &Goal, command: &str) -> Result<()> {
     let mut s = format!(
         "# Witness coverage\n\nGoal: every entry of vertex degree <= {}, edge degree <= {} and crossing type <= {} has a witness; \
-         orientable entries an orientable one. Written by `{command}` (the last run of \
+         orientable entries an orientable one. For the boundary kinds (meshes with boundary; whatever the search finds): \
+         edges and crossings with at most {} exit points, vertices of degree <= {}. Written by `{command}` (the last run of \
          `scripts/find-witnesses`, which makes the whole folder); re-verified by \
          `reebcat witness check --catalog catalog/v2/catalogue.json proofs/witnesses` and by \
          `reebcat catalog verify … --witnesses proofs/witnesses`.\n\n",
-        goal.vertex_degree, goal.edge_degree, goal.crossing_type
+        goal.vertex_degree, goal.edge_degree, goal.crossing_type, goal.boundary_points, goal.boundary_vertex_degree
     );
     s += &cov.to_markdown();
     if !cov.missing.is_empty() {
