@@ -10,12 +10,13 @@
 //!   Vertex entries are also *steered* ([`steered_mesh`]): the DTP of a chosen
 //!   vertex is set to the entry's representative DTP by exact coordinates
 //!   ([`crate::dtp::realise`]), so only the outer pairing is left to chance.
-//! * [`search_boundary`] does the same for the boundary kinds (proofs/boundary.md)
-//!   on the meshes with boundary of `verify --boundary`.
+//!   For the boundary kinds (proofs/boundary.md) it draws the meshes with
+//!   boundary of `verify --boundary` instead.
 //! * [`check`] re-verifies one witness: the mesh is a 3-manifold of the stated
 //!   orientability, closed or with boundary as the entry's kind needs, the engine
-//!   and the walk-fiber oracle agree on *every* singular simplex of it ([`crate::verify::verify_mesh`]), and the named simplex
-//!   classifies as the named entry.
+//!   and the walk-fiber oracle agree on *every* singular simplex of it
+//!   ([`crate::verify::verify_mesh`]), and the named simplex classifies as the
+//!   named entry.
 //! * [`Coverage`] tabulates, per kind and degree, how many goal entries have a
 //!   witness and how many orientable entries an orientable one.
 
@@ -33,7 +34,7 @@ use crate::map::BivariateMap;
 use crate::mesh::Complex;
 use crate::catalog::lookup::Index;
 use crate::site::Site;
-use crate::verify::{nth_boundary_mesh, verify_mesh, CENSUS};
+use crate::verify::{nth_boundary_mesh, verify_mesh, Family, CENSUS};
 
 /// One witness: a closed mesh, a map, and the simplex where the entry occurs.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -199,15 +200,20 @@ fn candidates(index: &Index, goal: &Goal, origin: &str, cx: &Complex, map: &Biva
 /// Maps tried per steered mesh.
 pub const STEER_TRIES: usize = 400;
 
-/// Searches `count` meshes with seed `seed` — every fourth a [`witness_mesh`],
-/// the others steered ([`steered_mesh`], [`steered_crossing_mesh`]) towards the
-/// vertex and crossing entries still without a witness, in turn, while there
-/// are any — improving `found`.
-/// Deterministic: candidates are merged in mesh order. Returns the number of
-/// witnesses added or improved.
+/// Searches `count` meshes with seed `seed`, improving `found`, and returns the
+/// number of witnesses added or improved. Deterministic: candidates are merged in
+/// mesh order.
+///
+/// * [`Family::Closed`]: every fourth mesh a [`witness_mesh`], the others steered
+///   ([`steered_mesh`], [`steered_crossing_mesh`]) towards the vertex and crossing
+///   entries still without a witness, in turn, while there are any;
+/// * [`Family::Boundary`]: the meshes with boundary of `verify --boundary`
+///   ([`nth_boundary_mesh`]: boxes with smooth and random maps, balls cut from
+///   bistellar spheres, solid tori), for the boundary-kind entries of the goal.
 pub fn search(
     index: &Index,
     goal: &Goal,
+    family: Family,
     count: u64,
     seed: u64,
     found: &mut BTreeMap<String, Witness>,
@@ -230,78 +236,40 @@ pub fn search(
         let batch: Vec<Result<Vec<Witness>>> = (start..end)
             .into_par_iter()
             .map(|i| {
-                let (origin, cx, map) = if i % 4 != 0 && !targets.is_empty() {
-                    let e = targets[(i - i / 4 - 1) as usize % targets.len()];
-                    let steered = match e.kind {
-                        Kind::Crossing => steered_crossing_mesh(seed, i, e, STEER_TRIES)?,
-                        _ => steered_mesh(seed, i, e, STEER_TRIES)?,
-                    };
-                    match steered {
-                        Some(m) => m,
-                        None => return Ok(Vec::new()),
+                let (origin, cx, map) = match family {
+                    Family::Boundary => {
+                        let (name, cx, map) = nth_boundary_mesh(seed, i)?;
+                        (format!("{name}, boundary search seed {seed} mesh {i}"), cx, map)
                     }
-                } else {
-                    witness_mesh(seed, i)?
+                    Family::Closed if i % 4 != 0 && !targets.is_empty() => {
+                        let e = targets[(i - i / 4 - 1) as usize % targets.len()];
+                        let steered = match e.kind {
+                            Kind::Crossing => steered_crossing_mesh(seed, i, e, STEER_TRIES)?,
+                            _ => steered_mesh(seed, i, e, STEER_TRIES)?,
+                        };
+                        match steered {
+                            Some(m) => m,
+                            None => return Ok(Vec::new()),
+                        }
+                    }
+                    Family::Closed => witness_mesh(seed, i)?,
                 };
                 candidates(index, goal, &origin, &cx, &map)
             })
             .collect();
-        changed += keep_better(&entries, found, batch)?;
-        progress(end);
-        start = end;
-    }
-    Ok(changed)
-}
-
-/// Merges one batch of candidates into `found` in mesh order, keeping the better
-/// witness of each entry ([`better`]); returns how many were added or improved.
-fn keep_better(
-    entries: &BTreeMap<&str, &Entry>,
-    found: &mut BTreeMap<String, Witness>,
-    batch: Vec<Result<Vec<Witness>>>,
-) -> Result<usize> {
-    let mut changed = 0;
-    for ws in batch {
-        for w in ws? {
-            let Some(e) = entries.get(w.entry.as_str()) else { continue };
-            let replace = match found.get(&w.entry) {
-                None => true,
-                Some(old) => better(e, &w, old),
-            };
-            if replace {
-                found.insert(w.entry.clone(), w);
-                changed += 1;
+        for ws in batch {
+            for w in ws? {
+                let Some(e) = entries.get(w.entry.as_str()) else { continue };
+                let replace = match found.get(&w.entry) {
+                    None => true,
+                    Some(old) => better(e, &w, old),
+                };
+                if replace {
+                    found.insert(w.entry.clone(), w);
+                    changed += 1;
+                }
             }
         }
-    }
-    Ok(changed)
-}
-
-/// Searches `count` meshes with boundary of `verify --boundary`
-/// ([`nth_boundary_mesh`]: boxes with smooth and random maps, balls cut from
-/// bistellar spheres, solid tori) for witnesses of the boundary-kind entries of
-/// the goal, improving `found`. Deterministic, as [`search`].
-pub fn search_boundary(
-    index: &Index,
-    goal: &Goal,
-    count: u64,
-    seed: u64,
-    found: &mut BTreeMap<String, Witness>,
-    progress: &(dyn Fn(u64) + Sync),
-) -> Result<usize> {
-    use rayon::prelude::*;
-    let entries: BTreeMap<&str, &Entry> = index.catalogue().entries.iter().map(|e| (e.id.as_str(), e)).collect();
-    let (mut changed, chunk, mut start) = (0, 64u64, 0);
-    while start < count {
-        let end = (start + chunk).min(count);
-        let batch: Vec<Result<Vec<Witness>>> = (start..end)
-            .into_par_iter()
-            .map(|i| {
-                let (name, cx, map) = nth_boundary_mesh(seed, i)?;
-                candidates(index, goal, &format!("{name}, boundary search seed {seed} mesh {i}"), &cx, &map)
-            })
-            .collect();
-        changed += keep_better(&entries, found, batch)?;
         progress(end);
         start = end;
     }

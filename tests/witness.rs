@@ -9,7 +9,8 @@ use reebcat::catalog::{Bounds, Catalogue, Kind};
 use reebcat::catalog::build::enumerate as run;
 use reebcat::enumerate::Config;
 use reebcat::catalog::lookup::Index;
-use reebcat::witness::{check, check_all, load_dir, needs_boundary, search, search_boundary, Coverage, Goal, Witness};
+use reebcat::verify::Family;
+use reebcat::witness::{check, check_all, load_dir, needs_boundary, search, Coverage, Goal, Witness};
 
 fn catalogue() -> Catalogue {
     run(&Config { bounds: Bounds { vertex_degree: 6, edge_degree: 6, crossing_type: 3, edge_boundary_type: 4, crossing_boundary_points: 8 }, part: None, force: false, method: Default::default() }, &|_, _| {})
@@ -42,12 +43,34 @@ fn committed_witnesses_reverify() {
     assert_eq!(cov.rows.values().map(|r| r[3]).sum::<usize>(), orientable_ok);
 }
 
+/// The map a witness is checked with is the map its file states: every value of
+/// `f` and `g` as read by the library equals, bit for bit, the same token parsed
+/// by the standard library's correctly rounded `str::parse` (JSON parsers may
+/// round the last digit otherwise, and the check would then verify a neighbouring map).
+#[test]
+fn witness_values_are_read_exactly() {
+    for (file, w) in committed() {
+        let text = std::fs::read_to_string(&file).unwrap();
+        for (key, values) in [("\"f\":[", &w.f), ("\"g\":[", &w.g)] {
+            let start = text.find(key).unwrap() + key.len();
+            let list = &text[start..start + text[start..].find(']').unwrap()];
+            let tokens: Vec<f64> = list.split(',').map(|t| t.trim().parse::<f64>().unwrap()).collect();
+            assert_eq!(tokens.len(), values.len(), "{file}");
+            for (a, b) in tokens.iter().zip(values.iter()) {
+                assert_eq!(a.to_bits(), b.to_bits(), "{file}: {a} read as {b}");
+            }
+        }
+    }
+}
+
 #[test]
 fn tampered_witnesses_fail() {
     let cat = catalogue();
     let m = Index::new(cat.clone());
     let ws = committed();
-    let (_, w) = ws.iter().min_by_key(|(_, w)| w.n_tets()).unwrap();
+    // The smallest witness of a closed kind (its mesh must stay closed).
+    let kind = |w: &Witness| cat.entries.iter().find(|e| e.id == w.entry).unwrap().kind;
+    let (_, w) = ws.iter().filter(|(_, w)| !needs_boundary(kind(w))).min_by_key(|(_, w)| w.n_tets()).unwrap();
     assert_eq!(check(w, &m), Ok(()));
     let kind = cat.entries.iter().find(|e| e.id == w.entry).unwrap().kind;
     // Another entry of the same kind.
@@ -75,7 +98,7 @@ fn search_finds_witnesses_that_pass_the_check() {
     let m = Index::new(cat.clone());
     let goal = Goal { vertex_degree: 5, edge_degree: 4, crossing_type: 2, boundary_points: 0, boundary_vertex_degree: 0 };
     let mut found = BTreeMap::new();
-    search(&m, &goal, 24, 7, &mut found, &|_| {}).unwrap();
+    search(&m, &goal, Family::Closed, 24, 7, &mut found, &|_| {}).unwrap();
     assert!(found.len() >= 5, "{:?}", found.keys().collect::<Vec<_>>());
     let kinds: std::collections::BTreeSet<Kind> =
         found.keys().map(|id| cat.entries.iter().find(|e| &e.id == id).unwrap().kind).collect();
@@ -96,7 +119,7 @@ fn boundary_search_finds_witnesses_that_pass_the_check() {
     let m = Index::new(cat.clone());
     let goal = Goal { vertex_degree: 0, edge_degree: 0, crossing_type: 0, boundary_points: 8, boundary_vertex_degree: 5 };
     let mut found = BTreeMap::new();
-    search_boundary(&m, &goal, 16, 3, &mut found, &|_| {}).unwrap();
+    search(&m, &goal, Family::Boundary, 16, 3, &mut found, &|_| {}).unwrap();
     assert!(!found.is_empty());
     for w in found.values() {
         let e = cat.entries.iter().find(|e| e.id == w.entry).unwrap();
@@ -104,7 +127,8 @@ fn boundary_search_finds_witnesses_that_pass_the_check() {
         assert_eq!(check(w, &m), Ok(()), "{}", w.entry);
     }
     // A closed-kind witness named as a boundary entry fails on the kind rule.
-    let closed = committed().into_iter().map(|(_, w)| w).min_by_key(|w| w.n_tets()).unwrap();
+    let kind = |w: &Witness| cat.entries.iter().find(|e| e.id == w.entry).unwrap().kind;
+    let closed = committed().into_iter().map(|(_, w)| w).filter(|w| !needs_boundary(kind(w))).min_by_key(|w| w.n_tets()).unwrap();
     let mut bad = closed.clone();
     bad.entry = found.keys().next().unwrap().clone();
     assert!(check(&bad, &m).unwrap_err().contains("needs a boundary"));

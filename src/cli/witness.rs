@@ -7,6 +7,7 @@ use clap::{Args, Subcommand};
 
 use reebcat::catalog::lookup::Index;
 use reebcat::catalog::Catalogue;
+use reebcat::verify::Family;
 use reebcat::witness::{self, Coverage, Goal, Witness};
 use reebcat::{Error, Result};
 
@@ -121,8 +122,8 @@ pub fn run(a: WitnessArgs) -> Result<i32> {
             let mut found = checked.passed;
             let before = found.clone();
             let bar = Progress::new("witness search", "meshes", Some(count), quiet);
-            let search = if boundary { witness::search_boundary } else { witness::search };
-            let searched = search(&index, &goal, count, seed, &mut found, &|d| bar.set(d, count));
+            let family = if boundary { Family::Boundary } else { Family::Closed };
+            let searched = witness::search(&index, &goal, family, count, seed, &mut found, &|d| bar.set(d, count));
             bar.finish();
             searched?;
             // Every new witness is re-verified by the full check before it is kept.
