@@ -32,6 +32,7 @@ use crate::dtp::Dtp;
 use crate::fiber::star::{StarFiber, StarShape};
 use crate::pairing::{for_each_partial_matching, partial_matchings_count};
 use crate::signature::MarkedSignature;
+pub use crate::sphere::generate::Part;
 
 /// Weights of one class and a raw example giving it.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -84,12 +85,22 @@ struct Link {
 
 /// Every marked class of a boundary vertex of degree `n` (`3 ≤ n ≤ MAX_N`).
 pub fn enumerate(n: usize) -> Result<(Classes, Certificate)> {
+    enumerate_part(n, Part::WHOLE)
+}
+
+/// [`enumerate`] restricted to the disk types numbered `part.index (mod
+/// part.count)` in [`all_disks`]'s order: the parts are disjoint, and adding their
+/// weights and certificates gives the whole (`docs/SPLIT-RUNS.md`).
+pub fn enumerate_part(n: usize, part: Part) -> Result<(Classes, Certificate)> {
     if !(3..=MAX_N).contains(&n) {
         return Err(Error::Input(format!("boundary vertices are enumerated for 3 <= n <= {MAX_N}")));
     }
+    check_part(part)?;
     let links = all_disks(n)?
         .into_iter()
-        .map(|dt| {
+        .enumerate()
+        .filter(|(k, _)| k % part.count == part.index)
+        .map(|(_, dt)| {
             let (group, code) = (dt.group(), dt.code().to_string());
             let shape = StarShape::of_disk(&dt.disk);
             let disk = dt.disk;
@@ -108,12 +119,21 @@ pub const MAX_N_REACHING: usize = 8;
 /// pairings are the closed catalogue's vertices). Examples name the sphere by its
 /// canonical code.
 pub fn enumerate_reaching(n: usize) -> Result<(Classes, Certificate)> {
+    enumerate_reaching_part(n, Part::WHOLE)
+}
+
+/// [`enumerate_reaching`] restricted to the sphere types numbered `part.index (mod
+/// part.count)`, as [`enumerate_part`].
+pub fn enumerate_reaching_part(n: usize, part: Part) -> Result<(Classes, Certificate)> {
     if !(4..=MAX_N_REACHING).contains(&n) {
         return Err(Error::Input(format!("vertices reaching the boundary are enumerated for 4 <= n <= {MAX_N_REACHING}")));
     }
+    check_part(part)?;
     let links = crate::sphere::generate::all_spheres(n)
         .into_iter()
-        .map(|s| {
+        .enumerate()
+        .filter(|(k, _)| k % part.count == part.index)
+        .map(|(_, s)| {
             let group = s.automorphisms().into_iter().map(|a| a.perm).collect();
             let code = s.canonical_code().to_string();
             let shape = StarShape::new(&s);
@@ -121,6 +141,13 @@ pub fn enumerate_reaching(n: usize) -> Result<(Classes, Certificate)> {
         })
         .collect();
     enumerate_links(n, links, true)
+}
+
+fn check_part(part: Part) -> Result<()> {
+    if part.index >= part.count {
+        return Err(Error::Input(format!("part {part}: expected I/N with 0 <= I < N")));
+    }
+    Ok(())
 }
 
 /// The loop shared by both: per link type, DTP orbits, one reduced fiber at a
