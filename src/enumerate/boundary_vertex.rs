@@ -11,7 +11,11 @@
 //! Lemma B1). Each star fiber is computed once per orbit
 //! ([`StarFiber::for_disk`]), reduced ([`super::reduced`]: renumbering the exits
 //! keeps every class), and the partial pairings are evaluated once per reduced
-//! fiber ([`super::vertex_boundary::signature`]), memoised per worker thread.
+//! fiber ([`super::vertex_boundary::signature`]), memoised per worker thread
+//! across link types (the reduced key does not depend on the link); class texts
+//! are interned once and tallied by id, so memory is one run's classes plus bounded
+//! memos (docs/PERFORMANCE.md, "Boundary vertices"). [`enumerate_part`] runs a
+//! part of the link types, for samples and split runs.
 //!
 //! Certificates: for each disk type the orbit sizes sum to the number of
 //! canonical DTPs `(n − 1)!·2^(n−2)` and the orbit count equals Burnside's count
@@ -65,7 +69,8 @@ pub struct Certificate {
     /// DTP, weighted) without a Jacobi direction.
     pub raw_configurations: u64,
     pub jacobi_free: u64,
-    /// Distinct reduced star fibers evaluated.
+    /// Distinct reduced star fibers of each link type, summed over the link types
+    /// (the memo shared across link types evaluates fewer).
     pub reduced_fibers: u64,
     /// Sector-rule and regular-ray violations (must be 0).
     pub violations: u64,
