@@ -319,6 +319,9 @@ enum Local {
         e: [CrossingEdge; 2],
         partner: Vec<Partner>,
     },
+    /// A crossing with an edge without exit points, separated whatever its outer
+    /// pairing ([`separated_by_edges`]): the pairing is not walked.
+    SeparatedCrossing { edges: [[u32; 2]; 2] },
 }
 
 impl Local {
@@ -334,6 +337,9 @@ impl Local {
             | Local::BoundaryCrossing {
                 edges: [[a, b], [p, q]],
                 ..
+            }
+            | Local::SeparatedCrossing {
+                edges: [[a, b], [p, q]],
             } => format!("crossing {a}-{b} x {p}-{q}"),
         }
     }
@@ -343,9 +349,9 @@ impl Local {
         match self {
             Local::Vertex { center, .. } | Local::BoundaryVertex { center, .. } => vec![*center],
             Local::Edge { edge, .. } | Local::BoundaryEdge { edge, .. } => edge.to_vec(),
-            Local::Crossing { edges: [e1, e2], .. } | Local::BoundaryCrossing { edges: [e1, e2], .. } => {
-                vec![e1[0], e1[1], e2[0], e2[1]]
-            }
+            Local::Crossing { edges: [e1, e2], .. }
+            | Local::BoundaryCrossing { edges: [e1, e2], .. }
+            | Local::SeparatedCrossing { edges: [e1, e2] } => vec![e1[0], e1[1], e2[0], e2[1]],
         }
     }
 }
@@ -383,6 +389,9 @@ fn outcome_of(placement: Placement<'_>) -> Outcome {
 
 /// The engine's signature of one simplex and its catalogue outcome.
 fn assess(local: Local, index: Option<&Index>) -> Result<Entry> {
+    if let Local::SeparatedCrossing { .. } = local {
+        return Ok(Entry::Separated);
+    }
     let simplex = local.name();
     let vertices = local.vertices();
     let item = |site: Site, simplex, jacobi_type, sig: Option<&RawSignature>, outcome| {
@@ -503,13 +512,17 @@ fn assemble(
     boundary_simplices: u64,
 ) -> Result<Census> {
     // The engine indexes exit points by u8.
+    // (A separated crossing's edges are items too, with at least as many.)
     for l in &locals {
         let (Local::Vertex { partner, .. }
         | Local::Edge { partner, .. }
         | Local::Crossing { partner, .. }
         | Local::BoundaryVertex { partner, .. }
         | Local::BoundaryEdge { partner, .. }
-        | Local::BoundaryCrossing { partner, .. }) = l;
+        | Local::BoundaryCrossing { partner, .. }) = l
+        else {
+            continue;
+        };
         if partner.len() > 256 {
             return Err(Error::Input(format!(
                 "{}: {} exit points; the engine's outer pairings hold at most 256",
@@ -525,7 +538,7 @@ fn assemble(
         let rank = match l {
             Local::Vertex { .. } | Local::BoundaryVertex { .. } => 0,
             Local::Edge { .. } | Local::BoundaryEdge { .. } => 1,
-            Local::Crossing { .. } | Local::BoundaryCrossing { .. } => 2,
+            Local::Crossing { .. } | Local::BoundaryCrossing { .. } | Local::SeparatedCrossing { .. } => 2,
         };
         (rank, l.vertices())
     });
@@ -718,9 +731,14 @@ pub fn classify_with_progress(
         xs.par_iter()
             .map(|c| {
                 let (t1, t2) = (&js.edges[c.e1 as usize], &js.edges[c.e2 as usize]);
-                let outer = crossing_outer_walked(&mesh, c, t1, t2)?;
+                let local = if separated_by_edges(t1, t2)? {
+                    Local::SeparatedCrossing { edges: [t1.link.edge, t2.link.edge] }
+                } else {
+                    let outer = crossing_outer_walked(&mesh, c, t1, t2)?;
+                    crossing_local(t1, t2, outer.partner)?
+                };
                 tick();
-                crossing_local(t1, t2, outer.partner)
+                Ok(local)
             })
             .collect::<Result<Vec<_>>>()?,
     );
@@ -741,20 +759,37 @@ fn boundary_edge_local(ty: &EdgeType, partner: Vec<Partner>) -> Result<Local> {
     }
 }
 
+/// A crossing's edge as the engine sees it: interior of type `k`, or in `∂M`.
+fn crossing_edge(t: &EdgeType) -> Result<CrossingEdge> {
+    match (t.kind(), t.v0_side()) {
+        (EdgeKind::Interior(k), _) => Ok(CrossingEdge::Interior { k }),
+        (EdgeKind::Boundary(j), Some(side)) => Ok(CrossingEdge::Boundary { j, first_above: side == Sign::Positive }),
+        (EdgeKind::Boundary(_), None) => {
+            let [a, b] = t.link.edge;
+            Err(Error::Internal(format!("edge {a}-{b} is listed in ∂M without a link path")))
+        }
+    }
+}
+
+/// Whether [`assess`] makes the crossing of edges of types `t1`, `t2`
+/// [`Entry::Separated`] without reading its outer pairing: two interior edges one
+/// of which is definite (`k = 0`: its singular fiber is a point, thesis §7.2), or
+/// an edge of `∂M` and an edge without exit points (Lemma B11,
+/// [`crate::predict::crossing_separated_by_edges`], which also refuses the edge
+/// types `predict_marked` refuses). On the smooth box most crossings are such,
+/// and walking their outer fibers was most of `classify`'s time
+/// (docs/PERFORMANCE.md).
+fn separated_by_edges(t1: &EdgeType, t2: &EdgeType) -> Result<bool> {
+    match (crossing_edge(t1)?, crossing_edge(t2)?) {
+        (CrossingEdge::Interior { k }, CrossingEdge::Interior { k: m }) => Ok(k == 0 || m == 0),
+        (e1, e2) => crate::predict::crossing_separated_by_edges(e1, e2),
+    }
+}
+
 /// The local data of a crossing with its outer pairing: two interior edges, or
 /// at least one edge of `∂M`.
 fn crossing_local(t1: &EdgeType, t2: &EdgeType, partner: Vec<Partner>) -> Result<Local> {
-    let edge = |t: &EdgeType| -> Result<CrossingEdge> {
-        match (t.kind(), t.v0_side()) {
-            (EdgeKind::Interior(k), _) => Ok(CrossingEdge::Interior { k }),
-            (EdgeKind::Boundary(j), Some(side)) => Ok(CrossingEdge::Boundary { j, first_above: side == Sign::Positive }),
-            (EdgeKind::Boundary(_), None) => {
-                let [a, b] = t.link.edge;
-                Err(Error::Internal(format!("edge {a}-{b} is listed in ∂M without a link path")))
-            }
-        }
-    };
-    let (e1, e2) = (edge(t1)?, edge(t2)?);
+    let (e1, e2) = (crossing_edge(t1)?, crossing_edge(t2)?);
     let edges = [t1.link.edge, t2.link.edge];
     Ok(match (e1, e2) {
         (CrossingEdge::Interior { k }, CrossingEdge::Interior { k: m }) => Local::Crossing { edges, k, m, partner },

@@ -265,17 +265,7 @@ pub fn predict_marked(local: &MarkedLocal, o: &[u8]) -> Result<MarkedPrediction>
             Ok(singular(boundary_edge::signature(j as usize, &e), boundary_edge::orientable(o)))
         }
         MarkedLocal::Crossing { e1, e2 } => {
-            for e in [e1, e2] {
-                match e {
-                    CrossingEdge::Interior { k } => check_type(k)?,
-                    CrossingEdge::Boundary { j, .. } if j as usize > boundary_edge::MAX_J => {
-                        return Err(Error::Input(format!("boundary edge type {j} is beyond what the engine predicts")))
-                    }
-                    CrossingEdge::Boundary { .. } => {}
-                }
-            }
-            // An edge without exit points has a point as singular fiber, apart from the other's.
-            if !e1.has_exits() || !e2.has_exits() {
+            if crossing_separated_by_edges(e1, e2)? {
                 check_partial(o, e1.exits() + e2.exits())?;
                 return Ok(MarkedPrediction::Separated);
             }
@@ -289,6 +279,24 @@ pub fn predict_marked(local: &MarkedLocal, o: &[u8]) -> Result<MarkedPrediction>
             })
         }
     }
+}
+
+/// Whether the crossing of edges `e1`, `e2` (at least one in `∂M`, or marked) is
+/// [`MarkedPrediction::Separated`] whatever its outer pairing: an edge without
+/// exit points has a point as singular fiber, apart from the other's (Lemma
+/// B11). Errors on edge types beyond the engine, as [`predict_marked`] does; so
+/// `classify` need not walk the outer pairing of such a crossing.
+pub fn crossing_separated_by_edges(e1: CrossingEdge, e2: CrossingEdge) -> Result<bool> {
+    for e in [e1, e2] {
+        match e {
+            CrossingEdge::Interior { k } => check_type(k)?,
+            CrossingEdge::Boundary { j, .. } if j as usize > boundary_edge::MAX_J => {
+                return Err(Error::Input(format!("boundary edge type {j} is beyond what the engine predicts")))
+            }
+            CrossingEdge::Boundary { .. } => {}
+        }
+    }
+    Ok(!e1.has_exits() || !e2.has_exits())
 }
 
 /// `o` is a partial pairing (an involution) on `points` points.

@@ -8,8 +8,9 @@
 //! * vertex `i` is perturbed to `(x_i + ε_s^(2^(2i)), y_i + ε_s^(2^(2i+1)))`, the
 //!   scheme of [`crate::predicates`] (Edelsbrunner & Mücke 1990). A quantity built
 //!   from perturbed coordinates is a polynomial in the single infinitesimal `ε_s`
-//!   ([`Poly`], exponents as big integers, coefficients exact rationals); its sign
-//!   is the sign of its lowest-order nonzero coefficient;
+//!   ([`Poly`], exponents as [`Exponent`]s — natural numbers by their set bits —,
+//!   coefficients exact rationals); its sign is the sign of its lowest-order
+//!   nonzero coefficient;
 //! * the walk infinitesimals are smaller than every power of `ε_s` (the walk circle
 //!   must lie inside the generic perturbed picture), and `δ` smaller still, so the
 //!   sign of `orient2d(x, y, q)` is the sign of `orient2d(x, y, p)` unless that is
@@ -25,13 +26,14 @@
 //! `orient2d` for vertex-only tests, exact rationals otherwise); the polynomial
 //! expansion runs only on exact ties, with O(t²) work for t terms.
 
-use std::collections::{BTreeMap, HashMap};
+use std::collections::HashMap;
 use std::sync::{Arc, Mutex, OnceLock};
 
-use num_bigint::{BigInt, BigUint};
+use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{One, Signed, ToPrimitive, Zero};
 
+use super::exponent::Exponent;
 use crate::error::{Error, Result};
 use crate::map::BivariateMap;
 use crate::predicates::{orient2d_sos, Point, Sign};
@@ -41,12 +43,14 @@ pub type Rational = BigRational;
 
 /// A polynomial in the simulation-of-simplicity infinitesimal `ε_s`: exponent → coefficient.
 ///
-/// Exponents are big integers because vertex `i` moves by `ε_s^(2^(2i))`. Terms
-/// with the same power of `ε_s` are merged, so [`Poly::sign`] is the true sign of
-/// the perturbed quantity for all small enough `ε_s`.
+/// Exponents are natural numbers of up to `2V + 1` bits because vertex `i` moves
+/// by `ε_s^(2^(2i))`; [`Exponent`] stores only their few set bits. Terms with the
+/// same power of `ε_s` are merged, so [`Poly::sign`] is the true sign of the
+/// perturbed quantity for all small enough `ε_s`.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Poly {
-    terms: BTreeMap<BigUint, Rational>,
+    /// Increasing exponents, nonzero coefficients.
+    terms: Vec<(Exponent, Rational)>,
 }
 
 fn sign_of_rational(q: &Rational) -> Sign {
@@ -72,31 +76,31 @@ impl Poly {
     }
     /// A constant.
     pub fn constant(c: Rational) -> Poly {
-        let mut p = Poly::zero();
-        p.add_term(BigUint::zero(), c);
-        p
+        Poly::from_terms(vec![(Exponent::zero(), c)])
     }
     /// `ε_s^(2^k)`: the perturbation of SoS variable `k` (`2i` for `f` of vertex `i`, `2i + 1` for `g`).
     pub fn variable(k: u32) -> Poly {
-        let mut p = Poly::zero();
-        p.add_term(BigUint::one() << k, Rational::one());
-        p
+        Poly::from_terms(vec![(Exponent::power_of_two(k), Rational::one())])
     }
-    fn add_term(&mut self, e: BigUint, c: Rational) {
-        if c.is_zero() {
-            return;
-        }
-        match self.terms.entry(e) {
-            std::collections::btree_map::Entry::Vacant(v) => {
-                v.insert(c);
-            }
-            std::collections::btree_map::Entry::Occupied(mut o) => {
-                *o.get_mut() += c;
-                if o.get().is_zero() {
-                    o.remove();
+    /// The polynomial of terms in any order: equal exponents merged, zeros dropped.
+    fn from_terms(mut terms: Vec<(Exponent, Rational)>) -> Poly {
+        terms.sort_by(|a, b| a.0.cmp(&b.0));
+        let mut merged: Vec<(Exponent, Rational)> = Vec::with_capacity(terms.len());
+        for (e, c) in terms {
+            match merged.last_mut() {
+                Some((last, sum)) if *last == e => *sum += c,
+                _ => {
+                    if merged.last().is_some_and(|(_, sum)| sum.is_zero()) {
+                        merged.pop();
+                    }
+                    merged.push((e, c));
                 }
             }
         }
+        if merged.last().is_some_and(|(_, sum)| sum.is_zero()) {
+            merged.pop();
+        }
+        Poly { terms: merged }
     }
     /// Whether every coefficient is zero.
     pub fn is_zero(&self) -> bool {
@@ -104,38 +108,27 @@ impl Poly {
     }
     /// The coefficient of `ε_s^0`.
     pub fn constant_term(&self) -> Rational {
+        self.coefficient(&Exponent::zero())
+    }
+    /// The coefficient of `ε_s^e`.
+    pub fn coefficient(&self, e: &Exponent) -> Rational {
         self.terms
-            .get(&BigUint::zero())
-            .cloned()
-            .unwrap_or_else(Rational::zero)
+            .binary_search_by(|(k, _)| k.cmp(e))
+            .map_or_else(|_| Rational::zero(), |i| self.terms[i].1.clone())
     }
     /// The sign for all small enough `ε_s > 0`: that of the lowest-order term.
     pub fn sign(&self) -> Sign {
         self.terms
-            .values()
-            .next()
-            .map_or(Sign::Zero, sign_of_rational)
+            .first()
+            .map_or(Sign::Zero, |(_, c)| sign_of_rational(c))
     }
     /// The exponent of the lowest-order nonzero term (`None` for zero).
-    pub fn lowest_exponent(&self) -> Option<&BigUint> {
-        self.terms.keys().next()
-    }
-    /// `self / ε_s^e`, when every term has exponent at least `e`.
-    pub fn divide_by_power(&self, e: &BigUint) -> Option<Poly> {
-        if self.lowest_exponent().is_some_and(|l| l < e) {
-            return None;
-        }
-        Some(Poly {
-            terms: self.terms.iter().map(|(k, c)| (k - e, c.clone())).collect(),
-        })
+    pub fn lowest_exponent(&self) -> Option<&Exponent> {
+        self.terms.first().map(|(e, _)| e)
     }
     /// `self + other`.
     pub fn add(&self, other: &Poly) -> Poly {
-        let mut p = self.clone();
-        for (e, c) in &other.terms {
-            p.add_term(e.clone(), c.clone());
-        }
-        p
+        Poly::from_terms(self.terms.iter().chain(&other.terms).cloned().collect())
     }
     /// `self − other`.
     pub fn sub(&self, other: &Poly) -> Poly {
@@ -153,21 +146,22 @@ impl Poly {
     }
     /// `c · self`.
     pub fn scale(&self, c: &Rational) -> Poly {
-        let mut p = Poly::zero();
-        for (e, x) in &self.terms {
-            p.add_term(e.clone(), x * c);
+        if c.is_zero() {
+            return Poly::zero();
         }
-        p
+        Poly {
+            terms: self.terms.iter().map(|(e, x)| (e.clone(), x * c)).collect(),
+        }
     }
     /// `self · other`.
     pub fn mul(&self, other: &Poly) -> Poly {
-        let mut p = Poly::zero();
+        let mut terms = Vec::with_capacity(self.terms.len() * other.terms.len());
         for (e1, c1) in &self.terms {
             for (e2, c2) in &other.terms {
-                p.add_term(e1 + e2, c1 * c2);
+                terms.push((e1.add(e2), c1 * c2));
             }
         }
-        p
+        Poly::from_terms(terms)
     }
 }
 
@@ -298,20 +292,21 @@ pub enum Base {
     /// The (perturbed) image of a vertex.
     Vertex(u32),
     /// A point in homogeneous coordinates `(X/W, Y/W)` with `W > 0`, built from
-    /// perturbed vertex images (or constant).
+    /// perturbed vertex images (or constant). `W`'s constant term may vanish
+    /// (a crossing of collinear overlapping images).
     Point { x: Poly, y: Poly, w: Poly },
     /// The crossing point of the perturbed images of edges `ab` and `cd`
     /// (`[a, b, c, d]`) when their unperturbed images cross in one point (`W` has a
-    /// nonzero constant term): the same point as [`Probe::crossing`]'s `Point`,
-    /// whose polynomials are built only when an exact tie needs them — with SoS
-    /// exponents of `2v` bits they cost far more than the filter's constant terms.
+    /// nonzero constant term): the same point as [`Probe::crossing`]'s `Point`.
+    /// An exact tie against it is expanded as a product of orientations
+    /// ([`Probe::orient`]), never through its homogeneous coordinates.
     Crossing([u32; 4]),
 }
 
-/// The homogeneous polynomials of a lazily expanded crossing base, built once and
-/// shared by every probe offset from it; never affects equality.
+/// The perturbed `O(c,d,a)`, `O(c,d,b)` of a crossing base, built on the first
+/// tie and shared by every probe offset from it; never affects equality.
 #[derive(Clone, Debug, Default)]
-struct LazyPolys(Arc<OnceLock<[Poly; 3]>>);
+struct LazyPolys(Arc<OnceLock<[Poly; 2]>>);
 
 impl PartialEq for LazyPolys {
     fn eq(&self, _: &LazyPolys) -> bool {
@@ -327,7 +322,8 @@ impl PartialEq for LazyPolys {
 pub struct Probe {
     base: Base,
     offsets: Vec<SymVec>,
-    /// Unperturbed `(X, Y, W)` of a `Point` base, for the fast path.
+    /// Unperturbed `(X, Y, W)` of a `Point` base — the limit as `ε_s → 0`, i.e.
+    /// the coefficients at the leading power of `W` — for the fast path.
     base_const: Option<[Rational; 3]>,
     /// Unperturbed offsets, for the fast path.
     offsets_const: Vec<[Rational; 2]>,
@@ -346,7 +342,7 @@ pub struct Probe {
     /// `orient(F(x), F(y), base)` is identically zero, which the polynomial
     /// expansion would find only at great cost.
     lines: Vec<[u32; 2]>,
-    /// `X, Y, W` of a [`Base::Crossing`], once expanded.
+    /// `O(c,d,a)`, `O(c,d,b)` of a [`Base::Crossing`], once expanded.
     lazy: LazyPolys,
 }
 
@@ -475,13 +471,13 @@ impl Probe {
             let base = Base::Crossing([a, b, c, d]);
             return Ok(Probe::from_parts(base, Some(k), approx, label).on_lines(&[[a, b], [c, d]]));
         }
-        let [x, y, w] = crossing_polys(exact, a, b, c, d)?;
-        let wc = w.constant_term();
+        let ([x, y, w], limit) = crossing_polys(exact, a, b, c, d)?;
         let approx = [
-            to_f64(&(x.constant_term() / &wc)),
-            to_f64(&(y.constant_term() / &wc)),
+            to_f64(&(&limit[0] / &limit[2])),
+            to_f64(&(&limit[1] / &limit[2])),
         ];
-        Ok(Probe::from_base(Base::Point { x, y, w }, approx, label).on_lines(&[[a, b], [c, d]]))
+        let base = Base::Point { x, y, w };
+        Ok(Probe::from_parts(base, Some(limit), approx, label).on_lines(&[[a, b], [c, d]]))
     }
 
     /// A fixed rational point (not moved by the perturbation).
@@ -545,18 +541,58 @@ impl Probe {
         &self.label
     }
 
-    /// `X, Y, W` of a point base (expanded on first use for a crossing).
-    fn base_polys(&self, exact: &ExactMap) -> [&Poly; 3] {
+    /// The sign of `orient2d(F(x), F(y), base)` for a point base, by the
+    /// polynomial expansion (the exact ties of the fast path).
+    ///
+    /// For a crossing of `ab` and `cd` the homogeneous point is
+    /// `(O(c,d,a)·F(b) − O(c,d,b)·F(a)) / W`, `W = O(c,d,a) − O(c,d,b)`, and
+    /// `orient2d` is affine in the point, so
+    /// `W · orient2d(F(x), F(y), P) = O(c,d,a)·O(x,y,b) − O(c,d,b)·O(x,y,a)`:
+    /// four orientation polynomials of a few terms each instead of the degree-5
+    /// expansion through `X, Y, W`. `W` has the sign of `O(c,d,a)` (the two
+    /// orientations have opposite signs on a crossing), its lowest term. Before
+    /// that, the signs of `O(x,y,·)` at the four endpoints (closed-form SoS)
+    /// decide unless the line `xy` separates both edges' endpoints.
+    fn base_sign_expanded(&self, exact: &ExactMap, x: u32, y: u32) -> Sign {
         match &self.base {
-            Base::Point { x, y, w } => [x, y, w],
-            Base::Crossing([a, b, c, d]) => {
-                let [x, y, w] = self.lazy.0.get_or_init(|| {
-                    crossing_polys(exact, *a, *b, *c, *d)
-                        .expect("a crossing with W's constant term nonzero expands")
-                });
-                [x, y, w]
+            Base::Point { x: px, y: py, w } => {
+                let (vx, vy) = (exact.vertex(x), exact.vertex(y));
+                let dx = vy[0].sub(&vx[0]);
+                let dy = vy[1].sub(&vx[1]);
+                let full = dx
+                    .mul(&py.sub(&vx[1].mul(w)))
+                    .sub(&dy.mul(&px.sub(&vx[0].mul(w))));
+                full.sign()
             }
-            Base::Vertex(_) => unreachable!("vertex bases have no polynomials"),
+            &Base::Crossing([a, b, c, d]) => {
+                // The crossing point is strictly inside both perturbed segments,
+                // a positive combination of their endpoints, and orient2d is
+                // affine: when the line `xy` leaves the endpoints of one of them
+                // on one side (or passes through one endpoint), that decides.
+                let side = |p: u32| {
+                    if p == x || p == y {
+                        Sign::Zero
+                    } else {
+                        exact.orient(x, y, p)
+                    }
+                };
+                for (p, q) in [(a, b), (c, d)] {
+                    match (side(p), side(q)) {
+                        (s, t) if s == t => return s,
+                        (Sign::Zero, t) => return t,
+                        (s, Sign::Zero) => return s,
+                        _ => {}
+                    }
+                }
+                let [oa, ob] = self.lazy.0.get_or_init(|| {
+                    [exact.orient_poly(c, d, a), exact.orient_poly(c, d, b)]
+                });
+                let full = oa
+                    .mul(&exact.orient_poly(x, y, b))
+                    .sub(&ob.mul(&exact.orient_poly(x, y, a)));
+                full.sign().flip_if(oa.sign() == Sign::Negative)
+            }
+            Base::Vertex(_) => unreachable!("vertex bases are decided by orient2d_sos"),
         }
     }
 
@@ -597,16 +633,8 @@ impl Probe {
                 if s != Sign::Zero {
                     s
                 } else {
-                    self.base_memo.get_or((x, y), || {
-                        let [px, py, w] = self.base_polys(exact);
-                        let (vx, vy) = (exact.vertex(x), exact.vertex(y));
-                        let dx = vy[0].sub(&vx[0]);
-                        let dy = vy[1].sub(&vx[1]);
-                        let full = dx
-                            .mul(&py.sub(&vx[1].mul(w)))
-                            .sub(&dy.mul(&px.sub(&vx[0].mul(w))));
-                        full.sign()
-                    })
+                    self.base_memo
+                        .get_or((x, y), || self.base_sign_expanded(exact, x, y))
                 }
             }
         };
@@ -630,9 +658,16 @@ impl Probe {
 }
 
 /// `X, Y, W` (with `W > 0`) of the crossing point of the perturbed images of `ab`
-/// and `cd`: `P = O(c,d,a)·F(b) − O(c,d,b)·F(a)`, `W = O(c,d,a) − O(c,d,b)`, divided
-/// by the leading power of `W`. O(t²) polynomial work for t terms.
-fn crossing_polys(exact: &ExactMap, a: u32, b: u32, c: u32, d: u32) -> Result<[Poly; 3]> {
+/// and `cd`: `P = O(c,d,a)·F(b) − O(c,d,b)·F(a)`, `W = O(c,d,a) − O(c,d,b)`, and
+/// their coefficients at the leading power of `W`: the limit point as `ε_s → 0`.
+/// O(t²) polynomial work for t terms.
+fn crossing_polys(
+    exact: &ExactMap,
+    a: u32,
+    b: u32,
+    c: u32,
+    d: u32,
+) -> Result<([Poly; 3], [Rational; 3])> {
     let oa = exact.orient_poly(c, d, a);
     let ob = exact.orient_poly(c, d, b);
     let (pa, pb) = (exact.vertex(a), exact.vertex(b));
@@ -654,26 +689,25 @@ fn crossing_polys(exact: &ExactMap, a: u32, b: u32, c: u32, d: u32) -> Result<[P
     // vanish at ε_s = 0 and the crossing point is the ratio of their leading
     // terms, which can be anywhere on the overlap (an endpoint of either edge,
     // not necessarily F(a)). Dividing X, Y, W by the leading power of W (a
-    // positive factor: the point is unchanged) gives W a nonzero constant term,
-    // so the constant terms are the limit point as ε_s → 0: the `f64`
-    // approximation used for bounding-box culling, and the base of the fast
-    // path and the floating-point filter. X and Y have no lower-order terms
-    // than W because the point stays on the bounded segment.
+    // positive factor: the point is unchanged) would give W a nonzero constant
+    // term, so the coefficients at that power are the limit point as ε_s → 0:
+    // the `f64` approximation used for bounding-box culling, and the base of
+    // the fast path and the floating-point filter. The polynomials themselves
+    // stay undivided: every orientation against the point is linear in
+    // (X, Y, W) jointly, so the positive factor does not change its sign. X and
+    // Y have no lower-order terms than W because the point stays on the
+    // bounded segment.
     let lead = w
         .lowest_exponent()
         .cloned()
         .expect("W is positive, so nonzero");
-    let shifted = (
-        x.divide_by_power(&lead),
-        y.divide_by_power(&lead),
-        w.divide_by_power(&lead),
-    );
-    let (Some(x), Some(y), Some(w)) = shifted else {
+    if [&x, &y].iter().any(|p| p.lowest_exponent().is_some_and(|l| l < &lead)) {
         return Err(Error::Internal(format!(
             "crossing of {a}-{b} and {c}-{d}: the homogeneous crossing point is unbounded as ε → 0"
         )));
-    };
-    Ok([x, y, w])
+    }
+    let limit = [x.coefficient(&lead), y.coefficient(&lead), w.coefficient(&lead)];
+    Ok(([x, y, w], limit))
 }
 
 /// Half-widths `δ` such that the exact point `(X/W, Y/W)` lies within `approx ± δ`,
@@ -744,6 +778,163 @@ pub fn ratio(n: i64, d: i64) -> Rational {
 mod tests {
     use super::*;
 
+    /// The first implementation of the expansion, kept as the test reference:
+    /// exponents as big integers in a B-tree, crossing points through their
+    /// homogeneous coordinates divided by the leading power of `W`.
+    mod reference {
+        use super::super::{rational, Rational};
+        use crate::predicates::{Point, Sign};
+        use num_bigint::BigUint;
+        use num_traits::{One, Signed, Zero};
+        use std::collections::BTreeMap;
+
+        #[derive(Clone, Default)]
+        pub struct Poly(BTreeMap<BigUint, Rational>);
+
+        impl Poly {
+            fn add_term(&mut self, e: BigUint, c: Rational) {
+                let sum = self.0.remove(&e).unwrap_or_else(Rational::zero) + c;
+                if !sum.is_zero() {
+                    self.0.insert(e, sum);
+                }
+            }
+            pub fn constant(c: Rational) -> Poly {
+                let mut p = Poly::default();
+                p.add_term(BigUint::zero(), c);
+                p
+            }
+            pub fn add(&self, o: &Poly) -> Poly {
+                let mut p = self.clone();
+                for (e, c) in &o.0 {
+                    p.add_term(e.clone(), c.clone());
+                }
+                p
+            }
+            pub fn neg(&self) -> Poly {
+                Poly(self.0.iter().map(|(e, c)| (e.clone(), -c)).collect())
+            }
+            pub fn sub(&self, o: &Poly) -> Poly {
+                self.add(&o.neg())
+            }
+            pub fn mul(&self, o: &Poly) -> Poly {
+                let mut p = Poly::default();
+                for (e1, c1) in &self.0 {
+                    for (e2, c2) in &o.0 {
+                        p.add_term(e1 + e2, c1 * c2);
+                    }
+                }
+                p
+            }
+            pub fn sign(&self) -> Sign {
+                match self.0.values().next() {
+                    Some(c) if c.is_positive() => Sign::Positive,
+                    Some(_) => Sign::Negative,
+                    None => Sign::Zero,
+                }
+            }
+            fn lowest(&self) -> BigUint {
+                self.0.keys().next().cloned().unwrap_or_default()
+            }
+            fn divide_by_power(&self, e: &BigUint) -> Poly {
+                Poly(self.0.iter().map(|(k, c)| (k - e, c.clone())).collect())
+            }
+        }
+
+        /// The perturbed image of vertex `v`.
+        pub fn vertex(values: &[Point], v: u32) -> [Poly; 2] {
+            let p = values[v as usize];
+            [0, 1].map(|k| {
+                let mut q = Poly::constant(rational(p[k]));
+                q.add_term(BigUint::one() << (2 * v + k as u32), Rational::one());
+                q
+            })
+        }
+
+        pub fn orient(values: &[Point], a: u32, b: u32, c: u32) -> Poly {
+            let (pa, pb, pc) = (vertex(values, a), vertex(values, b), vertex(values, c));
+            let (ux, uy) = (pb[0].sub(&pa[0]), pb[1].sub(&pa[1]));
+            let (vx, vy) = (pc[0].sub(&pa[0]), pc[1].sub(&pa[1]));
+            ux.mul(&vy).sub(&uy.mul(&vx))
+        }
+
+        /// The sign of `orient2d(F(x), F(y), P)` for the crossing `P` of `ab`
+        /// and `cd`, through `X, Y, W` with `W > 0` divided by its leading power.
+        pub fn orient_crossing(values: &[Point], [a, b, c, d]: [u32; 4], x: u32, y: u32) -> Sign {
+            let (oa, ob) = (orient(values, c, d, a), orient(values, c, d, b));
+            let (pa, pb) = (vertex(values, a), vertex(values, b));
+            let mut px = oa.mul(&pb[0]).sub(&ob.mul(&pa[0]));
+            let mut py = oa.mul(&pb[1]).sub(&ob.mul(&pa[1]));
+            let mut w = oa.sub(&ob);
+            if w.sign() == Sign::Negative {
+                (px, py, w) = (px.neg(), py.neg(), w.neg());
+            }
+            let lead = w.lowest();
+            let [px, py, w] = [px, py, w].map(|p| p.divide_by_power(&lead));
+            let (vx, vy) = (vertex(values, x), vertex(values, y));
+            let (dx, dy) = (vy[0].sub(&vx[0]), vy[1].sub(&vx[1]));
+            dx.mul(&py.sub(&vx[1].mul(&w)))
+                .sub(&dy.mul(&px.sub(&vx[0].mul(&w))))
+                .sign()
+        }
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn crossing_ties_agree_with_the_big_integer_reference(
+            vals in proptest::collection::vec((0u8..3, 0u8..3), 40),
+            ids in proptest::sample::subsequence((0u32..40).collect::<Vec<_>>(), 6),
+            order in proptest::sample::select(vec![[0, 1, 2, 3], [3, 0, 1, 2], [2, 3, 5, 0]]),
+        ) {
+            // Coordinates from {0, 1, 2}: nearly every orientation is an exact tie.
+            // Vertex ids up to 39 give SoS exponents of up to 79 bits, so sums of
+            // them carry and compare across words.
+            let points: Vec<Point> = vals.iter().map(|&(x, y)| [x as f64, y as f64]).collect();
+            let map = BivariateMap::new(points.clone()).unwrap();
+            let ex = ExactMap::new(&map);
+            let [a, b, c, d] = order.map(|i: usize| ids[i]);
+            let Ok(p) = Probe::crossing(&ex, a, b, c, d) else {
+                return Ok(());
+            };
+            for &x in &ids {
+                for &y in &ids {
+                    if x != y {
+                        proptest::prop_assert_eq!(
+                            p.orient(&ex, x, y),
+                            reference::orient_crossing(&points, [a, b, c, d], x, y),
+                            "{}-{} against {}", x, y, p.label()
+                        );
+                    }
+                }
+            }
+        }
+
+        #[test]
+        fn orientation_polynomials_agree_with_the_big_integer_reference(
+            vals in proptest::collection::vec((0u8..3, 0u8..3), 40),
+            ids in proptest::sample::subsequence((0u32..40).collect::<Vec<_>>(), 5),
+        ) {
+            // Products and differences of orientation polynomials, the shape of
+            // the crossing tie, compared term order by term order via their signs.
+            let points: Vec<Point> = vals.iter().map(|&(x, y)| [x as f64, y as f64]).collect();
+            let map = BivariateMap::new(points.clone()).unwrap();
+            let ex = ExactMap::new(&map);
+            let [a, b, c, d, e] = [0, 1, 2, 3, 4].map(|i| ids[i]);
+            let new = ex.orient_poly(a, b, c).mul(&ex.orient_poly(c, d, e))
+                .sub(&ex.orient_poly(b, d, e).mul(&ex.orient_poly(a, b, d)));
+            let old = reference::orient(&points, a, b, c).mul(&reference::orient(&points, c, d, e))
+                .sub(&reference::orient(&points, b, d, e).mul(&reference::orient(&points, a, b, d)));
+            proptest::prop_assert_eq!(new.sign(), old.sign());
+            proptest::prop_assert_eq!(new.terms.len(), old.0.len());
+            for ((e1, c1), (e2, c2)) in new.terms.iter().zip(&old.0) {
+                let big = e1.bits().iter().fold(num_bigint::BigUint::default(), |acc, &k| {
+                    acc + (num_bigint::BigUint::from(1u8) << k)
+                });
+                proptest::prop_assert_eq!(&big, e2);
+                proptest::prop_assert_eq!(c1, c2);
+            }
+        }
+    }
+
     fn lcg(seed: &mut u64) -> u64 {
         *seed = seed
             .wrapping_mul(6364136223846793005)
@@ -796,7 +987,7 @@ mod tests {
                 continue;
             }
             lazy_seen += 1;
-            let [x, y, w] = crossing_polys(&ex, 0, 1, 2, 3).unwrap();
+            let ([x, y, w], _) = crossing_polys(&ex, 0, 1, 2, 3).unwrap();
             let eager = Probe::from_base(Base::Point { x, y, w }, p.approx(), p.label().into())
                 .on_lines(&p.lines);
             assert_eq!(eager.base_const, p.base_const);

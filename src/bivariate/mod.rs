@@ -28,6 +28,7 @@
 
 pub mod crossing;
 pub mod exact;
+pub mod exponent;
 pub mod fiber;
 pub mod fiber_surface;
 pub mod jacobi;
