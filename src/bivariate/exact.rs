@@ -789,7 +789,7 @@ mod tests {
         use std::collections::BTreeMap;
 
         #[derive(Clone, Default)]
-        pub struct Poly(BTreeMap<BigUint, Rational>);
+        pub struct Poly(pub BTreeMap<BigUint, Rational>);
 
         impl Poly {
             fn add_term(&mut self, e: BigUint, c: Rational) {
