@@ -21,9 +21,11 @@
 //! is classified by its marked signature ([`Item::boundary_signature`], from
 //! [`predict_marked`]), with `signature` its unmarked canonical graph. Edges and
 //! crossings reaching `∂M` are looked up in the catalogue's kinds `edge_boundary`
-//! and `crossing_boundary`; the other marked kinds have no entries yet
-//! ([`Outcome::Uncatalogued`]). Crossings with an edge without exit points are
-//! separated (Lemma B11).
+//! and `crossing_boundary`, the simplices of `∂M` in `boundary_edge`,
+//! `boundary_crossing`, `boundary_vertex`, vertices reaching it in
+//! `vertex_boundary` ([`Index::place_marked`]); a kind the catalogue does not
+//! enumerate at all is [`Outcome::Uncatalogued`]. Crossings with an edge without
+//! exit points are separated (Lemma B11).
 //!
 //! Complexity of [`classify`]: O(T) for the Jacobi set, the output-sensitive
 //! crossing search, then per singular simplex O(n log n) for the local data plus
@@ -70,9 +72,10 @@ pub enum Outcome {
     Missing,
     /// No catalogue was given.
     Unchecked,
-    /// A kind of neighbourhood that has a (marked) signature but no catalogue
-    /// entries yet: the vertices, edges and crossings of `∂M` and the interior
-    /// vertices whose outer fiber reaches it (proofs/boundary.md, Lemmas B7–B11).
+    /// A kind of neighbourhood that has a (marked) signature but that the
+    /// catalogue given does not enumerate at all (its bound is 0, e.g. the vertex
+    /// kinds meeting `∂M` in `catalogue.json`, which only the split form holds;
+    /// proofs/boundary.md, Lemmas B7–B11).
     Uncatalogued,
 }
 
@@ -445,11 +448,11 @@ fn assess(local: Local, index: Option<&Index>) -> Result<Entry> {
             }
             _ => crate::catalog::build::jacobi_type(&plain.labels()),
         };
-        // Kinds the catalogue holds are looked up by marked text; the others
-        // (simplices of ∂M, vertices reaching it) are not catalogued yet.
+        // Looked up by marked text; a catalogue without the site's kind at all
+        // (bound 0) has nothing to say about it.
         let out = match index {
             None => Outcome::Unchecked,
-            Some(_) if !matches!(site, Site::EdgeBoundary { .. } | Site::CrossingBoundary { .. }) => Outcome::Uncatalogued,
+            Some(index) if !index.catalogue().bounds.catalogues(site.kind()) => Outcome::Uncatalogued,
             Some(index) => outcome_of(index.place_marked(&site, &text)),
         };
         let mut entry = item(site, simplex, jacobi_type, Some(&plain), out);

@@ -5,7 +5,10 @@
 //! against Theorem B5's class list and orientability rule, its certificates,
 //! its file forms and `catalog verify`, and `classify` on Freudenthal boxes,
 //! which must find an entry for every boundary-reaching edge and crossing
-//! within the bounds.
+//! within the bounds. The kinds of `∂M` and the vertices reaching it
+//! (`boundary_edge`, `boundary_crossing`, `boundary_vertex`, `vertex_boundary`;
+//! Lemmas B7–B11) likewise: against plain counts with no symmetry, and against
+//! the geometric oracle's marked signatures on meshes with boundary.
 
 use std::collections::{BTreeMap, BTreeSet};
 
@@ -33,6 +36,7 @@ fn bounds() -> Bounds {
         crossing_type: 0,
         edge_boundary_type: EDGE_TYPE,
         crossing_boundary_points: CROSSING_POINTS,
+        ..Bounds::default()
     }
 }
 
@@ -239,7 +243,7 @@ fn the_file_forms_hold_the_boundary_kinds_and_verify_checks_them() {
     assert!(text.contains("\"edge_boundary_type\": ") || text.contains("\"edge_boundary_type\":"));
     assert_eq!(json::from_json(&text, "t").unwrap(), cat);
     let bin = codec::encode(&cat);
-    assert!(bin.starts_with(b"REEBCAT\x02"));
+    assert!(bin.starts_with(b"REEBCAT\x03"));
     assert_eq!(codec::decode(&bin, "t").unwrap(), cat);
     let dir = std::env::temp_dir().join(format!("reebcat-boundary-split-{}", std::process::id()));
     let manifest = reebcat::catalog::shards::split(&cat, &dir).unwrap();
@@ -336,4 +340,265 @@ fn classify_finds_an_entry_for_every_boundary_reaching_edge_and_crossing() {
         assert_eq!(t.classified, census.items.len() as u64);
     }
     assert!(edges > 20 && crossings > 5, "{edges} edges, {crossings} crossings, {beyond} beyond the bounds");
+}
+
+// The kinds of ∂M and the vertices reaching it, with small bounds.
+const BOUNDARY_EDGE_SIDES: u32 = 8;
+const BOUNDARY_CROSSING_POINTS: u32 = 8;
+const VERTEX_BOUNDARY_DEGREE: u32 = 6;
+const BOUNDARY_VERTEX_DEGREE: u32 = 5;
+
+fn simplex_bounds() -> Bounds {
+    Bounds {
+        // The closed vertices of those degrees: their perfect pairings are the
+        // multiplicity target of vertex_boundary.
+        vertex_degree: VERTEX_BOUNDARY_DEGREE,
+        boundary_edge_sides: BOUNDARY_EDGE_SIDES,
+        boundary_crossing_points: BOUNDARY_CROSSING_POINTS,
+        vertex_boundary_degree: VERTEX_BOUNDARY_DEGREE,
+        boundary_vertex_degree: BOUNDARY_VERTEX_DEGREE,
+        ..Bounds::default()
+    }
+}
+
+fn simplex_catalogue(b: Bounds) -> Catalogue {
+    let cfg = Config { bounds: b, part: None, force: true, method: Default::default() };
+    build::enumerate(&cfg, &|_, _| {}).expect("the kinds of the boundary enumerate")
+}
+
+/// Adds one raw configuration to a plain tally.
+fn tally(t: &mut BTreeMap<String, (u64, u64)>, text: String, orientable: bool) {
+    let w = t.entry(text).or_default();
+    if orientable {
+        w.0 += 1;
+    } else {
+        w.1 += 1;
+    }
+}
+
+#[test]
+fn kinds_of_the_boundary_equal_plain_counts_without_symmetry() {
+    use reebcat::enumerate::{boundary_edge, vertex_boundary};
+    use reebcat::fiber::star::StarFiber;
+    let cat = simplex_catalogue(simplex_bounds());
+    let c = &cat.certificates;
+    // Edges of ∂M: every partial pairing of the j exit points, v_0 above.
+    for j in std::iter::once(0).chain(2..=BOUNDARY_EDGE_SIDES as usize) {
+        let mut want = BTreeMap::new();
+        let mut all = 0u64;
+        for o in involutions(j) {
+            all += 1;
+            let g = boundary_edge::signature(j, &boundary_edge::evaluate(j, true, &o).unwrap()).unwrap();
+            // Lemma B8 by hand: exit–exit pairs join an even to an odd point.
+            let ori = (0..j).all(|x| o[x] as usize == x || (x + o[x] as usize) % 2 == 1);
+            tally(&mut want, g.canonical().unwrap().to_text(), ori);
+        }
+        assert_eq!(by_text(&cat, Site::BoundaryEdge { j: j as u32 }), want, "j={j}");
+        let cert = c.boundary_edge.iter().find(|x| x.j == j as u32).unwrap();
+        assert_eq!((cert.partial_pairings, cert.orbit_sum), (all, all), "j={j}");
+    }
+    assert_eq!(c.boundary_edge.len(), BOUNDARY_EDGE_SIDES as usize);
+    // Crossings with an edge of ∂M: every partial pairing of both edges' points.
+    let types = crossing_boundary::boundary_crossing_types(BOUNDARY_CROSSING_POINTS as usize);
+    for &(e1, e2) in &types {
+        let (mut want, mut all, mut sep) = (BTreeMap::new(), 0u64, 0u64);
+        let q1 = e1.exits();
+        for o in involutions(q1 + e2.exits()) {
+            all += 1;
+            // Lemma B11 with B6 (3): a singularity iff an exit–exit pair joins the edges.
+            if !o.iter().enumerate().any(|(x, &y)| (x < q1) != ((y as usize) < q1)) {
+                sep += 1;
+                continue;
+            }
+            let x = crossing_boundary::evaluate_edges(e1, e2, &o).unwrap();
+            let text = crossing_boundary::signature(e1.label(), e2.label(), &x).canonical().unwrap().to_text();
+            tally(&mut want, text, crossing_boundary::orientable_split(q1, &o));
+        }
+        let (a, b) = (u32::from(e1.label()), u32::from(e2.label()));
+        let site = Site::BoundaryCrossing { a: a.min(b), b: a.max(b) };
+        assert!(cat.bounds.contains(&site), "{site}");
+        assert_eq!(by_text(&cat, site), want, "{site}");
+        let cert = c.boundary_crossing.iter().find(|x| (x.a, x.b) == (a.min(b), a.max(b))).unwrap();
+        assert_eq!((cert.partial_pairings, cert.separated, cert.orbit_sum), (all, sep, all), "{site}");
+    }
+    assert_eq!(c.boundary_crossing.len(), types.len());
+    // Vertices: every link type × every canonical DTP × every partial pairing.
+    let plain_vertices = |stars: Vec<StarFiber>, reaching: bool| {
+        let (mut want, mut raw) = (BTreeMap::new(), 0u64);
+        for sf in stars {
+            for o in involutions(sf.n_exits()) {
+                raw += 1;
+                if reaching && !reaches(&o) {
+                    continue;
+                }
+                if let Some(g) = vertex_boundary::signature(&sf, &o).unwrap() {
+                    tally(&mut want, g.canonical().unwrap().to_text(), vertex_boundary::orientable(&sf, &o));
+                }
+            }
+        }
+        (want, raw)
+    };
+    for n in 4..=VERTEX_BOUNDARY_DEGREE as usize {
+        let mut stars = Vec::new();
+        for s in reebcat::sphere::generate::all_spheres(n) {
+            reebcat::dtp::enumerate::for_each_canonical(n, |d| stars.push(StarFiber::new(&s, d)));
+        }
+        let (want, raw) = plain_vertices(stars, true);
+        assert_eq!(by_text(&cat, Site::VertexBoundary { n: n as u32 }), want, "vertex_boundary n={n}");
+        assert_eq!(c.vertex_boundary.iter().find(|x| x.n == n as u32).unwrap().raw_configurations, raw);
+    }
+    for n in 3..=BOUNDARY_VERTEX_DEGREE as usize {
+        let mut stars = Vec::new();
+        for dt in reebcat::disk::generate::all_disks(n).unwrap() {
+            reebcat::dtp::enumerate::for_each_canonical(n, |d| stars.push(StarFiber::for_disk(&dt.disk, d)));
+        }
+        let (want, raw) = plain_vertices(stars, false);
+        assert_eq!(by_text(&cat, Site::BoundaryVertex { n: n as u32 }), want, "boundary_vertex n={n}");
+        assert_eq!(c.boundary_vertex.iter().find(|x| x.n == n as u32).unwrap().raw_configurations, raw);
+    }
+    // Every entry is within the bounds, ids and classes hash the marked text.
+    for e in &cat.entries {
+        assert!(cat.bounds.contains(&e.site()), "{}", e.id);
+        if e.kind.is_marked() {
+            assert_eq!(e.id, build::entry_id_of_text(build::group_key(e), &e.signature.text));
+            assert_eq!(e.class, build::class_id_of_text(&e.signature.text));
+        }
+    }
+    // Names are unique per site (a vertex kind's, like the closed vertices', repeat
+    // across degrees).
+    let names: BTreeSet<(Site, &str)> = cat.entries.iter().map(|e| (e.site(), e.name.as_str())).collect();
+    assert_eq!(names.len(), cat.entries.len(), "names are unique per site");
+
+    // The file forms, the split form (one shard per degree of the vertex kinds) and verify.
+    let text = json::to_json(&cat);
+    assert_eq!(json::from_json(&text, "t").unwrap(), cat);
+    assert_eq!(codec::decode(&codec::encode(&cat), "t").unwrap(), cat);
+    let dir = std::env::temp_dir().join(format!("reebcat-boundary-simplex-split-{}", std::process::id()));
+    let manifest = reebcat::catalog::shards::split(&cat, &dir).unwrap();
+    let files: BTreeSet<&str> = manifest.shards.iter().map(|s| s.file.as_str()).collect();
+    for f in ["vertices-boundary-5.json.gz", "vertices-boundary-6.json.gz", "boundary-vertices-5.json.gz", "boundary-edges.json.gz"] {
+        assert!(files.contains(f), "{f} in {files:?}");
+    }
+    assert_eq!(reebcat::catalog::shards::load(&dir, &|_, _| true).unwrap().0, cat);
+    let degrees = BTreeSet::from([5u32]);
+    let (part, complete) = Index::load_for_degrees(&dir, &degrees).unwrap();
+    assert!(!complete);
+    for e in part.catalogue().entries.iter() {
+        assert!(e.n.is_none_or(|n| n == 5), "{} loaded for degree 5", e.id);
+    }
+    std::fs::remove_dir_all(&dir).ok();
+    let report = verify::verify(&cat, "t", &verify::VerifyOptions::default()).unwrap();
+    assert_eq!(report.entries, cat.entries.len());
+    // An edit of a multiplicity or of a certificate is caught.
+    for kind in [Kind::BoundaryEdge, Kind::BoundaryCrossing, Kind::VertexBoundary, Kind::BoundaryVertex] {
+        let i = cat.entries.iter().position(|e| e.kind == kind).unwrap();
+        let mut bad = cat.clone();
+        bad.entries[i].multiplicity.non_orientable += 1;
+        json::seal(&mut bad);
+        assert!(verify::check_multiplicities(&bad).is_err(), "{kind:?}");
+    }
+    let mut bad = cat.clone();
+    bad.certificates.boundary_vertex[0].orbits += 1;
+    assert!(verify::check_formulas(&bad.certificates).is_err());
+}
+
+/// Bounds that cover most of what small meshes with boundary have (the vertices of
+/// a box's faces have degree 10, beyond them), cheap to enumerate.
+fn mesh_bounds() -> Bounds {
+    Bounds {
+        boundary_edge_sides: 10,
+        boundary_crossing_points: 10,
+        vertex_boundary_degree: 7,
+        boundary_vertex_degree: 6,
+        ..Bounds::default()
+    }
+}
+
+#[test]
+fn the_oracle_finds_every_kind_of_the_boundary_in_the_catalogue() {
+    use reebcat::bivariate::neighbourhood::survey;
+    use reebcat::catalog::lookup::Placement;
+    use reebcat::jacobi::boundary_type_of_label;
+    let index = Index::new(simplex_catalogue(mesh_bounds()));
+    let found: std::cell::RefCell<BTreeMap<Kind, u64>> = Default::default();
+    let check = |site: Site, marked: &MarkedSignature, what: &str| {
+        let text = marked.canonical().unwrap().to_text();
+        match index.place_marked(&site, &text) {
+            Placement::Entry(e) => {
+                assert_eq!((e.site(), &e.signature.text), (site, &text), "{what}");
+                *found.borrow_mut().entry(site.kind()).or_default() += 1;
+            }
+            Placement::KnownClass { .. } | Placement::New if !index.catalogue().bounds.contains(&site) => {}
+            p => panic!("{what} ({site}, {text}): {p:?}"),
+        }
+    };
+    // The first meshes of a verification run (boxes, a ball, a solid torus), then
+    // balls cut from bistellar spheres (every `4 j + 2`-th mesh, small and with
+    // interior vertices of low degree) until an interior vertex of degree at most 7
+    // reaches the boundary.
+    let vertex_boundary_found = |f: &BTreeMap<Kind, u64>| f.contains_key(&Kind::VertexBoundary);
+    for i in (0..4u64).chain((6..400).step_by(4)) {
+        if i >= 4 && vertex_boundary_found(&found.borrow()) {
+            break;
+        }
+        let (name, cx, map) = reebcat::verify::nth_boundary_mesh(7, i).unwrap();
+        let mesh = BivariateMesh::new(&cx, &map).unwrap();
+        let sv = survey(&mesh).unwrap();
+        for v in &sv.boundary_vertices {
+            check(Site::BoundaryVertex { n: v.local.disk.n() as u32 }, &v.marked, &format!("{name}: vertex {}", v.outer.center));
+        }
+        let reaching = |m: &MarkedSignature| m.regular_arcs.iter().chain(&m.jacobi_arcs).flatten().any(|&a| a);
+        for v in sv.vertices.iter().filter(|v| reaching(&v.marked)) {
+            check(Site::VertexBoundary { n: v.local.sphere.n() as u32 }, &v.marked, &format!("{name}: vertex {}", v.outer.center));
+        }
+        for e in &sv.boundary_edges {
+            let j = boundary_type_of_label(e.marked.graph.jacobi[0].label).expect("an edge of ∂M has a boundary label");
+            check(Site::BoundaryEdge { j: u32::from(j) }, &e.marked, &format!("{name}: boundary edge"));
+        }
+        // Separated crossings (two fiber components over the crossing point) are
+        // no entries.
+        for c in sv.boundary_crossings.iter().filter(|c| c.outer.center_components == 1) {
+            let l = c.marked.graph.labels();
+            let (a, bb) = (u32::from(l[0]), u32::from(l[1]));
+            check(Site::BoundaryCrossing { a: a.min(bb), b: a.max(bb) }, &c.marked, &format!("{name}: crossing"));
+        }
+    }
+    let found = found.into_inner();
+    for kind in [Kind::BoundaryVertex, Kind::VertexBoundary, Kind::BoundaryEdge, Kind::BoundaryCrossing] {
+        assert!(found.get(&kind).copied().unwrap_or(0) > 0, "no {kind:?} found: {found:?}");
+    }
+}
+
+#[test]
+fn classify_on_a_box_leaves_nothing_within_the_bounds_uncatalogued() {
+    let b = Bounds { edge_boundary_type: 4, crossing_boundary_points: 8, ..mesh_bounds() };
+    let index = Index::new(simplex_catalogue(b));
+    let mut within = 0;
+    for seed in 0..2u64 {
+        let raw = freudenthal_box(4, 4, 4).unwrap();
+        let cx = Complex::new(raw.n_vertices, raw.tets).unwrap();
+        let (f, g) = random_map(cx.n_vertices(), MapKind::Float, seed);
+        let map = BivariateMap::from_fields(&f, &g).unwrap();
+        let census = classify(&cx, &map, Some(&index)).unwrap();
+        for it in census.items.iter().filter(|i| i.boundary_signature.is_some()) {
+            let site = match it.kind {
+                Kind::VertexBoundary => Site::VertexBoundary { n: it.params[0] },
+                Kind::BoundaryVertex => Site::BoundaryVertex { n: it.params[0] },
+                Kind::BoundaryEdge => Site::BoundaryEdge { j: it.params[0] },
+                Kind::BoundaryCrossing => Site::BoundaryCrossing { a: it.params[0], b: it.params[1] },
+                Kind::EdgeBoundary => Site::EdgeBoundary { k: it.params[0] },
+                Kind::CrossingBoundary => Site::CrossingBoundary { k: it.params[0], m: it.params[1] },
+                k => panic!("{}: a marked item of kind {k:?}", it.simplex),
+            };
+            assert_ne!(it.outcome, Outcome::Uncatalogued, "{}", it.simplex);
+            if b.contains(&site) {
+                let Outcome::Found(id) = &it.outcome else { panic!("{} ({site}): {:?}", it.simplex, it.outcome) };
+                assert_eq!(index.entry(id).unwrap().signature.text, *it.boundary_signature.as_ref().unwrap());
+                within += 1;
+            } else {
+                assert!(matches!(it.outcome, Outcome::New | Outcome::KnownClass { .. }), "{}: {:?}", it.simplex, it.outcome);
+            }
+        }
+    }
+    assert!(within > 10, "{within} items within the bounds");
 }

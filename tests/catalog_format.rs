@@ -21,6 +21,10 @@ fn small() -> Catalogue {
         crossing_type: 2,
         edge_boundary_type: 0,
         crossing_boundary_points: 0,
+        boundary_edge_sides: 0,
+        boundary_crossing_points: 0,
+        vertex_boundary_degree: 0,
+        boundary_vertex_degree: 0,
     };
     run(
         &Config {

@@ -16,6 +16,10 @@ const BOUNDS: Bounds = Bounds {
     // their ids hash the marked text.
     edge_boundary_type: 4,
     crossing_boundary_points: 10,
+    boundary_edge_sides: 0,
+    boundary_crossing_points: 0,
+    vertex_boundary_degree: 0,
+    boundary_vertex_degree: 0,
 };
 
 fn cat(part: Option<(u32, u32)>) -> Catalogue {

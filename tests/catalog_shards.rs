@@ -7,7 +7,7 @@ use reebcat::catalog::{load, shards, Bounds, Catalogue, Kind};
 use reebcat::enumerate::Config;
 
 fn catalogue(vertex_degree: u32, edge_degree: u32, crossing_type: u32) -> Catalogue {
-    let bounds = Bounds { vertex_degree, edge_degree, crossing_type, edge_boundary_type: 0, crossing_boundary_points: 0 };
+    let bounds = Bounds { vertex_degree, edge_degree, crossing_type, edge_boundary_type: 0, crossing_boundary_points: 0, boundary_edge_sides: 0, boundary_crossing_points: 0, vertex_boundary_degree: 0, boundary_vertex_degree: 0 };
     run(&Config { bounds, part: None, force: false, method: Default::default() }, &|_, _| {}).unwrap()
 }
 
@@ -64,4 +64,34 @@ fn extend_joins_a_higher_degree_as_one_run_would() {
     let e = altered.entries.iter_mut().find(|e| e.kind == Kind::Vertex && e.n == Some(5)).unwrap();
     e.multiplicity.orientable += 1;
     assert!(extend(&base, &altered).is_err());
+}
+
+/// The kinds of `∂M` and the vertices reaching it, enumerated on their own and
+/// joined to a closed catalogue by `extend`, give the catalogue of one run with
+/// all the bounds, byte for byte (same content hash), and the base's entries
+/// keep their ids and data.
+#[test]
+fn extend_joins_the_kinds_of_the_boundary_as_one_run_would() {
+    let bounds = |v, e, x, be, bx, vb, bv| Bounds {
+        vertex_degree: v,
+        edge_degree: e,
+        crossing_type: x,
+        edge_boundary_type: 3,
+        crossing_boundary_points: 8,
+        boundary_edge_sides: be,
+        boundary_crossing_points: bx,
+        vertex_boundary_degree: vb,
+        boundary_vertex_degree: bv,
+    };
+    let cat = |b| reebcat::catalog::build::enumerate(&Config { bounds: b, part: None, force: true, method: Default::default() }, &|_, _| {}).unwrap();
+    let base = cat(bounds(6, 6, 3, 0, 0, 0, 0));
+    let new = cat(bounds(4, 0, 0, 6, 6, 6, 5));
+    let joined = extend(&base, &new).unwrap();
+    let single = cat(bounds(6, 6, 3, 6, 6, 6, 5));
+    assert_eq!(joined, single);
+    for e in &base.entries {
+        assert_eq!(joined.entries.iter().find(|x| x.id == e.id), Some(e), "{}", e.id);
+    }
+    // Nothing beyond the base: refused.
+    assert!(extend(&single, &new).is_err());
 }

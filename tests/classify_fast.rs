@@ -283,7 +283,7 @@ fn known_classes_beyond_the_bounds_are_named() {
     use reebcat::catalog::Bounds;
     use reebcat::enumerate::Config;
     let cat = enumerate(
-        &Config { bounds: Bounds { vertex_degree: 6, edge_degree: 6, crossing_type: 3, edge_boundary_type: 0, crossing_boundary_points: 0 }, part: None, force: false, method: Default::default() },
+        &Config { bounds: Bounds { vertex_degree: 6, edge_degree: 6, crossing_type: 3, edge_boundary_type: 0, crossing_boundary_points: 0, boundary_edge_sides: 0, boundary_crossing_points: 0, vertex_boundary_degree: 0, boundary_vertex_degree: 0 }, part: None, force: false, method: Default::default() },
         &|_, _| {},
     )
     .unwrap();

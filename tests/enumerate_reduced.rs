@@ -10,7 +10,7 @@ use reebcat::catalog::{Bounds, Catalogue, Kind};
 use reebcat::enumerate::{Config, Method};
 
 fn catalogue(method: Method) -> Catalogue {
-    let bounds = Bounds { vertex_degree: 7, edge_degree: 0, crossing_type: 0, edge_boundary_type: 0, crossing_boundary_points: 0 };
+    let bounds = Bounds { vertex_degree: 7, edge_degree: 0, crossing_type: 0, edge_boundary_type: 0, crossing_boundary_points: 0, boundary_edge_sides: 0, boundary_crossing_points: 0, vertex_boundary_degree: 0, boundary_vertex_degree: 0 };
     run(&Config { bounds, part: None, force: false, method }, &|_, _| {}).expect("enumeration runs")
 }
 

@@ -33,7 +33,7 @@ fn labelled(n: usize) -> (BTreeMap<String, (u64, u64)>, u64, u32) {
 
 #[test]
 fn orbit_enumeration_equals_labelled_brute_force() {
-    let cfg = Config { bounds: Bounds { vertex_degree: 6, edge_degree: 0, crossing_type: 0, edge_boundary_type: 0, crossing_boundary_points: 0 }, part: None, force: false, method: Default::default() };
+    let cfg = Config { bounds: Bounds { vertex_degree: 6, edge_degree: 0, crossing_type: 0, edge_boundary_type: 0, crossing_boundary_points: 0, boundary_edge_sides: 0, boundary_crossing_points: 0, vertex_boundary_degree: 0, boundary_vertex_degree: 0 }, part: None, force: false, method: Default::default() };
     let cat = run(&cfg, &|_, _| {}).unwrap();
     for n in 4..=6u32 {
         let (brute, raw, violations) = labelled(n as usize);
@@ -58,7 +58,7 @@ fn orbit_enumeration_equals_labelled_brute_force() {
 /// (2,2,2,2) classes exist with and without orientable realisations.
 #[test]
 fn thesis_vertex_types_occur() {
-    let cfg = Config { bounds: Bounds { vertex_degree: 6, edge_degree: 0, crossing_type: 0, edge_boundary_type: 0, crossing_boundary_points: 0 }, part: None, force: false, method: Default::default() };
+    let cfg = Config { bounds: Bounds { vertex_degree: 6, edge_degree: 0, crossing_type: 0, edge_boundary_type: 0, crossing_boundary_points: 0, boundary_edge_sides: 0, boundary_crossing_points: 0, vertex_boundary_degree: 0, boundary_vertex_degree: 0 }, part: None, force: false, method: Default::default() };
     let cat = run(&cfg, &|_, _| {}).unwrap();
     let types: std::collections::BTreeSet<&str> =
         cat.entries.iter().filter(|e| e.kind == Kind::Vertex).map(|e| e.jacobi_type.as_str()).collect();

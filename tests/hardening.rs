@@ -233,7 +233,7 @@ fn raw_volume_with_infinity_is_refused_with_its_index() {
 
 // ---------------------------------------------------------------- merge of parts
 
-const SMALL: reebcat::catalog::Bounds = reebcat::catalog::Bounds { vertex_degree: 5, edge_degree: 6, crossing_type: 3, edge_boundary_type: 0, crossing_boundary_points: 0 };
+const SMALL: reebcat::catalog::Bounds = reebcat::catalog::Bounds { vertex_degree: 5, edge_degree: 6, crossing_type: 3, edge_boundary_type: 0, crossing_boundary_points: 0, boundary_edge_sides: 0, boundary_crossing_points: 0, vertex_boundary_degree: 0, boundary_vertex_degree: 0 };
 
 fn small(part: Option<(u32, u32)>) -> Catalogue {
     run(&Config { bounds: SMALL, part, force: false, method: Default::default() }, &|_, _| {}).unwrap()
@@ -449,7 +449,7 @@ fn tiny() -> Catalogue {
     use std::sync::OnceLock;
     static C: OnceLock<Catalogue> = OnceLock::new();
     C.get_or_init(|| {
-        let b = reebcat::catalog::Bounds { vertex_degree: 4, edge_degree: 4, crossing_type: 2, edge_boundary_type: 0, crossing_boundary_points: 0 };
+        let b = reebcat::catalog::Bounds { vertex_degree: 4, edge_degree: 4, crossing_type: 2, edge_boundary_type: 0, crossing_boundary_points: 0, boundary_edge_sides: 0, boundary_crossing_points: 0, vertex_boundary_degree: 0, boundary_vertex_degree: 0 };
         run(&Config { bounds: b, part: None, force: false, method: Default::default() }, &|_, _| {}).unwrap()
     })
     .clone()

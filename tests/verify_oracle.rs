@@ -15,7 +15,7 @@ use reebcat::verify::{nth_mesh, verify_mesh};
 #[test]
 fn engine_agrees_with_walk_fibers_and_catalogue_is_complete() {
     let cat = run(
-        &Config { bounds: Bounds { vertex_degree: 7, edge_degree: 8, crossing_type: 3, edge_boundary_type: 0, crossing_boundary_points: 0 }, part: None, force: false, method: Default::default() },
+        &Config { bounds: Bounds { vertex_degree: 7, edge_degree: 8, crossing_type: 3, edge_boundary_type: 0, crossing_boundary_points: 0, boundary_edge_sides: 0, boundary_crossing_points: 0, vertex_boundary_degree: 0, boundary_vertex_degree: 0 }, part: None, force: false, method: Default::default() },
         &|_, _| {},
     )
     .unwrap();

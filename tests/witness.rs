@@ -12,7 +12,7 @@ use reebcat::catalog::lookup::Index;
 use reebcat::witness::{check, check_all, load_dir, search, Coverage, Goal, Witness};
 
 fn catalogue() -> Catalogue {
-    run(&Config { bounds: Bounds { vertex_degree: 6, edge_degree: 6, crossing_type: 3, edge_boundary_type: 0, crossing_boundary_points: 0 }, part: None, force: false, method: Default::default() }, &|_, _| {})
+    run(&Config { bounds: Bounds { vertex_degree: 6, edge_degree: 6, crossing_type: 3, edge_boundary_type: 0, crossing_boundary_points: 0, boundary_edge_sides: 0, boundary_crossing_points: 0, vertex_boundary_degree: 0, boundary_vertex_degree: 0 }, part: None, force: false, method: Default::default() }, &|_, _| {})
         .unwrap()
 }
 

@@ -131,7 +131,10 @@ fn base_name(key: GroupKey, sig: &RawSignature) -> String {
 /// `k=3: 0-1 +2 arcs` (circle counts `c_A-c_B` of the two sides, smaller first,
 /// and `h` arcs on each side: Theorem B5's triple); crossings
 /// `(k,m): a-b-c-d arcs p-q-r-s` (components and, of them, arcs per quadrant
-/// `R0 … R3`).
+/// `R0 … R3`); edges of `∂M` `b4: 2-1 arcs 1-1`, crossings with them
+/// `(2,b3): …` (labels, then nodes and arcs per regular region, [`region_counts`]),
+/// vertices meeting `∂M` `(0,b2) 1-2 arcs 1-1` (the vertex Jacobi type, then
+/// the same counts).
 fn marked_base_name(key: GroupKey, sig: &MarkedSignature) -> String {
     let count = |i: usize| sig.arcs_and_circles(i);
     match key.0 {
@@ -139,12 +142,25 @@ fn marked_base_name(key: GroupKey, sig: &MarkedSignature) -> String {
             let ((h, a), (_, b)) = (count(0), count(1));
             format!("k={}: {}-{} +{h} arc{}", key.1, a.min(b), a.max(b), if h == 1 { "" } else { "s" })
         }
-        _ => {
-            let all: Vec<String> = (0..4).map(|i| sig.regular_arcs[i].len().to_string()).collect();
-            let arcs: Vec<String> = (0..4).map(|i| count(i).0.to_string()).collect();
-            format!("({},{}): {} arcs {}", key.1, key.2, all.join("-"), arcs.join("-"))
-        }
+        Kind::CrossingBoundary => format!("({},{}): {}", key.1, key.2, region_counts(sig)),
+        Kind::BoundaryEdge => format!("b{}: {}", key.1, region_counts(sig)),
+        Kind::BoundaryCrossing => format!(
+            "({},{}): {}",
+            crate::jacobi::label_text(key.1 as u8),
+            crate::jacobi::label_text(key.2 as u8),
+            region_counts(sig)
+        ),
+        _ => format!("{} {}", jacobi_type(&sig.graph.labels()), region_counts(sig)),
     }
+}
+
+/// `a-b-… arcs p-q-…`: the nodes of every regular region in walk order and, of
+/// them, the arcs.
+fn region_counts(sig: &MarkedSignature) -> String {
+    let m = sig.regular_arcs.len();
+    let all: Vec<String> = (0..m).map(|i| sig.regular_arcs[i].len().to_string()).collect();
+    let arcs: Vec<String> = (0..m).map(|i| sig.arcs_and_circles(i).0.to_string()).collect();
+    format!("{} arcs {}", all.join("-"), arcs.join("-"))
 }
 
 /// Builds the sealed catalogue of the closed kinds from tallies and certificates.
@@ -251,17 +267,29 @@ fn marked_entries(marked: &BTreeMap<GroupKey, MarkedTally>) -> Result<Vec<Entry>
 }
 
 fn marked_entry(key: GroupKey, name: String, sig: &MarkedSignature, text: &str, count: &MarkedCount) -> Entry {
-    let (domain, m) = match key.0 {
-        Kind::EdgeBoundary => (format!("edge type {} reaching the boundary", key.1), None),
-        _ => (format!("crossing of edge types {} and {} reaching the boundary", key.1, key.2), Some(key.2)),
+    let label = |l: u32| crate::jacobi::label_text(l as u8);
+    let (domain, k, m, n) = match key.0 {
+        Kind::EdgeBoundary => (format!("edge type {} reaching the boundary", key.1), Some(key.1), None, None),
+        Kind::CrossingBoundary => {
+            (format!("crossing of edge types {} and {} reaching the boundary", key.1, key.2), Some(key.1), Some(key.2), None)
+        }
+        Kind::BoundaryEdge => (format!("edge of the boundary of type b{} (v_0 above)", key.1), Some(key.1), None, None),
+        Kind::BoundaryCrossing => (
+            format!("crossing of edges {} and {}, edges of the boundary with v_0 above", label(key.1), label(key.2)),
+            Some(key.1),
+            Some(key.2),
+            None,
+        ),
+        // Vertex kinds: the link's canonical code (a sphere's, or a disk's).
+        _ => (count.example.link.clone(), None, None, Some(key.1)),
     };
     Entry {
         id: entry_id_of_text(key, text),
         name,
         kind: key.0,
-        k: Some(key.1),
+        k,
         m,
-        n: None,
+        n,
         jacobi_type: jacobi_type(&sig.graph.labels()),
         sheets: sig.graph.sheets(),
         orientable: count.orientable > 0,
@@ -271,8 +299,8 @@ fn marked_entry(key: GroupKey, name: String, sig: &MarkedSignature, text: &str, 
         signature: Signature { text: text.to_string(), graph: sig.graph.clone() },
         representative: Representative {
             domain,
-            dtp: String::new(),
-            pairing: partial_pairs_of(&count.example),
+            dtp: count.example.dtp.clone(),
+            pairing: partial_pairs_of(&count.example.pairing),
         },
         transitions: Vec::new(),
     }
@@ -307,8 +335,17 @@ pub fn conventions_for(bounds: &Bounds) -> Vec<String> {
     if bounds.has_boundary_kinds() {
         c.push(BOUNDARY_CONVENTION.to_string());
     }
+    let b = bounds;
+    if b.boundary_edge_sides + b.boundary_crossing_points + b.vertex_boundary_degree + b.boundary_vertex_degree > 0 {
+        c.push(BOUNDARY_SIMPLEX_CONVENTION.to_string());
+    }
     c
 }
+
+/// The convention of the kinds of `∂M` and the vertices reaching it
+/// (proofs/boundary.md, Lemmas B7–B11; docs/CATALOG.md), recorded only in files
+/// that have them (so files with the interior boundary kinds only keep theirs).
+pub const BOUNDARY_SIMPLEX_CONVENTION: &str = "kinds of the boundary: boundary_edge (k = j, the side changes along the edge's link path, j != 1; label b<j>), boundary_crossing (k <= m the Jacobi labels of the two edges, an interior type or 128 + j for an edge of the boundary, at least one; both with exit points), vertex_boundary (interior vertices of degree n whose outer fiber reaches the boundary; perfect pairings are the kind vertex) and boundary_vertex (vertices of the boundary of degree n, link a disk); edges of the boundary are taken with v_0 above (exchanging the sides is a symmetry of the walk); representatives: edges and crossings the partial pairing of the exit points (the first edge's points first), vertices the link's canonical code (a sphere's or a disk's) in domain, the DTP in dtp and the partial pairing of the exit triangles of that star; multiplicity counts raw configurations (labelled links x canonical DTPs x partial pairings for vertices) by orientability";
 
 /// The convention of the boundary kinds (proofs/boundary.md, docs/CATALOG.md).
 pub const BOUNDARY_CONVENTION: &str = "boundary kinds: edge_boundary and crossing_boundary are interior edges and crossings whose outer fiber reaches the mesh boundary (a partial outer pairing, a point sent to the boundary being its own partner, written [x,x] in representatives); signature.text is the canonical marked signature (an arc regular node followed by *, a Jacobi region with arcs by * and their node numbers; equivalence keeps the marks), signature.graph that graph without marks, class the hash of the marked text; crossings only when some exit-exit pair joins the edges; multiplicity counts the partial pairings with a point on the boundary, by orientability (only exit-exit pairs constrain it); no transitions (removal on marked graphs is not decided)";
@@ -387,19 +424,26 @@ pub fn marked_tallies_of(cat: &Catalogue) -> Result<BTreeMap<GroupKey, MarkedTal
     let mut t: BTreeMap<GroupKey, MarkedTally> = BTreeMap::new();
     for e in cat.entries.iter().filter(|e| e.kind.is_marked()) {
         let key = group_key(e);
-        let points = 2 * (key.1 + key.2) as usize;
-        let example = partner_of_pairs(&e.representative.pairing, points)
+        let pairing = partner_of_pairs(&e.representative.pairing, points_of_pairs(&e.representative.pairing))
             .ok_or_else(|| Error::Catalog(format!("entry {}: its representative is no partial pairing", e.id)))?;
-        let c = t.entry(key).or_default().entry(e.signature.text.clone()).or_insert(MarkedCount {
-            orientable: 0,
-            non_orientable: 0,
-            example: example.clone(),
-        });
-        c.orientable += e.multiplicity.orientable;
-        c.non_orientable += e.multiplicity.non_orientable;
-        c.example = c.example.clone().min(example);
+        let (link, dtp) = match e.kind {
+            Kind::VertexBoundary | Kind::BoundaryVertex => (e.representative.domain.clone(), e.representative.dtp.clone()),
+            _ => (String::new(), String::new()),
+        };
+        let c = MarkedCount {
+            orientable: e.multiplicity.orientable,
+            non_orientable: e.multiplicity.non_orientable,
+            example: crate::enumerate::MarkedExample { link, dtp, pairing },
+        };
+        crate::enumerate::add_marked(t.entry(key).or_default(), e.signature.text.clone(), c);
     }
     Ok(t)
+}
+
+/// The number of points [`partial_pairs_of`]'s pairs cover (a point sent to `∂M`
+/// once, a pair twice).
+pub fn points_of_pairs(pairs: &[[u8; 2]]) -> usize {
+    pairs.iter().map(|[x, y]| if x == y { 1 } else { 2 }).sum()
 }
 
 /// The tallies a catalogue's closed entries were built from.
@@ -450,18 +494,13 @@ pub fn merge(parts: &[Catalogue]) -> Result<Catalogue> {
         for (k, t) in marked_tallies_of(p)? {
             let into = marked.entry(k).or_default();
             for (text, c) in t {
-                match into.get_mut(&text) {
-                    Some(x) => {
-                        x.orientable += c.orientable;
-                        x.non_orientable += c.non_orientable;
-                        x.example = x.example.clone().min(c.example);
-                    }
-                    None => {
-                        into.insert(text, c);
-                    }
-                }
+                crate::enumerate::add_marked(into, text, c);
             }
         }
+        certs.boundary_edge.extend(p.certificates.boundary_edge.iter().cloned());
+        certs.boundary_crossing.extend(p.certificates.boundary_crossing.iter().cloned());
+        certs.vertex_boundary.extend(p.certificates.vertex_boundary.iter().cloned());
+        certs.boundary_vertex.extend(p.certificates.boundary_vertex.iter().cloned());
         certs.edge_boundary.extend(p.certificates.edge_boundary.iter().cloned());
         certs.crossing_boundary.extend(p.certificates.crossing_boundary.iter().cloned());
         certs.edges.extend(p.certificates.edges.iter().cloned());
@@ -485,25 +524,46 @@ pub fn merge(parts: &[Catalogue]) -> Result<Catalogue> {
     certs.vertices.sort_by_key(|c| c.n);
     certs.edge_boundary.sort_by_key(|c| c.k);
     certs.crossing_boundary.sort_by_key(|c| (c.k, c.m));
+    crate::enumerate::sort_boundary_certificates(&mut certs);
     build_marked(first.bounds, None, &tallies, &marked, certs)
 }
 
-/// Extends `base` by the vertex degrees of `new` beyond `base`'s: how a higher
-/// vertex degree, enumerated on its own (`--edge-degree 0 --crossing-type 0`), joins
-/// the published catalogue. The degrees both cover must agree class by class and
-/// multiplicity by multiplicity, with equal certificates (a cross-check of the two
-/// runs, which may use different methods); names, letters and transitions are
-/// recomputed over the whole result as a single run would.
+/// Extends `base` by what `new` enumerates beyond it: higher vertex degrees (a
+/// degree enumerated on its own, `--edge-degree 0 --crossing-type 0`) and the
+/// sites of the boundary kinds beyond `base`'s bounds (the kinds of `∂M` and the
+/// vertices reaching it, enumerated with the closed bounds at their least) — how
+/// such runs join the published catalogue without re-running it. Whatever both
+/// cover must agree class by class and multiplicity by multiplicity, with equal
+/// certificates (a cross-check of the two runs, which may use different methods);
+/// the closed edges and crossings are the base's (`new` may not go beyond them).
+/// Names, letters and transitions are recomputed over the whole result as a single
+/// run would; the entries of `base` keep their ids (ids depend on kind, parameters
+/// and canonical text only).
 pub fn extend(base: &Catalogue, new: &Catalogue) -> Result<Catalogue> {
-    let (b, d) = (base.bounds, new.bounds.vertex_degree);
-    if d <= b.vertex_degree {
-        return Err(Error::Input(format!(
-            "the new catalogue's vertex degree {d} does not go beyond the base's {}",
-            b.vertex_degree
-        )));
-    }
+    let (b, nb) = (base.bounds, new.bounds);
     if base.part.is_some() || new.part.is_some() {
         return Err(Error::Input("merge the parts of a split run first (catalog merge)".into()));
+    }
+    if nb.edge_degree > b.edge_degree || nb.crossing_type > b.crossing_type {
+        return Err(Error::Input(format!(
+            "the new catalogue's edge degree {} or crossing type {} goes beyond the base's {} and {}: extend adds vertex degrees and boundary kinds only",
+            nb.edge_degree, nb.crossing_type, b.edge_degree, b.crossing_type
+        )));
+    }
+    let bounds = Bounds {
+        vertex_degree: b.vertex_degree.max(nb.vertex_degree),
+        edge_boundary_type: b.edge_boundary_type.max(nb.edge_boundary_type),
+        crossing_boundary_points: b.crossing_boundary_points.max(nb.crossing_boundary_points),
+        boundary_edge_sides: b.boundary_edge_sides.max(nb.boundary_edge_sides),
+        boundary_crossing_points: b.boundary_crossing_points.max(nb.boundary_crossing_points),
+        vertex_boundary_degree: b.vertex_boundary_degree.max(nb.vertex_boundary_degree),
+        boundary_vertex_degree: b.boundary_vertex_degree.max(nb.boundary_vertex_degree),
+        ..b
+    };
+    if bounds == b {
+        return Err(Error::Input(format!(
+            "the new catalogue (bounds {nb:?}) goes beyond the base (bounds {b:?}) in no vertex degree or boundary kind"
+        )));
     }
     let mut tallies = tallies_of(base);
     let counts = |t: &Tally| -> BTreeMap<RawSignature, (u64, u64)> {
@@ -525,6 +585,21 @@ pub fn extend(base: &Catalogue, new: &Catalogue) -> Result<Catalogue> {
             tallies.insert(key, t);
         }
     }
+    let mut marked = marked_tallies_of(base)?;
+    let marked_counts = |t: &MarkedTally| -> BTreeMap<String, (u64, u64)> {
+        t.iter().map(|(s, c)| (s.clone(), (c.orientable, c.non_orientable))).collect()
+    };
+    for (key, t) in marked_tallies_of(new)? {
+        let site = Entry::<RawSignature>::site_of_key(key);
+        if b.contains(&site) {
+            let same = marked.get(&key).is_some_and(|bt| marked_counts(bt) == marked_counts(&t));
+            if !same {
+                return Err(Error::Catalog(format!("{site}: the two catalogues disagree on classes or multiplicities")));
+            }
+        } else {
+            marked.insert(key, t);
+        }
+    }
     let mut certs = base.certificates.clone();
     for v in &new.certificates.vertices {
         match base.certificates.vertices.iter().find(|x| x.n == v.n) {
@@ -536,8 +611,35 @@ pub fn extend(base: &Catalogue, new: &Catalogue) -> Result<Catalogue> {
         }
     }
     certs.vertices.sort_by_key(|c| c.n);
-    // The boundary kinds are the base's (the new run adds vertex degrees only).
-    build_marked(Bounds { vertex_degree: d, ..b }, None, &tallies, &marked_tallies_of(base)?, certs)
+    let (c, n) = (&mut certs, &new.certificates);
+    join_rows(&mut c.edge_boundary, &n.edge_boundary, |x| x.k, "edge_boundary")?;
+    join_rows(&mut c.crossing_boundary, &n.crossing_boundary, |x| (x.k, x.m), "crossing_boundary")?;
+    join_rows(&mut c.boundary_edge, &n.boundary_edge, |x| x.j, "boundary_edge")?;
+    join_rows(&mut c.boundary_crossing, &n.boundary_crossing, |x| (x.a, x.b), "boundary_crossing")?;
+    join_rows(&mut c.vertex_boundary, &n.vertex_boundary, |x| x.n, "vertex_boundary")?;
+    join_rows(&mut c.boundary_vertex, &n.boundary_vertex, |x| x.n, "boundary_vertex")?;
+    build_marked(bounds, None, &tallies, &marked, certs)
+}
+
+/// Adds the certificate rows of `new` to `rows` (sorted by `key`); a row both
+/// have must be equal.
+fn join_rows<T: Clone + PartialEq, K: Ord + std::fmt::Debug>(
+    rows: &mut Vec<T>,
+    new: &[T],
+    key: impl Fn(&T) -> K,
+    what: &str,
+) -> Result<()> {
+    for r in new {
+        match rows.iter().find(|x| key(x) == key(r)) {
+            Some(x) if x != r => {
+                return Err(Error::Catalog(format!("{what} {:?}: the two catalogues' certificates differ", key(r))))
+            }
+            Some(_) => {}
+            None => rows.push(r.clone()),
+        }
+    }
+    rows.sort_by_key(|x| key(x));
+    Ok(())
 }
 
 fn merge_vertex_cert(x: &mut VertexCert, v: &VertexCert) {

@@ -7,25 +7,29 @@
 //! the binary form goes through the wire types below, which hold every field.
 //! The format byte after `REEBCAT` says which layout follows: 1, the layout
 //! before the boundary kinds (still read: `catalog/v1/catalogue.bin` and any
-//! file written before), 2, with them (written now).
+//! file written before), 2, with the interior boundary kinds `edge_boundary` and
+//! `crossing_boundary` (still read), 3, with the kinds of `∂M` and the vertices
+//! reaching it as well (written now).
 
 use serde::{Deserialize, Serialize};
 
 use super::json::{checked, unsupported, Loaded};
 use super::model::{
-    Bounds, Catalogue, Certificates, CrossingBoundaryCert, CrossingCert, EdgeBoundaryCert, EdgeCert, Entry,
+    BoundaryCrossingCert, BoundaryEdgeCert, BoundaryVertexCert, Bounds, Catalogue, Certificates, CrossingBoundaryCert, CrossingCert, EdgeBoundaryCert, EdgeCert, Entry,
     Generator, GraphForm, VertexCert, SCHEMA_VERSION,
 };
 use crate::error::{Error, Result};
 
-/// File magic: `REEBCAT` and the format byte written, 2.
-pub const MAGIC: &[u8; 8] = b"REEBCAT\x02";
+/// File magic: `REEBCAT` and the format byte written, 3.
+pub const MAGIC: &[u8; 8] = b"REEBCAT\x03";
+/// The magic of format 2 (the interior boundary kinds only), still read.
+pub const MAGIC_V2: &[u8; 8] = b"REEBCAT\x02";
 /// The magic of format 1 (no boundary fields), still read.
 pub const MAGIC_V1: &[u8; 8] = b"REEBCAT\x01";
 
 /// Whether `bytes` look like the binary form (either format byte).
 pub fn is_binary(bytes: &[u8]) -> bool {
-    bytes.starts_with(MAGIC) || bytes.starts_with(MAGIC_V1)
+    bytes.starts_with(MAGIC) || bytes.starts_with(MAGIC_V2) || bytes.starts_with(MAGIC_V1)
 }
 
 /// The bounds with every field (format 2).
@@ -46,6 +50,34 @@ struct WireCertificates<E, X, V, EB, XB> {
     vertices: V,
     edge_boundary: EB,
     crossing_boundary: XB,
+}
+
+/// The bounds with every field (format 3).
+#[derive(Serialize, Deserialize)]
+struct WireBounds3 {
+    vertex_degree: u32,
+    edge_degree: u32,
+    crossing_type: u32,
+    edge_boundary_type: u32,
+    crossing_boundary_points: u32,
+    boundary_edge_sides: u32,
+    boundary_crossing_points: u32,
+    vertex_boundary_degree: u32,
+    boundary_vertex_degree: u32,
+}
+
+/// The certificates with every field (format 3).
+#[derive(Serialize, Deserialize)]
+struct WireCertificates3<E, X, V, EB, XB, BE, BX, VB> {
+    edges: E,
+    crossings: X,
+    vertices: V,
+    edge_boundary: EB,
+    crossing_boundary: XB,
+    boundary_edge: BE,
+    boundary_crossing: BX,
+    vertex_boundary: VB,
+    boundary_vertex: VB,
 }
 
 /// Format 1's bounds and certificates: the closed kinds only.
@@ -75,7 +107,7 @@ struct Wire<B, C, P, S, N> {
     content_sha256: String,
 }
 
-/// Encodes `cat` (format 2).
+/// Encodes `cat` (format 3).
 pub fn encode(cat: &Catalogue) -> Vec<u8> {
     let mut out = MAGIC.to_vec();
     out.extend_from_slice(&SCHEMA_VERSION.to_le_bytes());
@@ -83,21 +115,29 @@ pub fn encode(cat: &Catalogue) -> Vec<u8> {
     let wire = Wire {
         schema_version: cat.schema_version,
         generator: cat.generator.clone(),
-        bounds: WireBounds {
+        bounds: WireBounds3 {
             vertex_degree: b.vertex_degree,
             edge_degree: b.edge_degree,
             crossing_type: b.crossing_type,
             edge_boundary_type: b.edge_boundary_type,
             crossing_boundary_points: b.crossing_boundary_points,
+            boundary_edge_sides: b.boundary_edge_sides,
+            boundary_crossing_points: b.boundary_crossing_points,
+            vertex_boundary_degree: b.vertex_boundary_degree,
+            boundary_vertex_degree: b.boundary_vertex_degree,
         },
         part: &cat.part,
         conventions: &cat.conventions,
-        certificates: WireCertificates {
+        certificates: WireCertificates3 {
             edges: &c.edges,
             crossings: &c.crossings,
             vertices: &c.vertices,
             edge_boundary: &c.edge_boundary,
             crossing_boundary: &c.crossing_boundary,
+            boundary_edge: &c.boundary_edge,
+            boundary_crossing: &c.boundary_crossing,
+            vertex_boundary: &c.vertex_boundary,
+            boundary_vertex: &c.boundary_vertex,
         },
         entries: &cat.entries,
         content_sha256: cat.content_sha256.clone(),
@@ -105,6 +145,59 @@ pub fn encode(cat: &Catalogue) -> Vec<u8> {
     let body = bincode::serde::encode_to_vec(&wire, bincode::config::standard()).expect("catalogue encodes");
     out.extend_from_slice(&body);
     out
+}
+
+type Owned3<G> = Wire<
+    WireBounds3,
+    WireCertificates3<
+        Vec<EdgeCert>,
+        Vec<CrossingCert>,
+        Vec<VertexCert>,
+        Vec<EdgeBoundaryCert>,
+        Vec<CrossingBoundaryCert>,
+        Vec<BoundaryEdgeCert>,
+        Vec<BoundaryCrossingCert>,
+        Vec<BoundaryVertexCert>,
+    >,
+    Option<String>,
+    Vec<String>,
+    Vec<Entry<G>>,
+>;
+
+impl<G> From<Owned3<G>> for Catalogue<G> {
+    fn from(w: Owned3<G>) -> Catalogue<G> {
+        let (b, c) = (w.bounds, w.certificates);
+        Catalogue {
+            schema_version: w.schema_version,
+            generator: w.generator,
+            bounds: Bounds {
+                vertex_degree: b.vertex_degree,
+                edge_degree: b.edge_degree,
+                crossing_type: b.crossing_type,
+                edge_boundary_type: b.edge_boundary_type,
+                crossing_boundary_points: b.crossing_boundary_points,
+                boundary_edge_sides: b.boundary_edge_sides,
+                boundary_crossing_points: b.boundary_crossing_points,
+                vertex_boundary_degree: b.vertex_boundary_degree,
+                boundary_vertex_degree: b.boundary_vertex_degree,
+            },
+            part: w.part,
+            conventions: w.conventions,
+            certificates: Certificates {
+                edges: c.edges,
+                crossings: c.crossings,
+                vertices: c.vertices,
+                edge_boundary: c.edge_boundary,
+                crossing_boundary: c.crossing_boundary,
+                boundary_edge: c.boundary_edge,
+                boundary_crossing: c.boundary_crossing,
+                vertex_boundary: c.vertex_boundary,
+                boundary_vertex: c.boundary_vertex,
+            },
+            entries: w.entries,
+            content_sha256: w.content_sha256,
+        }
+    }
 }
 
 type Owned2<G> = Wire<
@@ -128,6 +221,7 @@ impl<G> From<Owned2<G>> for Catalogue<G> {
                 crossing_type: b.crossing_type,
                 edge_boundary_type: b.edge_boundary_type,
                 crossing_boundary_points: b.crossing_boundary_points,
+                ..Bounds::default()
             },
             part: w.part,
             conventions: w.conventions,
@@ -137,6 +231,7 @@ impl<G> From<Owned2<G>> for Catalogue<G> {
                 vertices: c.vertices,
                 edge_boundary: c.edge_boundary,
                 crossing_boundary: c.crossing_boundary,
+                ..Certificates::default()
             },
             entries: w.entries,
             content_sha256: w.content_sha256,
@@ -185,19 +280,19 @@ pub fn decode_any(bytes: &[u8], name: &str) -> Result<Loaded> {
     }
     let mut v = [0u8; 4];
     v.copy_from_slice(&bytes[8..12]);
-    let format2 = bytes.starts_with(MAGIC);
+    let format = bytes[7];
     match u32::from_le_bytes(v) {
-        1 => Ok(Loaded::V1(body(bytes, name, format2)?)),
-        SCHEMA_VERSION => Ok(Loaded::Current(body(bytes, name, format2)?)),
+        1 => Ok(Loaded::V1(body(bytes, name, format)?)),
+        SCHEMA_VERSION => Ok(Loaded::Current(body(bytes, name, format)?)),
         v => Err(unsupported(u64::from(v), name)),
     }
 }
 
-fn body<G: GraphForm>(bytes: &[u8], name: &str, format2: bool) -> Result<Catalogue<G>> {
-    let decoded = if format2 {
-        decode_limited::<Owned2<G>>(&bytes[12..]).map(|(w, used)| (Catalogue::from(w), used))
-    } else {
-        decode_limited::<Owned1<G>>(&bytes[12..]).map(|(w, used)| (Catalogue::from(w), used))
+fn body<G: GraphForm>(bytes: &[u8], name: &str, format: u8) -> Result<Catalogue<G>> {
+    let decoded = match format {
+        3 => decode_limited::<Owned3<G>>(&bytes[12..]).map(|(w, used)| (Catalogue::from(w), used)),
+        2 => decode_limited::<Owned2<G>>(&bytes[12..]).map(|(w, used)| (Catalogue::from(w), used)),
+        _ => decode_limited::<Owned1<G>>(&bytes[12..]).map(|(w, used)| (Catalogue::from(w), used)),
     };
     let (cat, used): (Catalogue<G>, usize) = decoded.map_err(|e| match e {
         bincode::error::DecodeError::LimitExceeded => Error::Catalog(format!(

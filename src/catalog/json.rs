@@ -160,6 +160,22 @@ pub fn write_json(cat: &Catalogue, w: &mut dyn std::io::Write) -> std::io::Resul
         w.write_all(b",\n    \"crossing_boundary\": ")?;
         list(&c.crossing_boundary, "    ", w)?;
     }
+    if !c.boundary_edge.is_empty() {
+        w.write_all(b",\n    \"boundary_edge\": ")?;
+        list(&c.boundary_edge, "    ", w)?;
+    }
+    if !c.boundary_crossing.is_empty() {
+        w.write_all(b",\n    \"boundary_crossing\": ")?;
+        list(&c.boundary_crossing, "    ", w)?;
+    }
+    if !c.vertex_boundary.is_empty() {
+        w.write_all(b",\n    \"vertex_boundary\": ")?;
+        list(&c.vertex_boundary, "    ", w)?;
+    }
+    if !c.boundary_vertex.is_empty() {
+        w.write_all(b",\n    \"boundary_vertex\": ")?;
+        list(&c.boundary_vertex, "    ", w)?;
+    }
     w.write_all(b"\n  }")?;
     field(w, "entries", false)?;
     list(&cat.entries, "  ", w)?;

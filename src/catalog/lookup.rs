@@ -80,8 +80,9 @@ impl Index {
         Index { cat, by_signature, by_site, by_id, by_marked, by_marked_site }
     }
 
-    /// Where a boundary-reaching neighbourhood of `site` (an
-    /// [`Site::EdgeBoundary`] or [`Site::CrossingBoundary`]) with canonical marked
+    /// Where a neighbourhood of a marked kind at `site` (an interior edge,
+    /// crossing or vertex whose outer fiber reaches `∂M`, or a vertex, edge or
+    /// crossing of `∂M`; [`Kind::is_marked`](super::Kind::is_marked)) with canonical marked
     /// signature text `canon` ([`MarkedSignature::to_text`] of
     /// [`MarkedSignature::canonical`]) stands: as [`Index::place`], the class
     /// being the marked one.
@@ -130,6 +131,27 @@ impl Index {
         } else {
             Index::load(path)
         }
+    }
+
+    /// Loads what a census of a mesh whose vertex degrees (link sizes) are
+    /// `degrees` needs of a split catalogue: every shard of the edge and crossing
+    /// kinds, and the shards of the vertex kinds at those degrees only (the other
+    /// degrees cannot hold a vertex of the mesh's; docs/CATALOG.md, "Split form");
+    /// any other file whole. The second value says whether that was all of it.
+    /// [`Index::place`] and [`Index::place_marked`] answer within the bounds as
+    /// with the whole catalogue; their beyond-the-bounds answers (`KnownClass`,
+    /// `New`) look at the loaded entries only.
+    pub fn load_for_degrees(path: &Path, degrees: &std::collections::BTreeSet<u32>) -> Result<(Index, bool)> {
+        let manifest = path.is_dir()
+            || std::fs::read(path).map(|b| super::shards::is_manifest(&b)).unwrap_or(false);
+        if !manifest {
+            return Ok((Index::load(path)?, true));
+        }
+        let want = |kind: super::Kind, degree: Option<u32>| {
+            !super::shards::per_degree(kind) || degree.is_some_and(|d| degrees.contains(&d))
+        };
+        let (cat, complete) = super::shards::load(path, &want)?;
+        Ok((Index::new(cat), complete))
     }
 
     /// Where a neighbourhood of `site` with canonical signature `canon` stands.

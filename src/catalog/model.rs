@@ -99,6 +99,23 @@ pub struct Bounds {
     /// `2k + 2m <= crossing_boundary_points` exit points (Lemma B6); 0: none.
     #[serde(default, skip_serializing_if = "is_zero")]
     pub crossing_boundary_points: u32,
+    /// Edges of `∂M` with `j ≠ 1` side changes, `j <= boundary_edge_sides`
+    /// (Lemma B7; `j = 0` the fold without exit points); 0: none.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub boundary_edge_sides: u32,
+    /// Crossings with an edge of `∂M` (Lemma B11) whose two edges have exit points
+    /// (interior types `k >= 2`, boundary types `j >= 2`), at most
+    /// `boundary_crossing_points` of them in all; 0: none.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub boundary_crossing_points: u32,
+    /// Interior vertices of degree `4..=vertex_boundary_degree` whose outer fiber
+    /// reaches `∂M` (Lemma B10); 0: none.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub vertex_boundary_degree: u32,
+    /// Vertices of `∂M` of degree `3..=boundary_vertex_degree` (disk links,
+    /// Lemma B9); 0: none.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub boundary_vertex_degree: u32,
 }
 
 fn is_zero(x: &u32) -> bool {
@@ -117,15 +134,47 @@ impl Bounds {
             Site::CrossingBoundary { k, m } => {
                 k >= 2 && 2 * (u64::from(k) + u64::from(m)) <= u64::from(self.crossing_boundary_points)
             }
-            // The simplices of ∂M and the vertices reaching it are predicted and
-            // enumerated (proofs/boundary.md) but have no catalogue entries yet.
-            Site::VertexBoundary { .. } | Site::BoundaryVertex { .. } | Site::BoundaryEdge { .. } | Site::BoundaryCrossing { .. } => false,
+            Site::BoundaryEdge { j } => self.boundary_edge_sides > 0 && j != 1 && j <= self.boundary_edge_sides,
+            Site::BoundaryCrossing { a, b } => {
+                let exits = |l: u32| -> Option<(u32, bool)> {
+                    let l = u8::try_from(l).ok()?;
+                    match crate::jacobi::boundary_type_of_label(l) {
+                        Some(j) => (j >= 2).then_some((u32::from(j), true)),
+                        None => (l >= 2).then_some((2 * u32::from(l), false)),
+                    }
+                };
+                match (exits(a), exits(b)) {
+                    (Some((p, ba)), Some((q, bb))) => (ba || bb) && p + q <= self.boundary_crossing_points,
+                    _ => false,
+                }
+            }
+            Site::VertexBoundary { n } => (4..=self.vertex_boundary_degree).contains(&n),
+            Site::BoundaryVertex { n } => (3..=self.boundary_vertex_degree).contains(&n),
         }
     }
 
     /// Whether any boundary kind is enumerated.
     pub fn has_boundary_kinds(&self) -> bool {
-        self.edge_boundary_type > 0 || self.crossing_boundary_points > 0
+        self.edge_boundary_type > 0
+            || self.crossing_boundary_points > 0
+            || self.boundary_edge_sides > 0
+            || self.boundary_crossing_points > 0
+            || self.vertex_boundary_degree > 0
+            || self.boundary_vertex_degree > 0
+    }
+
+    /// Whether entries of `kind` are enumerated at all (some site of the kind is
+    /// covered): a catalogue without them has nothing to say about its sites.
+    pub fn catalogues(&self, kind: Kind) -> bool {
+        match kind {
+            Kind::Edge | Kind::Crossing | Kind::Vertex => true,
+            Kind::EdgeBoundary => self.edge_boundary_type >= 2,
+            Kind::CrossingBoundary => self.crossing_boundary_points >= 8,
+            Kind::BoundaryEdge => self.boundary_edge_sides > 0,
+            Kind::BoundaryCrossing => self.boundary_crossing_points >= 4,
+            Kind::VertexBoundary => self.vertex_boundary_degree >= 4,
+            Kind::BoundaryVertex => self.boundary_vertex_degree >= 3,
+        }
     }
 }
 
@@ -190,18 +239,35 @@ pub struct Entry<G = RawSignature> {
 }
 
 impl<G> Entry<G> {
+    /// The site of a tally's group key `(kind, a, b)` (as `catalog::build::group_key`
+    /// makes them from entries).
+    pub fn site_of_key(key: (Kind, u32, u32)) -> Site {
+        let (kind, a, b) = key;
+        let (k, m, n) = match kind {
+            Kind::Vertex | Kind::VertexBoundary | Kind::BoundaryVertex => (None, None, Some(a)),
+            _ => (Some(a), Some(b), None),
+        };
+        site_of(kind, k, m, n)
+    }
+
     /// The entry's kind and parameters.
     pub fn site(&self) -> Site {
-        match self.kind {
-            Kind::Edge => Site::Edge { k: self.k.unwrap_or(0) },
-            Kind::Crossing => Site::crossing(self.k.unwrap_or(0), self.m.unwrap_or(0)),
-            Kind::Vertex => Site::Vertex { n: self.n.unwrap_or(0) },
-            Kind::EdgeBoundary => Site::EdgeBoundary { k: self.k.unwrap_or(0) },
-            Kind::CrossingBoundary => Site::crossing_boundary(self.k.unwrap_or(0), self.m.unwrap_or(0)),
-            Kind::VertexBoundary => Site::VertexBoundary { n: self.n.unwrap_or(0) },
-            Kind::BoundaryVertex => Site::BoundaryVertex { n: self.n.unwrap_or(0) },
-            Kind::BoundaryEdge => Site::BoundaryEdge { j: self.k.unwrap_or(0) },
-            Kind::BoundaryCrossing => Site::BoundaryCrossing { a: self.k.unwrap_or(0), b: self.m.unwrap_or(0) },
+        site_of(self.kind, self.k, self.m, self.n)
+    }
+}
+
+fn site_of(kind: Kind, k: Option<u32>, m: Option<u32>, n: Option<u32>) -> Site {
+    {
+        match kind {
+            Kind::Edge => Site::Edge { k: k.unwrap_or(0) },
+            Kind::Crossing => Site::crossing(k.unwrap_or(0), m.unwrap_or(0)),
+            Kind::Vertex => Site::Vertex { n: n.unwrap_or(0) },
+            Kind::EdgeBoundary => Site::EdgeBoundary { k: k.unwrap_or(0) },
+            Kind::CrossingBoundary => Site::crossing_boundary(k.unwrap_or(0), m.unwrap_or(0)),
+            Kind::VertexBoundary => Site::VertexBoundary { n: n.unwrap_or(0) },
+            Kind::BoundaryVertex => Site::BoundaryVertex { n: n.unwrap_or(0) },
+            Kind::BoundaryEdge => Site::BoundaryEdge { j: k.unwrap_or(0) },
+            Kind::BoundaryCrossing => Site::BoundaryCrossing { a: k.unwrap_or(0), b: m.unwrap_or(0) },
         }
     }
 }
@@ -320,6 +386,61 @@ pub struct CrossingBoundaryCert {
     pub orbit_sum: u64,
 }
 
+/// Certificates of one type `j` of edges of `∂M` (proofs/boundary.md, Lemma B7).
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct BoundaryEdgeCert {
+    pub j: u32,
+    /// `T(j)`, the partial pairings of the `j` exit points (Lemma B1).
+    pub partial_pairings: u64,
+    /// The path's reversal for even `j > 0` (order 2), else the identity; its
+    /// orbits and Σ orbit sizes (must be `partial_pairings`).
+    pub group_order: u64,
+    pub orbits: u64,
+    pub orbit_sum: u64,
+}
+
+/// Certificates of one crossing with an edge of `∂M` (Lemma B11), its edges by
+/// Jacobi label `a <= b` (an interior type, or `jacobi::boundary_label(j)`).
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct BoundaryCrossingCert {
+    pub a: u32,
+    pub b: u32,
+    /// The exit points of both edges (`2k` interior, `j` in `∂M`).
+    pub points: u32,
+    /// `T(points)`, and those whose singular fibers stay apart.
+    pub partial_pairings: u64,
+    pub separated: u64,
+    /// Order of the product of the edges' groups (with their exchange when equal);
+    /// orbits and Σ orbit sizes (must be `partial_pairings`).
+    pub group_order: u64,
+    pub orbits: u64,
+    pub orbit_sum: u64,
+}
+
+/// Certificates of one degree of a vertex kind meeting `∂M` (Lemmas B9, B10):
+/// the interior vertices reaching `∂M` (links: sphere types) or the vertices of
+/// `∂M` (links: disk types).
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct BoundaryVertexCert {
+    pub n: u32,
+    /// Link types on `n` vertices.
+    pub links: u64,
+    /// `(n − 1)!·2^(n−2)` canonical DTPs per labelled link.
+    pub dtps_per_link: u64,
+    /// DTP orbits in all, and Burnside's count of them (must be equal).
+    pub orbits: u64,
+    pub orbits_by_burnside: u64,
+    /// `Σ_link Σ_orbit |orbit| · T(e)` over every partial pairing of the `e` exit
+    /// triangles (perfect ones included).
+    pub raw_configurations: u64,
+    /// Stars (link × DTP, weighted) without a Jacobi direction.
+    pub jacobi_free: u64,
+    /// Distinct reduced star fibers evaluated.
+    pub reduced_fibers: u64,
+    /// Sector-rule and regular-ray violations (must be 0).
+    pub violations: u64,
+}
+
 /// All certificates. The boundary rows are left out of the JSON form when empty
 /// (as [`Bounds`]' boundary fields).
 #[derive(Clone, Debug, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -331,4 +452,12 @@ pub struct Certificates {
     pub edge_boundary: Vec<EdgeBoundaryCert>,
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub crossing_boundary: Vec<CrossingBoundaryCert>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub boundary_edge: Vec<BoundaryEdgeCert>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub boundary_crossing: Vec<BoundaryCrossingCert>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub vertex_boundary: Vec<BoundaryVertexCert>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub boundary_vertex: Vec<BoundaryVertexCert>,
 }

@@ -43,6 +43,14 @@ pub enum WorkItem {
     EdgeBoundary(u32),
     /// Crossings of type `(k, m)` reaching the boundary.
     CrossingBoundary(u32, u32),
+    /// Edges of `∂M` of type `j`.
+    BoundaryEdge(u32),
+    /// Crossings with an edge of `∂M`, by labels `(a, b)`.
+    BoundaryCrossing(u32, u32),
+    /// Interior vertices of degree `n` reaching `∂M`.
+    VertexBoundary(u32),
+    /// Vertices of `∂M` of degree `n`.
+    BoundaryVertex(u32),
 }
 
 /// The work items of a run with bounds `b`, in the enumeration's order: edge
@@ -69,6 +77,13 @@ pub fn work_items(b: &Bounds) -> Vec<WorkItem> {
     let (edges, crossings) = crate::enumerate::boundary_items(b);
     items.extend(edges.into_iter().map(|k| WorkItem::EdgeBoundary(k as u32)));
     items.extend(crossings.into_iter().map(|(k, m)| WorkItem::CrossingBoundary(k as u32, m as u32)));
+    items.extend(crate::enumerate::boundary_edge_items(b).into_iter().map(|j| WorkItem::BoundaryEdge(j as u32)));
+    items.extend(crate::enumerate::boundary_crossing_items(b).iter().map(|(e1, e2)| {
+        let (a, b) = crate::enumerate::boundary_crossing_key(e1, e2);
+        WorkItem::BoundaryCrossing(a, b)
+    }));
+    items.extend((4..=b.vertex_boundary_degree).map(WorkItem::VertexBoundary));
+    items.extend((3..=b.boundary_vertex_degree).map(WorkItem::BoundaryVertex));
     items
 }
 
@@ -79,6 +94,8 @@ struct Owned {
     crossings: BTreeSet<(u32, u32)>,
     edge_boundary: BTreeSet<u32>,
     crossing_boundary: BTreeSet<(u32, u32)>,
+    /// The kinds of `∂M` and the vertices reaching it: their group keys.
+    marked: BTreeSet<(Kind, u32, u32)>,
     /// Vertex degree → the spheres with at least one owned item.
     spheres: BTreeMap<u32, BTreeSet<String>>,
 }
@@ -101,6 +118,18 @@ fn owned(items: &[WorkItem], i: u32, n: u32) -> Owned {
             }
             WorkItem::CrossingBoundary(k, m) => {
                 o.crossing_boundary.insert((*k, *m));
+            }
+            WorkItem::BoundaryEdge(j) => {
+                o.marked.insert((Kind::BoundaryEdge, *j, 0));
+            }
+            WorkItem::BoundaryCrossing(a, b) => {
+                o.marked.insert((Kind::BoundaryCrossing, *a, *b));
+            }
+            WorkItem::VertexBoundary(n) => {
+                o.marked.insert((Kind::VertexBoundary, *n, 0));
+            }
+            WorkItem::BoundaryVertex(n) => {
+                o.marked.insert((Kind::BoundaryVertex, *n, 0));
             }
         }
     }
@@ -177,6 +206,14 @@ fn check_certificates(cat: &Catalogue, own: &Owned) -> std::result::Result<(), S
     if xb != own.crossing_boundary.iter().copied().collect::<Vec<_>>() {
         return Err(format!("carries crossing_boundary certificates for {xb:?}, but owns {:?}", own.crossing_boundary));
     }
+    let mut carried: Vec<(Kind, u32, u32)> = c.boundary_edge.iter().map(|x| (Kind::BoundaryEdge, x.j, 0)).collect();
+    carried.extend(c.boundary_crossing.iter().map(|x| (Kind::BoundaryCrossing, x.a, x.b)));
+    carried.extend(c.vertex_boundary.iter().map(|x| (Kind::VertexBoundary, x.n, 0)));
+    carried.extend(c.boundary_vertex.iter().map(|x| (Kind::BoundaryVertex, x.n, 0)));
+    carried.sort();
+    if carried != own.marked.iter().copied().collect::<Vec<_>>() {
+        return Err(format!("carries certificates of the kinds of the boundary for {carried:?}, but owns {:?}", own.marked));
+    }
     let degrees: Vec<u32> = c.vertices.iter().map(|v| v.n).collect();
     let want: Vec<u32> = (4..=cat.bounds.vertex_degree).collect();
     if degrees != want {
@@ -210,6 +247,7 @@ fn check_entries(cat: &Catalogue, own: &Owned) -> std::result::Result<(), String
             (Kind::CrossingBoundary, Some(k), Some(m), None) if own.crossing_boundary.contains(&(k, m)) => {
                 (Kind::CrossingBoundary, k, m)
             }
+            _ if own.marked.contains(&super::build::group_key(e)) => super::build::group_key(e),
             _ => return Err(format!("entry {} is of a type this part does not own", e.id)),
         };
         let sig = &e.signature.graph;
@@ -238,6 +276,7 @@ fn check_entries(cat: &Catalogue, own: &Owned) -> std::result::Result<(), String
         let want = x.partial_pairings.checked_sub(x.perfect).and_then(|t| t.checked_sub(x.separated));
         ((Kind::CrossingBoundary, x.k, x.m), want)
     }));
+    expect.extend(super::verify::marked_multiplicity_targets(c));
     for (key, want) in expect {
         if want != Some(total(key)) {
             return Err(format!(

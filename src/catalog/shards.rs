@@ -63,15 +63,22 @@ pub struct Shard {
 
 impl Shard {
     fn holds(&self, e: &Entry) -> bool {
-        e.kind == self.kind && (self.kind != Kind::Vertex || e.n == self.degree)
+        e.kind == self.kind && (!per_degree(self.kind) || e.n == self.degree)
     }
 }
 
-/// A shard's kind and, for vertices, degree.
+/// A shard's kind and, for the vertex kinds, degree.
 type ShardKey = (Kind, Option<u32>);
 
+/// Whether a kind's entries are split into one shard per vertex degree: the
+/// vertex kinds (`vertex`, `vertex_boundary`, `boundary_vertex`), which run to
+/// 10⁵–10⁶ entries per degree.
+pub fn per_degree(kind: Kind) -> bool {
+    matches!(kind, Kind::Vertex | Kind::VertexBoundary | Kind::BoundaryVertex)
+}
+
 fn shard_key(e: &Entry) -> ShardKey {
-    (e.kind, if e.kind == Kind::Vertex { e.n } else { None })
+    (e.kind, if per_degree(e.kind) { e.n } else { None })
 }
 
 fn shard_file(kind: Kind, degree: Option<u32>) -> String {

@@ -13,7 +13,7 @@ use std::path::PathBuf;
 use serde_json::Value;
 
 use super::certfiles;
-use super::model::{Bounds, Catalogue, Certificates, Entry, Kind};
+use super::model::{BoundaryVertexCert, Bounds, Catalogue, Certificates, Entry, Kind, VertexCert};
 use crate::enumerate::{self, Config};
 use crate::error::{Error, Result};
 
@@ -59,9 +59,15 @@ impl VerifyReport {
             self.transitions,
             self.certificate_file_rows
         ) + &if self.bounds.has_boundary_kinds() {
+            let b = &self.bounds;
             format!(
-                "; boundary kinds: edge_boundary type <= {}, crossing_boundary points <= {}",
-                self.bounds.edge_boundary_type, self.bounds.crossing_boundary_points
+                "; boundary kinds: edge_boundary type <= {}, crossing_boundary points <= {}, boundary_edge j <= {}, boundary_crossing points <= {}, vertex_boundary degree <= {}, boundary_vertex degree <= {}",
+                b.edge_boundary_type,
+                b.crossing_boundary_points,
+                b.boundary_edge_sides,
+                b.boundary_crossing_points,
+                b.vertex_boundary_degree,
+                b.boundary_vertex_degree
             )
         } else {
             String::new()
@@ -114,7 +120,7 @@ fn representative_gives_class(e: &Entry) -> crate::Result<bool> {
     let r = &e.representative;
     let pairs: Vec<String> = r.pairing.iter().map(|[x, y]| format!("{x}-{y}")).collect();
     let pairs = pairs.join(",");
-    if e.kind != Kind::Vertex && !r.dtp.is_empty() {
+    if !matches!(e.kind, Kind::Vertex | Kind::VertexBoundary | Kind::BoundaryVertex) && !r.dtp.is_empty() {
         return Ok(false);
     }
     if e.kind.is_marked() {
@@ -137,26 +143,67 @@ fn representative_gives_class(e: &Entry) -> crate::Result<bool> {
 /// canonical marked signature (proofs/boundary.md, Lemmas B2, B6), recomputed
 /// by the evaluators of `enumerate::edge_boundary` and `crossing_boundary`.
 fn marked_representative_gives_class(e: &Entry) -> crate::Result<bool> {
-    use crate::enumerate::{crossing_boundary, edge_boundary};
+    use crate::enumerate::{boundary_edge, crossing_boundary, edge_boundary, vertex_boundary};
     let (k, m) = (e.k.unwrap_or(0) as usize, e.m.unwrap_or(0) as usize);
-    let points = 2 * (k + m);
-    let Some(o) = super::build::partner_of_pairs(&e.representative.pairing, points) else {
+    let r = &e.representative;
+    let Some(o) = super::build::partner_of_pairs(&r.pairing, super::build::points_of_pairs(&r.pairing)) else {
         return Ok(false);
     };
-    if o.iter().enumerate().all(|(x, &y)| x != y as usize) {
-        return Ok(false);
-    }
-    let marked = if e.kind == Kind::EdgeBoundary {
-        edge_boundary::signature(k as u8, &edge_boundary::evaluate(k, &o)?)
-    } else {
-        let c = crossing_boundary::evaluate(k, m, &o)?;
-        if !c.connected() {
-            return Ok(false);
+    let reaches = o.iter().enumerate().any(|(x, &y)| x == y as usize);
+    let marked = match e.kind {
+        Kind::EdgeBoundary | Kind::CrossingBoundary if o.len() != 2 * (k + m) || !reaches => return Ok(false),
+        Kind::EdgeBoundary => edge_boundary::signature(k as u8, &edge_boundary::evaluate(k, &o)?),
+        Kind::CrossingBoundary => {
+            let c = crossing_boundary::evaluate(k, m, &o)?;
+            if !c.connected() {
+                return Ok(false);
+            }
+            crossing_boundary::signature(k as u8, m as u8, &c)
         }
-        crossing_boundary::signature(k as u8, m as u8, &c)
+        Kind::BoundaryEdge => match boundary_edge::signature(k, &boundary_edge::evaluate(k, true, &o)?) {
+            Some(g) => g,
+            None => return Ok(false),
+        },
+        Kind::BoundaryCrossing => {
+            let (Some(e1), Some(e2)) = (crossing_edge_of_label(k), crossing_edge_of_label(m)) else {
+                return Ok(false);
+            };
+            let c = crossing_boundary::evaluate_edges(e1, e2, &o)?;
+            if !c.connected() {
+                return Ok(false);
+            }
+            crossing_boundary::signature(e1.label(), e2.label(), &c)
+        }
+        Kind::VertexBoundary | Kind::BoundaryVertex => {
+            let d: crate::dtp::Dtp = r.dtp.parse()?;
+            let sf = if e.kind == Kind::BoundaryVertex {
+                crate::fiber::star::StarFiber::for_disk(&crate::disk::Disk::from_code(&r.domain)?, &d)
+            } else {
+                if !reaches {
+                    return Ok(false);
+                }
+                crate::fiber::star::StarFiber::new(&crate::sphere::Sphere::from_code(&r.domain)?, &d)
+            };
+            match vertex_boundary::signature(&sf, &o)? {
+                Some(g) => g,
+                None => return Ok(false),
+            }
+        }
+        _ => return Ok(false),
     };
     let canon = marked.canonical().map_err(|x| Error::Internal(format!("entry {}: {x}", e.id)))?;
     Ok(canon.to_text() == e.signature.text)
+}
+
+/// The crossing edge of a Jacobi label (an interior type, or an edge of `∂M` with
+/// `v_0` above, as the enumeration takes them).
+fn crossing_edge_of_label(label: usize) -> Option<crate::enumerate::crossing_boundary::CrossingEdge> {
+    use crate::enumerate::crossing_boundary::CrossingEdge;
+    let l = u8::try_from(label).ok()?;
+    Some(match crate::jacobi::boundary_type_of_label(l) {
+        Some(j) => CrossingEdge::Boundary { j: u32::from(j), first_above: true },
+        None => CrossingEdge::Interior { k: u32::from(l) },
+    })
 }
 
 fn certificate_rows(c: &Certificates, b: &Bounds, subset: Option<Kind>) -> Vec<Value> {
@@ -196,7 +243,47 @@ fn certificate_rows(c: &Certificates, b: &Bounds, subset: Option<Kind>) -> Vec<V
         };
         rows.extend(c.crossing_boundary.iter().filter(inside).map(|x| serde_json::json!(x)));
     }
+    if take(Kind::BoundaryEdge) {
+        let inside = |e: &&super::model::BoundaryEdgeCert| b.contains(&super::model::Site::BoundaryEdge { j: e.j });
+        rows.extend(c.boundary_edge.iter().filter(inside).map(|e| serde_json::json!(e)));
+    }
+    if take(Kind::BoundaryCrossing) {
+        let inside =
+            |x: &&super::model::BoundaryCrossingCert| b.contains(&super::model::Site::BoundaryCrossing { a: x.a, b: x.b });
+        rows.extend(c.boundary_crossing.iter().filter(inside).map(|x| serde_json::json!(x)));
+    }
+    if take(Kind::VertexBoundary) {
+        let inside = |v: &&super::model::BoundaryVertexCert| b.contains(&super::model::Site::VertexBoundary { n: v.n });
+        rows.extend(c.vertex_boundary.iter().filter(inside).map(|v| serde_json::json!(v)));
+    }
+    if take(Kind::BoundaryVertex) {
+        let inside = |v: &&super::model::BoundaryVertexCert| b.contains(&super::model::Site::BoundaryVertex { n: v.n });
+        rows.extend(c.boundary_vertex.iter().filter(inside).map(|v| serde_json::json!(v)));
+    }
     rows
+}
+
+/// What the entries of each group of the kinds of `∂M` and the vertices reaching
+/// it must add up to, by their certificates (`None`: the certificate is
+/// inconsistent). Edges of `∂M`: every partial pairing is a class (`j ≠ 1`,
+/// Lemma B7); crossings with them: all but the separated ones (Lemma B11); vertex
+/// kinds: every configuration of a star with a Jacobi direction, less (for the
+/// interior vertices reaching `∂M`) the perfect pairings, which are the closed
+/// kind `vertex` (Lemma B10) — see [`vertex_kind_target`].
+pub fn marked_multiplicity_targets(c: &Certificates) -> Vec<((Kind, u32, u32), Option<u64>)> {
+    let mut v: Vec<((Kind, u32, u32), Option<u64>)> =
+        c.boundary_edge.iter().map(|x| ((Kind::BoundaryEdge, x.j, 0), Some(x.partial_pairings))).collect();
+    v.extend(
+        c.boundary_crossing
+            .iter()
+            .map(|x| ((Kind::BoundaryCrossing, x.a, x.b), x.partial_pairings.checked_sub(x.separated))),
+    );
+    v.extend(c.boundary_vertex.iter().map(|x| ((Kind::BoundaryVertex, x.n, 0), vertex_kind_target(x, None))));
+    v.extend(c.vertex_boundary.iter().map(|x| {
+        let closed = c.vertices.iter().find(|v| v.n == x.n);
+        ((Kind::VertexBoundary, x.n, 0), closed.and_then(|v| vertex_kind_target(x, Some(v))))
+    }));
+    v
 }
 
 /// Checks the multiplicities against the certificates: every raw configuration
@@ -251,6 +338,20 @@ pub fn check_multiplicities(cat: &Catalogue) -> Result<()> {
             )));
         }
     }
+    for (key, want) in marked_multiplicity_targets(c) {
+        let got = sum(&|y| super::build::group_key(y) == key);
+        // A vertex_boundary row without the closed row of its degree has no target.
+        let untargeted = key.0 == Kind::VertexBoundary && !c.vertices.iter().any(|v| v.n == key.1);
+        if want != Some(got) && !untargeted {
+            return Err(Error::Catalog(format!(
+                "{} {}/{}: multiplicities sum to {got}, certificates say {}",
+                key.0.as_str(),
+                key.1,
+                key.2,
+                want.map_or("an inconsistent count".to_string(), |w| w.to_string())
+            )));
+        }
+    }
     for v in &c.vertices {
         let got = sum(&|y| y.kind == Kind::Vertex && y.n == Some(v.n));
         if got + v.jacobi_free != v.raw_configurations {
@@ -281,7 +382,15 @@ pub fn check_formulas(c: &Certificates) -> Result<usize> {
         certfiles::check_crossing_boundary(x, "certificates")?;
     }
     enumerate::check_certificates(c).map_err(|e| Error::Catalog(format!("certificates: {e}")))?;
-    Ok(c.edges.len() + c.crossings.len() + c.vertices.len() + c.edge_boundary.len() + c.crossing_boundary.len())
+    Ok(c.edges.len()
+        + c.crossings.len()
+        + c.vertices.len()
+        + c.edge_boundary.len()
+        + c.crossing_boundary.len()
+        + c.boundary_edge.len()
+        + c.boundary_crossing.len()
+        + c.vertex_boundary.len()
+        + c.boundary_vertex.len())
 }
 
 /// Verifies `cat` (see the module docs); `name` labels errors.
@@ -342,10 +451,12 @@ pub fn verify_with_progress(
             Kind::CrossingBoundary => {
                 (b.vertex_degree, b.crossing_boundary_points) = (0, keep.crossing_boundary_points)
             }
-            // Kinds without catalogue entries: nothing to re-run.
-            Kind::VertexBoundary | Kind::BoundaryVertex | Kind::BoundaryEdge | Kind::BoundaryCrossing => {
-                b = Bounds::default()
+            Kind::BoundaryEdge => (b.vertex_degree, b.boundary_edge_sides) = (0, keep.boundary_edge_sides),
+            Kind::BoundaryCrossing => {
+                (b.vertex_degree, b.boundary_crossing_points) = (0, keep.boundary_crossing_points)
             }
+            Kind::VertexBoundary => (b.vertex_degree, b.vertex_boundary_degree) = (0, keep.vertex_boundary_degree),
+            Kind::BoundaryVertex => (b.vertex_degree, b.boundary_vertex_degree) = (0, keep.boundary_vertex_degree),
         }
     }
     let rerun = super::build::enumerate(
@@ -427,4 +538,20 @@ pub fn verify_with_progress(
         transitions,
         certificate_file_rows,
     })
+}
+
+/// What the entries of one degree of a vertex kind meeting `∂M` add up to: the raw
+/// configurations less those of the Jacobi-free stars, and for the interior
+/// vertices reaching `∂M` (`closed`: the closed vertex row of that degree) less the
+/// perfect pairings, which are the closed kind `vertex`. A Jacobi-free star is a
+/// regular point: its fiber is one arc, with no exit triangle in a disk link
+/// (from `∂M` to `∂M`: one configuration) and two in a sphere link (one perfect
+/// pairing, counted in the closed row, and one sending both to `∂M`), so either
+/// way it has one configuration besides the perfect ones. `None` when negative.
+pub fn vertex_kind_target(x: &BoundaryVertexCert, closed: Option<&VertexCert>) -> Option<u64> {
+    let singular = x.raw_configurations.checked_sub(x.jacobi_free)?;
+    match closed {
+        None => Some(singular),
+        Some(v) => singular.checked_sub(v.raw_configurations),
+    }
 }

@@ -30,6 +30,14 @@ enum Subset {
     EdgeBoundary,
     /// Interior crossings reaching the boundary.
     CrossingBoundary,
+    /// Edges of the boundary.
+    BoundaryEdge,
+    /// Crossings with an edge of the boundary.
+    BoundaryCrossing,
+    /// Interior vertices reaching the boundary.
+    VertexBoundary,
+    /// Vertices of the boundary.
+    BoundaryVertex,
 }
 
 #[derive(Subcommand, Debug)]
@@ -46,7 +54,9 @@ enum CatalogCommand {
         binary: bool,
     },
     /// Extend a catalogue by the higher vertex degrees of another (e.g. degree 9 run
-    /// with --edge-degree 0 --crossing-type 0); the degrees both hold must agree.
+    /// with --edge-degree 0 --crossing-type 0) and by the boundary kinds' sites
+    /// beyond its bounds (e.g. a run of the kinds of the boundary alone); what both
+    /// hold must agree.
     Extend {
         /// The catalogue to extend.
         base: PathBuf,
@@ -392,6 +402,10 @@ pub fn run_catalog(a: CatalogArgs) -> Result<i32> {
                 Subset::Crossing => Kind::Crossing,
                 Subset::EdgeBoundary => Kind::EdgeBoundary,
                 Subset::CrossingBoundary => Kind::CrossingBoundary,
+                Subset::BoundaryEdge => Kind::BoundaryEdge,
+                Subset::BoundaryCrossing => Kind::BoundaryCrossing,
+                Subset::VertexBoundary => Kind::VertexBoundary,
+                Subset::BoundaryVertex => Kind::BoundaryVertex,
             });
             let opts = VerifyOptions {
                 subset,
@@ -509,6 +523,11 @@ pub fn run_lookup(a: LookupArgs) -> Result<i32> {
     } else if let Some(v) = &a.vertex {
         let n = reebcat::catalog::lookup::parse_sphere(v).map(|s| s.n() as u32).ok();
         Box::new(move |kind, degree| kind == Kind::Vertex && (n.is_none() || degree == n))
+    } else if let Some(t) = &a.signature {
+        // A marked text (an arc marked `*`) names entries of the marked kinds only
+        // (`Index::by_text`), an unmarked one those of the closed kinds.
+        let marked = t.contains('*');
+        Box::new(move |kind: Kind, _| kind.is_marked() == marked)
     } else {
         Box::new(|_, _| true)
     };

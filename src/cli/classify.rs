@@ -71,10 +71,18 @@ pub fn run(a: ClassifyArgs) -> Result<i32> {
         Err(e) if a.catalog.is_none() && std::env::var_os(CATALOG_ENV).is_none() => (None, Some(e.to_string())),
         Err(e) => return Err(e),
     };
-    let cat = cat_path
-        .as_deref()
-        .map(reebcat::catalog::lookup::Index::load)
-        .transpose()?;
+    // Of a split catalogue only the shards of the mesh's vertex degrees; should
+    // something lie beyond the bounds, the whole catalogue, whose other degrees
+    // may hold its class (then the census is run again).
+    let degrees: std::collections::BTreeSet<u32> =
+        (0..data.complex.n_vertices() as u32).map(|v| data.complex.vertex_degree(v) as u32).collect();
+    let (cat, complete) = match cat_path.as_deref() {
+        Some(p) => {
+            let (index, complete) = reebcat::catalog::lookup::Index::load_for_degrees(p, &degrees)?;
+            (Some(index), complete)
+        }
+        None => (None, true),
+    };
     let ties = ties(&data, &map);
     let bar = Progress::new("classify", "simplices", None, a.quiet);
     let report = |stage: Stage, done: u64, total: u64| {
@@ -90,7 +98,14 @@ pub fn run(a: ClassifyArgs) -> Result<i32> {
     };
     let census = classify_with_progress(&data.complex, &map, cat.as_ref(), &report);
     bar.finish();
-    let census = census?;
+    let mut census = census?;
+    let beyond = |c: &reebcat::classify::Census| {
+        c.items.iter().any(|i| matches!(i.outcome, Outcome::New | Outcome::KnownClass { .. }))
+    };
+    if !complete && beyond(&census) {
+        let whole = cat_path.as_deref().map(reebcat::catalog::lookup::Index::load).transpose()?;
+        census = classify_with_progress(&data.complex, &map, whole.as_ref(), &|_, _, _| {})?;
+    }
     let missing = census
         .items
         .iter()

@@ -30,6 +30,22 @@ pub struct EnumerateArgs {
     /// kind crossing_boundary, Lemma B6) [0: none; at most 16].
     #[arg(long, default_value_t = 0)]
     crossing_boundary_points: u32,
+    /// Largest side-change count j of the edges of the mesh boundary (catalogue kind
+    /// boundary_edge, j = 0 and 2..=J; Lemma B7) [0: none; at most 14].
+    #[arg(long, default_value_t = 0)]
+    boundary_edge_sides: u32,
+    /// Most exit points of the crossings with an edge of the mesh boundary (catalogue
+    /// kind boundary_crossing, Lemma B11) [0: none; at most 16].
+    #[arg(long, default_value_t = 0)]
+    boundary_crossing_points: u32,
+    /// Largest degree of the interior vertices whose outer fiber reaches the mesh
+    /// boundary (catalogue kind vertex_boundary, degrees 4..=N; Lemma B10) [0: none; at most 8].
+    #[arg(long, default_value_t = 0)]
+    vertex_boundary_degree: u32,
+    /// Largest degree of the vertices of the mesh boundary (catalogue kind
+    /// boundary_vertex, degrees 3..=N, disk links; Lemma B9) [0: none].
+    #[arg(long, default_value_t = 0)]
+    boundary_vertex_degree: u32,
     /// Output JSON file (`-`: standard output) [default: catalog/local/catalogue-v<N>-e<D>-x<K>.json].
     #[arg(long)]
     out: Option<PathBuf>,
@@ -113,6 +129,10 @@ pub fn run_enumerate(a: EnumerateArgs) -> Result<()> {
         crossing_type: a.crossing_type.unwrap_or(a.vertex_degree / 2),
         edge_boundary_type: a.edge_boundary_type,
         crossing_boundary_points: a.crossing_boundary_points,
+        boundary_edge_sides: a.boundary_edge_sides,
+        boundary_crossing_points: a.boundary_crossing_points,
+        vertex_boundary_degree: a.vertex_boundary_degree,
+        boundary_vertex_degree: a.boundary_vertex_degree,
     };
     let part = a.part.as_deref().map(enumerate::parse_part).transpose()?;
     let cfg = Config { bounds, part, force: a.force,
@@ -188,7 +208,10 @@ pub fn summary_rows<G>(cat: &Catalogue<G>) -> Vec<Row> {
             parameters: match kind {
                 Kind::Edge | Kind::EdgeBoundary => format!("k={a}"),
                 Kind::BoundaryEdge => format!("j={a}"),
-                Kind::Crossing | Kind::CrossingBoundary | Kind::BoundaryCrossing => format!("k={a},m={b}"),
+                Kind::Crossing | Kind::CrossingBoundary => format!("k={a},m={b}"),
+                Kind::BoundaryCrossing => {
+                    format!("{},{}", reebcat::jacobi::label_text(a as u8), reebcat::jacobi::label_text(b as u8))
+                }
                 Kind::Vertex | Kind::VertexBoundary | Kind::BoundaryVertex => format!("n={a}"),
             },
             classes,

@@ -38,15 +38,51 @@ use rayon::prelude::*;
 
 pub use tally::{ClassCount, Example, Tally};
 
-/// Counts of one marked class of a boundary kind, with its least representative
-/// partial pairing (a partner array, a point sent to `∂M` its own partner).
-pub type MarkedCount = edge_boundary::ClassCount;
+/// Counts of one marked class of a boundary kind, with its least representative.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct MarkedCount {
+    pub orientable: u64,
+    pub non_orientable: u64,
+    pub example: MarkedExample,
+}
+
+/// A representative of a marked class: the partial pairing (a partner array, a
+/// point sent to `∂M` its own partner) and, for the vertex kinds, the link (its
+/// canonical code: a sphere's, or a disk's for a vertex of `∂M`) and the DTP
+/// (half word); empty for the edge and crossing kinds. Ordered by link, DTP, then
+/// pairing, so the least example of a class is well defined.
+#[derive(Clone, Debug, Default, PartialEq, Eq, PartialOrd, Ord)]
+pub struct MarkedExample {
+    pub link: String,
+    pub dtp: String,
+    pub pairing: Vec<u8>,
+}
+
+impl MarkedCount {
+    /// The counts of an edge or crossing class (no link, no DTP).
+    pub fn of_pairing(c: edge_boundary::ClassCount) -> MarkedCount {
+        MarkedCount {
+            orientable: c.orientable,
+            non_orientable: c.non_orientable,
+            example: MarkedExample { pairing: c.example, ..MarkedExample::default() },
+        }
+    }
+
+    /// The counts of a vertex class of [`boundary_vertex`] (its example names the
+    /// link by canonical code and the DTP by its slots).
+    pub fn of_vertex(c: boundary_vertex::ClassCount) -> Result<MarkedCount> {
+        let (link, slots, pairing) = c.example;
+        let dtp = crate::dtp::Dtp::from_positions(slots)?.to_string();
+        Ok(MarkedCount { orientable: c.orientable, non_orientable: c.non_orientable, example: MarkedExample { link, dtp, pairing } })
+    }
+}
 /// The marked classes of one boundary site, by canonical marked signature text
 /// (proofs/boundary.md, Decided (a)).
 pub type MarkedTally = BTreeMap<String, MarkedCount>;
 
 use crate::catalog::{
-    Bounds, Certificates, CrossingBoundaryCert, CrossingCert, EdgeBoundaryCert, EdgeCert, Kind, SphereCert, VertexCert,
+    BoundaryCrossingCert, BoundaryEdgeCert, BoundaryVertexCert, Bounds, Certificates, CrossingBoundaryCert, CrossingCert,
+    EdgeBoundaryCert, EdgeCert, Kind, SphereCert, VertexCert,
 };
 use crate::error::{Error, Result};
 use crate::fiber::star::{StarFiber, StarShape};
@@ -103,6 +139,15 @@ enum Item {
     EdgeBoundary(usize),
     /// A crossing type pair with partial outer pairings (`crossing_boundary`).
     CrossingBoundary(usize, usize),
+    /// An edge of `∂M` with `j` side changes (`boundary_edge`).
+    BoundaryEdge(usize),
+    /// A crossing with an edge of `∂M` (`boundary_crossing`).
+    BoundaryCrossing(crossing_boundary::CrossingEdge, crossing_boundary::CrossingEdge),
+    /// Interior vertices of degree `n` reaching `∂M` (`vertex_boundary`), one item
+    /// per degree (the enumeration is parallel inside).
+    VertexBoundary(usize),
+    /// Vertices of `∂M` of degree `n` (`boundary_vertex`).
+    BoundaryVertex(usize),
 }
 
 /// The boundary edge types and crossing type pairs of `b`, in work-item order
@@ -116,6 +161,27 @@ pub fn boundary_items(b: &Bounds) -> (Vec<usize>, Vec<(usize, usize)>) {
         }
     }
     (edges, crossings)
+}
+
+/// The types `j` of edges of `∂M` within `b`: `0` and `2..=boundary_edge_sides`
+/// (`j = 1` is regular, Lemma B7).
+pub fn boundary_edge_items(b: &Bounds) -> Vec<usize> {
+    if b.boundary_edge_sides == 0 {
+        return Vec::new();
+    }
+    std::iter::once(0).chain(2..=b.boundary_edge_sides as usize).collect()
+}
+
+/// The crossings with an edge of `∂M` within `b`
+/// ([`crossing_boundary::boundary_crossing_types`]).
+pub fn boundary_crossing_items(b: &Bounds) -> Vec<(crossing_boundary::CrossingEdge, crossing_boundary::CrossingEdge)> {
+    crossing_boundary::boundary_crossing_types(b.boundary_crossing_points as usize)
+}
+
+/// The site key `(a, b)` of a crossing of `e1`, `e2`: their Jacobi labels, least first.
+pub fn boundary_crossing_key(e1: &crossing_boundary::CrossingEdge, e2: &crossing_boundary::CrossingEdge) -> (u32, u32) {
+    let (a, b) = (u32::from(e1.label()), u32::from(e2.label()));
+    (a.min(b), a.max(b))
 }
 
 /// Progress reporting: called with (items done, items total).
@@ -147,7 +213,14 @@ pub fn estimated_seconds(b: &Bounds) -> f64 {
     let boundary = partial(2 * b.edge_boundary_type as usize) + partial(b.crossing_boundary_points as usize & !1);
     let k = b.crossing_type as usize;
     let crossing = if k >= 2 { matchings_count(4 * k) as f64 / 3.0e7 } else { 0.0 };
-    vertex + edge + crossing + boundary
+    // The simplices of ∂M and the vertices reaching it, from the times of
+    // proofs/boundary.md's tables (vertex_boundary n = 8: 235 s, boundary_vertex
+    // n = 7: 20 s), extrapolated by the ratios between their last two degrees.
+    let edges_of_boundary = partial(b.boundary_edge_sides as usize);
+    let crossings_of_boundary: f64 = boundary_crossing_items(b).iter().map(|(e1, e2)| partial(e1.exits() + e2.exits())).sum();
+    let grow = |n: u32, at: u32, secs: f64, ratio: f64| if n == 0 { 0.0 } else { secs * ratio.powi(n as i32 - at as i32) };
+    let vertex_kinds = grow(b.vertex_boundary_degree, 8, 235.0, 400.0) + grow(b.boundary_vertex_degree, 7, 20.0, 60.0);
+    vertex + edge + crossing + boundary + edges_of_boundary + crossings_of_boundary + vertex_kinds
 }
 
 /// Largest bounds accepted at all (beyond them the counts overflow the encodings).
@@ -185,11 +258,19 @@ pub fn run(cfg: &Config, progress: Progress) -> Result<Enumeration> {
         || b.crossing_type > MAX_CROSSING_TYPE
         || b.edge_boundary_type as usize > edge_boundary::MAX_K
         || b.crossing_boundary_points as usize > crossing_boundary::MAX_POINTS
+        || b.boundary_edge_sides as usize > boundary_edge::MAX_ENUMERATED
+        || b.boundary_crossing_points as usize > crossing_boundary::MAX_POINTS
+        || b.vertex_boundary_degree as usize > boundary_vertex::MAX_N_REACHING
+        || b.boundary_vertex_degree as usize > boundary_vertex::MAX_N
     {
         return Err(Error::Input(format!(
-            "bounds beyond what reebcat supports (vertex degree <= {MAX_VERTEX_DEGREE}, edge degree <= {MAX_EDGE_DEGREE}, crossing type <= {MAX_CROSSING_TYPE}, edge boundary type <= {}, crossing boundary points <= {})",
+            "bounds beyond what reebcat supports (vertex degree <= {MAX_VERTEX_DEGREE}, edge degree <= {MAX_EDGE_DEGREE}, crossing type <= {MAX_CROSSING_TYPE}, edge boundary type <= {}, crossing boundary points <= {}, boundary edge sides <= {}, boundary crossing points <= {}, vertex boundary degree <= {}, boundary vertex degree <= {})",
             edge_boundary::MAX_K,
-            crossing_boundary::MAX_POINTS
+            crossing_boundary::MAX_POINTS,
+            boundary_edge::MAX_ENUMERATED,
+            crossing_boundary::MAX_POINTS,
+            boundary_vertex::MAX_N_REACHING,
+            boundary_vertex::MAX_N,
         )));
     }
     let est = estimated_seconds(&b);
@@ -242,6 +323,12 @@ pub fn run(cfg: &Config, progress: Progress) -> Result<Enumeration> {
     let (boundary_edges, boundary_crossings) = boundary_items(&b);
     items.extend(boundary_edges.into_iter().map(Item::EdgeBoundary));
     items.extend(boundary_crossings.into_iter().map(|(k, m)| Item::CrossingBoundary(k, m)));
+    // The kinds of ∂M and the vertices reaching it, after every earlier item, so
+    // those keep their numbers and parts.
+    items.extend(boundary_edge_items(&b).into_iter().map(Item::BoundaryEdge));
+    items.extend(boundary_crossing_items(&b).into_iter().map(|(e1, e2)| Item::BoundaryCrossing(e1, e2)));
+    items.extend((4..=b.vertex_boundary_degree as usize).map(Item::VertexBoundary));
+    items.extend((3..=b.boundary_vertex_degree as usize).map(Item::BoundaryVertex));
     let shapes: BTreeMap<usize, Vec<StarShape>> =
         spheres.iter().map(|(&n, l)| (n, l.iter().map(|(s, _)| StarShape::new(s)).collect())).collect();
     let sphere_texts: BTreeMap<usize, Vec<String>> =
@@ -257,6 +344,10 @@ pub fn run(cfg: &Config, progress: Progress) -> Result<Enumeration> {
         Vertex { n: usize, si: usize, orbits: u64, weight: u64, raw: u64, free: u64, multi: u64, viol: u64 },
         EdgeBoundary(EdgeBoundaryCert, MarkedTally),
         CrossingBoundary(CrossingBoundaryCert, MarkedTally),
+        BoundaryEdge(BoundaryEdgeCert, MarkedTally),
+        BoundaryCrossing(BoundaryCrossingCert, MarkedTally),
+        VertexBoundary(BoundaryVertexCert, MarkedTally),
+        BoundaryVertex(BoundaryVertexCert, MarkedTally),
     }
     type Acc = (BTreeMap<GroupKey, Tally>, Vec<Frag>);
     // One memo per worker thread for the whole run: rayon folds into a fresh
@@ -303,7 +394,7 @@ pub fn run(cfg: &Config, progress: Progress) -> Result<Enumeration> {
                         .canonical()
                         .map_err(|e| Error::Internal(format!("edge_boundary k={k}: {e}")))?
                         .to_text();
-                    add_marked(&mut t, text, count);
+                    add_marked(&mut t, text, MarkedCount::of_pairing(count));
                 }
                 frags.push(Frag::EdgeBoundary(
                     EdgeBoundaryCert {
@@ -330,8 +421,65 @@ pub fn run(cfg: &Config, progress: Progress) -> Result<Enumeration> {
                         orbits: c.orbits,
                         orbit_sum: c.orbit_sum,
                     },
-                    classes,
+                    classes.into_iter().map(|(t, c)| (t, MarkedCount::of_pairing(c))).collect(),
                 ));
+            }
+            Item::BoundaryEdge(j) => {
+                let (classes, c) = boundary_edge::enumerate(j)?;
+                let t = classes
+                    .into_iter()
+                    .map(|(text, (orientable, non_orientable, example))| {
+                        (text, MarkedCount::of_pairing(edge_boundary::ClassCount { orientable, non_orientable, example }))
+                    })
+                    .collect();
+                frags.push(Frag::BoundaryEdge(
+                    BoundaryEdgeCert {
+                        j: c.j,
+                        partial_pairings: c.partial_pairings,
+                        group_order: c.group_order,
+                        orbits: c.orbits,
+                        orbit_sum: c.orbit_sum,
+                    },
+                    t,
+                ));
+            }
+            Item::BoundaryCrossing(e1, e2) => {
+                let (classes, c) = crossing_boundary::enumerate_edges(e1, e2)?;
+                let (a, b) = boundary_crossing_key(&e1, &e2);
+                frags.push(Frag::BoundaryCrossing(
+                    BoundaryCrossingCert {
+                        a,
+                        b,
+                        points: (e1.exits() + e2.exits()) as u32,
+                        partial_pairings: c.partial_pairings,
+                        separated: c.separated,
+                        group_order: c.group_order,
+                        orbits: c.orbits,
+                        orbit_sum: c.orbit_sum,
+                    },
+                    classes.into_iter().map(|(t, c)| (t, MarkedCount::of_pairing(c))).collect(),
+                ));
+            }
+            Item::VertexBoundary(n) | Item::BoundaryVertex(n) => {
+                let reaching = matches!(item, Item::VertexBoundary(_));
+                let (classes, c) =
+                    if reaching { boundary_vertex::enumerate_reaching(n)? } else { boundary_vertex::enumerate(n)? };
+                let t = classes
+                    .into_iter()
+                    .map(|(text, c)| Ok((text, MarkedCount::of_vertex(c)?)))
+                    .collect::<Result<MarkedTally>>()?;
+                let cert = BoundaryVertexCert {
+                    n: c.n,
+                    links: c.disks,
+                    dtps_per_link: c.dtps_per_disk,
+                    orbits: c.orbits,
+                    orbits_by_burnside: c.orbits_by_burnside,
+                    raw_configurations: c.raw_configurations,
+                    jacobi_free: c.jacobi_free,
+                    reduced_fibers: c.reduced_fibers,
+                    violations: c.violations,
+                };
+                frags.push(if reaching { Frag::VertexBoundary(cert, t) } else { Frag::BoundaryVertex(cert, t) });
             }
             Item::Vertex(n, si, pi) => {
                 let (sphere, group) = &spheres[&n][si];
@@ -445,6 +593,22 @@ pub fn run(cfg: &Config, progress: Progress) -> Result<Enumeration> {
                 marked.insert((Kind::CrossingBoundary, c.k, c.m), t);
                 certs.crossing_boundary.push(c);
             }
+            Frag::BoundaryEdge(c, t) => {
+                marked.insert((Kind::BoundaryEdge, c.j, 0), t);
+                certs.boundary_edge.push(c);
+            }
+            Frag::BoundaryCrossing(c, t) => {
+                marked.insert((Kind::BoundaryCrossing, c.a, c.b), t);
+                certs.boundary_crossing.push(c);
+            }
+            Frag::VertexBoundary(c, t) => {
+                marked.insert((Kind::VertexBoundary, c.n, 0), t);
+                certs.vertex_boundary.push(c);
+            }
+            Frag::BoundaryVertex(c, t) => {
+                marked.insert((Kind::BoundaryVertex, c.n, 0), t);
+                certs.boundary_vertex.push(c);
+            }
             Frag::Vertex { n, si, orbits, weight, raw, free, multi, viol } => {
                 let vc = vcerts.get_mut(&n).expect("degree present");
                 let sc = &mut vc.per_sphere[si];
@@ -465,6 +629,7 @@ pub fn run(cfg: &Config, progress: Progress) -> Result<Enumeration> {
     certs.crossings.sort_by_key(|c| (c.k, c.m));
     certs.edge_boundary.sort_by_key(|c| c.k);
     certs.crossing_boundary.sort_by_key(|c| (c.k, c.m));
+    sort_boundary_certificates(&mut certs);
     certs.vertices = vcerts.into_values().collect();
     if cfg.part.is_none() {
         check_certificates(&certs)?;
@@ -473,8 +638,17 @@ pub fn run(cfg: &Config, progress: Progress) -> Result<Enumeration> {
     Ok(Enumeration { bounds: b, part, tallies, marked, certificates: certs })
 }
 
+/// Sorts the certificate rows of the kinds of `∂M` and of the vertices reaching it
+/// by their keys (as the entries are sorted).
+pub fn sort_boundary_certificates(c: &mut Certificates) {
+    c.boundary_edge.sort_by_key(|x| x.j);
+    c.boundary_crossing.sort_by_key(|x| (x.a, x.b));
+    c.vertex_boundary.sort_by_key(|x| x.n);
+    c.boundary_vertex.sort_by_key(|x| x.n);
+}
+
 /// Adds one class's counts to a marked tally, keeping the least example.
-fn add_marked(t: &mut MarkedTally, text: String, c: MarkedCount) {
+pub fn add_marked(t: &mut MarkedTally, text: String, c: MarkedCount) {
     match t.get_mut(&text) {
         Some(x) => {
             x.orientable += c.orientable;
@@ -517,6 +691,35 @@ pub fn check_certificates(c: &Certificates) -> Result<()> {
                 "crossing_boundary ({},{}): partial pairing certificate fails",
                 x.k, x.m
             )));
+        }
+    }
+    // Edges of ∂M and crossings with them: orbit sums against T(j), T(points)
+    // (Lemmas B7, B11).
+    for e in &c.boundary_edge {
+        let t = crate::pairing::partial_matchings_count(e.j as usize);
+        if t != Some(e.partial_pairings) || e.orbit_sum != e.partial_pairings {
+            return Err(Error::Internal(format!("boundary_edge j={}: partial pairing certificate fails", e.j)));
+        }
+    }
+    for x in &c.boundary_crossing {
+        let t = crate::pairing::partial_matchings_count(x.points as usize);
+        if t != Some(x.partial_pairings) || x.orbit_sum != x.partial_pairings || x.separated > x.partial_pairings {
+            return Err(Error::Internal(format!(
+                "boundary_crossing ({},{}): partial pairing certificate fails",
+                crate::jacobi::label_text(x.a as u8),
+                crate::jacobi::label_text(x.b as u8)
+            )));
+        }
+    }
+    // Vertex kinds meeting ∂M: DTP orbits equal Burnside's count, no violations.
+    for (what, rows) in [("vertex_boundary", &c.vertex_boundary), ("boundary_vertex", &c.boundary_vertex)] {
+        for v in rows {
+            if v.orbits != v.orbits_by_burnside || v.violations != 0 {
+                return Err(Error::Internal(format!(
+                    "{what} n={}: {} DTP orbits, Burnside {}, {} violations",
+                    v.n, v.orbits, v.orbits_by_burnside, v.violations
+                )));
+            }
         }
     }
     for x in &c.crossings {
