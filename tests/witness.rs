@@ -13,7 +13,7 @@ use reebcat::verify::Family;
 use reebcat::witness::{check, check_all, load_dir, needs_boundary, search, Coverage, Goal, Witness};
 
 fn catalogue() -> Catalogue {
-    run(&Config { bounds: Bounds { vertex_degree: 6, edge_degree: 6, crossing_type: 3, edge_boundary_type: 4, crossing_boundary_points: 8 }, part: None, force: false, method: Default::default() }, &|_, _| {})
+    run(&Config { bounds: Bounds { vertex_degree: 6, edge_degree: 6, crossing_type: 3, edge_boundary_type: 4, crossing_boundary_points: 8, boundary_edge_sides: 8, boundary_crossing_points: 8, vertex_boundary_degree: 5, boundary_vertex_degree: 5 }, part: None, force: false, method: Default::default() }, &|_, _| {})
         .unwrap()
 }
 
