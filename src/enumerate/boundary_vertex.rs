@@ -278,8 +278,11 @@ impl Interner {
 struct Tallied {
     orientable: u64,
     non_orientable: u64,
-    example: Option<(u32, Box<[u16]>, Box<[u8]>)>,
+    example: Option<Example>,
 }
+
+/// (link index, DTP slots, pairing on the star's exits).
+type Example = (u32, Box<[u16]>, Box<[u8]>);
 
 impl Tallied {
     fn add(&mut self, other: Tallied) {
