@@ -496,6 +496,17 @@ fn outcome_of(w: &Witness, cx: &Complex, map: &BivariateMap, index: &Index) -> s
         .ok_or_else(|| format!("{} is not a singular simplex of the mesh", w.simplex))
 }
 
+/// For a witness whose entry `index` lacks: `Ok` when its simplex is of a kind
+/// the catalogue does not enumerate or lies beyond its bounds (the catalogue
+/// cannot judge it), an error when it lies within them (the entry should be there).
+fn beyond(w: &Witness, index: &Index) -> std::result::Result<(), String> {
+    let (cx, map) = w.mesh().map_err(|e| e.to_string())?;
+    match outcome_of(w, &cx, &map, index)? {
+        Outcome::Uncatalogued | Outcome::New | Outcome::KnownClass { .. } => Ok(()),
+        other => Err(format!("entry {} is not in the catalogue ({} classifies as {other:?})", w.entry, w.simplex)),
+    }
+}
+
 /// The witness re-keyed to the entry of `index` that its simplex classifies as,
 /// with that entry's name: how a witness folder follows a change of ids (schema
 /// 1 to 2). An error when the simplex is in no entry; the result still has to
@@ -606,6 +617,22 @@ pub struct CheckReport {
     pub passed: BTreeMap<String, Witness>,
     /// `(file, why)` for every witness that did not.
     pub failures: Vec<(String, String)>,
+    /// `(file, why)` for every witness of an entry the catalogue cannot hold: its
+    /// simplex is of a kind the catalogue does not enumerate, or beyond its bounds
+    /// (e.g. a boundary-vertex witness against `catalogue.json`, whose vertex kinds
+    /// of `∂M` live in the split form only). Not failures, and not checked.
+    pub beyond: Vec<(String, String)>,
+}
+
+impl CheckReport {
+    /// The summary line: `N witnesses re-verified, F failed[, B beyond this catalogue]`.
+    pub fn summary(&self) -> String {
+        let mut s = format!("{} witnesses re-verified, {} failed", self.passed.len(), self.failures.len());
+        if !self.beyond.is_empty() {
+            s += &format!(", {} beyond this catalogue's kinds or bounds (not checked)", self.beyond.len());
+        }
+        s
+    }
 }
 
 /// Re-verifies every witness (in parallel); a witness of an entry that is not in
@@ -625,13 +652,13 @@ pub fn check_all_with_progress(
     let done = std::sync::atomic::AtomicU64::new(0);
     progress(0, total);
     let ids: std::collections::HashSet<&str> = index.catalogue().entries.iter().map(|e| e.id.as_str()).collect();
-    let results: Vec<(String, Witness, std::result::Result<(), String>)> = witnesses
+    let results: Vec<(String, Witness, std::result::Result<bool, String>)> = witnesses
         .into_par_iter()
         .map(|(file, w)| {
             let r = if ids.contains(w.entry.as_str()) {
-                check(&w, index)
+                check(&w, index).map(|()| true)
             } else {
-                Err(format!("entry {} is not in the catalogue", w.entry))
+                beyond(&w, index).map(|()| false)
             };
             progress(done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1, total);
             (file, w, r)
@@ -640,9 +667,10 @@ pub fn check_all_with_progress(
     let mut rep = CheckReport::default();
     for (file, w, r) in results {
         match r {
-            Ok(()) => {
+            Ok(true) => {
                 rep.passed.insert(w.entry.clone(), w);
             }
+            Ok(false) => rep.beyond.push((file, format!("entry {} is of a kind or degree this catalogue does not hold", w.entry))),
             Err(why) => rep.failures.push((file, why)),
         }
     }

@@ -192,6 +192,7 @@ pub fn run(a: WitnessArgs) -> Result<i32> {
                     "folder": dir.display().to_string(),
                     "passed": rep.passed.keys().collect::<Vec<_>>(),
                     "failures": rep.failures.iter().map(|(f, why)| serde_json::json!({"file": f, "why": why})).collect::<Vec<_>>(),
+                    "beyond_catalogue": rep.beyond.iter().map(|(f, why)| serde_json::json!({"file": f, "why": why})).collect::<Vec<_>>(),
                     "coverage": {
                         "goal_entries": cov.rows.values().map(|r| r[0]).sum::<usize>(),
                         "without_witness": cov.missing,
@@ -205,7 +206,7 @@ pub fn run(a: WitnessArgs) -> Result<i32> {
                 outln!("FAILED {file}: {why}");
             }
             print_coverage(&cov, &rep.passed)?;
-            outln!("{} witnesses re-verified, {} failed", rep.passed.len(), rep.failures.len());
+            outln!("{}", rep.summary());
             Ok(i32::from(!rep.failures.is_empty()))
         }
     }
@@ -261,6 +262,6 @@ pub fn verify_witnesses(cat: &Catalogue, dir: &Path, quiet: bool) -> Result<bool
     }
     let cov = Coverage::new(cat, &Goal::default(), &rep.passed);
     print_coverage(&cov, &rep.passed)?;
-    outln!("{} witnesses re-verified, {} failed", rep.passed.len(), rep.failures.len());
+    outln!("{}", rep.summary());
     Ok(rep.failures.is_empty())
 }
