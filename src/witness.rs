@@ -568,9 +568,13 @@ impl Coverage {
         for e in cat.entries.iter().filter(|e| goal.contains(e)) {
             let degree = match e.kind {
                 Kind::Vertex | Kind::VertexBoundary | Kind::BoundaryVertex => format!("n={}", e.n.unwrap_or(0)),
-                Kind::Edge | Kind::EdgeBoundary | Kind::BoundaryEdge => format!("k={}", e.k.unwrap_or(0)),
-                Kind::Crossing | Kind::CrossingBoundary | Kind::BoundaryCrossing => {
-                    format!("({},{})", e.k.unwrap_or(0), e.m.unwrap_or(0))
+                Kind::Edge | Kind::EdgeBoundary => format!("k={}", e.k.unwrap_or(0)),
+                Kind::BoundaryEdge => format!("j={}", e.k.unwrap_or(0)),
+                Kind::Crossing | Kind::CrossingBoundary => format!("({},{})", e.k.unwrap_or(0), e.m.unwrap_or(0)),
+                // The edges' labels: interior types, and `b{j}` for edges of ∂M.
+                Kind::BoundaryCrossing => {
+                    let label = |x: Option<u32>| crate::jacobi::label_text(x.unwrap_or(0) as u8);
+                    format!("({},{})", label(e.k), label(e.m))
                 }
             };
             let row = c.rows.entry((e.kind.as_str().to_string(), degree)).or_default();
