@@ -94,7 +94,11 @@ fn out_dash_writes_standard_output_and_no_file_named_dash() {
 
     let (code, out, _) = run_in(&d, &[], &["catalog", "convert", &cat, "--out", "-"]);
     assert_eq!(code, 0);
-    assert_eq!(serde_json::from_str::<Value>(&out).unwrap()["entries"].as_array().unwrap().len(), 15158);
+    // As many entries as the file itself holds, read directly.
+    let file: Value = serde_json::from_str(&std::fs::read_to_string(&cat).unwrap()).unwrap();
+    let converted: Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(converted["entries"].as_array().unwrap().len(), file["entries"].as_array().unwrap().len());
+    assert_eq!(converted["content_sha256"], file["content_sha256"]);
 
     let (code, out, err) = run_in(&d, &[], &["mesh", "generate", "simplex", "--format", "tet", "--out", "-"]);
     assert_eq!(code, 0, "{err}");
