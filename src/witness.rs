@@ -113,13 +113,6 @@ impl Goal {
     }
 }
 
-/// Whether entries of `kind` live on meshes with boundary (their outer fiber
-/// reaches `∂M`, or their simplex lies in it): their witnesses are meshes with
-/// boundary, those of the closed kinds closed meshes.
-pub fn needs_boundary(kind: Kind) -> bool {
-    !matches!(kind, Kind::Vertex | Kind::Edge | Kind::Crossing)
-}
-
 /// The `i`-th mesh of a witness search with seed `seed`: small random closed
 /// meshes, orientable (bistellar 3-spheres of 5–16 vertices) and non-orientable
 /// (the twisted sphere bundle and the non-orientable census meshes, each shuffled
@@ -176,7 +169,7 @@ fn candidates(index: &Index, goal: &Goal, origin: &str, cx: &Complex, map: &Biva
     for it in census.items {
         let Outcome::Found(id) = it.outcome else { continue };
         let Some(e) = by_id.get(id.as_str()) else { continue };
-        if !goal.contains(e) || needs_boundary(e.kind) == cx.is_closed() || out.contains_key(&id) {
+        if !goal.contains(e) || e.kind.is_marked() == cx.is_closed() || out.contains_key(&id) {
             continue;
         }
         out.insert(
@@ -231,7 +224,7 @@ pub fn search(
         let targets: Vec<&Entry> = cat
             .entries
             .iter()
-            .filter(|e| e.kind != Kind::Edge && !needs_boundary(e.kind) && goal.contains(e) && needs(e, found.get(&e.id)))
+            .filter(|e| e.kind != Kind::Edge && !e.kind.is_marked() && goal.contains(e) && needs(e, found.get(&e.id)))
             .collect();
         let batch: Vec<Result<Vec<Witness>>> = (start..end)
             .into_par_iter()
@@ -457,13 +450,13 @@ fn loop_mesh(rng: &mut Rng, orientable: bool, degree: usize) -> Result<(String, 
 
 /// Re-verifies a witness against `cat`: a mesh of the stated orientability,
 /// closed for the closed kinds and with boundary for the boundary kinds
-/// ([`needs_boundary`]), engine and walk-fiber oracle agreeing on every singular
+/// ([`Kind::is_marked`]: the marked kinds live on meshes with boundary), engine and walk-fiber oracle agreeing on every singular
 /// simplex (with the circle/arc marks where they meet `∂M`), and the named
 /// simplex classified as the named entry.
 pub fn check(w: &Witness, index: &Index) -> std::result::Result<(), String> {
     let (cx, map) = w.mesh().map_err(|e| e.to_string())?;
     let kind = index.entry(&w.entry).map(|e| e.kind).ok_or_else(|| format!("entry {} is not in the catalogue", w.entry))?;
-    match (needs_boundary(kind), cx.is_closed()) {
+    match (kind.is_marked(), cx.is_closed()) {
         (false, false) => return Err("the mesh has boundary".into()),
         (true, true) => return Err(format!("the mesh is closed, but a {} entry needs a boundary", kind.as_str())),
         _ => {}

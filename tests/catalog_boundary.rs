@@ -602,3 +602,41 @@ fn classify_on_a_box_leaves_nothing_within_the_bounds_uncatalogued() {
     }
     assert!(within > 10, "{within} items within the bounds");
 }
+
+/// `reebcat classify` with a split catalogue loads only some shards (those of the
+/// mesh's vertex degrees, then those of the families of the items beyond the
+/// bounds): its census must be the one the whole catalogue, one file, gives.
+#[test]
+fn classify_with_the_split_form_equals_classify_with_the_whole_file() {
+    let b = Bounds { vertex_degree: 6, edge_degree: 6, crossing_type: 3, edge_boundary_type: 3, crossing_boundary_points: 8, ..mesh_bounds() };
+    let cat = simplex_catalogue(b);
+    let dir = std::env::temp_dir().join(format!("reebcat-split-classify-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let whole = dir.join("whole.json");
+    std::fs::write(&whole, json::to_json(&cat)).unwrap();
+    let split = dir.join("split");
+    reebcat::catalog::shards::split(&cat, &split).unwrap();
+    let bin = env!("CARGO_BIN_EXE_reebcat");
+    let mesh = dir.join("box.vtu");
+    let st = std::process::Command::new(bin)
+        .args(["mesh", "generate", "grid", "--dims", "4,4,4", "--map", "smooth", "--out"])
+        .arg(&mesh)
+        .output()
+        .unwrap();
+    assert!(st.status.success(), "{}", String::from_utf8_lossy(&st.stderr));
+    let census = |catalog: &std::path::Path| {
+        let out = std::process::Command::new(bin)
+            .args(["classify", "--fields", "f,g", "--json", "-q", "--catalog"])
+            .arg(catalog)
+            .arg(&mesh)
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        v["items"].clone()
+    };
+    let (a, s) = (census(&whole), census(&split));
+    assert!(a.as_array().unwrap().iter().any(|i| i["outcome"]["status"] == "known_class"), "some item lies beyond the bounds");
+    assert_eq!(a, s);
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -10,7 +10,7 @@ use reebcat::catalog::build::enumerate as run;
 use reebcat::enumerate::Config;
 use reebcat::catalog::lookup::Index;
 use reebcat::verify::Family;
-use reebcat::witness::{check, check_all, load_dir, needs_boundary, search, Coverage, Goal, Witness};
+use reebcat::witness::{check, check_all, load_dir, search, Coverage, Goal, Witness};
 
 fn catalogue() -> Catalogue {
     run(&Config { bounds: Bounds { vertex_degree: 6, edge_degree: 6, crossing_type: 3, edge_boundary_type: 4, crossing_boundary_points: 8, boundary_edge_sides: 8, boundary_crossing_points: 8, vertex_boundary_degree: 5, boundary_vertex_degree: 5 }, part: None, force: false, method: Default::default() }, &|_, _| {})
@@ -70,7 +70,7 @@ fn tampered_witnesses_fail() {
     let ws = committed();
     // The smallest witness of a closed kind (its mesh must stay closed).
     let kind = |w: &Witness| cat.entries.iter().find(|e| e.id == w.entry).unwrap().kind;
-    let (_, w) = ws.iter().filter(|(_, w)| !needs_boundary(kind(w))).min_by_key(|(_, w)| w.n_tets()).unwrap();
+    let (_, w) = ws.iter().filter(|(_, w)| !kind(w).is_marked()).min_by_key(|(_, w)| w.n_tets()).unwrap();
     assert_eq!(check(w, &m), Ok(()));
     let kind = cat.entries.iter().find(|e| e.id == w.entry).unwrap().kind;
     // Another entry of the same kind.
@@ -123,12 +123,12 @@ fn boundary_search_finds_witnesses_that_pass_the_check() {
     assert!(!found.is_empty());
     for w in found.values() {
         let e = cat.entries.iter().find(|e| e.id == w.entry).unwrap();
-        assert!(goal.contains(e) && needs_boundary(e.kind), "{} {:?}", e.id, e.kind);
+        assert!(goal.contains(e) && e.kind.is_marked(), "{} {:?}", e.id, e.kind);
         assert_eq!(check(w, &m), Ok(()), "{}", w.entry);
     }
     // A closed-kind witness named as a boundary entry fails on the kind rule.
     let kind = |w: &Witness| cat.entries.iter().find(|e| e.id == w.entry).unwrap().kind;
-    let closed = committed().into_iter().map(|(_, w)| w).filter(|w| !needs_boundary(kind(w))).min_by_key(|w| w.n_tets()).unwrap();
+    let closed = committed().into_iter().map(|(_, w)| w).filter(|w| !kind(w).is_marked()).min_by_key(|w| w.n_tets()).unwrap();
     let mut bad = closed.clone();
     bad.entry = found.keys().next().unwrap().clone();
     assert!(check(&bad, &m).unwrap_err().contains("needs a boundary"));

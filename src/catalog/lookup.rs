@@ -142,16 +142,23 @@ impl Index {
     /// with the whole catalogue; their beyond-the-bounds answers (`KnownClass`,
     /// `New`) look at the loaded entries only.
     pub fn load_for_degrees(path: &Path, degrees: &std::collections::BTreeSet<u32>) -> Result<(Index, bool)> {
-        let manifest = path.is_dir()
-            || std::fs::read(path).map(|b| super::shards::is_manifest(&b)).unwrap_or(false);
-        if !manifest {
-            return Ok((Index::load(path)?, true));
-        }
         let want = |kind: super::Kind, degree: Option<u32>| {
             !super::shards::per_degree(kind) || degree.is_some_and(|d| degrees.contains(&d))
         };
+        if !is_split(path) {
+            return Ok((Index::load(path)?, true));
+        }
         let (cat, complete) = super::shards::load(path, &want)?;
         Ok((Index::new(cat), complete))
+    }
+
+    /// Of a split catalogue the shards `want` accepts (by kind and vertex degree;
+    /// a single file is loaded whole).
+    pub fn load_shards(path: &Path, want: &dyn Fn(super::Kind, Option<u32>) -> bool) -> Result<Index> {
+        if !is_split(path) {
+            return Index::load(path);
+        }
+        Ok(Index::new(super::shards::load(path, want)?.0))
     }
 
     /// Where a neighbourhood of `site` with canonical signature `canon` stands.
@@ -404,6 +411,11 @@ pub fn vertex_signature(sphere: &str, dtp: &str, pairing: &str) -> Result<Option
 pub fn edge_signature_of(k: u32, pairing: &str) -> Result<Option<RawSignature>> {
     let o = parse_pairing(pairing, 2 * k as usize)?;
     Ok(predict(&LocalData::Edge { k }, &o)?.graph().cloned())
+}
+
+/// Whether `path` is the split form (a manifest, or its folder).
+fn is_split(path: &Path) -> bool {
+    path.is_dir() || std::fs::read(path).map(|b| super::shards::is_manifest(&b)).unwrap_or(false)
 }
 
 #[cfg(test)]

@@ -72,8 +72,9 @@ pub fn run(a: ClassifyArgs) -> Result<i32> {
         Err(e) => return Err(e),
     };
     // Of a split catalogue only the shards of the mesh's vertex degrees; should
-    // something lie beyond the bounds, the whole catalogue, whose other degrees
-    // may hold its class (then the census is run again).
+    // something lie beyond the bounds, those and every shard of its family (closed
+    // or marked: an item's class is looked up among its own family's entries
+    // only, at any degree), and the census is run again.
     let degrees: std::collections::BTreeSet<u32> =
         (0..data.complex.n_vertices() as u32).map(|v| data.complex.vertex_degree(v) as u32).collect();
     let (cat, complete) = match cat_path.as_deref() {
@@ -103,8 +104,20 @@ pub fn run(a: ClassifyArgs) -> Result<i32> {
         c.items.iter().any(|i| matches!(i.outcome, Outcome::New | Outcome::KnownClass { .. }))
     };
     if !complete && beyond(&census) {
-        let whole = cat_path.as_deref().map(reebcat::catalog::lookup::Index::load).transpose()?;
-        census = classify_with_progress(&data.complex, &map, whole.as_ref(), &|_, _, _| {})?;
+        let families = |marked: bool| {
+            census.items.iter().any(|i| i.kind.is_marked() == marked && matches!(i.outcome, Outcome::New | Outcome::KnownClass { .. }))
+        };
+        let (closed, marked) = (families(false), families(true));
+        let want = |kind: reebcat::catalog::Kind, degree: Option<u32>| {
+            !reebcat::catalog::shards::per_degree(kind)
+                || degree.is_some_and(|d| degrees.contains(&d))
+                || if kind.is_marked() { marked } else { closed }
+        };
+        let more = match cat_path.as_deref() {
+            Some(p) => Some(reebcat::catalog::lookup::Index::load_shards(p, &want)?),
+            None => None,
+        };
+        census = classify_with_progress(&data.complex, &map, more.as_ref(), &|_, _, _| {})?;
     }
     let missing = census
         .items
