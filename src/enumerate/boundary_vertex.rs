@@ -552,31 +552,50 @@ mod tests {
     fn orbits_and_reduced_fibers_give_the_plain_counts() {
         for n in 3..=5 {
             let (classes, cert) = enumerate(n).unwrap();
-            let mut plain: BTreeMap<String, (u64, u64)> = BTreeMap::new();
-            let mut raw = 0u64;
-            for dt in all_disks(n).unwrap() {
-                for_each_canonical(n, |d| {
-                    let sf = StarFiber::for_disk(&dt.disk, d);
-                    for_each_partial_matching(sf.n_exits(), |o| {
-                        raw += 1;
-                        if let Some(g) = signature(&sf, o).unwrap() {
-                            let c = plain.entry(g.canonical().unwrap().to_text()).or_default();
-                            if orientable(&sf, o) {
-                                c.0 += 1;
-                            } else {
-                                c.1 += 1;
-                            }
-                        }
-                    });
-                });
-            }
+            let disks = all_disks(n).unwrap();
+            let (plain, raw) = plain_count(n, disks.iter().map(|dt| move |d: &Dtp| StarFiber::for_disk(&dt.disk, d)), false);
             assert_eq!(raw, cert.raw_configurations, "n={n}");
-            let got: BTreeMap<String, (u64, u64)> =
-                classes.iter().map(|(t, c)| (t.clone(), (c.orientable, c.non_orientable))).collect();
-            assert_eq!(got, plain, "n={n}");
+            assert_eq!(weights(&classes), plain, "n={n}");
             // Every example reproduces its class on the star it names.
             check_examples(&classes, |code, d| StarFiber::for_disk(&crate::disk::Disk::from_code(code).unwrap(), d));
         }
+    }
+
+    /// The plain count: every link × every canonical DTP × every partial pairing
+    /// (those with a point sent to `∂M` when `reaching`), evaluated on the star
+    /// itself, tallied by canonical text; and the number of raw configurations.
+    fn plain_count<S: Fn(&Dtp) -> StarFiber>(
+        n: usize,
+        links: impl Iterator<Item = S>,
+        reaching: bool,
+    ) -> (BTreeMap<String, (u64, u64)>, u64) {
+        let mut plain: BTreeMap<String, (u64, u64)> = BTreeMap::new();
+        let mut raw = 0u64;
+        for star in links {
+            for_each_canonical(n, |d| {
+                let sf = star(d);
+                for_each_partial_matching(sf.n_exits(), |o| {
+                    raw += 1;
+                    if reaching && (0..o.len()).all(|x| o[x] as usize != x) {
+                        return;
+                    }
+                    if let Some(g) = signature(&sf, o).unwrap() {
+                        let c = plain.entry(g.canonical().unwrap().to_text()).or_default();
+                        if orientable(&sf, o) {
+                            c.0 += 1;
+                        } else {
+                            c.1 += 1;
+                        }
+                    }
+                });
+            });
+        }
+        (plain, raw)
+    }
+
+    /// The weights of `classes` by text.
+    fn weights(classes: &Classes) -> BTreeMap<String, (u64, u64)> {
+        classes.iter().map(|(t, c)| (t.clone(), (c.orientable, c.non_orientable))).collect()
     }
 
     /// Emptying the memos between every two link types, and splitting the link
@@ -599,9 +618,7 @@ mod tests {
             }
             (orbits, raw, reduced, links) = (orbits + c.orbits, raw + c.raw_configurations, reduced + c.reduced_fibers, links + c.disks);
         }
-        let plain: BTreeMap<String, (u64, u64)> =
-            whole.iter().map(|(t, c)| (t.clone(), (c.orientable, c.non_orientable))).collect();
-        assert_eq!(sum, plain);
+        assert_eq!(sum, weights(&whole));
         assert_eq!((orbits, raw, reduced, links), (cert.orbits, cert.raw_configurations, cert.reduced_fibers, cert.disks));
         assert!(enumerate_part(n, Part { index: 3, count: 3 }).is_err());
     }
@@ -620,31 +637,10 @@ mod tests {
     fn interior_vertices_reaching_the_boundary_give_the_plain_counts() {
         for n in 4..=6 {
             let (classes, cert) = enumerate_reaching(n).unwrap();
-            let mut plain: BTreeMap<String, (u64, u64)> = BTreeMap::new();
-            let mut raw = 0u64;
-            for s in crate::sphere::generate::all_spheres(n) {
-                for_each_canonical(n, |d| {
-                    let sf = StarFiber::new(&s, d);
-                    for_each_partial_matching(sf.n_exits(), |o| {
-                        raw += 1;
-                        if (0..o.len()).all(|x| o[x] as usize != x) {
-                            return;
-                        }
-                        if let Some(g) = signature(&sf, o).unwrap() {
-                            let c = plain.entry(g.canonical().unwrap().to_text()).or_default();
-                            if orientable(&sf, o) {
-                                c.0 += 1;
-                            } else {
-                                c.1 += 1;
-                            }
-                        }
-                    });
-                });
-            }
+            let spheres = crate::sphere::generate::all_spheres(n);
+            let (plain, raw) = plain_count(n, spheres.iter().map(|s| move |d: &Dtp| StarFiber::new(s, d)), true);
             assert_eq!(raw, cert.raw_configurations, "n={n}");
-            let got: BTreeMap<String, (u64, u64)> =
-                classes.iter().map(|(t, c)| (t.clone(), (c.orientable, c.non_orientable))).collect();
-            assert_eq!(got, plain, "n={n}");
+            assert_eq!(weights(&classes), plain, "n={n}");
             // Every class has an arc: some point goes to ∂M.
             assert!(classes.keys().all(|t| t.contains('*')));
             check_examples(&classes, |code, d| StarFiber::new(&crate::sphere::Sphere::from_code(code).unwrap(), d));
