@@ -260,6 +260,27 @@ impl Census {
         t
     }
 
+    /// Every outcome looked up again in `index` from the item's own signature
+    /// (marked or plain): the census `index` would give, without recomputing
+    /// the geometry (the items and their signatures do not depend on the
+    /// catalogue). Used when a first census finds items beyond the bounds of the
+    /// shards it loaded.
+    pub fn look_up_in(&mut self, index: &Index) -> Result<()> {
+        self.items.par_iter_mut().try_for_each(|it| -> Result<()> {
+            let site = Site::from_parts(it.kind, &it.params)
+                .ok_or_else(|| Error::Internal(format!("{}: parameters {:?}", it.simplex, it.params)))?;
+            it.outcome = match &it.boundary_signature {
+                Some(text) => marked_outcome(Some(index), &site, text),
+                None => {
+                    let sig = RawSignature::from_text(&it.signature)
+                        .map_err(|e| Error::Internal(format!("{}: signature: {e}", it.simplex)))?;
+                    outcome(Some(index), &site, &sig)
+                }
+            };
+            Ok(())
+        })
+    }
+
     /// Counts per (kind, name-or-signature, outcome) for printing.
     pub fn counts(&self) -> BTreeMap<(String, String, String), u64> {
         let mut m = BTreeMap::new();
@@ -322,9 +343,6 @@ enum Local {
         e: [CrossingEdge; 2],
         partner: Vec<Partner>,
     },
-    /// A crossing with an edge without exit points, separated whatever its outer
-    /// pairing ([`separated_by_edges`]): the pairing is not walked.
-    SeparatedCrossing { edges: [[u32; 2]; 2] },
 }
 
 impl Local {
@@ -340,9 +358,6 @@ impl Local {
             | Local::BoundaryCrossing {
                 edges: [[a, b], [p, q]],
                 ..
-            }
-            | Local::SeparatedCrossing {
-                edges: [[a, b], [p, q]],
             } => format!("crossing {a}-{b} x {p}-{q}"),
         }
     }
@@ -353,8 +368,7 @@ impl Local {
             Local::Vertex { center, .. } | Local::BoundaryVertex { center, .. } => vec![*center],
             Local::Edge { edge, .. } | Local::BoundaryEdge { edge, .. } => edge.to_vec(),
             Local::Crossing { edges: [e1, e2], .. }
-            | Local::BoundaryCrossing { edges: [e1, e2], .. }
-            | Local::SeparatedCrossing { edges: [e1, e2] } => vec![e1[0], e1[1], e2[0], e2[1]],
+            | Local::BoundaryCrossing { edges: [e1, e2], .. } => vec![e1[0], e1[1], e2[0], e2[1]],
         }
     }
 }
@@ -362,6 +376,7 @@ impl Local {
 /// What a [`Local`] contributes to the census.
 enum Entry {
     Item(Item),
+    /// A crossing whose two singular fibers are separate points (by its pairing).
     Separated,
     /// A vertex the engine sees no Jacobi edge at (not listed, as before).
     Nothing,
@@ -372,6 +387,17 @@ fn outcome(index: Option<&Index>, site: &Site, canon: &RawSignature) -> Outcome 
     match index {
         Some(index) => outcome_of(index.place(site, canon)),
         None => Outcome::Unchecked,
+    }
+}
+
+/// The catalogue outcome of a marked signature at `site`: looked up by its
+/// text; a catalogue without the site's kind at all (bound 0) has nothing to say
+/// about it.
+fn marked_outcome(index: Option<&Index>, site: &Site, text: &str) -> Outcome {
+    match index {
+        None => Outcome::Unchecked,
+        Some(index) if !index.catalogue().bounds.catalogues(site.kind()) => Outcome::Uncatalogued,
+        Some(index) => outcome_of(index.place_marked(site, text)),
     }
 }
 
@@ -392,9 +418,6 @@ fn outcome_of(placement: Placement<'_>) -> Outcome {
 
 /// The engine's signature of one simplex and its catalogue outcome.
 fn assess(local: Local, index: Option<&Index>) -> Result<Entry> {
-    if let Local::SeparatedCrossing { .. } = local {
-        return Ok(Entry::Separated);
-    }
     let simplex = local.name();
     let vertices = local.vertices();
     let item = |site: Site, simplex, jacobi_type, sig: Option<&RawSignature>, outcome| {
@@ -457,13 +480,7 @@ fn assess(local: Local, index: Option<&Index>) -> Result<Entry> {
             }
             _ => crate::catalog::build::jacobi_type(&plain.labels()),
         };
-        // Looked up by marked text; a catalogue without the site's kind at all
-        // (bound 0) has nothing to say about it.
-        let out = match index {
-            None => Outcome::Unchecked,
-            Some(index) if !index.catalogue().bounds.catalogues(site.kind()) => Outcome::Uncatalogued,
-            Some(index) => outcome_of(index.place_marked(&site, &text)),
-        };
+        let out = marked_outcome(index, &site, &text);
         let mut entry = item(site, simplex, jacobi_type, Some(&plain), out);
         if let Entry::Item(it) = &mut entry {
             it.boundary_signature = Some(text);
@@ -513,6 +530,7 @@ fn assemble(
     locals: Vec<Local>,
     cat: Option<&Index>,
     boundary_simplices: u64,
+    separated_crossings: u64,
 ) -> Result<Census> {
     // The engine indexes exit points by u8.
     // (A separated crossing's edges are items too, with at least as many.)
@@ -522,10 +540,7 @@ fn assemble(
         | Local::Crossing { partner, .. }
         | Local::BoundaryVertex { partner, .. }
         | Local::BoundaryEdge { partner, .. }
-        | Local::BoundaryCrossing { partner, .. }) = l
-        else {
-            continue;
-        };
+        | Local::BoundaryCrossing { partner, .. }) = l;
         if partner.len() > 256 {
             return Err(Error::Input(format!(
                 "{}: {} exit points; the engine's outer pairings hold at most 256",
@@ -541,13 +556,14 @@ fn assemble(
         let rank = match l {
             Local::Vertex { .. } | Local::BoundaryVertex { .. } => 0,
             Local::Edge { .. } | Local::BoundaryEdge { .. } => 1,
-            Local::Crossing { .. } | Local::BoundaryCrossing { .. } | Local::SeparatedCrossing { .. } => 2,
+            Local::Crossing { .. } | Local::BoundaryCrossing { .. } => 2,
         };
         (rank, l.vertices())
     });
     let entries: Vec<Entry> = locals.into_par_iter().map(|l| assess(l, cat)).collect::<Result<_>>()?;
     let mut census = Census {
         boundary_simplices,
+        separated_crossings,
         ..Census::default()
     };
     for e in entries {
@@ -730,23 +746,29 @@ pub fn classify_with_progress(
             })
             .collect::<Result<Vec<_>>>()?,
     );
+    // A crossing separated by its edge types whatever its outer pairing is only
+    // counted (on a random map nearly all of them: tens of millions).
+    let separated = AtomicU64::new(0);
     locals.par_extend(
         xs.par_iter()
             .map(|c| {
                 let (t1, t2) = (&js.edges[c.e1 as usize], &js.edges[c.e2 as usize]);
                 let local = if separated_by_edges(t1, t2)? {
-                    Local::SeparatedCrossing { edges: [t1.link.edge, t2.link.edge] }
+                    separated.fetch_add(1, Ordering::Relaxed);
+                    None
                 } else {
                     let outer = crossing_outer_walked(&mesh, c, t1, t2)?;
-                    crossing_local(t1, t2, outer.partner)?
+                    Some(crossing_local(t1, t2, outer.partner)?)
                 };
                 tick();
                 Ok(local)
             })
+            .filter_map(Result::transpose)
             .collect::<Result<Vec<_>>>()?,
     );
+    drop(xs);
     progress(Stage::Signatures, 0, 1);
-    let census = assemble(locals, cat, boundary_simplices)?;
+    let census = assemble(locals, cat, boundary_simplices, separated.into_inner())?;
     progress(Stage::Signatures, 1, 1);
     Ok(census)
 }
@@ -857,5 +879,5 @@ pub fn classify_reference(
         let [t1, t2] = &o.edges;
         locals.push(crossing_local(t1, t2, o.partner)?);
     }
-    assemble(locals, cat, boundary)
+    assemble(locals, cat, boundary, 0)
 }

@@ -110,6 +110,23 @@ impl Site {
         }
     }
 
+    /// The site of `kind` with [`Site::params`] `params` (`None` for the wrong
+    /// number of parameters).
+    pub fn from_parts(kind: Kind, params: &[u32]) -> Option<Site> {
+        Some(match (kind, params) {
+            (Kind::Edge, &[k]) => Site::Edge { k },
+            (Kind::EdgeBoundary, &[k]) => Site::EdgeBoundary { k },
+            (Kind::Crossing, &[k, m]) => Site::Crossing { k, m },
+            (Kind::CrossingBoundary, &[k, m]) => Site::CrossingBoundary { k, m },
+            (Kind::Vertex, &[n]) => Site::Vertex { n },
+            (Kind::VertexBoundary, &[n]) => Site::VertexBoundary { n },
+            (Kind::BoundaryVertex, &[n]) => Site::BoundaryVertex { n },
+            (Kind::BoundaryEdge, &[j]) => Site::BoundaryEdge { j },
+            (Kind::BoundaryCrossing, &[a, b]) => Site::BoundaryCrossing { a, b },
+            _ => return None,
+        })
+    }
+
     /// Its parameters: `[k]`, `[k, m]` or `[n]`.
     pub fn params(&self) -> Vec<u32> {
         match *self {

@@ -581,15 +581,8 @@ fn classify_on_a_box_leaves_nothing_within_the_bounds_uncatalogued() {
         let map = BivariateMap::from_fields(&f, &g).unwrap();
         let census = classify(&cx, &map, Some(&index)).unwrap();
         for it in census.items.iter().filter(|i| i.boundary_signature.is_some()) {
-            let site = match it.kind {
-                Kind::VertexBoundary => Site::VertexBoundary { n: it.params[0] },
-                Kind::BoundaryVertex => Site::BoundaryVertex { n: it.params[0] },
-                Kind::BoundaryEdge => Site::BoundaryEdge { j: it.params[0] },
-                Kind::BoundaryCrossing => Site::BoundaryCrossing { a: it.params[0], b: it.params[1] },
-                Kind::EdgeBoundary => Site::EdgeBoundary { k: it.params[0] },
-                Kind::CrossingBoundary => Site::CrossingBoundary { k: it.params[0], m: it.params[1] },
-                k => panic!("{}: a marked item of kind {k:?}", it.simplex),
-            };
+            assert!(it.kind.is_marked(), "{}: a marked item of kind {:?}", it.simplex, it.kind);
+            let site = Site::from_parts(it.kind, &it.params).unwrap();
             assert_ne!(it.outcome, Outcome::Uncatalogued, "{}", it.simplex);
             if b.contains(&site) {
                 let Outcome::Found(id) = &it.outcome else { panic!("{} ({site}): {:?}", it.simplex, it.outcome) };
@@ -601,6 +594,31 @@ fn classify_on_a_box_leaves_nothing_within_the_bounds_uncatalogued() {
         }
     }
     assert!(within > 10, "{within} items within the bounds");
+}
+
+/// [`reebcat::classify::Census::look_up_in`] reads the outcomes again from the
+/// items' own signatures (what `classify` does when a split catalogue's first
+/// shards leave items beyond the bounds): a census made without a catalogue and
+/// looked up in one must be the census made against it, item for item.
+#[test]
+fn a_census_looked_up_again_is_the_census_against_that_catalogue() {
+    let index = Index::new(simplex_catalogue(Bounds { edge_boundary_type: 4, crossing_boundary_points: 8, ..mesh_bounds() }));
+    let raw = freudenthal_box(4, 4, 3).unwrap();
+    let cx = Complex::new(raw.n_vertices, raw.tets).unwrap();
+    let (f, g) = random_map(cx.n_vertices(), MapKind::Float, 5);
+    let map = BivariateMap::from_fields(&f, &g).unwrap();
+    let direct = classify(&cx, &map, Some(&index)).unwrap();
+    let mut again = classify(&cx, &map, None).unwrap();
+    assert!(again.items.iter().all(|i| i.outcome == Outcome::Unchecked));
+    again.look_up_in(&index).unwrap();
+    assert_eq!(again, direct);
+    let kinds: BTreeSet<&str> = direct
+        .items
+        .iter()
+        .filter(|i| matches!(i.outcome, Outcome::Found(_)))
+        .map(|i| i.kind.as_str())
+        .collect();
+    assert!(kinds.len() >= 4, "found items of the kinds {kinds:?} only");
 }
 
 /// `reebcat classify` with a split catalogue loads only some shards (those of the

@@ -23,16 +23,20 @@
 //! fiber code recognises active edges and vertices.
 //!
 //! Complexity: the unperturbed value is computed first (robust's adaptive
-//! `orient2d` for vertex-only tests, exact rationals otherwise); the polynomial
-//! expansion runs only on exact ties, with O(t²) work for t terms.
+//! `orient2d` for vertex-only tests; for a derived point a floating-point filter,
+//! then integers on the map's dyadic scale, [`super::dyadic`]); exact ties
+//! against a crossing or an edge point are decided from the lowest terms of a
+//! difference of products of orientations ([`super::dyadic::product_difference_sign`]),
+//! other derived points by the rational polynomial expansion, O(t²) for t terms.
 
-use std::collections::HashMap;
 use std::sync::{Arc, Mutex, OnceLock};
 
 use num_bigint::BigInt;
+use rustc_hash::FxHashMap as HashMap;
 use num_rational::BigRational;
 use num_traits::{One, Signed, ToPrimitive, Zero};
 
+use super::dyadic::{self, DyadicImages, ScaledPoly};
 use super::exponent::Exponent;
 use crate::error::{Error, Result};
 use crate::map::BivariateMap;
@@ -51,16 +55,6 @@ pub type Rational = BigRational;
 pub struct Poly {
     /// Increasing exponents, nonzero coefficients.
     terms: Vec<(Exponent, Rational)>,
-}
-
-fn sign_of_rational(q: &Rational) -> Sign {
-    if q.is_positive() {
-        Sign::Positive
-    } else if q.is_negative() {
-        Sign::Negative
-    } else {
-        Sign::Zero
-    }
 }
 
 /// The exact rational value of a finite `f64`.
@@ -120,7 +114,7 @@ impl Poly {
     pub fn sign(&self) -> Sign {
         self.terms
             .first()
-            .map_or(Sign::Zero, |(_, c)| sign_of_rational(c))
+            .map_or(Sign::Zero, |(_, c)| dyadic::sign_of(c))
     }
     /// The exponent of the lowest-order nonzero term (`None` for zero).
     pub fn lowest_exponent(&self) -> Option<&Exponent> {
@@ -244,6 +238,8 @@ fn to_f64(q: &Rational) -> f64 {
 pub struct ExactMap {
     values: Vec<Point>,
     exact: Vec<[Rational; 2]>,
+    /// The same images as integers on one scale, for the tie expansions.
+    dyadic: DyadicImages,
 }
 
 impl ExactMap {
@@ -254,7 +250,12 @@ impl ExactMap {
             .iter()
             .map(|p| [rational(p[0]), rational(p[1])])
             .collect();
-        ExactMap { values, exact }
+        let dyadic = DyadicImages::new(&values);
+        ExactMap {
+            values,
+            exact,
+            dyadic,
+        }
     }
     /// The raw `f64` images.
     pub fn values(&self) -> &[Point] {
@@ -271,6 +272,28 @@ impl ExactMap {
             Poly::constant(x).add(&Poly::variable(2 * v)),
             Poly::constant(y).add(&Poly::variable(2 * v + 1)),
         ]
+    }
+    /// `orient2d(F(x), F(y), F(p))` (SoS), zero when `p` is `x` or `y`: on which
+    /// side of the line `xy` an endpoint of a probe's segment lies.
+    fn side(&self, x: u32, y: u32, p: u32) -> Sign {
+        if p == x || p == y {
+            Sign::Zero
+        } else {
+            self.orient(x, y, p)
+        }
+    }
+    /// The side of the line `xy` on which every point strictly inside the
+    /// perturbed segment `pq` lies, when the endpoints decide it: both on one
+    /// side, or one on the line (`orient2d` is affine in the point, and such a
+    /// point is a positive combination of `F(p)` and `F(q)`). `None` when the
+    /// line separates them.
+    fn segment_side(&self, x: u32, y: u32, p: u32, q: u32) -> Option<Sign> {
+        match (self.side(x, y, p), self.side(x, y, q)) {
+            (s, t) if s == t => Some(s),
+            (Sign::Zero, t) => Some(t),
+            (s, Sign::Zero) => Some(s),
+            _ => None,
+        }
     }
     /// SoS orientation of three vertex images (never zero for distinct vertices).
     pub fn orient(&self, a: u32, b: u32, c: u32) -> Sign {
@@ -301,15 +324,32 @@ pub enum Base {
     /// An exact tie against it is expanded as a product of orientations
     /// ([`Probe::orient`]), never through its homogeneous coordinates.
     Crossing([u32; 4]),
+    /// The point `(1 − t)·F(a) + t·F(b)` of the perturbed image of edge `ab`
+    /// (`[a, b]`, `0 < t < 1`): the same point as a `Point` with `W = 1`, its
+    /// ties expanded as a weighted sum of two orientations ([`Probe::orient`]).
+    Edge([u32; 2], Rational),
 }
 
-/// The perturbed `O(c,d,a)`, `O(c,d,b)` of a crossing base, built on the first
-/// tie and shared by every probe offset from it; never affects equality.
+/// The perturbed `O(c,d,a)`, `O(c,d,b)` of a crossing base on the dyadic scale,
+/// built on the first tie and shared by every probe offset from it; never
+/// affects equality.
 #[derive(Clone, Debug, Default)]
-struct LazyPolys(Arc<OnceLock<[Poly; 2]>>);
+struct LazyPolys(Arc<OnceLock<Option<[ScaledPoly; 2]>>>);
 
 impl PartialEq for LazyPolys {
     fn eq(&self, _: &LazyPolys) -> bool {
+        true
+    }
+}
+
+/// The unperturbed base of a point probe as integers on the map's dyadic scale
+/// ([`DyadicImages::homogeneous`]), built on the first call that the
+/// floating-point filter cannot decide; never affects equality.
+#[derive(Clone, Debug, Default)]
+struct LazyScaled(Arc<OnceLock<Option<[BigInt; 3]>>>);
+
+impl PartialEq for LazyScaled {
+    fn eq(&self, _: &LazyScaled) -> bool {
         true
     }
 }
@@ -344,6 +384,8 @@ pub struct Probe {
     lines: Vec<[u32; 2]>,
     /// `O(c,d,a)`, `O(c,d,b)` of a [`Base::Crossing`], once expanded.
     lazy: LazyPolys,
+    /// `base_const` as integers, once needed.
+    scaled: LazyScaled,
 }
 
 /// A cache of exact base orientations keyed by `(x, y)`; it never affects
@@ -379,6 +421,9 @@ impl Probe {
             Base::Point { x, y, w } => {
                 Some([x.constant_term(), y.constant_term(), w.constant_term()])
             }
+            Base::Edge(..) => {
+                unreachable!("edge bases are built by Probe::on_edge with their constants")
+            }
             Base::Vertex(_) | Base::Crossing(_) => None,
         };
         Probe::from_parts(base, base_const, approx, label)
@@ -401,6 +446,7 @@ impl Probe {
             base_memo: BaseMemo::default(),
             lines: Vec::new(),
             lazy: LazyPolys::default(),
+            scaled: LazyScaled::default(),
         }
     }
     fn on_lines(mut self, lines: &[[u32; 2]]) -> Probe {
@@ -425,20 +471,13 @@ impl Probe {
             )));
         }
         let s = Rational::one() - t;
-        let (pa, pb) = (exact.vertex(a), exact.vertex(b));
-        let x = pa[0].scale(&s).add(&pb[0].scale(t));
-        let y = pa[1].scale(&s).add(&pb[1].scale(t));
-        let approx = [to_f64(&x.constant_term()), to_f64(&y.constant_term())];
-        Ok(Probe::from_base(
-            Base::Point {
-                x,
-                y,
-                w: Poly::constant(Rational::one()),
-            },
-            approx,
-            format!("{a}-{b}@{t}"),
-        )
-        .on_lines(&[[a, b]]))
+        let (ea, eb) = (exact.exact(a), exact.exact(b));
+        let x = &s * &ea[0] + t * &eb[0];
+        let y = &s * &ea[1] + t * &eb[1];
+        let approx = [to_f64(&x), to_f64(&y)];
+        let base = Base::Edge([a, b], t.clone());
+        let constants = Some([x, y, Rational::one()]);
+        Ok(Probe::from_parts(base, constants, approx, format!("{a}-{b}@{t}")).on_lines(&[[a, b]]))
     }
 
     /// The crossing point of the perturbed images of edges `ab` and `cd`.
@@ -452,24 +491,16 @@ impl Probe {
             )));
         }
         let label = format!("{a}-{b}x{c}-{d}");
-        // Unperturbed O(c,d,a), O(c,d,b): the constant terms of the polynomials.
-        let o = |p: u32| {
-            let (ec, ed, ep) = (exact.exact(c), exact.exact(d), exact.exact(p));
-            (&ed[0] - &ec[0]) * (&ep[1] - &ec[1]) - (&ed[1] - &ec[1]) * (&ep[0] - &ec[0])
-        };
-        let (oa, ob) = (o(a), o(b));
-        let w = &oa - &ob;
-        if !w.is_zero() {
+        if let Some(k) = exact.dyadic.crossing(a, b, c, d) {
             // W's lowest term is its constant term: no division by a power of ε_s,
-            // and the sign normalisation is that of the constant term.
-            let (ea, eb) = (exact.exact(a), exact.exact(b));
-            let mut k = [&oa * &eb[0] - &ob * &ea[0], &oa * &eb[1] - &ob * &ea[1], w];
-            if k[2].is_negative() {
-                k = k.map(|x| -x);
-            }
-            let approx = [to_f64(&(&k[0] / &k[2])), to_f64(&(&k[1] / &k[2]))];
+            // and the sign normalisation is that of the constant term. The point
+            // stays in integers (no rationals are built for it).
+            let (approx, filter) = exact.dyadic.approx(&k);
             let base = Base::Crossing([a, b, c, d]);
-            return Ok(Probe::from_parts(base, Some(k), approx, label).on_lines(&[[a, b], [c, d]]));
+            let mut p = Probe::from_parts(base, None, approx, label).on_lines(&[[a, b], [c, d]]);
+            p.filter = filter;
+            p.scaled = LazyScaled(Arc::new(OnceLock::from(Some(k))));
+            return Ok(p);
         }
         let ([x, y, w], limit) = crossing_polys(exact, a, b, c, d)?;
         let approx = [
@@ -552,7 +583,11 @@ impl Probe {
     /// expansion through `X, Y, W`. `W` has the sign of `O(c,d,a)` (the two
     /// orientations have opposite signs on a crossing), its lowest term. Before
     /// that, the signs of `O(x,y,·)` at the four endpoints (closed-form SoS)
-    /// decide unless the line `xy` separates both edges' endpoints.
+    /// decide unless the line `xy` separates both edges' endpoints. An edge
+    /// point `(1 − t)F(a) + tF(b)` is the same with one segment and the weights
+    /// `1 − t`, `t`. Both are decided in integers, lowest terms only
+    /// ([`dyadic::product_difference_sign`]); the rational expansion is kept for
+    /// the general `Point` base and for inputs outside that function's reach.
     fn base_sign_expanded(&self, exact: &ExactMap, x: u32, y: u32) -> Sign {
         match &self.base {
             Base::Point { x: px, y: py, w } => {
@@ -564,32 +599,51 @@ impl Probe {
                     .sub(&dy.mul(&px.sub(&vx[0].mul(w))));
                 full.sign()
             }
-            &Base::Crossing([a, b, c, d]) => {
-                // The crossing point is strictly inside both perturbed segments,
-                // a positive combination of their endpoints, and orient2d is
-                // affine: when the line `xy` leaves the endpoints of one of them
-                // on one side (or passes through one endpoint), that decides.
-                let side = |p: u32| {
-                    if p == x || p == y {
-                        Sign::Zero
-                    } else {
-                        exact.orient(x, y, p)
-                    }
-                };
-                for (p, q) in [(a, b), (c, d)] {
-                    match (side(p), side(q)) {
-                        (s, t) if s == t => return s,
-                        (Sign::Zero, t) => return t,
-                        (s, Sign::Zero) => return s,
-                        _ => {}
+            Base::Edge([a, b], t) => {
+                let (a, b) = (*a, *b);
+                if let Some(s) = exact.segment_side(x, y, a, b) {
+                    return s;
+                }
+                // t = p/q: q·orient2d(x, y, P) = (q − p)·O(x,y,a) − (−p)·O(x,y,b).
+                let images = &exact.dyadic;
+                let (p, q) = (t.numer(), t.denom());
+                if let (Some(xa), Some(xb)) = (
+                    ScaledPoly::orient(images, x, y, a),
+                    ScaledPoly::orient(images, x, y, b),
+                ) {
+                    let (wa, wb) = (ScaledPoly::constant(q - p), ScaledPoly::constant(-p));
+                    if let Some(s) = dyadic::product_difference_sign(images.shift(), &wa, &xa, &wb, &xb) {
+                        return s;
                     }
                 }
-                let [oa, ob] = self.lazy.0.get_or_init(|| {
-                    [exact.orient_poly(c, d, a), exact.orient_poly(c, d, b)]
-                });
+                exact
+                    .orient_poly(x, y, a)
+                    .scale(&(Rational::one() - t))
+                    .add(&exact.orient_poly(x, y, b).scale(t))
+                    .sign()
+            }
+            &Base::Crossing([a, b, c, d]) => {
+                // The crossing point is strictly inside both perturbed segments.
+                if let Some(s) = exact.segment_side(x, y, a, b).or_else(|| exact.segment_side(x, y, c, d)) {
+                    return s;
+                }
+                let images = &exact.dyadic;
+                let orient = |p, q, r| ScaledPoly::orient(images, p, q, r);
+                let pair = self
+                    .lazy
+                    .0
+                    .get_or_init(|| Some([orient(c, d, a)?, orient(c, d, b)?]));
+                // On the integer scale, only the lowest terms of the products.
+                if let (Some([oa, ob]), Some(xb), Some(xa)) = (pair, orient(x, y, b), orient(x, y, a)) {
+                    if let Some(s) = dyadic::product_difference_sign(images.shift(), oa, &xb, ob, &xa) {
+                        return s.flip_if(oa.sign() == Sign::Negative);
+                    }
+                }
+                // Shared vertices (not reached from the walks): the rational expansion.
+                let oa = exact.orient_poly(c, d, a);
                 let full = oa
                     .mul(&exact.orient_poly(x, y, b))
-                    .sub(&ob.mul(&exact.orient_poly(x, y, a)));
+                    .sub(&exact.orient_poly(c, d, b).mul(&exact.orient_poly(x, y, a)));
                 full.sign().flip_if(oa.sign() == Sign::Negative)
             }
             Base::Vertex(_) => unreachable!("vertex bases are decided by orient2d_sos"),
@@ -607,12 +661,12 @@ impl Probe {
                     exact.orient(x, y, *v)
                 }
             }
-            Base::Point { .. } | Base::Crossing(_)
+            Base::Point { .. } | Base::Crossing(_) | Base::Edge(..)
                 if self.lines.contains(&[x.min(y), x.max(y)]) =>
             {
                 Sign::Zero
             }
-            Base::Point { .. } | Base::Crossing(_) => 'point: {
+            Base::Point { .. } | Base::Crossing(_) | Base::Edge(..) => 'point: {
                 if let Some(delta) = self.filter {
                     let v = exact.values();
                     if let Some(s) =
@@ -621,15 +675,20 @@ impl Probe {
                         break 'point s;
                     }
                 }
-                let [cx, cy, cw] = self
-                    .base_const
-                    .as_ref()
-                    .expect("point probes cache their constants");
-                let (ex, ey) = (exact.exact(x), exact.exact(y));
-                let dx = &ey[0] - &ex[0];
-                let dy = &ey[1] - &ex[1];
-                let c = &dx * (cy - &ex[1] * cw) - &dy * (cx - &ex[0] * cw);
-                let s = sign_of_rational(&c);
+                let scaled = self.scaled.0.get_or_init(|| {
+                    self.base_const.as_ref().and_then(|c| exact.dyadic.homogeneous(c))
+                });
+                let s = match (scaled, &self.base_const) {
+                    // Integers on one scale: no gcds.
+                    (Some(p), _) => exact.dyadic.orient_against(x, y, p),
+                    (None, Some([cx, cy, cw])) => {
+                        let (ex, ey) = (exact.exact(x), exact.exact(y));
+                        let dx = &ey[0] - &ex[0];
+                        let dy = &ey[1] - &ex[1];
+                        dyadic::sign_of(&(&dx * (cy - &ex[1] * cw) - &dy * (cx - &ex[0] * cw)))
+                    }
+                    (None, None) => unreachable!("point probes keep their unperturbed base"),
+                };
                 if s != Sign::Zero {
                     s
                 } else {
@@ -644,7 +703,7 @@ impl Probe {
         for (u, uc) in self.offsets.iter().zip(&self.offsets_const) {
             let (ex, ey) = (exact.exact(x), exact.exact(y));
             let c = (&ey[0] - &ex[0]) * &uc[1] - (&ey[1] - &ex[1]) * &uc[0];
-            let mut s = sign_of_rational(&c);
+            let mut s = dyadic::sign_of(&c);
             if s == Sign::Zero {
                 let d = SymVec::from_to(exact, x, y);
                 s = d.cross_sign(u);
@@ -990,7 +1049,12 @@ mod tests {
             let ([x, y, w], _) = crossing_polys(&ex, 0, 1, 2, 3).unwrap();
             let eager = Probe::from_base(Base::Point { x, y, w }, p.approx(), p.label().into())
                 .on_lines(&p.lines);
-            assert_eq!(eager.base_const, p.base_const);
+            // The same unperturbed point: the integer one is a positive multiple
+            // of the rational one on the dyadic scale.
+            let [x1, y1, w1] = ex.dyadic.homogeneous(eager.base_const.as_ref().unwrap()).unwrap();
+            let [x2, y2, w2] = p.scaled.0.get().cloned().flatten().unwrap();
+            assert!(p.base_const.is_none() && w1.is_positive() && w2.is_positive());
+            assert_eq!((&x1 * &w2, &y1 * &w2), (&x2 * &w1, &y2 * &w1));
             let u = SymVec::from_to(&ex, 4, 5);
             for (q, r) in [
                 (p.clone(), eager.clone()),
@@ -1006,6 +1070,45 @@ mod tests {
             }
         }
         assert!(lazy_seen > 10, "{lazy_seen}");
+    }
+
+    #[test]
+    fn edge_bases_agree_with_the_homogeneous_point() {
+        // The edge base (integer expansion of `(q − p)·O(x,y,a) + p·O(x,y,b)`)
+        // against the same point built as `Point { X, Y, W = 1 }` from perturbed
+        // coordinates (the rational expansion it replaced), on tie-rich data with
+        // a non-integer dyadic scale, for several t, bare and with an offset.
+        let mut seed = 3u64;
+        for round in 0..80 {
+            let step = [1.0, 0.25, 0.1][round % 3];
+            let vals: Vec<Point> = (0..7)
+                .map(|_| [(lcg(&mut seed) % 4) as f64 * step, (lcg(&mut seed) % 4) as f64 * step])
+                .collect();
+            let map = BivariateMap::new(vals).unwrap();
+            let ex = ExactMap::new(&map);
+            for t in [ratio(1, 2), ratio(1, 3), ratio(5, 8)] {
+                let p = Probe::on_edge(&ex, 0, 1, &t).unwrap();
+                let s = Rational::one() - &t;
+                let (pa, pb) = (ex.vertex(0), ex.vertex(1));
+                let base = Base::Point {
+                    x: pa[0].scale(&s).add(&pb[0].scale(&t)),
+                    y: pa[1].scale(&s).add(&pb[1].scale(&t)),
+                    w: Poly::constant(Rational::one()),
+                };
+                let point = Probe::from_base(base, p.approx(), p.label().into()).on_lines(&p.lines);
+                assert_eq!(point.base_const, p.base_const);
+                let u = SymVec::from_to(&ex, 4, 5);
+                for (q, r) in [(p.clone(), point.clone()), (p.offset(u.clone()), point.offset(u))] {
+                    for i in 0..7 {
+                        for j in 0..7 {
+                            if i != j {
+                                assert_eq!(q.orient(&ex, i, j), r.orient(&ex, i, j), "{i} {j} at {t}");
+                            }
+                        }
+                    }
+                }
+            }
+        }
     }
 
     #[test]

@@ -19,7 +19,7 @@
 //! predicates per surviving tetrahedron (memoised per edge), and near-linear
 //! union-find.
 
-use std::collections::HashMap;
+use rustc_hash::FxHashMap as HashMap;
 
 use super::exact::{ExactMap, Probe};
 use crate::error::Result;
@@ -234,7 +234,7 @@ impl<'m> TetActivity<'m> {
             q: probe.approx(),
             at_vertex: probe.at_vertex(),
             probe,
-            memo: HashMap::new(),
+            memo: HashMap::default(),
             cull,
         }
     }

@@ -27,6 +27,7 @@
 //! | signature graphs from the Reeb graph of the angle on a fiber surface (second oracle) | [`reeb_oracle`] |
 
 pub mod crossing;
+pub mod dyadic;
 pub mod exact;
 pub mod exponent;
 pub mod fiber;

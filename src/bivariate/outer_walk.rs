@@ -22,7 +22,7 @@
 //! a visited face), i.e. linear in the length of the arcs leaving the star (for a
 //! crossing also of the fiber components through the two stars), with hashing.
 
-use std::collections::{HashMap, HashSet};
+use rustc_hash::{FxHashMap as HashMap, FxHashSet as HashSet};
 
 use super::crossing::Crossing;
 use super::exact::{ratio, Probe};
@@ -48,7 +48,7 @@ impl<'m> Walk<'m> {
         Walk {
             mesh,
             act: TetActivity::new(mesh, probe),
-            tets: HashMap::new(),
+            tets: HashMap::default(),
         }
     }
     fn faces(&mut self, t: u32) -> &[Face] {
@@ -71,7 +71,7 @@ impl<'m> Walk<'m> {
     /// The faces joined to `start` through active tetrahedra with `keep(t)`,
     /// `start` included (it need not be active in a kept tetrahedron).
     fn component(&mut self, start: Face, keep: &dyn Fn(u32) -> bool) -> HashSet<Face> {
-        let mut seen = HashSet::from([start]);
+        let mut seen = HashSet::from_iter([start]);
         let mut stack = vec![start];
         while let Some(f) = stack.pop() {
             for t in self.incident(f) {
@@ -111,7 +111,7 @@ impl FiberView for Walk<'_> {
     ) -> Result<Vec<Partner>> {
         let cx = self.mesh.complex();
         let is_forced = |i: usize| forced.iter().any(|&(a, b)| a == i || b == i);
-        let mut exits_at: HashMap<Face, Vec<usize>> = HashMap::new();
+        let mut exits_at: HashMap<Face, Vec<usize>> = HashMap::default();
         for (i, &f) in exit_faces.iter().enumerate() {
             if is_forced(i) {
                 continue;
@@ -149,7 +149,7 @@ impl FiberView for Walk<'_> {
         match_arcs(exit_faces.len(), forced, arcs, what)
     }
     fn star_components(&mut self, _in_star: &dyn Fn(u32) -> bool, star: &[u32]) -> usize {
-        let mut seen: HashSet<Face> = HashSet::new();
+        let mut seen: HashSet<Face> = HashSet::default();
         let mut n = 0;
         for &t in star {
             for f in self.faces(t).to_vec() {

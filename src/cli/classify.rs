@@ -74,7 +74,7 @@ pub fn run(a: ClassifyArgs) -> Result<i32> {
     // Of a split catalogue only the shards of the mesh's vertex degrees; should
     // something lie beyond the bounds, those and every shard of its family (closed
     // or marked: an item's class is looked up among its own family's entries
-    // only, at any degree), and the census is run again.
+    // only, at any degree), and the items are looked up again.
     let degrees: std::collections::BTreeSet<u32> =
         (0..data.complex.n_vertices() as u32).map(|v| data.complex.vertex_degree(v) as u32).collect();
     let (cat, complete) = match cat_path.as_deref() {
@@ -113,11 +113,9 @@ pub fn run(a: ClassifyArgs) -> Result<i32> {
                 || degree.is_some_and(|d| degrees.contains(&d))
                 || if kind.is_marked() { marked } else { closed }
         };
-        let more = match cat_path.as_deref() {
-            Some(p) => Some(reebcat::catalog::lookup::Index::load_shards(p, &want)?),
-            None => None,
-        };
-        census = classify_with_progress(&data.complex, &map, more.as_ref(), &|_, _, _| {})?;
+        if let Some(p) = cat_path.as_deref() {
+            census.look_up_in(&reebcat::catalog::lookup::Index::load_shards(p, &want)?)?;
+        }
     }
     let missing = census
         .items
