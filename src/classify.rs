@@ -167,42 +167,7 @@ pub fn simplex_vertices(simplex: &str) -> Vec<u32> {
 /// simplex of `∂M` or an interior one whose outer fiber reaches it; else null).
 pub fn census_json(c: &Census) -> serde_json::Value {
     use serde_json::json;
-    let items: Vec<serde_json::Value> = c
-        .items
-        .iter()
-        .map(|it| {
-            let p = |i: usize| it.params.get(i).copied().unwrap_or(0);
-            let site = match it.kind {
-                Kind::Vertex | Kind::VertexBoundary | Kind::BoundaryVertex => format!("n={}", p(0)),
-                Kind::Edge | Kind::EdgeBoundary => format!("k={}", p(0)),
-                Kind::BoundaryEdge => format!("j={}", p(0)),
-                Kind::Crossing | Kind::CrossingBoundary => format!("k={},m={}", p(0), p(1)),
-                Kind::BoundaryCrossing => {
-                    format!("{},{}", crate::jacobi::label_text(p(0) as u8), crate::jacobi::label_text(p(1) as u8))
-                }
-            };
-            let outcome = match &it.outcome {
-                Outcome::Found(id) => json!({"status": "found", "entry": id}),
-                Outcome::KnownClass { class, entries } => {
-                    json!({"status": "known_class", "class": class, "entries": entries})
-                }
-                Outcome::New => json!({"status": "new"}),
-                Outcome::Missing => json!({"status": "missing"}),
-                Outcome::Unchecked => json!({"status": "unchecked"}),
-                Outcome::Uncatalogued => json!({"status": "uncatalogued"}),
-            };
-            json!({
-                "kind": it.kind.as_str(),
-                "simplex": simplex_vertices(&it.simplex),
-                "site": site,
-                "params": it.params,
-                "jacobi_type": it.jacobi_type,
-                "signature": if it.signature.is_empty() { serde_json::Value::Null } else { json!(it.signature) },
-                "boundary_signature": it.boundary_signature,
-                "outcome": outcome,
-            })
-        })
-        .collect();
+    let items: Vec<serde_json::Value> = c.items.iter().map(item_json).collect();
     let t = c.totals();
     json!({
         "items": items,
@@ -219,6 +184,42 @@ pub fn census_json(c: &Census) -> serde_json::Value {
             "separated_crossings": c.separated_crossings,
             "boundary_simplices": c.boundary_simplices,
         },
+    })
+}
+
+/// One census item as JSON, as [`census_json`] lists it (also the singular points
+/// of [`crate::reeb_space`]).
+pub fn item_json(it: &Item) -> serde_json::Value {
+    use serde_json::json;
+    let p = |i: usize| it.params.get(i).copied().unwrap_or(0);
+    let site = match it.kind {
+        Kind::Vertex | Kind::VertexBoundary | Kind::BoundaryVertex => format!("n={}", p(0)),
+        Kind::Edge | Kind::EdgeBoundary => format!("k={}", p(0)),
+        Kind::BoundaryEdge => format!("j={}", p(0)),
+        Kind::Crossing | Kind::CrossingBoundary => format!("k={},m={}", p(0), p(1)),
+        Kind::BoundaryCrossing => {
+            format!("{},{}", crate::jacobi::label_text(p(0) as u8), crate::jacobi::label_text(p(1) as u8))
+        }
+    };
+    let outcome = match &it.outcome {
+        Outcome::Found(id) => json!({"status": "found", "entry": id}),
+        Outcome::KnownClass { class, entries } => {
+            json!({"status": "known_class", "class": class, "entries": entries})
+        }
+        Outcome::New => json!({"status": "new"}),
+        Outcome::Missing => json!({"status": "missing"}),
+        Outcome::Unchecked => json!({"status": "unchecked"}),
+        Outcome::Uncatalogued => json!({"status": "uncatalogued"}),
+    };
+    json!({
+        "kind": it.kind.as_str(),
+        "simplex": simplex_vertices(&it.simplex),
+        "site": site,
+        "params": it.params,
+        "jacobi_type": it.jacobi_type,
+        "signature": if it.signature.is_empty() { serde_json::Value::Null } else { json!(it.signature) },
+        "boundary_signature": it.boundary_signature,
+        "outcome": outcome,
     })
 }
 

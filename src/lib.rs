@@ -52,6 +52,7 @@ pub mod pairing;
 pub mod pattern;
 pub mod predicates;
 pub mod predict;
+pub mod reeb_space;
 pub mod signature;
 pub mod site;
 pub mod scalar;

@@ -25,6 +25,7 @@ macro_rules! out {
 pub mod out;
 mod catalog;
 mod classify;
+mod reeb_space;
 mod disks;
 mod dtp;
 mod enumerate;
@@ -55,6 +56,9 @@ enum Command {
     Shortcut(enumerate::ShortcutArgs),
     /// Census of the local neighbourhoods of a mesh, looked up in the catalogue.
     Classify(classify::ClassifyArgs),
+    /// The global Reeb space of a mesh's map: sheets, Jacobi curves and singular points,
+    /// each singular point named by its catalogue entry (THEORY §9.3).
+    ReebSpace(reeb_space::ReebSpaceArgs),
     /// Property-based verification: the engine against exact geometry on random meshes.
     Verify(verify::VerifyArgs),
     /// Witness meshes of catalogue entries: search for them, re-verify them.
@@ -101,6 +105,7 @@ pub fn run() -> i32 {
         Command::Verify(a) => verify::run(a),
         Command::Witness(a) => witness::run(a),
         Command::Classify(a) => classify::run(a),
+        Command::ReebSpace(a) => reeb_space::run(a),
         Command::Spheres(a) => spheres::run(a).map(|()| 0),
         Command::Disks(a) => disks::run(a).map(|()| 0),
         Command::Dtp(a) => dtp::run(a).map(|()| 0),

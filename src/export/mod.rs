@@ -150,3 +150,56 @@ mod tests {
         assert!(dot.contains("v0 (0)") && dot.contains("v3 (3)"), "{dot}");
     }
 }
+
+/// A node of the Reeb space's incidence graph ([`reeb_space_graph`]).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum ReebSpaceNode {
+    /// A 2-sheet by id.
+    Sheet(u32),
+    /// A Jacobi curve (1-sheet) by id, with its label's text.
+    Curve(u32, String),
+    /// A singular point (0-sheet) by id, with its simplex and outcome.
+    Point(u32, String),
+}
+
+/// The incidences of a Reeb space as a graph (THEORY §9.3): every sheet, Jacobi
+/// curve and singular point a node; a curve joined to the sheets attached along it
+/// and to the points at its ends; a point joined to the sheets of its walk.
+pub fn reeb_space_graph(rs: &crate::reeb_space::ReebSpace) -> UnGraph<ReebSpaceNode, ()> {
+    let mut g = UnGraph::new_undirected();
+    let sheets: Vec<NodeIndex> = rs.sheets.iter().map(|s| g.add_node(ReebSpaceNode::Sheet(s.id))).collect();
+    let curves: Vec<NodeIndex> = rs
+        .curves
+        .iter()
+        .map(|c| g.add_node(ReebSpaceNode::Curve(c.id, crate::jacobi::label_text(c.label))))
+        .collect();
+    for p in &rs.points {
+        let n = g.add_node(ReebSpaceNode::Point(p.id, format!("{} {}", p.item.simplex, p.item.outcome.describe())));
+        for &c in &p.curves {
+            g.add_edge(n, curves[c as usize], ());
+        }
+        let mut seen: Vec<u32> = p.walk.regions.iter().filter(|r| r.label.is_none()).flat_map(|r| r.sheets.iter().copied()).collect();
+        seen.sort_unstable();
+        seen.dedup();
+        for s in seen {
+            g.add_edge(n, sheets[s as usize], ());
+        }
+    }
+    for c in &rs.curves {
+        for &s in &c.sheets {
+            g.add_edge(curves[c.id as usize], sheets[s as usize], ());
+        }
+    }
+    g
+}
+
+/// [`reeb_space_graph`] as DOT: sheets as boxes, curves as ellipses, points as diamonds.
+pub fn reeb_space_dot(rs: &crate::reeb_space::ReebSpace) -> String {
+    let g = reeb_space_graph(rs);
+    let node_attrs = |_, (_, n): (NodeIndex, &ReebSpaceNode)| match n {
+        ReebSpaceNode::Sheet(i) => format!("label = \"S{i}\", shape = box"),
+        ReebSpaceNode::Curve(i, l) => format!("label = \"C{i} (J{l})\", shape = ellipse"),
+        ReebSpaceNode::Point(i, what) => format!("label = \"P{i}: {}\", shape = diamond", what.replace('"', "'")),
+    };
+    format!("{:?}", Dot::with_attr_getters(&g, &[Config::EdgeNoLabel, Config::NodeNoLabel], &|_, _| String::new(), &node_attrs))
+}

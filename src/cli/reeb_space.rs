@@ -1,0 +1,107 @@
+//! `reebcat reeb-space`: the global Reeb space of a mesh's bivariate map (THEORY §9.3).
+
+use std::path::PathBuf;
+
+use clap::Args;
+use reebcat::reeb_space::{reeb_space, to_json};
+use reebcat::{Error, Result};
+
+use super::classify::census_against;
+use super::input::{load, ties, MapSource};
+use super::out::{self, is_stdout, write_output};
+
+/// Arguments of `reebcat reeb-space`.
+#[derive(Args, Debug)]
+pub struct ReebSpaceArgs {
+    /// The mesh (.tet, .rsd, .vtk, .vtu).
+    mesh: PathBuf,
+    /// The catalogue that names the singular points [default: $REEBCAT_CATALOG, else the
+    /// published catalogue if found; without one, signatures only].
+    #[arg(long)]
+    catalog: Option<PathBuf>,
+    #[command(flatten)]
+    map: MapSource,
+    /// Print the Reeb space as JSON (format: docs/REEB_SPACE.md).
+    #[arg(long)]
+    json: bool,
+    /// Write the Reeb space as JSON to FILE (`-`: standard output).
+    #[arg(long, value_name = "FILE")]
+    out: Option<PathBuf>,
+    /// Write the incidence graph (sheets, Jacobi curves, singular points) as Graphviz DOT
+    /// to FILE (`-`: standard output).
+    #[arg(long, value_name = "FILE")]
+    dot: Option<PathBuf>,
+    /// No progress on standard error, and no note of the files written.
+    #[arg(long, short)]
+    quiet: bool,
+}
+
+/// Runs `reebcat reeb-space`; exits 1 when the Reeb space read round a singular
+/// point disagrees with the signature `classify` names there (local = global).
+pub fn run(a: ReebSpaceArgs) -> Result<i32> {
+    let to_stdout = a.json || a.out.as_deref().is_some_and(is_stdout) || a.dot.as_deref().is_some_and(is_stdout);
+    if [a.json, a.out.as_deref().is_some_and(is_stdout), a.dot.as_deref().is_some_and(is_stdout)].iter().filter(|&&x| x).count() > 1 {
+        return Err(Error::Input("only one of --json, --out - and --dot - can use standard output".into()));
+    }
+    let (data, map) = load(&a.mesh, &a.map)?;
+    let ties = ties(&data, &map);
+    let (census, cat_path, _) = census_against(&data.complex, &map, a.catalog.as_deref(), a.quiet)?;
+    if !a.quiet {
+        eprintln!("reeb-space: arranging every edge image of {} edges", data.complex.n_edges());
+    }
+    let rs = reeb_space(&data.complex, &map, &census)?;
+    let mut v = to_json(&rs);
+    v["catalogue"] = serde_json::json!(cat_path.as_ref().map(|p| p.display().to_string()));
+    v["ties_broken_symbolically"] =
+        serde_json::json!(ties.iter().map(|(w, n)| serde_json::json!({"what": w, "count": n})).collect::<Vec<_>>());
+    let text = serde_json::to_string_pretty(&v).map_err(|e| Error::Internal(e.to_string()))? + "\n";
+    let disagree: Vec<&reebcat::reeb_space::SingularPoint> =
+        rs.points.iter().filter(|p| p.local_signature != p.item.signature).collect();
+    // Every file is checked to be writable by writing it atomically, one by one.
+    if let Some(path) = &a.out {
+        write_output(path, text.as_bytes())?;
+        if !is_stdout(path) && !a.quiet {
+            out::report(to_stdout, &format!("wrote {}", path.display()))?;
+        }
+    }
+    if let Some(path) = &a.dot {
+        write_output(path, reebcat::export::reeb_space_dot(&rs).as_bytes())?;
+        if !is_stdout(path) && !a.quiet {
+            out::report(to_stdout, &format!("wrote {}", path.display()))?;
+        }
+    }
+    if a.json {
+        outln!("{}", text.trim_end());
+    } else if !to_stdout {
+        let s = &rs.stats;
+        outln!(
+            "mesh: {} vertices, {} edges, {} tetrahedra, {} Jacobi edges",
+            s.vertices, s.edges, s.tetrahedra, s.jacobi_edges
+        );
+        outln!("arrangement of every edge image: {} crossings, {} arcs, {} faces", s.crossings, s.arcs, s.faces);
+        if !ties.is_empty() {
+            outln!(
+                "note: the map is not generic ({}); the ties were broken symbolically (simulation of simplicity by vertex index, THEORY §1)",
+                ties.iter().map(|(w, n)| format!("{n} {w}")).collect::<Vec<_>>().join(", ")
+            );
+        }
+        outln!(
+            "{} sheets, {} Jacobi curves, {} singular points ({} separated crossings are none)",
+            rs.sheets.len(),
+            rs.curves.len(),
+            rs.points.len(),
+            s.separated_crossings
+        );
+        for p in &rs.points {
+            outln!("  P{:<4} {:<28} {:<40} {}", p.id, p.item.simplex, p.item.outcome.describe(), p.item.signature);
+        }
+        outln!("local = global: {} of {} singular points", rs.points.len() - disagree.len(), rs.points.len());
+    }
+    for p in &disagree {
+        eprintln!(
+            "DISAGREE {}: classify names {}, the Reeb space reads {}",
+            p.item.simplex, p.item.signature, p.local_signature
+        );
+    }
+    Ok(i32::from(!disagree.is_empty()))
+}

@@ -1,0 +1,504 @@
+//! The global Reeb space of a bivariate PL map (THEORY §9.3): its 2-sheets, its
+//! Jacobi curves (1-sheets) and its singular points (0-sheets), each singular
+//! point named by its catalogue entry.
+//!
+//! The method is the definition of §9.3 itself ([`arrangement`], [`sheets`]): the
+//! exact arrangement of *every* edge image, the fiber components over each of its
+//! faces, glued across each arc. It is exact and symbolic throughout — the
+//! predicates and simulation of simplicity of [`crate::bivariate::exact`], no
+//! rounding, no random perturbation — and its cost is that of the arrangement,
+//! `Θ(E²)` faces in the worst case, each with an O(T) fiber: a reference for small
+//! meshes (a few thousand tetrahedra), not yet the method for real data
+//! (docs/THEORY.md §9.3 says what the scalable one must do).
+//!
+//! On top of the sheets:
+//! * **0-sheets** are the singular vertices and non-separated crossings of
+//!   [`crate::classify`] (their entries come through the front door: local data,
+//!   [`crate::predict`], [`crate::catalog::lookup::Index`]) except the interior
+//!   vertices whose signature graph is that of an edge of the same type (the
+//!   Jacobi curve passes them as a product). Each carries the [`walk`] read off the
+//!   global sheets, with the sheet of every node: the *local = global* check
+//!   compares that walk's canonical graph with the one `classify` names.
+//! * **1-sheets** are the maximal chains of arcs of Jacobi edges (interior `k ≠ 1`,
+//!   or of `∂M` with `j ≠ 1`) that meet no 0-sheet, with the sheets attached
+//!   along them (the components meeting the edge's star on either side).
+//!
+//! Complexity: the arrangement O(E + C log C) for C crossings; the face fibers
+//! O(F · T), in parallel; the walks O(Σ deg) fibers already computed.
+
+pub mod arrangement;
+pub mod sheets;
+pub mod walk;
+
+use std::collections::{BTreeSet, HashMap};
+
+use num_traits::{ToPrimitive, Zero};
+use serde_json::{json, Value};
+
+use crate::bivariate::exact::Rational;
+use crate::bivariate::fiber::{BivariateMesh, UnionFind};
+use crate::bivariate::jacobi::JacobiSet;
+use crate::catalog::lookup::Index;
+use crate::catalog::Kind;
+use crate::classify::{classify, item_json, Census, Item};
+use crate::error::{Error, Result};
+use crate::map::BivariateMap;
+use crate::mesh::Complex;
+use crate::signature::RawSignature;
+
+use arrangement::{Arrangement, Node};
+use sheets::{face_fibers, glue};
+use walk::Walk;
+
+/// What the fibers of a sheet are.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Fibers {
+    /// Circles: the sheet does not reach `∂M`.
+    Circles,
+    /// Arcs ending on `∂M`.
+    Arcs,
+}
+
+/// A 2-sheet.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Sheet {
+    pub id: u32,
+    /// The faces of the all-edges arrangement it covers, with multiplicity (a
+    /// sheet covering a face twice counts it twice).
+    pub faces: usize,
+    /// Its exact range area: the sum of its faces' areas, with multiplicity.
+    pub area: Rational,
+    pub fibers: Fibers,
+    /// The tetrahedra its fibers pass through, increasing: its domain region.
+    pub tets: Vec<u32>,
+}
+
+/// A Jacobi curve (1-sheet).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct JacobiCurve {
+    pub id: u32,
+    /// The Jacobi label of its edges (`k`, or the boundary label of `j`).
+    pub label: u8,
+    /// The mesh edges it runs along, increasing.
+    pub edges: Vec<u32>,
+    /// How many arcs of the arrangement it is made of.
+    pub arcs: usize,
+    /// The sheets attached along it, increasing.
+    pub sheets: Vec<u32>,
+    /// The singular points at its ends (empty: a closed curve).
+    pub ends: Vec<u32>,
+    /// The catalogue outcomes of its edges as `classify` names them (an edge's
+    /// outer pairing read over its midpoint): entry ids, `class:<id>`, or the
+    /// outcome's name.
+    pub entries: Vec<String>,
+}
+
+/// A singular point (0-sheet).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct SingularPoint {
+    pub id: u32,
+    /// The census item of its simplex: kind, simplex, signature, catalogue outcome.
+    pub item: Item,
+    /// The walk round it read off the global sheets.
+    pub walk: Walk,
+    /// The canonical text of the walk's graph (local = global: equal to
+    /// `item.signature`).
+    pub local_signature: String,
+    /// The Jacobi curves that end at it, increasing.
+    pub curves: Vec<u32>,
+}
+
+/// Sizes of the computation.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Stats {
+    pub vertices: usize,
+    pub edges: usize,
+    pub tetrahedra: usize,
+    pub jacobi_edges: usize,
+    /// Nodes, arcs and faces of the all-edges arrangement.
+    pub nodes: usize,
+    pub crossings: usize,
+    pub arcs: usize,
+    pub faces: usize,
+    /// Crossings of two Jacobi edges whose singular fibers stay apart.
+    pub separated_crossings: u64,
+}
+
+/// The Reeb space.
+#[derive(Clone, Debug)]
+pub struct ReebSpace {
+    pub sheets: Vec<Sheet>,
+    pub curves: Vec<JacobiCurve>,
+    pub points: Vec<SingularPoint>,
+    pub stats: Stats,
+}
+
+/// Computes the Reeb space of `map` on `cx`, naming singular points in `cat`
+/// (through [`classify`]).
+pub fn reeb_space_in(cx: &Complex, map: &BivariateMap, cat: Option<&Index>) -> Result<ReebSpace> {
+    reeb_space(cx, map, &classify(cx, map, cat)?)
+}
+
+/// Computes the Reeb space of `map` on `cx`; its singular points are the items of
+/// `census`, which must be [`classify`]'s census of the same mesh and map (with
+/// whatever catalogue the caller looked it up in).
+pub fn reeb_space(cx: &Complex, map: &BivariateMap, census: &Census) -> Result<ReebSpace> {
+    let mesh = BivariateMesh::new(cx, map)?;
+    let js = JacobiSet::new(&mesh);
+    let labels: Vec<Option<u8>> = js
+        .edges
+        .iter()
+        .map(|t| if t.kind().is_regular() { Ok(None) } else { t.label().map(Some) })
+        .collect::<Result<_>>()?;
+    let label = |e: u32| labels[e as usize];
+    let all: Vec<u32> = (0..cx.n_edges() as u32).collect();
+    let arr = Arrangement::new(&mesh, &all)?;
+    let fibers = face_fibers(&mesh, &arr)?;
+    let glued = glue(&mesh, &arr, &fibers)?;
+    let sheets = sheet_records(&mesh, &arr, &fibers, &glued);
+
+    // Singular points: the census items at vertices and crossings.
+    let mut crossing_node: HashMap<[u32; 2], u32> = HashMap::new();
+    for (n, node) in arr.nodes.iter().enumerate() {
+        if let Node::Crossing { e1, e2 } = *node {
+            crossing_node.insert([e1, e2], n as u32);
+        }
+    }
+    let edge_of = |a: u32, b: u32| cx.edge_id(a, b).map(|e| e as u32);
+    let mut points = Vec::new();
+    let mut point_of_node: HashMap<u32, u32> = HashMap::new();
+    let mut edge_items: HashMap<u32, &Item> = HashMap::new();
+    for it in &census.items {
+        let node = match (it.kind, &it.vertices[..]) {
+            (Kind::Vertex | Kind::VertexBoundary | Kind::BoundaryVertex, &[v]) => arr.vertex_node[v as usize],
+            (Kind::Crossing | Kind::CrossingBoundary | Kind::BoundaryCrossing, &[a, b, c, d]) => {
+                let (e1, e2) = match (edge_of(a, b), edge_of(c, d)) {
+                    (Some(x), Some(y)) => (x.min(y), x.max(y)),
+                    _ => return Err(Error::Internal(format!("{}: not two edges", it.simplex))),
+                };
+                *crossing_node
+                    .get(&[e1, e2])
+                    .ok_or_else(|| Error::Internal(format!("{}: no crossing node", it.simplex)))?
+            }
+            (_, &[a, b]) => {
+                if let Some(e) = edge_of(a, b) {
+                    edge_items.insert(e, it);
+                }
+                continue;
+            }
+            _ => return Err(Error::Internal(format!("{}: unexpected simplex", it.simplex))),
+        };
+        let w = walk::walk(&mesh, &arr, &fibers, &glued, node, &label)?
+            .ok_or_else(|| Error::Internal(format!("{}: classified as singular, but no Jacobi edge leaves its image", it.simplex)))?;
+        if it.kind == Kind::Vertex && edge_like(&w.graph) {
+            continue;
+        }
+        let local_signature = w.graph.canonical().to_text();
+        point_of_node.insert(node, points.len() as u32);
+        points.push(SingularPoint { id: points.len() as u32, item: it.clone(), walk: w, local_signature, curves: Vec::new() });
+    }
+
+    let mut curves = jacobi_curves(&mesh, &arr, &fibers, &glued, &label, &point_of_node)?;
+    for c in &mut curves {
+        let names: BTreeSet<String> = c.edges.iter().filter_map(|e| edge_items.get(e)).map(|it| outcome_name(&it.outcome)).collect();
+        c.entries = names.into_iter().collect();
+    }
+    for c in &curves {
+        for &p in &c.ends {
+            points[p as usize].curves.push(c.id);
+        }
+    }
+    for p in &mut points {
+        p.curves.sort_unstable();
+        p.curves.dedup();
+    }
+    let stats = Stats {
+        vertices: cx.n_vertices(),
+        edges: cx.n_edges(),
+        tetrahedra: cx.n_tets(),
+        jacobi_edges: labels.iter().filter(|l| l.is_some()).count(),
+        nodes: arr.nodes.len(),
+        crossings: arr.n_crossings(),
+        arcs: arr.half_edges.len() / 2,
+        faces: arr.n_faces(),
+        separated_crossings: census.separated_crossings,
+    };
+    Ok(ReebSpace { sheets, curves, points, stats })
+}
+
+/// Whether a vertex's signature graph is that of an edge of the same type: two
+/// Jacobi regions of one label `k`, equal to the edge class with the same
+/// regular counts (`crate::enumerate::edge::edge_signature`).
+fn edge_like(g: &RawSignature) -> bool {
+    if g.m() != 2 || g.jacobi[0].label != g.jacobi[1].label || g.jacobi[0].label >= crate::jacobi::BOUNDARY_LABEL {
+        return false;
+    }
+    let k = g.jacobi[0].label;
+    let (a, b) = (g.regular[0].nodes(), g.regular[1].nodes());
+    let canon = g.canonical();
+    [(a, b), (b, a)].iter().any(|&(x, y)| crate::enumerate::edge::edge_signature(k, x, y).canonical() == canon)
+}
+
+/// The sheet records from the glued face fibers.
+///
+/// Areas: `area(S) = Σ_{(φ,c) ∈ S} area(φ)`, and by the shoelace formula that is
+/// `½ Σ_arcs μ_S(arc) · (p × q)` over the arcs `pq` (forward), with
+/// `μ_S = n_S(left face) − n_S(right face)` the difference of the numbers of
+/// components in `S` on the two sides. Across a regular edge every component
+/// continues in its sheet, so `μ_S = 0` there; along an edge, consecutive arcs
+/// with one `μ_S` telescope (`p × r + r × q = p × q` for `r` on `pq`), so only the
+/// corners where `μ_S` changes enter the sum. That keeps the exact rationals to the
+/// corners of the sheet's boundary instead of every crossing of the arrangement.
+fn sheet_records(
+    mesh: &BivariateMesh,
+    arr: &Arrangement,
+    fibers: &[Vec<sheets::Component>],
+    glued: &sheets::SheetLabels,
+) -> Vec<Sheet> {
+    let mut out: Vec<Sheet> = (0..glued.n_sheets as u32)
+        .map(|id| Sheet { id, faces: 0, area: Rational::zero(), fibers: Fibers::Circles, tets: Vec::new() })
+        .collect();
+    let mut tets: Vec<BTreeSet<u32>> = vec![BTreeSet::new(); glued.n_sheets];
+    for (f, comps) in fibers.iter().enumerate() {
+        for (c, comp) in comps.iter().enumerate() {
+            let s = glued.of(f as u32, c) as usize;
+            out[s].faces += 1;
+            if comp.arc {
+                out[s].fibers = Fibers::Arcs;
+            }
+            tets[s].extend(comp.tets.iter().copied());
+        }
+    }
+    for (s, t) in out.iter_mut().zip(tets) {
+        s.tets = t.into_iter().collect();
+    }
+    let exact = mesh.exact();
+    let mut positions: HashMap<u32, [Rational; 2]> = HashMap::new();
+    let mut twice: Vec<Rational> = vec![Rational::zero(); glued.n_sheets];
+    let mut cross = |p: u32, q: u32, mu: i64, s: u32, positions: &mut HashMap<u32, [Rational; 2]>| {
+        let pp = positions.entry(p).or_insert_with(|| arr.position(exact, p)).clone();
+        let qq = positions.entry(q).or_insert_with(|| arr.position(exact, q)).clone();
+        let term = &pp[0] * &qq[1] - &qq[0] * &pp[1];
+        twice[s as usize] += term * Rational::from_integer(mu.into());
+    };
+    let n_arcs = arr.half_edges.len() / 2;
+    let mu_of = |arc: usize| -> std::collections::BTreeMap<u32, i64> {
+        let h = &arr.half_edges[2 * arc];
+        let mut mu = std::collections::BTreeMap::new();
+        for (face, sign) in [(h.face, 1i64), (arr.half_edges[2 * arc + 1].face, -1)] {
+            for c in 0..fibers[face as usize].len() {
+                *mu.entry(glued.of(face, c)).or_insert(0) += sign;
+            }
+        }
+        mu.retain(|_, m| *m != 0);
+        mu
+    };
+    let mut arc = 0;
+    while arc < n_arcs {
+        let e = arr.half_edges[2 * arc].edge;
+        // Open runs: sheet -> (start node, μ).
+        let mut open: std::collections::BTreeMap<u32, (u32, i64)> = std::collections::BTreeMap::new();
+        while arc < n_arcs && arr.half_edges[2 * arc].edge == e {
+            let start = arr.half_edges[2 * arc].origin;
+            let mu = mu_of(arc);
+            let changed: Vec<u32> = open
+                .iter()
+                .filter(|(s, (_, m))| mu.get(s) != Some(m))
+                .map(|(s, _)| *s)
+                .collect();
+            for s in changed {
+                let (p, m) = open.remove(&s).unwrap_or((start, 0));
+                cross(p, start, m, s, &mut positions);
+            }
+            for (s, m) in mu {
+                open.entry(s).or_insert((start, m));
+            }
+            arc += 1;
+        }
+        let end = arr.half_edges[2 * (arc - 1) + 1].origin;
+        for (s, (p, m)) in open {
+            cross(p, end, m, s, &mut positions);
+        }
+    }
+    let two = Rational::from_integer(2.into());
+    for (s, t) in out.iter_mut().zip(twice) {
+        s.area = t / &two;
+    }
+    out
+}
+
+/// The Jacobi curves: arcs of Jacobi edges chained through every node that is no
+/// singular point (module doc).
+fn jacobi_curves(
+    mesh: &BivariateMesh,
+    arr: &Arrangement,
+    fibers: &[Vec<sheets::Component>],
+    glued: &sheets::SheetLabels,
+    label: &dyn Fn(u32) -> Option<u8>,
+    point_of_node: &HashMap<u32, u32>,
+) -> Result<Vec<JacobiCurve>> {
+    let cx = mesh.complex();
+    let n_arcs = arr.half_edges.len() / 2;
+    let mut uf = UnionFind::new(n_arcs);
+    let is_jacobi = |arc: usize| label(arr.half_edges[2 * arc].edge).is_some();
+    // Arcs of one edge are consecutive, a → b.
+    let mut at_vertex: HashMap<u32, Vec<usize>> = HashMap::new();
+    let mut arc = 0;
+    while arc < n_arcs {
+        let e = arr.half_edges[2 * arc].edge;
+        let mut end = arc;
+        while end < n_arcs && arr.half_edges[2 * end].edge == e {
+            end += 1;
+        }
+        if is_jacobi(arc) {
+            for x in arc + 1..end {
+                let node = arr.half_edges[2 * x].origin;
+                if !point_of_node.contains_key(&node) {
+                    uf.union(x as u32 - 1, x as u32);
+                }
+            }
+            at_vertex.entry(arr.half_edges[2 * arc].origin).or_default().push(arc);
+            at_vertex.entry(arr.half_edges[2 * (end - 1) + 1].origin).or_default().push(end - 1);
+        }
+        arc = end;
+    }
+    for (node, arcs) in &at_vertex {
+        if !point_of_node.contains_key(node) && arcs.len() == 2 {
+            uf.union(arcs[0] as u32, arcs[1] as u32);
+        }
+    }
+    let (class, _) = uf.labels();
+    let tris = cx.triangles();
+    let mut by_class: std::collections::BTreeMap<u32, Vec<usize>> = std::collections::BTreeMap::new();
+    for a in (0..n_arcs).filter(|&a| is_jacobi(a)) {
+        by_class.entry(class[a]).or_default().push(a);
+    }
+    let mut curves = Vec::new();
+    for arcs in by_class.values() {
+        let mut edges = BTreeSet::new();
+        let mut sheets = BTreeSet::new();
+        let mut ends = BTreeSet::new();
+        let mut labels = BTreeSet::new();
+        for &a in arcs {
+            let h = 2 * a;
+            let e = arr.half_edges[h].edge;
+            edges.insert(e);
+            labels.insert(label(e).unwrap_or(0));
+            let [x, y] = cx.edges()[e as usize];
+            for f in [arr.half_edges[h].face, arr.half_edges[h + 1].face] {
+                for (c, comp) in fibers[f as usize].iter().enumerate() {
+                    if comp.touches(tris, x, y) {
+                        sheets.insert(glued.of(f, c));
+                    }
+                }
+            }
+            for node in [arr.half_edges[h].origin, arr.half_edges[h + 1].origin] {
+                if let Some(&p) = point_of_node.get(&node) {
+                    ends.insert(p);
+                }
+            }
+        }
+        if labels.len() != 1 {
+            return Err(Error::Internal(format!("a Jacobi curve through edges {edges:?} has labels {labels:?}")));
+        }
+        curves.push(JacobiCurve {
+            id: curves.len() as u32,
+            label: labels.into_iter().next().unwrap_or(0),
+            edges: edges.into_iter().collect(),
+            arcs: arcs.len(),
+            sheets: sheets.into_iter().collect(),
+            ends: ends.into_iter().collect(),
+            entries: Vec::new(),
+        });
+    }
+    Ok(curves)
+}
+
+/// An outcome as one word: the entry id, `class:<id>`, or its name.
+fn outcome_name(o: &crate::classify::Outcome) -> String {
+    match o {
+        crate::classify::Outcome::Found(id) => id.clone(),
+        crate::classify::Outcome::KnownClass { class, .. } => format!("class:{class}"),
+        other => other.name().to_string(),
+    }
+}
+
+/// The exact area as a decimal with 12 significant digits and as a fraction.
+fn area_json(q: &Rational) -> Value {
+    json!({"decimal": q.to_f64().map(|x| format!("{x:.12e}")), "exact": q.to_string()})
+}
+
+/// The Reeb space as JSON (docs/REEB_SPACE.md): `stats`, `sheets`, `curves`,
+/// `points`, `totals`.
+pub fn to_json(rs: &ReebSpace) -> Value {
+    let sheets: Vec<Value> = rs
+        .sheets
+        .iter()
+        .map(|s| {
+            json!({
+                "id": s.id,
+                "faces": s.faces,
+                "area": area_json(&s.area),
+                "fibers": match s.fibers { Fibers::Circles => "circles", Fibers::Arcs => "arcs" },
+                "tetrahedra": s.tets,
+            })
+        })
+        .collect();
+    let curves: Vec<Value> = rs
+        .curves
+        .iter()
+        .map(|c| {
+            json!({
+                "id": c.id,
+                "label": crate::jacobi::label_text(c.label),
+                "edges": c.edges,
+                "arcs": c.arcs,
+                "sheets": c.sheets,
+                "ends": c.ends,
+                "entries": c.entries,
+            })
+        })
+        .collect();
+    let points: Vec<Value> = rs
+        .points
+        .iter()
+        .map(|p| {
+            let walk: Vec<Value> = p
+                .walk
+                .regions
+                .iter()
+                .map(|r| match r.label {
+                    None => json!({"region": "regular", "sheets": r.sheets}),
+                    Some(l) => json!({"region": "jacobi", "label": crate::jacobi::label_text(l), "passing": r.sheets}),
+                })
+                .collect();
+            json!({
+                "id": p.id,
+                "item": item_json(&p.item),
+                "local_signature": p.local_signature,
+                "walk": walk,
+                "curves": p.curves,
+            })
+        })
+        .collect();
+    let s = &rs.stats;
+    let agree = rs.points.iter().filter(|p| p.local_signature == p.item.signature).count();
+    json!({
+        "method": "all-edges arrangement (THEORY §9.3, the definition)",
+        "stats": {
+            "vertices": s.vertices, "edges": s.edges, "tetrahedra": s.tetrahedra,
+            "jacobi_edges": s.jacobi_edges, "arrangement_nodes": s.nodes,
+            "crossings": s.crossings, "arcs": s.arcs, "faces": s.faces,
+            "separated_crossings": s.separated_crossings,
+        },
+        "totals": {
+            "sheets": rs.sheets.len(),
+            "curves": rs.curves.len(),
+            "points": rs.points.len(),
+            "local_equals_global": agree,
+        },
+        "sheets": sheets,
+        "curves": curves,
+        "points": points,
+    })
+}
