@@ -24,7 +24,7 @@ use reebcat::map::BivariateMap;
 use reebcat::mesh::Complex;
 use reebcat::reeb_space::arrangement::Arrangement;
 use reebcat::reeb_space::sheets::{face_fibers, glue};
-use reebcat::reeb_space::{reeb_space, to_json};
+use reebcat::reeb_space::{reeb_space, reeb_space_by, to_json, Method};
 
 fn reebcat() -> std::process::Command {
     let mut c = std::process::Command::new(env!("CARGO_BIN_EXE_reebcat"));
@@ -54,8 +54,20 @@ const MAX_FACES_FOR_AREAS: usize = 600;
 /// Runs every check on one mesh; returns the number of singular points checked.
 fn check(name: &str, cx: &Complex, map: &BivariateMap) -> usize {
     let census = classify(cx, map, None).unwrap_or_else(|e| panic!("{name}: classify: {e}"));
-    let rs = reeb_space(cx, map, &census).unwrap_or_else(|e| panic!("{name}: reeb space: {e}"));
-    for p in &rs.points {
+    let fast = reeb_space(cx, map, &census).unwrap_or_else(|e| panic!("{name}: reeb space: {e}"));
+    let rs = reeb_space_by(cx, map, &census, Method::Definition).unwrap_or_else(|e| panic!("{name}: definition: {e}"));
+    // The traversal's object is the definition's: the same sheets (by area and
+    // fibers), points (by simplex and walk graph), curves (by edges).
+    let key = |r: &reebcat::reeb_space::ReebSpace| {
+        let mut sheets: Vec<String> = r.sheets.iter().map(|s| format!("{} {:?}", s.area, s.fibers)).collect();
+        sheets.sort();
+        let points: Vec<(String, String)> = r.points.iter().map(|p| (p.item.simplex.clone(), p.local_signature.clone())).collect();
+        let mut curves: Vec<(Vec<u32>, usize, usize)> = r.curves.iter().map(|c| (c.edges.clone(), c.sheets.len(), c.ends.len())).collect();
+        curves.sort();
+        (sheets, points, curves)
+    };
+    assert_eq!(key(&fast), key(&rs), "{name}: the traversal and the definition differ");
+    for p in fast.points.iter().chain(&rs.points) {
         assert_eq!(
             p.local_signature, p.item.signature,
             "{name}: {} — the Reeb space reads {}, classify names {}",
@@ -277,4 +289,76 @@ fn a_mesh_in_two_pieces_is_refused_with_a_message() {
         Err(e) => assert!(e.to_string().contains("not connected"), "{e}"),
         Ok(rs) => panic!("two components accepted: {} sheets", rs.sheets.len()),
     }
+}
+
+/// The traversal's sheets (Jacobi edges and connectors arranged, markers across
+/// regular crossings) against the definition's (every edge arranged): every node
+/// `(h, c)` of the traversal is a face of the all-edges arrangement with one of
+/// its components, and the two partitions must agree — no traversal sheet spans
+/// two sheets of the definition, none of those is split, none is missed.
+fn compare_traversal(name: &str, cx: &Complex, map: &BivariateMap) -> usize {
+    use reebcat::reeb_space::arrangement::Node;
+    let mesh = BivariateMesh::new(cx, map).unwrap();
+    let labels = reebcat::reeb_space::jacobi_labels(&mesh).unwrap();
+    let all: Vec<u32> = (0..cx.n_edges() as u32).collect();
+    let arr = Arrangement::new(&mesh, &all).unwrap();
+    let fibers = face_fibers(&mesh, &arr).unwrap();
+    let glued = glue(&mesh, &arr, &fibers).unwrap();
+    let tr = reebcat::reeb_space::traverse::traverse(&mesh, &|e| labels[e as usize])
+        .unwrap_or_else(|e| panic!("{name}: traversal: {e}"));
+    let mut crossing_node = std::collections::HashMap::new();
+    for (n, node) in arr.nodes.iter().enumerate() {
+        if let Node::Crossing { e1, e2 } = node {
+            crossing_node.insert((*e1, *e2), n as u32);
+        }
+    }
+    let mut to_brute = vec![u32::MAX; tr.n_sheets];
+    let mut seen = vec![false; glued.n_sheets];
+    for h in 0..tr.arr.half_edges.len() as u32 {
+        let he = &tr.arr.half_edges[h as usize];
+        let bn = match tr.arr.nodes[he.origin as usize] {
+            Node::Vertex(v) => arr.vertex_node[v as usize],
+            Node::Crossing { e1, e2 } => crossing_node[&(e1, e2)],
+        };
+        let bh = *arr.rotation[bn as usize]
+            .iter()
+            .find(|&&x| arr.half_edges[x as usize].edge == he.edge && arr.half_edges[x as usize].forward == he.forward)
+            .unwrap();
+        let face = arr.half_edges[bh as usize].face;
+        let brute = &fibers[face as usize];
+        assert_eq!(brute.len(), tr.fibers[h as usize].len(), "{name}: half-edge {h}: fiber components");
+        for (c, comp) in tr.fibers[h as usize].iter().enumerate() {
+            let j = brute.iter().position(|b| b == comp).unwrap_or_else(|| panic!("{name}: half-edge {h}: component {c}"));
+            let (t, b) = (tr.of(h, c) as usize, glued.of(face, j));
+            assert!(to_brute[t] == u32::MAX || to_brute[t] == b, "{name}: a traversal sheet spans two sheets");
+            to_brute[t] = b;
+            seen[b as usize] = true;
+        }
+    }
+    let mut hit = to_brute.clone();
+    hit.sort_unstable();
+    hit.dedup();
+    assert_eq!(hit.len(), tr.n_sheets, "{name}: a sheet of the definition is split by the traversal");
+    assert!(seen.iter().all(|&s| s), "{name}: the traversal misses a sheet");
+    tr.n_sheets
+}
+
+#[test]
+fn the_traversal_finds_the_sheets_of_the_definition_on_1000_random_meshes() {
+    let (mut meshes, mut sheets, mut bounded) = (0, 0, 0);
+    for i in 0..2800u64 {
+        let (name, cx, map) = if i % 2 == 0 {
+            reebcat::verify::nth_mesh(31, i / 2).unwrap()
+        } else {
+            reebcat::verify::nth_boundary_mesh(31, i / 2).unwrap()
+        };
+        if cx.n_edges() > 90 {
+            continue;
+        }
+        sheets += compare_traversal(&name, &cx, &map);
+        meshes += 1;
+        bounded += usize::from(!cx.is_closed());
+    }
+    assert!(meshes >= 1000 && bounded >= 350, "{meshes} meshes ({bounded} with boundary)");
+    assert!(sheets > 5000, "{sheets} sheets");
 }

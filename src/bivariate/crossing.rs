@@ -52,6 +52,13 @@ fn edges_cross(mesh: &BivariateMesh, e1: u32, e2: u32) -> bool {
 /// intersection of the two boxes (a cell both boxes meet), so no set of seen
 /// pairs is kept; the cells are processed in parallel (rayon).
 pub fn crossings(mesh: &BivariateMesh, edges: &[u32]) -> Vec<Crossing> {
+    crossings_where(mesh, edges, &|_, _| true)
+}
+
+/// The crossings among the images of `edges` of the pairs `(e1, e2)` that
+/// `wanted` accepts (asked before the exact test), sorted: e.g. the crossings of
+/// a few edges with all others, with the same grid as [`crossings`].
+pub fn crossings_where(mesh: &BivariateMesh, edges: &[u32], wanted: &(dyn Fn(u32, u32) -> bool + Sync)) -> Vec<Crossing> {
     use rayon::prelude::*;
     let cx = mesh.complex();
     let vals = mesh.values();
@@ -113,7 +120,7 @@ pub fn crossings(mesh: &BivariateMesh, edges: &[u32]) -> Vec<Crossing> {
                         continue;
                     }
                     let (e1, e2) = (edges[i].min(edges[j]), edges[i].max(edges[j]));
-                    if edges_cross(mesh, e1, e2) {
+                    if wanted(e1, e2) && edges_cross(mesh, e1, e2) {
                         found.push(Crossing {
                             e1,
                             e2,

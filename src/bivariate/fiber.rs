@@ -121,6 +121,14 @@ impl<'a> BivariateMesh<'a> {
         );
         f
     }
+    /// The bounding box `[x0, x1, y0, y1]` of tetrahedron `t`'s image, widened by
+    /// the margin [`Self::may_contain`] allows: a grid that files every
+    /// tetrahedron under the cells its widened box meets finds every candidate.
+    pub fn tet_box(&self, t: u32) -> [f64; 4] {
+        let b = &self.tet_bbox[t as usize];
+        let m = |x: f64| 1e-9 * (1.0 + x.abs());
+        [b[0] - m(b[0]), b[1] + m(b[1]), b[2] - m(b[2]), b[3] + m(b[3])]
+    }
     /// Whether `q`'s base point may lie in the image of tetrahedron `t` (conservative).
     fn may_contain(&self, t: usize, q: Point) -> bool {
         let b = &self.tet_bbox[t];
@@ -325,19 +333,28 @@ pub fn fiber_unculled(mesh: &BivariateMesh, probe: &Probe) -> Fiber {
     fiber_impl(mesh, probe, |_| true, false)
 }
 
+/// The fiber over `probe` from the tetrahedra `candidates` (increasing, without
+/// repeats), which must include every tetrahedron whose image may contain the
+/// probe (e.g. those a grid of bounding boxes gives for it): output-sensitive
+/// fibers for callers that locate tetrahedra themselves.
+pub fn fiber_among(mesh: &BivariateMesh, probe: &Probe, candidates: &[u32]) -> Fiber {
+    fiber_from(mesh, probe, candidates.iter().copied(), true)
+}
+
 fn fiber_impl(
     mesh: &BivariateMesh,
     probe: &Probe,
     keep: impl Fn(u32) -> bool,
     cull: bool,
 ) -> Fiber {
+    fiber_from(mesh, probe, (0..mesh.cx.n_tets() as u32).filter(|&t| keep(t)), cull)
+}
+
+fn fiber_from(mesh: &BivariateMesh, probe: &Probe, tets: impl Iterator<Item = u32>, cull: bool) -> Fiber {
     let q = probe.approx();
     let mut act = TetActivity::with_culling(mesh, probe.clone(), cull);
     let mut raw: Vec<(u32, Vec<Face>)> = Vec::new();
-    for t in 0..mesh.cx.n_tets() as u32 {
-        if !keep(t) {
-            continue;
-        }
+    for t in tets {
         let f = act.active_faces(t);
         if !f.is_empty() {
             raw.push((t, f));

@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 
 use clap::Args;
-use reebcat::reeb_space::{reeb_space, to_json};
+use reebcat::reeb_space::{reeb_space_by, to_json, Method};
 use reebcat::{Error, Result};
 
 use super::classify::census_against;
@@ -31,9 +31,21 @@ pub struct ReebSpaceArgs {
     /// to FILE (`-`: standard output).
     #[arg(long, value_name = "FILE")]
     dot: Option<PathBuf>,
+    /// How the sheets are found: `traverse` arranges the Jacobi edges only and carries
+    /// fiber components across regular crossings; `definition` arranges every edge
+    /// image (THEORY §9.3: the reference, quadratic).
+    #[arg(long, value_enum, default_value = "traverse")]
+    method: MethodArg,
     /// No progress on standard error, and no note of the files written.
     #[arg(long, short)]
     quiet: bool,
+}
+
+/// `--method`.
+#[derive(clap::ValueEnum, Clone, Copy, Debug)]
+enum MethodArg {
+    Traverse,
+    Definition,
 }
 
 /// Runs `reebcat reeb-space`; exits 1 when the Reeb space read round a singular
@@ -43,13 +55,17 @@ pub fn run(a: ReebSpaceArgs) -> Result<i32> {
     if [a.json, a.out.as_deref().is_some_and(is_stdout), a.dot.as_deref().is_some_and(is_stdout)].iter().filter(|&&x| x).count() > 1 {
         return Err(Error::Input("only one of --json, --out - and --dot - can use standard output".into()));
     }
+    let method = match a.method {
+        MethodArg::Traverse => Method::Traverse,
+        MethodArg::Definition => Method::Definition,
+    };
     let (data, map) = load(&a.mesh, &a.map)?;
     let ties = ties(&data, &map);
     let (census, cat_path, _) = census_against(&data.complex, &map, a.catalog.as_deref(), a.quiet)?;
     if !a.quiet {
-        eprintln!("reeb-space: arranging every edge image of {} edges", data.complex.n_edges());
+        eprintln!("reeb-space: sheets by {} ({} edges)", method.name(), data.complex.n_edges());
     }
-    let rs = reeb_space(&data.complex, &map, &census)?;
+    let rs = reeb_space_by(&data.complex, &map, &census, method)?;
     let mut v = to_json(&rs);
     v["catalogue"] = serde_json::json!(cat_path.as_ref().map(|p| p.display().to_string()));
     v["ties_broken_symbolically"] =
@@ -78,7 +94,11 @@ pub fn run(a: ReebSpaceArgs) -> Result<i32> {
             "mesh: {} vertices, {} edges, {} tetrahedra, {} Jacobi edges",
             s.vertices, s.edges, s.tetrahedra, s.jacobi_edges
         );
-        outln!("arrangement of every edge image: {} crossings, {} arcs, {} faces", s.crossings, s.arcs, s.faces);
+        let what = match s.method {
+            Method::Traverse => "arrangement of the Jacobi and connector edges",
+            Method::Definition => "arrangement of every edge image",
+        };
+        outln!("{what}: {} crossings, {} arcs, {} faces", s.crossings, s.arcs, s.faces);
         if !ties.is_empty() {
             outln!(
                 "note: the map is not generic ({}); the ties were broken symbolically (simulation of simplicity by vertex index, THEORY §1)",

@@ -133,21 +133,10 @@ impl Arrangement {
         let mut arc_nodes: Vec<[u32; 2]> = Vec::new();
         for &e in edges {
             let [a, b] = cx.edges()[e as usize];
-            let mut mid = std::mem::take(&mut along[e as usize]);
-            mid.sort_by(|&p, &q| {
-                let [g, h] = cx.edges()[other_edge(q, e) as usize];
-                let s = probe(p).orient(exact, g, h);
-                if s == Sign::Zero {
-                    // Two crossings of one edge at one perturbed point: impossible
-                    // under simulation of simplicity.
-                    return Ordering::Equal;
-                }
-                if s == exact.orient(g, h, a) {
-                    Ordering::Less
-                } else {
-                    Ordering::Greater
-                }
-            });
+            let mid = std::mem::take(&mut along[e as usize]);
+            let lines: Vec<[u32; 2]> = mid.iter().map(|&p| cx.edges()[other_edge(p, e) as usize]).collect();
+            let probes: Vec<&Probe> = mid.iter().map(|&p| probe(p)).collect();
+            let mid: Vec<u32> = sort_along(exact, a, &probes, &lines).into_iter().map(|i| mid[i]).collect();
             let mut chain = vec![vertex_node[a as usize]];
             chain.extend(mid);
             chain.push(vertex_node[b as usize]);
@@ -176,31 +165,7 @@ impl Arrangement {
             match nodes[node] {
                 Node::Vertex(v) => {
                     let far: Vec<u32> = rot.iter().map(|&h| toward(&half_edges[h as usize])).collect();
-                    let w0 = far[0];
-                    // (half-plane rank, far vertex) sorted counterclockwise from w0.
-                    let rank = |w: u32| -> u8 {
-                        if w == w0 {
-                            0
-                        } else if exact.orient(v, w0, w) == Sign::Positive {
-                            1
-                        } else {
-                            2
-                        }
-                    };
-                    let mut order: Vec<usize> = (0..rot.len()).collect();
-                    order.sort_by(|&i, &j| {
-                        let (wi, wj) = (far[i], far[j]);
-                        rank(wi).cmp(&rank(wj)).then_with(|| {
-                            if wi == wj {
-                                Ordering::Equal
-                            } else if exact.orient(v, wi, wj) == Sign::Positive {
-                                Ordering::Less
-                            } else {
-                                Ordering::Greater
-                            }
-                        })
-                    });
-                    *rot = order.into_iter().map(|i| rot[i]).collect();
+                    *rot = sort_ccw(exact, v, &far).into_iter().map(|i| rot[i]).collect();
                 }
                 Node::Crossing { e1, .. } => {
                     let [a, b] = cx.edges()[e1 as usize];
@@ -350,6 +315,56 @@ impl Arrangement {
     pub fn face_probe(&self, mesh: &BivariateMesh, f: u32) -> Probe {
         self.left_of(mesh, self.face_start[f as usize])
     }
+}
+
+/// The order of points `probes[i]` on the image of an edge starting at vertex
+/// `a`, each the crossing with the line of `lines[i]`: `P` comes before `Q` iff
+/// `P` lies on `a`'s side of `Q`'s line (exact; two crossings of one edge never
+/// coincide under simulation of simplicity).
+pub fn sort_along(exact: &ExactMap, a: u32, probes: &[&Probe], lines: &[[u32; 2]]) -> Vec<usize> {
+    let mut order: Vec<usize> = (0..probes.len()).collect();
+    order.sort_by(|&i, &j| {
+        let [g, h] = lines[j];
+        let s = probes[i].orient(exact, g, h);
+        if i == j || s == Sign::Zero {
+            Ordering::Equal
+        } else if s == exact.orient(g, h, a) {
+            Ordering::Less
+        } else {
+            Ordering::Greater
+        }
+    });
+    order
+}
+
+/// The order in which the directions `F(far[i]) − F(v)` turn counterclockwise,
+/// starting at `far[0]`: by the half-plane of `far[0]`'s line, then by `orient(v,
+/// w₁, w₂)` (exact with simulation of simplicity, never zero for distinct vertices).
+pub fn sort_ccw(exact: &ExactMap, v: u32, far: &[u32]) -> Vec<usize> {
+    let w0 = far[0];
+    let rank = |w: u32| -> u8 {
+        if w == w0 {
+            0
+        } else if exact.orient(v, w0, w) == Sign::Positive {
+            1
+        } else {
+            2
+        }
+    };
+    let mut order: Vec<usize> = (0..far.len()).collect();
+    order.sort_by(|&i, &j| {
+        let (wi, wj) = (far[i], far[j]);
+        rank(wi).cmp(&rank(wj)).then_with(|| {
+            if wi == wj {
+                Ordering::Equal
+            } else if exact.orient(v, wi, wj) == Sign::Positive {
+                Ordering::Less
+            } else {
+                Ordering::Greater
+            }
+        })
+    });
+    order
 }
 
 /// The unperturbed limit of the crossing of the perturbed images of `ab` and

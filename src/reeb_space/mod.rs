@@ -28,6 +28,7 @@
 
 pub mod arrangement;
 pub mod sheets;
+pub mod traverse;
 pub mod walk;
 
 use std::collections::{BTreeSet, HashMap};
@@ -47,7 +48,7 @@ use crate::mesh::Complex;
 use crate::signature::RawSignature;
 
 use arrangement::{Arrangement, Node};
-use sheets::{face_fibers, glue};
+use sheets::{face_fibers, glue, Component};
 use walk::Walk;
 
 /// What the fibers of a sheet are.
@@ -63,14 +64,16 @@ pub enum Fibers {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Sheet {
     pub id: u32,
-    /// The faces of the all-edges arrangement it covers, with multiplicity (a
+    /// The faces of the method's arrangement it covers, with multiplicity (a
     /// sheet covering a face twice counts it twice).
     pub faces: usize,
     /// Its exact range area: the sum of its faces' areas, with multiplicity.
     pub area: Rational,
     pub fibers: Fibers,
-    /// The tetrahedra its fibers pass through, increasing: its domain region.
-    pub tets: Vec<u32>,
+    /// The tetrahedra its fibers pass through, increasing: its domain region
+    /// (`None` from [`Method::Traverse`], which sees the fibers over the faces of
+    /// the Jacobi arrangement's sides only).
+    pub tets: Option<Vec<u32>>,
 }
 
 /// A Jacobi curve (1-sheet).
@@ -109,7 +112,7 @@ pub struct SingularPoint {
 }
 
 /// Sizes of the computation.
-#[derive(Clone, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Stats {
     pub vertices: usize,
     pub edges: usize,
@@ -122,6 +125,9 @@ pub struct Stats {
     pub faces: usize,
     /// Crossings of two Jacobi edges whose singular fibers stay apart.
     pub separated_crossings: u64,
+    /// The method; the arrangement above is its (all edges, or Jacobi edges and
+    /// connectors).
+    pub method: Method,
 }
 
 /// The Reeb space.
@@ -143,19 +149,117 @@ pub fn reeb_space_in(cx: &Complex, map: &BivariateMap, cat: Option<&Index>) -> R
 /// `census`, which must be [`classify`]'s census of the same mesh and map (with
 /// whatever catalogue the caller looked it up in).
 pub fn reeb_space(cx: &Complex, map: &BivariateMap, census: &Census) -> Result<ReebSpace> {
+    reeb_space_by(cx, map, census, Method::Traverse)
+}
+
+/// How the sheets are found.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Method {
+    /// The Jacobi edges arranged, markers across regular crossings ([`traverse`]).
+    Traverse,
+    /// Every edge arranged, the definition of THEORY §9.3 ([`sheets`]): the reference.
+    Definition,
+}
+
+impl Method {
+    /// `traverse` or `definition`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Traverse => "traverse",
+            Method::Definition => "definition",
+        }
+    }
+}
+
+/// What the assembly needs of a method: an arrangement whose every half-edge
+/// knows the fiber components over the face on its left and their sheets, and
+/// the sectors round any node.
+trait Sides {
+    fn arr(&self) -> &Arrangement;
+    fn comps(&self, h: u32) -> &[Component];
+    fn sheet(&self, h: u32, c: usize) -> u32;
+    fn n_sheets(&self) -> usize;
+    fn sectors(&self, mesh: &BivariateMesh, n: u32) -> Result<walk::Sectors<'_>>;
+    /// Whether every face of the all-edges arrangement is seen, so that the
+    /// tetrahedra of each sheet are all listed.
+    fn whole_domain(&self) -> bool;
+}
+
+/// The definition's data: the all-edges arrangement, fibers per face, sheets.
+struct Definition {
+    arr: Arrangement,
+    fibers: Vec<Vec<Component>>,
+    glued: sheets::SheetLabels,
+}
+
+impl Sides for Definition {
+    fn arr(&self) -> &Arrangement {
+        &self.arr
+    }
+    fn comps(&self, h: u32) -> &[Component] {
+        &self.fibers[self.arr.half_edges[h as usize].face as usize]
+    }
+    fn sheet(&self, h: u32, c: usize) -> u32 {
+        self.glued.of(self.arr.half_edges[h as usize].face, c)
+    }
+    fn n_sheets(&self) -> usize {
+        self.glued.n_sheets
+    }
+    fn sectors(&self, _: &BivariateMesh, n: u32) -> Result<walk::Sectors<'_>> {
+        Ok(walk::arrangement_sectors(&self.arr, n, &|h| self.comps(h), &|h, c| self.sheet(h, c)))
+    }
+    fn whole_domain(&self) -> bool {
+        true
+    }
+}
+
+impl Sides for traverse::Traversal {
+    fn arr(&self) -> &Arrangement {
+        &self.arr
+    }
+    fn comps(&self, h: u32) -> &[Component] {
+        &self.fibers[h as usize]
+    }
+    fn sheet(&self, h: u32, c: usize) -> u32 {
+        self.of(h, c)
+    }
+    fn n_sheets(&self) -> usize {
+        self.n_sheets
+    }
+    fn sectors(&self, mesh: &BivariateMesh, n: u32) -> Result<walk::Sectors<'_>> {
+        traverse::Traversal::sectors(self, mesh, n)
+    }
+    fn whole_domain(&self) -> bool {
+        false
+    }
+}
+
+/// [`reeb_space`] by the given method.
+pub fn reeb_space_by(cx: &Complex, map: &BivariateMap, census: &Census, method: Method) -> Result<ReebSpace> {
     let mesh = BivariateMesh::new(cx, map)?;
-    let js = JacobiSet::new(&mesh);
-    let labels: Vec<Option<u8>> = js
-        .edges
-        .iter()
-        .map(|t| if t.kind().is_regular() { Ok(None) } else { t.label().map(Some) })
-        .collect::<Result<_>>()?;
+    let labels = jacobi_labels(&mesh)?;
     let label = |e: u32| labels[e as usize];
-    let all: Vec<u32> = (0..cx.n_edges() as u32).collect();
-    let arr = Arrangement::new(&mesh, &all)?;
-    let fibers = face_fibers(&mesh, &arr)?;
-    let glued = glue(&mesh, &arr, &fibers)?;
-    let sheets = sheet_records(&mesh, &arr, &fibers, &glued);
+    match method {
+        Method::Definition => {
+            let all: Vec<u32> = (0..cx.n_edges() as u32).collect();
+            let arr = Arrangement::new(&mesh, &all)?;
+            let fibers = face_fibers(&mesh, &arr)?;
+            let glued = glue(&mesh, &arr, &fibers)?;
+            assemble(&mesh, &Definition { arr, fibers, glued }, &labels, census, method)
+        }
+        Method::Traverse => {
+            let tr = traverse::traverse(&mesh, &label)?;
+            assemble(&mesh, &tr, &labels, census, method)
+        }
+    }
+}
+
+/// The sheets, singular points and curves from a method's sides.
+fn assemble(mesh: &BivariateMesh, sides: &dyn Sides, labels: &[Option<u8>], census: &Census, method: Method) -> Result<ReebSpace> {
+    let cx = mesh.complex();
+    let arr = sides.arr();
+    let label = |e: u32| labels[e as usize];
+    let sheets = sheet_records(mesh, sides);
 
     // Singular points: the census items at vertices and crossings.
     let mut crossing_node: HashMap<[u32; 2], u32> = HashMap::new();
@@ -188,7 +292,8 @@ pub fn reeb_space(cx: &Complex, map: &BivariateMap, census: &Census) -> Result<R
             }
             _ => return Err(Error::Internal(format!("{}: unexpected simplex", it.simplex))),
         };
-        let w = walk::walk(&mesh, &arr, &fibers, &glued, node, &label)?
+        let sectors = sides.sectors(mesh, node)?;
+        let w = walk::walk(cx, &walk::node_star(cx, arr, node), &sectors, &label)?
             .ok_or_else(|| Error::Internal(format!("{}: classified as singular, but no Jacobi edge leaves its image", it.simplex)))?;
         if it.kind == Kind::Vertex && edge_like(&w.graph) {
             continue;
@@ -198,7 +303,7 @@ pub fn reeb_space(cx: &Complex, map: &BivariateMap, census: &Census) -> Result<R
         points.push(SingularPoint { id: points.len() as u32, item: it.clone(), walk: w, local_signature, curves: Vec::new() });
     }
 
-    let mut curves = jacobi_curves(&mesh, &arr, &fibers, &glued, &label, &point_of_node)?;
+    let mut curves = jacobi_curves(mesh, sides, &label, &point_of_node)?;
     for c in &mut curves {
         let names: BTreeSet<String> = c.edges.iter().filter_map(|e| edge_items.get(e)).map(|it| outcome_name(&it.outcome)).collect();
         c.entries = names.into_iter().collect();
@@ -222,8 +327,19 @@ pub fn reeb_space(cx: &Complex, map: &BivariateMap, census: &Census) -> Result<R
         arcs: arr.half_edges.len() / 2,
         faces: arr.n_faces(),
         separated_crossings: census.separated_crossings,
+        method,
     };
     Ok(ReebSpace { sheets, curves, points, stats })
+}
+
+/// The Jacobi label of every edge (`None`: regular): `k` of an interior edge,
+/// the boundary label of `j` of an edge of `∂M` (THEORY §9.1).
+pub fn jacobi_labels(mesh: &BivariateMesh) -> Result<Vec<Option<u8>>> {
+    JacobiSet::new(mesh)
+        .edges
+        .iter()
+        .map(|t| if t.kind().is_regular() { Ok(None) } else { t.label().map(Some) })
+        .collect()
 }
 
 /// Whether a vertex's signature graph is that of an edge of the same type: two
@@ -249,19 +365,16 @@ fn edge_like(g: &RawSignature) -> bool {
 /// with one `μ_S` telescope (`p × r + r × q = p × q` for `r` on `pq`), so only the
 /// corners where `μ_S` changes enter the sum. That keeps the exact rationals to the
 /// corners of the sheet's boundary instead of every crossing of the arrangement.
-fn sheet_records(
-    mesh: &BivariateMesh,
-    arr: &Arrangement,
-    fibers: &[Vec<sheets::Component>],
-    glued: &sheets::SheetLabels,
-) -> Vec<Sheet> {
-    let mut out: Vec<Sheet> = (0..glued.n_sheets as u32)
-        .map(|id| Sheet { id, faces: 0, area: Rational::zero(), fibers: Fibers::Circles, tets: Vec::new() })
+fn sheet_records(mesh: &BivariateMesh, sides: &dyn Sides) -> Vec<Sheet> {
+    let arr = sides.arr();
+    let n_sheets = sides.n_sheets();
+    let mut out: Vec<Sheet> = (0..n_sheets as u32)
+        .map(|id| Sheet { id, faces: 0, area: Rational::zero(), fibers: Fibers::Circles, tets: None })
         .collect();
-    let mut tets: Vec<BTreeSet<u32>> = vec![BTreeSet::new(); glued.n_sheets];
-    for (f, comps) in fibers.iter().enumerate() {
-        for (c, comp) in comps.iter().enumerate() {
-            let s = glued.of(f as u32, c) as usize;
+    let mut tets: Vec<BTreeSet<u32>> = vec![BTreeSet::new(); n_sheets];
+    for &h in &arr.face_start {
+        for (c, comp) in sides.comps(h).iter().enumerate() {
+            let s = sides.sheet(h, c) as usize;
             out[s].faces += 1;
             if comp.arc {
                 out[s].fibers = Fibers::Arcs;
@@ -269,12 +382,14 @@ fn sheet_records(
             tets[s].extend(comp.tets.iter().copied());
         }
     }
-    for (s, t) in out.iter_mut().zip(tets) {
-        s.tets = t.into_iter().collect();
+    if sides.whole_domain() {
+        for (s, t) in out.iter_mut().zip(tets) {
+            s.tets = Some(t.into_iter().collect());
+        }
     }
     let exact = mesh.exact();
     let mut positions: HashMap<u32, [Rational; 2]> = HashMap::new();
-    let mut twice: Vec<Rational> = vec![Rational::zero(); glued.n_sheets];
+    let mut twice: Vec<Rational> = vec![Rational::zero(); n_sheets];
     let mut cross = |p: u32, q: u32, mu: i64, s: u32, positions: &mut HashMap<u32, [Rational; 2]>| {
         let pp = positions.entry(p).or_insert_with(|| arr.position(exact, p)).clone();
         let qq = positions.entry(q).or_insert_with(|| arr.position(exact, q)).clone();
@@ -283,11 +398,10 @@ fn sheet_records(
     };
     let n_arcs = arr.half_edges.len() / 2;
     let mu_of = |arc: usize| -> std::collections::BTreeMap<u32, i64> {
-        let h = &arr.half_edges[2 * arc];
         let mut mu = std::collections::BTreeMap::new();
-        for (face, sign) in [(h.face, 1i64), (arr.half_edges[2 * arc + 1].face, -1)] {
-            for c in 0..fibers[face as usize].len() {
-                *mu.entry(glued.of(face, c)).or_insert(0) += sign;
+        for (h, sign) in [(2 * arc as u32, 1i64), (2 * arc as u32 + 1, -1)] {
+            for c in 0..sides.comps(h).len() {
+                *mu.entry(sides.sheet(h, c)).or_insert(0) += sign;
             }
         }
         mu.retain(|_, m| *m != 0);
@@ -331,13 +445,12 @@ fn sheet_records(
 /// singular point (module doc).
 fn jacobi_curves(
     mesh: &BivariateMesh,
-    arr: &Arrangement,
-    fibers: &[Vec<sheets::Component>],
-    glued: &sheets::SheetLabels,
+    sides: &dyn Sides,
     label: &dyn Fn(u32) -> Option<u8>,
     point_of_node: &HashMap<u32, u32>,
 ) -> Result<Vec<JacobiCurve>> {
     let cx = mesh.complex();
+    let arr = sides.arr();
     let n_arcs = arr.half_edges.len() / 2;
     let mut uf = UnionFind::new(n_arcs);
     let is_jacobi = |arc: usize| label(arr.half_edges[2 * arc].edge).is_some();
@@ -385,10 +498,10 @@ fn jacobi_curves(
             edges.insert(e);
             labels.insert(label(e).unwrap_or(0));
             let [x, y] = cx.edges()[e as usize];
-            for f in [arr.half_edges[h].face, arr.half_edges[h + 1].face] {
-                for (c, comp) in fibers[f as usize].iter().enumerate() {
+            for side in [h as u32, h as u32 + 1] {
+                for (c, comp) in sides.comps(side).iter().enumerate() {
                     if comp.touches(tris, x, y) {
-                        sheets.insert(glued.of(f, c));
+                        sheets.insert(sides.sheet(side, c));
                     }
                 }
             }
@@ -412,6 +525,13 @@ fn jacobi_curves(
         });
     }
     Ok(curves)
+}
+
+fn s_method(m: Method) -> &'static str {
+    match m {
+        Method::Traverse => "traverse (Jacobi edges and connectors arranged, markers across regular crossings)",
+        Method::Definition => "definition (every edge image arranged, THEORY §9.3)",
+    }
 }
 
 /// An outcome as one word: the entry id, `class:<id>`, or its name.
@@ -484,7 +604,7 @@ pub fn to_json(rs: &ReebSpace) -> Value {
     let s = &rs.stats;
     let agree = rs.points.iter().filter(|p| p.local_signature == p.item.signature).count();
     json!({
-        "method": "all-edges arrangement (THEORY §9.3, the definition)",
+        "method": s_method(rs.stats.method),
         "stats": {
             "vertices": s.vertices, "edges": s.edges, "tetrahedra": s.tetrahedra,
             "jacobi_edges": s.jacobi_edges, "arrangement_nodes": s.nodes,

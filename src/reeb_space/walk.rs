@@ -13,13 +13,13 @@
 //! is joined to the components meeting that edge's star on either side, and
 //! whose other nodes are the components passing it unchanged.
 
-use crate::bivariate::fiber::BivariateMesh;
+use crate::mesh::Complex;
 use crate::error::{Error, Result};
 use crate::signature::{JacobiRegion, RawSignature, RegularRegion};
 use crate::bivariate::fiber::UnionFind;
 
 use super::arrangement::{Arrangement, Node};
-use super::sheets::{Component, SheetLabels};
+use super::sheets::Component;
 
 /// One region of a walk, with the global sheets of its nodes.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -39,35 +39,62 @@ pub struct Walk {
     pub regions: Vec<WalkRegion>,
 }
 
-/// The walk round node `n`; `None` when no Jacobi edge leaves it (no singular
-/// point there). `label(e)` is the Jacobi label of edge `e` (`None` if regular).
-pub fn walk(
-    mesh: &BivariateMesh,
+/// The sectors round a node, counterclockwise: ray `i` runs along edge
+/// `edges[i]`, and the sector on its left has the fiber components `fibers[i]`
+/// with their global sheets `sheets[i]` where the caller knows them (at least on
+/// the left of every Jacobi ray).
+pub struct Sectors<'a> {
+    pub edges: Vec<u32>,
+    pub fibers: Vec<std::borrow::Cow<'a, [Component]>>,
+    pub sheets: Vec<Option<Vec<u32>>>,
+}
+
+/// The sectors of node `n` of an arrangement whose every face is a sector
+/// (the all-edges arrangement): the faces left of the half-edges leaving `n`.
+pub fn arrangement_sectors<'a>(
     arr: &Arrangement,
-    fibers: &[Vec<Component>],
-    sheets: &SheetLabels,
     n: u32,
-    label: &dyn Fn(u32) -> Option<u8>,
-) -> Result<Option<Walk>> {
-    let cx = mesh.complex();
-    let tris = cx.triangles();
-    let star: Vec<[u32; 2]> = match arr.nodes[n as usize] {
+    comps: &dyn Fn(u32) -> &'a [Component],
+    sheet: &dyn Fn(u32, usize) -> u32,
+) -> Sectors<'a> {
+    let rot = &arr.rotation[n as usize];
+    Sectors {
+        edges: rot.iter().map(|&h| arr.half_edges[h as usize].edge).collect(),
+        fibers: rot.iter().map(|&h| std::borrow::Cow::Borrowed(comps(h))).collect(),
+        sheets: rot.iter().map(|&h| Some((0..comps(h).len()).map(|c| sheet(h, c)).collect())).collect(),
+    }
+}
+
+/// The star a node's singular point lives in: `[v, v]` for a vertex image, the
+/// two edges for a crossing.
+pub fn node_star(cx: &Complex, arr: &Arrangement, n: u32) -> Vec<[u32; 2]> {
+    match arr.nodes[n as usize] {
         Node::Vertex(v) => vec![[v, v]],
         Node::Crossing { e1, e2 } => vec![cx.edges()[e1 as usize], cx.edges()[e2 as usize]],
-    };
-    let rot = &arr.rotation[n as usize];
-    let d = rot.len();
-    let jac: Vec<usize> = (0..d).filter(|&i| label(arr.half_edges[rot[i] as usize].edge).is_some()).collect();
+    }
+}
+
+/// The walk round a node with sectors `s` and star `star`; `None` when no Jacobi
+/// edge leaves it (no singular point there). `label(e)` is the Jacobi label of
+/// edge `e` (`None` if regular).
+pub fn walk(
+    cx: &Complex,
+    star: &[[u32; 2]],
+    s: &Sectors,
+    label: &dyn Fn(u32) -> Option<u8>,
+) -> Result<Option<Walk>> {
+    let n = format!("{star:?}");
+    let tris = cx.triangles();
+    let d = s.edges.len();
+    let jac: Vec<usize> = (0..d).filter(|&i| label(s.edges[i]).is_some()).collect();
     if jac.is_empty() {
         return Ok(None);
     }
-    // Local nodes: the near components of each sector (sector i: left of rot[i]).
-    let sector_face = |i: usize| arr.half_edges[rot[i % d] as usize].face;
     let mut first = Vec::with_capacity(d + 1);
     let mut near: Vec<Vec<usize>> = Vec::with_capacity(d);
     let mut total = 0usize;
     for i in 0..d {
-        let comps = &fibers[sector_face(i) as usize];
+        let comps = &s.fibers[i];
         let ids: Vec<usize> = (0..comps.len())
             .filter(|&c| star.iter().any(|&[a, b]| comps[c].touches(tris, a, b)))
             .collect();
@@ -76,14 +103,14 @@ pub fn walk(
         near.push(ids);
     }
     let node = |i: usize, k: usize| first[i % d] + k;
-    // Across half-edge rot[i]: right side is sector i − 1, left side sector i.
+    // Across ray i: right side is sector i − 1, left side sector i.
     // Returns (continuing pairs (right, left), touching right, touching left).
     type Crossed = (Vec<(usize, usize)>, Vec<usize>, Vec<usize>);
     let across = |i: usize| -> Result<Crossed> {
-        let e = arr.half_edges[rot[i % d] as usize].edge;
+        let e = s.edges[i % d];
         let [a, b] = cx.edges()[e as usize];
         let (ri, li) = ((i + d - 1) % d, i % d);
-        let (rc, lc) = (&fibers[sector_face(ri) as usize], &fibers[sector_face(li) as usize]);
+        let (rc, lc) = (&s.fibers[ri], &s.fibers[li]);
         let mut pairs = Vec::new();
         let (mut tr, mut tl) = (Vec::new(), Vec::new());
         for (k, &c) in near[li].iter().enumerate() {
@@ -97,7 +124,7 @@ pub fn walk(
                 continue;
             }
             let l = near[li].iter().position(|&x| lc[x] == rc[c]).ok_or_else(|| {
-                Error::Internal(format!("walk round node {n}: a component does not continue across edge {a}-{b}"))
+                Error::Internal(format!("walk round {n}: a component does not continue across edge {a}-{b}"))
             })?;
             pairs.push((k, l));
         }
@@ -118,7 +145,7 @@ pub fn walk(
             ([r], [l]) => uf.union(node(ri, *r) as u32, node(i, *l) as u32),
             _ => {
                 return Err(Error::Internal(format!(
-                    "walk round node {n}: a regular edge with {} and {} components in its star",
+                    "walk round {n}: a regular edge with {} and {} components in its star",
                     tr.len(),
                     tl.len()
                 )))
@@ -138,6 +165,7 @@ pub fn walk(
         let mut left = Vec::new();
         let mut right = Vec::new();
         let mut sheet_ids = Vec::new();
+        let mut roots = Vec::new();
         let (pairs_l, _, touch_l) = &jacobi_nodes[(t + m - 1) % m];
         let (pairs_r, touch_r, _) = &jacobi_nodes[t];
         let last = (end + d - 1) % d;
@@ -146,37 +174,44 @@ pub fn walk(
             // Its component in the last sector.
             let k_last = (0..near[last].len())
                 .find(|&x| uf.find(node(last, x) as u32) == root)
-                .ok_or_else(|| Error::Internal(format!("walk round node {n}: a region's node has no end")))?;
+                .ok_or_else(|| Error::Internal(format!("walk round {n}: a region's node has no end")))?;
             let lp = if touch_l.contains(&k) {
                 0
             } else {
                 1 + pairs_l.iter().position(|&(_, l)| l == k).ok_or_else(|| {
-                    Error::Internal(format!("walk round node {n}: no partner before region {t}"))
+                    Error::Internal(format!("walk round {n}: no partner before region {t}"))
                 })? as u32
             };
             let rp = if touch_r.contains(&k_last) {
                 0
             } else {
                 1 + pairs_r.iter().position(|&(r, _)| r == k_last).ok_or_else(|| {
-                    Error::Internal(format!("walk round node {n}: no partner after region {t}"))
+                    Error::Internal(format!("walk round {n}: no partner after region {t}"))
                 })? as u32
             };
             left.push(lp);
             right.push(rp);
-            let f = sector_face(start);
-            sheet_ids.push(sheets.of(f, near[start % d][k]));
+            let known = s.sheets[start % d]
+                .as_ref()
+                .ok_or_else(|| Error::Internal(format!("walk round {n}: no sheets left of a Jacobi ray")))?;
+            sheet_ids.push(known[near[start % d][k]]);
+            roots.push(root);
         }
         graph.regular.push(RegularRegion { left, right });
-        regions.push(WalkRegion { label: None, sheets: sheet_ids });
-        let h = rot[jac[t]];
-        let lab = label(arr.half_edges[h as usize].edge).unwrap_or(0);
+        regions.push(WalkRegion { label: None, sheets: sheet_ids.clone() });
+        let lab = label(s.edges[jac[t]]).unwrap_or(0);
+        // A passing node's sheet is its region node's.
         let passing: Vec<u32> = pairs_r
             .iter()
-            .map(|&(r, _)| sheets.of(sector_face(last), near[last][r]))
-            .collect();
+            .map(|&(r, _)| {
+                let root = uf.find(node(last, r) as u32);
+                roots.iter().position(|&x| x == root).map(|k| sheet_ids[k])
+            })
+            .collect::<Option<_>>()
+            .ok_or_else(|| Error::Internal(format!("walk round {n}: a passing component belongs to no region node")))?;
         graph.jacobi.push(JacobiRegion { label: lab, nodes: 1 + passing.len() as u32, singular: 0 });
         regions.push(WalkRegion { label: Some(lab), sheets: passing });
     }
-    graph.validate().map_err(|e| Error::Internal(format!("walk round node {n}: {e}")))?;
+    graph.validate().map_err(|e| Error::Internal(format!("walk round {n}: {e}")))?;
     Ok(Some(Walk { graph, regions }))
 }
