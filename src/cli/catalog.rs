@@ -307,10 +307,7 @@ pub fn run_catalog(a: CatalogArgs) -> Result<i32> {
             if piped && binary {
                 return Err(Error::Input("--binary needs --out FILE (the .bin goes next to it), not -".into()));
             }
-            super::out::write_catalogue(&out, &merged)?;
-            if binary {
-                catalog::codec::save(&out.with_extension("bin"), &merged)?;
-            }
+            super::out::write_catalogue_files(&out, binary, &merged)?;
             if !piped {
                 print_summary(&merged)?;
             }

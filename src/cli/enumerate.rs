@@ -152,16 +152,15 @@ pub fn run_enumerate(a: EnumerateArgs) -> Result<()> {
     if piped && a.binary {
         return Err(Error::Input("--binary needs --out FILE (the .bin goes next to it), not -".into()));
     }
+    // Before the run, which may take hours.
+    super::out::check_catalogue_files(&out, a.binary)?;
     let bar = Progress::new("enumerate", "work items", None, a.quiet);
     let start = std::time::Instant::now();
     let cat = with_threads(a.threads, || catalog::build::enumerate(&cfg, &|d, t| bar.set(d, t)));
     bar.finish();
     let cat = cat??;
     let secs = start.elapsed().as_secs_f64();
-    super::out::write_catalogue(&out, &cat)?;
-    if a.binary {
-        catalog::codec::save(&out.with_extension("bin"), &cat)?;
-    }
+    super::out::write_catalogue_files(&out, a.binary, &cat)?;
     if !a.quiet {
         // With `--out -` the table would mix with the data: it goes to standard error.
         if piped {

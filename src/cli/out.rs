@@ -46,6 +46,37 @@ pub fn write_output(path: &Path, bytes: &[u8]) -> Result<()> {
     }
 }
 
+/// The files of `--out OUT [--binary]`: OUT, and with `binary` the binary form
+/// next to it (OUT with the extension `.bin`).
+fn catalogue_files(out: &Path, binary: bool) -> Vec<PathBuf> {
+    let mut v = vec![out.to_path_buf()];
+    if binary {
+        v.push(out.with_extension("bin"));
+    }
+    v
+}
+
+/// Checks every file [`write_catalogue_files`] would write before any is
+/// ([`reebcat::io::check_target`]; `-` is standard output), so that a refused one
+/// does not leave the other replaced (issue 27, item 5).
+pub fn check_catalogue_files(out: &Path, binary: bool) -> Result<()> {
+    catalogue_files(out, binary)
+        .iter()
+        .filter(|p| !is_stdout(p))
+        .try_for_each(|p| reebcat::io::check_target(p).map(|_| ()))
+}
+
+/// Writes a catalogue's JSON to `out` and, with `binary`, its binary form next to
+/// it, both targets checked first ([`check_catalogue_files`]).
+pub fn write_catalogue_files(out: &Path, binary: bool, cat: &reebcat::catalog::Catalogue) -> Result<()> {
+    check_catalogue_files(out, binary)?;
+    write_catalogue(out, cat)?;
+    match catalogue_files(out, binary).get(1) {
+        Some(bin) => reebcat::catalog::codec::save(bin, cat),
+        None => Ok(()),
+    }
+}
+
 /// Writes a catalogue's JSON to `path` (or standard output for `-`); a file is
 /// streamed, never assembled in memory ([`reebcat::catalog::json::write_json`]).
 pub fn write_catalogue(path: &Path, cat: &reebcat::catalog::Catalogue) -> Result<()> {

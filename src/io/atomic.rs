@@ -2,10 +2,13 @@
 //! an interrupted run never leaves a truncated file (a killed part of a split run
 //! leaves no file and is simply rerun, docs/SPLIT-RUNS.md).
 //!
-//! Three things make that safe in practice:
+//! Four things make that safe in practice:
 //! * the target is checked first: a directory is refused, and a target that exists
 //!   but is not a regular file (a character device such as `/dev/stdout`, a FIFO)
 //!   is written in place — renaming over it would replace the device node;
+//! * the temporary file is created exclusively (`O_EXCL | O_NOFOLLOW`): a file or
+//!   symlink already at its path is never written through, truncated or removed,
+//!   and another name is tried;
 //! * the temporary file is owned by a [`TempFile`] guard that removes it on every
 //!   error path (its `Drop`);
 //! * while it exists its path is registered with a SIGINT/SIGTERM handler that
@@ -26,30 +29,46 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<()> {
 /// Writes what `write` writes to `path` atomically (see the module doc), through
 /// a buffer: for outputs too large to assemble in memory first.
 pub fn write_atomic_with(path: &Path, write: &mut dyn FnMut(&mut dyn Write) -> std::io::Result<()>) -> Result<()> {
-    match std::fs::metadata(path) {
-        Ok(m) if m.is_dir() => {
-            return Err(Error::Input(format!(
-                "{}: is a directory; the output must name a file",
-                path.display()
-            )))
-        }
-        Ok(m) if !m.is_file() => return write_in_place(path, write),
-        _ => {}
+    let name = check_target(path)?;
+    if std::fs::metadata(path).is_ok_and(|m| !m.is_file()) {
+        return write_in_place(path, write);
     }
     let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
     std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
-    let Some(name) = path.file_name().and_then(|n| n.to_str()) else {
-        return Err(Error::Input(format!("{}: the output must name a file", path.display())));
-    };
-    let (mut tmp, f) = TempFile::create(dir.join(format!(".{name}.{}.tmp", std::process::id())))?;
+    let (mut tmp, f) = TempFile::create_beside(dir, name)?;
     let mut buf = std::io::BufWriter::with_capacity(1 << 20, f);
     write(&mut buf).map_err(|e| Error::io(&tmp.path, e))?;
     let f = buf.into_inner().map_err(|e| Error::io(&tmp.path, e.into_error()))?;
     f.sync_all().map_err(|e| Error::io(&tmp.path, e))?;
     drop(f);
     std::fs::rename(&tmp.path, path).map_err(|e| Error::io(path, e))?;
-    tmp.renamed = true;
+    tmp.keep = true;
     Ok(())
+}
+
+/// Checks that [`write_atomic`] can write `path` without writing anything: it
+/// names a file (not a directory), and its folder exists or can be made (its
+/// nearest existing ancestor is a directory). Returns the file name. A command
+/// writing several outputs checks them all first, so that one refused target
+/// leaves the others as they were (issue 27, item 5).
+pub fn check_target(path: &Path) -> Result<&str> {
+    if std::fs::metadata(path).is_ok_and(|m| m.is_dir()) {
+        return Err(Error::Input(format!("{}: is a directory; the output must name a file", path.display())));
+    }
+    let Some(name) = path.file_name().and_then(|n| n.to_str()) else {
+        return Err(Error::Input(format!("{}: the output must name a file", path.display())));
+    };
+    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    if let Some(existing) = dir.ancestors().find(|a| a.as_os_str().is_empty() || a.exists()) {
+        if !existing.as_os_str().is_empty() && !existing.is_dir() {
+            return Err(Error::Input(format!(
+                "{}: {} is not a directory, so the output cannot be made there",
+                path.display(),
+                existing.display()
+            )));
+        }
+    }
+    Ok(name)
 }
 
 /// Writes to an existing non-regular file (device, FIFO) without replacing it.
@@ -60,27 +79,63 @@ fn write_in_place(path: &Path, write: &mut dyn FnMut(&mut dyn Write) -> std::io:
     buf.flush().map_err(|e| Error::io(path, e))
 }
 
-/// A temporary file that is removed when dropped, unless it was renamed into place.
+/// A temporary file that is removed when dropped, unless it is to be kept.
 struct TempFile {
     path: PathBuf,
-    renamed: bool,
+    /// Renamed into place, or never created by us: not to be removed.
+    keep: bool,
     slot: Option<usize>,
 }
 
+/// How many temporary names [`TempFile::create_beside`] tries before giving up.
+const TEMP_NAMES: u32 = 64;
+
 impl TempFile {
-    /// Creates (truncates) the file at `path` and registers it for signal cleanup.
+    /// Creates a new temporary file for the target `name` in `dir`:
+    /// `.<name>.<pid>.tmp`, or `.<name>.<pid>.<i>.tmp` when that exists. An
+    /// existing path is never opened, removed or followed: it may be a symlink
+    /// planted to make the write land elsewhere (issue 27, item 7), or the
+    /// leftover of a killed run with a recycled process id.
+    fn create_beside(dir: &Path, name: &str) -> Result<(TempFile, File)> {
+        let pid = std::process::id();
+        for i in 0..TEMP_NAMES {
+            let file = if i == 0 { format!(".{name}.{pid}.tmp") } else { format!(".{name}.{pid}.{i}.tmp") };
+            match TempFile::create(dir.join(file)) {
+                Err(Error::Io { source, .. }) if source.kind() == std::io::ErrorKind::AlreadyExists => continue,
+                other => return other,
+            }
+        }
+        Err(Error::Input(format!(
+            "{}: {TEMP_NAMES} temporary files .{name}.{pid}*.tmp already exist there; remove them",
+            dir.display()
+        )))
+    }
+
+    /// Creates the file at `path`, which must not exist (`O_CREAT | O_EXCL`, and
+    /// `O_NOFOLLOW`: a symlink at `path` is an error, never followed), and
+    /// registers it for signal cleanup.
     fn create(path: PathBuf) -> Result<(TempFile, File)> {
         // Registered before the file exists, so a signal in between cannot leak it.
         let slot = signals::register(&path);
-        let guard = TempFile { path, renamed: false, slot };
-        let f = File::create(&guard.path).map_err(|e| Error::io(&guard.path, e))?;
-        Ok((guard, f))
+        let mut guard = TempFile { path, keep: false, slot };
+        let mut options = std::fs::OpenOptions::new();
+        options.write(true).create_new(true);
+        #[cfg(unix)]
+        std::os::unix::fs::OpenOptionsExt::custom_flags(&mut options, libc::O_NOFOLLOW);
+        match options.open(&guard.path) {
+            Ok(f) => Ok((guard, f)),
+            Err(e) => {
+                // Not ours: whatever is at the path stays.
+                guard.keep = true;
+                Err(Error::io(&guard.path, e))
+            }
+        }
     }
 }
 
 impl Drop for TempFile {
     fn drop(&mut self) {
-        if !self.renamed {
+        if !self.keep {
             let _ = std::fs::remove_file(&self.path);
         }
         if let Some(slot) = self.slot {

@@ -1,0 +1,96 @@
+//! Issue 27, items 5 and 7: output files. A command writing two files checks both
+//! before writing either, and a temporary file never writes through a symlink
+//! planted at its path.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn reebcat(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_reebcat")).args(args).output().expect("runs");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("reebcat-targets-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn s(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+const SMALL: [&str; 7] = ["enumerate", "--vertex-degree", "4", "--edge-degree", "4", "--crossing-type", "2"];
+
+/// Item 5: `enumerate --binary --out x.json` with `x.bin` a directory was refused
+/// only after `x.json` had been replaced.
+#[test]
+fn enumerate_binary_checks_both_targets_before_writing_either() {
+    let d = scratch("enumerate");
+    let json = d.join("x.json");
+    std::fs::write(&json, "old").unwrap();
+    std::fs::create_dir(d.join("x.bin")).unwrap();
+    let (code, _, err) = reebcat(&[&SMALL[..], &["--binary", "-q", "--out", s(&json)]].concat());
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("x.bin") && err.contains("is a directory"), "{err}");
+    assert_eq!(std::fs::read_to_string(&json).unwrap(), "old", "x.json must be left as it was");
+}
+
+/// Item 5, the same pair written by `catalog merge --binary`.
+#[test]
+fn merge_binary_checks_both_targets_before_writing_either() {
+    let d = scratch("merge");
+    let whole = d.join("whole.json");
+    let (code, _, err) = reebcat(&[&SMALL[..], &["-q", "--out", s(&whole)]].concat());
+    assert_eq!(code, 0, "{err}");
+    let out = d.join("y.json");
+    std::fs::write(&out, "old").unwrap();
+    std::fs::create_dir(d.join("y.bin")).unwrap();
+    let (code, _, err) = reebcat(&["catalog", "merge", s(&whole), "--binary", "--out", s(&out)]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("is a directory"), "{err}");
+    assert_eq!(std::fs::read_to_string(&out).unwrap(), "old");
+}
+
+/// Item 7: a symlink planted at the temporary path `.x.json.<pid>.tmp` made the
+/// write land in the link's target. The temporary file is now created
+/// exclusively, never following a link, and the planted one is left alone.
+#[test]
+#[cfg(unix)]
+fn a_symlink_planted_at_the_temporary_path_is_not_followed() {
+    let d = scratch("symlink");
+    let victim = d.join("victim.txt");
+    std::fs::write(&victim, "precious").unwrap();
+    let target = d.join("x.json");
+    let planted = d.join(format!(".x.json.{}.tmp", std::process::id()));
+    std::os::unix::fs::symlink(&victim, &planted).unwrap();
+    reebcat::io::write_atomic(&target, b"new contents").unwrap();
+    assert_eq!(std::fs::read_to_string(&victim).unwrap(), "precious");
+    assert_eq!(std::fs::read_to_string(&target).unwrap(), "new contents");
+    assert!(!std::fs::symlink_metadata(&target).unwrap().file_type().is_symlink());
+    assert!(std::fs::symlink_metadata(&planted).unwrap().file_type().is_symlink(), "not ours to remove");
+    let left: Vec<String> = std::fs::read_dir(&d)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.ends_with(".tmp") && !planted.ends_with(n))
+        .collect();
+    assert!(left.is_empty(), "temporary files left: {left:?}");
+}
+
+/// Item 7: a stale temporary file of a killed run with the same process id
+/// (a regular file) is neither truncated nor in the way.
+#[test]
+fn a_stale_temporary_file_is_left_and_another_name_used() {
+    let d = scratch("stale");
+    let target = d.join("y.json");
+    let stale = d.join(format!(".y.json.{}.tmp", std::process::id()));
+    std::fs::write(&stale, "another run's").unwrap();
+    reebcat::io::write_atomic(&target, b"fresh").unwrap();
+    assert_eq!(std::fs::read_to_string(&target).unwrap(), "fresh");
+    assert_eq!(std::fs::read_to_string(&stale).unwrap(), "another run's");
+}
