@@ -107,6 +107,19 @@ fn letter(i: usize) -> String {
     s
 }
 
+/// The names of classes grouped by base name, each group in its order: the base
+/// name alone for a group of one, else followed by a letter `a, b, …`.
+fn lettered<T>(by_name: BTreeMap<String, Vec<T>>) -> Vec<(String, T)> {
+    let mut out = Vec::new();
+    for (name, list) in by_name {
+        let several = list.len() > 1;
+        for (i, x) in list.into_iter().enumerate() {
+            out.push((if several { format!("{name} {}", letter(i)) } else { name.clone() }, x));
+        }
+    }
+    out
+}
+
 fn base_name(key: GroupKey, sig: &RawSignature) -> String {
     let sheets = sig.sheets();
     match key.0 {
@@ -196,17 +209,7 @@ pub fn build_marked(
                 .or_default()
                 .push((sig, count));
         }
-        for (name, list) in by_name {
-            let several = list.len() > 1;
-            for (i, (sig, count)) in list.into_iter().enumerate() {
-                let name = if several {
-                    format!("{name} {}", letter(i))
-                } else {
-                    name.clone()
-                };
-                named.push((key, name, sig, count));
-            }
-        }
+        named.extend(lettered(by_name).into_iter().map(|(name, (sig, count))| (key, name, sig, count)));
     }
     let mut entries: Vec<Entry> =
         named.into_par_iter().map(|(key, name, sig, count)| entry(key, name, sig, count)).collect();
@@ -255,13 +258,7 @@ fn marked_entries(marked: &BTreeMap<GroupKey, MarkedTally>) -> Result<Vec<Entry>
                 .map_err(|e| Error::Internal(format!("marked class '{text}': {e}")))?;
             by_name.entry(marked_base_name(key, &sig)).or_default().push((sig, text, count));
         }
-        for (name, list) in by_name {
-            let several = list.len() > 1;
-            for (i, (sig, text, count)) in list.into_iter().enumerate() {
-                let name = if several { format!("{name} {}", letter(i)) } else { name.clone() };
-                out.push(marked_entry(key, name, &sig, text, count));
-            }
-        }
+        out.extend(lettered(by_name).into_iter().map(|(name, (sig, text, count))| marked_entry(key, name, &sig, text, count)));
     }
     Ok(out)
 }
@@ -407,6 +404,93 @@ fn entry(key: GroupKey, name: String, sig: &RawSignature, count: &ClassCount) ->
         },
         transitions: Vec::new(),
     }
+}
+
+/// What is wrong with an entry whose fields derived from its signature are not
+/// those the enumeration derives ([`entry`], [`marked_entry`]): id and class
+/// (hashes of the kind, parameters and signature text), Jacobi type, sheets and
+/// `equivalent_to`; `None` when they all agree. A file's hash proves only that it
+/// is unchanged since it was sealed, and a shard's hash in its manifest not even
+/// that, so loaders of the split form re-derive these ([`check_derived`]), as
+/// `catalog merge` does for its parts (`partition`, which also recomputes the
+/// canonical form: reading the vertex shards up to degree 9 takes 17 s on two
+/// cores, these checks 5 s more, the canonical forms would add 28 s, and a graph
+/// that is not canonical can only make queries miss it).
+pub fn derived_mismatch(e: &Entry) -> Option<&'static str> {
+    let key = group_key(e);
+    let sig = &e.signature.graph;
+    let (id, class, equivalent_to) = if e.kind.is_marked() {
+        // Loading checked that the marked text is canonical and its graph is `sig`.
+        let text = &e.signature.text;
+        (entry_id_of_text(key, text), class_id_of_text(text), None)
+    } else {
+        let equivalent_to =
+            if e.kind == Kind::Vertex { edge_equivalent(sig).map(|(ek, es)| entry_id(ek, &es)) } else { None };
+        (entry_id(key, sig), class_id(sig), equivalent_to)
+    };
+    if e.id != id || e.class != class {
+        Some("its id or class is not that of its signature")
+    } else if e.jacobi_type != jacobi_type(&sig.labels()) || e.sheets != sig.sheets() {
+        Some("its Jacobi type or sheets are not those of its signature")
+    } else if e.equivalent_to != equivalent_to {
+        Some("its equivalent_to is not the edge entry of its signature")
+    } else {
+        None
+    }
+}
+
+/// Checks [`derived_mismatch`] for every entry and that the names are those the
+/// enumeration gives (base name of the signature, then letters in canonical
+/// order); `entries` must hold every entry of each kind and parameters it has
+/// (a shard does). Errors name the entry. Complexity: two SHA-256 and a sort,
+/// O(N log N) for N entries, on all threads (5 s for the 518,000 vertex entries up
+/// to degree 9 on two cores).
+pub fn check_derived(entries: &[Entry]) -> std::result::Result<(), String> {
+    let bad = entries.par_iter().enumerate().find_map_first(|(i, e)| derived_mismatch(e).map(|m| (i, m)));
+    if let Some((i, m)) = bad {
+        return Err(format!("entry {i} ({}): {m} (the entry was edited)", entries[i].id));
+    }
+    let names = expected_names(entries)?;
+    match entries.iter().zip(&names).position(|(e, n)| e.name != *n) {
+        Some(i) => Err(format!(
+            "entry {i} ({}): named '{}', but its signature's name is '{}' (the entry was edited)",
+            entries[i].id, entries[i].name, names[i]
+        )),
+        None => Ok(()),
+    }
+}
+
+/// The name [`build_marked`] gives each of `entries` (whole groups).
+fn expected_names(entries: &[Entry]) -> std::result::Result<Vec<String>, String> {
+    let bases: Vec<String> = entries
+        .par_iter()
+        .map(|e| {
+            let key = group_key(e);
+            if !e.kind.is_marked() {
+                return Ok(base_name(key, &e.signature.graph));
+            }
+            let sig = MarkedSignature::from_text(&e.signature.text).map_err(|m| format!("entry {}: {m}", e.id))?;
+            Ok(marked_base_name(key, &sig))
+        })
+        .collect::<std::result::Result<_, String>>()?;
+    let mut groups: BTreeMap<GroupKey, BTreeMap<String, Vec<usize>>> = BTreeMap::new();
+    for (i, (e, base)) in entries.iter().zip(bases).enumerate() {
+        groups.entry(group_key(e)).or_default().entry(base).or_default().push(i);
+    }
+    // Letters follow the canonical graph (closed kinds, `Tally::sorted`) or the
+    // marked text (a `MarkedTally`'s order).
+    let order = |&a: &usize, &b: &usize| {
+        let (x, y) = (&entries[a].signature, &entries[b].signature);
+        if entries[a].kind.is_marked() { x.text.cmp(&y.text) } else { x.graph.cmp(&y.graph) }
+    };
+    let mut names = vec![String::new(); entries.len()];
+    for mut by_name in groups.into_values() {
+        by_name.values_mut().for_each(|v| v.sort_by(order));
+        for (name, i) in lettered(by_name) {
+            names[i] = name;
+        }
+    }
+    Ok(names)
 }
 
 /// An entry's tally key: `(kind, k, 0)`, `(kind, k, m)`, `(vertex, n, 0)`.

@@ -25,7 +25,6 @@
 
 use std::collections::{BTreeMap, BTreeSet};
 
-use super::build::{class_id, entry_id, entry_id_of_text};
 use super::model::{Bounds, Catalogue, Entry, Kind};
 use crate::enumerate::{parse_part, sphere_text, PREFIX_LEN};
 use crate::error::{Error, Result};
@@ -250,34 +249,16 @@ fn check_entries(cat: &Catalogue, own: &Owned) -> std::result::Result<(), String
             _ if own.marked.contains(&super::build::group_key(e)) => super::build::group_key(e),
             _ => return Err(format!("entry {} is of a type this part does not own", e.id)),
         };
-        let sig = &e.signature.graph;
-        let consistent = if e.kind.is_marked() {
-            // Loading checked that the marked text is canonical and its graph is `sig`.
-            let text = &e.signature.text;
-            e.id == entry_id_of_text(key, text) && e.class == super::build::class_id_of_text(text)
-        } else {
-            e.id == entry_id(key, sig) && e.class == class_id(sig) && sig.canonical() == *sig
-        };
-        if !consistent {
-            return Err(format!("entry {}: its id, class and signature do not match (the entry was edited)", e.id));
+        let not_canonical = !e.kind.is_marked() && e.signature.graph.canonical() != e.signature.graph;
+        if let Some(m) = super::build::derived_mismatch(e).or(not_canonical.then_some("its signature is not canonical")) {
+            return Err(format!("entry {}: {m} (the entry was edited)", e.id));
         }
         let m = &e.multiplicity;
         let t = totals.entry(key).or_default();
         *t = m.orientable.checked_add(m.non_orientable).and_then(|x| t.checked_add(x)).ok_or("multiplicities overflow")?;
     }
     let total = |key| totals.get(&key).copied().unwrap_or(0);
-    let c = &cat.certificates;
-    let mut expect: Vec<((Kind, u32, u32), Option<u64>)> = Vec::new();
-    expect.extend(c.edges.iter().map(|x| ((Kind::Edge, x.k, 0), Some(x.pairings))));
-    expect.extend(c.crossings.iter().map(|x| ((Kind::Crossing, x.k, x.m), x.pairings.checked_sub(x.separated))));
-    expect.extend(c.vertices.iter().map(|v| ((Kind::Vertex, v.n, 0), v.raw_configurations.checked_sub(v.jacobi_free))));
-    expect.extend(c.edge_boundary.iter().map(|x| ((Kind::EdgeBoundary, x.k, 0), x.partial_pairings.checked_sub(x.perfect))));
-    expect.extend(c.crossing_boundary.iter().map(|x| {
-        let want = x.partial_pairings.checked_sub(x.perfect).and_then(|t| t.checked_sub(x.separated));
-        ((Kind::CrossingBoundary, x.k, x.m), want)
-    }));
-    expect.extend(super::verify::marked_multiplicity_targets(c));
-    for (key, want) in expect {
+    for (key, want) in super::verify::multiplicity_targets(&cat.certificates) {
         if want != Some(total(key)) {
             return Err(format!(
                 "the {} entries of type {}/{} have total multiplicity {}, but the certificates count {}",

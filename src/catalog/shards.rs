@@ -31,6 +31,12 @@ pub const MANIFEST_FORMAT: &str = "reebcat catalogue manifest";
 /// Decompressed shards larger than this are refused (a corrupt or hostile file).
 const MAX_SHARD_BYTES: u64 = 4 << 30;
 
+/// A shard may inflate to at most this many times its compressed size: the
+/// published shards inflate 1–29 times (`vertices-9.json.gz`, 41 MB, is 1.2 GB of
+/// JSON), and gzip reaches about 1000 times on repetitive input, so a small
+/// hostile shard could otherwise fill [`MAX_SHARD_BYTES`] (issue 27, item 2).
+const MAX_INFLATION: u64 = 64;
+
 /// The manifest of a split catalogue.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Manifest {
@@ -173,7 +179,11 @@ pub fn read_manifest(path: &Path) -> Result<(Manifest, PathBuf)> {
 /// second value is `false`.
 pub fn load(path: &Path, want: &dyn Fn(Kind, Option<u32>) -> bool) -> Result<(Catalogue, bool)> {
     let (m, dir) = read_manifest(path)?;
+    let manifest_name = path.display().to_string();
+    check_coverage(&m, &manifest_name)?;
     let mut entries = Vec::new();
+    // Each loaded shard's file name and range of `entries`.
+    let mut loaded: Vec<(String, std::ops::Range<usize>)> = Vec::new();
     let mut complete = true;
     for s in &m.shards {
         if !want(s.kind, s.degree) {
@@ -182,20 +192,7 @@ pub fn load(path: &Path, want: &dyn Fn(Kind, Option<u32>) -> bool) -> Result<(Ca
         }
         let file = dir.join(&s.file);
         let name = file.display().to_string();
-        let bytes = match std::fs::read(&file) {
-            Ok(b) => b,
-            // Shards too large for the repository are listed in its manifest but made
-            // by a script (README, "Catalogue").
-            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
-                return Err(Error::Catalog(format!(
-                    "{name}: this shard of the manifest is not here ({} entries{}); make it with \
-                     scripts/regenerate-degree-9, or load a catalogue without it",
-                    s.entries,
-                    s.degree.map(|d| format!(", {} degree {d}", s.kind.as_str())).unwrap_or_default()
-                )))
-            }
-            Err(e) => return Err(Error::io(&file, e)),
-        };
+        let bytes = read_shard(&dir, s, &manifest_name)?;
         let h = sha256_hex(&bytes);
         if h != s.sha256 {
             return Err(Error::Catalog(format!(
@@ -203,11 +200,7 @@ pub fn load(path: &Path, want: &dyn Fn(Kind, Option<u32>) -> bool) -> Result<(Ca
                 s.sha256
             )));
         }
-        let mut text = String::new();
-        flate2::read::GzDecoder::new(bytes.as_slice())
-            .take(MAX_SHARD_BYTES)
-            .read_to_string(&mut text)
-            .map_err(|e| Error::Catalog(format!("{name}: not gzip'd UTF-8 JSON: {e}")))?;
+        let text = inflate(&bytes, &name)?;
         let list: Vec<Entry> = serde_json::from_str(&text)
             .map_err(|e| Error::Catalog(format!("{name}: malformed shard at line {}: {e}", e.line())))?;
         if list.len() as u64 != s.entries {
@@ -216,6 +209,7 @@ pub fn load(path: &Path, want: &dyn Fn(Kind, Option<u32>) -> bool) -> Result<(Ca
         if let Some(e) = list.iter().find(|e| !s.holds(e)) {
             return Err(Error::Catalog(format!("{name}: entry {} is not of this shard's kind and degree", e.id)));
         }
+        loaded.push((name, entries.len()..entries.len() + list.len()));
         entries.extend(list);
     }
     let cat = Catalogue {
@@ -229,10 +223,151 @@ pub fn load(path: &Path, want: &dyn Fn(Kind, Option<u32>) -> bool) -> Result<(Ca
         content_sha256: m.content_sha256,
     };
     let name = path.display().to_string();
-    if complete {
-        Ok((checked(cat, &name)?, true))
-    } else {
-        check_structure(&cat, &name)?;
-        Ok((cat, false))
+    let cat = if complete { checked(cat, &name)? } else { check_structure(&cat, &name).map(|_| cat)? };
+    // A partial load checks no content hash, and a shard's hash is only its
+    // manifest's word, so ids, classes and names are re-derived from the
+    // signatures on every load, as `catalog merge` does (issue 27, item 3); after
+    // `check_structure`, which makes the signatures safe to read.
+    for (file, range) in loaded {
+        super::build::check_derived(&cat.entries[range]).map_err(|m| Error::Catalog(format!("{file}: {m}")))?;
     }
+    Ok((cat, complete))
+}
+
+/// Checks that the manifest lists a shard for every kind and degree its
+/// certificates count entries of (issue 27, item 3): without the record, a census
+/// would report the missing kind's neighbourhoods as MISSING from a complete
+/// catalogue instead of failing. Kinds and degrees without entries (vertices
+/// reaching `∂M` of degree 4, for one) have no shard.
+fn check_coverage(m: &Manifest, name: &str) -> Result<()> {
+    for ((kind, p, q), want) in super::verify::multiplicity_targets(&m.certificates) {
+        let degree = per_degree(kind).then_some(p);
+        let listed = m.shards.iter().any(|s| s.kind == kind && s.degree == degree);
+        if want.is_some_and(|w| w > 0) && !listed {
+            return Err(Error::Catalog(format!(
+                "{name}: no shard of kind {}{} is listed, but the certificates count entries of {} {p}/{q}: \
+                 the manifest does not cover its bounds",
+                kind.as_str(),
+                degree.map(|d| format!(" degree {d}")).unwrap_or_default(),
+                kind.as_str()
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// The bytes of shard `s` of the manifest `manifest` in `dir`, read only if the
+/// record names a regular file inside the catalogue's folder (issue 27, item 2):
+/// a relative path without `..`, not leaving the folder through a symlink, not a
+/// device, FIFO or folder (opened without blocking, so a FIFO cannot hang the
+/// load), exactly the manifest's `bytes` long, and never more read than that.
+fn read_shard(dir: &Path, s: &Shard, manifest: &str) -> Result<Vec<u8>> {
+    let path = shard_path(dir, s, manifest)?;
+    let name = path.display().to_string();
+    let f = open_regular(&path).map_err(|e| Error::io(&path, e))?;
+    let meta = f.metadata().map_err(|e| Error::io(&path, e))?;
+    let len = meta.len();
+    if !meta.is_file() {
+        return Err(Error::Catalog(format!(
+            "{name}: not a regular file (a device, FIFO or folder); a shard of {manifest} must be a file"
+        )));
+    }
+    if len != s.bytes {
+        return Err(Error::Catalog(format!(
+            "{name}: {len} bytes, but {manifest} says {}: the shard was modified or truncated",
+            s.bytes
+        )));
+    }
+    let mut bytes = Vec::with_capacity(len as usize);
+    // One byte more than the manifest's size shows a file that grew since.
+    f.take(s.bytes + 1).read_to_end(&mut bytes).map_err(|e| Error::io(&path, e))?;
+    if bytes.len() as u64 != s.bytes {
+        return Err(Error::Catalog(format!(
+            "{name}: {} bytes read, but {manifest} says {}: the shard changed while it was read",
+            bytes.len(),
+            s.bytes
+        )));
+    }
+    Ok(bytes)
+}
+
+/// The path of shard `s`: its `file` taken relative to the catalogue's folder
+/// `dir`, with every symlink resolved, which must stay inside `dir`. A missing
+/// file is an error naming its remedy ([`missing_shard`]).
+fn shard_path(dir: &Path, s: &Shard, manifest: &str) -> Result<PathBuf> {
+    use std::path::Component;
+    let rel = Path::new(&s.file);
+    if s.file.is_empty() || !rel.components().all(|c| matches!(c, Component::Normal(_))) {
+        return Err(Error::Catalog(format!(
+            "{manifest}: shard file '{}' must be a path inside the catalogue's folder (relative, without '.' or '..')",
+            s.file
+        )));
+    }
+    let dir = if dir.as_os_str().is_empty() { Path::new(".") } else { dir };
+    let root = dir.canonicalize().map_err(|e| Error::io(dir, e))?;
+    let joined = dir.join(rel);
+    let real = match joined.canonicalize() {
+        Ok(p) => p,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Err(missing_shard(&joined, s)),
+        Err(e) => return Err(Error::io(&joined, e)),
+    };
+    if !real.starts_with(&root) {
+        return Err(Error::Catalog(format!(
+            "{}: leads to {}, outside the catalogue's folder {}: a shard of {manifest} must be a file in its folder",
+            joined.display(),
+            real.display(),
+            root.display()
+        )));
+    }
+    Ok(real)
+}
+
+/// The error for a shard listed in the manifest but not in its folder, with the
+/// remedy: the degree-9 vertex shard is the one `scripts/regenerate-degree-9`
+/// makes (README, "Catalogue"); any other comes with the catalogue's folder.
+fn missing_shard(file: &Path, s: &Shard) -> Error {
+    let what = format!(
+        "{} entries of kind {}{}",
+        s.entries,
+        s.kind.as_str(),
+        s.degree.map(|d| format!(", degree {d}")).unwrap_or_default()
+    );
+    let remedy = if s.kind == Kind::Vertex && s.degree == Some(9) {
+        "make it with scripts/regenerate-degree-9".to_string()
+    } else {
+        "restore it from where the catalogue's folder came from (catalog/v2/split is in the repository: \
+         git checkout -- catalog/v2/split)"
+            .to_string()
+    };
+    Error::Catalog(format!(
+        "{}: this shard of the manifest is missing ({what}); {remedy}, or load a catalogue without it",
+        file.display()
+    ))
+}
+
+/// Opens `path` for reading without following a final symlink and without
+/// blocking (a FIFO opens at once and is then refused as not a regular file).
+fn open_regular(path: &Path) -> std::io::Result<std::fs::File> {
+    let mut o = std::fs::OpenOptions::new();
+    o.read(true);
+    #[cfg(unix)]
+    std::os::unix::fs::OpenOptionsExt::custom_flags(&mut o, libc::O_NOFOLLOW | libc::O_NONBLOCK);
+    o.open(path)
+}
+
+/// The gzip'd JSON of a shard as text, at most [`MAX_INFLATION`] times its
+/// compressed size and [`MAX_SHARD_BYTES`].
+fn inflate(bytes: &[u8], name: &str) -> Result<String> {
+    let limit = (bytes.len() as u64).saturating_mul(MAX_INFLATION).min(MAX_SHARD_BYTES);
+    let mut text = Vec::new();
+    flate2::read::GzDecoder::new(bytes)
+        .take(limit + 1)
+        .read_to_end(&mut text)
+        .map_err(|e| Error::Catalog(format!("{name}: not gzip'd JSON: {e}")))?;
+    if text.len() as u64 > limit {
+        return Err(Error::Catalog(format!(
+            "{name}: inflates to more than {limit} bytes ({MAX_INFLATION} times its size): not a shard reebcat wrote"
+        )));
+    }
+    String::from_utf8(text).map_err(|e| Error::Catalog(format!("{name}: not UTF-8 text: {e}")))
 }

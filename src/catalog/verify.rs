@@ -263,6 +263,26 @@ fn certificate_rows(c: &Certificates, b: &Bounds, subset: Option<Kind>) -> Vec<V
     rows
 }
 
+/// What the entries of each group (kind and parameters) must add up to, by the
+/// certificates, for every kind (`None`: the certificate is inconsistent): edges,
+/// every pairing; crossings, all but the separated ones; vertices, all but the
+/// Jacobi-free configurations; interior edges and crossings reaching `∂M`, the
+/// partial pairings less the perfect (and separated) ones; the other boundary
+/// kinds, [`marked_multiplicity_targets`].
+pub fn multiplicity_targets(c: &Certificates) -> Vec<((Kind, u32, u32), Option<u64>)> {
+    let mut expect: Vec<((Kind, u32, u32), Option<u64>)> = Vec::new();
+    expect.extend(c.edges.iter().map(|x| ((Kind::Edge, x.k, 0), Some(x.pairings))));
+    expect.extend(c.crossings.iter().map(|x| ((Kind::Crossing, x.k, x.m), x.pairings.checked_sub(x.separated))));
+    expect.extend(c.vertices.iter().map(|v| ((Kind::Vertex, v.n, 0), v.raw_configurations.checked_sub(v.jacobi_free))));
+    expect.extend(c.edge_boundary.iter().map(|x| ((Kind::EdgeBoundary, x.k, 0), x.partial_pairings.checked_sub(x.perfect))));
+    expect.extend(c.crossing_boundary.iter().map(|x| {
+        let want = x.partial_pairings.checked_sub(x.perfect).and_then(|t| t.checked_sub(x.separated));
+        ((Kind::CrossingBoundary, x.k, x.m), want)
+    }));
+    expect.extend(marked_multiplicity_targets(c));
+    expect
+}
+
 /// What the entries of each group of the kinds of `∂M` and the vertices reaching
 /// it must add up to, by their certificates (`None`: the certificate is
 /// inconsistent). Edges of `∂M`: every partial pairing is a class (`j ≠ 1`,

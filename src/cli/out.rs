@@ -179,11 +179,12 @@ pub fn find_catalog(explicit: Option<&Path>) -> Result<PathBuf> {
     }
     if let Some(v) = std::env::var_os(CATALOG_ENV) {
         let p = PathBuf::from(v);
-        if p.is_file() {
+        // As `--catalog`: a file, or the folder of the split form (issue 27, item 15).
+        if p.is_file() || p.is_dir() {
             return Ok(p);
         }
         return Err(Error::Input(format!(
-            "no catalogue: {CATALOG_ENV}={} is not a file (give --catalog FILE, or unset {CATALOG_ENV} to search {})",
+            "no catalogue: {CATALOG_ENV}={} is neither a file nor a split catalogue's folder (give --catalog FILE, or unset {CATALOG_ENV} to search {})",
             p.display(),
             catalog_candidates().iter().map(|c| c.display().to_string()).collect::<Vec<_>>().join(", ")
         )));
