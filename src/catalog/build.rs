@@ -95,6 +95,21 @@ fn edge_equivalent(sig: &RawSignature) -> Option<(GroupKey, RawSignature)> {
     (e == *sig).then_some(((Kind::Edge, k as u32, 0), e))
 }
 
+/// The least edge degree whose edge entries include every `equivalent_to` of
+/// the vertex entries up to `vertex_degree` ([`edge_equivalent`]): such a vertex
+/// lies on two Jacobi edges `vp`, `vq` of one type `k`, and the link of `vp` is
+/// the link of `p` in the vertex's link sphere, a cycle of at most `n − 1`
+/// vertices with `2k` sign changes, so `2k ≤ n − 1` (degree 5 names `k = 2`,
+/// degree 9 up to `k = 4`; `k = 1` is a regular edge and `k = 0`, the definite
+/// edge, is in every catalogue). An enumeration with a smaller edge degree would
+/// write references its file lacks (issue 27, item 13).
+pub fn equivalent_edge_degree(vertex_degree: u32) -> u32 {
+    match vertex_degree.saturating_sub(1) / 2 {
+        k @ 2.. => 2 * k,
+        _ => 0,
+    }
+}
+
 /// Letters `a, b, …, z, aa, ab, …`.
 fn letter(i: usize) -> String {
     let mut s = String::new();

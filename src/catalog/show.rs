@@ -24,6 +24,16 @@ pub fn sheet_names(sig: &RawSignature) -> Vec<String> {
     v
 }
 
+/// The Jacobi edge of a label: an interior edge of type `k`, or an edge of `∂M`
+/// with `j` side changes, whose label carries the boundary bit
+/// ([`crate::jacobi::boundary_label`]; printing the label as a number said "type 128").
+fn edge_text(label: u8) -> String {
+    match crate::jacobi::boundary_type_of_label(label) {
+        Some(j) => format!("edge of the boundary of type b{j} ({j} side changes)"),
+        None => format!("edge of type {label} ({})", if label == 0 { "definite" } else { "indefinite" }),
+    }
+}
+
 /// The entry as text: header, walk (the picture), transitions.
 pub fn entry_text(e: &Entry) -> String {
     let sig = &e.signature.graph;
@@ -73,9 +83,8 @@ pub fn entry_text(e: &Entry) -> String {
             .collect();
         let _ = writeln!(
             s,
-            "  J{i:<4} edge of type {} ({}), {} component{}: {}",
-            j.label,
-            if j.label == 0 { "definite" } else { "indefinite" },
+            "  J{i:<4} {}, {} component{}: {}",
+            edge_text(j.label),
             j.nodes,
             if j.nodes == 1 { "" } else { "s" },
             comps.join(" ")
@@ -84,7 +93,7 @@ pub fn entry_text(e: &Entry) -> String {
     let _ = writeln!(s, "sheets: {}", sheet_names(sig).join(" "));
     let _ = writeln!(s, "transitions (reebcat simplify {} --sheet R<i>.<x>):", e.id);
     if e.kind.is_marked() {
-        let _ = writeln!(s, "  none (removing a sheet of a marked graph is not decided, proofs/boundary.md)");
+        let _ = writeln!(s, "  none ({})", super::simplify::MARKED_NOT_DECIDED);
     } else if e.transitions.is_empty() {
         let _ = writeln!(s, "  none (no sheets)");
     }

@@ -34,6 +34,12 @@ use crate::enumerate::fxhash::FxBuild;
 use super::model::{Entry, Transition};
 use crate::signature::{fixed_order_key, JacobiRegion, RawSignature, RegularRegion};
 
+/// Why the entries of the marked kinds (the boundary kinds) have no transitions:
+/// the removal rule above is for graphs without marks, and removing a sheet of a
+/// marked graph is not decided (proofs/boundary.md, "Open"). `show` and
+/// `simplify` both say so.
+pub const MARKED_NOT_DECIDED: &str = "removing a sheet of a marked graph is not decided, proofs/boundary.md";
+
 /// What removing a sheet leaves.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Removal {

@@ -644,6 +644,9 @@ pub fn run_simplify(a: SimplifyArgs) -> Result<i32> {
         ))
     })?;
     let sheet = format!("R{i}.{x}");
+    if e.kind.is_marked() {
+        return simplify_not_decided(e, &sheet, a.json);
+    }
     // (permitted, what, resulting signature, entries)
     let (permitted, what, graph, found): (bool, &str, Option<String>, Vec<&Entry>) = match &removal {
         Removal::Sheets(1) => (true, "regular sheet", None, vec![]),
@@ -689,6 +692,29 @@ pub fn run_simplify(a: SimplifyArgs) -> Result<i32> {
                 }
             }
         }
+    }
+    Ok(0)
+}
+
+/// `simplify` of an entry of a marked kind: the sheet exists, but whether its
+/// removal is permitted is not decided ([`catalog::simplify::MARKED_NOT_DECIDED`];
+/// removing it from the graph without marks would answer for another class).
+fn simplify_not_decided(e: &Entry, sheet: &str, json: bool) -> Result<i32> {
+    let why = catalog::simplify::MARKED_NOT_DECIDED;
+    if json {
+        let v = serde_json::json!({
+            "entry": e.id,
+            "sheet": sheet,
+            "permitted": null,
+            "result": "not decided",
+            "why": why,
+            "sheets": null,
+            "signature": null,
+            "entries": [],
+        });
+        outln!("{}", to_json_text(&v)?);
+    } else {
+        outln!("{} minus {sheet}: not decided ({why})", e.id);
     }
     Ok(0)
 }

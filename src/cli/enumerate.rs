@@ -134,6 +134,7 @@ pub fn run_enumerate(a: EnumerateArgs) -> Result<()> {
         vertex_boundary_degree: a.vertex_boundary_degree,
         boundary_vertex_degree: a.boundary_vertex_degree,
     };
+    check_equivalent_edges(&bounds)?;
     let part = a.part.as_deref().map(enumerate::parse_part).transpose()?;
     let cfg = Config { bounds, part, force: a.force,
         method: match a.method {
@@ -171,6 +172,26 @@ pub fn run_enumerate(a: EnumerateArgs) -> Result<()> {
         super::out::note(piped, &format!("wrote {} ({} entries) in {:.2} s", out.display(), cat.entries.len(), secs))?;
     }
     Ok(())
+}
+
+/// Refuses bounds whose vertex entries would name in `equivalent_to` edge
+/// entries the file lacks ([`catalog::build::equivalent_edge_degree`]). Refusing
+/// is simpler than the alternatives — dropping the reference would make the
+/// vertex entries differ from a full run's, which `catalog extend` compares — and
+/// the edges it asks for cost little next to the vertices.
+fn check_equivalent_edges(b: &Bounds) -> Result<()> {
+    let need = catalog::build::equivalent_edge_degree(b.vertex_degree);
+    if b.edge_degree >= need {
+        return Ok(());
+    }
+    Err(Error::Input(format!(
+        "--vertex-degree {} needs --edge-degree {need} or more (got {}): vertex entries equivalent to a point \
+         on a Jacobi edge name that edge's entry in equivalent_to, of types up to {} at this degree, and the \
+         file would lack them; edges of those types take well under a second",
+        b.vertex_degree,
+        b.edge_degree,
+        need / 2
+    )))
 }
 
 /// One row of the summary table.

@@ -1,0 +1,111 @@
+//! Issue 27, items 11, 13 and 15: what the CLI answers about entries and bounds.
+//! `simplify` on a boundary entry says "not decided" as `show` does; `show` names
+//! an edge of `∂M` by its type `b<j>`, not by its label's byte; `enumerate`
+//! refuses bounds whose vertex entries would name edge entries the file lacks.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use reebcat::catalog::build::enumerate as run;
+use reebcat::catalog::{json, Bounds, Catalogue, Kind};
+use reebcat::enumerate::Config;
+
+fn reebcat(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_reebcat")).args(args).output().expect("runs");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("reebcat-answers-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn s(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+/// A small catalogue with interior edges reaching `∂M` and edges of `∂M`, saved.
+fn boundary_catalogue(d: &Path) -> (Catalogue, PathBuf) {
+    let bounds = Bounds { vertex_degree: 4, edge_degree: 4, edge_boundary_type: 2, boundary_edge_sides: 2, ..Bounds::default() };
+    let cat = run(&Config { bounds, part: None, force: false, method: Default::default() }, &|_, _| {}).unwrap();
+    let p = d.join("cat.json");
+    json::save(&p, &cat).unwrap();
+    (cat, p)
+}
+
+/// Item 11: `simplify EB2-… --sheet R0.0` said "permitted" (the removal rule run on
+/// the graph without its marks), while `show` and the docs say removals from a
+/// marked graph are not decided.
+#[test]
+fn simplify_of_a_boundary_entry_is_not_decided() {
+    let d = scratch("simplify");
+    let (cat, p) = boundary_catalogue(&d);
+    let marked: Vec<_> = cat.entries.iter().filter(|e| e.kind.is_marked() && e.sheets.iter().any(|&x| x > 0)).collect();
+    assert!(marked.iter().any(|e| e.kind == Kind::EdgeBoundary) && marked.iter().any(|e| e.kind == Kind::BoundaryEdge));
+    for e in marked {
+        let i = e.signature.graph.regular.iter().position(|r| r.nodes() > 0).unwrap();
+        let sheet = format!("R{i}.0");
+        let (code, out, err) = reebcat(&["simplify", &e.id, "--sheet", &sheet, "--catalog", s(&p)]);
+        assert_eq!(code, 0, "{err}");
+        assert!(out.contains("not decided") && !out.contains("permitted"), "{}: {out}", e.id);
+        let (code, out, _) = reebcat(&["simplify", &e.id, "--sheet", &sheet, "--catalog", s(&p), "--json"]);
+        assert_eq!(code, 0);
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        assert_eq!(v["permitted"], serde_json::Value::Null, "{out}");
+        assert_eq!(v["result"], "not decided");
+        let (_, shown, _) = reebcat(&["show", &e.id, "--catalog", s(&p)]);
+        assert!(shown.contains("not decided"), "{shown}");
+    }
+    // A sheet the entry lacks is still an input error.
+    let e = cat.entries.iter().find(|e| e.kind == Kind::EdgeBoundary).unwrap();
+    let (code, _, err) = reebcat(&["simplify", &e.id, "--sheet", "R9.9", "--catalog", s(&p)]);
+    assert_eq!(code, 2, "{err}");
+}
+
+/// Item 15: `show BE0-…` printed "edge of type 128" (the boundary bit of the label).
+#[test]
+fn show_names_edges_of_the_boundary_by_their_type() {
+    let d = scratch("show");
+    let (cat, p) = boundary_catalogue(&d);
+    for e in cat.entries.iter().filter(|e| e.kind == Kind::BoundaryEdge) {
+        let (code, out, err) = reebcat(&["show", &e.id, "--catalog", s(&p)]);
+        assert_eq!(code, 0, "{err}");
+        let j = e.k.unwrap();
+        assert!(out.contains(&format!("edge of the boundary of type b{j}")), "{out}");
+        assert!(!out.contains("type 128") && !out.contains("type 130"), "{out}");
+    }
+}
+
+/// Item 13: `enumerate --vertex-degree 5 --edge-degree 0` wrote vertex entries
+/// `equivalent_to` edge ids the file lacks. Such bounds are refused, saying why;
+/// the least edge degree accepted keeps every reference resolvable.
+#[test]
+fn enumerate_refuses_bounds_that_leave_equivalent_to_unresolved() {
+    let d = scratch("bounds");
+    let out = d.join("c.json");
+    let (code, _, err) = reebcat(&["enumerate", "--vertex-degree", "5", "--edge-degree", "0", "-q", "--out", s(&out)]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("--edge-degree 4") && err.contains("equivalent_to"), "{err}");
+    assert!(!out.exists());
+    for (v, e) in [("4", "0"), ("5", "4"), ("7", "6")] {
+        let (code, _, err) = reebcat(&[
+            "enumerate", "--vertex-degree", v, "--edge-degree", e, "--crossing-type", "0", "-q", "--out", s(&out),
+        ]);
+        assert_eq!(code, 0, "{v}/{e}: {err}");
+        let cat = reebcat::catalog::load(&out).unwrap();
+        let ids: std::collections::HashSet<&str> = cat.entries.iter().map(|e| e.id.as_str()).collect();
+        for x in cat.entries.iter().filter_map(|e| e.equivalent_to.as_deref()) {
+            assert!(ids.contains(x), "{v}/{e}: equivalent_to {x} is not in the file");
+        }
+    }
+    // One below the least accepted edge degree at degree 7 is refused.
+    let (code, _, err) =
+        reebcat(&["enumerate", "--vertex-degree", "7", "--edge-degree", "5", "-q", "--out", s(&out)]);
+    assert_eq!(code, 2, "{err}");
+}
