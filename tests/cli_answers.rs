@@ -3,32 +3,18 @@
 //! an edge of `∂M` by its type `b<j>`, not by its label's byte; `enumerate`
 //! refuses bounds whose vertex entries would name edge entries the file lacks.
 
+mod cli_support;
+
 use std::path::{Path, PathBuf};
-use std::process::Command;
+
+use cli_support::{reebcat, s, scratch};
 
 use reebcat::catalog::build::enumerate as run;
 use reebcat::catalog::{json, Bounds, Catalogue, Kind};
 use reebcat::enumerate::Config;
 
-fn reebcat(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_reebcat")).args(args).output().expect("runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
 
-fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("reebcat-answers-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
 
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
-}
 
 /// A small catalogue with interior edges reaching `∂M` and edges of `∂M`, saved.
 fn boundary_catalogue(d: &Path) -> (Catalogue, PathBuf) {
@@ -44,7 +30,7 @@ fn boundary_catalogue(d: &Path) -> (Catalogue, PathBuf) {
 /// marked graph are not decided.
 #[test]
 fn simplify_of_a_boundary_entry_is_not_decided() {
-    let d = scratch("simplify");
+    let d = scratch("answers", "simplify");
     let (cat, p) = boundary_catalogue(&d);
     let marked: Vec<_> = cat.entries.iter().filter(|e| e.kind.is_marked() && e.sheets.iter().any(|&x| x > 0)).collect();
     assert!(marked.iter().any(|e| e.kind == Kind::EdgeBoundary) && marked.iter().any(|e| e.kind == Kind::BoundaryEdge));
@@ -71,7 +57,7 @@ fn simplify_of_a_boundary_entry_is_not_decided() {
 /// Item 15: `show BE0-…` printed "edge of type 128" (the boundary bit of the label).
 #[test]
 fn show_names_edges_of_the_boundary_by_their_type() {
-    let d = scratch("show");
+    let d = scratch("answers", "show");
     let (cat, p) = boundary_catalogue(&d);
     for e in cat.entries.iter().filter(|e| e.kind == Kind::BoundaryEdge) {
         let (code, out, err) = reebcat(&["show", &e.id, "--catalog", s(&p)]);
@@ -87,7 +73,7 @@ fn show_names_edges_of_the_boundary_by_their_type() {
 /// the least edge degree accepted keeps every reference resolvable.
 #[test]
 fn enumerate_refuses_bounds_that_leave_equivalent_to_unresolved() {
-    let d = scratch("bounds");
+    let d = scratch("answers", "bounds");
     let out = d.join("c.json");
     let (code, _, err) = reebcat(&["enumerate", "--vertex-degree", "5", "--edge-degree", "0", "-q", "--out", s(&out)]);
     assert_eq!(code, 2, "{err}");

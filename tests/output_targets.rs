@@ -2,28 +2,12 @@
 //! before writing either, and a temporary file never writes through a symlink
 //! planted at its path.
 
-use std::path::{Path, PathBuf};
-use std::process::Command;
+mod cli_support;
 
-fn reebcat(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_reebcat")).args(args).output().expect("runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+use cli_support::{reebcat, s, scratch};
 
-fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("reebcat-targets-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
 
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
-}
+
 
 const SMALL: [&str; 7] = ["enumerate", "--vertex-degree", "4", "--edge-degree", "4", "--crossing-type", "2"];
 
@@ -31,7 +15,7 @@ const SMALL: [&str; 7] = ["enumerate", "--vertex-degree", "4", "--edge-degree", 
 /// only after `x.json` had been replaced.
 #[test]
 fn enumerate_binary_checks_both_targets_before_writing_either() {
-    let d = scratch("enumerate");
+    let d = scratch("targets", "enumerate");
     let json = d.join("x.json");
     std::fs::write(&json, "old").unwrap();
     std::fs::create_dir(d.join("x.bin")).unwrap();
@@ -44,7 +28,7 @@ fn enumerate_binary_checks_both_targets_before_writing_either() {
 /// Item 5, the same pair written by `catalog merge --binary`.
 #[test]
 fn merge_binary_checks_both_targets_before_writing_either() {
-    let d = scratch("merge");
+    let d = scratch("targets", "merge");
     let whole = d.join("whole.json");
     let (code, _, err) = reebcat(&[&SMALL[..], &["-q", "--out", s(&whole)]].concat());
     assert_eq!(code, 0, "{err}");
@@ -63,7 +47,7 @@ fn merge_binary_checks_both_targets_before_writing_either() {
 #[test]
 #[cfg(unix)]
 fn a_symlink_planted_at_the_temporary_path_is_not_followed() {
-    let d = scratch("symlink");
+    let d = scratch("targets", "symlink");
     let victim = d.join("victim.txt");
     std::fs::write(&victim, "precious").unwrap();
     let target = d.join("x.json");
@@ -86,7 +70,7 @@ fn a_symlink_planted_at_the_temporary_path_is_not_followed() {
 /// (a regular file) is neither truncated nor in the way.
 #[test]
 fn a_stale_temporary_file_is_left_and_another_name_used() {
-    let d = scratch("stale");
+    let d = scratch("targets", "stale");
     let target = d.join("y.json");
     let stale = d.join(format!(".y.json.{}.tmp", std::process::id()));
     std::fs::write(&stale, "another run's").unwrap();

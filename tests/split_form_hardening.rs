@@ -6,9 +6,13 @@
 //! everything its certificates count, and the CLI reads the split form from
 //! `$REEBCAT_CATALOG` as from `--catalog`.
 
+mod cli_support;
+
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 use std::process::Command;
+
+use cli_support::{reebcat, reebcat_env};
 
 use reebcat::catalog::build::enumerate as run;
 use reebcat::catalog::json::sha256_hex;
@@ -17,19 +21,6 @@ use reebcat::catalog::{shards, Bounds, Catalogue, Kind};
 use reebcat::enumerate::Config;
 use serde_json::Value;
 
-fn reebcat(args: &[&str], env: &[(&str, &Path)]) -> (i32, String, String) {
-    let mut c = Command::new(env!("CARGO_BIN_EXE_reebcat"));
-    c.args(args);
-    for (k, v) in env {
-        c.env(k, v);
-    }
-    let out = c.output().expect("runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
 
 fn catalogue() -> Catalogue {
     let bounds = Bounds { vertex_degree: 6, edge_degree: 6, crossing_type: 2, boundary_edge_sides: 2, ..Bounds::default() };
@@ -198,7 +189,7 @@ fn an_edited_and_rehashed_shard_is_refused_by_partial_loads() {
         let e = err_of(load_edges(&dir));
         assert!(e.contains("edges.json.gz") && e.contains("was edited"), "{what}: {e}");
         let (code, _, err) =
-            reebcat(&["lookup", "--catalog", dir.to_str().unwrap(), "--edge", "2", "--pairing", "0-1,2-3"], &[]);
+            reebcat(&["lookup", "--catalog", dir.to_str().unwrap(), "--edge", "2", "--pairing", "0-1,2-3"]);
         assert_eq!(code, 2, "{what}: {err}");
     }
     // The vertex shards of a census (`Index::load_for_degrees`) too.
@@ -229,10 +220,10 @@ fn reebcat_catalog_may_name_a_split_folder() {
     let dir = split("env");
     let cat = catalogue();
     let id = &cat.entries.iter().find(|e| e.kind == Kind::Edge && e.k == Some(2)).unwrap().id;
-    let (code, out, err) = reebcat(&["show", id], &[("REEBCAT_CATALOG", &dir)]);
+    let (code, out, err) = reebcat_env(&["show", id], &[("REEBCAT_CATALOG", &dir)]);
     assert_eq!(code, 0, "{err}");
     assert!(out.starts_with(id.as_str()), "{out}");
-    let (flag, _, _) = reebcat(&["show", id, "--catalog", dir.to_str().unwrap()], &[]);
+    let (flag, _, _) = reebcat(&["show", id, "--catalog", dir.to_str().unwrap()]);
     assert_eq!(flag, 0);
 }
 
