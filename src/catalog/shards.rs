@@ -11,10 +11,14 @@
 //!   boundary kinds `edges-boundary.json.gz`, `crossings-boundary.json.gz`: a JSON
 //!   array of entries, one per line, in catalogue order.
 //!
-//! Loading checks every shard's hash before decompressing it, that its entries are
-//! of its kind and degree, and — when every shard is loaded — the content hash of
-//! the assembled catalogue, so a split catalogue is checked as strictly as a
-//! single file.
+//! Loading checks that the manifest lists the shards of everything its
+//! certificates count, that every shard is a regular file inside the manifest's
+//! folder of the manifest's size (never reading more, and bounding what it
+//! inflates to), every shard's hash before decompressing it, that its entries are
+//! of its kind and degree with the ids, classes and names their signatures give,
+//! and — when every shard is loaded — the content hash of the assembled
+//! catalogue, so a split catalogue is checked as strictly as a single file, and a
+//! partial load as far as it can be without the other shards (issue 27).
 
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
