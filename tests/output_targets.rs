@@ -4,6 +4,8 @@
 
 mod cli_support;
 
+use std::path::PathBuf;
+
 use cli_support::{reebcat, s, scratch};
 
 
@@ -77,4 +79,47 @@ fn a_stale_temporary_file_is_left_and_another_name_used() {
     reebcat::io::write_atomic(&target, b"fresh").unwrap();
     assert_eq!(std::fs::read_to_string(&target).unwrap(), "fresh");
     assert_eq!(std::fs::read_to_string(&stale).unwrap(), "another run's");
+}
+
+/// A one-point grid (enough for a `.vtu` file).
+fn point_grid(x: f64) -> reebcat::io::VtuGrid {
+    reebcat::io::VtuGrid {
+        points: vec![[x, 0.0, 0.0]],
+        cells: vec![(1, vec![0])],
+        point_data: Vec::new(),
+        cell_data: Vec::new(),
+        field_data: Vec::new(),
+    }
+}
+
+/// Item 4: `classify --out D/census.vtu` when `census.jacobi.vtu` cannot be
+/// written (a full disk; here every temporary name of it is taken) replaced
+/// `census.vtu` alone, leaving the new run's mesh beside the old run's Jacobi set.
+/// Both are now written in full before either replaces its target.
+#[test]
+fn a_census_pair_is_replaced_together_or_not_at_all() {
+    use reebcat::export::census_vtu::{jacobi_path, write_census_vtu, CensusGrids};
+    let d = scratch("targets", "pair");
+    let out = d.join("census.vtu");
+    std::fs::write(&out, "old mesh").unwrap();
+    std::fs::write(jacobi_path(&out), "old jacobi").unwrap();
+    let pid = std::process::id();
+    let taken: Vec<PathBuf> = std::iter::once(d.join(format!(".census.jacobi.vtu.{pid}.tmp")))
+        .chain((1..64).map(|i| d.join(format!(".census.jacobi.vtu.{pid}.{i}.tmp"))))
+        .collect();
+    for t in &taken {
+        std::fs::write(t, "").unwrap();
+    }
+    let grids = CensusGrids { mesh: point_grid(1.0), jacobi: point_grid(2.0) };
+    assert!(write_census_vtu(&out, &grids).is_err());
+    assert_eq!(std::fs::read_to_string(&out).unwrap(), "old mesh", "census.vtu replaced alone");
+    assert_eq!(std::fs::read_to_string(jacobi_path(&out)).unwrap(), "old jacobi");
+    for t in &taken {
+        std::fs::remove_file(t).unwrap();
+    }
+    write_census_vtu(&out, &grids).unwrap();
+    assert!(std::fs::read_to_string(&out).unwrap().contains("VTKFile"));
+    assert!(std::fs::read_to_string(jacobi_path(&out)).unwrap().contains("VTKFile"));
+    let left: Vec<_> = std::fs::read_dir(&d).unwrap().filter(|e| e.as_ref().unwrap().file_name().to_string_lossy().ends_with(".tmp")).collect();
+    assert!(left.is_empty(), "{left:?}");
 }

@@ -27,7 +27,7 @@ use crate::catalog::build::class_id_of_text;
 use crate::catalog::Kind;
 use crate::classify::{Census, Item, Outcome};
 use crate::error::{Error, Result};
-use crate::io::{format_vtu_grid, string_table, write_atomic, DataArray, VtkType, VtuEncoding, VtuGrid};
+use crate::io::{format_vtu_grid, string_table, write_atomic_all, DataArray, VtkType, VtuEncoding, VtuGrid};
 use crate::map::BivariateMap;
 use crate::mesh::Complex;
 
@@ -311,21 +311,17 @@ pub fn census_grids(cx: &Complex, positions: Option<&[[f64; 3]]>, map: &Bivariat
     Ok(CensusGrids { mesh, jacobi })
 }
 
-/// Writes the grids as ASCII `.vtu` files to `out` and [`jacobi_path`]`(out)`, each
-/// atomically; both are formatted, and neither target may be a folder, before
-/// either is written (so a refused target leaves no half of the pair). Returns the
-/// two paths.
+/// Writes the grids as ASCII `.vtu` files to `out` and [`jacobi_path`]`(out)`,
+/// atomically and together ([`write_atomic_all`]): both are formatted and both
+/// temporary files written before either target is replaced, so a refused
+/// target, a full disk or a signal never leaves one file of this run beside one of
+/// an earlier run (issue 27, item 4). Returns the two paths.
 pub fn write_census_vtu(out: &Path, grids: &CensusGrids) -> Result<[PathBuf; 2]> {
     let paths = [out.to_path_buf(), jacobi_path(out)];
-    if let Some(dir) = paths.iter().find(|p| p.is_dir()) {
-        return Err(Error::Input(format!("{}: is a directory; the output must name a file", dir.display())));
-    }
     let bytes = [
         format_vtu_grid(&grids.mesh, VtuEncoding::Ascii)?,
         format_vtu_grid(&grids.jacobi, VtuEncoding::Ascii)?,
     ];
-    for (p, b) in paths.iter().zip(&bytes) {
-        write_atomic(p, b)?;
-    }
+    write_atomic_all(&[(&paths[0], &bytes[0]), (&paths[1], &bytes[1])])?;
     Ok(paths)
 }

@@ -33,17 +33,39 @@ pub fn write_atomic_with(path: &Path, write: &mut dyn FnMut(&mut dyn Write) -> s
     if std::fs::metadata(path).is_ok_and(|m| !m.is_file()) {
         return write_in_place(path, write);
     }
+    stage(path, name, write)?.rename_onto(path)
+}
+
+/// Writes several files atomically and together (issue 27, item 4: a census is
+/// `census.vtu` and `census.jacobi.vtu`): every target is checked and every
+/// temporary file written in full before any target is replaced, so a refused
+/// target, a full disk or a signal while writing leaves all of them as they were;
+/// then the renames run with SIGINT and SIGTERM deferred, so a signal cannot fall
+/// between them. Targets that are devices or FIFOs are written in place, after.
+pub fn write_atomic_all(files: &[(&Path, &[u8])]) -> Result<()> {
+    let names = files.iter().map(|(p, _)| check_target(p)).collect::<Result<Vec<_>>>()?;
+    let in_place = |p: &Path| std::fs::metadata(p).is_ok_and(|m| !m.is_file());
+    let mut staged = Vec::new();
+    for ((p, bytes), name) in files.iter().zip(names) {
+        if !in_place(p) {
+            staged.push((*p, stage(p, name, &mut |w| w.write_all(bytes))?));
+        }
+    }
+    signals::deferred(|| staged.into_iter().try_for_each(|(p, tmp)| tmp.rename_onto(p)))?;
+    files.iter().filter(|(p, _)| in_place(p)).try_for_each(|(p, bytes)| write_in_place(p, &mut |w| w.write_all(bytes)))
+}
+
+/// The temporary file of target `path` (file name `name`) in its folder (made if
+/// missing), with what `write` writes, flushed and synced.
+fn stage(path: &Path, name: &str, write: &mut dyn FnMut(&mut dyn Write) -> std::io::Result<()>) -> Result<TempFile> {
     let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
     std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
-    let (mut tmp, f) = TempFile::create_beside(dir, name)?;
+    let (tmp, f) = TempFile::create_beside(dir, name)?;
     let mut buf = std::io::BufWriter::with_capacity(1 << 20, f);
     write(&mut buf).map_err(|e| Error::io(&tmp.path, e))?;
     let f = buf.into_inner().map_err(|e| Error::io(&tmp.path, e.into_error()))?;
     f.sync_all().map_err(|e| Error::io(&tmp.path, e))?;
-    drop(f);
-    std::fs::rename(&tmp.path, path).map_err(|e| Error::io(path, e))?;
-    tmp.keep = true;
-    Ok(())
+    Ok(tmp)
 }
 
 /// Checks that [`write_atomic`] can write `path` without writing anything: it
@@ -133,6 +155,15 @@ impl TempFile {
     }
 }
 
+impl TempFile {
+    /// Renames the file onto `target`, after which it is the target's to keep.
+    fn rename_onto(mut self, target: &Path) -> Result<()> {
+        std::fs::rename(&self.path, target).map_err(|e| Error::io(target, e))?;
+        self.keep = true;
+        Ok(())
+    }
+}
+
 impl Drop for TempFile {
     fn drop(&mut self) {
         if !self.keep {
@@ -156,14 +187,42 @@ mod signals {
     use std::ffi::{c_char, c_int, CString};
     use std::os::unix::ffi::OsStrExt;
     use std::path::Path;
-    use std::sync::atomic::{AtomicPtr, Ordering};
+    use std::sync::atomic::{AtomicBool, AtomicI32, AtomicPtr, Ordering};
     use std::sync::Once;
 
     const SLOTS: usize = 64;
     static PATHS: [AtomicPtr<c_char>; SLOTS] = [const { AtomicPtr::new(std::ptr::null_mut()) }; SLOTS];
     static INSTALL: Once = Once::new();
 
+    /// Set while [`deferred`] runs: the handler then only records its signal.
+    static DEFERRING: AtomicBool = AtomicBool::new(false);
+    /// A signal that arrived while deferring (0: none).
+    static PENDING: AtomicI32 = AtomicI32::new(0);
+
     extern "C" fn on_signal(sig: c_int) {
+        if DEFERRING.load(Ordering::SeqCst) {
+            PENDING.store(sig, Ordering::SeqCst);
+            return;
+        }
+        clean_up_and_exit(sig);
+    }
+
+    /// Runs `f` with SIGINT and SIGTERM deferred until it returns, then acts on one
+    /// that arrived meanwhile as the handler would have. A handler running on any
+    /// thread sees the flag, unlike a per-thread signal mask. One deferring caller
+    /// at a time: output files are written from one thread.
+    pub(super) fn deferred<T>(f: impl FnOnce() -> T) -> T {
+        DEFERRING.store(true, Ordering::SeqCst);
+        let r = f();
+        DEFERRING.store(false, Ordering::SeqCst);
+        match PENDING.swap(0, Ordering::SeqCst) {
+            0 => r,
+            sig => clean_up_and_exit(sig),
+        }
+    }
+
+    /// Removes every registered path and exits with `128 + sig`.
+    fn clean_up_and_exit(sig: c_int) -> ! {
         for slot in &PATHS {
             let p = slot.load(Ordering::SeqCst);
             if !p.is_null() {
@@ -172,7 +231,7 @@ mod signals {
             }
         }
         // SAFETY: _exit is async-signal-safe.
-        unsafe { libc::_exit(128 + sig) };
+        unsafe { libc::_exit(128 + sig) }
     }
 
     /// Registers `path`; `None` when every slot is taken (the guard still removes
@@ -206,6 +265,9 @@ mod signals {
         None
     }
     pub(super) fn unregister(_: usize) {}
+    pub(super) fn deferred<T>(f: impl FnOnce() -> T) -> T {
+        f()
+    }
 }
 
 #[cfg(test)]
@@ -271,6 +333,36 @@ mod tests {
             .unwrap();
         assert_eq!(st.status.code(), Some(143), "{}", String::from_utf8_lossy(&st.stdout));
         assert!(!path.exists(), "the handler removed the temporary file");
+    }
+
+    /// Runs in a child process: a signal raised inside [`signals::deferred`] waits
+    /// for it to return (the marker file is written), then exits as usual.
+    #[test]
+    #[cfg(unix)]
+    fn deferred_signal_child() {
+        let Ok(path) = std::env::var("REEBCAT_DEFERRED_CHILD") else { return };
+        let (_tmp, _f) = TempFile::create(PathBuf::from(&path)).unwrap();
+        signals::deferred(|| {
+            // SAFETY: raise is always safe to call.
+            unsafe { libc::raise(libc::SIGTERM) };
+            std::fs::write(format!("{path}.marker"), b"after").unwrap();
+        });
+        unreachable!("the deferred SIGTERM exits");
+    }
+
+    #[test]
+    #[cfg(unix)]
+    fn a_signal_during_the_renames_waits_for_them() {
+        let d = scratch("deferred");
+        let path = d.join(".pair.1.tmp");
+        let st = std::process::Command::new(std::env::current_exe().unwrap())
+            .args(["--exact", "io::atomic::tests::deferred_signal_child", "--test-threads=1"])
+            .env("REEBCAT_DEFERRED_CHILD", &path)
+            .output()
+            .unwrap();
+        assert_eq!(st.status.code(), Some(143), "{}", String::from_utf8_lossy(&st.stdout));
+        assert!(d.join(".pair.1.tmp.marker").exists(), "the deferred work ran to its end");
+        assert!(!path.exists(), "the handler's clean-up ran after it");
     }
 
     #[test]
