@@ -321,17 +321,23 @@ mod tests {
         unreachable!("SIGTERM exits");
     }
 
-    #[test]
+    /// Re-runs this test binary as the child test `child` of this module with
+    /// `var=path` in its environment, and asserts it exits 143 (SIGTERM).
     #[cfg(unix)]
-    fn sigterm_removes_registered_temporaries_and_exits_143() {
-        let d = scratch("signal");
-        let path = d.join(".out.json.1.tmp");
+    fn run_child(child: &str, var: &str, path: &Path) {
         let st = std::process::Command::new(std::env::current_exe().unwrap())
-            .args(["--exact", "io::atomic::tests::signal_child", "--test-threads=1"])
-            .env("REEBCAT_SIGNAL_CHILD", &path)
+            .args(["--exact", &format!("io::atomic::tests::{child}"), "--test-threads=1"])
+            .env(var, path)
             .output()
             .unwrap();
         assert_eq!(st.status.code(), Some(143), "{}", String::from_utf8_lossy(&st.stdout));
+    }
+
+    #[test]
+    #[cfg(unix)]
+    fn sigterm_removes_registered_temporaries_and_exits_143() {
+        let path = scratch("signal").join(".out.json.1.tmp");
+        run_child("signal_child", "REEBCAT_SIGNAL_CHILD", &path);
         assert!(!path.exists(), "the handler removed the temporary file");
     }
 
@@ -355,12 +361,7 @@ mod tests {
     fn a_signal_during_the_renames_waits_for_them() {
         let d = scratch("deferred");
         let path = d.join(".pair.1.tmp");
-        let st = std::process::Command::new(std::env::current_exe().unwrap())
-            .args(["--exact", "io::atomic::tests::deferred_signal_child", "--test-threads=1"])
-            .env("REEBCAT_DEFERRED_CHILD", &path)
-            .output()
-            .unwrap();
-        assert_eq!(st.status.code(), Some(143), "{}", String::from_utf8_lossy(&st.stdout));
+        run_child("deferred_signal_child", "REEBCAT_DEFERRED_CHILD", &path);
         assert!(d.join(".pair.1.tmp.marker").exists(), "the deferred work ran to its end");
         assert!(!path.exists(), "the handler's clean-up ran after it");
     }
