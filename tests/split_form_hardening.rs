@@ -246,3 +246,40 @@ fn a_missing_shard_names_its_own_remedy() {
     let e = err_of(Index::load_shards(&dir, &|k, d| k == Kind::Vertex && d == Some(9)));
     assert!(e.contains("regenerate-degree-9"), "{e}");
 }
+
+// ------------------------------------------------------------------ item 6
+
+/// `catalog split … --out EXISTING` failing part way (a full disk while the
+/// manifest is written; here a catalogue whose entries are out of order, which
+/// fails after several shards) left new shards beside the old manifest, and the
+/// old catalogue no longer loaded. The new form is written beside and swapped in.
+#[test]
+fn a_failed_split_over_an_existing_one_leaves_it_loading() {
+    let dir = split("replace");
+    let old = reebcat::catalog::load(&dir).unwrap();
+    let bounds = Bounds { vertex_degree: 6, edge_degree: 4, crossing_type: 2, ..Bounds::default() };
+    let mut new = run(&Config { bounds, part: None, force: false, method: Default::default() }, &|_, _| {}).unwrap();
+    let i = new.entries.iter().position(|e| e.kind == Kind::Vertex && e.n == Some(5)).unwrap();
+    let moved = new.entries.remove(i);
+    new.entries.push(moved);
+    let e = err_of(shards::split(&new, &dir));
+    assert!(e.contains("not sorted"), "{e}");
+    assert_eq!(reebcat::catalog::load(&dir).unwrap(), old, "the old split catalogue must load as before");
+    let siblings: Vec<String> = std::fs::read_dir(dir.parent().unwrap())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.ends_with(".new") || n.ends_with(".old"))
+        .collect();
+    assert!(siblings.is_empty(), "{siblings:?}");
+    // A split that succeeds replaces it whole: no shard of the old one is left.
+    let good = run(&Config { bounds, part: None, force: false, method: Default::default() }, &|_, _| {}).unwrap();
+    shards::split(&good, &dir).unwrap();
+    assert_eq!(reebcat::catalog::load(&dir).unwrap(), good);
+    assert!(!dir.join("boundary-edges.json.gz").exists(), "the old folder's shards went with it");
+    // A folder holding anything else is not replaced.
+    let other = dir.parent().unwrap().join("mine");
+    std::fs::create_dir_all(&other).unwrap();
+    std::fs::write(other.join("notes.txt"), "keep").unwrap();
+    assert!(err_of(shards::split(&good, &other)).contains("notes.txt"));
+    assert_eq!(std::fs::read_to_string(other.join("notes.txt")).unwrap(), "keep");
+}

@@ -111,10 +111,42 @@ pub fn is_manifest(bytes: &[u8]) -> bool {
     String::from_utf8_lossy(head).contains(&format!("\"format\": \"{MANIFEST_FORMAT}\""))
 }
 
-/// Writes `cat` as a manifest and shards into `dir` (created if missing), each
-/// file atomically. Returns the manifest.
+/// Writes `cat` as a manifest and shards into the folder `dir`, as one: into a new
+/// folder beside it that then replaces it ([`crate::io::write_dir_atomic`]), so a
+/// failure (a full disk while the manifest is written) leaves a split catalogue
+/// already there loading as before (issue 27, item 6). An existing `dir` must be
+/// empty or hold a split catalogue ([`check_replaceable`]). Returns the manifest.
 pub fn split(cat: &Catalogue, dir: &Path) -> Result<Manifest> {
-    std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
+    check_replaceable(dir)?;
+    crate::io::write_dir_atomic(dir, |fresh| write_split(cat, fresh))
+}
+
+/// Refuses to replace a folder that holds anything but a split catalogue's files
+/// (`manifest.json` and `*.json.gz`): `--out ~/data` must not swap away a folder
+/// of the user's.
+fn check_replaceable(dir: &Path) -> Result<()> {
+    let Ok(list) = std::fs::read_dir(dir) else { return Ok(()) };
+    let names: Vec<String> = list
+        .map(|e| e.map(|e| e.file_name().to_string_lossy().into_owned()))
+        .collect::<std::io::Result<_>>()
+        .map_err(|e| Error::io(dir, e))?;
+    let foreign = |n: &&String| n.as_str() != "manifest.json" && !n.ends_with(".json.gz");
+    let is_split = names.is_empty() || names.iter().any(|n| n == "manifest.json");
+    match names.iter().find(foreign) {
+        Some(n) => Err(Error::Input(format!(
+            "{}: holds {n}, which is no file of a split catalogue; give a new or empty folder, or one holding a split catalogue (it is replaced)",
+            dir.display()
+        ))),
+        None if !is_split => Err(Error::Input(format!(
+            "{}: holds shards but no manifest.json; give a new or empty folder, or one holding a split catalogue",
+            dir.display()
+        ))),
+        None => Ok(()),
+    }
+}
+
+/// [`split`]'s files, written into the new folder `dir`.
+fn write_split(cat: &Catalogue, dir: &Path) -> Result<Manifest> {
     let mut groups: Vec<(ShardKey, Vec<&Entry>)> = Vec::new();
     for e in &cat.entries {
         match groups.last_mut() {

@@ -55,6 +55,103 @@ pub fn write_atomic_all(files: &[(&Path, &[u8])]) -> Result<()> {
     files.iter().filter(|(p, _)| in_place(p)).try_for_each(|(p, bytes)| write_in_place(p, &mut |w| w.write_all(bytes)))
 }
 
+/// Writes a folder of files as one (issue 27, item 6: a split catalogue is a
+/// manifest and its shards): `fill` writes them into a new folder beside `dir`
+/// (`.<name>.<pid>.new`), which then takes `dir`'s place — exchanged atomically
+/// where the system can (Linux), else by two renames — and the old folder is
+/// removed. An error while filling leaves `dir` as it was and removes the new
+/// folder. The caller decides whether an existing `dir` may be replaced: every
+/// file in it goes.
+pub fn write_dir_atomic<T>(dir: &Path, fill: impl FnOnce(&Path) -> Result<T>) -> Result<T> {
+    if std::fs::metadata(dir).is_ok_and(|m| !m.is_dir()) {
+        return Err(Error::Input(format!("{}: is not a folder; the output must name a folder", dir.display())));
+    }
+    let Some(name) = dir.file_name().and_then(|n| n.to_str()) else {
+        return Err(Error::Input(format!("{}: the output must name a folder", dir.display())));
+    };
+    let parent = dir.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    std::fs::create_dir_all(parent).map_err(|e| Error::io(parent, e))?;
+    let fresh = NewDir::create(parent, name)?;
+    let result = fill(&fresh.path)?;
+    fresh.replace(dir)?;
+    Ok(result)
+}
+
+/// A folder being filled beside its target, removed with its files when dropped
+/// unless it took the target's place.
+struct NewDir {
+    path: PathBuf,
+    placed: bool,
+}
+
+impl NewDir {
+    /// A new empty folder `.<name>.<pid>[.<i>].new` in `parent` (an existing one is
+    /// never reused: it may be another run's).
+    fn create(parent: &Path, name: &str) -> Result<NewDir> {
+        let pid = std::process::id();
+        for i in 0..TEMP_NAMES {
+            let path = parent.join(if i == 0 { format!(".{name}.{pid}.new") } else { format!(".{name}.{pid}.{i}.new") });
+            match std::fs::create_dir(&path) {
+                Ok(()) => return Ok(NewDir { path, placed: false }),
+                Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => continue,
+                Err(e) => return Err(Error::io(&path, e)),
+            }
+        }
+        Err(Error::Input(format!("{}: {TEMP_NAMES} folders .{name}.{pid}*.new already exist there; remove them", parent.display())))
+    }
+
+    /// Puts the folder in `target`'s place; the old folder, if any, is removed.
+    fn replace(mut self, target: &Path) -> Result<()> {
+        if !target.exists() {
+            std::fs::rename(&self.path, target).map_err(|e| Error::io(target, e))?;
+            self.placed = true;
+            return Ok(());
+        }
+        if exchange(&self.path, target).is_ok() {
+            // `self.path` now holds the old folder, which the drop removes.
+            return Ok(());
+        }
+        let old = self.path.with_extension("old");
+        std::fs::rename(target, &old).map_err(|e| Error::io(target, e))?;
+        if let Err(e) = std::fs::rename(&self.path, target) {
+            let _ = std::fs::rename(&old, target);
+            return Err(Error::io(target, e));
+        }
+        self.placed = true;
+        let _ = std::fs::remove_dir_all(&old);
+        Ok(())
+    }
+}
+
+impl Drop for NewDir {
+    fn drop(&mut self) {
+        if !self.placed {
+            let _ = std::fs::remove_dir_all(&self.path);
+        }
+    }
+}
+
+/// Exchanges two paths atomically (`renameat2` with `RENAME_EXCHANGE`).
+#[cfg(all(target_os = "linux", target_env = "gnu"))]
+fn exchange(a: &Path, b: &Path) -> std::io::Result<()> {
+    use std::os::unix::ffi::OsStrExt;
+    let c = |p: &Path| std::ffi::CString::new(p.as_os_str().as_bytes()).map_err(std::io::Error::other);
+    let (a, b) = (c(a)?, c(b)?);
+    // SAFETY: two NUL-terminated paths relative to the working directory.
+    let r = unsafe { libc::renameat2(libc::AT_FDCWD, a.as_ptr(), libc::AT_FDCWD, b.as_ptr(), libc::RENAME_EXCHANGE) };
+    if r == 0 {
+        Ok(())
+    } else {
+        Err(std::io::Error::last_os_error())
+    }
+}
+
+/// No atomic exchange here: the caller falls back to two renames.
+#[cfg(not(all(target_os = "linux", target_env = "gnu")))]
+fn exchange(_: &Path, _: &Path) -> std::io::Result<()> {
+    Err(std::io::Error::from(std::io::ErrorKind::Unsupported))
+}
+
 /// The temporary file of target `path` (file name `name`) in its folder (made if
 /// missing), with what `write` writes, flushed and synced.
 fn stage(path: &Path, name: &str, write: &mut dyn FnMut(&mut dyn Write) -> std::io::Result<()>) -> Result<TempFile> {

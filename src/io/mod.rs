@@ -12,7 +12,7 @@ mod vtk;
 mod vtu;
 mod vtu_grid;
 
-pub use atomic::{check_target, write_atomic, write_atomic_all, write_atomic_with};
+pub use atomic::{check_target, write_atomic, write_atomic_all, write_atomic_with, write_dir_atomic};
 pub use rsd::{format_rsd, parse_rsd, read_rsd, write_rsd};
 pub use tet::{format_tet, parse_tet, read_tet, write_tet};
 pub use vtk::{format_vtk, parse_vtk, read_vtk, write_vtk};
