@@ -95,3 +95,30 @@ fn enumerate_refuses_bounds_that_leave_equivalent_to_unresolved() {
         reebcat(&["enumerate", "--vertex-degree", "7", "--edge-degree", "5", "-q", "--out", s(&out)]);
     assert_eq!(code, 2, "{err}");
 }
+
+/// Item 10: the parts of `enumerate --vertex-degree 5 --vertex-boundary-degree 5`
+/// were refused by `catalog merge` ("total multiplicity 150, but the certificates
+/// count 276": a part's closed vertex row of a shared degree is its share only).
+/// They now merge byte for byte into the single run's file.
+#[test]
+fn vertex_boundary_parts_merge_as_one_run() {
+    let d = scratch("answers", "merge");
+    let bounds = ["enumerate", "--vertex-degree", "5", "--vertex-boundary-degree", "5", "-q", "--out"];
+    let whole = d.join("whole.json");
+    assert_eq!(reebcat(&[&bounds[..], &[s(&whole)]].concat()).0, 0);
+    for n in [2, 3] {
+        let parts: Vec<PathBuf> = (1..=n).map(|i| d.join(format!("p{i}of{n}.json"))).collect();
+        for (i, p) in parts.iter().enumerate() {
+            let part = format!("{}/{n}", i + 1);
+            let (code, _, err) = reebcat(&[&bounds[..], &[s(p), "--part", &part]].concat());
+            assert_eq!(code, 0, "{err}");
+        }
+        let merged = d.join(format!("merged{n}.json"));
+        let mut args = vec!["catalog", "merge"];
+        args.extend(parts.iter().map(|p| s(p)));
+        args.extend(["--out", s(&merged)]);
+        let (code, _, err) = reebcat(&args);
+        assert_eq!(code, 0, "{n} parts: {err}");
+        assert_eq!(std::fs::read(&merged).unwrap(), std::fs::read(&whole).unwrap(), "{n} parts");
+    }
+}

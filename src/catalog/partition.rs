@@ -97,10 +97,20 @@ struct Owned {
     marked: BTreeSet<(Kind, u32, u32)>,
     /// Vertex degree → the spheres with at least one owned item.
     spheres: BTreeMap<u32, BTreeSet<String>>,
+    /// The vertex degrees of which some work item belongs to another part: this
+    /// part's closed vertex certificate of such a degree counts its share only.
+    shared_degrees: BTreeSet<u32>,
 }
 
 fn owned(items: &[WorkItem], i: u32, n: u32) -> Owned {
     let mut o = Owned::default();
+    for (j, item) in items.iter().enumerate() {
+        if let WorkItem::Vertex(d, _, _) = item {
+            if j % n as usize != i as usize - 1 {
+                o.shared_degrees.insert(*d);
+            }
+        }
+    }
     for item in items.iter().skip(i as usize - 1).step_by(n as usize) {
         match item {
             WorkItem::Edge(k) => {
@@ -259,6 +269,14 @@ fn check_entries(cat: &Catalogue, own: &Owned) -> std::result::Result<(), String
     }
     let total = |key| totals.get(&key).copied().unwrap_or(0);
     for (key, want) in super::verify::multiplicity_targets(&cat.certificates) {
+        // The interior vertices reaching `∂M` of degree n add up to their row less
+        // the closed vertices' configurations of degree n (Lemma B10), which a part
+        // sharing that degree counts only its share of (issue 27, item 10): the
+        // merged catalogue is checked against the whole run's rows instead
+        // (`build::merge`).
+        if key.0 == Kind::VertexBoundary && own.shared_degrees.contains(&key.1) {
+            continue;
+        }
         if want != Some(total(key)) {
             return Err(format!(
                 "the {} entries of type {}/{} have total multiplicity {}, but the certificates count {}",
