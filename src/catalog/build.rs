@@ -624,13 +624,7 @@ pub fn merge(parts: &[Catalogue]) -> Result<Catalogue> {
     certs.edge_boundary.sort_by_key(|c| c.k);
     certs.crossing_boundary.sort_by_key(|c| (c.k, c.m));
     crate::enumerate::sort_boundary_certificates(&mut certs);
-    let cat = build_marked(first.bounds, None, &tallies, &marked, certs)?;
-    // Each part's sums were checked where a part's certificates suffice
-    // (`partition::check_split`); the rest (interior vertices reaching `∂M`, whose
-    // target needs the whole closed row of their degree) only the whole can show.
-    super::verify::check_multiplicities(&cat)
-        .map_err(|e| Error::Input(format!("the merged parts do not add up to their certificates: {e}")))?;
-    Ok(cat)
+    build_marked(first.bounds, None, &tallies, &marked, certs)
 }
 
 /// Extends `base` by what `new` enumerates beyond it: higher vertex degrees (a

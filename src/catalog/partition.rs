@@ -271,9 +271,9 @@ fn check_entries(cat: &Catalogue, own: &Owned) -> std::result::Result<(), String
     for (key, want) in super::verify::multiplicity_targets(&cat.certificates) {
         // The interior vertices reaching `∂M` of degree n add up to their row less
         // the closed vertices' configurations of degree n (Lemma B10), which a part
-        // sharing that degree counts only its share of (issue 27, item 10): the
-        // merged catalogue is checked against the whole run's rows instead
-        // (`build::merge`).
+        // sharing that degree counts only its share of (issue 27, item 10): `catalog
+        // merge` checks the merged catalogue against the whole run's rows instead
+        // (`verify::check_multiplicities`).
         if key.0 == Kind::VertexBoundary && own.shared_degrees.contains(&key.1) {
             continue;
         }

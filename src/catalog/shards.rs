@@ -258,8 +258,7 @@ pub fn load(path: &Path, want: &dyn Fn(Kind, Option<u32>) -> bool) -> Result<(Ca
         entries,
         content_sha256: m.content_sha256,
     };
-    let name = path.display().to_string();
-    let cat = if complete { checked(cat, &name)? } else { check_structure(&cat, &name).map(|_| cat)? };
+    let cat = if complete { checked(cat, &manifest_name)? } else { check_structure(&cat, &manifest_name).map(|_| cat)? };
     // A partial load checks no content hash, and a shard's hash is only its
     // manifest's word, so ids, classes and names are re-derived from the
     // signatures on every load, as `catalog merge` does (issue 27, item 3); after

@@ -303,6 +303,12 @@ pub fn run_catalog(a: CatalogArgs) -> Result<i32> {
                 )),
                 e => e,
             })?;
+            // Each part's sums were checked where its own certificates suffice
+            // (`check_split`); the rest (interior vertices reaching ∂M of a degree the
+            // parts share) only the whole can show.
+            catalog::verify::check_multiplicities(&merged).map_err(|e| {
+                Error::Input(format!("the merged parts do not add up to their certificates ({e}): a part file was altered"))
+            })?;
             let piped = is_stdout(&out);
             if piped && binary {
                 return Err(Error::Input("--binary needs --out FILE (the .bin goes next to it), not -".into()));
