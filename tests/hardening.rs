@@ -301,7 +301,9 @@ fn merge_refuses_parts_that_do_not_partition_the_run() {
     let shared = shared.expect("some vertex class occurs in parts 1 and 2");
     shared.jacobi_type.push('x');
     let conflict = save(&d, "conflict.json", conflict);
-    assert_input_error(merge(&[&files[0], &conflict, &files[2]], &out), "different data");
+    // Every field compared is derived from the signature, which each part's entries
+    // are now checked against first (issue 27, item 3): refused as an edited entry.
+    assert_input_error(merge(&[&files[0], &conflict, &files[2]], &out), "conflict.json");
 
     // Missing part.
     assert_input_error(merge(&[&files[0], &files[2]], &out), "missing 2/3");
