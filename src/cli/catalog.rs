@@ -303,14 +303,17 @@ pub fn run_catalog(a: CatalogArgs) -> Result<i32> {
                 )),
                 e => e,
             })?;
+            // Each part's sums were checked where its own certificates suffice
+            // (`check_split`); the rest (interior vertices reaching ∂M of a degree the
+            // parts share) only the whole can show.
+            catalog::verify::check_multiplicities(&merged).map_err(|e| {
+                Error::Input(format!("the merged parts do not add up to their certificates ({e}): a part file was altered"))
+            })?;
             let piped = is_stdout(&out);
             if piped && binary {
                 return Err(Error::Input("--binary needs --out FILE (the .bin goes next to it), not -".into()));
             }
-            super::out::write_catalogue(&out, &merged)?;
-            if binary {
-                catalog::codec::save(&out.with_extension("bin"), &merged)?;
-            }
+            super::out::write_catalogue_files(&out, binary, &merged)?;
             if !piped {
                 print_summary(&merged)?;
             }
@@ -647,6 +650,9 @@ pub fn run_simplify(a: SimplifyArgs) -> Result<i32> {
         ))
     })?;
     let sheet = format!("R{i}.{x}");
+    if e.kind.is_marked() {
+        return simplify_not_decided(e, &sheet, a.json);
+    }
     // (permitted, what, resulting signature, entries)
     let (permitted, what, graph, found): (bool, &str, Option<String>, Vec<&Entry>) = match &removal {
         Removal::Sheets(1) => (true, "regular sheet", None, vec![]),
@@ -692,6 +698,29 @@ pub fn run_simplify(a: SimplifyArgs) -> Result<i32> {
                 }
             }
         }
+    }
+    Ok(0)
+}
+
+/// `simplify` of an entry of a marked kind: the sheet exists, but whether its
+/// removal is permitted is not decided ([`catalog::simplify::MARKED_NOT_DECIDED`];
+/// removing it from the graph without marks would answer for another class).
+fn simplify_not_decided(e: &Entry, sheet: &str, json: bool) -> Result<i32> {
+    let why = catalog::simplify::MARKED_NOT_DECIDED;
+    if json {
+        let v = serde_json::json!({
+            "entry": e.id,
+            "sheet": sheet,
+            "permitted": null,
+            "result": "not decided",
+            "why": why,
+            "sheets": null,
+            "signature": null,
+            "entries": [],
+        });
+        outln!("{}", to_json_text(&v)?);
+    } else {
+        outln!("{} minus {sheet}: not decided ({why})", e.id);
     }
     Ok(0)
 }
