@@ -607,6 +607,13 @@ pub fn classify_arrays(
     g: &[f64],
     cat: Option<&Index>,
 ) -> Result<Census> {
+    let (cx, map) = mesh_from_arrays(n_vertices, tets, f, g)?;
+    classify(&cx, &map, cat)
+}
+
+/// A mesh and map from raw arrays, with the checks of a file reader (see
+/// [`classify_arrays`]); shared with [`crate::reeb_space::reeb_space_arrays`].
+pub fn mesh_from_arrays(n_vertices: usize, tets: &[[i64; 4]], f: &[f64], g: &[f64]) -> Result<(Complex, BivariateMap)> {
     let mut ids = Vec::with_capacity(tets.len());
     for (t, tet) in tets.iter().enumerate() {
         let mut ok = [0u32; 4];
@@ -629,7 +636,7 @@ pub fn classify_arrays(
     }
     let cx = Complex::build(n_vertices, ids, "mesh")?;
     let map = BivariateMap::from_fields(f, g)?;
-    classify(&cx, &map, cat)
+    Ok((cx, map))
 }
 
 /// [`classify`], reporting progress as `(stage, done, total)` from worker threads.

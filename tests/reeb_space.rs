@@ -135,33 +135,32 @@ fn check(name: &str, cx: &Complex, map: &BivariateMap) -> usize {
     rs.points.len()
 }
 
-#[test]
-fn local_equals_global_on_random_closed_meshes() {
-    let mut points = 0;
+/// [`check`] on the first 120 meshes of a generator (small enough for the
+/// definition): singular points checked, and of them those meeting `∂M`.
+fn check_all(nth: fn(u64, u64) -> reebcat::Result<reebcat::verify::NamedMesh>) -> (usize, usize) {
+    let (mut points, mut boundary) = (0, 0);
     for i in 0..120 {
-        let (name, cx, map) = reebcat::verify::nth_mesh(24, i).unwrap();
-        if cx.n_edges() > MAX_EDGES {
-            continue;
-        }
-        points += check(&name, &cx, &map);
-    }
-    assert!(points > 500, "only {points} singular points checked");
-}
-
-#[test]
-fn local_equals_global_on_random_meshes_with_boundary() {
-    let mut points = 0;
-    let mut boundary_points = 0;
-    for i in 0..120 {
-        let (name, cx, map) = reebcat::verify::nth_boundary_mesh(24, i).unwrap();
+        let (name, cx, map) = nth(24, i).unwrap();
         if cx.n_edges() > MAX_EDGES {
             continue;
         }
         points += check(&name, &cx, &map);
         let census = classify(&cx, &map, None).unwrap();
-        boundary_points += census.items.iter().filter(|it| it.boundary_signature.is_some()).count();
+        boundary += census.items.iter().filter(|it| it.boundary_signature.is_some()).count();
     }
-    assert!(points > 500 && boundary_points > 100, "{points} points, {boundary_points} meeting ∂M");
+    (points, boundary)
+}
+
+#[test]
+fn local_equals_global_on_random_closed_meshes() {
+    let (points, _) = check_all(reebcat::verify::nth_mesh);
+    assert!(points > 500, "only {points} singular points checked");
+}
+
+#[test]
+fn local_equals_global_on_random_meshes_with_boundary() {
+    let (points, boundary) = check_all(reebcat::verify::nth_boundary_mesh);
+    assert!(points > 500 && boundary > 100, "{points} points, {boundary} meeting ∂M");
 }
 
 #[test]
@@ -361,4 +360,38 @@ fn the_traversal_finds_the_sheets_of_the_definition_on_1000_random_meshes() {
     }
     assert!(meshes >= 1000 && bounded >= 350, "{meshes} meshes ({bounded} with boundary)");
     assert!(sheets > 5000, "{sheets} sheets");
+}
+
+/// Local = global on every witness mesh of `proofs/witnesses` (each realises a
+/// catalogue entry, rare ones included), by both methods where the definition is
+/// small enough: the witnessed simplex, if it is a vertex or crossing, is a
+/// singular point read with the signature its entry has.
+#[test]
+fn local_equals_global_on_the_witness_meshes() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("proofs/witnesses");
+    let witnesses = reebcat::witness::load_dir(&dir).unwrap();
+    assert!(witnesses.len() > 200, "{} witnesses", witnesses.len());
+    let (mut points, mut witnessed) = (0, 0);
+    for (file, w) in &witnesses {
+        let (cx, map) = w.mesh().unwrap();
+        if cx.n_edges() <= MAX_EDGES {
+            points += check(file, &cx, &map);
+        } else {
+            let census = classify(&cx, &map, None).unwrap();
+            let rs = reeb_space(&cx, &map, &census).unwrap_or_else(|e| panic!("{file}: {e}"));
+            for p in &rs.points {
+                assert_eq!(p.local_signature, p.item.signature, "{file}: {}", p.item.simplex);
+            }
+            points += rs.points.len();
+        }
+        if w.simplex.starts_with("vertex") || w.simplex.starts_with("crossing") {
+            let census = classify(&cx, &map, None).unwrap();
+            let rs = reeb_space(&cx, &map, &census).unwrap();
+            if let Some(p) = rs.points.iter().find(|p| p.item.simplex == w.simplex) {
+                assert_eq!(p.local_signature, p.item.signature, "{file}");
+                witnessed += 1;
+            }
+        }
+    }
+    assert!(points > 1000 && witnessed > 50, "{points} points, {witnessed} witnessed simplices");
 }

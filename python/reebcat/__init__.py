@@ -6,6 +6,9 @@ re-exports it and adds only the conversion of a ``meshio.Mesh`` into arrays.
 * ``Catalog.load(path)``: the published catalogue, ``lookup(signature | vertex star | edge)``.
 * ``classify(points, tetrahedra, f, g, catalog=...)`` or ``classify(mesh, "f", "g", catalog=...)``:
   the census of a mesh's singular neighbourhoods, one ``Record`` per simplex.
+* ``reeb_space(points, tetrahedra, f, g, catalog=...)`` or ``reeb_space(mesh, "f", "g", ...)``:
+  the global Reeb space (sheets, Jacobi curves, singular points) as the dict of
+  ``reebcat reeb-space --json`` (docs/REEB_SPACE.md).
 * ``contour_tree(values, shape)``: the contour tree of a scalar field on a grid.
 * ``read_mesh(path)``, ``freudenthal_box(nx, ny, nz)``: meshes as NumPy arrays.
 
@@ -26,6 +29,7 @@ from ._reebcat import (
     read_mesh,
 )
 from ._reebcat import classify as _classify
+from ._reebcat import _reeb_space
 
 
 # meshio cell types of dimension below 3: boundary faces, edges and points that
@@ -58,6 +62,32 @@ def from_meshio(mesh, f, g):
             fields = ", ".join(mesh.point_data) or "none"
             raise ReebcatError(f"meshio mesh: no point-data field '{name}' (fields: {fields})")
     return mesh.points, np.concatenate(blocks), mesh.point_data[f], mesh.point_data[g]
+
+
+def _mesh_args(what, args):
+    """The four arrays of ``(points, tetrahedra, f, g)`` or ``(meshio.Mesh, f_name, g_name)``."""
+    if len(args) == 3 and hasattr(args[0], "cells"):
+        args = from_meshio(*args)
+    if len(args) != 4:
+        raise TypeError(
+            f"{what}() takes (points, tetrahedra, f, g) or (meshio.Mesh, f_name, g_name), "
+            f"got {len(args)} positional arguments"
+        )
+    return args
+
+
+def reeb_space(*args, catalog=None):
+    """reeb_space(points, tetrahedra, f, g, *, catalog=None) -> dict
+    reeb_space(mesh, f_name, g_name, *, catalog=None) -> dict
+
+    The Reeb space of a mesh with a bivariate map, as ``reebcat reeb-space --json``
+    (docs/REEB_SPACE.md): ``sheets`` (exact areas as ``{"exact": "p/q", "decimal":
+    ...}``), ``curves``, ``points`` (each with its census item and catalogue outcome),
+    ``stats`` and ``totals``. The arrays as for :func:`classify`.
+    """
+    import json
+
+    return json.loads(_reeb_space(*_mesh_args("reeb_space", args), catalog=catalog))
 
 
 def classify(*args, catalog=None):

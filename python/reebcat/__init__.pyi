@@ -1,7 +1,7 @@
 """Type stubs of reebcat (the native module reebcat._reebcat and the meshio wrapper)."""
 
 from os import PathLike
-from typing import Any, Optional, Tuple, Union, final
+from typing import Any, Dict, Optional, Tuple, Union, final
 
 import numpy as np
 import numpy.typing as npt
@@ -161,6 +161,21 @@ def classify(*args: Any, catalog: Optional[Catalog] = None) -> Census:
     """classify(points, tetrahedra, f, g, *, catalog=None) or
     classify(mesh: meshio.Mesh, f_name, g_name, *, catalog=None): the census of
     every singular neighbourhood of a mesh with a bivariate map (``reebcat classify``)."""
+
+def reeb_space(*args: Any, catalog: Optional[Catalog] = None) -> Dict[str, Any]:
+    """reeb_space(points, tetrahedra, f, g, *, catalog=None) or
+    reeb_space(mesh: meshio.Mesh, f_name, g_name, *, catalog=None): the Reeb space as
+    the dict of ``reebcat reeb-space --json``."""
+
+def _reeb_space(
+    points: npt.ArrayLike,
+    tetrahedra: npt.ArrayLike,
+    f: npt.ArrayLike,
+    g: npt.ArrayLike,
+    *,
+    catalog: Optional[Catalog] = None,
+) -> str:
+    """The JSON text behind :func:`reeb_space`."""
 
 def from_meshio(mesh: Any, f: str, g: str) -> Tuple[Any, Any, Any, Any]:
     """(points, tetrahedra, f values, g values) of a meshio.Mesh and two point-data field names."""

@@ -347,23 +347,7 @@ fn classify(
     g: PyArrayLike1<'_, f64, AllowTypeChange>,
     catalog: Option<&Catalog>,
 ) -> PyResult<Census> {
-    let n_vertices = *points
-        .shape()
-        .first()
-        .ok_or_else(|| input("points: expected an array with one row per vertex".into()))?;
-    let shape = tetrahedra.shape();
-    if shape[1] != 4 {
-        return Err(input(format!(
-            "tetrahedra: expected an array of shape (m, 4), got ({}, {})",
-            shape[0], shape[1]
-        )));
-    }
-    let tets: Vec<[i64; 4]> = tetrahedra
-        .as_array()
-        .rows()
-        .into_iter()
-        .map(|r| [r[0], r[1], r[2], r[3]])
-        .collect();
+    let (n_vertices, tets) = mesh_arrays(&points, &tetrahedra)?;
     let f: Vec<f64> = f.as_array().to_vec();
     let g: Vec<f64> = g.as_array().to_vec();
     let index = catalog.map(|c| Arc::clone(&c.index));
@@ -397,6 +381,51 @@ fn classify(
         separated_crossings: census.separated_crossings,
         table: census.counts(),
     })
+}
+
+/// _reeb_space(points, tetrahedra, f, g, *, catalog=None) -> str
+///
+/// The Reeb space of the map as the JSON text of `reebcat reeb-space --json`
+/// without its `catalogue` and `ties_broken_symbolically` keys (the Python layer
+/// parses it); the arrays as for `classify`.
+#[pyfunction]
+#[pyo3(signature = (points, tetrahedra, f, g, *, catalog=None))]
+fn _reeb_space(
+    py: Python<'_>,
+    points: PyArrayLikeDyn<'_, f64, AllowTypeChange>,
+    tetrahedra: PyArrayLike2<'_, i64, AllowTypeChange>,
+    f: PyArrayLike1<'_, f64, AllowTypeChange>,
+    g: PyArrayLike1<'_, f64, AllowTypeChange>,
+    catalog: Option<&Catalog>,
+) -> PyResult<String> {
+    let (n_vertices, tets) = mesh_arrays(&points, &tetrahedra)?;
+    let f: Vec<f64> = f.as_array().to_vec();
+    let g: Vec<f64> = g.as_array().to_vec();
+    let index = catalog.map(|c| Arc::clone(&c.index));
+    let rs = py
+        .detach(|| reebcat::reeb_space::reeb_space_arrays(n_vertices, &tets, &f, &g, index.as_deref()))
+        .map_err(err)?;
+    Ok(reebcat::reeb_space::to_json(&rs).to_string())
+}
+
+/// The vertex count and tetrahedra of `classify`'s and `_reeb_space`'s arrays.
+fn mesh_arrays(
+    points: &PyArrayLikeDyn<'_, f64, AllowTypeChange>,
+    tetrahedra: &PyArrayLike2<'_, i64, AllowTypeChange>,
+) -> PyResult<(usize, Vec<[i64; 4]>)> {
+    let n_vertices = *points
+        .shape()
+        .first()
+        .ok_or_else(|| input("points: expected an array with one row per vertex".into()))?;
+    let shape = tetrahedra.shape();
+    if shape[1] != 4 {
+        return Err(input(format!(
+            "tetrahedra: expected an array of shape (m, 4), got ({}, {})",
+            shape[0], shape[1]
+        )));
+    }
+    let tets = tetrahedra.as_array().rows().into_iter().map(|r| [r[0], r[1], r[2], r[3]]).collect();
+    Ok((n_vertices, tets))
 }
 
 /// The contour tree of a scalar field on a regular grid (unaugmented: its supernodes and superarcs).
@@ -586,6 +615,7 @@ fn _reebcat(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<ContourTree>()?;
     m.add_class::<MeshData>()?;
     m.add_function(wrap_pyfunction!(classify, m)?)?;
+    m.add_function(wrap_pyfunction!(_reeb_space, m)?)?;
     m.add_function(wrap_pyfunction!(contour_tree, m)?)?;
     m.add_function(wrap_pyfunction!(read_mesh, m)?)?;
     m.add_function(wrap_pyfunction!(freudenthal_box, m)?)?;

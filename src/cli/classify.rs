@@ -9,7 +9,7 @@ use reebcat::classify::{census_json, classify_with_progress, Outcome, Stage};
 use reebcat::export::census_vtu::{census_grids, write_census_vtu};
 use reebcat::{Error, Result};
 
-use super::input::{load, ties, MapSource};
+use super::input::{load, ties, MeshInput};
 use super::out::{self, find_catalog, is_stdout, Progress, CATALOG_ENV};
 
 /// Refuses a `--out` that is not a `.vtu` file name, before the census is computed.
@@ -97,14 +97,8 @@ pub(super) fn census_against(
 /// Arguments of `reebcat classify`.
 #[derive(Args, Debug)]
 pub struct ClassifyArgs {
-    /// The mesh (.tet, .rsd, .vtk, .vtu).
-    mesh: PathBuf,
-    /// The catalogue to look neighbourhoods up in [default: $REEBCAT_CATALOG, else the
-    /// published catalogue if found; without one, signatures only].
-    #[arg(long)]
-    catalog: Option<PathBuf>,
     #[command(flatten)]
-    map: MapSource,
+    input: MeshInput,
     /// Print the census as JSON (format: docs/CATALOG.md).
     #[arg(long)]
     json: bool,
@@ -127,9 +121,9 @@ pub fn run(a: ClassifyArgs) -> Result<i32> {
     if let Some(out) = &a.out {
         check_out(out)?;
     }
-    let (data, map) = load(&a.mesh, &a.map)?;
+    let (data, map) = load(&a.input.mesh, &a.input.map)?;
     let ties = ties(&data, &map);
-    let (census, cat_path, not_found) = census_against(&data.complex, &map, a.catalog.as_deref(), a.quiet)?;
+    let (census, cat_path, not_found) = census_against(&data.complex, &map, a.input.catalog.as_deref(), a.quiet)?;
     let missing = census
         .items
         .iter()
@@ -162,7 +156,7 @@ pub fn run(a: ClassifyArgs) -> Result<i32> {
     if a.json {
         let mut v = census_json(&census);
         v["catalogue"] = serde_json::json!(cat_path.as_ref().map(|p| p.display().to_string()));
-        v["map"] = match (&a.map.fields, a.map.random_map) {
+        v["map"] = match (&a.input.map.fields, a.input.map.random_map) {
             (Some(f), _) => serde_json::json!({"fields": f.split(',').map(str::trim).collect::<Vec<_>>()}),
             (None, seed) => serde_json::json!({"random_map": seed}),
         };

@@ -11,6 +11,20 @@ use reebcat::io::{read_mesh, MeshData};
 use reebcat::map::BivariateMap;
 use reebcat::{Error, Result};
 
+/// A mesh, its map, and the catalogue its neighbourhoods are named in (the input of
+/// `classify` and `reeb-space`).
+#[derive(Args, Debug)]
+pub struct MeshInput {
+    /// The mesh (.tet, .rsd, .vtk, .vtu).
+    pub mesh: std::path::PathBuf,
+    /// The catalogue to look neighbourhoods up in [default: $REEBCAT_CATALOG, else the
+    /// published catalogue if found; without one, signatures only].
+    #[arg(long)]
+    pub catalog: Option<std::path::PathBuf>,
+    #[command(flatten)]
+    pub map: MapSource,
+}
+
 /// Where the map comes from: two named point-data fields, or a seeded random map.
 #[derive(Args, Debug, Clone)]
 pub struct MapSource {

@@ -7,20 +7,14 @@ use reebcat::reeb_space::{reeb_space_by, to_json, Method};
 use reebcat::{Error, Result};
 
 use super::classify::census_against;
-use super::input::{load, ties, MapSource};
+use super::input::{load, ties, MeshInput};
 use super::out::{self, is_stdout, write_output};
 
 /// Arguments of `reebcat reeb-space`.
 #[derive(Args, Debug)]
 pub struct ReebSpaceArgs {
-    /// The mesh (.tet, .rsd, .vtk, .vtu).
-    mesh: PathBuf,
-    /// The catalogue that names the singular points [default: $REEBCAT_CATALOG, else the
-    /// published catalogue if found; without one, signatures only].
-    #[arg(long)]
-    catalog: Option<PathBuf>,
     #[command(flatten)]
-    map: MapSource,
+    input: MeshInput,
     /// Print the Reeb space as JSON (format: docs/REEB_SPACE.md).
     #[arg(long)]
     json: bool,
@@ -59,9 +53,9 @@ pub fn run(a: ReebSpaceArgs) -> Result<i32> {
         MethodArg::Traverse => Method::Traverse,
         MethodArg::Definition => Method::Definition,
     };
-    let (data, map) = load(&a.mesh, &a.map)?;
+    let (data, map) = load(&a.input.mesh, &a.input.map)?;
     let ties = ties(&data, &map);
-    let (census, cat_path, _) = census_against(&data.complex, &map, a.catalog.as_deref(), a.quiet)?;
+    let (census, cat_path, _) = census_against(&data.complex, &map, a.input.catalog.as_deref(), a.quiet)?;
     if !a.quiet {
         eprintln!("reeb-space: sheets by {} ({} edges)", method.name(), data.complex.n_edges());
     }

@@ -145,6 +145,20 @@ pub fn reeb_space_in(cx: &Complex, map: &BivariateMap, cat: Option<&Index>) -> R
     reeb_space(cx, map, &classify(cx, map, cat)?)
 }
 
+/// [`reeb_space_in`] from raw arrays (the Python package): vertex count,
+/// tetrahedra as vertex ids, the map's components; checked as
+/// [`crate::classify::classify_arrays`] checks them.
+pub fn reeb_space_arrays(
+    n_vertices: usize,
+    tets: &[[i64; 4]],
+    f: &[f64],
+    g: &[f64],
+    cat: Option<&Index>,
+) -> Result<ReebSpace> {
+    let (cx, map) = crate::classify::mesh_from_arrays(n_vertices, tets, f, g)?;
+    reeb_space_in(&cx, &map, cat)
+}
+
 /// Computes the Reeb space of `map` on `cx`; its singular points are the items of
 /// `census`, which must be [`classify`]'s census of the same mesh and map (with
 /// whatever catalogue the caller looked it up in).
