@@ -197,6 +197,10 @@ impl Catalog {
         edge: Option<u32>,
     ) -> PyResult<Vec<Entry>> {
         let ix = &self.index;
+        if let (None, None, Some(k)) = (signature, vertex, edge) {
+            // Beyond the file's edge degree the edge-class theorem answers, as in the CLI.
+            return Ok(ix.edge_entries(k, pairing).map_err(err)?.iter().map(Entry::from).collect());
+        }
         let found = match (signature, vertex, edge) {
             (Some(t), None, None) => ix.by_text(t),
             (None, Some(v), None) => {
@@ -205,7 +209,6 @@ impl Catalog {
                 };
                 ix.by_vertex(v, d, p)
             }
-            (None, None, Some(k)) => ix.by_edge(k, pairing.unwrap_or("")),
             _ => {
                 return Err(input(
                     "lookup: give one of signature, vertex (with dtp and pairing) or edge (with pairing)".into(),

@@ -76,3 +76,15 @@ def test_vertex_lookup_matches_cli(catalog):
         got = catalog.lookup(vertex=domain, dtp=dtp, pairing=text)
         assert ids(got) == cli_ids("--vertex", domain, "--dtp", dtp, "--pairing", text)
         assert e.id in ids(got)
+
+
+def test_an_edge_beyond_the_file_is_answered_by_the_theorem_as_in_the_cli(catalog):
+    import json
+
+    # Type 12: beyond the published file's edge degree; a pairing, and none.
+    pairing = ",".join(f"{2 * i + 1}-{(2 * i + 2) % 24}" for i in range(12))
+    got = catalog.lookup(edge=12, pairing=pairing)
+    js = json.loads(cli("lookup", "--catalog", CATALOG, "--edge", "12", "--pairing", pairing, "--json").stdout)
+    assert got and ids(got) == [e["id"] for e in js]
+    every = json.loads(cli("lookup", "--catalog", CATALOG, "--edge", "12", "--json").stdout)
+    assert ids(catalog.lookup(edge=12)) == [e["id"] for e in every] and len(every) > 1

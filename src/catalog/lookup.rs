@@ -247,6 +247,26 @@ impl Index {
             .collect()
     }
 
+    /// Entries for an edge of type `k` with outer pairing `pairing` (every class of
+    /// the type without one), as `reebcat lookup --edge` answers: from the file
+    /// within its edge degree, from the edge-class theorem beyond it
+    /// ([`Index::theorem_edge_entry`]). An input error beyond [`THEOREM_MAX_K`].
+    pub fn edge_entries(&self, k: u32, pairing: Option<&str>) -> Result<Vec<Entry>> {
+        if 2 * k <= self.catalogue().bounds.edge_degree {
+            return Ok(self.by_edge(k, pairing.unwrap_or(""))?.into_iter().cloned().collect());
+        }
+        if k > THEOREM_MAX_K {
+            return Err(Error::Input(format!("edge type {k}: the edge-class theorem is answered up to type {THEOREM_MAX_K}")));
+        }
+        Ok(match pairing {
+            Some(p) => match edge_signature_of(k, p)? {
+                Some(sig) => self.theorem_edge_entry(k, &sig.canonical()).into_iter().collect(),
+                None => Vec::new(),
+            },
+            None => self.theorem_edge_entries(k),
+        })
+    }
+
     /// Entries for an edge of type `k`; see [`edge_signature_of`].
     pub fn by_edge(&self, k: u32, pairing: &str) -> Result<Vec<&Entry>> {
         Ok(match edge_signature_of(k, pairing)? {

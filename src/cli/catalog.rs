@@ -585,19 +585,7 @@ pub fn run_lookup(a: LookupArgs) -> Result<i32> {
 /// `lookup --edge K` beyond the catalogue's edge degree: the class of the given
 /// pairing, or every class of type `K`, from the edge-class theorem.
 fn lookup_edge_by_theorem(index: &Index, k: u32, pairing: Option<&str>, dot: bool, json: bool) -> Result<i32> {
-    if k > reebcat::catalog::lookup::THEOREM_MAX_K {
-        return Err(Error::Input(format!(
-            "edge type {k}: the edge-class theorem is answered up to type {}",
-            reebcat::catalog::lookup::THEOREM_MAX_K
-        )));
-    }
-    let entries = match pairing {
-        Some(p) => match reebcat::catalog::lookup::edge_signature_of(k, p)? {
-            Some(sig) => index.theorem_edge_entry(k, &sig.canonical()).into_iter().collect(),
-            None => Vec::new(),
-        },
-        None => index.theorem_edge_entries(k),
-    };
+    let entries = index.edge_entries(k, pairing)?;
     if json {
         outln!("{}", to_json_text(&entries)?);
         return Ok(i32::from(entries.is_empty()));
