@@ -256,6 +256,32 @@ fn the_cli_writes_the_reeb_space_as_json_and_dot() {
     assert_eq!(v["sheets"].as_array().unwrap().len() as u64, v["totals"]["sheets"].as_u64().unwrap());
     let d = std::fs::read_to_string(&dot).unwrap();
     assert!(d.starts_with("graph {") && d.contains("shape = diamond"), "{d}");
+    // The SVG: one polygon per sheet over each face, one line per Jacobi arc, one
+    // circle per singular point.
+    let svg = dir.join("rs.svg");
+    let out = reebcat()
+        .args(["reeb-space", "fixtures/meshes/T3.tet", "--random-map", "1", "-q", "--svg"])
+        .arg(&svg)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(text.starts_with("<svg") && text.trim_end().ends_with("</svg>"));
+    assert_eq!(text.matches("<circle").count() as u64, n);
+    assert!(text.matches("<polygon").count() as u64 >= v["totals"]["sheets"].as_u64().unwrap());
+    // A target that cannot be written is refused before any file is touched.
+    std::fs::write(&json, "old").unwrap();
+    let blocked = dir.join("a-folder");
+    std::fs::create_dir_all(&blocked).unwrap();
+    let out = reebcat()
+        .args(["reeb-space", "fixtures/meshes/T3.tet", "--random-map", "1", "-q", "--out"])
+        .arg(&json)
+        .arg("--dot")
+        .arg(&blocked)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2), "{}", String::from_utf8_lossy(&out.stderr));
+    assert_eq!(std::fs::read_to_string(&json).unwrap(), "old");
     // --json on standard output is the same object.
     let out = reebcat()
         .args(["reeb-space", "fixtures/meshes/T3.tet", "--random-map", "1", "-q", "--json"])

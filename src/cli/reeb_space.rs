@@ -25,6 +25,10 @@ pub struct ReebSpaceArgs {
     /// to FILE (`-`: standard output).
     #[arg(long, value_name = "FILE")]
     dot: Option<PathBuf>,
+    /// Write the Reeb space in the range as SVG to FILE (`-`: standard output): the
+    /// sheets over the faces they cover, the Jacobi curves by type, the singular points.
+    #[arg(long, value_name = "FILE")]
+    svg: Option<PathBuf>,
     /// How the sheets are found: `traverse` arranges the Jacobi edges only and carries
     /// fiber components across regular crossings; `definition` arranges every edge
     /// image (THEORY §9.3: the reference, quadratic).
@@ -45,9 +49,15 @@ enum MethodArg {
 /// Runs `reebcat reeb-space`; exits 1 when the Reeb space read round a singular
 /// point disagrees with the signature `classify` names there (local = global).
 pub fn run(a: ReebSpaceArgs) -> Result<i32> {
-    let to_stdout = a.json || a.out.as_deref().is_some_and(is_stdout) || a.dot.as_deref().is_some_and(is_stdout);
-    if [a.json, a.out.as_deref().is_some_and(is_stdout), a.dot.as_deref().is_some_and(is_stdout)].iter().filter(|&&x| x).count() > 1 {
-        return Err(Error::Input("only one of --json, --out - and --dot - can use standard output".into()));
+    let targets = [a.out.as_deref(), a.dot.as_deref(), a.svg.as_deref()];
+    let on_stdout = targets.iter().flatten().filter(|p| is_stdout(p)).count() + usize::from(a.json);
+    if on_stdout > 1 {
+        return Err(Error::Input("only one of --json, --out -, --dot - and --svg - can use standard output".into()));
+    }
+    let to_stdout = on_stdout == 1;
+    // Every file target is checked before anything is computed or written.
+    for p in targets.iter().flatten().filter(|p| !is_stdout(p)) {
+        reebcat::io::check_target(p)?;
     }
     let method = match a.method {
         MethodArg::Traverse => Method::Traverse,
@@ -67,17 +77,24 @@ pub fn run(a: ReebSpaceArgs) -> Result<i32> {
     let text = serde_json::to_string_pretty(&v).map_err(|e| Error::Internal(e.to_string()))? + "\n";
     let disagree: Vec<&reebcat::reeb_space::SingularPoint> =
         rs.points.iter().filter(|p| p.local_signature != p.item.signature).collect();
-    // Every file is checked to be writable by writing it atomically, one by one.
-    if let Some(path) = &a.out {
-        write_output(path, text.as_bytes())?;
-        if !is_stdout(path) && !a.quiet {
-            out::report(to_stdout, &format!("wrote {}", path.display()))?;
-        }
-    }
-    if let Some(path) = &a.dot {
-        write_output(path, reebcat::export::reeb_space_dot(&rs).as_bytes())?;
-        if !is_stdout(path) && !a.quiet {
-            out::report(to_stdout, &format!("wrote {}", path.display()))?;
+    let dot = a.dot.as_ref().map(|_| reebcat::export::reeb_space_dot(&rs));
+    let svg = a.svg.as_ref().map(|_| reebcat::export::reeb_space_svg::reeb_space_svg(&rs, 900.0));
+    let outputs: Vec<(&std::path::Path, &[u8])> = [
+        (a.out.as_deref(), Some(text.as_bytes())),
+        (a.dot.as_deref(), dot.as_deref().map(str::as_bytes)),
+        (a.svg.as_deref(), svg.as_deref().map(str::as_bytes)),
+    ]
+    .into_iter()
+    .filter_map(|(p, b)| Some((p?, b?)))
+    .collect();
+    // The files are replaced together or not at all; standard output last.
+    let files: Vec<(&std::path::Path, &[u8])> = outputs.iter().copied().filter(|(p, _)| !is_stdout(p)).collect();
+    reebcat::io::write_atomic_all(&files)?;
+    for (p, bytes) in &outputs {
+        if is_stdout(p) {
+            write_output(p, bytes)?;
+        } else if !a.quiet {
+            out::report(to_stdout, &format!("wrote {}", p.display()))?;
         }
     }
     if a.json {

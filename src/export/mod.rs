@@ -10,6 +10,7 @@
 //! Jacobi region is white; passing Jacobi nodes are grey.
 
 pub mod census_vtu;
+pub mod reeb_space_svg;
 
 use petgraph::dot::{Config, Dot};
 use petgraph::graph::{NodeIndex, UnGraph};

@@ -137,6 +137,21 @@ pub struct ReebSpace {
     pub curves: Vec<JacobiCurve>,
     pub points: Vec<SingularPoint>,
     pub stats: Stats,
+    /// The picture in the range, for drawing.
+    pub range: RangePicture,
+}
+
+/// The Reeb space drawn in the range plane, in `f64` (output only, never for a
+/// predicate): the method's arrangement faces with the sheets over them, the
+/// arcs of Jacobi edges with their labels and curves, and the singular points.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct RangePicture {
+    /// Bounded faces with a fiber: their polygon and the sheet of each component.
+    pub faces: Vec<(Vec<[f64; 2]>, Vec<u32>)>,
+    /// Arcs of Jacobi edges: ends, label, curve.
+    pub arcs: Vec<([f64; 2], [f64; 2], u8, u32)>,
+    /// Per singular point, its image.
+    pub points: Vec<[f64; 2]>,
 }
 
 /// Computes the Reeb space of `map` on `cx`, naming singular points in `cat`
@@ -343,7 +358,8 @@ fn assemble(mesh: &BivariateMesh, sides: &dyn Sides, labels: &[Option<u8>], cens
         separated_crossings: census.separated_crossings,
         method,
     };
-    Ok(ReebSpace { sheets, curves, points, stats })
+    let range = range_picture(mesh, sides, &curves, &points, &point_of_node, &label);
+    Ok(ReebSpace { sheets, curves, points, stats, range })
 }
 
 /// The Jacobi label of every edge (`None`: regular): `k` of an interior edge,
@@ -354,6 +370,48 @@ pub fn jacobi_labels(mesh: &BivariateMesh) -> Result<Vec<Option<u8>>> {
         .iter()
         .map(|t| if t.kind().is_regular() { Ok(None) } else { t.label().map(Some) })
         .collect()
+}
+
+/// The range picture of [`ReebSpace::range`].
+fn range_picture(
+    mesh: &BivariateMesh,
+    sides: &dyn Sides,
+    curves: &[JacobiCurve],
+    points: &[SingularPoint],
+    point_of_node: &HashMap<u32, u32>,
+    label: &dyn Fn(u32) -> Option<u8>,
+) -> RangePicture {
+    let arr = sides.arr();
+    let exact = mesh.exact();
+    let at = |n: u32| arr.node_probe(exact, n).approx();
+    let mut pic = RangePicture::default();
+    for &h in &arr.face_start {
+        let comps = sides.comps(h);
+        if comps.is_empty() {
+            continue;
+        }
+        let polygon = arr.face_cycle(arr.half_edges[h as usize].face).iter().map(|&x| at(arr.half_edges[x as usize].origin)).collect();
+        pic.faces.push((polygon, (0..comps.len()).map(|c| sides.sheet(h, c)).collect()));
+    }
+    let mut curve_of_edge: HashMap<u32, u32> = HashMap::new();
+    for c in curves {
+        for &e in &c.edges {
+            curve_of_edge.insert(e, c.id);
+        }
+    }
+    for arc in 0..arr.half_edges.len() / 2 {
+        let h = &arr.half_edges[2 * arc];
+        if let Some(l) = label(h.edge) {
+            let end = arr.half_edges[2 * arc + 1].origin;
+            pic.arcs.push((at(h.origin), at(end), l, curve_of_edge.get(&h.edge).copied().unwrap_or(u32::MAX)));
+        }
+    }
+    let mut node_of_point = vec![0u32; points.len()];
+    for (&n, &p) in point_of_node {
+        node_of_point[p as usize] = n;
+    }
+    pic.points = node_of_point.into_iter().map(at).collect();
+    pic
 }
 
 /// Whether a vertex's signature graph is that of an edge of the same type: two
