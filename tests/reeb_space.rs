@@ -269,6 +269,22 @@ fn the_cli_writes_the_reeb_space_as_json_and_dot() {
     assert!(text.starts_with("<svg") && text.trim_end().ends_with("</svg>"));
     assert_eq!(text.matches("<circle").count() as u64, n);
     assert!(text.matches("<polygon").count() as u64 >= v["totals"]["sheets"].as_u64().unwrap());
+    // The range picture for ParaView, read back: a vertex cell per point, a line
+    // per Jacobi arc, polygons carrying the sheet ids of the JSON.
+    let vtu = dir.join("rs.vtu");
+    let out = reebcat()
+        .args(["reeb-space", "fixtures/meshes/T3.tet", "--random-map", "1", "-q", "--vtu"])
+        .arg(&vtu)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let grid = reebcat::io::read_vtu_grid(&vtu).unwrap();
+    let count = |ty: u8| grid.cells.iter().filter(|c| c.0 == ty).count() as u64;
+    assert_eq!(count(1), n);
+    assert_eq!(count(3), text.matches("<line").count() as u64);
+    let sheet_ids = grid.cell_array("SheetId", "rs.vtu").unwrap();
+    let max = sheet_ids.values.iter().fold(-1.0f64, |m, &x| m.max(x));
+    assert_eq!(max as u64 + 1, v["totals"]["sheets"].as_u64().unwrap());
     // A target that cannot be written is refused before any file is touched.
     std::fs::write(&json, "old").unwrap();
     let blocked = dir.join("a-folder");

@@ -29,6 +29,11 @@ pub struct ReebSpaceArgs {
     /// sheets over the faces they cover, the Jacobi curves by type, the singular points.
     #[arg(long, value_name = "FILE")]
     svg: Option<PathBuf>,
+    /// Write the range picture for ParaView to FILE.vtu (binary appended): sheet polygons
+    /// with `SheetId`, Jacobi arcs as lines with `JacobiLabel` and `CurveId`, singular
+    /// points as vertices with `PointId` (docs/REEB_SPACE.md).
+    #[arg(long, value_name = "FILE.vtu")]
+    vtu: Option<PathBuf>,
     /// How the sheets are found: `traverse` arranges the Jacobi edges only and carries
     /// fiber components across regular crossings; `definition` arranges every edge
     /// image (THEORY §9.3: the reference, quadratic).
@@ -49,7 +54,12 @@ enum MethodArg {
 /// Runs `reebcat reeb-space`; exits 1 when the Reeb space read round a singular
 /// point disagrees with the signature `classify` names there (local = global).
 pub fn run(a: ReebSpaceArgs) -> Result<i32> {
-    let targets = [a.out.as_deref(), a.dot.as_deref(), a.svg.as_deref()];
+    if let Some(p) = a.vtu.as_deref() {
+        if is_stdout(p) || !p.extension().is_some_and(|e| e.eq_ignore_ascii_case("vtu")) {
+            return Err(Error::Input(format!("--vtu {}: give a file name ending in .vtu", p.display())));
+        }
+    }
+    let targets = [a.out.as_deref(), a.dot.as_deref(), a.svg.as_deref(), a.vtu.as_deref()];
     let on_stdout = targets.iter().flatten().filter(|p| is_stdout(p)).count() + usize::from(a.json);
     if on_stdout > 1 {
         return Err(Error::Input("only one of --json, --out -, --dot - and --svg - can use standard output".into()));
@@ -79,7 +89,15 @@ pub fn run(a: ReebSpaceArgs) -> Result<i32> {
         rs.points.iter().filter(|p| p.local_signature != p.item.signature).collect();
     let dot = a.dot.as_ref().map(|_| reebcat::export::reeb_space_dot(&rs));
     let svg = a.svg.as_ref().map(|_| reebcat::export::reeb_space_svg::reeb_space_svg(&rs, 900.0));
+    let vtu = match &a.vtu {
+        Some(_) => Some(reebcat::io::format_vtu_grid(
+            &reebcat::export::reeb_space_vtu::range_grid(&rs),
+            reebcat::io::VtuEncoding::AppendedRaw,
+        )?),
+        None => None,
+    };
     let outputs: Vec<(&std::path::Path, &[u8])> = [
+        (a.vtu.as_deref(), vtu.as_deref()),
         (a.out.as_deref(), Some(text.as_bytes())),
         (a.dot.as_deref(), dot.as_deref().map(str::as_bytes)),
         (a.svg.as_deref(), svg.as_deref().map(str::as_bytes)),
