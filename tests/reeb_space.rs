@@ -258,13 +258,16 @@ fn the_cli_writes_the_reeb_space_as_json_and_dot() {
     assert!(d.starts_with("graph {") && d.contains("shape = diamond"), "{d}");
     // The SVG: one polygon per sheet over each face, one line per Jacobi arc, one
     // circle per singular point.
+    let write = |flag: &str, file: &std::path::Path| {
+        let out = reebcat()
+            .args(["reeb-space", "fixtures/meshes/T3.tet", "--random-map", "1", "-q", flag])
+            .arg(file)
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{flag}: {}", String::from_utf8_lossy(&out.stderr));
+    };
     let svg = dir.join("rs.svg");
-    let out = reebcat()
-        .args(["reeb-space", "fixtures/meshes/T3.tet", "--random-map", "1", "-q", "--svg"])
-        .arg(&svg)
-        .output()
-        .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    write("--svg", &svg);
     let text = std::fs::read_to_string(&svg).unwrap();
     assert!(text.starts_with("<svg") && text.trim_end().ends_with("</svg>"));
     assert_eq!(text.matches("<circle").count() as u64, n);
@@ -272,12 +275,7 @@ fn the_cli_writes_the_reeb_space_as_json_and_dot() {
     // The range picture for ParaView, read back: a vertex cell per point, a line
     // per Jacobi arc, polygons carrying the sheet ids of the JSON.
     let vtu = dir.join("rs.vtu");
-    let out = reebcat()
-        .args(["reeb-space", "fixtures/meshes/T3.tet", "--random-map", "1", "-q", "--vtu"])
-        .arg(&vtu)
-        .output()
-        .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    write("--vtu", &vtu);
     let grid = reebcat::io::read_vtu_grid(&vtu).unwrap();
     let count = |ty: u8| grid.cells.iter().filter(|c| c.0 == ty).count() as u64;
     assert_eq!(count(1), n);

@@ -350,10 +350,7 @@ fn classify(
     g: PyArrayLike1<'_, f64, AllowTypeChange>,
     catalog: Option<&Catalog>,
 ) -> PyResult<Census> {
-    let (n_vertices, tets) = mesh_arrays(&points, &tetrahedra)?;
-    let f: Vec<f64> = f.as_array().to_vec();
-    let g: Vec<f64> = g.as_array().to_vec();
-    let index = catalog.map(|c| Arc::clone(&c.index));
+    let MeshArgs { n_vertices, tets, f, g, index } = mesh_args(&points, &tetrahedra, &f, &g, catalog)?;
     let census = py
         .detach(|| classify_arrays(n_vertices, &tets, &f, &g, index.as_deref()))
         .map_err(err)?;
@@ -401,14 +398,32 @@ fn _reeb_space(
     g: PyArrayLike1<'_, f64, AllowTypeChange>,
     catalog: Option<&Catalog>,
 ) -> PyResult<String> {
-    let (n_vertices, tets) = mesh_arrays(&points, &tetrahedra)?;
-    let f: Vec<f64> = f.as_array().to_vec();
-    let g: Vec<f64> = g.as_array().to_vec();
-    let index = catalog.map(|c| Arc::clone(&c.index));
+    let MeshArgs { n_vertices, tets, f, g, index } = mesh_args(&points, &tetrahedra, &f, &g, catalog)?;
     let rs = py
         .detach(|| reebcat::reeb_space::reeb_space_arrays(n_vertices, &tets, &f, &g, index.as_deref()))
         .map_err(err)?;
     Ok(reebcat::reeb_space::to_json(&rs).to_string())
+}
+
+/// The arguments of `classify` and `_reeb_space` as the library takes them.
+struct MeshArgs {
+    n_vertices: usize,
+    tets: Vec<[i64; 4]>,
+    f: Vec<f64>,
+    g: Vec<f64>,
+    index: Option<Arc<Index>>,
+}
+
+fn mesh_args(
+    points: &PyArrayLikeDyn<'_, f64, AllowTypeChange>,
+    tetrahedra: &PyArrayLike2<'_, i64, AllowTypeChange>,
+    f: &PyArrayLike1<'_, f64, AllowTypeChange>,
+    g: &PyArrayLike1<'_, f64, AllowTypeChange>,
+    catalog: Option<&Catalog>,
+) -> PyResult<MeshArgs> {
+    let (n_vertices, tets) = mesh_arrays(points, tetrahedra)?;
+    let index = catalog.map(|c| Arc::clone(&c.index));
+    Ok(MeshArgs { n_vertices, tets, f: f.as_array().to_vec(), g: g.as_array().to_vec(), index })
 }
 
 /// The vertex count and tetrahedra of `classify`'s and `_reeb_space`'s arrays.
