@@ -611,6 +611,18 @@ pub fn classify_arrays(
     classify(&cx, &map, cat)
 }
 
+/// That each named field has one value per vertex: callers holding views of
+/// arrays check this before copying them (a broadcast array of `2³¹` values
+/// costs nothing until it is copied).
+pub fn check_field_lengths(n_vertices: usize, lengths: [(&str, usize); 2]) -> Result<()> {
+    for (name, len) in lengths {
+        if len != n_vertices {
+            return Err(Error::Input(format!("mesh: field '{name}' has {len} values for {n_vertices} vertices")));
+        }
+    }
+    Ok(())
+}
+
 /// A mesh and map from raw arrays, with the checks of a file reader (see
 /// [`classify_arrays`]); shared with [`crate::reeb_space::reeb_space_arrays`].
 pub fn mesh_from_arrays(n_vertices: usize, tets: &[[i64; 4]], f: &[f64], g: &[f64]) -> Result<(Complex, BivariateMap)> {
@@ -626,14 +638,7 @@ pub fn mesh_from_arrays(n_vertices: usize, tets: &[[i64; 4]], f: &[f64], g: &[f6
         }
         ids.push(ok);
     }
-    for (name, values) in [("f", f), ("g", g)] {
-        if values.len() != n_vertices {
-            return Err(Error::Input(format!(
-                "mesh: field '{name}' has {} values for {n_vertices} vertices",
-                values.len()
-            )));
-        }
-    }
+    check_field_lengths(n_vertices, [("f", f.len()), ("g", g.len())])?;
     let cx = Complex::build(n_vertices, ids, "mesh")?;
     let map = BivariateMap::from_fields(f, g)?;
     Ok((cx, map))

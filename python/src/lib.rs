@@ -421,20 +421,25 @@ fn mesh_args(
     g: &PyArrayLike1<'_, f64, AllowTypeChange>,
     catalog: Option<&Catalog>,
 ) -> PyResult<MeshArgs> {
-    let (n_vertices, tets) = mesh_arrays(points, tetrahedra)?;
+    let (n_vertices, tets) = mesh_arrays(points, tetrahedra, [("f", f.len()), ("g", g.len())])?;
     let index = catalog.map(|c| Arc::clone(&c.index));
     Ok(MeshArgs { n_vertices, tets, f: f.as_array().to_vec(), g: g.as_array().to_vec(), index })
 }
 
-/// The vertex count and tetrahedra of `classify`'s and `_reeb_space`'s arrays.
+/// The vertex count and tetrahedra of `classify`'s and `_reeb_space`'s arrays,
+/// the fields' lengths (`(name, length)`) checked first.
 fn mesh_arrays(
     points: &PyArrayLikeDyn<'_, f64, AllowTypeChange>,
     tetrahedra: &PyArrayLike2<'_, i64, AllowTypeChange>,
+    fields: [(&str, usize); 2],
 ) -> PyResult<(usize, Vec<[i64; 4]>)> {
     let n_vertices = *points
         .shape()
         .first()
         .ok_or_else(|| input("points: expected an array with one row per vertex".into()))?;
+    // Lengths before any copy: a broadcast view of 2³¹ values costs nothing until
+    // it is copied (issue 27, item 1).
+    reebcat::classify::check_field_lengths(n_vertices, fields).map_err(err)?;
     let shape = tetrahedra.shape();
     if shape[1] != 4 {
         return Err(input(format!(
@@ -489,10 +494,9 @@ fn contour_tree(
     shape: (usize, usize, usize),
 ) -> PyResult<ContourTree> {
     let grid = Grid::new(shape.0, shape.1, shape.2).map_err(err)?;
+    reebcat::scalar::contour_tree::check_values_len(values.len(), grid.n_vertices()).map_err(err)?;
     let values: Vec<f64> = values.as_array().iter().copied().collect();
-    if values.len() == grid.n_vertices() {
-        check_samples(&values, grid, "values").map_err(err)?;
-    }
+    check_samples(&values, grid, "values").map_err(err)?;
     let (ct, st, wd) = py
         .detach(|| {
             let ct = scalar_contour_tree(&grid, &values)?;

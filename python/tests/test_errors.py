@@ -102,3 +102,18 @@ def test_wrong_sample_count():
 def test_bad_grid():
     with pytest.raises(reebcat.ReebcatError, match="grid 0x2x2"):
         reebcat.contour_tree(np.zeros(4), (0, 2, 2))
+
+
+def test_lengths_are_checked_before_any_array_is_copied():
+    # Broadcast views cost nothing until copied; copying them ran out of memory and
+    # aborted the interpreter (issue 27, item 1).
+    import numpy as np
+
+    points, tets = reebcat.freudenthal_box(1, 1, 1)
+    huge = np.broadcast_to(0.5, (2**31,))
+    with pytest.raises(reebcat.ReebcatError, match="field 'f' has 2147483648 values for 8 vertices"):
+        reebcat.classify(points, tets, huge, np.zeros(len(points)))
+    with pytest.raises(reebcat.ReebcatError, match="field 'g' has 2147483648 values"):
+        reebcat.reeb_space(points, tets, np.zeros(len(points)), huge)
+    with pytest.raises(reebcat.ReebcatError, match="1099511627776 values but the domain has 27 vertices"):
+        reebcat.contour_tree(np.broadcast_to(0.5, (2**40,)), (3, 3, 3))

@@ -65,6 +65,17 @@ pub struct ContourTree {
     down: Vec<u32>,
 }
 
+/// That a scalar field has one value per vertex of its domain (callers holding a
+/// view of an array check this before copying it).
+pub fn check_values_len(n_values: usize, n_vertices: usize) -> Result<()> {
+    if n_values != n_vertices {
+        return Err(Error::Input(format!(
+            "scalar field has {n_values} values but the domain has {n_vertices} vertices"
+        )));
+    }
+    Ok(())
+}
+
 /// The contour tree of the PL function `values` on the graph `g` (the
 /// 1-skeleton of a simply connected triangulation).
 ///
@@ -82,13 +93,7 @@ pub struct ContourTree {
 /// assert_eq!(ct.supertree().arcs.len(), 2);
 /// ```
 pub fn contour_tree<G: Neighbours>(g: &G, values: &[f64]) -> Result<ContourTree> {
-    if values.len() != g.n_vertices() {
-        return Err(Error::Input(format!(
-            "scalar field has {} values but the domain has {} vertices",
-            values.len(),
-            g.n_vertices()
-        )));
-    }
+    check_values_len(values.len(), g.n_vertices())?;
     let order = VertexOrder::new(values)?;
     let (join, split) = merge_trees_of(g, &order);
     merge_trees(&join, &split, order, values.to_vec())
