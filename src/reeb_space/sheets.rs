@@ -21,7 +21,8 @@ use std::collections::HashMap;
 
 use rayon::prelude::*;
 
-use crate::bivariate::fiber::{fiber, BivariateMesh, Face};
+use crate::bivariate::exact::Probe;
+use crate::bivariate::fiber::{fiber, BivariateMesh, Face, Fiber};
 use crate::error::{Error, Result};
 use crate::mesh::NONE;
 use crate::bivariate::fiber::UnionFind;
@@ -50,36 +51,40 @@ impl Component {
     }
 }
 
+/// The components of `fib`, the fiber over `probe` (named in errors): a sample
+/// inside a face meets triangles only, anything else is an internal error.
+pub fn components_of(cx: &crate::mesh::Complex, fib: &Fiber, probe: &Probe) -> Result<Vec<Component>> {
+    let mut comps: Vec<Component> =
+        (0..fib.n_components).map(|_| Component { triangles: Vec::new(), tets: Vec::new(), arc: false }).collect();
+    for (i, face) in fib.faces.iter().enumerate() {
+        let c = &mut comps[fib.component[i] as usize];
+        match *face {
+            Face::Triangle(t) => {
+                c.triangles.push(t);
+                c.arc |= cx.triangle_tets()[t as usize][1] == NONE;
+            }
+            other => {
+                return Err(Error::Internal(format!(
+                    "the sample probe {} meets {other:?}, not only triangles",
+                    probe.label()
+                )))
+            }
+        }
+    }
+    for at in &fib.tets {
+        comps[fib.component[at.faces[0]] as usize].tets.push(at.tet);
+    }
+    // Triangles come sorted from the fiber; tetrahedra increasing too.
+    Ok(comps)
+}
+
 /// The fiber components over every face of the arrangement.
 pub fn face_fibers(mesh: &BivariateMesh, arr: &Arrangement) -> Result<Vec<Vec<Component>>> {
-    let cx = mesh.complex();
     (0..arr.n_faces() as u32)
         .into_par_iter()
         .map(|f| {
             let probe = arr.face_probe(mesh, f);
-            let fib = fiber(mesh, &probe);
-            let mut comps: Vec<Component> =
-                (0..fib.n_components).map(|_| Component { triangles: Vec::new(), tets: Vec::new(), arc: false }).collect();
-            for (i, face) in fib.faces.iter().enumerate() {
-                let c = &mut comps[fib.component[i] as usize];
-                match *face {
-                    Face::Triangle(t) => {
-                        c.triangles.push(t);
-                        c.arc |= cx.triangle_tets()[t as usize][1] == NONE;
-                    }
-                    other => {
-                        return Err(Error::Internal(format!(
-                            "face {f}: the sample probe {} meets {other:?}, not only triangles",
-                            probe.label()
-                        )))
-                    }
-                }
-            }
-            for at in &fib.tets {
-                comps[fib.component[at.faces[0]] as usize].tets.push(at.tet);
-            }
-            // Triangles come sorted from the fiber; tetrahedra increasing too.
-            Ok(comps)
+            components_of(mesh.complex(), &fiber(mesh, &probe), &probe)
         })
         .collect()
 }

@@ -56,7 +56,7 @@ use crate::mesh::Complex;
 use crate::predicates::Sign;
 
 use super::arrangement::{sort_ccw, sort_along, Arrangement, Node};
-use super::sheets::Component;
+use super::sheets::{components_of, Component};
 use super::walk::Sectors;
 
 /// The sheets found by the traversal.
@@ -73,6 +73,8 @@ pub struct Traversal {
     /// The connector edges added to the Jacobi edges.
     pub connectors: Vec<u32>,
     grid: TetGrid,
+    /// Per vertex image of the arrangement: every mesh edge leaving it, counterclockwise.
+    rotations: HashMap<u32, Vec<u32>>,
 }
 
 impl Traversal {
@@ -94,12 +96,8 @@ impl Traversal {
         };
         let cx = mesh.complex();
         let exact = mesh.exact();
-        let edges = cx.vertex_edges(v).to_vec();
-        let far: Vec<u32> = edges.iter().map(|&e| other_end(cx, e, v)).collect();
-        let order = sort_ccw(exact, v, &far);
         let mut out = Sectors { edges: Vec::new(), fibers: Vec::new(), sheets: Vec::new() };
-        for i in order {
-            let e = edges[i];
+        for &e in &self.rotations[&v] {
             out.edges.push(e);
             match arr.rotation[n as usize].iter().find(|&&h| arr.half_edges[h as usize].edge == e) {
                 Some(&h) => {
@@ -107,7 +105,7 @@ impl Traversal {
                     out.sheets.push(Some((0..self.fibers[h as usize].len()).map(|c| self.of(h, c)).collect()));
                 }
                 None => {
-                    let dir = SymVec::from_to(exact, v, far[i]);
+                    let dir = SymVec::from_to(exact, v, other_end(cx, e, v));
                     let probe = Probe::vertex(exact, v).offset(dir.clone()).offset(dir.perp_ccw());
                     out.fibers.push(Cow::Owned(components(mesh, &self.grid, &probe)?));
                     out.sheets.push(None);
@@ -116,6 +114,14 @@ impl Traversal {
         }
         Ok(out)
     }
+}
+
+/// Every mesh edge leaving vertex `v`, counterclockwise round `F(v)`.
+fn full_rotation(mesh: &BivariateMesh, v: u32) -> Vec<u32> {
+    let cx = mesh.complex();
+    let edges = cx.vertex_edges(v).to_vec();
+    let far: Vec<u32> = edges.iter().map(|&e| other_end(cx, e, v)).collect();
+    sort_ccw(mesh.exact(), v, &far).into_iter().map(|i| edges[i]).collect()
 }
 
 /// The end of edge `e` other than `v`.
@@ -249,26 +255,7 @@ impl TetGrid {
 
 /// The components of the fiber over `probe`, from the grid's candidates.
 fn components(mesh: &BivariateMesh, grid: &TetGrid, probe: &Probe) -> Result<Vec<Component>> {
-    let cx = mesh.complex();
-    let fib = fiber_among(mesh, probe, grid.candidates(probe.approx()));
-    let mut comps: Vec<Component> =
-        (0..fib.n_components).map(|_| Component { triangles: Vec::new(), tets: Vec::new(), arc: false }).collect();
-    for (i, face) in fib.faces.iter().enumerate() {
-        let c = &mut comps[fib.component[i] as usize];
-        match *face {
-            crate::bivariate::fiber::Face::Triangle(t) => {
-                c.triangles.push(t);
-                c.arc |= cx.triangle_tets()[t as usize][1] == crate::mesh::NONE;
-            }
-            other => {
-                return Err(Error::Internal(format!("the sample {} meets {other:?}, not only triangles", probe.label())))
-            }
-        }
-    }
-    for at in &fib.tets {
-        comps[fib.component[at.faces[0]] as usize].tets.push(at.tet);
-    }
-    Ok(comps)
+    components_of(mesh.complex(), &fiber_among(mesh, probe, grid.candidates(probe.approx())), probe)
 }
 
 /// Moves the markers across the image of regular edge `r = cd` from the side
@@ -374,12 +361,16 @@ pub fn traverse(mesh: &BivariateMesh, label: &(dyn Fn(u32) -> Option<u8> + Sync)
         offset.push(n);
         n += f.len();
     }
-    // The full counterclockwise rotation of every vertex node of A'.
-    let rotation_at = |v: u32| -> Vec<u32> {
-        let edges = cx.vertex_edges(v).to_vec();
-        let far: Vec<u32> = edges.iter().map(|&e| other_end(cx, e, v)).collect();
-        sort_ccw(exact, v, &far).into_iter().map(|i| edges[i]).collect()
-    };
+    // The full counterclockwise rotation of every vertex node of A', sorted once
+    // (step 3 and the walks read it).
+    let rotations: HashMap<u32, Vec<u32>> = arr
+        .nodes
+        .par_iter()
+        .filter_map(|n| match *n {
+            Node::Vertex(v) => Some((v, full_rotation(mesh, v))),
+            Node::Crossing { .. } => None,
+        })
+        .collect();
     let links: Vec<Vec<(usize, usize)>> = (0..arr.half_edges.len() as u32)
         .into_par_iter()
         .map(|h| -> Result<Vec<(usize, usize)>> {
@@ -435,7 +426,7 @@ pub fn traverse(mesh: &BivariateMesh, label: &(dyn Fn(u32) -> Option<u8> + Sync)
             let next = he.next;
             let end = arr.half_edges[twin as usize].origin;
             if let Node::Vertex(v) = arr.nodes[end as usize] {
-                let rot = rotation_at(v);
+                let rot = &rotations[&v];
                 let d = rot.len();
                 let at = |edge: u32| rot.iter().position(|&x| x == edge);
                 let (i0, i1) = (at(e), at(arr.half_edges[next as usize].edge));
@@ -468,6 +459,6 @@ pub fn traverse(mesh: &BivariateMesh, label: &(dyn Fn(u32) -> Option<u8> + Sync)
         uf.union(l.0 as u32, l.1 as u32);
     }
     let (sheet, n_sheets) = uf.labels();
-    Ok(Traversal { arr, fibers, offset, sheet, n_sheets, connectors, grid })
+    Ok(Traversal { arr, fibers, offset, sheet, n_sheets, connectors, grid, rotations })
 }
 
