@@ -13,7 +13,14 @@
 //!   error path (its `Drop`);
 //! * while it exists its path is registered with a SIGINT/SIGTERM handler that
 //!   removes every registered path and exits with `128 + signal` (130, 143), since
-//!   a signal's default action runs no destructors.
+//!   a signal's default action runs no destructors;
+//! * what no handler sees — SIGKILL, a crash, a power cut — leaves
+//!   `.<name>.<pid>.tmp` (or the folder `.<name>.<pid>.new`) behind: the next
+//!   write of the same target removes those whose process id is no longer running
+//!   ([`remove_stale`], issue 27 item 15). A name whose numbers might be a live
+//!   process's id is left, as is one of a process in another PID namespace
+//!   sharing the folder (it is invisible here: then the other process's rename
+//!   fails, and it reports it, rather than anything being overwritten).
 
 use std::fs::File;
 use std::io::Write;
@@ -88,6 +95,7 @@ impl NewDir {
     /// A new empty folder `.<name>.<pid>[.<i>].new` in `parent` (an existing one is
     /// never reused: it may be another run's).
     fn create(parent: &Path, name: &str) -> Result<NewDir> {
+        remove_stale(parent, name);
         let pid = std::process::id();
         for i in 0..TEMP_NAMES {
             let path = parent.join(if i == 0 { format!(".{name}.{pid}.new") } else { format!(".{name}.{pid}.{i}.new") });
@@ -198,6 +206,60 @@ fn write_in_place(path: &Path, write: &mut dyn FnMut(&mut dyn Write) -> std::io:
     buf.flush().map_err(|e| Error::io(path, e))
 }
 
+/// Removes from `dir` the leftovers of writes of target `name` by processes that
+/// are no longer running: files (or symlinks) `.<name>.<pid>[.<i>].tmp` and
+/// folders `.<name>.<pid>[.<i>].new`. A leftover is removed only when every number
+/// in its name is the id of no running process (the name `.x.json.12.345.tmp` is
+/// also that of target `x.json.12` written by process 345), never one of this
+/// process (its own names are skipped, [`TempFile::create_beside`]). Best effort:
+/// a leftover that cannot be removed is left.
+fn remove_stale(dir: &Path, name: &str) {
+    let Ok(entries) = std::fs::read_dir(if dir.as_os_str().is_empty() { Path::new(".") } else { dir }) else { return };
+    let prefix = format!(".{name}.");
+    for entry in entries.flatten() {
+        let file = entry.file_name();
+        let Some(rest) = file.to_str().and_then(|f| f.strip_prefix(&prefix)) else { continue };
+        let (numbers, folder) = match (rest.strip_suffix(".tmp"), rest.strip_suffix(".new")) {
+            (Some(n), _) => (n, false),
+            (_, Some(n)) => (n, true),
+            _ => continue,
+        };
+        let ids: Option<Vec<u32>> = numbers.split('.').map(|n| n.parse().ok().filter(|_| n.bytes().all(|b| b.is_ascii_digit()))).collect();
+        let Some(ids) = ids.filter(|ids| (1..=2).contains(&ids.len())) else { continue };
+        if ids.iter().any(|&id| process_may_run(id)) {
+            continue;
+        }
+        let path = entry.path();
+        let Ok(meta) = std::fs::symlink_metadata(&path) else { continue };
+        let _ = if folder && meta.is_dir() {
+            std::fs::remove_dir_all(&path)
+        } else if !meta.is_dir() {
+            std::fs::remove_file(&path)
+        } else {
+            continue;
+        };
+    }
+}
+
+/// Whether a process with id `id` may be running: this one, one that exists
+/// (`kill(id, 0)` succeeds or is not permitted), or any where that cannot be told.
+#[cfg(unix)]
+fn process_may_run(id: u32) -> bool {
+    let Ok(pid) = libc::pid_t::try_from(id) else { return false };
+    if id == std::process::id() || pid <= 0 {
+        return true;
+    }
+    // SAFETY: signal 0 only checks that the process exists and may be signalled.
+    let r = unsafe { libc::kill(pid, 0) };
+    r == 0 || std::io::Error::last_os_error().raw_os_error() != Some(libc::ESRCH)
+}
+
+/// Without `kill(2)`, no process is known to be gone.
+#[cfg(not(unix))]
+fn process_may_run(_: u32) -> bool {
+    true
+}
+
 /// A temporary file that is removed when dropped, unless it is to be kept.
 struct TempFile {
     path: PathBuf,
@@ -216,6 +278,7 @@ impl TempFile {
     /// planted to make the write land elsewhere (issue 27, item 7), or the
     /// leftover of a killed run with a recycled process id.
     fn create_beside(dir: &Path, name: &str) -> Result<(TempFile, File)> {
+        remove_stale(dir, name);
         let pid = std::process::id();
         for i in 0..TEMP_NAMES {
             let file = if i == 0 { format!(".{name}.{pid}.tmp") } else { format!(".{name}.{pid}.{i}.tmp") };
@@ -461,6 +524,69 @@ mod tests {
         run_child("deferred_signal_child", "REEBCAT_DEFERRED_CHILD", &path);
         assert!(d.join(".pair.1.tmp.marker").exists(), "the deferred work ran to its end");
         assert!(!path.exists(), "the handler's clean-up ran after it");
+    }
+
+    /// Runs in a child process: makes the temporary file of a write of the target
+    /// named by the variable, then dies by SIGKILL, which no handler sees.
+    #[test]
+    #[cfg(unix)]
+    fn killed_child() {
+        let Ok(path) = std::env::var("REEBCAT_KILLED_CHILD") else { return };
+        let target = PathBuf::from(&path);
+        let (_tmp, _f) = TempFile::create_beside(target.parent().unwrap(), "out.json").unwrap();
+        // SAFETY: raise is always safe to call.
+        unsafe { libc::raise(libc::SIGKILL) };
+        unreachable!("SIGKILL ends the process");
+    }
+
+    /// The names in `d`, sorted.
+    fn names(d: &Path) -> Vec<String> {
+        let mut v: Vec<String> =
+            std::fs::read_dir(d).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+        v.sort();
+        v
+    }
+
+    #[test]
+    #[cfg(unix)]
+    fn a_write_removes_what_a_killed_write_of_the_same_target_left() {
+        let d = scratch("killed");
+        let target = d.join("out.json");
+        let st = std::process::Command::new(std::env::current_exe().unwrap())
+            .args(["--exact", "io::atomic::tests::killed_child", "--test-threads=1"])
+            .env("REEBCAT_KILLED_CHILD", &target)
+            .status()
+            .unwrap();
+        use std::os::unix::process::ExitStatusExt;
+        assert_eq!(st.signal(), Some(libc::SIGKILL));
+        let left = names(&d);
+        assert!(left.len() == 1 && left[0].starts_with(".out.json.") && left[0].ends_with(".tmp"), "{left:?}");
+        // A killed folder write of the same name, and leftovers of other targets, which stay.
+        let dead = left[0].trim_start_matches(".out.json.").trim_end_matches(".tmp").to_string();
+        std::fs::create_dir(d.join(format!(".out.json.{dead}.new"))).unwrap();
+        std::fs::create_dir(d.join(format!(".out.json.d.{dead}.new"))).unwrap();
+        std::fs::write(d.join(format!(".other.json.{dead}.tmp")), b"not this target's").unwrap();
+        write_atomic(&target, b"new").unwrap();
+        assert_eq!(std::fs::read(&target).unwrap(), b"new");
+        assert_eq!(names(&d), [format!(".other.json.{dead}.tmp"), format!(".out.json.d.{dead}.new"), "out.json".into()]);
+        write_dir_atomic(&d.join("out.json.d"), |_| Ok(())).unwrap();
+        assert_eq!(names(&d), [format!(".other.json.{dead}.tmp"), "out.json".into(), "out.json.d".into()]);
+    }
+
+    #[test]
+    #[cfg(unix)]
+    fn what_a_running_process_is_writing_is_left() {
+        let d = scratch("running");
+        let mut child = std::process::Command::new("sleep").arg("30").spawn().unwrap();
+        let live = d.join(format!(".out.json.{}.tmp", child.id()));
+        std::fs::write(&live, b"being written").unwrap();
+        // Also a name whose last number is the live id (target `out.json.7`).
+        let other = d.join(format!(".out.json.7.{}.tmp", child.id()));
+        std::fs::write(&other, b"being written").unwrap();
+        write_atomic(&d.join("out.json"), b"x").unwrap();
+        child.kill().unwrap();
+        child.wait().unwrap();
+        assert!(live.exists() && other.exists());
     }
 
     #[test]
