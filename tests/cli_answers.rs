@@ -122,3 +122,25 @@ fn vertex_boundary_parts_merge_as_one_run() {
         assert_eq!(std::fs::read(&merged).unwrap(), std::fs::read(&whole).unwrap(), "{n} parts");
     }
 }
+
+/// Issue 26 item 3 (the Python package's `lookup(edge=k)` as the CLI's): `lookup
+/// --edge K` without a pairing listed every class of type K beyond the file's edge
+/// degree, but within it refused the empty pairing ("point 0 is unpaired"); now
+/// it lists the type's entries from the file, in catalogue order.
+#[test]
+fn lookup_of_an_edge_type_without_a_pairing_lists_its_classes() {
+    let cat = concat!(env!("CARGO_MANIFEST_DIR"), "/catalog/v2/catalogue.bin");
+    let index = reebcat::catalog::lookup::Index::load(Path::new(cat)).unwrap();
+    for k in [0u32, 2, 3] {
+        let (code, out, err) = reebcat(&["lookup", "--catalog", cat, "--edge", &k.to_string(), "--json"]);
+        assert_eq!(code, 0, "k = {k}: {err}");
+        let got: Vec<String> = serde_json::from_str::<Vec<serde_json::Value>>(&out)
+            .unwrap()
+            .iter()
+            .map(|e| e["id"].as_str().unwrap().to_string())
+            .collect();
+        let want: Vec<String> =
+            index.catalogue().entries.iter().filter(|e| e.kind == Kind::Edge && e.k == Some(k)).map(|e| e.id.clone()).collect();
+        assert!(!want.is_empty() && got == want, "k = {k}: {got:?}");
+    }
+}

@@ -17,7 +17,7 @@
 use std::collections::HashMap;
 use std::path::Path;
 
-use super::model::{Catalogue, Entry, Site};
+use super::model::{Catalogue, Entry, Kind, Site};
 use crate::dtp::Dtp;
 use crate::error::{Error, Result};
 use crate::predict::{predict, LocalData};
@@ -253,7 +253,13 @@ impl Index {
     /// ([`Index::theorem_edge_entry`]). An input error beyond [`THEOREM_MAX_K`].
     pub fn edge_entries(&self, k: u32, pairing: Option<&str>) -> Result<Vec<Entry>> {
         if 2 * k <= self.catalogue().bounds.edge_degree {
-            return Ok(self.by_edge(k, pairing.unwrap_or(""))?.into_iter().cloned().collect());
+            return Ok(match pairing {
+                Some(p) => self.by_edge(k, p)?,
+                None => self.edge_type_entries(k),
+            }
+            .into_iter()
+            .cloned()
+            .collect());
         }
         if k > THEOREM_MAX_K {
             return Err(Error::Input(format!("edge type {k}: the edge-class theorem is answered up to type {THEOREM_MAX_K}")));
@@ -265,6 +271,13 @@ impl Index {
             },
             None => self.theorem_edge_entries(k),
         })
+    }
+
+    /// The file's edge entries of type `k` (every class of the type), in catalogue
+    /// order: what `lookup --edge K` lists without a pairing (it refused the empty
+    /// pairing for `k > 0` before; issue 26 item 3).
+    pub fn edge_type_entries(&self, k: u32) -> Vec<&Entry> {
+        self.catalogue().entries.iter().filter(|e| e.kind == Kind::Edge && e.k == Some(k)).collect()
     }
 
     /// Entries for an edge of type `k`; see [`edge_signature_of`].

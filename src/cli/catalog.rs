@@ -179,7 +179,7 @@ pub struct LookupArgs {
     /// The outer pairing "0-3,1-2" (vertices: exit triangles in triangle order; edges: exit points).
     #[arg(long)]
     pairing: Option<String>,
-    /// An edge of type K (0 = definite), with --pairing.
+    /// An edge of type K (0 = definite), with --pairing; without it, every edge entry of type K.
     #[arg(long)]
     edge: Option<u32>,
     /// Print the signature graph of each entry found as Graphviz DOT (nodes
@@ -561,7 +561,10 @@ pub fn run_lookup(a: LookupArgs) -> Result<i32> {
         if 2 * k > index.catalogue().bounds.edge_degree {
             return lookup_edge_by_theorem(&index, k, a.pairing.as_deref(), a.dot, a.json);
         }
-        index.by_edge(k, a.pairing.as_deref().unwrap_or(""))?
+        match a.pairing.as_deref() {
+            Some(p) => index.by_edge(k, p)?,
+            None => index.edge_type_entries(k),
+        }
     };
     if a.json {
         outln!("{}", to_json_text(&found)?);
