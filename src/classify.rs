@@ -31,13 +31,15 @@
 //! crossing search, then per singular simplex O(n log n) for the local data plus
 //! the length of its outer fiber arcs, and the engine's signature.
 
+mod estimate;
+
 use std::collections::BTreeMap;
 use std::sync::atomic::{AtomicU64, Ordering};
 
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::bivariate::crossing::{crossings, jacobi_crossings};
+use crate::bivariate::crossing::{crossings, BoxGrid, Crossing};
 use crate::bivariate::fiber::BivariateMesh;
 use crate::bivariate::jacobi::{edge_type, EdgeKind, EdgeType, JacobiSet};
 use crate::bivariate::neighbourhood::{boundary_vertex_local, vertex_local};
@@ -45,6 +47,7 @@ use crate::predicates::Sign;
 use crate::bivariate::outer::{crossing_outer, edge_outer, partial_partner_array, partner_array, vertex_outer, Partner};
 use crate::bivariate::outer_walk::{crossing_outer_walked, edge_outer_walked, vertex_outer_walked};
 use crate::catalog::lookup::{Index, Placement};
+use crate::cancel::Cancel;
 use crate::catalog::{Kind, Site};
 use crate::dtp::Dtp;
 use crate::error::{Error, Result};
@@ -55,6 +58,9 @@ use crate::enumerate::crossing_boundary::CrossingEdge;
 use crate::predict::{predict, predict_marked, LocalData, MarkedLocal, MarkedPrediction, Prediction};
 use crate::signature::RawSignature;
 use crate::sphere::Sphere;
+
+pub use estimate::Estimate;
+use estimate::estimate;
 
 /// What became of one neighbourhood.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize)]
@@ -419,6 +425,7 @@ fn outcome_of(placement: Placement<'_>) -> Outcome {
 
 /// The engine's signature of one simplex and its catalogue outcome.
 fn assess(local: Local, index: Option<&Index>) -> Result<Entry> {
+    check_exits(&local)?;
     let simplex = local.name();
     let vertices = local.vertices();
     let item = |site: Site, simplex, jacobi_type, sig: Option<&RawSignature>, outcome| {
@@ -526,73 +533,101 @@ fn assess(local: Local, index: Option<&Index>) -> Result<Entry> {
     Ok(item(site, simplex, jacobi_type, Some(&sig), out))
 }
 
-/// Assesses `locals` in parallel (order kept) into a census.
+/// The engine indexes exit points by `u8`: a simplex with more is refused.
+fn check_exits(l: &Local) -> Result<()> {
+    let (Local::Vertex { partner, .. }
+    | Local::Edge { partner, .. }
+    | Local::Crossing { partner, .. }
+    | Local::BoundaryVertex { partner, .. }
+    | Local::BoundaryEdge { partner, .. }
+    | Local::BoundaryCrossing { partner, .. }) = l;
+    if partner.len() > 256 {
+        return Err(Error::Input(format!(
+            "{}: {} exit points; the engine's outer pairings hold at most 256",
+            l.name(),
+            partner.len()
+        )));
+    }
+    Ok(())
+}
+
+/// Vertices, then edges, then crossings, each by vertex ids: the census order,
+/// whichever order the items were found in.
+fn census_order(items: &mut [Item]) {
+    let rank = |k: Kind| match k {
+        Kind::Vertex | Kind::VertexBoundary | Kind::BoundaryVertex => 0,
+        Kind::Edge | Kind::EdgeBoundary | Kind::BoundaryEdge => 1,
+        Kind::Crossing | Kind::CrossingBoundary | Kind::BoundaryCrossing => 2,
+    };
+    items.par_sort_unstable_by(|a, b| (rank(a.kind), &a.vertices).cmp(&(rank(b.kind), &b.vertices)));
+}
+
+/// Assesses `locals` in parallel into a census (the reference's way: every
+/// local datum gathered first).
 fn assemble(
     locals: Vec<Local>,
     cat: Option<&Index>,
     boundary_simplices: u64,
     separated_crossings: u64,
 ) -> Result<Census> {
-    // The engine indexes exit points by u8.
-    // (A separated crossing's edges are items too, with at least as many.)
-    for l in &locals {
-        let (Local::Vertex { partner, .. }
-        | Local::Edge { partner, .. }
-        | Local::Crossing { partner, .. }
-        | Local::BoundaryVertex { partner, .. }
-        | Local::BoundaryEdge { partner, .. }
-        | Local::BoundaryCrossing { partner, .. }) = l;
-        if partner.len() > 256 {
-            return Err(Error::Input(format!(
-                "{}: {} exit points; the engine's outer pairings hold at most 256",
-                l.name(),
-                partner.len()
-            )));
-        }
-    }
-    // Vertices, then edges, then crossings, each by vertex ids, whichever order
-    // they were gathered in (interior and boundary ones are gathered apart).
-    let mut locals = locals;
-    locals.sort_by_cached_key(|l| {
-        let rank = match l {
-            Local::Vertex { .. } | Local::BoundaryVertex { .. } => 0,
-            Local::Edge { .. } | Local::BoundaryEdge { .. } => 1,
-            Local::Crossing { .. } | Local::BoundaryCrossing { .. } => 2,
-        };
-        (rank, l.vertices())
-    });
-    let entries: Vec<Entry> = locals.into_par_iter().map(|l| assess(l, cat)).collect::<Result<_>>()?;
-    let mut census = Census {
-        boundary_simplices,
-        separated_crossings,
-        ..Census::default()
-    };
-    for e in entries {
-        match e {
-            Entry::Item(it) => {
-                census.items.push(it);
-            }
-            Entry::Separated => census.separated_crossings += 1,
-            Entry::Nothing => {}
-        }
-    }
-    Ok(census)
+    let separated = AtomicU64::new(separated_crossings);
+    let mut items: Vec<Item> = locals
+        .into_par_iter()
+        .map(|l| Ok(into_item(assess(l, cat)?, &separated)))
+        .filter_map(Result::transpose)
+        .collect::<Result<_>>()?;
+    census_order(&mut items);
+    Ok(Census { items, boundary_simplices, separated_crossings: separated.into_inner() })
 }
 
-/// Stages of [`classify_with_progress`], reported with `(done, total)`.
+/// The item of an [`Entry`], counting a separated crossing in `separated`.
+fn into_item(e: Entry, separated: &AtomicU64) -> Option<Item> {
+    match e {
+        Entry::Item(it) => Some(it),
+        Entry::Separated => {
+            separated.fetch_add(1, Ordering::Relaxed);
+            None
+        }
+        Entry::Nothing => None,
+    }
+}
+
+/// Stages of [`classify_with`], reported with `(done, total)`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Stage {
-    /// The Jacobi set and the crossings of its edge images.
+    /// The Jacobi set and the grid of its edge images.
     JacobiSet,
-    /// Local data and outer pairings of the singular simplices.
+    /// Local data, outer pairings, signatures and catalogue lookups of the
+    /// singular simplices, each assessed as it is found (crossings a unit of
+    /// grid work at a time: `total` counts vertices, edges and units).
     Neighbourhoods,
-    /// Signatures and catalogue lookups.
+    /// Putting the items in census order.
     Signatures,
+}
+
+/// What a caller of [`classify_with`] watches and decides during the run.
+pub struct Hooks<'a> {
+    /// Progress as `(stage, done, total)`, called from worker threads.
+    pub progress: &'a (dyn Fn(Stage, u64, u64) + Sync),
+    /// Polled per simplex and per row of a grid cell: once set, the run stops with
+    /// [`Error::Cancelled`] (issue 27, item 8).
+    pub cancel: &'a Cancel,
+    /// When given, called with the run's [`Estimate`] after the Jacobi set and
+    /// before the neighbourhoods; an error it returns stops the run (issue 27,
+    /// item 14: `classify --max-memory`).
+    pub estimate: Option<&'a dyn Fn(&Estimate) -> Result<()>>,
+}
+
+impl Hooks<'_> {
+    /// No progress, no cancellation, no estimate.
+    pub fn none() -> Hooks<'static> {
+        Hooks { progress: &|_, _, _| {}, cancel: Cancel::never(), estimate: None }
+    }
 }
 
 /// Classifies every singular neighbourhood of `(cx, map)` against `cat`.
 pub fn classify(cx: &Complex, map: &BivariateMap, cat: Option<&Index>) -> Result<Census> {
-    classify_with_progress(cx, map, cat, &|_, _, _| {})
+    classify_with(cx, map, cat, &Hooks::none())
 }
 
 /// [`classify`] from raw arrays, for callers that hold a mesh in memory rather than
@@ -600,15 +635,17 @@ pub fn classify(cx: &Complex, map: &BivariateMap, cat: Option<&Index>) -> Result
 /// and the map's components `f` and `g`, one value per vertex. The checks are
 /// those of a file reader: ids in `0..n_vertices`, one value per vertex, a
 /// 3-manifold (errors name the tetrahedron, as `mesh: ...`), finite values.
+/// Stops with [`Error::Cancelled`] once `cancel` is set.
 pub fn classify_arrays(
     n_vertices: usize,
     tets: &[[i64; 4]],
     f: &[f64],
     g: &[f64],
     cat: Option<&Index>,
+    cancel: &Cancel,
 ) -> Result<Census> {
     let (cx, map) = mesh_from_arrays(n_vertices, tets, f, g)?;
-    classify(&cx, &map, cat)
+    classify_with(&cx, &map, cat, &Hooks { cancel, ..Hooks::none() })
 }
 
 /// That each named field has one value per vertex: callers holding views of
@@ -623,6 +660,13 @@ pub fn check_field_lengths(n_vertices: usize, lengths: [(&str, usize); 2]) -> Re
     Ok(())
 }
 
+/// The error for tetrahedron `t` naming vertex `v` (any integer, printed as
+/// given: a `u64` id of `2⁶⁴ − 1` is not "vertex -1", issue 27 item 15) outside
+/// `0..n_vertices`.
+pub fn vertex_id_error(t: usize, v: impl std::fmt::Display, n_vertices: usize) -> Error {
+    Error::Input(format!("mesh: tetrahedron {t} uses vertex {v}, but there are only {n_vertices} vertices"))
+}
+
 /// A mesh and map from raw arrays, with the checks of a file reader (see
 /// [`classify_arrays`]); shared with [`crate::reeb_space::reeb_space_arrays`].
 pub fn mesh_from_arrays(n_vertices: usize, tets: &[[i64; 4]], f: &[f64], g: &[f64]) -> Result<(Complex, BivariateMap)> {
@@ -630,11 +674,10 @@ pub fn mesh_from_arrays(n_vertices: usize, tets: &[[i64; 4]], f: &[f64], g: &[f6
     for (t, tet) in tets.iter().enumerate() {
         let mut ok = [0u32; 4];
         for (slot, &v) in ok.iter_mut().zip(tet) {
-            *slot = u32::try_from(v).ok().filter(|&v| (v as usize) < n_vertices).ok_or_else(|| {
-                Error::Input(format!(
-                    "mesh: tetrahedron {t} uses vertex {v}, but there are only {n_vertices} vertices"
-                ))
-            })?;
+            *slot = u32::try_from(v)
+                .ok()
+                .filter(|&v| (v as usize) < n_vertices)
+                .ok_or_else(|| vertex_id_error(t, v, n_vertices))?;
         }
         ids.push(ok);
     }
@@ -651,13 +694,26 @@ pub fn classify_with_progress(
     cat: Option<&Index>,
     progress: &(dyn Fn(Stage, u64, u64) + Sync),
 ) -> Result<Census> {
+    classify_with(cx, map, cat, &Hooks { progress, ..Hooks::none() })
+}
+
+/// [`classify`] with the caller's [`Hooks`]. Every singular simplex is assessed
+/// (signature, catalogue outcome) as soon as its outer pairing is read, and the
+/// crossings are streamed a unit of grid work at a time ([`BoxGrid::visit`]), so memory holds
+/// the mesh and the items, never the list of crossings nor their local data: a
+/// random map on a box of `n³` cubes has `Θ(n⁶)` crossings, nearly all separated
+/// (issue 27, item 14: 6.1 GB on a 25³ box before).
+pub fn classify_with(cx: &Complex, map: &BivariateMap, cat: Option<&Index>, hooks: &Hooks<'_>) -> Result<Census> {
+    let (progress, cancel) = (hooks.progress, hooks.cancel);
     let mesh = BivariateMesh::new(cx, map)?;
     progress(Stage::JacobiSet, 0, 2);
     let js = JacobiSet::new(&mesh);
+    cancel.check()?;
     progress(Stage::JacobiSet, 1, 2);
     let jac = js.jacobi_edges();
     let bjac = js.boundary_jacobi_edges();
-    let xs = jacobi_crossings(&mesh, &js);
+    let all = js.all_jacobi_edges();
+    let grid = BoxGrid::new(&mesh, &all);
     progress(Stage::JacobiSet, 2, 2);
     let n_boundary_vertices = (0..cx.n_vertices() as u32)
         .filter(|&v| cx.is_boundary_vertex(v))
@@ -665,7 +721,7 @@ pub fn classify_with_progress(
     let boundary_simplices = (js.n_boundary() + n_boundary_vertices) as u64;
     // A vertex is singular iff a central edge is Jacobi (interior, or of ∂M).
     let mut singular = vec![false; cx.n_vertices()];
-    for &e in jac.iter().chain(&bjac) {
+    for &e in &all {
         for v in cx.edges()[e as usize] {
             singular[v as usize] = true;
         }
@@ -676,72 +732,111 @@ pub fn classify_with_progress(
     let bvertices: Vec<u32> = (0..cx.n_vertices() as u32)
         .filter(|&v| singular[v as usize] && cx.is_boundary_vertex(v))
         .collect();
-    let total = (vertices.len() + bvertices.len() + jac.len() + bjac.len() + xs.len()) as u64;
+    if let Some(hook) = hooks.estimate {
+        hook(&estimate(&mesh, &js, &all, &grid, [vertices.len() + bvertices.len(), all.len()])?)?;
+    }
+    let units = grid.units();
+    let total = (vertices.len() + bvertices.len() + jac.len() + bjac.len() + units.len()) as u64;
     let done = AtomicU64::new(0);
-    let tick = || {
-        progress(
-            Stage::Neighbourhoods,
-            done.fetch_add(1, Ordering::Relaxed) + 1,
-            total,
-        )
+    let separated = AtomicU64::new(0);
+    // One simplex's local data: its item, assessed at once; the local data are dropped.
+    let finish = |local: Option<Local>| -> Result<Option<Item>> {
+        progress(Stage::Neighbourhoods, done.fetch_add(1, Ordering::Relaxed) + 1, total);
+        cancel.check()?;
+        match local {
+            Some(l) => Ok(into_item(assess(l, cat)?, &separated)),
+            None => Ok(None),
+        }
     };
     let k_of = |e: u32| js.k(e);
     let kind_of = |e: u32| js.edges[e as usize].kind();
-    let mut locals: Vec<Local> = vertices
+    let mut items: Vec<Item> = vertices
         .par_iter()
-        .map(|&v| -> Result<Option<Local>> {
+        .map(|&v| {
+            cancel.check()?;
             let link = cx.vertex_link(v);
-            let local = vertex_local(&mesh, &link, &k_of)?;
-            let out = match local {
+            let local = match vertex_local(&mesh, &link, &k_of)? {
                 None => None,
                 Some(l) => {
                     let outer = vertex_outer_walked(&mesh, v)?;
                     let labels = l.jacobi_labels();
-                    Some(Local::Vertex {
-                        center: v,
-                        sphere: l.sphere,
-                        dtp: l.dtp,
-                        labels,
-                        partner: outer.partner,
-                    })
+                    Some(Local::Vertex { center: v, sphere: l.sphere, dtp: l.dtp, labels, partner: outer.partner })
                 }
             };
-            tick();
-            Ok(out)
+            finish(local)
         })
-        .collect::<Result<Vec<_>>>()?
-        .into_iter()
-        .flatten()
-        .collect();
-    locals.par_extend(
+        .filter_map(Result::transpose)
+        .collect::<Result<_>>()?;
+    items.par_extend(
         jac.par_iter()
             .map(|&e| {
+                cancel.check()?;
                 let ty = &js.edges[e as usize];
-                let k =
-                    ty.k.ok_or_else(|| Error::Internal(format!("Jacobi edge {e} has no type")))?;
+                let k = ty.k.ok_or_else(|| Error::Internal(format!("Jacobi edge {e} has no type")))?;
                 let outer = edge_outer_walked(&mesh, ty)?;
-                tick();
-                Ok(Local::Edge {
-                    edge: ty.link.edge,
-                    k,
-                    partner: outer.partner,
-                })
+                finish(Some(Local::Edge { edge: ty.link.edge, k, partner: outer.partner }))
             })
+            .filter_map(Result::transpose)
             .collect::<Result<Vec<_>>>()?,
     );
-    locals.par_extend(
+    items.par_extend(
         bvertices
             .par_iter()
-            .map(|&v| -> Result<Option<Local>> {
+            .map(|&v| {
+                cancel.check()?;
                 let link = cx.vertex_link(v);
-                let out = match boundary_vertex_local(&mesh, &link, &kind_of)? {
+                let local = match boundary_vertex_local(&mesh, &link, &kind_of)? {
                     None => None,
                     Some(l) => {
                         let outer = vertex_outer_walked(&mesh, v)?;
                         Some(Local::BoundaryVertex { center: v, disk: l.disk, dtp: l.dtp, partner: outer.partner })
                     }
                 };
-                tick();
+                finish(local)
+            })
+            .filter_map(Result::transpose)
+            .collect::<Result<Vec<_>>>()?,
+    );
+    items.par_extend(
+        bjac.par_iter()
+            .map(|&e| {
+                cancel.check()?;
+                let ty = &js.edges[e as usize];
+                let outer = edge_outer_walked(&mesh, ty)?;
+                finish(Some(boundary_edge_local(ty, outer.partner)?))
+            })
+            .filter_map(Result::transpose)
+            .collect::<Result<Vec<_>>>()?,
+    );
+    // Crossings a unit of the grid at a time, each assessed as it is found; one
+    // separated by its edge types whatever its outer pairing is only counted (on
+    // a random map nearly all of them).
+    items.par_extend(
+        units
+            .into_par_iter()
+            .map(|unit| -> Result<Vec<Item>> {
+                let (mut out, mut failed) = (Vec::new(), None);
+                let mut each = |c: Crossing| -> Result<()> {
+                    let (t1, t2) = (&js.edges[c.e1 as usize], &js.edges[c.e2 as usize]);
+                    if separated_by_edges(t1, t2)? {
+                        separated.fetch_add(1, Ordering::Relaxed);
+                        return Ok(());
+                    }
+                    let outer = crossing_outer_walked(&mesh, &c, t1, t2)?;
+                    if let Some(it) = into_item(assess(crossing_local(t1, t2, outer.partner)?, cat)?, &separated) {
+                        out.push(it);
+                    }
+                    Ok(())
+                };
+                grid.visit(&unit, &|_, _| true, cancel, &mut |c| {
+                    if failed.is_none() {
+                        failed = each(c).err();
+                    }
+                });
+                if let Some(e) = failed {
+                    return Err(e);
+                }
+                finish(None)?;
                 Ok(out)
             })
             .collect::<Result<Vec<_>>>()?
@@ -749,41 +844,10 @@ pub fn classify_with_progress(
             .flatten()
             .collect::<Vec<_>>(),
     );
-    locals.par_extend(
-        bjac.par_iter()
-            .map(|&e| {
-                let ty = &js.edges[e as usize];
-                let outer = edge_outer_walked(&mesh, ty)?;
-                tick();
-                boundary_edge_local(ty, outer.partner)
-            })
-            .collect::<Result<Vec<_>>>()?,
-    );
-    // A crossing separated by its edge types whatever its outer pairing is only
-    // counted (on a random map nearly all of them: tens of millions).
-    let separated = AtomicU64::new(0);
-    locals.par_extend(
-        xs.par_iter()
-            .map(|c| {
-                let (t1, t2) = (&js.edges[c.e1 as usize], &js.edges[c.e2 as usize]);
-                let local = if separated_by_edges(t1, t2)? {
-                    separated.fetch_add(1, Ordering::Relaxed);
-                    None
-                } else {
-                    let outer = crossing_outer_walked(&mesh, c, t1, t2)?;
-                    Some(crossing_local(t1, t2, outer.partner)?)
-                };
-                tick();
-                Ok(local)
-            })
-            .filter_map(Result::transpose)
-            .collect::<Result<Vec<_>>>()?,
-    );
-    drop(xs);
     progress(Stage::Signatures, 0, 1);
-    let census = assemble(locals, cat, boundary_simplices, separated.into_inner())?;
+    census_order(&mut items);
     progress(Stage::Signatures, 1, 1);
-    Ok(census)
+    Ok(Census { items, boundary_simplices, separated_crossings: separated.into_inner() })
 }
 
 /// The local data of a Jacobi edge of `∂M` with its outer pairing.

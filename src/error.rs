@@ -21,6 +21,8 @@ pub enum Error {
     Catalog(String),
     /// An internal invariant failed: a bug in reebcat, never the user's fault.
     Internal(String),
+    /// The caller stopped the computation ([`crate::cancel::Cancel`]).
+    Cancelled,
 }
 
 impl Error {
@@ -33,6 +35,8 @@ impl Error {
             | Error::Io { .. }
             | Error::Catalog(_) => 2,
             Error::Internal(_) => 1,
+            // As a shell reports a process ended by SIGINT.
+            Error::Cancelled => 130,
         }
     }
 
@@ -56,6 +60,7 @@ impl fmt::Display for Error {
             Error::Io { path, source } => write!(f, "{path}: {source}"),
             Error::Catalog(msg) => write!(f, "catalogue: {msg}"),
             Error::Internal(msg) => write!(f, "internal error (a bug in reebcat): {msg}"),
+            Error::Cancelled => write!(f, "interrupted"),
         }
     }
 }

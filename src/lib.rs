@@ -35,6 +35,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod bivariate;
+pub mod cancel;
 pub mod catalog;
 pub mod classify;
 pub mod disk;

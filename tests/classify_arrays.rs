@@ -21,7 +21,7 @@ fn arrays_give_the_census_of_the_complex() {
     let tets: Vec<[i64; 4]> = raw.tets.iter().map(|t| t.map(i64::from)).collect();
     let cx = Complex::build(raw.n_vertices, raw.tets.clone(), "box").unwrap();
     let want = classify(&cx, &map, None).unwrap();
-    let got = classify_arrays(raw.n_vertices, &tets, &f, &g, None).unwrap();
+    let got = classify_arrays(raw.n_vertices, &tets, &f, &g, None, reebcat::cancel::Cancel::never()).unwrap();
     assert_eq!(got, want);
     assert!(!got.items.is_empty());
     for it in &got.items {
@@ -35,7 +35,7 @@ fn array_checks_name_the_fault() {
     let n = raw.n_vertices;
     let mut tets: Vec<[i64; 4]> = raw.tets.iter().map(|t| t.map(i64::from)).collect();
     let z = vec![0.0; n];
-    let msg = |t: &[[i64; 4]], f: &[f64], g: &[f64]| classify_arrays(n, t, f, g, None).unwrap_err().to_string();
+    let msg = |t: &[[i64; 4]], f: &[f64], g: &[f64]| classify_arrays(n, t, f, g, None, reebcat::cancel::Cancel::never()).unwrap_err().to_string();
     assert_eq!(msg(&tets, &z, &z[..3]), "mesh: field 'g' has 3 values for 8 vertices");
     assert_eq!(msg(&tets, &z[..2], &z), "mesh: field 'f' has 2 values for 8 vertices");
     tets[1][2] = -4;

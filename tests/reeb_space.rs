@@ -343,7 +343,7 @@ fn compare_traversal(name: &str, cx: &Complex, map: &BivariateMap) -> usize {
     let arr = Arrangement::new(&mesh, &all).unwrap();
     let fibers = face_fibers(&mesh, &arr).unwrap();
     let glued = glue(&mesh, &arr, &fibers).unwrap();
-    let tr = reebcat::reeb_space::traverse::traverse(&mesh, &|e| labels[e as usize])
+    let tr = reebcat::reeb_space::traverse::traverse(&mesh, &|e| labels[e as usize], reebcat::cancel::Cancel::never())
         .unwrap_or_else(|e| panic!("{name}: traversal: {e}"));
     let mut crossing_node = std::collections::HashMap::new();
     for (n, node) in arr.nodes.iter().enumerate() {

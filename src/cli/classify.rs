@@ -5,7 +5,8 @@ use std::path::{Path, PathBuf};
 use std::collections::BTreeMap;
 
 use clap::Args;
-use reebcat::classify::{census_json, classify_with_progress, Outcome, Stage};
+use reebcat::cancel::Cancel;
+use reebcat::classify::{census_json, classify_with, Hooks, Outcome, Stage};
 use reebcat::export::census_vtu::{census_grids, write_census_vtu};
 use reebcat::{Error, Result};
 
@@ -32,7 +33,8 @@ fn check_out(out: &Path) -> Result<()> {
 }
 
 /// The census of a mesh against the catalogue the arguments name, as `classify`
-/// computes it (shared with `reeb-space`): an explicit `--catalog` or
+/// computes it for `command` (`classify` or `reeb-space`, which shares it; the
+/// estimate is checked against `--max-memory`, [`super::memory`]): an explicit `--catalog` or
 /// `$REEBCAT_CATALOG` must exist, the published file is optional; of a split
 /// catalogue only the shards of the mesh's vertex degrees are read, and should
 /// something lie beyond the bounds, those and every shard of its family (closed or
@@ -40,11 +42,13 @@ fn check_out(out: &Path) -> Result<()> {
 /// any degree), and the items are looked up again. Returns the census, the
 /// catalogue's path, and why none was found.
 pub(super) fn census_against(
+    command: &str,
     complex: &reebcat::mesh::Complex,
     map: &reebcat::map::BivariateMap,
-    catalog: Option<&Path>,
+    input: &MeshInput,
     quiet: bool,
 ) -> Result<(reebcat::classify::Census, Option<PathBuf>, Option<String>)> {
+    let catalog = input.catalog.as_deref();
     let (cat_path, not_found) = match find_catalog(catalog) {
         Ok(p) => (Some(p), None),
         Err(e) if catalog.is_none() && std::env::var_os(CATALOG_ENV).is_none() => (None, Some(e.to_string())),
@@ -63,15 +67,17 @@ pub(super) fn census_against(
     let report = |stage: Stage, done: u64, total: u64| {
         let msg = match stage {
             Stage::JacobiSet => "Jacobi set and crossings",
-            Stage::Neighbourhoods => "outer pairings",
-            Stage::Signatures => "signatures",
+            Stage::Neighbourhoods => "outer pairings and signatures",
+            Stage::Signatures => "census order",
         };
         if done == 0 {
             bar.stage(msg, total);
         }
         bar.set(done, total);
     };
-    let census = classify_with_progress(complex, map, cat.as_ref(), &report);
+    let estimate = |e: &reebcat::classify::Estimate| bar.suspend(|| super::memory::check(command, e, input.max_memory, quiet));
+    let hooks = Hooks { progress: &report, cancel: Cancel::never(), estimate: Some(&estimate) };
+    let census = classify_with(complex, map, cat.as_ref(), &hooks);
     bar.finish();
     let mut census = census?;
     let beyond = |c: &reebcat::classify::Census| {
@@ -123,7 +129,7 @@ pub fn run(a: ClassifyArgs) -> Result<i32> {
     }
     let (data, map) = load(&a.input.mesh, &a.input.map)?;
     let ties = ties(&data, &map);
-    let (census, cat_path, not_found) = census_against(&data.complex, &map, a.input.catalog.as_deref(), a.quiet)?;
+    let (census, cat_path, not_found) = census_against("classify", &data.complex, &map, &a.input, a.quiet)?;
     let missing = census
         .items
         .iter()

@@ -23,6 +23,11 @@ pub struct MeshInput {
     pub catalog: Option<std::path::PathBuf>,
     #[command(flatten)]
     pub map: MapSource,
+    /// Refuse a run whose census is estimated to need more memory than this (e.g.
+    /// 4G, 512M; estimated after the Jacobi set, from a sample of the crossings).
+    /// Without it, a run estimated above the memory available gets a warning.
+    #[arg(long, value_name = "SIZE", value_parser = super::memory::parse_size)]
+    pub max_memory: Option<u64>,
 }
 
 /// Where the map comes from: two named point-data fields, or a seeded random map.

@@ -31,6 +31,7 @@ mod dtp;
 mod enumerate;
 mod fiber_surface;
 mod input;
+mod memory;
 mod jacobi;
 mod spheres;
 mod verify;

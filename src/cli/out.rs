@@ -287,6 +287,14 @@ impl Progress {
         }
     }
 
+    /// Runs `f`, which prints to standard error, with the bar hidden meanwhile.
+    pub fn suspend<T>(&self, f: impl FnOnce() -> T) -> T {
+        match &self.bar {
+            Some(b) => b.suspend(f),
+            None => f(),
+        }
+    }
+
     /// Clears the bar.
     pub fn finish(&self) {
         if let Some(b) = &self.bar {

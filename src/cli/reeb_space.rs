@@ -75,7 +75,7 @@ pub fn run(a: ReebSpaceArgs) -> Result<i32> {
     };
     let (data, map) = load(&a.input.mesh, &a.input.map)?;
     let ties = ties(&data, &map);
-    let (census, cat_path, _) = census_against(&data.complex, &map, a.input.catalog.as_deref(), a.quiet)?;
+    let (census, cat_path, _) = census_against("reeb-space", &data.complex, &map, &a.input, a.quiet)?;
     if !a.quiet {
         eprintln!("reeb-space: sheets by {} ({} edges)", method.name(), data.complex.n_edges());
     }

@@ -37,9 +37,10 @@ use std::cmp::Ordering;
 
 use num_traits::{One, Zero};
 
-use crate::bivariate::crossing::{crossings, Crossing};
+use crate::bivariate::crossing::{crossings_cancellable, Crossing};
 use crate::bivariate::exact::{ExactMap, Probe, Rational, SymVec};
 use crate::bivariate::fiber::BivariateMesh;
+use crate::cancel::Cancel;
 use crate::error::{Error, Result};
 use crate::predicates::Sign;
 
@@ -90,9 +91,15 @@ impl Arrangement {
     /// Errors when the arcs do not form a connected planar map (Euler's formula
     /// fails): never for the edges of a connected mesh.
     pub fn new(mesh: &BivariateMesh, edges: &[u32]) -> Result<Arrangement> {
+        Arrangement::new_with(mesh, edges, Cancel::never())
+    }
+
+    /// [`Arrangement::new`], stopping with [`crate::Error::Cancelled`] once
+    /// `cancel` is set (polled per row of a grid cell of the crossing search and per edge).
+    pub fn new_with(mesh: &BivariateMesh, edges: &[u32], cancel: &Cancel) -> Result<Arrangement> {
         let cx = mesh.complex();
         let exact = mesh.exact();
-        let xs = crossings(mesh, edges);
+        let xs = crossings_cancellable(mesh, edges, &|_, _| true, cancel)?;
         // Nodes: the edges' endpoints, then the crossings.
         let mut vertex_node = vec![u32::MAX; cx.n_vertices()];
         let mut nodes = Vec::new();
@@ -132,6 +139,7 @@ impl Arrangement {
         let mut half_edges: Vec<HalfEdge> = Vec::new();
         let mut arc_nodes: Vec<[u32; 2]> = Vec::new();
         for &e in edges {
+            cancel.check()?;
             let [a, b] = cx.edges()[e as usize];
             let mid = std::mem::take(&mut along[e as usize]);
             let lines: Vec<[u32; 2]> = mid.iter().map(|&p| cx.edges()[other_edge(p, e) as usize]).collect();

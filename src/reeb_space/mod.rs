@@ -41,7 +41,8 @@ use crate::bivariate::fiber::{BivariateMesh, UnionFind};
 use crate::bivariate::jacobi::JacobiSet;
 use crate::catalog::lookup::Index;
 use crate::catalog::Kind;
-use crate::classify::{classify, item_json, Census, Item};
+use crate::cancel::Cancel;
+use crate::classify::{classify, classify_with, item_json, Census, Hooks, Item};
 use crate::error::{Error, Result};
 use crate::map::BivariateMap;
 use crate::mesh::Complex;
@@ -162,16 +163,19 @@ pub fn reeb_space_in(cx: &Complex, map: &BivariateMap, cat: Option<&Index>) -> R
 
 /// [`reeb_space_in`] from raw arrays (the Python package): vertex count,
 /// tetrahedra as vertex ids, the map's components; checked as
-/// [`crate::classify::classify_arrays`] checks them.
+/// [`crate::classify::classify_arrays`] checks them. Stops with
+/// [`Error::Cancelled`] once `cancel` is set.
 pub fn reeb_space_arrays(
     n_vertices: usize,
     tets: &[[i64; 4]],
     f: &[f64],
     g: &[f64],
     cat: Option<&Index>,
+    cancel: &Cancel,
 ) -> Result<ReebSpace> {
     let (cx, map) = crate::classify::mesh_from_arrays(n_vertices, tets, f, g)?;
-    reeb_space_in(&cx, &map, cat)
+    let census = classify_with(&cx, &map, cat, &Hooks { cancel, ..Hooks::none() })?;
+    build(&cx, &map, &census, Method::Traverse, cancel)
 }
 
 /// Computes the Reeb space of `map` on `cx`; its singular points are the items of
@@ -265,26 +269,40 @@ impl Sides for traverse::Traversal {
 
 /// [`reeb_space`] by the given method.
 pub fn reeb_space_by(cx: &Complex, map: &BivariateMap, census: &Census, method: Method) -> Result<ReebSpace> {
+    build(cx, map, census, method, Cancel::never())
+}
+
+/// [`reeb_space_by`], polling `cancel` in the arrangement, the traversal and per
+/// singular point.
+fn build(cx: &Complex, map: &BivariateMap, census: &Census, method: Method, cancel: &Cancel) -> Result<ReebSpace> {
     let mesh = BivariateMesh::new(cx, map)?;
     let labels = jacobi_labels(&mesh)?;
     let label = |e: u32| labels[e as usize];
     match method {
         Method::Definition => {
             let all: Vec<u32> = (0..cx.n_edges() as u32).collect();
-            let arr = Arrangement::new(&mesh, &all)?;
+            let arr = Arrangement::new_with(&mesh, &all, cancel)?;
             let fibers = face_fibers(&mesh, &arr)?;
+            cancel.check()?;
             let glued = glue(&mesh, &arr, &fibers)?;
-            assemble(&mesh, &Definition { arr, fibers, glued }, &labels, census, method)
+            assemble(&mesh, &Definition { arr, fibers, glued }, &labels, census, method, cancel)
         }
         Method::Traverse => {
-            let tr = traverse::traverse(&mesh, &label)?;
-            assemble(&mesh, &tr, &labels, census, method)
+            let tr = traverse::traverse(&mesh, &label, cancel)?;
+            assemble(&mesh, &tr, &labels, census, method, cancel)
         }
     }
 }
 
 /// The sheets, singular points and curves from a method's sides.
-fn assemble(mesh: &BivariateMesh, sides: &dyn Sides, labels: &[Option<u8>], census: &Census, method: Method) -> Result<ReebSpace> {
+fn assemble(
+    mesh: &BivariateMesh,
+    sides: &dyn Sides,
+    labels: &[Option<u8>],
+    census: &Census,
+    method: Method,
+    cancel: &Cancel,
+) -> Result<ReebSpace> {
     let cx = mesh.complex();
     let arr = sides.arr();
     let label = |e: u32| labels[e as usize];
@@ -302,6 +320,7 @@ fn assemble(mesh: &BivariateMesh, sides: &dyn Sides, labels: &[Option<u8>], cens
     let mut point_of_node: HashMap<u32, u32> = HashMap::new();
     let mut edge_items: HashMap<u32, &Item> = HashMap::new();
     for it in &census.items {
+        cancel.check()?;
         let node = match (it.kind, &it.vertices[..]) {
             (Kind::Vertex | Kind::VertexBoundary | Kind::BoundaryVertex, &[v]) => arr.vertex_node[v as usize],
             (Kind::Crossing | Kind::CrossingBoundary | Kind::BoundaryCrossing, &[a, b, c, d]) => {

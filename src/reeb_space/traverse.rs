@@ -18,7 +18,7 @@
 //! bounding boxes names; nodes are `(h, component)`. For every `h`:
 //! 1. the markers of its sample's components are carried along `h` to its end,
 //!    crossing the regular edges whose images cross `h`'s edge between `h`'s nodes
-//!    (found by [`crossings_where`] and ordered by [`sort_along`]);
+//!    (found by [`crossings_cancellable`] and ordered by [`sort_along`]);
 //! 2. *across* `h` at its end, against the sample of its twin: a connector is
 //!    regular, so every marker (moved across `h`'s edge if it is in its star) names
 //!    its component on the other side; for a Jacobi edge `e` a component is in
@@ -48,7 +48,8 @@ use std::collections::{HashMap, VecDeque};
 
 use rayon::prelude::*;
 
-use crate::bivariate::crossing::crossings_where;
+use crate::bivariate::crossing::crossings_cancellable;
+use crate::cancel::Cancel;
 use crate::bivariate::exact::{Probe, SymVec};
 use crate::bivariate::fiber::{fiber_among, BivariateMesh, UnionFind};
 use crate::error::{Error, Result};
@@ -293,7 +294,9 @@ fn component_of(comps: &[Component], t: u32) -> Option<usize> {
 
 /// The sheets of `mesh`'s map by the traversal (module doc); `label(e)` is the
 /// Jacobi label of edge `e` (`None`: regular).
-pub fn traverse(mesh: &BivariateMesh, label: &(dyn Fn(u32) -> Option<u8> + Sync)) -> Result<Traversal> {
+/// Stops with [`crate::Error::Cancelled`] once `cancel` is set (polled per grid
+/// cell of the crossing searches and per half-edge).
+pub fn traverse(mesh: &BivariateMesh, label: &(dyn Fn(u32) -> Option<u8> + Sync), cancel: &Cancel) -> Result<Traversal> {
     let cx = mesh.complex();
     let exact = mesh.exact();
     let jacobi: Vec<u32> = (0..cx.n_edges() as u32).filter(|&e| label(e).is_some()).collect();
@@ -304,10 +307,10 @@ pub fn traverse(mesh: &BivariateMesh, label: &(dyn Fn(u32) -> Option<u8> + Sync)
     for &e in &arranged {
         in_arr[e as usize] = true;
     }
-    let arr = Arrangement::new(mesh, &arranged)?;
+    let arr = Arrangement::new_with(mesh, &arranged, cancel)?;
     // Crossings of arranged edges with regular ones: the marker events.
     let all: Vec<u32> = (0..cx.n_edges() as u32).collect();
-    let events = crossings_where(mesh, &all, &|a, b| in_arr[a as usize] != in_arr[b as usize]);
+    let events = crossings_cancellable(mesh, &all, &|a, b| in_arr[a as usize] != in_arr[b as usize], cancel)?;
     let mut on_edge: HashMap<u32, Vec<(u32, Probe)>> = HashMap::new();
     for c in &events {
         let (e, r) = if in_arr[c.e1 as usize] { (c.e1, c.e2) } else { (c.e2, c.e1) };
@@ -353,7 +356,10 @@ pub fn traverse(mesh: &BivariateMesh, label: &(dyn Fn(u32) -> Option<u8> + Sync)
     let grid = TetGrid::new(mesh);
     let fibers: Vec<Vec<Component>> = (0..arr.half_edges.len() as u32)
         .into_par_iter()
-        .map(|h| components(mesh, &grid, &arr.left_of(mesh, h)))
+        .map(|h| {
+            cancel.check()?;
+            components(mesh, &grid, &arr.left_of(mesh, h))
+        })
         .collect::<Result<_>>()?;
     let mut offset = Vec::with_capacity(fibers.len());
     let mut n = 0usize;
@@ -374,6 +380,7 @@ pub fn traverse(mesh: &BivariateMesh, label: &(dyn Fn(u32) -> Option<u8> + Sync)
     let links: Vec<Vec<(usize, usize)>> = (0..arr.half_edges.len() as u32)
         .into_par_iter()
         .map(|h| -> Result<Vec<(usize, usize)>> {
+            cancel.check()?;
             let node = |hh: u32, c: usize| offset[hh as usize] + c;
             let he = &arr.half_edges[h as usize];
             let twin = h ^ 1;

@@ -14,6 +14,8 @@
 use super::graph::Neighbours;
 use super::order::VertexOrder;
 use super::NONE;
+use crate::cancel::Cancel;
+use crate::error::Result;
 
 /// Which sweep built a merge tree.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -39,7 +41,7 @@ pub fn join_tree<G: Neighbours>(g: &G, order: &VertexOrder) -> MergeTree {
     let masks = neighbour_masks(g, order);
     MergeTree {
         kind: MergeKind::Join,
-        next: sweep(g, order, masks.as_deref(), true),
+        next: sweep(g, order, masks.as_deref(), true, Cancel::never()),
     }
 }
 
@@ -48,15 +50,30 @@ pub fn split_tree<G: Neighbours>(g: &G, order: &VertexOrder) -> MergeTree {
     let masks = neighbour_masks(g, order);
     MergeTree {
         kind: MergeKind::Split,
-        next: sweep(g, order, masks.as_deref(), false),
+        next: sweep(g, order, masks.as_deref(), false, Cancel::never()),
     }
 }
 
 /// Both trees, sharing one pass of neighbour masks, the two sweeps in parallel.
 pub fn merge_trees_of<G: Neighbours>(g: &G, order: &VertexOrder) -> (MergeTree, MergeTree) {
+    both_sweeps(g, order, Cancel::never())
+}
+
+/// [`merge_trees_of`], stopping with [`crate::Error::Cancelled`] once `cancel` is
+/// set (polled every 2¹⁶ vertices of each sweep; the sweeps of an 8-million-sample
+/// grid take about 10 s).
+pub fn merge_trees_of_cancellable<G: Neighbours>(g: &G, order: &VertexOrder, cancel: &Cancel) -> Result<(MergeTree, MergeTree)> {
+    let trees = both_sweeps(g, order, cancel);
+    cancel.check()?;
+    Ok(trees)
+}
+
+/// The two sweeps in parallel; once `cancel` is set they stop early (their trees
+/// are then incomplete, and the caller reports the cancellation).
+fn both_sweeps<G: Neighbours>(g: &G, order: &VertexOrder, cancel: &Cancel) -> (MergeTree, MergeTree) {
     let masks = neighbour_masks(g, order);
     let m = masks.as_deref();
-    let (j, s) = rayon::join(|| sweep(g, order, m, true), || sweep(g, order, m, false));
+    let (j, s) = rayon::join(|| sweep(g, order, m, true, cancel), || sweep(g, order, m, false, cancel));
     (
         MergeTree {
             kind: MergeKind::Join,
@@ -149,6 +166,7 @@ fn sweep<G: Neighbours>(
     order: &VertexOrder,
     masks: Option<&[u32]>,
     downwards: bool,
+    cancel: &Cancel,
 ) -> Vec<u32> {
     let n = order.len();
     let mut sets = SweepSets::new(n);
@@ -197,10 +215,22 @@ fn sweep<G: Neighbours>(
             }
         }
     };
+    // In chunks, the flag polled between them.
+    let chunks = order.sorted.chunks(1 << 16);
+    let mut run = |chunk: &[u32]| {
+        if cancel.is_cancelled() {
+            return;
+        }
+        if downwards {
+            chunk.iter().rev().for_each(|&v| visit(v));
+        } else {
+            chunk.iter().for_each(|&v| visit(v));
+        }
+    };
     if downwards {
-        order.sorted.iter().rev().for_each(|&v| visit(v));
+        chunks.rev().for_each(&mut run);
     } else {
-        order.sorted.iter().for_each(|&v| visit(v));
+        chunks.for_each(&mut run);
     }
     next
 }
