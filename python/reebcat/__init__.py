@@ -4,15 +4,20 @@ The native module ``reebcat._reebcat`` (Rust, PyO3) does all the work; this file
 re-exports it and adds only the conversion of a ``meshio.Mesh`` into arrays.
 
 * ``Catalog.load(path)``: the published catalogue, ``lookup(signature | vertex star | edge)``.
-* ``classify(points, tetrahedra, f, g, catalog=...)`` or ``classify(mesh, "f", "g", catalog=...)``:
-  the census of a mesh's singular neighbourhoods, one ``Record`` per simplex.
+* ``classify(points, tetrahedra, f, g, catalog=...)`` or ``classify(mesh, "f", "g", catalog=...)``
+  (``mesh`` from :func:`read_mesh`, or a ``meshio.Mesh``): the census of a mesh's singular
+  neighbourhoods, one ``Record`` per simplex; ``Census.to_dict()``, ``.to_pandas()``.
 * ``reeb_space(points, tetrahedra, f, g, catalog=...)`` or ``reeb_space(mesh, "f", "g", ...)``:
   the global Reeb space (sheets, Jacobi curves, singular points) as the dict of
   ``reebcat reeb-space --json`` (docs/REEB_SPACE.md).
-* ``contour_tree(values, shape)``: the contour tree of a scalar field on a grid.
+* ``contour_tree(values, shape)``: the contour tree of a scalar field on a grid, its
+  branches and persistence pairs as NumPy arrays.
 * ``read_mesh(path)``, ``freudenthal_box(nx, ny, nz)``: meshes as NumPy arrays.
 
 Errors are ``ReebcatError`` (a ``ValueError``) with the library's message verbatim.
+Long calls release the GIL and stop on Ctrl-C (``KeyboardInterrupt``). Records
+(``Entry``, ``Record``, ``Census``, ``ContourTree``) pickle, and ``to_dict()`` gives
+plain, JSON-serialisable data.
 """
 
 from ._reebcat import (
@@ -64,14 +69,29 @@ def from_meshio(mesh, f, g):
     return mesh.points, np.concatenate(blocks), mesh.point_data[f], mesh.point_data[g]
 
 
+def from_mesh_data(mesh, f, g):
+    """The arrays ``(points, tetrahedra, f values, g values)`` of a :class:`MeshData`
+    (what :func:`read_mesh` returns) and the names of two of its fields; a file
+    without positions (``.tet``) gives points of shape ``(n, 0)``."""
+    import numpy as np
+
+    points = mesh.points
+    if points is None:
+        points = np.zeros((mesh.n_vertices, 0))
+    return points, mesh.tetrahedra, mesh.field(f), mesh.field(g)
+
+
 def _mesh_args(what, args):
-    """The four arrays of ``(points, tetrahedra, f, g)`` or ``(meshio.Mesh, f_name, g_name)``."""
-    if len(args) == 3 and hasattr(args[0], "cells"):
+    """The four arrays of ``(points, tetrahedra, f, g)``, ``(MeshData, f_name, g_name)``
+    or ``(meshio.Mesh, f_name, g_name)``."""
+    if len(args) == 3 and isinstance(args[0], MeshData):
+        args = from_mesh_data(*args)
+    elif len(args) == 3 and hasattr(args[0], "cells") and hasattr(args[0], "point_data"):
         args = from_meshio(*args)
     if len(args) != 4:
         raise TypeError(
-            f"{what}() takes (points, tetrahedra, f, g) or (meshio.Mesh, f_name, g_name), "
-            f"got {len(args)} positional arguments"
+            f"{what}() takes (points, tetrahedra, f, g), (MeshData, f_name, g_name) or "
+            f"(meshio.Mesh, f_name, g_name), got {len(args)} positional arguments"
         )
     return args
 
@@ -96,16 +116,10 @@ def classify(*args, catalog=None):
 
     The census of every singular neighbourhood (vertex, Jacobi edge, crossing) of
     a mesh with a bivariate map, as ``reebcat classify``. ``points`` has one row
-    per vertex (only its length is used), ``tetrahedra`` is an (m, 4) integer array,
-    ``f`` and ``g`` hold one value per vertex. A ``meshio.Mesh`` with the names of
-    two point-data fields may stand for the four arrays. Without a ``catalog`` every
-    outcome is ``'unchecked'``.
+    per vertex (only its length is used), ``tetrahedra`` is an (m, 4) array of
+    integer vertex ids, ``f`` and ``g`` hold one real value per vertex. What
+    :func:`read_mesh` returns, or a ``meshio.Mesh``, with the names of two of its
+    point-data fields may stand for the four arrays. Without a ``catalog`` every
+    outcome is ``'unchecked'``. Ctrl-C stops it with ``KeyboardInterrupt``.
     """
-    if len(args) == 3 and hasattr(args[0], "cells") and hasattr(args[0], "point_data"):
-        args = from_meshio(*args)
-    if len(args) != 4:
-        raise TypeError(
-            "classify() takes (points, tetrahedra, f, g) or (meshio.Mesh, f_name, g_name), "
-            f"got {len(args)} positional arguments"
-        )
-    return _classify(*args, catalog=catalog)
+    return _classify(*_mesh_args("classify", args), catalog=catalog)

@@ -1,7 +1,7 @@
 """Type stubs of reebcat (the native module reebcat._reebcat and the meshio wrapper)."""
 
 from os import PathLike
-from typing import Any, Dict, Optional, Tuple, Union, final
+from typing import Any, Dict, Optional, Sequence, Tuple, Union, final
 
 import numpy as np
 import numpy.typing as npt
@@ -24,7 +24,7 @@ class Entry:
     name: str
     """Readable name in the thesis's style."""
     kind: str
-    """'edge', 'crossing' or 'vertex'."""
+    """'edge', 'crossing', 'vertex', or a kind meeting the boundary."""
     params: list[int]
     """[k] for an edge, [k, m] for a crossing, [n] for a vertex."""
     jacobi_type: str
@@ -43,10 +43,31 @@ class Entry:
     """Canonical signature graph as text."""
     representative: Tuple[str, str, list[Tuple[int, int]]]
     """A representative input: (domain, DTP half word, outer pairing as pairs of exit points)."""
+    def __new__(
+        cls,
+        id: str,
+        name: str,
+        kind: str,
+        params: list[int],
+        jacobi_type: str,
+        sheets: list[int],
+        orientable: bool,
+        multiplicity: Tuple[int, int],
+        class_id: str,
+        equivalent_to: Optional[str],
+        signature: str,
+        representative: Tuple[str, str, list[Tuple[int, int]]],
+    ) -> "Entry":
+        """An entry from its fields: ``Entry(**e.to_dict()) == e`` (pickling uses it)."""
+    def to_dict(self) -> Dict[str, Any]:
+        """The fields as plain, JSON-serialisable values, keyed by attribute name."""
+    def __hash__(self) -> int: ...
+    def __eq__(self, other: object, /) -> bool: ...
+    def __reduce__(self) -> Tuple[Any, Tuple[Any, ...]]: ...
 
 @final
 class Catalog:
-    """A loaded catalogue (JSON or binary) with its lookup index."""
+    """A loaded catalogue (JSON, binary or split form) with its lookup index."""
 
     @staticmethod
     def load(path: _StrPath) -> "Catalog":
@@ -75,8 +96,9 @@ class Catalog:
     ) -> list[Entry]:
         """The entries of a signature graph (text), a vertex star (link sphere as
         triangles 'a b c;...' or a sphere code 'n:...', with dtp and pairing), or
-        an edge of type k (with pairing '0-3,1-2'; empty for k = 0), as
-        ``reebcat lookup``. Empty when nothing matches."""
+        an edge of type k (with pairing '0-3,1-2', empty for k = 0; without one,
+        every edge entry of type k), as ``reebcat lookup``; beyond the file's edge
+        degree the edge-class theorem answers. Empty when nothing matches."""
     def __len__(self) -> int: ...
 
 @final
@@ -84,7 +106,7 @@ class Record:
     """One classified neighbourhood of a mesh."""
 
     kind: str
-    """'vertex', 'edge' or 'crossing'."""
+    """'vertex', 'edge' or 'crossing', or a kind meeting the boundary."""
     name: str
     """The simplex as text, as in the CLI: 'vertex 12', 'edge 3-7', 'crossing 3-7 x 1-9'."""
     @property
@@ -105,7 +127,26 @@ class Record:
     entries: list[str]
     """The entries of the class: [entry] when found, those at other sites for a known class."""
     boundary_signature: Optional[str]
-    """For an interior edge or crossing whose outer fiber reaches the boundary: its canonical marked signature (arcs marked '*'), else None."""
+    """For a simplex meeting the boundary: its canonical marked signature (arcs marked '*'), else None."""
+    def __new__(
+        cls,
+        kind: str,
+        name: str,
+        simplex: Sequence[int],
+        params: list[int],
+        jacobi_type: str,
+        signature: str,
+        outcome: str,
+        entry: Optional[str],
+        class_id: Optional[str],
+        entries: list[str],
+        boundary_signature: Optional[str],
+    ) -> "Record":
+        """A record from its fields: ``Record(**r.to_dict()) == r`` (pickling uses it)."""
+    def to_dict(self) -> Dict[str, Any]:
+        """The fields as plain, JSON-serialisable values (``simplex`` a tuple), keyed as the arguments of ``Record``."""
+    def __eq__(self, other: object, /) -> bool: ...
+    def __reduce__(self) -> Tuple[Any, Tuple[Any, ...]]: ...
 
 @final
 class Census:
@@ -119,25 +160,73 @@ class Census:
     """Records of kinds without catalogue entries yet (outcome 'uncatalogued')."""
     separated_crossings: int
     """Crossings whose two singular fibers are separate Reeb space points."""
+    def __new__(
+        cls,
+        records: Sequence[Union[Record, Dict[str, Any]]],
+        boundary_simplices: int,
+        uncatalogued: int,
+        separated_crossings: int,
+        counts: Sequence[Tuple[str, str, str, int]],
+    ) -> "Census":
+        """A census from its parts: ``Census(**c.to_dict())`` (pickling uses it)."""
     def counts(self) -> dict[Tuple[str, str, str], int]:
         """{(kind with parameters and type, signature, outcome): count}, the rows of the CLI's table."""
+    def to_dict(self) -> Dict[str, Any]:
+        """Plain, JSON-serialisable data: ``records`` (each ``Record.to_dict()``), the
+        three totals, and ``counts`` as rows ``[kind, signature, outcome, count]``."""
+    def to_pandas(self) -> Any:
+        """The records as a ``pandas.DataFrame``, one row per record, the columns
+        those of ``Record.to_dict()`` (needs pandas)."""
+    def __reduce__(self) -> Tuple[Any, Tuple[Any, ...]]: ...
     def __len__(self) -> int: ...
 
 @final
 class ContourTree:
-    """The contour tree of a scalar field on a grid (supernodes and superarcs)."""
+    """The contour tree of a scalar field on a grid (supernodes and superarcs),
+    its branch decomposition and its persistence pairs."""
 
-    vertices: int
-    """Number of samples."""
-    nodes: list[int]
-    """Vertex id of each supernode, by increasing (perturbed) value."""
-    values: list[float]
-    """The value at each supernode."""
-    kinds: list[str]
-    """'min', 'max' or 'saddle' for each supernode."""
-    arcs: list[Tuple[int, int, int]]
-    """Superarcs (lower node index, upper node index, regular vertices on it)."""
-    w_diameter: int
+    @property
+    def vertices(self) -> int:
+        """Number of samples."""
+    @property
+    def nodes(self) -> list[int]:
+        """Vertex id of each supernode, by increasing (perturbed) value."""
+    @property
+    def values(self) -> list[float]:
+        """The value at each supernode."""
+    @property
+    def kinds(self) -> list[str]:
+        """'min', 'max' or 'saddle' for each supernode."""
+    @property
+    def arcs(self) -> list[Tuple[int, int, int]]:
+        """Superarcs (lower node index, upper node index, regular vertices on it)."""
+    @property
+    def w_diameter(self) -> int: ...
+    @property
+    def measure(self) -> str:
+        """The branch measure: 'height', 'volume' or 'subtree-height'."""
+    @property
+    def branches(self) -> npt.NDArray[np.void]:
+        """The branch decomposition, least important first (the master branch last):
+        a structured array with fields ``extremum`` and ``saddle`` (node indices; the
+        master's saddle is its other extremum), ``parent`` (-1 for the master) and
+        ``importance`` (inf for the master)."""
+    @property
+    def branch_arcs(self) -> list[list[int]]:
+        """Superarc indices of each branch, in increasing value (row i of ``branches``)."""
+    @property
+    def sublevel_pairs(self) -> npt.NDArray[np.float64]:
+        """(k, 2) persistence pairs (birth, death) of the sublevel-set filtration (reebcat's
+        split tree; TTK's join tree, gudhi's lower-star persistence), without the essential pair."""
+    @property
+    def superlevel_pairs(self) -> npt.NDArray[np.float64]:
+        """(k, 2) pairs (birth, death) of the superlevel-set filtration (reebcat's join tree; TTK's split tree)."""
+    @property
+    def essential_pair(self) -> Tuple[float, float]:
+        """(global minimum, global maximum), as TTK pairs them."""
+    def __new__(cls, parts: Tuple[Any, ...]) -> "ContourTree":
+        """A tree from the parts ``__reduce__`` gives (pickling uses it)."""
+    def __reduce__(self) -> Tuple[Any, Tuple[Any, ...]]: ...
 
 @final
 class MeshData:
@@ -156,16 +245,20 @@ class MeshData:
     @property
     def fields(self) -> dict[str, npt.NDArray[np.float64]]:
         """Point-data fields, one value per vertex, in file order."""
+    def field(self, name: str) -> npt.NDArray[np.float64]:
+        """One point-data field; an unknown name is a ReebcatError naming the fields there are."""
 
 def classify(*args: Any, catalog: Optional[Catalog] = None) -> Census:
-    """classify(points, tetrahedra, f, g, *, catalog=None) or
-    classify(mesh: meshio.Mesh, f_name, g_name, *, catalog=None): the census of
-    every singular neighbourhood of a mesh with a bivariate map (``reebcat classify``)."""
+    """classify(points, tetrahedra, f, g, *, catalog=None), classify(mesh: MeshData,
+    f_name, g_name, *, catalog=None) or classify(mesh: meshio.Mesh, f_name, g_name, *,
+    catalog=None): the census of every singular neighbourhood of a mesh with a
+    bivariate map (``reebcat classify``). Vertex ids must have an integer dtype, the
+    fields real values that convert to float64 exactly. Ctrl-C stops it."""
 
 def reeb_space(*args: Any, catalog: Optional[Catalog] = None) -> Dict[str, Any]:
-    """reeb_space(points, tetrahedra, f, g, *, catalog=None) or
-    reeb_space(mesh: meshio.Mesh, f_name, g_name, *, catalog=None): the Reeb space as
-    the dict of ``reebcat reeb-space --json``."""
+    """reeb_space(points, tetrahedra, f, g, *, catalog=None), or a MeshData or meshio.Mesh
+    with two field names: the Reeb space as the dict of ``reebcat reeb-space --json``.
+    Ctrl-C stops it."""
 
 def _reeb_space(
     points: npt.ArrayLike,
@@ -180,10 +273,15 @@ def _reeb_space(
 def from_meshio(mesh: Any, f: str, g: str) -> Tuple[Any, Any, Any, Any]:
     """(points, tetrahedra, f values, g values) of a meshio.Mesh and two point-data field names."""
 
-def contour_tree(values: npt.ArrayLike, shape: Tuple[int, int, int]) -> ContourTree:
+def from_mesh_data(mesh: MeshData, f: str, g: str) -> Tuple[Any, Any, Any, Any]:
+    """(points, tetrahedra, f values, g values) of what read_mesh returns and two field names."""
+
+def contour_tree(values: npt.ArrayLike, shape: Tuple[int, int, int], *, measure: str = "subtree-height") -> ContourTree:
     """The contour tree of values on a grid of shape (nx, ny, nz) samples, x fastest
-    (a C-ordered array of shape (nz, ny, nx), or flat), Freudenthal-triangulated,
-    as ``reebcat contour-tree --grid NXxNYxNZ``."""
+    (a C-ordered array of shape (nz, ny, nx), or flat; any other shape is refused),
+    Freudenthal-triangulated, with its branch decomposition by ``measure`` and its
+    persistence pairs, as ``reebcat contour-tree --grid NXxNYxNZ --json --pairs
+    --measure M``. Ctrl-C stops it."""
 
 def read_mesh(path: _StrPath) -> MeshData:
     """Reads a mesh file (.tet, .rsd, .vtk, .vtu, by extension) with the library's readers."""
