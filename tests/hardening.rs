@@ -8,7 +8,7 @@ use std::process::Command;
 
 use proptest::prelude::*;
 
-use reebcat::catalog::{codec, json, Catalogue, Kind};
+use reebcat::catalog::{codec, json, shards, Catalogue, Kind};
 use reebcat::catalog::build::enumerate as run;
 use reebcat::enumerate::Config;
 use reebcat::io::{format_vtu, parse_vtu, MeshData, VtuEncoding};
@@ -443,6 +443,115 @@ proptest! {
         b.extend_from_slice(&body);
         let _ = reebcat::sphere::planar_code::read_all(&b, "p.pc");
         let _ = reebcat::sphere::planar_code::read_all(&body, "p.pc");
+    }
+}
+
+// ------------------------------------------------- split form: manifest and shards
+
+/// The split form of [`tiny`] in a scratch folder, made once: (folder, manifest
+/// text, the edge shard's inflated JSON and its record).
+fn tiny_split() -> &'static (PathBuf, String, String, shards::Shard) {
+    use std::io::Read;
+    use std::sync::OnceLock;
+    static S: OnceLock<(PathBuf, String, String, shards::Shard)> = OnceLock::new();
+    S.get_or_init(|| {
+        let d = scratch("split").join("cat");
+        let m = shards::split(&tiny(), &d).unwrap();
+        let manifest = std::fs::read_to_string(d.join("manifest.json")).unwrap();
+        let shard = m.shards.iter().find(|s| s.kind == Kind::Edge).unwrap().clone();
+        let mut text = String::new();
+        flate2::read::GzDecoder::new(std::fs::File::open(d.join(&shard.file)).unwrap()).read_to_string(&mut text).unwrap();
+        (d, manifest, text, shard)
+    })
+}
+
+fn gzip(bytes: &[u8]) -> Vec<u8> {
+    use std::io::Write;
+    let mut gz = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::fast());
+    gz.write_all(bytes).unwrap();
+    gz.finish().unwrap()
+}
+
+/// A copy of the tiny split form in a fresh folder with its edge shard replaced
+/// by `bytes`, the manifest's record updated to match (size and hash: what a
+/// careless or hostile hand does), loaded in full and edges only. Never a panic.
+fn load_with_edge_shard(case: &str, bytes: &[u8]) {
+    let (src, manifest, _, shard) = tiny_split();
+    let d = scratch(&format!("split-case-{case}"));
+    for e in std::fs::read_dir(src).unwrap() {
+        let e = e.unwrap();
+        std::fs::copy(e.path(), d.join(e.file_name())).unwrap();
+    }
+    std::fs::write(d.join(&shard.file), bytes).unwrap();
+    let mut m: shards::Manifest = serde_json::from_str(manifest).unwrap();
+    for s in m.shards.iter_mut().filter(|s| s.file == shard.file) {
+        s.bytes = bytes.len() as u64;
+        s.sha256 = reebcat::catalog::json::sha256_hex(bytes);
+    }
+    std::fs::write(d.join("manifest.json"), serde_json::to_string_pretty(&m).unwrap()).unwrap();
+    let _ = shards::load(&d, &|_, _| true);
+    let _ = shards::load(&d, &|k, _| k == Kind::Edge);
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+
+    /// The manifest reader on mutated and truncated manifests: an error, never a
+    /// panic (the fuzz target `catalog_manifest` runs it at length).
+    #[test]
+    fn split_manifest_reader_never_panics(cut in 0usize..8192, at in 0usize..8192, byte in any::<u8>()) {
+        let mut t = tiny_split().1.clone().into_bytes();
+        let at = at.min(t.len() - 1);
+        t[at] = byte;
+        t.truncate(cut.max(1).min(t.len()));
+        let _ = shards::parse_manifest(&String::from_utf8_lossy(&t), "p/manifest.json");
+    }
+
+    /// A manifest's numbers are where hostile values go: every shard's `entries`
+    /// and `bytes`, and the certificates, replaced by extreme values.
+    #[test]
+    fn split_manifest_numbers_never_panic(x in prop_oneof![Just(u64::MAX), Just(0u64), Just(1u64 << 63), any::<u64>()], which in 0usize..64) {
+        let text = &tiny_split().1;
+        let mut v: serde_json::Value = serde_json::from_str(text).unwrap();
+        let mut numbers = Vec::new();
+        fn walk<'a>(v: &'a mut serde_json::Value, out: &mut Vec<&'a mut serde_json::Value>) {
+            match v {
+                serde_json::Value::Number(_) => out.push(v),
+                serde_json::Value::Array(a) => a.iter_mut().for_each(|x| walk(x, out)),
+                serde_json::Value::Object(o) => o.values_mut().for_each(|x| walk(x, out)),
+                _ => {}
+            }
+        }
+        walk(&mut v, &mut numbers);
+        let n = numbers.len();
+        *numbers.swap_remove(which % n) = x.into();
+        let _ = shards::parse_manifest(&v.to_string(), "p/manifest.json");
+    }
+
+    /// The shard reader on arbitrary bytes whose hash the manifest matches (so they
+    /// reach the inflater), and on gzip'd arbitrary bytes (so they reach the JSON
+    /// parser): an error, never a panic (the fuzz target `catalog_shard`).
+    #[test]
+    fn split_shard_reader_never_panics(body in proptest::collection::vec(any::<u8>(), 0..512)) {
+        let shard = &tiny_split().3;
+        for bytes in [body.clone(), gzip(&body)] {
+            let s = shards::Shard { bytes: bytes.len() as u64, sha256: reebcat::catalog::json::sha256_hex(&bytes), ..shard.clone() };
+            prop_assert!(shards::decode_shard(&bytes, &s, "p/edges.json.gz").is_err());
+        }
+    }
+
+    /// A shard whose inflated JSON is mutated and truncated, re-compressed and
+    /// re-hashed into its manifest, loaded in full and partially from a folder:
+    /// the checks past parsing (structure, derived ids and names, the content
+    /// hash) refuse it or accept an unchanged catalogue, never panic.
+    #[test]
+    fn split_form_with_an_edited_shard_never_panics(cut in 0usize..16384, at in 0usize..16384, byte in 32u8..127) {
+        let mut t = tiny_split().2.clone().into_bytes();
+        let at = at.min(t.len() - 1);
+        t[at] = byte;
+        t.truncate(cut.max(1).min(t.len()));
+        load_with_edge_shard(&format!("{cut}-{at}-{byte}"), &gzip(&t));
     }
 }
 

@@ -196,17 +196,26 @@ fn write_split(cat: &Catalogue, dir: &Path) -> Result<Manifest> {
 pub fn read_manifest(path: &Path) -> Result<(Manifest, PathBuf)> {
     let file = if path.is_dir() { path.join("manifest.json") } else { path.to_path_buf() };
     let text = std::fs::read_to_string(&file).map_err(|e| Error::io(&file, e))?;
-    let name = file.display().to_string();
-    let m: Manifest = serde_json::from_str(&text)
+    let m = parse_manifest(&text, &file.display().to_string())?;
+    let dir = file.parent().map(Path::to_path_buf).unwrap_or_default();
+    Ok((m, dir))
+}
+
+/// A manifest from its text (the file `name`): its format and schema checked,
+/// and that it lists a shard for everything its certificates count
+/// ([`check_coverage`]). The manifest reader's byte-level half, which the fuzz
+/// target `catalog_manifest` drives.
+pub fn parse_manifest(text: &str, name: &str) -> Result<Manifest> {
+    let m: Manifest = serde_json::from_str(text)
         .map_err(|e| Error::Catalog(format!("{name}: not a catalogue manifest (line {}): {e}", e.line())))?;
     if m.format != MANIFEST_FORMAT {
         return Err(Error::Catalog(format!("{name}: format '{}' is not '{MANIFEST_FORMAT}'", m.format)));
     }
     if m.schema_version != super::SCHEMA_VERSION {
-        return Err(super::json::unsupported(m.schema_version as u64, &name));
+        return Err(super::json::unsupported(m.schema_version as u64, name));
     }
-    let dir = file.parent().map(Path::to_path_buf).unwrap_or_default();
-    Ok((m, dir))
+    check_coverage(&m, name)?;
+    Ok(m)
 }
 
 /// Loads the shards `want(kind, degree)` selects. With every shard loaded the
@@ -216,7 +225,6 @@ pub fn read_manifest(path: &Path) -> Result<(Manifest, PathBuf)> {
 pub fn load(path: &Path, want: &dyn Fn(Kind, Option<u32>) -> bool) -> Result<(Catalogue, bool)> {
     let (m, dir) = read_manifest(path)?;
     let manifest_name = path.display().to_string();
-    check_coverage(&m, &manifest_name)?;
     let mut entries = Vec::new();
     // Each loaded shard's file name and range of `entries`.
     let mut loaded: Vec<(String, std::ops::Range<usize>)> = Vec::new();
@@ -226,25 +234,8 @@ pub fn load(path: &Path, want: &dyn Fn(Kind, Option<u32>) -> bool) -> Result<(Ca
             complete = false;
             continue;
         }
-        let file = dir.join(&s.file);
-        let name = file.display().to_string();
-        let bytes = read_shard(&dir, s, &manifest_name)?;
-        let h = sha256_hex(&bytes);
-        if h != s.sha256 {
-            return Err(Error::Catalog(format!(
-                "{name}: SHA-256 {h} is not the manifest's {}: the shard was modified or corrupted",
-                s.sha256
-            )));
-        }
-        let text = inflate(&bytes, &name)?;
-        let list: Vec<Entry> = serde_json::from_str(&text)
-            .map_err(|e| Error::Catalog(format!("{name}: malformed shard at line {}: {e}", e.line())))?;
-        if list.len() as u64 != s.entries {
-            return Err(Error::Catalog(format!("{name}: {} entries, the manifest says {}", list.len(), s.entries)));
-        }
-        if let Some(e) = list.iter().find(|e| !s.holds(e)) {
-            return Err(Error::Catalog(format!("{name}: entry {} is not of this shard's kind and degree", e.id)));
-        }
+        let name = dir.join(&s.file).display().to_string();
+        let list = decode_shard(&read_shard(&dir, s, &manifest_name)?, s, &name)?;
         loaded.push((name, entries.len()..entries.len() + list.len()));
         entries.extend(list);
     }
@@ -267,6 +258,32 @@ pub fn load(path: &Path, want: &dyn Fn(Kind, Option<u32>) -> bool) -> Result<(Ca
         super::build::check_derived(&cat.entries[range]).map_err(|m| Error::Catalog(format!("{file}: {m}")))?;
     }
     Ok((cat, complete))
+}
+
+/// The entries of shard `s` from the bytes of its file `name`: their SHA-256
+/// against the manifest's, inflated within bounds ([`inflate`]), parsed, as many
+/// as the manifest says, each of the shard's kind and degree. What a loaded
+/// shard is checked for beyond (ids, classes and names re-derived from the
+/// signatures) needs the catalogue's structure checked first ([`load`]). The
+/// shard reader's byte-level half, which the fuzz target `catalog_shard` drives.
+pub fn decode_shard(bytes: &[u8], s: &Shard, name: &str) -> Result<Vec<Entry>> {
+    let h = sha256_hex(bytes);
+    if h != s.sha256 {
+        return Err(Error::Catalog(format!(
+            "{name}: SHA-256 {h} is not the manifest's {}: the shard was modified or corrupted",
+            s.sha256
+        )));
+    }
+    let text = inflate(bytes, name)?;
+    let list: Vec<Entry> = serde_json::from_str(&text)
+        .map_err(|e| Error::Catalog(format!("{name}: malformed shard at line {}: {e}", e.line())))?;
+    if list.len() as u64 != s.entries {
+        return Err(Error::Catalog(format!("{name}: {} entries, the manifest says {}", list.len(), s.entries)));
+    }
+    if let Some(e) = list.iter().find(|e| !s.holds(e)) {
+        return Err(Error::Catalog(format!("{name}: entry {} is not of this shard's kind and degree", e.id)));
+    }
+    Ok(list)
 }
 
 /// Checks that the manifest lists a shard for every kind and degree its
