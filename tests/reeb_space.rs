@@ -367,7 +367,13 @@ fn compare_traversal(name: &str, cx: &Complex, map: &BivariateMap) -> usize {
         let brute = &fibers[face as usize];
         assert_eq!(brute.len(), tr.fibers[h as usize].len(), "{name}: half-edge {h}: fiber components");
         for (c, comp) in tr.fibers[h as usize].iter().enumerate() {
-            let j = brute.iter().position(|b| b == comp).unwrap_or_else(|| panic!("{name}: half-edge {h}: component {c}"));
+            // The traversal keeps triangles only (`slim`); they determine the
+            // tetrahedra, since a fiber component meets a face in every
+            // tetrahedron it passes through.
+            let j = brute
+                .iter()
+                .position(|b| (&b.triangles, b.arc) == (&comp.triangles, comp.arc))
+                .unwrap_or_else(|| panic!("{name}: half-edge {h}: component {c}"));
             let (t, b) = (tr.of(h, c) as usize, glued.of(face, j));
             assert!(to_brute[t] == u32::MAX || to_brute[t] == b, "{name}: a traversal sheet spans two sheets");
             to_brute[t] = b;

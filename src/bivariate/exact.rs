@@ -650,6 +650,20 @@ impl Probe {
         }
     }
 
+    /// The sign [`Self::orient`] gives, when the floating-point filter proves it
+    /// from the unperturbed base alone (a nonzero sign there, which neither the
+    /// perturbation nor the offsets can change); `None` when only the exact path
+    /// can tell, and for vertex bases. No allocation and no memo: for culling
+    /// tetrahedra before their exact tests.
+    pub fn orient_filtered(&self, exact: &ExactMap, x: u32, y: u32) -> Option<Sign> {
+        let delta = self.filter?;
+        if matches!(self.base, Base::Vertex(_)) || self.lines.contains(&[x.min(y), x.max(y)]) {
+            return None;
+        }
+        let v = exact.values();
+        filtered_orient(v[x as usize], v[y as usize], self.approx, delta)
+    }
+
     /// Exact sign of `orient2d(F(x), F(y), q)` (see the module doc for the order of
     /// the infinitesimals). Zero only when `q` is on the line by construction.
     pub fn orient(&self, exact: &ExactMap, x: u32, y: u32) -> Sign {

@@ -45,6 +45,9 @@ pub struct BivariateMesh<'a> {
     exact: ExactMap,
     tet_edges: Vec<[u32; 6]>,
     tet_bbox: Vec<[f64; 4]>,
+    /// `orient(F(x), F(y), F(z))` of every triangle `[x, y, z]` as stored,
+    /// computed on first use (the fibers of many probes test the same triangles).
+    tri_orient: std::sync::OnceLock<Vec<Sign>>,
 }
 
 const TET_EDGES: [(usize, usize); 6] = [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)];
@@ -81,6 +84,7 @@ impl<'a> BivariateMesh<'a> {
             exact: ExactMap::new(map),
             tet_edges,
             tet_bbox,
+            tri_orient: std::sync::OnceLock::new(),
         })
     }
     /// The complex.
@@ -120,6 +124,13 @@ impl<'a> BivariateMesh<'a> {
                 .map(|&tr| Face::Triangle(tr)),
         );
         f
+    }
+    /// `orient(F(x), F(y), F(z))` of triangle `tr` in its stored vertex order.
+    fn triangle_orient(&self, tr: u32) -> Sign {
+        use rayon::prelude::*;
+        self.tri_orient.get_or_init(|| {
+            self.cx.triangles().par_iter().map(|&[x, y, z]| self.exact.orient(x, y, z)).collect()
+        })[tr as usize]
     }
     /// The bounding box `[x0, x1, y0, y1]` of tetrahedron `t`'s image, widened by
     /// the margin [`Self::may_contain`] allows: a grid that files every
@@ -225,6 +236,8 @@ pub struct TetActivity<'m> {
     mesh: &'m BivariateMesh<'m>,
     probe: Probe,
     memo: HashMap<(u32, u32), Sign>,
+    /// Signs known for every probe offset from this probe's base ([`BaseStar`]).
+    shared: Option<&'m HashMap<(u32, u32), Sign>>,
     q: Point,
     at_vertex: Option<u32>,
     cull: bool,
@@ -243,6 +256,7 @@ impl<'m> TetActivity<'m> {
             at_vertex: probe.at_vertex(),
             probe,
             memo: HashMap::default(),
+            shared: None,
             cull,
         }
     }
@@ -252,6 +266,9 @@ impl<'m> TetActivity<'m> {
     }
     fn get(&mut self, x: u32, y: u32) -> Sign {
         let (a, b, flip) = if x < y { (x, y, false) } else { (y, x, true) };
+        if let Some(&s) = self.shared.and_then(|m| m.get(&(a, b))) {
+            return s.flip_if(flip);
+        }
         let (exact, probe) = (&self.mesh.exact, &self.probe);
         let s = *self
             .memo
@@ -259,25 +276,36 @@ impl<'m> TetActivity<'m> {
             .or_insert_with(|| probe.orient(exact, a, b));
         s.flip_if(flip)
     }
-    fn triangle_active(&mut self, t: [u32; 3]) -> bool {
-        let [x, y, z] = t;
-        let s = self.mesh.exact.orient(x, y, z);
-        let bad = s.flip();
+    fn triangle_active(&mut self, t: u32) -> bool {
+        let [x, y, z] = self.mesh.cx.triangles()[t as usize];
+        let bad = self.mesh.triangle_orient(t).flip();
         self.get(x, y) != bad && self.get(y, z) != bad && self.get(z, x) != bad
+    }
+    /// Whether the probe's floating-point filter alone proves every triangle of
+    /// tetrahedron `t` inactive (some edge has the probe on the wrong side): the
+    /// test of [`Self::triangle_active`] without the exact path and the memo, so
+    /// a long thin image whose bounding box holds the probe costs no exact tests.
+    fn surely_inactive(&self, t: usize) -> bool {
+        let mesh = self.mesh;
+        mesh.cx.tet_triangles()[t].iter().all(|&tr| {
+            let [x, y, z] = mesh.cx.triangles()[tr as usize];
+            let bad = mesh.triangle_orient(tr).flip();
+            [(x, y), (y, z), (z, x)].iter().any(|&(a, b)| self.probe.orient_filtered(&mesh.exact, a, b) == Some(bad))
+        })
     }
     /// The active faces of tetrahedron `t` for the probe (empty when it is
     /// inactive), in the order [`Fiber::tets`] lists them: vertex, edges, triangles.
     pub fn active_faces(&mut self, t: u32) -> Vec<Face> {
         let mesh = self.mesh;
         let t = t as usize;
-        if self.cull && !mesh.may_contain(t, self.q) {
+        if self.cull && (!mesh.may_contain(t, self.q) || self.surely_inactive(t)) {
             return Vec::new();
         }
         let cx = mesh.cx;
         let tris = cx.tet_triangles()[t];
         let tri_active: Vec<bool> = tris
             .iter()
-            .map(|&tr| self.triangle_active(cx.triangles()[tr as usize]))
+            .map(|&tr| self.triangle_active(tr))
             .collect();
         let mut out = Vec::new();
         if !tri_active.iter().any(|&a| a) {
@@ -351,8 +379,11 @@ fn fiber_impl(
 }
 
 fn fiber_from(mesh: &BivariateMesh, probe: &Probe, tets: impl Iterator<Item = u32>, cull: bool) -> Fiber {
-    let q = probe.approx();
-    let mut act = TetActivity::with_culling(mesh, probe.clone(), cull);
+    fiber_with(TetActivity::with_culling(mesh, probe.clone(), cull), tets)
+}
+
+fn fiber_with(mut act: TetActivity<'_>, tets: impl Iterator<Item = u32>) -> Fiber {
+    let q = act.probe.approx();
     let mut raw: Vec<(u32, Vec<Face>)> = Vec::new();
     for t in tets {
         let f = act.active_faces(t);
@@ -360,6 +391,11 @@ fn fiber_from(mesh: &BivariateMesh, probe: &Probe, tets: impl Iterator<Item = u3
             raw.push((t, f));
         }
     }
+    fiber_of(raw, q)
+}
+
+/// The fiber from its active tetrahedra (increasing) with their active faces.
+fn fiber_of(raw: Vec<(u32, Vec<Face>)>, q: Point) -> Fiber {
     let mut faces: Vec<Face> = raw.iter().flat_map(|(_, f)| f.iter().copied()).collect();
     faces.sort_unstable();
     faces.dedup();
@@ -385,6 +421,69 @@ fn fiber_from(mesh: &BivariateMesh, probe: &Probe, tets: impl Iterator<Item = u3
         n_components,
         approx: q,
     }
+}
+
+/// What the fibers over every probe offset from one base share: the
+/// tetrahedra whose closed image holds the base (the only ones an offset probe
+/// can meet) and the nonzero signs of edge lines against the base.
+///
+/// [`Probe::orient`] decides a line by the base first (exactly, with the map's
+/// perturbation, which dominates the offsets) and asks the offsets only when the
+/// base lies on the line by construction (a line of the crossing, an edge at the
+/// vertex), where the base sign is zero. So a nonzero base sign is every offset
+/// probe's sign, and a triangle active for an offset probe has no edge whose
+/// base sign is wrong: it is active, closed, for the base.
+pub struct BaseStar {
+    /// Increasing, each with its active faces when every edge line misses the
+    /// base (then every offset probe sees exactly those), else `None`.
+    tets: Vec<(u32, Option<Vec<Face>>)>,
+    signs: HashMap<(u32, u32), Sign>,
+}
+
+impl BaseStar {
+    /// The star of `base` among `candidates` (increasing; at least every
+    /// tetrahedron whose image may contain the base, as for [`fiber_among`]).
+    pub fn new(mesh: &BivariateMesh, base: &Probe, candidates: &[u32]) -> BaseStar {
+        let mut act = TetActivity::new(mesh, base.clone());
+        let mut tets = Vec::new();
+        for &t in candidates {
+            let faces = act.active_faces(t);
+            if faces.is_empty() {
+                continue;
+            }
+            let on_a_line = mesh.tet_edges[t as usize].iter().any(|&e| {
+                let [a, b] = mesh.cx.edges()[e as usize];
+                act.get(a, b) == Sign::Zero
+            });
+            tets.push((t, (!on_a_line).then_some(faces)));
+        }
+        let mut signs = act.memo;
+        signs.retain(|_, s| *s != Sign::Zero);
+        BaseStar { tets, signs }
+    }
+    /// The tetrahedra whose closed image holds the base.
+    pub fn tets(&self) -> impl Iterator<Item = u32> + '_ {
+        self.tets.iter().map(|t| t.0)
+    }
+}
+
+/// The fiber over `probe`, which must be the probe `star` was built from with
+/// offsets added ([`Probe::offset`]): the same fiber as [`fiber_among`] over
+/// the star's candidates, the tetrahedra with an edge line through the base
+/// evaluated anew (with the star's signs for their other lines), the others
+/// taken from the star.
+pub fn fiber_near(mesh: &BivariateMesh, probe: &Probe, star: &BaseStar) -> Fiber {
+    // Why the reuse is sound: [`BaseStar`]. `tests/reeb_space.rs` compares the
+    // traversal built on it with the definition's unshared fibers.
+    let mut act = TetActivity::with_culling(mesh, probe.clone(), false);
+    act.shared = Some(&star.signs);
+    let raw = star
+        .tets
+        .iter()
+        .map(|(t, fixed)| (*t, fixed.clone().unwrap_or_else(|| act.active_faces(*t))))
+        .filter(|(_, f)| !f.is_empty())
+        .collect();
+    fiber_of(raw, probe.approx())
 }
 
 /// A point of the fiber in one face, by barycentric coordinates (floats: output only).

@@ -28,6 +28,7 @@
 
 pub mod arrangement;
 pub mod sheets;
+pub mod tet_grid;
 pub mod traverse;
 pub mod walk;
 

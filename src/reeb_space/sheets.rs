@@ -34,7 +34,8 @@ use super::arrangement::Arrangement;
 pub struct Component {
     /// The triangles it meets, increasing.
     pub triangles: Vec<u32>,
-    /// The tetrahedra it passes through, increasing.
+    /// The tetrahedra it passes through, increasing (the sheet's domain
+    /// region); the traversal leaves it empty, as the triangles determine it.
     pub tets: Vec<u32>,
     /// Whether it is an arc (ends on `∂M`) rather than a circle.
     pub arc: bool,

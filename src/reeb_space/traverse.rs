@@ -50,13 +50,14 @@ use rayon::prelude::*;
 
 use crate::bivariate::crossing::crossings_where;
 use crate::bivariate::exact::{Probe, SymVec};
-use crate::bivariate::fiber::{fiber_among, BivariateMesh, UnionFind};
+use crate::bivariate::fiber::{fiber_near, BaseStar, BivariateMesh, UnionFind};
 use crate::error::{Error, Result};
 use crate::mesh::Complex;
 use crate::predicates::Sign;
 
 use super::arrangement::{sort_ccw, sort_along, Arrangement, Node};
 use super::sheets::{components_of, Component};
+use super::tet_grid::TetGrid;
 use super::walk::Sectors;
 
 /// The sheets found by the traversal.
@@ -97,6 +98,8 @@ impl Traversal {
         let cx = mesh.complex();
         let exact = mesh.exact();
         let mut out = Sectors { edges: Vec::new(), fibers: Vec::new(), sheets: Vec::new() };
+        let base = Probe::vertex(exact, v);
+        let mut star: Option<BaseStar> = None;
         for &e in &self.rotations[&v] {
             out.edges.push(e);
             match arr.rotation[n as usize].iter().find(|&&h| arr.half_edges[h as usize].edge == e) {
@@ -106,8 +109,9 @@ impl Traversal {
                 }
                 None => {
                     let dir = SymVec::from_to(exact, v, other_end(cx, e, v));
-                    let probe = Probe::vertex(exact, v).offset(dir.clone()).offset(dir.perp_ccw());
-                    out.fibers.push(Cow::Owned(components(mesh, &self.grid, &probe)?));
+                    let probe = base.offset(dir.clone()).offset(dir.perp_ccw());
+                    let star = star.get_or_insert_with(|| BaseStar::new(mesh, &base, &self.grid.candidates(base.approx())));
+                    out.fibers.push(Cow::Owned(slim(components_of(cx, &fiber_near(mesh, &probe, star), &probe)?)));
                     out.sheets.push(None);
                 }
             }
@@ -209,53 +213,15 @@ pub fn connectors(cx: &Complex, jacobi: &[u32]) -> Vec<u32> {
     out
 }
 
-/// A uniform grid of tetrahedron image boxes: the candidates for a point.
-struct TetGrid {
-    x0: f64,
-    y0: f64,
-    hx: f64,
-    hy: f64,
-    nx: i64,
-    ny: i64,
-    cells: HashMap<(i64, i64), Vec<u32>>,
-}
-
-impl TetGrid {
-    fn new(mesh: &BivariateMesh) -> TetGrid {
-        let n = mesh.complex().n_tets();
-        let boxes: Vec<[f64; 4]> = (0..n as u32).map(|t| mesh.tet_box(t)).collect();
-        let x0 = boxes.iter().map(|b| b[0]).fold(f64::INFINITY, f64::min);
-        let x1 = boxes.iter().map(|b| b[1]).fold(f64::NEG_INFINITY, f64::max);
-        let y0 = boxes.iter().map(|b| b[2]).fold(f64::INFINITY, f64::min);
-        let y1 = boxes.iter().map(|b| b[3]).fold(f64::NEG_INFINITY, f64::max);
-        let mean = |lo: usize, hi: usize| boxes.iter().map(|b| b[hi] - b[lo]).sum::<f64>() / n.max(1) as f64;
-        let side = (2.0 * (n as f64).sqrt()).ceil().max(1.0);
-        let hx = mean(0, 1).max((x1 - x0) / side).max(f64::MIN_POSITIVE);
-        let hy = mean(2, 3).max((y1 - y0) / side).max(f64::MIN_POSITIVE);
-        let (nx, ny) = (((x1 - x0) / hx).ceil() as i64, ((y1 - y0) / hy).ceil() as i64);
-        let mut grid = TetGrid { x0, y0, hx, hy, nx, ny, cells: HashMap::new() };
-        for (t, b) in boxes.iter().enumerate() {
-            for i in grid.cell(b[0], true)..=grid.cell(b[1], true) {
-                for j in grid.cell(b[2], false)..=grid.cell(b[3], false) {
-                    grid.cells.entry((i, j)).or_default().push(t as u32);
-                }
-            }
-        }
-        grid
+/// Fiber components as the traversal keeps them: triangles only (the
+/// tetrahedra are the definition's domain regions; here they would be most of
+/// the memory).
+fn slim(mut comps: Vec<Component>) -> Vec<Component> {
+    for c in &mut comps {
+        c.tets = Vec::new();
+        c.triangles.shrink_to_fit();
     }
-    fn cell(&self, v: f64, x: bool) -> i64 {
-        let (v0, h, max) = if x { (self.x0, self.hx, self.nx) } else { (self.y0, self.hy, self.ny) };
-        (((v - v0) / h).floor() as i64).clamp(0, max)
-    }
-    /// Every tetrahedron whose widened box may contain `q`, increasing.
-    fn candidates(&self, q: [f64; 2]) -> &[u32] {
-        self.cells.get(&(self.cell(q[0], true), self.cell(q[1], false))).map_or(&[], |v| v.as_slice())
-    }
-}
-
-/// The components of the fiber over `probe`, from the grid's candidates.
-fn components(mesh: &BivariateMesh, grid: &TetGrid, probe: &Probe) -> Result<Vec<Component>> {
-    components_of(mesh.complex(), &fiber_among(mesh, probe, grid.candidates(probe.approx())), probe)
+    comps
 }
 
 /// Moves the markers across the image of regular edge `r = cd` from the side
@@ -308,16 +274,17 @@ pub fn traverse(mesh: &BivariateMesh, label: &(dyn Fn(u32) -> Option<u8> + Sync)
     // Crossings of arranged edges with regular ones: the marker events.
     let all: Vec<u32> = (0..cx.n_edges() as u32).collect();
     let events = crossings_where(mesh, &all, &|a, b| in_arr[a as usize] != in_arr[b as usize]);
-    let mut on_edge: HashMap<u32, Vec<(u32, Probe)>> = HashMap::new();
+    // Per arranged edge, the regular edges crossing it; their crossing points are
+    // built edge by edge below (a `Probe` is large: never all of them at once).
+    let mut on_edge: HashMap<u32, Vec<u32>> = HashMap::new();
     for c in &events {
         let (e, r) = if in_arr[c.e1 as usize] { (c.e1, c.e2) } else { (c.e2, c.e1) };
-        let [a, b] = cx.edges()[e as usize];
-        let [p, q] = cx.edges()[r as usize];
-        on_edge.entry(e).or_default().push((r, Probe::crossing(exact, a, b, p, q)?));
+        on_edge.entry(e).or_default().push(r);
     }
+    drop(events);
     // Per arc (forward half-edge / 2): its regular crossings in order a → b.
     let n_arcs = arr.half_edges.len() / 2;
-    let mut arc_events: Vec<Vec<u32>> = vec![Vec::new(); n_arcs];
+    let mut runs: Vec<(u32, usize, usize)> = Vec::new();
     let mut arc = 0;
     while arc < n_arcs {
         let e = arr.half_edges[2 * arc].edge;
@@ -325,36 +292,63 @@ pub fn traverse(mesh: &BivariateMesh, label: &(dyn Fn(u32) -> Option<u8> + Sync)
         while arc < n_arcs && arr.half_edges[2 * arc].edge == e {
             arc += 1;
         }
-        let [a, _] = cx.edges()[e as usize];
-        // Arrangement nodes inside the edge, with the regular crossings, in order.
-        let mut items: Vec<(Option<u32>, Probe, [u32; 2])> = Vec::new();
-        for x in first + 1..arc {
-            let node = arr.half_edges[2 * x].origin;
-            let Node::Crossing { e1, e2 } = arr.nodes[node as usize] else {
-                return Err(Error::Internal("arrangement: a vertex inside an edge".into()));
-            };
-            let other = if e1 == e { e2 } else { e1 };
-            items.push((None, arr.node_probe(exact, node), cx.edges()[other as usize]));
-        }
-        for (r, p) in on_edge.remove(&e).unwrap_or_default() {
-            items.push((Some(r), p, cx.edges()[r as usize]));
-        }
-        let probes: Vec<&Probe> = items.iter().map(|i| &i.1).collect();
-        let lines: Vec<[u32; 2]> = items.iter().map(|i| i.2).collect();
-        let mut k = first;
-        for i in sort_along(exact, a, &probes, &lines) {
-            match items[i].0 {
-                None => k += 1,
-                Some(r) => arc_events[k].push(r),
-            }
-        }
+        runs.push((e, first, arc));
     }
+    let per_run: Vec<Vec<Vec<u32>>> = runs
+        .par_iter()
+        .map(|&(e, first, end)| -> Result<Vec<Vec<u32>>> {
+            let [a, b] = cx.edges()[e as usize];
+            // Arrangement nodes inside the edge, with the regular crossings, in order.
+            let mut items: Vec<(Option<u32>, Probe, [u32; 2])> = Vec::new();
+            for x in first + 1..end {
+                let node = arr.half_edges[2 * x].origin;
+                let Node::Crossing { e1, e2 } = arr.nodes[node as usize] else {
+                    return Err(Error::Internal("arrangement: a vertex inside an edge".into()));
+                };
+                let other = if e1 == e { e2 } else { e1 };
+                items.push((None, arr.node_probe(exact, node), cx.edges()[other as usize]));
+            }
+            for &r in on_edge.get(&e).map_or(&[][..], |v| v.as_slice()) {
+                let [p, q] = cx.edges()[r as usize];
+                items.push((Some(r), Probe::crossing(exact, a, b, p, q)?, [p, q]));
+            }
+            let probes: Vec<&Probe> = items.iter().map(|i| &i.1).collect();
+            let lines: Vec<[u32; 2]> = items.iter().map(|i| i.2).collect();
+            let mut out = vec![Vec::new(); end - first];
+            let mut k = 0;
+            for i in sort_along(exact, a, &probes, &lines) {
+                match items[i].0 {
+                    None => k += 1,
+                    Some(r) => out[k].push(r),
+                }
+            }
+            Ok(out)
+        })
+        .collect::<Result<_>>()?;
+    drop(on_edge);
+    let arc_events: Vec<Vec<u32>> = per_run.into_iter().flatten().collect();
     // Fibers at every half-edge's sample.
     let grid = TetGrid::new(mesh);
-    let fibers: Vec<Vec<Component>> = (0..arr.half_edges.len() as u32)
+    // The samples of the half-edges leaving one node share its base: its star
+    // and edge signs are found once ([`BaseStar`]).
+    let per_node: Vec<Vec<(u32, Vec<Component>)>> = (0..arr.nodes.len() as u32)
         .into_par_iter()
-        .map(|h| components(mesh, &grid, &arr.left_of(mesh, h)))
+        .map(|n| -> Result<Vec<(u32, Vec<Component>)>> {
+            let base = arr.node_probe(exact, n);
+            let star = BaseStar::new(mesh, &base, &grid.candidates(base.approx()));
+            arr.rotation[n as usize]
+                .iter()
+                .map(|&h| {
+                    let probe = arr.left_of(mesh, h);
+                    Ok((h, slim(components_of(cx, &fiber_near(mesh, &probe, &star), &probe)?)))
+                })
+                .collect()
+        })
         .collect::<Result<_>>()?;
+    let mut fibers: Vec<Vec<Component>> = vec![Vec::new(); arr.half_edges.len()];
+    for (h, comps) in per_node.into_iter().flatten() {
+        fibers[h as usize] = comps;
+    }
     let mut offset = Vec::with_capacity(fibers.len());
     let mut n = 0usize;
     for f in &fibers {
