@@ -144,3 +144,16 @@ fn lookup_of_an_edge_type_without_a_pairing_lists_its_classes() {
         assert!(!want.is_empty() && got == want, "k = {k}: {got:?}");
     }
 }
+
+/// Issue 26 item 5: `draw ID` without `--out` refused to run ("--out is
+/// required"); it prints the SVG on standard output as every command prints.
+#[test]
+fn draw_without_out_prints_the_svg() {
+    let cat = concat!(env!("CARGO_MANIFEST_DIR"), "/catalog/v2/catalogue.bin");
+    let (code, out, err) = reebcat(&["draw", "E2-9c1df2e058", "--catalog", cat]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.starts_with("<svg") || out.starts_with("<?xml"), "{}", &out[..out.len().min(80)]);
+    assert!(out.trim_end().ends_with("</svg>"));
+    let (_, to_dash, _) = reebcat(&["draw", "E2-9c1df2e058", "--catalog", cat, "--out", "-"]);
+    assert_eq!(out, to_dash);
+}

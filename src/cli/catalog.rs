@@ -214,8 +214,9 @@ pub struct DrawArgs {
     entry: String,
     #[arg(long, help = CATALOG_HELP)]
     catalog: Option<PathBuf>,
-    /// Output SVG file (`-`: standard output); `--svg` is an old name for it.
-    #[arg(long, alias = "svg")]
+    /// Output SVG file (`-`, the default: standard output, as every command
+    /// prints); `--svg` is an old name for it.
+    #[arg(long, alias = "svg", default_value = "-")]
     out: PathBuf,
 }
 
