@@ -9,7 +9,7 @@ use pyo3::types::{PyDict, PyTuple};
 
 use reebcat::catalog::lookup::Index;
 
-use crate::{err, input};
+use crate::{err, input, interruptible};
 
 /// One catalogue entry: a class of local Reeb space neighbourhood at one site.
 #[pyclass(module = "reebcat", frozen, get_all, eq, hash)]
@@ -145,11 +145,14 @@ pub struct Catalog {
 #[pymethods]
 impl Catalog {
     /// Loads and indexes a catalogue file (JSON, or the binary form), with all
-    /// the library's checks (schema, content hash).
+    /// the library's checks (schema, content hash). Ctrl-C returns at once (the
+    /// split form's degree-9 shard takes tens of seconds; the load, which polls
+    /// nothing, finishes on its worker thread and is dropped).
     #[staticmethod]
     fn load(py: Python<'_>, path: PathBuf) -> PyResult<Catalog> {
-        let index = py.detach(|| Index::load(&path)).map_err(err)?;
-        Ok(Catalog { index: Arc::new(index), path: path.display().to_string() })
+        let shown = path.display().to_string();
+        let index = interruptible(py, move |_| Index::load(&path))?;
+        Ok(Catalog { index: Arc::new(index), path: shown })
     }
 
     /// The file it was loaded from.

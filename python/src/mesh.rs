@@ -6,7 +6,7 @@ use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use crate::{err, input};
+use crate::{err, input, interruptible};
 
 /// A mesh read from a file: name, points (or None), tetrahedra, point-data fields.
 /// `classify(mesh, "f", "g")` and `reeb_space(mesh, "f", "g")` take it as it is.
@@ -85,7 +85,8 @@ impl MeshData {
 /// readers and checks, as every subcommand of the CLI does.
 #[pyfunction]
 pub fn read_mesh(py: Python<'_>, path: PathBuf) -> PyResult<MeshData> {
-    let data = py.detach(|| reebcat::io::read_mesh(&path)).map_err(err)?;
+    // Ctrl-C returns at once; the read finishes on its worker thread and is dropped.
+    let data = interruptible(py, move |_| reebcat::io::read_mesh(&path))?;
     Ok(MeshData { data })
 }
 

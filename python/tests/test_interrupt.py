@@ -1,5 +1,5 @@
 """Ctrl-C stops a long call (issue 27, item 8): a child process running a long
-classify, reeb_space or contour_tree gets SIGINT and exits with KeyboardInterrupt
+classify, reeb_space or contour_tree (or a read_mesh blocked on a FIFO) gets SIGINT and exits with KeyboardInterrupt
 within a few seconds, instead of finishing the computation first (classify of a
 random 10³ box ran for about a minute with Ctrl-C ignored)."""
 
@@ -19,7 +19,13 @@ CHILD = textwrap.dedent(
 
     what = sys.argv[1]
     rng = np.random.default_rng(1)
-    if what == "contour_tree":
+    if what == "read_mesh":
+        # A FIFO nobody writes: opening it blocks for ever.
+        import os, tempfile
+        fifo = os.path.join(tempfile.mkdtemp(), "mesh.vtk")
+        os.mkfifo(fifo)
+        call = lambda: reebcat.read_mesh(fifo)
+    elif what == "contour_tree":
         vol = rng.random((160, 160, 160))
         call = lambda: reebcat.contour_tree(vol, (160, 160, 160))
     else:
@@ -35,7 +41,7 @@ CHILD = textwrap.dedent(
 
 
 @pytest.mark.skipif(sys.platform == "win32", reason="SIGINT")
-@pytest.mark.parametrize("what", ["classify", "reeb_space", "contour_tree"])
+@pytest.mark.parametrize("what", ["classify", "reeb_space", "contour_tree", "read_mesh"])
 def test_sigint_stops_a_long_call(what):
     p = subprocess.Popen(
         [sys.executable, "-c", CHILD, what], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
