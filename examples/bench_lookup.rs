@@ -27,8 +27,8 @@ fn main() -> reebcat::Result<()> {
     let rounds: usize = args.get(2).and_then(|r| r.parse().ok()).unwrap_or(5);
     let t = Instant::now();
     let idx = Index::load(&path)?;
-    println!("load + index {} ({} entries): {:.1} ms", path.display(), idx.catalogue().entries.len(), t.elapsed().as_secs_f64() * 1e3);
-    let entries = &idx.catalogue().entries;
+    println!("load + index {} ({} entries): {:.1} ms", path.display(), idx.len(), t.elapsed().as_secs_f64() * 1e3);
+    let entries = idx.entries()?;
     let canon: Vec<_> = entries.iter().map(|e| e.signature.graph.clone()).collect();
     let moved: Vec<_> = canon.iter().map(|g| g.rotated(1 % g.m()).reversed()).collect();
     let texts: Vec<String> = moved.iter().map(|g| g.to_text()).collect();
@@ -40,8 +40,8 @@ fn main() -> reebcat::Result<()> {
             (e.representative.domain.clone(), e.representative.dtp.clone(), p.join(","))
         })
         .collect();
-    time_per_query("by_canonical (hash only)", canon.len(), rounds, || canon.iter().map(|g| idx.by_canonical(g).len()).sum());
-    time_per_query("by_signature (canonical form + hash)", moved.len(), rounds, || moved.iter().map(|g| idx.by_signature(g).len()).sum());
+    time_per_query("by_canonical (hash only)", canon.len(), rounds, || canon.iter().map(|g| idx.by_canonical(g).map(|v| v.len()).unwrap_or(0)).sum());
+    time_per_query("by_signature (canonical form + hash)", moved.len(), rounds, || moved.iter().map(|g| idx.by_signature(g).map(|v| v.len()).unwrap_or(0)).sum());
     time_per_query("by_text (parse + canonical form + hash)", texts.len(), rounds, || {
         texts.iter().map(|t| idx.by_text(t).map(|v| v.len()).unwrap_or(0)).sum()
     });

@@ -264,18 +264,17 @@ impl Census {
     /// Every outcome looked up again in `index` from the item's own signature
     /// (marked or plain): the census `index` would give, without recomputing
     /// the geometry (the items and their signatures do not depend on the
-    /// catalogue). Used when a first census finds items beyond the bounds of the
-    /// shards it loaded.
+    /// catalogue), e.g. against another catalogue.
     pub fn look_up_in(&mut self, index: &Index) -> Result<()> {
         self.items.par_iter_mut().try_for_each(|it| -> Result<()> {
             let site = Site::from_parts(it.kind, &it.params)
                 .ok_or_else(|| Error::Internal(format!("{}: parameters {:?}", it.simplex, it.params)))?;
             it.outcome = match &it.boundary_signature {
-                Some(text) => marked_outcome(Some(index), &site, text),
+                Some(text) => marked_outcome(Some(index), &site, text)?,
                 None => {
                     let sig = RawSignature::from_text(&it.signature)
                         .map_err(|e| Error::Internal(format!("{}: signature: {e}", it.simplex)))?;
-                    outcome(Some(index), &site, &sig)
+                    outcome(Some(index), &site, &sig)?
                 }
             };
             Ok(())
@@ -384,21 +383,21 @@ enum Entry {
 }
 
 /// The catalogue outcome of a canonical signature at `site`.
-fn outcome(index: Option<&Index>, site: &Site, canon: &RawSignature) -> Outcome {
+fn outcome(index: Option<&Index>, site: &Site, canon: &RawSignature) -> Result<Outcome> {
     match index {
-        Some(index) => outcome_of(index.place(site, canon)),
-        None => Outcome::Unchecked,
+        Some(index) => Ok(outcome_of(index.place(site, canon)?)),
+        None => Ok(Outcome::Unchecked),
     }
 }
 
 /// The catalogue outcome of a marked signature at `site`: looked up by its
 /// text; a catalogue without the site's kind at all (bound 0) has nothing to say
 /// about it.
-fn marked_outcome(index: Option<&Index>, site: &Site, text: &str) -> Outcome {
+fn marked_outcome(index: Option<&Index>, site: &Site, text: &str) -> Result<Outcome> {
     match index {
-        None => Outcome::Unchecked,
-        Some(index) if !index.catalogue().bounds.catalogues(site.kind()) => Outcome::Uncatalogued,
-        Some(index) => outcome_of(index.place_marked(site, text)),
+        None => Ok(Outcome::Unchecked),
+        Some(index) if !index.bounds().catalogues(site.kind()) => Ok(Outcome::Uncatalogued),
+        Some(index) => Ok(outcome_of(index.place_marked(site, text)?)),
     }
 }
 
@@ -481,7 +480,7 @@ fn assess(local: Local, index: Option<&Index>) -> Result<Entry> {
             }
             _ => crate::catalog::build::jacobi_type(&plain.labels()),
         };
-        let out = marked_outcome(index, &site, &text);
+        let out = marked_outcome(index, &site, &text)?;
         let mut entry = item(site, simplex, jacobi_type, Some(&plain), out);
         if let Entry::Item(it) = &mut entry {
             it.boundary_signature = Some(text);
@@ -522,7 +521,7 @@ fn assess(local: Local, index: Option<&Index>) -> Result<Entry> {
     };
     // A vertex's Jacobi type is read off its signature's labels.
     let jacobi_type = if let Site::Vertex { .. } = site { crate::catalog::build::jacobi_type(&sig.labels()) } else { jacobi_type };
-    let out = outcome(index, &site, &sig);
+    let out = outcome(index, &site, &sig)?;
     Ok(item(site, simplex, jacobi_type, Some(&sig), out))
 }
 

@@ -60,6 +60,24 @@ impl fmt::Display for Error {
     }
 }
 
+/// A copy of the error: an I/O error keeps its kind and message (the OS error
+/// itself cannot be copied). The catalogue index hands the error of a part that
+/// failed to open to every query of it (`catalog::lookup`).
+impl Clone for Error {
+    fn clone(&self) -> Error {
+        match self {
+            Error::Parse { file, line, msg } => Error::Parse { file: file.clone(), line: *line, msg: msg.clone() },
+            Error::NonManifold { context, msg } => Error::NonManifold { context: context.clone(), msg: msg.clone() },
+            Error::Input(m) => Error::Input(m.clone()),
+            Error::Io { path, source } => {
+                Error::Io { path: path.clone(), source: std::io::Error::new(source.kind(), source.to_string()) }
+            }
+            Error::Catalog(m) => Error::Catalog(m.clone()),
+            Error::Internal(m) => Error::Internal(m.clone()),
+        }
+    }
+}
+
 impl std::error::Error for Error {
     fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
         match self {

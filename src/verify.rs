@@ -217,6 +217,8 @@ pub fn verify_mesh(cx: &Complex, map: &BivariateMap, cat: Option<&Index>) -> Res
         ..Report::default()
     };
     let orientable_mesh = cx.is_orientable();
+    // A catalogue that cannot answer (a corrupt shard or index) fails the run.
+    let failed = std::cell::RefCell::new(None);
     // One neighbourhood: the engine's prediction against the walk fibers, the
     // Reeb graph of the angle, orientability and catalogue membership.
     let check = |r: &mut Report, simplex: String, local: LocalData, o: &[u8], oracle: &RawSignature, centre: Centre, label: String| {
@@ -257,17 +259,20 @@ pub fn verify_mesh(cx: &Complex, map: &BivariateMap, cat: Option<&Index>) -> Res
         *r.by_type.entry(label).or_default() += 1;
         if let Some(index) = cat {
             match index.place(&local.site(), &g) {
-                Placement::Entry(entry) => {
+                Err(e) => {
+                    failed.borrow_mut().get_or_insert(e);
+                }
+                Ok(Placement::Entry(entry)) => {
                     r.entries_seen.insert(entry.id.clone());
                 }
-                Placement::Theorem(entry) => {
+                Ok(Placement::Theorem(entry)) => {
                     r.entries_seen.insert(entry.id);
                 }
-                Placement::Missing => r.not_in_catalogue.push(Failure {
+                Ok(Placement::Missing) => r.not_in_catalogue.push(Failure {
                     simplex,
                     what: format!("{} is within the bounds but not in the catalogue", g.to_text()),
                 }),
-                Placement::KnownClass { .. } | Placement::New => r.beyond_bounds += 1,
+                Ok(Placement::KnownClass { .. } | Placement::New) => r.beyond_bounds += 1,
             }
         }
     };
@@ -404,7 +409,10 @@ pub fn verify_mesh(cx: &Complex, map: &BivariateMap, cat: Option<&Index>) -> Res
         *r.by_type.entry(format!("boundary crossing ({},{})", crate::jacobi::label_text(e1.label()), crate::jacobi::label_text(e2.label()))).or_default() += 1;
         check_predicted(&mut r, name, &local, &o, &c.marked, orientable_mesh, Marked::OnBoundary(2));
     }
-    Ok(r)
+    match failed.into_inner() {
+        Some(e) => Err(e),
+        None => Ok(r),
+    }
 }
 
 /// A crossing edge as the engine takes it, from the oracle's edge type: interior

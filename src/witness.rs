@@ -26,7 +26,7 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use crate::bivariate::outer::partner_array;
-use crate::catalog::{Catalogue, Entry, Kind};
+use crate::catalog::{Entry, Kind};
 use crate::classify::{classify, Outcome};
 use crate::error::{Error, Result};
 use crate::generate::{random_map, random_sphere, random_walk, sphere_bundle, MapKind, RawMesh, Rng, Walk};
@@ -94,6 +94,17 @@ impl Default for Goal {
 }
 
 impl Goal {
+    /// Whether entries of `kind` at vertex degree `degree` (`None` for the kinds
+    /// not split by degree) may be in the goal: which shards of a split catalogue
+    /// a search or coverage reads.
+    pub fn may_hold(&self, kind: Kind, degree: Option<u32>) -> bool {
+        match (kind, degree) {
+            (Kind::Vertex, Some(n)) => n <= self.vertex_degree,
+            (Kind::VertexBoundary | Kind::BoundaryVertex, Some(n)) => n <= self.boundary_vertex_degree,
+            _ => true,
+        }
+    }
+
     /// Whether `e` is in the goal.
     pub fn contains(&self, e: &Entry) -> bool {
         let exits = |label: u32| match crate::jacobi::boundary_type_of_label(label as u8) {
@@ -162,13 +173,12 @@ fn better(entry: &Entry, a: &Witness, b: &Witness) -> bool {
 
 /// The witnesses for the goal entries found in one mesh.
 fn candidates(index: &Index, goal: &Goal, origin: &str, cx: &Complex, map: &BivariateMap) -> Result<Vec<Witness>> {
-    let cat = index.catalogue();
     let census = classify(cx, map, Some(index))?;
-    let by_id: BTreeMap<&str, &Entry> = cat.entries.iter().map(|e| (e.id.as_str(), e)).collect();
     let mut out: BTreeMap<String, Witness> = BTreeMap::new();
     for it in census.items {
         let Outcome::Found(id) = it.outcome else { continue };
-        let Some(e) = by_id.get(id.as_str()) else { continue };
+        // An edge beyond the file's edge degree, found by the edge-class theorem, is no entry.
+        let Some(e) = index.entry(&id)? else { continue };
         if !goal.contains(e) || e.kind.is_marked() == cx.is_closed() || out.contains_key(&id) {
             continue;
         }
@@ -213,17 +223,18 @@ pub fn search(
     progress: &(dyn Fn(u64) + Sync),
 ) -> Result<usize> {
     use rayon::prelude::*;
-    let cat = index.catalogue();
-    let entries: BTreeMap<&str, &Entry> = cat.entries.iter().map(|e| (e.id.as_str(), e)).collect();
+    // The goal's entries: of a split catalogue, the shards the goal may hold.
+    let goal_entries = index.entries_where(&|kind, degree| goal.may_hold(kind, degree))?;
+    let entries: BTreeMap<&str, &Entry> = goal_entries.iter().map(|&e| (e.id.as_str(), e)).collect();
     let mut changed = 0;
     let chunk = 64u64;
     let mut start = 0;
     while start < count {
         let end = (start + chunk).min(count);
         // Targets for steering are fixed per chunk, so the run does not depend on thread timing.
-        let targets: Vec<&Entry> = cat
-            .entries
+        let targets: Vec<&Entry> = goal_entries
             .iter()
+            .copied()
             .filter(|e| e.kind != Kind::Edge && !e.kind.is_marked() && goal.contains(e) && needs(e, found.get(&e.id)))
             .collect();
         let batch: Vec<Result<Vec<Witness>>> = (start..end)
@@ -455,7 +466,11 @@ fn loop_mesh(rng: &mut Rng, orientable: bool, degree: usize) -> Result<(String, 
 /// simplex classified as the named entry.
 pub fn check(w: &Witness, index: &Index) -> std::result::Result<(), String> {
     let (cx, map) = w.mesh().map_err(|e| e.to_string())?;
-    let kind = index.entry(&w.entry).map(|e| e.kind).ok_or_else(|| format!("entry {} is not in the catalogue", w.entry))?;
+    let kind = index
+        .entry(&w.entry)
+        .map_err(|e| e.to_string())?
+        .map(|e| e.kind)
+        .ok_or_else(|| format!("entry {} is not in the catalogue", w.entry))?;
     match (kind.is_marked(), cx.is_closed()) {
         (false, false) => return Err("the mesh has boundary".into()),
         (true, true) => return Err(format!("the mesh is closed, but a {} entry needs a boundary", kind.as_str())),
@@ -510,7 +525,7 @@ pub fn rekey(w: &Witness, index: &Index) -> std::result::Result<Witness, String>
     let Outcome::Found(id) = &outcome else {
         return Err(format!("{} classifies as {outcome:?}", w.simplex));
     };
-    let e = index.entry(id).ok_or_else(|| format!("no entry {id}"))?;
+    let e = index.entry(id).map_err(|e| e.to_string())?.ok_or_else(|| format!("no entry {id}"))?;
     Ok(Witness { entry: id.clone(), name: e.name.clone(), ..w.clone() })
 }
 
@@ -555,10 +570,11 @@ pub struct Coverage {
 }
 
 impl Coverage {
-    /// Tabulates the witnesses `found` (by entry id) against the goal entries of `cat`.
-    pub fn new(cat: &Catalogue, goal: &Goal, found: &BTreeMap<String, Witness>) -> Coverage {
+    /// Tabulates the witnesses `found` (by entry id) against the goal entries
+    /// among `entries`.
+    pub fn new<'a>(entries: impl IntoIterator<Item = &'a Entry>, goal: &Goal, found: &BTreeMap<String, Witness>) -> Coverage {
         let mut c = Coverage::default();
-        for e in cat.entries.iter().filter(|e| goal.contains(e)) {
+        for e in entries.into_iter().filter(|e| goal.contains(e)) {
             let degree = match e.kind {
                 Kind::Vertex | Kind::VertexBoundary | Kind::BoundaryVertex => format!("n={}", e.n.unwrap_or(0)),
                 Kind::Edge | Kind::EdgeBoundary => format!("k={}", e.k.unwrap_or(0)),
@@ -648,14 +664,13 @@ pub fn check_all_with_progress(
     let total = witnesses.len() as u64;
     let done = std::sync::atomic::AtomicU64::new(0);
     progress(0, total);
-    let ids: std::collections::HashSet<&str> = index.catalogue().entries.iter().map(|e| e.id.as_str()).collect();
     let results: Vec<(String, Witness, std::result::Result<bool, String>)> = witnesses
         .into_par_iter()
         .map(|(file, w)| {
-            let r = if ids.contains(w.entry.as_str()) {
-                check(&w, index).map(|()| true)
-            } else {
-                beyond(&w, index).map(|()| false)
+            let r = match index.entry(&w.entry) {
+                Err(e) => Err(e.to_string()),
+                Ok(Some(_)) => check(&w, index).map(|()| true),
+                Ok(None) => beyond(&w, index).map(|()| false),
             };
             progress(done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1, total);
             (file, w, r)

@@ -316,13 +316,13 @@ fn classify_finds_an_entry_for_every_boundary_reaching_edge_and_crossing() {
                     continue;
                 }
             };
-            if !index.catalogue().bounds.contains(&site) {
+            if !index.bounds().contains(&site) {
                 assert!(matches!(it.outcome, Outcome::New | Outcome::KnownClass { .. }), "{}: {:?}", it.simplex, it.outcome);
                 beyond += 1;
                 continue;
             }
             let Outcome::Found(id) = &it.outcome else { panic!("{} ({site}): {:?}", it.simplex, it.outcome) };
-            let e = index.entry(id).unwrap();
+            let e = index.entry(id).unwrap().unwrap();
             assert_eq!((e.site(), &e.signature.text), (site, marked), "{}", it.simplex);
             if it.kind == Kind::EdgeBoundary {
                 // The entry's marked graph is the walk-fiber oracle's (bivariate::neighbourhood).
@@ -480,12 +480,12 @@ fn kinds_of_the_boundary_equal_plain_counts_without_symmetry() {
         assert!(files.contains(f), "{f} in {files:?}");
     }
     assert_eq!(reebcat::catalog::shards::load(&dir, &|_, _| true).unwrap().0, cat);
-    let degrees = BTreeSet::from([5u32]);
-    let (part, complete) = Index::load_for_degrees(&dir, &degrees).unwrap();
-    assert!(!complete);
-    for e in part.catalogue().entries.iter() {
-        assert!(e.n.is_none_or(|n| n == 5), "{} loaded for degree 5", e.id);
-    }
+    // The index reads the shard an id names, and no other.
+    let index = Index::load(&dir).unwrap();
+    assert!(index.opened().is_empty());
+    let vb5 = cat.entries.iter().find(|e| e.kind == Kind::VertexBoundary && e.n == Some(5)).unwrap();
+    assert_eq!(index.entry(&vb5.id).unwrap(), Some(vb5));
+    assert_eq!(index.opened(), vec![Some((Kind::VertexBoundary, Some(5)))]);
     std::fs::remove_dir_all(&dir).ok();
     let report = verify::verify(&cat, "t", &verify::VerifyOptions::default()).unwrap();
     assert_eq!(report.entries, cat.entries.len());
@@ -523,12 +523,12 @@ fn the_oracle_finds_every_kind_of_the_boundary_in_the_catalogue() {
     let found: std::cell::RefCell<BTreeMap<Kind, u64>> = Default::default();
     let check = |site: Site, marked: &MarkedSignature, what: &str| {
         let text = marked.canonical().unwrap().to_text();
-        match index.place_marked(&site, &text) {
+        match index.place_marked(&site, &text).unwrap() {
             Placement::Entry(e) => {
                 assert_eq!((e.site(), &e.signature.text), (site, &text), "{what}");
                 *found.borrow_mut().entry(site.kind()).or_default() += 1;
             }
-            Placement::KnownClass { .. } | Placement::New if !index.catalogue().bounds.contains(&site) => {}
+            Placement::KnownClass { .. } | Placement::New if !index.bounds().contains(&site) => {}
             p => panic!("{what} ({site}, {text}): {p:?}"),
         }
     };
@@ -586,7 +586,7 @@ fn classify_on_a_box_leaves_nothing_within_the_bounds_uncatalogued() {
             assert_ne!(it.outcome, Outcome::Uncatalogued, "{}", it.simplex);
             if b.contains(&site) {
                 let Outcome::Found(id) = &it.outcome else { panic!("{} ({site}): {:?}", it.simplex, it.outcome) };
-                assert_eq!(index.entry(id).unwrap().signature.text, *it.boundary_signature.as_ref().unwrap());
+                assert_eq!(index.entry(id).unwrap().unwrap().signature.text, *it.boundary_signature.as_ref().unwrap());
                 within += 1;
             } else {
                 assert!(matches!(it.outcome, Outcome::New | Outcome::KnownClass { .. }), "{}: {:?}", it.simplex, it.outcome);
@@ -597,9 +597,8 @@ fn classify_on_a_box_leaves_nothing_within_the_bounds_uncatalogued() {
 }
 
 /// [`reebcat::classify::Census::look_up_in`] reads the outcomes again from the
-/// items' own signatures (what `classify` does when a split catalogue's first
-/// shards leave items beyond the bounds): a census made without a catalogue and
-/// looked up in one must be the census made against it, item for item.
+/// items' own signatures: a census made without a catalogue and looked up in one
+/// must be the census made against it, item for item.
 #[test]
 fn a_census_looked_up_again_is_the_census_against_that_catalogue() {
     let index = Index::new(simplex_catalogue(Bounds { edge_boundary_type: 4, crossing_boundary_points: 8, ..mesh_bounds() }));
@@ -621,9 +620,10 @@ fn a_census_looked_up_again_is_the_census_against_that_catalogue() {
     assert!(kinds.len() >= 4, "found items of the kinds {kinds:?} only");
 }
 
-/// `reebcat classify` with a split catalogue loads only some shards (those of the
-/// mesh's vertex degrees, then those of the families of the items beyond the
-/// bounds): its census must be the one the whole catalogue, one file, gives.
+/// `reebcat classify` with a split catalogue reads only what its items ask for
+/// (the shards of the sites met, and beyond the bounds every shard of the item's
+/// family), loading whole shards without an index and through the index with
+/// one: both censuses must be the one the whole catalogue, one file, gives.
 #[test]
 fn classify_with_the_split_form_equals_classify_with_the_whole_file() {
     let b = Bounds { vertex_degree: 6, edge_degree: 6, crossing_type: 3, edge_boundary_type: 3, crossing_boundary_points: 8, ..mesh_bounds() };
@@ -634,6 +634,9 @@ fn classify_with_the_split_form_equals_classify_with_the_whole_file() {
     std::fs::write(&whole, json::to_json(&cat)).unwrap();
     let split = dir.join("split");
     reebcat::catalog::shards::split(&cat, &split).unwrap();
+    let indexed = dir.join("indexed");
+    reebcat::catalog::indexed::split(&cat, &indexed).unwrap();
+    assert!(indexed.join("index/index.json").is_file() && !split.join("index").exists());
     let bin = env!("CARGO_BIN_EXE_reebcat");
     let mesh = dir.join("box.vtu");
     let st = std::process::Command::new(bin)
@@ -653,8 +656,9 @@ fn classify_with_the_split_form_equals_classify_with_the_whole_file() {
         let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
         v["items"].clone()
     };
-    let (a, s) = (census(&whole), census(&split));
+    let (a, s, i) = (census(&whole), census(&split), census(&indexed));
     assert!(a.as_array().unwrap().iter().any(|i| i["outcome"]["status"] == "known_class"), "some item lies beyond the bounds");
     assert_eq!(a, s);
+    assert_eq!(a, i);
     std::fs::remove_dir_all(&dir).ok();
 }

@@ -264,7 +264,7 @@ fn edge_orientability_is_the_bicolouring_rule() {
             }
         });
         for (id, (o, no)) in split {
-            let e = idx.entry(&id).unwrap();
+            let e = idx.entry(&id).unwrap().unwrap();
             assert_eq!(
                 (e.multiplicity.orientable, e.multiplicity.non_orientable),
                 (o, no),

@@ -86,7 +86,7 @@ fn every_vertex_configuration_is_found_with_its_multiplicity() {
                 });
             });
         }
-        let cat = idx.catalogue();
+        let cat = catalogue(5);
         let want: BTreeMap<String, u64> = cat
             .entries
             .iter()
@@ -121,9 +121,9 @@ fn every_edge_pairing_is_found_with_its_multiplicity() {
             *hits.entry(edges[0].id.clone()).or_default() += 1;
         });
         let want: BTreeMap<String, u64> = idx
-            .catalogue()
-            .entries
-            .iter()
+            .entries()
+            .unwrap()
+            .into_iter()
             .filter(|e| e.kind == Kind::Edge && e.k == Some(k))
             .map(|e| {
                 (
@@ -144,7 +144,7 @@ fn every_edge_pairing_is_found_with_its_multiplicity() {
 fn signature_queries_return_every_entry_of_the_class() {
     let idx = Index::new(catalogue(6));
     let raw = edge_signature(2, 2, 1); // "above 2, below 1": not the canonical orientation
-    let found = idx.by_signature(&raw);
+    let found = idx.by_signature(&raw).unwrap();
     let kinds: Vec<(Kind, Option<u32>)> = found.iter().map(|e| (e.kind, e.n)).collect();
     assert_eq!(
         kinds,
@@ -158,10 +158,10 @@ fn signature_queries_return_every_entry_of_the_class() {
         assert_eq!(e.equivalent_to.as_deref(), Some(found[0].id.as_str()));
     }
     // Every entry is found from its own text, from a rotated and reversed copy, and from JSON.
-    for e in &idx.catalogue().entries {
+    for e in idx.entries().unwrap() {
         let g = &e.signature.graph;
         let moved = g.rotated(1 % g.m()).reversed();
-        assert!(idx.by_signature(&moved).iter().any(|f| f.id == e.id));
+        assert!(idx.by_signature(&moved).unwrap().iter().any(|f| f.id == e.id));
         assert!(idx
             .by_text(&e.signature.text)
             .unwrap()
@@ -169,7 +169,7 @@ fn signature_queries_return_every_entry_of_the_class() {
             .any(|f| f.id == e.id));
         let via_json: RawSignature =
             serde_json::from_str(&serde_json::to_string(&moved).unwrap()).unwrap();
-        assert!(idx.by_signature(&via_json).iter().any(|f| f.id == e.id));
+        assert!(idx.by_signature(&via_json).unwrap().iter().any(|f| f.id == e.id));
     }
     assert!(idx.by_text("R[0-0] J7:1 R[0-0] J7:1").unwrap().is_empty());
     assert!(idx.by_text("R[0-3] J2:1").is_err());
@@ -182,9 +182,9 @@ fn signature_queries_return_every_entry_of_the_class() {
 fn vertex_representatives_reproduce_their_entries() {
     let idx = Index::new(catalogue(6));
     for e in idx
-        .catalogue()
-        .entries
-        .iter()
+        .entries()
+        .unwrap()
+        .into_iter()
         .filter(|e| e.kind == Kind::Vertex)
     {
         let r = &e.representative;
@@ -264,6 +264,7 @@ fn transitions_of_hand_checked_entries() {
     let fold = edge_signature(0, 1, 0).canonical();
     let fold_ids: Vec<String> = idx
         .by_canonical(&fold)
+        .unwrap()
         .iter()
         .map(|e| e.id.clone())
         .collect();
@@ -294,7 +295,7 @@ fn transitions_of_hand_checked_entries() {
     for e in &cat.entries {
         for t in &e.transitions {
             for id in &t.result {
-                let target = idx.entry(id).expect("target exists");
+                let target = idx.entry(id).unwrap().expect("target exists");
                 let Some(Removal::Graph(g)) =
                     remove_sheet(&e.signature.graph, t.region as usize, t.node as usize)
                 else {

@@ -4,6 +4,8 @@
 //! `bivariate::outer`'s union-find over the whole fiber — on random closed meshes
 //! (`verify::nth_mesh`) and on Freudenthal boxes, which have boundary.
 
+mod cli_support;
+
 use reebcat::bivariate::fiber::BivariateMesh;
 use reebcat::bivariate::jacobi::JacobiSet;
 use reebcat::bivariate::outer::{crossing_outer, edge_outer, vertex_outer, Partner};
@@ -221,6 +223,7 @@ fn a_box_lists_what_reaches_the_boundary_and_counts_boundary_simplices() {
 
 #[test]
 fn the_cli_lists_neighbourhoods_that_reach_the_boundary() {
+    cli_support::published_with_index();
     let bin = env!("CARGO_BIN_EXE_reebcat");
     let dir = std::env::temp_dir().join(format!("reebcat-classify-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
@@ -250,12 +253,12 @@ fn the_cli_lists_neighbourhoods_that_reach_the_boundary() {
         .iter()
         .filter(|i| i["boundary_signature"].is_string())
         .all(|i| i["outcome"]["status"] != "missing" && i["signature"].is_string()));
-    // Kinds the catalogue has no entries of are "uncatalogued", and only those.
-    let unc: Vec<_> = items.iter().filter(|i| i["outcome"]["status"] == "uncatalogued").collect();
-    assert!(unc.iter().all(|i| ["boundary_vertex", "boundary_edge", "boundary_crossing", "vertex_boundary"]
-        .contains(&i["kind"].as_str().unwrap())));
-    assert_eq!(json["totals"]["uncatalogued"].as_u64().unwrap(), unc.len() as u64);
-    let reach = unc;
+    // The default catalogue is the complete published one (the split form): it
+    // catalogues every kind, so nothing is "uncatalogued" (issue 26, item 2).
+    assert_eq!(json["totals"]["uncatalogued"].as_u64().unwrap(), 0);
+    assert!(items.iter().all(|i| i["outcome"]["status"] != "uncatalogued"));
+    let reach: Vec<_> = items.iter().filter(|i| i["kind"] == "boundary_vertex").collect();
+    assert!(!reach.is_empty());
     // Boundary of a 3 x 3 x 2 box: 4(9 + 6 + 6) = 84 triangles, 126 edges, 44 vertices.
     assert_eq!(json["totals"]["boundary_simplices"].as_u64().unwrap(), 126 + 44);
     let text = run(&["classify", m, "--fields", "f,g"]);
@@ -268,7 +271,7 @@ fn the_cli_lists_neighbourhoods_that_reach_the_boundary() {
     assert!(text.contains("(0 without a signature)"), "{text}");
     assert!(text.contains(&format!("{marked} classified by their marked signature")), "{text}");
     let ids = run(&["classify", m, "--fields", "f,g", "--ids"]);
-    assert_eq!(ids.matches("Uncatalogued").count(), reach.len());
+    assert_eq!(ids.matches("Uncatalogued").count(), 0);
     std::fs::remove_dir_all(&dir).ok();
 }
 

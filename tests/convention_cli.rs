@@ -3,6 +3,8 @@
 //! closed pipes, help texts, the default catalogue, mesh arrays, ties, catalogue
 //! headers, contour-tree pairs and coordinates.
 
+mod cli_support;
+
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 
@@ -21,7 +23,8 @@ fn published() -> String {
 /// Runs the binary in `cwd` with `env` set (`None` removes the variable).
 fn run_in(cwd: &Path, env: &[(&str, Option<&str>)], args: &[&str]) -> (i32, String, String) {
     let mut c = Command::new(BIN);
-    c.args(args).current_dir(cwd).env_remove("REEBCAT_CATALOG");
+    // No catalogue from the environment, nor from the user's data folder.
+    c.args(args).current_dir(cwd).env_remove("REEBCAT_CATALOG").env("XDG_DATA_HOME", cwd.join("no-data-home"));
     for (k, v) in env {
         match v {
             Some(v) => c.env(k, v),
@@ -344,6 +347,7 @@ fn help_texts_name_no_rust_identifiers() {
 
 #[test]
 fn the_default_catalogue_is_found_outside_the_repository() {
+    cli_support::published_with_index();
     let d = temp_dir("default-cat");
     let small = small_catalogue("env");
     let s = small.to_str().unwrap();
@@ -352,17 +356,22 @@ fn the_default_catalogue_is_found_outside_the_repository() {
     let (code, out, err) = run_in(&d, &[("REEBCAT_CATALOG", Some(s))], &q);
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("E2-9c1df2e058") && !out.contains("V6-"), "{out}");
-    // Without it, from another folder: the published catalogue.
+    // Without it, from another folder: the complete published catalogue, the split
+    // form of the source tree, up to vertex degree 9.
     let (code, out, err) = run_in(&d, &[], &q);
     assert_eq!(code, 0, "{err}");
-    assert!(out.contains("V6-"), "{out}");
+    assert!(out.contains("V6-") && out.contains("V9-"), "{out}");
+    // A catalogue in the user's data folder comes first.
+    let data = d.join("data");
+    let (code, _, err) = run(&["catalog", "split", s, "--out", data.join("reebcat/catalogue").to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    let (code, out, err) = run_in(&d, &[("XDG_DATA_HOME", data.to_str())], &q);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("E2-9c1df2e058") && !out.contains("V6-"), "{out}");
     // A wrong one is an error that says where it looked.
     let (code, _, err) = run_in(&d, &[("REEBCAT_CATALOG", Some("/nonexistent/cat.json"))], &q);
     assert_eq!(code, 2);
-    assert!(
-        err.contains("REEBCAT_CATALOG=/nonexistent/cat.json") && err.contains("catalog/v2/catalogue.json"),
-        "{err}"
-    );
+    assert!(err.contains("REEBCAT_CATALOG=/nonexistent/cat.json") && err.contains("catalog/v2/split"), "{err}");
     for cmd in [&["simplify", "E2-9c1df2e058", "--sheet", "R1.0"][..], &["show", "E2-9c1df2e058"][..]] {
         let (code, _, err) = run_in(&d, &[("REEBCAT_CATALOG", Some(s))], cmd);
         assert_eq!(code, 0, "{cmd:?}: {err}");

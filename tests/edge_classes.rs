@@ -34,13 +34,13 @@ fn summary(e: &Entry) -> Summary {
 #[test]
 fn the_theorem_gives_the_enumerated_edge_classes() {
     let index = published();
-    let max_k = index.catalogue().bounds.edge_degree / 2;
+    let max_k = index.bounds().edge_degree / 2;
     assert!(max_k >= 10);
     for k in 2..=max_k {
         let mut from_file: Vec<&Entry> =
-            index.catalogue().entries.iter().filter(|e| e.kind == Kind::Edge && e.k == Some(k)).collect();
+            index.entries().unwrap().into_iter().filter(|e| e.kind == Kind::Edge && e.k == Some(k)).collect();
         from_file.sort_by(|a, b| a.id.cmp(&b.id));
-        let mut from_theorem = index.theorem_edge_entries(k);
+        let mut from_theorem = index.theorem_edge_entries(k).unwrap();
         from_theorem.sort_by(|a, b| a.id.cmp(&b.id));
         assert_eq!(from_file.len(), from_theorem.len(), "k = {k}");
         for (f, t) in from_file.iter().zip(&from_theorem) {
@@ -69,7 +69,7 @@ fn edges_beyond_the_bounds_are_placed_by_the_theorem() {
     // The pairing (0 1)(2 3)…: 40 sheets above, 1 below.
     let pairing: Vec<String> = (0..k).map(|i| format!("{}-{}", 2 * i, 2 * i + 1)).collect();
     let sig = edge_signature_of(k, &pairing.join(",")).unwrap().unwrap();
-    match index.place(&Site::Edge { k }, &sig.canonical()) {
+    match index.place(&Site::Edge { k }, &sig.canonical()).unwrap() {
         Placement::Theorem(e) => {
             assert_eq!(e.name, "k=40: 1-40");
             assert!(e.orientable);

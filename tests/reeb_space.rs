@@ -16,6 +16,8 @@
 //! census manifolds, integer and float maps with ties) and meshes with boundary
 //! (`verify::nth_boundary_mesh`: boxes, balls, solid tori), and the closed fixtures.
 
+mod cli_support;
+
 use num_traits::{Signed, Zero};
 use reebcat::bivariate::exact::Rational;
 use reebcat::bivariate::fiber::BivariateMesh;
@@ -26,7 +28,10 @@ use reebcat::reeb_space::arrangement::Arrangement;
 use reebcat::reeb_space::sheets::{face_fibers, glue};
 use reebcat::reeb_space::{reeb_space, reeb_space_by, to_json, Method};
 
+/// The binary, run from the source tree, whose default catalogue (the published
+/// split form) has its index ([`cli_support::published_with_index`]).
 fn reebcat() -> std::process::Command {
+    cli_support::published_with_index();
     let mut c = std::process::Command::new(env!("CARGO_BIN_EXE_reebcat"));
     c.current_dir(env!("CARGO_MANIFEST_DIR"));
     c

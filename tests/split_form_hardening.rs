@@ -74,9 +74,16 @@ fn edit_shard(dir: &Path, file: &str, edit: impl FnOnce(&mut Vec<Value>)) {
     replace_shard(dir, file, &gzip(&serde_json::to_string(&entries).unwrap()));
 }
 
-/// Loads the edge shard only, as `lookup --edge` does.
+/// Reads the edge shard only, as `lookup --edge` does.
 fn load_edges(dir: &Path) -> reebcat::Result<Index> {
-    Index::load_shards(dir, &|k, _| k == Kind::Edge)
+    load_shards(dir, &|k, _| k == Kind::Edge)
+}
+
+/// Opens the split catalogue in `dir` and reads the shards `want` selects.
+fn load_shards(dir: &Path, want: &dyn Fn(Kind, Option<u32>) -> bool) -> reebcat::Result<Index> {
+    let index = Index::load(dir)?;
+    index.entries_where(want)?;
+    Ok(index)
 }
 
 fn err_of<T: std::fmt::Debug>(r: reebcat::Result<T>) -> String {
@@ -192,10 +199,10 @@ fn an_edited_and_rehashed_shard_is_refused_by_partial_loads() {
             reebcat(&["lookup", "--catalog", dir.to_str().unwrap(), "--edge", "2", "--pairing", "0-1,2-3"]);
         assert_eq!(code, 2, "{what}: {err}");
     }
-    // The vertex shards of a census (`Index::load_for_degrees`) too.
+    // The vertex shards of a census too.
     let dir = split("edited-vertex");
     edit_shard(&dir, "vertices-5.json.gz", |v| v[0]["id"] = "V5-0000000000".into());
-    let e = err_of(Index::load_for_degrees(&dir, &[5].into_iter().collect()));
+    let e = err_of(load_shards(&dir, &|k, d| k == Kind::Vertex && d == Some(5)));
     assert!(e.contains("vertices-5.json.gz") && e.contains("was edited"), "{e}");
 }
 
@@ -208,7 +215,7 @@ fn a_manifest_must_list_the_shards_its_certificates_count() {
         let mut m = manifest(&dir);
         m["shards"].as_array_mut().unwrap().retain(|s| s["file"] != file);
         write_manifest(&dir, &m);
-        let e = err_of(Index::load_for_degrees(&dir, &[4, 6].into_iter().collect()));
+        let e = err_of(Index::load(&dir));
         assert!(e.contains("does not cover its bounds"), "{file}: {e}");
     }
 }
@@ -243,7 +250,7 @@ fn a_missing_shard_names_its_own_remedy() {
     nine["file"] = "vertices-9.json.gz".into();
     m["shards"].as_array_mut().unwrap().push(nine);
     write_manifest(&dir, &m);
-    let e = err_of(Index::load_shards(&dir, &|k, d| k == Kind::Vertex && d == Some(9)));
+    let e = err_of(load_shards(&dir, &|k, d| k == Kind::Vertex && d == Some(9)));
     assert!(e.contains("regenerate-degree-9"), "{e}");
 }
 

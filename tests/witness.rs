@@ -35,7 +35,7 @@ fn committed_witnesses_reverify() {
     assert_eq!(rep.passed.len(), n);
     // The coverage table counts what a direct filter of the entries counts.
     let goal = Goal::default();
-    let cov = Coverage::new(&cat, &goal, &rep.passed);
+    let cov = Coverage::new(&cat.entries, &goal, &rep.passed);
     let in_goal = cat.entries.iter().filter(|e| goal.contains(e)).count();
     assert_eq!(cov.rows.values().map(|r| r[0]).sum::<usize>(), in_goal);
     assert_eq!(cov.rows.values().map(|r| r[1]).sum::<usize>() + cov.missing.len(), in_goal);

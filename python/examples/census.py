@@ -3,7 +3,7 @@ import sys
 import numpy as np
 import reebcat
 
-catalog = reebcat.Catalog.load(sys.argv[1] if len(sys.argv) > 1 else "catalog/v2/catalogue.json")
+catalog = reebcat.Catalog.load(sys.argv[1] if len(sys.argv) > 1 else None)  # None: the published catalogue
 points, tetrahedra = reebcat.freudenthal_box(6, 6, 6)  # NumPy arrays: (343, 3) and (1296, 4)
 x, y, z = points.T
 noise = np.random.default_rng(1).random((2, len(points))) / 100  # general position

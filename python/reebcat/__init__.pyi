@@ -46,14 +46,19 @@ class Entry:
 
 @final
 class Catalog:
-    """A loaded catalogue (JSON or binary) with its lookup index."""
+    """A catalogue with its lookup index: the split form (a folder with
+    manifest.json, read through its index) or a single file (JSON or binary)."""
 
     @staticmethod
-    def load(path: _StrPath) -> "Catalog":
-        """Loads and indexes a catalogue file, with the library's checks (schema, content hash)."""
+    def load(path: Optional[_StrPath] = None) -> "Catalog":
+        """Opens a catalogue with the library's checks: a split catalogue's folder
+        (read through its index; `reebcat catalog index DIR` builds it) or a file.
+        Without a path, the CLI's default: $REEBCAT_CATALOG, else the published
+        catalogue catalog/v2/split (the user's data folder, the working directory,
+        the source tree)."""
     @property
     def path(self) -> str:
-        """The file it was loaded from."""
+        """The file or folder it was loaded from."""
     @property
     def schema_version(self) -> int: ...
     @property
@@ -61,7 +66,7 @@ class Catalog:
         """{'vertex_degree', 'edge_degree', 'crossing_type'}: where the catalogue is complete."""
     @property
     def entries(self) -> list[Entry]:
-        """Every entry, in catalogue order."""
+        """Every entry, in catalogue order (of a split catalogue, every shard is read)."""
     def entry(self, id: str) -> Optional[Entry]:
         """The entry with this id, or None."""
     def lookup(

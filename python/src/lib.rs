@@ -111,7 +111,8 @@ impl From<&reebcat::catalog::Entry> for Entry {
     }
 }
 
-/// A loaded catalogue (JSON or binary) with its lookup index.
+/// A catalogue with its lookup index: the split form (a folder with
+/// manifest.json, read through its index), or a single file (JSON or binary).
 #[pyclass(module = "reebcat", frozen)]
 struct Catalog {
     index: Arc<Index>,
@@ -120,10 +121,17 @@ struct Catalog {
 
 #[pymethods]
 impl Catalog {
-    /// Loads and indexes a catalogue file (JSON, or the binary form), with all
-    /// the library's checks (schema, content hash).
+    /// Opens a catalogue with all the library's checks: a split catalogue's folder
+    /// (or manifest), answered through its index (the published catalog/v2/split
+    /// after `reebcat catalog index catalog/v2/split`; without an index each shard
+    /// a query needs is loaded whole), or a single file (JSON or binary), loaded
+    /// whole. Without a path, the default catalogue of the CLI: $REEBCAT_CATALOG,
+    /// else the published one (the user's data folder, the working directory, the
+    /// source tree the module was built from).
     #[staticmethod]
-    fn load(py: Python<'_>, path: PathBuf) -> PyResult<Catalog> {
+    #[pyo3(signature = (path=None))]
+    fn load(py: Python<'_>, path: Option<PathBuf>) -> PyResult<Catalog> {
+        let path = reebcat::catalog::locate::find(path.as_deref()).map_err(err)?;
         let index = py.detach(|| Index::load(&path)).map_err(err)?;
         Ok(Catalog {
             index: Arc::new(index),
@@ -131,7 +139,7 @@ impl Catalog {
         })
     }
 
-    /// The file it was loaded from.
+    /// The file or folder it was loaded from.
     #[getter]
     fn path(&self) -> &str {
         &self.path
@@ -140,13 +148,13 @@ impl Catalog {
     /// The schema version of the file.
     #[getter]
     fn schema_version(&self) -> u32 {
-        self.index.catalogue().schema_version
+        self.index.header().schema_version
     }
 
     /// The enumeration bounds: {'vertex_degree', 'edge_degree', 'crossing_type'}.
     #[getter]
     fn bounds<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let b = self.index.catalogue().bounds;
+        let b = self.index.bounds();
         let d = PyDict::new(py);
         d.set_item("vertex_degree", b.vertex_degree)?;
         d.set_item("edge_degree", b.edge_degree)?;
@@ -154,32 +162,26 @@ impl Catalog {
         Ok(d)
     }
 
-    /// Every entry, in catalogue order.
+    /// Every entry, in catalogue order. Of a split catalogue this reads every
+    /// shard (the published one has 697,158 entries); `entry` and `lookup` read
+    /// only what they need.
     #[getter]
-    fn entries(&self) -> Vec<Entry> {
-        self.index
-            .catalogue()
-            .entries
-            .iter()
-            .map(Entry::from)
-            .collect()
+    fn entries(&self, py: Python<'_>) -> PyResult<Vec<Entry>> {
+        let ix = &self.index;
+        py.detach(|| ix.entries().map(|v| v.into_iter().map(Entry::from).collect())).map_err(err)
     }
 
     /// The entry with this id, or None.
-    fn entry(&self, id: &str) -> Option<Entry> {
-        self.index.entry(id).map(Entry::from)
+    fn entry(&self, id: &str) -> PyResult<Option<Entry>> {
+        Ok(self.index.entry(id).map_err(err)?.map(Entry::from))
     }
 
     fn __len__(&self) -> usize {
-        self.index.catalogue().entries.len()
+        self.index.len() as usize
     }
 
     fn __repr__(&self) -> String {
-        format!(
-            "Catalog({:?}, {} entries)",
-            self.path,
-            self.index.catalogue().entries.len()
-        )
+        format!("Catalog({:?}, {} entries)", self.path, self.index.len())
     }
 
     /// The entries of a signature graph, a vertex star or an edge (as
@@ -322,16 +324,19 @@ impl Census {
 fn outcome_fields(
     o: &Outcome,
     index: Option<&Index>,
-) -> (String, Option<String>, Option<String>, Vec<String>) {
+) -> PyResult<(String, Option<String>, Option<String>, Vec<String>)> {
     let (entry, class, entries) = match o {
         Outcome::Found(id) => {
-            let class = index.and_then(|ix| ix.entry(id)).map(|e| e.class.clone());
+            let class = match index {
+                Some(ix) => ix.entry(id).map_err(err)?.map(|e| e.class.clone()),
+                None => None,
+            };
             (Some(id.clone()), class, vec![id.clone()])
         }
         Outcome::KnownClass { class, entries } => (None, Some(class.clone()), entries.clone()),
         _ => (None, None, Vec::new()),
     };
-    (o.name().to_string(), entry, class, entries)
+    Ok((o.name().to_string(), entry, class, entries))
 }
 
 /// classify(points, tetrahedra, f, g, *, catalog=None) -> Census
@@ -358,8 +363,8 @@ fn classify(
         .items
         .iter()
         .map(|it| {
-            let (outcome, entry, class_id, entries) = outcome_fields(&it.outcome, index.as_deref());
-            Record {
+            let (outcome, entry, class_id, entries) = outcome_fields(&it.outcome, index.as_deref())?;
+            Ok(Record {
                 kind: it.kind.as_str().to_string(),
                 name: it.simplex.clone(),
                 params: it.params.clone(),
@@ -371,9 +376,9 @@ fn classify(
                 entries,
                 boundary_signature: it.boundary_signature.clone(),
                 vertices: it.vertices.clone(),
-            }
+            })
         })
-        .collect();
+        .collect::<PyResult<Vec<_>>>()?;
     Ok(Census {
         records,
         boundary_simplices: census.boundary_simplices,

@@ -12,6 +12,9 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[2]
 CLI = Path(os.environ.get("REEBCAT_CLI", ROOT / "target" / "release" / "reebcat"))
 CATALOG = ROOT / "catalog" / "v2" / "catalogue.bin"
+# The complete published catalogue, the default of the CLI and of Catalog.load()
+# (read through its index, which .ci/run builds before the tests).
+SPLIT = ROOT / "catalog" / "v2" / "split"
 
 
 def cli(*args, ok=(0,)):

@@ -1,10 +1,12 @@
 """Catalog.load and lookup against the CLI's `lookup`, and lookups that must
 round-trip through the entries' own data."""
 
+import json
+
 import pytest
 
 import reebcat
-from helpers import CATALOG, ROOT, cli
+from helpers import CATALOG, ROOT, SPLIT, cli
 
 
 def cli_ids(*query):
@@ -79,7 +81,6 @@ def test_vertex_lookup_matches_cli(catalog):
 
 
 def test_an_edge_beyond_the_file_is_answered_by_the_theorem_as_in_the_cli(catalog):
-    import json
 
     # Type 12: beyond the published file's edge degree; a pairing, and none.
     pairing = ",".join(f"{2 * i + 1}-{(2 * i + 2) % 24}" for i in range(12))
@@ -88,3 +89,32 @@ def test_an_edge_beyond_the_file_is_answered_by_the_theorem_as_in_the_cli(catalo
     assert got and ids(got) == [e["id"] for e in js]
     every = json.loads(cli("lookup", "--catalog", CATALOG, "--edge", "12", "--json").stdout)
     assert ids(catalog.lookup(edge=12)) == [e["id"] for e in every] and len(every) > 1
+
+
+def test_the_split_form_answers_as_the_cli_from_its_index(catalog):
+    """The complete published catalogue (the split form, read through its index)
+    answers entry and lookup queries as the CLI does, degree 9 included, and
+    holds every entry of the single file."""
+    split = reebcat.Catalog.load(SPLIT)
+    assert len(split) > len(catalog)
+    assert split.bounds["vertex_degree"] == 9
+    for e in catalog.entries[:: max(1, len(catalog) // 200)]:
+        assert split.entry(e.id) == e
+    nine = json.loads(cli("lookup", "--catalog", SPLIT, "--edge", "4", "--pairing", "0-1,2-3,4-5,6-7", "--json").stdout)
+    got = split.lookup(edge=4, pairing="0-1,2-3,4-5,6-7")
+    assert [e.id for e in got] == [e["id"] for e in nine]
+    assert any(e.id.startswith("V9-") for e in got)
+    for e in got:
+        shown = json.loads(cli("show", e.id, "--catalog", SPLIT, "--json").stdout)
+        assert (shown["name"], shown["signature"]["text"]) == (e.name, e.signature)
+
+
+def test_the_default_catalogue_is_the_complete_one(monkeypatch, tmp_path):
+    monkeypatch.delenv("REEBCAT_CATALOG", raising=False)
+    monkeypatch.setenv("XDG_DATA_HOME", str(tmp_path / "none"))
+    assert reebcat.Catalog.load().path == str(SPLIT)
+    monkeypatch.setenv("REEBCAT_CATALOG", str(CATALOG))
+    assert reebcat.Catalog.load().path == str(CATALOG)
+    monkeypatch.setenv("REEBCAT_CATALOG", str(tmp_path / "missing"))
+    with pytest.raises(reebcat.ReebcatError, match="REEBCAT_CATALOG="):
+        reebcat.Catalog.load()

@@ -477,35 +477,65 @@ pub fn check_derived(entries: &[Entry]) -> std::result::Result<(), String> {
 
 /// The name [`build_marked`] gives each of `entries` (whole groups).
 fn expected_names(entries: &[Entry]) -> std::result::Result<Vec<String>, String> {
-    let bases: Vec<String> = entries
+    let bases: Vec<(GroupKey, String)> = entries
         .par_iter()
-        .map(|e| {
-            let key = group_key(e);
-            if !e.kind.is_marked() {
-                return Ok(base_name(key, &e.signature.graph));
-            }
-            let sig = MarkedSignature::from_text(&e.signature.text).map_err(|m| format!("entry {}: {m}", e.id))?;
-            Ok(marked_base_name(key, &sig))
-        })
+        .map(|e| Ok((group_key(e), base_name_of(e)?)))
         .collect::<std::result::Result<_, String>>()?;
-    let mut groups: BTreeMap<GroupKey, BTreeMap<String, Vec<usize>>> = BTreeMap::new();
-    for (i, (e, base)) in entries.iter().zip(bases).enumerate() {
-        groups.entry(group_key(e)).or_default().entry(base).or_default().push(i);
-    }
     // Letters follow the canonical graph (closed kinds, `Tally::sorted`) or the
     // marked text (a `MarkedTally`'s order).
-    let order = |&a: &usize, &b: &usize| {
+    let order = |a: usize, b: usize| {
         let (x, y) = (&entries[a].signature, &entries[b].signature);
         if entries[a].kind.is_marked() { x.text.cmp(&y.text) } else { x.graph.cmp(&y.graph) }
     };
-    let mut names = vec![String::new(); entries.len()];
-    for mut by_name in groups.into_values() {
-        by_name.values_mut().for_each(|v| v.sort_by(order));
+    Ok(letter_names(&bases, &order))
+}
+
+/// The base name of an entry's class (before any letter): from its signature
+/// graph, or for a marked kind from its marked text.
+pub fn base_name_of(e: &Entry) -> std::result::Result<String, String> {
+    let key = group_key(e);
+    if !e.kind.is_marked() {
+        return Ok(base_name(key, &e.signature.graph));
+    }
+    let sig = MarkedSignature::from_text(&e.signature.text).map_err(|m| format!("entry {}: {m}", e.id))?;
+    Ok(marked_base_name(key, &sig))
+}
+
+/// Whether an entry's name is its base name ([`base_name_of`]), alone or with a
+/// letter `a, b, …` (which one depends on the other entries of its group, so one
+/// entry alone shows no more; [`check_derived`] checks the letters of a whole
+/// shard).
+pub fn has_its_base_name(e: &Entry) -> std::result::Result<bool, String> {
+    let base = base_name_of(e)?;
+    Ok(match e.name.strip_prefix(base.as_str()) {
+        Some("") => true,
+        Some(rest) => rest.strip_prefix(' ').is_some_and(|l| !l.is_empty() && l.bytes().all(|c| c.is_ascii_lowercase())),
+        None => false,
+    })
+}
+
+/// The names [`build_marked`] gives classes of group keys and base names `bases`:
+/// per group and base name in the order `order` (of indexes into `bases`), the
+/// base name alone for one class, else followed by the letters `a, b, …`.
+pub fn letter_names(bases: &[(GroupKey, String)], order: &dyn Fn(usize, usize) -> std::cmp::Ordering) -> Vec<String> {
+    let mut groups: BTreeMap<GroupKey, BTreeMap<&str, Vec<usize>>> = BTreeMap::new();
+    for (i, (key, base)) in bases.iter().enumerate() {
+        groups.entry(*key).or_default().entry(base.as_str()).or_default().push(i);
+    }
+    let mut names = vec![String::new(); bases.len()];
+    for by_name in groups.into_values() {
+        let by_name: BTreeMap<String, Vec<usize>> = by_name
+            .into_iter()
+            .map(|(base, mut v)| {
+                v.sort_by(|&a, &b| order(a, b));
+                (base.to_string(), v)
+            })
+            .collect();
         for (name, i) in lettered(by_name) {
             names[i] = name;
         }
     }
-    Ok(names)
+    names
 }
 
 /// An entry's tally key: `(kind, k, 0)`, `(kind, k, m)`, `(vertex, n, 0)`.

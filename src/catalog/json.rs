@@ -48,45 +48,83 @@ pub fn sha256_hex(bytes: &[u8]) -> String {
 
 /// The content hash of `cat` (ignoring its current `content_sha256`).
 ///
-/// The JSON of the catalogue with `content_sha256` empty is streamed into the hash:
-/// a degree-9 catalogue is about 2 GB of JSON, too much to clone or buffer.
+/// The JSON of the catalogue with `content_sha256` empty is streamed into the hash
+/// entry by entry ([`ContentHasher`]): a degree-9 catalogue is about 2 GB of JSON,
+/// too much to clone or buffer.
 pub fn content_hash<G: GraphForm>(cat: &Catalogue<G>) -> String {
-    /// `Catalogue`'s fields in its order, with the hash field empty.
-    #[derive(serde::Serialize)]
-    struct Unsealed<'a, G> {
+    let mut h = ContentHasher::new(
+        cat.schema_version,
+        &cat.generator,
+        &cat.bounds,
+        &cat.part,
+        &cat.conventions,
+        &cat.certificates,
+    );
+    for e in &cat.entries {
+        h.entry(&serde_json::to_vec(e).expect("entries serialise"));
+    }
+    h.finish()
+}
+
+/// The content hash of a catalogue fed one entry at a time, in catalogue order,
+/// each as its compact JSON (`serde_json::to_vec`): the hash of the compact JSON
+/// of the whole catalogue with `content_sha256` empty, without the catalogue in
+/// memory (the index build of a split catalogue checks it this way,
+/// `catalog::indexed`).
+pub struct ContentHasher {
+    hash: Sha256,
+    entries: u64,
+    suffix: Vec<u8>,
+}
+
+impl ContentHasher {
+    /// A hasher for a catalogue with these top-level fields.
+    pub fn new(
         schema_version: u32,
-        generator: &'a super::model::Generator,
-        bounds: &'a super::model::Bounds,
-        part: &'a Option<String>,
-        conventions: &'a [String],
-        certificates: &'a super::model::Certificates,
-        entries: &'a [super::model::Entry<G>],
-        content_sha256: &'static str,
-    }
-    struct Hashing(Sha256);
-    impl std::io::Write for Hashing {
-        fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
-            self.0.update(buf);
-            Ok(buf.len())
+        generator: &super::model::Generator,
+        bounds: &super::model::Bounds,
+        part: &Option<String>,
+        conventions: &[String],
+        certificates: &super::model::Certificates,
+    ) -> ContentHasher {
+        /// `Catalogue`'s fields in its order, with no entries and the hash field empty.
+        #[derive(serde::Serialize)]
+        struct Unsealed<'a> {
+            schema_version: u32,
+            generator: &'a super::model::Generator,
+            bounds: &'a super::model::Bounds,
+            part: &'a Option<String>,
+            conventions: &'a [String],
+            certificates: &'a super::model::Certificates,
+            entries: [(); 0],
+            content_sha256: &'static str,
         }
-        fn flush(&mut self) -> std::io::Result<()> {
-            Ok(())
-        }
+        let view = Unsealed { schema_version, generator, bounds, part, conventions, certificates, entries: [], content_sha256: "" };
+        let json = serde_json::to_vec(&view).expect("catalogue headers serialise");
+        // The compact JSON ends in `"entries":[],"content_sha256":""}`: the entries go
+        // between its brackets (a key inside a string would have escaped quotes).
+        const TAIL: &[u8] = b"],\"content_sha256\":\"\"}";
+        let split = json.len() - TAIL.len();
+        debug_assert_eq!(&json[split..], TAIL);
+        let mut hash = Sha256::new();
+        hash.update(&json[..split]);
+        ContentHasher { hash, entries: 0, suffix: TAIL.to_vec() }
     }
-    let view = Unsealed {
-        schema_version: cat.schema_version,
-        generator: &cat.generator,
-        bounds: &cat.bounds,
-        part: &cat.part,
-        conventions: &cat.conventions,
-        certificates: &cat.certificates,
-        entries: &cat.entries,
-        content_sha256: "",
-    };
-    let mut w = std::io::BufWriter::with_capacity(1 << 16, Hashing(Sha256::new()));
-    serde_json::to_writer(&mut w, &view).expect("catalogue serialises");
-    let Hashing(h) = w.into_inner().map_err(|_| ()).expect("writing into a hash never fails");
-    h.finalize().iter().map(|b| format!("{b:02x}")).collect()
+
+    /// Adds the next entry's compact JSON.
+    pub fn entry(&mut self, json: &[u8]) {
+        if self.entries > 0 {
+            self.hash.update(b",");
+        }
+        self.hash.update(json);
+        self.entries += 1;
+    }
+
+    /// The content hash, as lower-case hex.
+    pub fn finish(mut self) -> String {
+        self.hash.update(&self.suffix);
+        self.hash.finalize().iter().map(|b| format!("{b:02x}")).collect()
+    }
 }
 
 /// Sets `content_sha256`.
@@ -255,17 +293,7 @@ pub fn check_structure<G: GraphForm>(cat: &Catalogue<G>, name: &str) -> Result<(
     let mut classes: std::collections::HashMap<&str, &str> = std::collections::HashMap::new();
     for (i, e) in cat.entries.iter().enumerate() {
         let bad = |m: String| Error::Catalog(format!("{name}: entry {i} ({}): {m}", e.id));
-        e.signature
-            .graph
-            .check()
-            .map_err(|m| bad(format!("invalid signature graph: {m}")))?;
-        if e.kind.is_marked() {
-            // Boundary kinds store the canonical marked text beside the graph
-            // without marks (docs/CATALOG.md, "Boundary kinds").
-            e.signature.graph.check_marked(&e.signature.text).map_err(|m| bad(format!("marked signature: {m}")))?;
-        } else if e.signature.graph.text() != e.signature.text {
-            return Err(bad("signature text and graph disagree".into()));
-        }
+        check_signature(e).map_err(bad)?;
         if !ids.insert(e.id.as_str()) {
             return Err(bad("duplicate id".into()));
         }
@@ -275,6 +303,21 @@ pub fn check_structure<G: GraphForm>(cat: &Catalogue<G>, name: &str) -> Result<(
         }
     }
     Ok(())
+}
+
+/// Checks that an entry's signature graph is well formed (partners in range, so
+/// later code may index by them) and that its text is its graph's (for the
+/// marked kinds: the canonical marked text of that graph, docs/CATALOG.md,
+/// "Boundary kinds"); the message says what is wrong.
+pub fn check_signature<G: GraphForm>(e: &super::model::Entry<G>) -> std::result::Result<(), String> {
+    e.signature.graph.check().map_err(|m| format!("invalid signature graph: {m}"))?;
+    if e.kind.is_marked() {
+        e.signature.graph.check_marked(&e.signature.text).map_err(|m| format!("marked signature: {m}"))
+    } else if e.signature.graph.text() != e.signature.text {
+        Err("signature text and graph disagree".into())
+    } else {
+        Ok(())
+    }
 }
 
 /// Writes the JSON form atomically.

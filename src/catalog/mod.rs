@@ -7,9 +7,14 @@
 //! * [`json`]: the JSON form with its SHA-256 content hash; loading checks both.
 //! * [`codec`]: the binary form (bincode 2), the only place bincode is named.
 //! * [`shards`]: the split form: a manifest and gzip'd shards per kind and degree.
+//! * [`indexed`]: the index of the split form: per shard its entries by id and
+//!   by signature, read without parsing the rest.
+//! * [`summary`]: the summary table (classes per kind and site).
+//! * [`locate`]: where the default catalogue is.
 //! * [`partition`]: what each part of a split run owns; merge checks its parts by it.
 //! * [`simplify`]: removing a sheet, and the transitions table (THEORY §5).
-//! * [`lookup`]: an in-memory index answering "which entry is this?".
+//! * [`lookup`]: the catalogue index answering "which entry is this?", the one
+//!   front door of every reader.
 //! * [`verify`]: re-runs the enumeration and rechecks a file's certificates.
 //! * [`certfiles`]: the certificate data files of `proofs/certificates/`.
 //! * [`draw`]: SVG pictures of entries; [`html`]: the browsable catalogue site;
@@ -20,14 +25,17 @@ pub mod certfiles;
 pub mod codec;
 pub mod draw;
 pub mod html;
+pub mod indexed;
 pub mod json;
 pub mod legacy;
+pub mod locate;
 pub mod lookup;
 pub mod model;
 pub mod partition;
 pub mod shards;
 pub mod show;
 pub mod simplify;
+pub mod summary;
 pub mod verify;
 
 pub use model::*;

@@ -71,6 +71,38 @@ pub struct Catalogue<G = RawSignature> {
     pub content_sha256: String,
 }
 
+/// A catalogue's top-level fields without its entries, and how many entries it
+/// has: what the catalogue index answers from a split catalogue's manifest alone
+/// (`catalog::lookup::Index::header`).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Header {
+    pub schema_version: u32,
+    pub generator: Generator,
+    pub bounds: Bounds,
+    pub part: Option<String>,
+    pub conventions: Vec<String>,
+    pub certificates: Certificates,
+    pub content_sha256: String,
+    /// The number of entries.
+    pub entries: u64,
+}
+
+impl<G> Catalogue<G> {
+    /// The catalogue's [`Header`].
+    pub fn header(&self) -> Header {
+        Header {
+            schema_version: self.schema_version,
+            generator: self.generator.clone(),
+            bounds: self.bounds,
+            part: self.part.clone(),
+            conventions: self.conventions.clone(),
+            certificates: self.certificates.clone(),
+            content_sha256: self.content_sha256.clone(),
+            entries: self.entries.len() as u64,
+        }
+    }
+}
+
 /// Who wrote the file.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Generator {

@@ -62,8 +62,8 @@ enum CatalogCommand {
         base: PathBuf,
         /// The catalogue with the higher vertex degrees.
         new: PathBuf,
-        /// Output: a folder for the split form (manifest.json and shards), or a
-        /// JSON file.
+        /// Output: a folder for the split form (manifest.json, shards and the
+        /// index), or a JSON file.
         #[arg(long)]
         out: PathBuf,
         /// Write the split form into the folder OUT.
@@ -71,7 +71,8 @@ enum CatalogCommand {
         split: bool,
     },
     /// Write a catalogue in the split form: DIR/manifest.json and one gzip'd shard
-    /// per kind and vertex degree, each with its SHA-256 (docs/CATALOG.md).
+    /// per kind and vertex degree, each with its SHA-256, and its index DIR/index
+    /// (docs/CATALOG.md).
     Split {
         /// The catalogue (JSON, binary or a manifest).
         file: PathBuf,
@@ -79,8 +80,18 @@ enum CatalogCommand {
         #[arg(long)]
         out: PathBuf,
     },
+    /// Build the index of a split catalogue (DIR/index: per shard its entries by
+    /// id and by signature, so that lookups read kilobytes, not shards;
+    /// docs/CATALOG.md, "Index"), checking every shard as a full load does.
+    Index {
+        /// The split catalogue's folder (or its manifest).
+        dir: PathBuf,
+        /// Check the index instead: build it again and compare it byte for byte.
+        #[arg(long)]
+        check: bool,
+    },
     /// Print a catalogue file's schema version, bounds and summary table (schema 1
-    /// files too).
+    /// files too); of a split catalogue from its manifest alone.
     Summary {
         /// The catalogue (JSON or binary).
         file: PathBuf,
@@ -236,24 +247,24 @@ fn load(path: &Path) -> Result<Catalogue> {
 }
 
 /// The catalogue's header as JSON: schema, generator, bounds, entries, part.
-fn header_json<G>(file: &Path, cat: &Catalogue<G>) -> serde_json::Value {
-    let b = &cat.bounds;
+fn header_json(file: &Path, h: &catalog::Header) -> serde_json::Value {
+    let b = &h.bounds;
     serde_json::json!({
         "file": file.display().to_string(),
-        "schema_version": cat.schema_version,
-        "generator": {"name": cat.generator.name, "version": cat.generator.version},
+        "schema_version": h.schema_version,
+        "generator": {"name": h.generator.name, "version": h.generator.version},
         "bounds": {"vertex_degree": b.vertex_degree, "edge_degree": b.edge_degree, "crossing_type": b.crossing_type},
-        "entries": cat.entries.len(),
-        "part": cat.part,
-        "content_sha256": cat.content_sha256,
+        "entries": h.entries,
+        "part": h.part,
+        "content_sha256": h.content_sha256,
     })
 }
 
 /// Schema version, bounds, entry count and part of a catalogue file.
-fn print_header<G>(file: &Path, cat: &Catalogue<G>) -> Result<()> {
-    let b = &cat.bounds;
+fn print_header(file: &Path, h: &catalog::Header) -> Result<()> {
+    let b = &h.bounds;
     outln!("file: {}", file.display());
-    outln!("schema version: {} (written by {} {})", cat.schema_version, cat.generator.name, cat.generator.version);
+    outln!("schema version: {} (written by {} {})", h.schema_version, h.generator.name, h.generator.version);
     outln!(
         "bounds: vertex degree <= {}, edge degree <= {}, crossing type <= {}",
         b.vertex_degree,
@@ -267,12 +278,30 @@ fn print_header<G>(file: &Path, cat: &Catalogue<G>) -> Result<()> {
             b.crossing_boundary_points
         );
     }
-    outln!("entries: {}", cat.entries.len());
-    match cat.part.as_deref() {
+    outln!("entries: {}", h.entries);
+    match h.part.as_deref() {
         Some(p) => outln!("part: {p} of a split run (merge the parts with `reebcat catalog merge`)"),
         None => outln!("part: no (a whole run)"),
     }
     Ok(())
+}
+
+/// The summary of a split catalogue from its manifest: the header, and the rows
+/// from every shard's site counts (a shard of a manifest written before them is
+/// loaded to count them).
+fn split_summary(path: &Path) -> Result<(catalog::Header, Vec<super::enumerate::Row>)> {
+    let o = catalog::shards::open(path)?;
+    let mut counts = Vec::new();
+    for s in &o.manifest.shards {
+        if s.sites.is_empty() {
+            let entries = catalog::shards::load_shard(&o.dir, s, &o.name())?;
+            counts.extend(catalog::summary::site_counts(&entries));
+        } else {
+            counts.extend(s.sites.iter().map(|c| (s.kind, c.clone())));
+        }
+    }
+    counts.sort_by_key(|(kind, c)| (*kind, c.a, c.b));
+    Ok((o.manifest.header(), super::enumerate::rows_of(counts)))
 }
 
 fn to_json_text(v: &impl serde::Serialize) -> Result<String> {
@@ -322,7 +351,7 @@ pub fn run_catalog(a: CatalogArgs) -> Result<i32> {
         CatalogCommand::Extend { base, new, out, split } => {
             let cat = catalog::build::extend(&load(&base)?, &load(&new)?)?;
             if split {
-                print_split(&catalog::shards::split(&cat, &out)?, &out)?;
+                print_split(&catalog::indexed::split(&cat, &out)?, &out)?;
             } else {
                 catalog::json::save(&out, &cat)?;
                 outln!("wrote {} ({} entries)", out.display(), cat.entries.len());
@@ -330,24 +359,40 @@ pub fn run_catalog(a: CatalogArgs) -> Result<i32> {
         }
         CatalogCommand::Split { file, out } => {
             let cat = load(&file)?;
-            print_split(&catalog::shards::split(&cat, &out)?, &out)?;
+            print_split(&catalog::indexed::split(&cat, &out)?, &out)?;
+        }
+        CatalogCommand::Index { dir, check } => {
+            let start = std::time::Instant::now();
+            let im = if check { catalog::indexed::check(&dir)? } else { catalog::indexed::build(&dir)? };
+            let folder = catalog::indexed::folder(&catalog::shards::open(&dir)?.dir);
+            let bytes: u64 = im.tables.iter().map(|t| t.bytes).sum();
+            let entries: u64 = im.tables.iter().map(|t| t.entries).sum();
+            outln!(
+                "{} {} ({} tables, {entries} entries, {bytes} bytes; content SHA-256 {}) in {:.1} s",
+                if check { "checked: the shards give exactly" } else { "wrote" },
+                folder.display(),
+                im.tables.len(),
+                im.content_sha256,
+                start.elapsed().as_secs_f64()
+            );
         }
         CatalogCommand::Summary { file, json } => {
-            let loaded = catalog::load_any(&file)?;
-            let (header, rows, v1) = match &loaded {
-                catalog::json::Loaded::Current(cat) => (header_json(&file, cat), super::enumerate::summary_rows(cat), false),
-                catalog::json::Loaded::V1(cat) => (header_json(&file, cat), super::enumerate::summary_rows(cat), true),
+            let (header, rows, v1) = if reebcat::catalog::lookup::is_split(&file) {
+                let (h, rows) = split_summary(&file)?;
+                (h, rows, false)
+            } else {
+                match catalog::load_any(&file)? {
+                    catalog::json::Loaded::Current(cat) => (cat.header(), super::enumerate::summary_rows(&cat), false),
+                    catalog::json::Loaded::V1(cat) => (cat.header(), super::enumerate::summary_rows(&cat), true),
+                }
             };
             if json {
-                let mut v = header;
+                let mut v = header_json(&file, &header);
                 v["rows"] = serde_json::to_value(&rows).map_err(|e| Error::Internal(e.to_string()))?;
                 outln!("{}", to_json_text(&v)?);
                 return Ok(0);
             }
-            match &loaded {
-                catalog::json::Loaded::Current(cat) => print_header(&file, cat)?,
-                catalog::json::Loaded::V1(cat) => print_header(&file, cat)?,
-            }
+            print_header(&file, &header)?;
             if v1 {
                 outln!("note: schema 1 predates the singular-node mark; its classes merge some of schema 2's (see catalog/v2/from-v1.json)");
             }
@@ -416,7 +461,7 @@ pub fn run_catalog(a: CatalogArgs) -> Result<i32> {
                 certificates,
             };
             if !json {
-                print_header(&file, &cat)?;
+                print_header(&file, &cat.header())?;
                 outln!(
                     "re-running the enumeration{}{} and checking certificates and transitions (minutes for the published catalogue)",
                     subset.map(|k| format!(" of {} entries", k.as_str())).unwrap_or_default(),
@@ -444,7 +489,7 @@ pub fn run_catalog(a: CatalogArgs) -> Result<i32> {
                 outln!("{}: {}", file.display(), r.summary());
             }
             if let Some(dir) = witnesses {
-                if !super::witness::verify_witnesses(&cat, &dir, quiet)? {
+                if !super::witness::verify_witnesses(cat, &dir, quiet)? {
                     return Ok(1);
                 }
             }
@@ -519,23 +564,9 @@ fn print_entry(e: &Entry) -> Result<()> {
 
 /// Runs `reebcat lookup`; exit code 1 when nothing matches.
 pub fn run_lookup(a: LookupArgs) -> Result<i32> {
-    // Of a split catalogue, an edge or vertex query needs one shard; a signature
-    // query may match entries of any kind.
-    let want: Box<dyn Fn(Kind, Option<u32>) -> bool> = if a.edge.is_some() {
-        Box::new(|kind, _| kind == Kind::Edge)
-    } else if let Some(v) = &a.vertex {
-        let n = reebcat::catalog::lookup::parse_sphere(v).map(|s| s.n() as u32).ok();
-        Box::new(move |kind, degree| kind == Kind::Vertex && (n.is_none() || degree == n))
-    } else if let Some(t) = &a.signature {
-        // A marked text (an arc marked `*`) names entries of the marked kinds only
-        // (`Index::by_text`), an unmarked one those of the closed kinds.
-        let marked = t.contains('*');
-        Box::new(move |kind: Kind, _| kind.is_marked() == marked)
-    } else {
-        Box::new(|_, _| true)
-    };
-    let path = super::out::find_catalog(a.catalog.as_deref())?;
-    let index = Index::load_selected(&path, &*want)?;
+    // Of a split catalogue, an edge or vertex query reads one shard (its table of
+    // the index); a signature query the shards of its family (`Index`).
+    let (_, index) = load_index(a.catalog.as_deref(), false)?;
     let found = if let Some(t) = &a.signature {
         index.by_text(t)?
     } else if let Some(p) = &a.signature_json {
@@ -549,7 +580,7 @@ pub fn run_lookup(a: LookupArgs) -> Result<i32> {
         })?;
         sig.validate()
             .map_err(|e| Error::Input(format!("{}: {e}", p.display())))?;
-        index.by_signature(&sig)
+        index.by_signature(&sig)?
     } else if let Some(v) = &a.vertex {
         let (dtp, pairing) = (
             a.dtp.as_deref().unwrap_or(""),
@@ -558,7 +589,7 @@ pub fn run_lookup(a: LookupArgs) -> Result<i32> {
         index.by_vertex(v, dtp, pairing)?
     } else {
         let k = a.edge.unwrap_or(0);
-        if 2 * k > index.catalogue().bounds.edge_degree {
+        if 2 * k > index.bounds().edge_degree {
             return lookup_edge_by_theorem(&index, k, a.pairing.as_deref(), a.dot, a.json);
         }
         index.by_edge(k, a.pairing.as_deref().unwrap_or(""))?
@@ -593,7 +624,7 @@ fn lookup_edge_by_theorem(index: &Index, k: u32, pairing: Option<&str>, dot: boo
     outln!(
         "edge type {k} is beyond the catalogue's edge degree {}: answered by the edge-class theorem \
          (proofs/edge-classes.md); multiplicities are not counted",
-        index.catalogue().bounds.edge_degree
+        index.bounds().edge_degree
     );
     if entries.is_empty() {
         outln!("not an edge class (type {k} is regular or the pairing gives no Jacobi region)");
@@ -619,14 +650,18 @@ fn lookup_edge_by_theorem(index: &Index, k: u32, pairing: Option<&str>, dot: boo
 }
 
 fn entry_of<'a>(index: &'a Index, id: &str, path: &Path) -> Result<&'a Entry> {
-    index
-        .entry(id)
-        .ok_or_else(|| Error::Input(format!("no entry '{id}' in {}", path.display())))
+    index.entry(id)?.ok_or_else(|| {
+        let why = match reebcat::catalog::lookup::site_of_id(id) {
+            None => " (an entry id is a kind and parameters, a dash and hex digits: E2-9c1df2e058, V9-b8ae6541b855e3ab)",
+            Some(_) => "",
+        };
+        Error::Input(format!("no entry '{id}' in {}{why}", path.display()))
+    })
 }
 
 /// Runs `reebcat simplify`.
 pub fn run_simplify(a: SimplifyArgs) -> Result<i32> {
-    let (path, index) = load_index(a.catalog.as_deref())?;
+    let (path, index) = load_index(a.catalog.as_deref(), false)?;
     let e = entry_of(&index, &a.entry, &path)?;
     let (i, x) = parse_sheet(&a.sheet)?;
     let removal = remove_sheet(&e.signature.graph, i, x).ok_or_else(|| {
@@ -647,7 +682,7 @@ pub fn run_simplify(a: SimplifyArgs) -> Result<i32> {
         Removal::Sheets(_) => (false, "sheets without a Jacobi region", None, vec![]),
         Removal::NotLocal => (false, "a Jacobi region loses its singular point but stays singular", None, vec![]),
         Removal::Graph(g) => {
-            let found = index.by_canonical(g);
+            let found = index.by_canonical(g)?;
             let what = if found.is_empty() { "not in the catalogue" } else { "entries" };
             (!found.is_empty(), what, Some(g.to_text()), found)
         }
@@ -715,7 +750,7 @@ fn simplify_not_decided(e: &Entry, sheet: &str, json: bool) -> Result<i32> {
 
 /// Runs `reebcat draw`.
 pub fn run_draw(a: DrawArgs) -> Result<i32> {
-    let (path, index) = load_index(a.catalog.as_deref())?;
+    let (path, index) = load_index(a.catalog.as_deref(), false)?;
     let e = entry_of(&index, &a.entry, &path)?;
     write_output(&a.out, catalog::draw::entry_svg(e).as_bytes())?;
     note(is_stdout(&a.out), &format!("wrote {}", a.out.display()))?;
@@ -724,7 +759,7 @@ pub fn run_draw(a: DrawArgs) -> Result<i32> {
 
 /// Runs `reebcat show`.
 pub fn run_show(a: ShowArgs) -> Result<i32> {
-    let (path, index) = load_index(a.catalog.as_deref())?;
+    let (path, index) = load_index(a.catalog.as_deref(), false)?;
     let e = entry_of(&index, &a.entry, &path)?;
     if a.json {
         let mut v = serde_json::to_value(e).map_err(|e| Error::Internal(e.to_string()))?;

@@ -33,12 +33,10 @@ fn check_out(out: &Path) -> Result<()> {
 
 /// The census of a mesh against the catalogue the arguments name, as `classify`
 /// computes it (shared with `reeb-space`): an explicit `--catalog` or
-/// `$REEBCAT_CATALOG` must exist, the published file is optional; of a split
-/// catalogue only the shards of the mesh's vertex degrees are read, and should
-/// something lie beyond the bounds, those and every shard of its family (closed or
-/// marked: an item's class is looked up among its own family's entries only, at
-/// any degree), and the items are looked up again. Returns the census, the
-/// catalogue's path, and why none was found.
+/// `$REEBCAT_CATALOG` must exist, the published catalogue is optional. The
+/// catalogue index reads what the census asks of it (of a split catalogue the
+/// shards of the sites met, through the index when it has one; docs/CATALOG.md,
+/// "Index"). Returns the census, the catalogue's path, and why none was found.
 pub(super) fn census_against(
     complex: &reebcat::mesh::Complex,
     map: &reebcat::map::BivariateMap,
@@ -50,14 +48,9 @@ pub(super) fn census_against(
         Err(e) if catalog.is_none() && std::env::var_os(CATALOG_ENV).is_none() => (None, Some(e.to_string())),
         Err(e) => return Err(e),
     };
-    let degrees: std::collections::BTreeSet<u32> =
-        (0..complex.n_vertices() as u32).map(|v| complex.vertex_degree(v) as u32).collect();
-    let (cat, complete) = match cat_path.as_deref() {
-        Some(p) => {
-            let (index, complete) = reebcat::catalog::lookup::Index::load_for_degrees(p, &degrees)?;
-            (Some(index), complete)
-        }
-        None => (None, true),
+    let cat = match cat_path.as_deref() {
+        Some(p) => Some(out::load_index(Some(p), quiet)?.1),
+        None => None,
     };
     let bar = Progress::new("classify", "simplices", None, quiet);
     let report = |stage: Stage, done: u64, total: u64| {
@@ -73,25 +66,7 @@ pub(super) fn census_against(
     };
     let census = classify_with_progress(complex, map, cat.as_ref(), &report);
     bar.finish();
-    let mut census = census?;
-    let beyond = |c: &reebcat::classify::Census| {
-        c.items.iter().any(|i| matches!(i.outcome, Outcome::New | Outcome::KnownClass { .. }))
-    };
-    if !complete && beyond(&census) {
-        let families = |marked: bool| {
-            census.items.iter().any(|i| i.kind.is_marked() == marked && matches!(i.outcome, Outcome::New | Outcome::KnownClass { .. }))
-        };
-        let (closed, marked) = (families(false), families(true));
-        let want = |kind: reebcat::catalog::Kind, degree: Option<u32>| {
-            !reebcat::catalog::shards::per_degree(kind)
-                || degree.is_some_and(|d| degrees.contains(&d))
-                || if kind.is_marked() { marked } else { closed }
-        };
-        if let Some(p) = cat_path.as_deref() {
-            census.look_up_in(&reebcat::catalog::lookup::Index::load_shards(p, &want)?)?;
-        }
-    }
-    Ok((census, cat_path, not_found))
+    Ok((census?, cat_path, not_found))
 }
 
 /// Arguments of `reebcat classify`.

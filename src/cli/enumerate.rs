@@ -207,37 +207,29 @@ pub struct Row {
 
 /// The summary table's rows, by kind and then numerically by parameters.
 pub fn summary_rows<G>(cat: &Catalogue<G>) -> Vec<Row> {
-    // (kind, parameters) -> (classes, orientable, non-orientable only, raw configurations).
-    type Acc = (u64, u64, u64, u64);
-    let mut groups: std::collections::BTreeMap<(Kind, u32, u32), Acc> = Default::default();
-    for e in &cat.entries {
-        let key = (e.kind, e.k.or(e.n).unwrap_or(0), e.m.unwrap_or(0));
-        let g = groups.entry(key).or_default();
-        g.0 += 1;
-        if e.orientable {
-            g.1 += 1;
-        } else {
-            g.2 += 1;
-        }
-        g.3 += e.multiplicity.orientable + e.multiplicity.non_orientable;
-    }
-    groups
+    rows_of(reebcat::catalog::summary::site_counts(&cat.entries))
+}
+
+/// The summary table's rows of the site counts `counts` (kinds and parameters
+/// in order).
+pub fn rows_of(counts: Vec<(Kind, reebcat::catalog::summary::SiteCount)>) -> Vec<Row> {
+    counts
         .into_iter()
-        .map(|((kind, a, b), (classes, o, no, raw))| Row {
+        .map(|(kind, c)| Row {
             kind: kind.as_str(),
             parameters: match kind {
-                Kind::Edge | Kind::EdgeBoundary => format!("k={a}"),
-                Kind::BoundaryEdge => format!("j={a}"),
-                Kind::Crossing | Kind::CrossingBoundary => format!("k={a},m={b}"),
+                Kind::Edge | Kind::EdgeBoundary => format!("k={}", c.a),
+                Kind::BoundaryEdge => format!("j={}", c.a),
+                Kind::Crossing | Kind::CrossingBoundary => format!("k={},m={}", c.a, c.b),
                 Kind::BoundaryCrossing => {
-                    format!("{},{}", reebcat::jacobi::label_text(a as u8), reebcat::jacobi::label_text(b as u8))
+                    format!("{},{}", reebcat::jacobi::label_text(c.a as u8), reebcat::jacobi::label_text(c.b as u8))
                 }
-                Kind::Vertex | Kind::VertexBoundary | Kind::BoundaryVertex => format!("n={a}"),
+                Kind::Vertex | Kind::VertexBoundary | Kind::BoundaryVertex => format!("n={}", c.a),
             },
-            classes,
-            orientable: o,
-            non_orientable_only: no,
-            raw_configurations: raw,
+            classes: c.classes,
+            orientable: c.orientable,
+            non_orientable_only: c.non_orientable_only,
+            raw_configurations: c.multiplicity,
         })
         .collect()
 }

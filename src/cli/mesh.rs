@@ -38,7 +38,7 @@ enum MeshCommand {
     Generate {
         /// What to generate.
         kind: Kind,
-        /// Target vertex count (sphere: random 1-4/2-3/3-2/4-1 moves until reached).
+        /// Target vertex count (sphere, ball: random 1-4/2-3/3-2/4-1 moves until reached; a ball has one vertex less).
         #[arg(long)]
         vertices: Option<usize>,
         /// Number of random bistellar moves (any closed kind; default for sphere: 10 per vertex).
@@ -82,6 +82,9 @@ enum Kind {
     Simplex,
     /// A Freudenthal-triangulated box (has boundary).
     Grid,
+    /// A 3-ball: a random 3-sphere (as `sphere`) with the open star of vertex 0 cut
+    /// out, whose link becomes the boundary.
+    Ball,
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -190,6 +193,11 @@ fn build(
                 target,
                 moves.unwrap_or(target.saturating_mul(10)),
             )
+        }
+        Kind::Ball => {
+            let target = vertices.unwrap_or(20);
+            let sphere = walk(generate::boundary_4simplex(), target, moves.unwrap_or(target.saturating_mul(10)))?;
+            generate::cut_vertex_star(&sphere, 0)
         }
         Kind::Simplex => walk(
             generate::boundary_4simplex(),

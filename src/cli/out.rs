@@ -146,65 +146,27 @@ pub fn report(to_stdout_data: bool, text: &str) -> Result<()> {
     stdout_fmt(format_args!("{text}"), true)
 }
 
-/// The published catalogue's path inside the repository and next to installed data.
-pub const PUBLISHED: &str = "catalog/v2/catalogue.json";
+pub use reebcat::catalog::locate::CATALOG_ENV;
 
-/// The environment variable naming the default catalogue.
-pub const CATALOG_ENV: &str = "REEBCAT_CATALOG";
-
-/// Where the default catalogue is looked for, in order: `$REEBCAT_CATALOG`,
-/// `catalog/v2/catalogue.json` under the working directory, under every ancestor
-/// of the executable's folder (also as `share/reebcat/catalogue.json`), and in
-/// the source tree the executable was built from.
-pub fn catalog_candidates() -> Vec<PathBuf> {
-    let mut v = vec![PathBuf::from(PUBLISHED)];
-    if let Ok(exe) = std::env::current_exe() {
-        for dir in exe.ancestors().skip(1) {
-            v.push(dir.join(PUBLISHED));
-            v.push(dir.join("share/reebcat/catalogue.json"));
-        }
-    }
-    v.push(Path::new(env!("CARGO_MANIFEST_DIR")).join(PUBLISHED));
-    let mut seen = std::collections::HashSet::new();
-    v.retain(|p| seen.insert(p.clone()));
-    v
-}
-
-/// The catalogue to read: the `--catalog` flag, else `$REEBCAT_CATALOG`, else
-/// the first of [`catalog_candidates`] that exists; the error lists every place
-/// looked at.
+/// The catalogue to read: the `--catalog` flag, else `$REEBCAT_CATALOG`, else the
+/// published one ([`reebcat::catalog::locate::find`]: the error lists every place
+/// looked at and how to get it).
 pub fn find_catalog(explicit: Option<&Path>) -> Result<PathBuf> {
-    if let Some(p) = explicit {
-        return Ok(p.to_path_buf());
-    }
-    if let Some(v) = std::env::var_os(CATALOG_ENV) {
-        let p = PathBuf::from(v);
-        // As `--catalog`: a file, or the folder of the split form (issue 27, item 15).
-        if p.is_file() || p.is_dir() {
-            return Ok(p);
-        }
-        return Err(Error::Input(format!(
-            "no catalogue: {CATALOG_ENV}={} is neither a file nor a split catalogue's folder (give --catalog FILE, or unset {CATALOG_ENV} to search {})",
-            p.display(),
-            catalog_candidates().iter().map(|c| c.display().to_string()).collect::<Vec<_>>().join(", ")
-        )));
-    }
-    let tried = catalog_candidates();
-    tried.iter().find(|p| p.is_file()).cloned().ok_or_else(|| {
-        Error::Input(format!(
-            "no catalogue found; looked at {CATALOG_ENV} (unset), {} (give --catalog FILE or set {CATALOG_ENV})",
-            tried.iter().map(|c| c.display().to_string()).collect::<Vec<_>>().join(", ")
-        ))
-    })
+    reebcat::catalog::locate::find(explicit)
 }
 
 /// The help of every `--catalog` flag.
-pub const CATALOG_HELP: &str = "The catalogue (JSON or binary) [default: $REEBCAT_CATALOG, else the published catalog/v2/catalogue.json found from the working directory, the executable's folder or the source tree]";
+pub const CATALOG_HELP: &str = "The catalogue: a split catalogue's folder (or its manifest), or a catalogue file (JSON or binary) [default: $REEBCAT_CATALOG, else the published catalog/v2/split: in the user's data folder (~/.local/share/reebcat/catalogue), the working directory, beside the executable, or the source tree it was built from]";
 
-/// Loads the catalogue index of `--catalog`, or of the default catalogue.
-pub fn load_index(explicit: Option<&Path>) -> Result<(PathBuf, reebcat::catalog::lookup::Index)> {
+/// Opens the catalogue index of `--catalog`, or of the default catalogue; a split
+/// catalogue without its index is read shard by shard, with a note on standard
+/// error saying how to build the index (left out with `quiet`).
+pub fn load_index(explicit: Option<&Path>, quiet: bool) -> Result<(PathBuf, reebcat::catalog::lookup::Index)> {
     let path = find_catalog(explicit)?;
     let index = reebcat::catalog::lookup::Index::load(&path)?;
+    if let Some(note) = index.note().filter(|_| !quiet) {
+        eprintln!("note: {note}");
+    }
     Ok((path, index))
 }
 

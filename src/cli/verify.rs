@@ -44,13 +44,16 @@ pub struct VerifyArgs {
 
 /// Runs `reebcat verify`; exits nonzero on any disagreement or completeness failure.
 pub fn run(a: VerifyArgs) -> Result<i32> {
-    let index = a.catalog.as_deref().map(reebcat::catalog::lookup::Index::load).transpose()?;
+    let index = match a.catalog.as_deref() {
+        Some(p) => Some(super::out::load_index(Some(p), a.quiet)?.1),
+        None => None,
+    };
     let bar = Progress::new("verify", "meshes", Some(a.count), a.quiet);
     let family = if a.boundary { reebcat::verify::Family::Boundary } else { reebcat::verify::Family::Closed };
     let run = reebcat::verify::run(a.count, a.seed, family, index.as_ref(), &|d| bar.set(d, a.count));
     bar.finish();
     let (r, failing) = run?;
-    let cat = index.as_ref().map(|i| i.catalogue());
+    let entries = index.as_ref().map(|i| i.len());
     // Kinds, then degrees numerically (n=4 before n=10).
     let mut by_type: Vec<(&String, &u64)> = r.by_type.iter().collect();
     by_type.sort_by(|x, y| natural_cmp(x.0, y.0));
@@ -116,8 +119,8 @@ pub fn run(a: VerifyArgs) -> Result<i32> {
     if bv + be + bc > 0 {
         outln!("on the boundary, checked with circle/arc marks: {bv} vertices, {be} edges, {bc} crossings");
     }
-    if let Some(c) = cat {
-        outln!("catalogue entries seen: {} of {}", r.entries_seen.len(), c.entries.len());
+    if let Some(n) = entries {
+        outln!("catalogue entries seen: {} of {n}", r.entries_seen.len());
     }
     let [rv, re, rc] = r.reeb_checked_by_kind;
     outln!(

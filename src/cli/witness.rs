@@ -109,8 +109,7 @@ enum WitnessCommand {
 pub fn run(a: WitnessArgs) -> Result<i32> {
     match a.command {
         WitnessCommand::Search { catalog, dir, count, seed, boundary, goal, quiet } => {
-            let (catalog, index) = load_index(catalog.as_deref())?;
-            let cat = index.catalogue();
+            let (catalog, index) = load_index(catalog.as_deref(), quiet)?;
             let goal: Goal = goal.into();
             let existing = if dir.is_dir() { witness::load_dir(&dir)? } else { Vec::new() };
             let bar = Progress::new("witness search: re-checking", "witnesses", None, quiet);
@@ -143,7 +142,7 @@ pub fn run(a: WitnessArgs) -> Result<i32> {
             }
             witness::save_dir(&dir, &found)?;
             outln!("{} new or smaller witnesses of {n_new} candidates kept", rep.passed.len());
-            let cov = Coverage::new(cat, &goal, &found);
+            let cov = Coverage::new(index.entries_where(&|kind, degree| goal.may_hold(kind, degree))?, &goal, &found);
             write_coverage(&dir, &cov, &goal, &format!(
                     "reebcat witness search --catalog {} --dir {} --count {count} --seed {seed}{}",
                     catalog.display(),
@@ -154,10 +153,10 @@ pub fn run(a: WitnessArgs) -> Result<i32> {
             Ok(i32::from(!rep.failures.is_empty()))
         }
         WitnessCommand::Migrate { catalog, dir } => {
-            let (_, index) = load_index(catalog.as_deref())?;
+            let (_, index) = load_index(catalog.as_deref(), false)?;
             let (mut kept, mut moved, mut failed) = (0, 0, 0);
             for (file, w) in witness::load_dir(&dir)? {
-                if index.entry(&w.entry).is_some() {
+                if index.entry(&w.entry)?.is_some() {
                     kept += 1;
                     continue;
                 }
@@ -180,12 +179,12 @@ pub fn run(a: WitnessArgs) -> Result<i32> {
             Ok(i32::from(failed > 0))
         }
         WitnessCommand::Check { catalog, dir, goal, json, quiet } => {
-            let (path, index) = load_index(catalog.as_deref())?;
-            let cat = index.catalogue();
+            let (path, index) = load_index(catalog.as_deref(), quiet)?;
             let bar = Progress::new("witness check", "witnesses", None, quiet);
             let rep = witness::check_all_with_progress(&index, witness::load_dir(&dir)?, &|d, t| bar.set(d, t));
             bar.finish();
-            let cov = Coverage::new(cat, &goal.into(), &rep.passed);
+            let goal: Goal = goal.into();
+            let cov = Coverage::new(index.entries_where(&|kind, degree| goal.may_hold(kind, degree))?, &goal, &rep.passed);
             if json {
                 let v = serde_json::json!({
                     "catalogue": path.display().to_string(),
@@ -253,14 +252,16 @@ fn write_coverage(dir: &Path, cov: &Coverage, goal: &Goal, command: &str) -> Res
 
 /// Loads a catalogue for `catalog verify --witnesses` and checks the witnesses;
 /// returns whether all passed.
-pub fn verify_witnesses(cat: &Catalogue, dir: &Path, quiet: bool) -> Result<bool> {
+pub fn verify_witnesses(cat: Catalogue, dir: &Path, quiet: bool) -> Result<bool> {
     let bar = Progress::new("catalog verify: witnesses", "witnesses", None, quiet);
-    let rep = witness::check_all_with_progress(&Index::new(cat.clone()), witness::load_dir(dir)?, &|d, t| bar.set(d, t));
+    let index = Index::new(cat);
+    let rep = witness::check_all_with_progress(&index, witness::load_dir(dir)?, &|d, t| bar.set(d, t));
     bar.finish();
     for (file, why) in &rep.failures {
         outln!("FAILED witness {file}: {why}");
     }
-    let cov = Coverage::new(cat, &Goal::default(), &rep.passed);
+    let goal = Goal::default();
+    let cov = Coverage::new(index.entries_where(&|kind, degree| goal.may_hold(kind, degree))?, &goal, &rep.passed);
     print_coverage(&cov, &rep.passed)?;
     outln!("{}", rep.summary());
     Ok(rep.failures.is_empty())

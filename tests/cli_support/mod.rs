@@ -32,3 +32,24 @@ pub fn scratch(test: &str, name: &str) -> PathBuf {
 pub fn s(p: &Path) -> &str {
     p.to_str().expect("scratch paths are UTF-8")
 }
+
+/// The published catalogue's folder (`catalog/v2/split`), with its index built:
+/// the default catalogue of every command run without `--catalog`, which
+/// answers from the index in milliseconds, but without it reads whole shards
+/// (GBs for vertex degree 9) in every command. Built once if missing or stale
+/// (about a minute; `.ci/run` builds it before the tests), as a user would with
+/// `reebcat catalog index catalog/v2/split`.
+pub fn published_with_index() -> PathBuf {
+    static BUILT: std::sync::Mutex<bool> = std::sync::Mutex::new(false);
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("catalog/v2/split");
+    let mut built = BUILT.lock().unwrap_or_else(|p| p.into_inner());
+    if !*built {
+        let indexed = reebcat::catalog::lookup::Index::load(&dir).is_ok_and(|i| i.note().is_none());
+        if !indexed {
+            let (code, _, err) = reebcat(&["catalog", "index", s(&dir)]);
+            assert_eq!(code, 0, "building the index of {}: {err}", dir.display());
+        }
+        *built = true;
+    }
+    dir
+}
