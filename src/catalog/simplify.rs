@@ -273,7 +273,25 @@ fn transitions_as_built(sig: &RawSignature, ids: &dyn Fn(&RawSignature) -> Vec<S
 /// costs one labelling with the region order fixed instead of a canonical form's
 /// `2m` (the catalogue's largest cost after the enumeration at vertex degree 9).
 pub fn add_transitions(entries: &mut [Entry]) {
-    let all: Vec<Vec<Transition>> = {
+    let all = recomputed_transitions(entries, |_, t| t);
+    for (e, t) in entries.iter_mut().zip(all) {
+        e.transitions = t;
+    }
+}
+
+/// The index of the first entry whose stored transitions are not those
+/// [`add_transitions`] gives, if any (what `catalog verify` checks). Each entry's
+/// transitions are compared as they are computed, so no second copy of the
+/// entries is made (at vertex degree 9 that copy was GBs).
+pub fn first_with_other_transitions(entries: &[Entry]) -> Option<usize> {
+    let same = recomputed_transitions(entries, |i, t| entries[i].transitions == t);
+    same.iter().position(|&s| !s)
+}
+
+/// `f(i, transitions of entry i)` for every entry, in parallel, the transitions
+/// computed from the entries' graphs as [`add_transitions`] describes.
+fn recomputed_transitions<T: Send>(entries: &[Entry], f: impl Fn(usize, Vec<Transition>) -> T + Sync) -> Vec<T> {
+    {
         // Entries of several kinds and degrees share a graph: key each graph once.
         let mut group_of: HashMap<&RawSignature, u32, FxBuild> = HashMap::default();
         let mut groups: Vec<Vec<u32>> = Vec::new();
@@ -329,11 +347,9 @@ pub fn add_transitions(entries: &mut [Entry]) {
         };
         entries
             .par_iter()
-            .map(|e| if e.kind.is_marked() { Vec::new() } else { transitions_as_built(&e.signature.graph, &ids) })
+            .enumerate()
+            .map(|(i, e)| f(i, if e.kind.is_marked() { Vec::new() } else { transitions_as_built(&e.signature.graph, &ids) }))
             .collect()
-    };
-    for (e, t) in entries.iter_mut().zip(all) {
-        e.transitions = t;
     }
 }
 

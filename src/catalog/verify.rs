@@ -436,18 +436,11 @@ pub fn verify_with_progress(
     check_multiplicities(cat).map_err(|e| err(e.to_string()))?;
 
     // Transitions depend only on the entries, so they are recomputed from the file.
-    let mut recomputed = cat.entries.clone();
-    super::simplify::add_transitions(&mut recomputed);
-    let mut transitions = 0;
-    for (a, b) in cat.entries.iter().zip(&recomputed) {
-        if a.transitions != b.transitions {
-            return Err(err(format!(
-                "entry {}: stored transitions differ from the recomputed ones",
-                a.id
-            )));
-        }
-        transitions += a.transitions.len();
+    // Compared as they are computed: a copy of the entries would be GBs at degree 9.
+    if let Some(i) = super::simplify::first_with_other_transitions(&cat.entries) {
+        return Err(err(format!("entry {}: stored transitions differ from the recomputed ones", cat.entries[i].id)));
     }
+    let transitions = cat.entries.iter().map(|e| e.transitions.len()).sum();
 
     let mut b = cat.bounds;
     if let Some(n) = opts.max_vertex_degree {
