@@ -465,3 +465,84 @@ fn the_cli_answers_from_the_index_as_from_the_file() {
         assert_eq!(a, b, "{q:?}");
     }
 }
+
+// ------------------------------------------------------------ installing the catalogue
+
+/// Issue 26, item 4: `reebcat catalog install` copies a split catalogue with every
+/// shard checked and builds its index there; a binary away from any build tree
+/// (as `cargo install` leaves it) finds the catalogue installed in its prefix's
+/// `share/reebcat/catalogue` or in the user's data folder, from any working
+/// directory. A tampered shard installs nothing, and a folder of the user's is
+/// not replaced.
+#[test]
+fn an_installed_catalogue_is_found_by_a_binary_away_from_its_build_tree() {
+    let cat = small();
+    let d = scratch("index", "install");
+    let src = d.join("src");
+    shards::split(&cat, &src).unwrap();
+    let prefix = d.join("prefix");
+    let share = prefix.join("share/reebcat/catalogue");
+    let (code, out, err) = reebcat(&["catalog", "install", s(&src), "--to", s(&share)]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("installed") && share.join("index/index.json").is_file(), "{out}");
+    assert_eq!(std::fs::read(share.join("manifest.json")).unwrap(), std::fs::read(src.join("manifest.json")).unwrap());
+    // The installed copy answers through its index, as the source does in memory.
+    let installed = Index::load(&share).unwrap();
+    assert!(installed.note().is_none());
+    assert_eq!(installed.entries().unwrap().into_iter().cloned().collect::<Vec<_>>(), cat.entries);
+    // A copy of the binary in PREFIX/bin, run from elsewhere, with no catalogue in
+    // the environment or the user's data folder.
+    std::fs::create_dir_all(prefix.join("bin")).unwrap();
+    let bin = prefix.join("bin/reebcat");
+    std::fs::copy(env!("CARGO_BIN_EXE_reebcat"), &bin).unwrap();
+    let away = d.join("elsewhere");
+    std::fs::create_dir_all(&away).unwrap();
+    let v5 = cat.entries.iter().find(|e| e.kind == Kind::Vertex && e.n == Some(5)).unwrap();
+    let run = |data: &Path, args: &[&str]| {
+        let out = std::process::Command::new(&bin)
+            .args(args)
+            .current_dir(&away)
+            .env_remove("REEBCAT_CATALOG")
+            .env("XDG_DATA_HOME", data)
+            .output()
+            .unwrap();
+        (out.status.code(), String::from_utf8_lossy(&out.stdout).into_owned(), String::from_utf8_lossy(&out.stderr).into_owned())
+    };
+    let show = |data: &Path| run(data, &["show", &v5.id, "--json"]);
+    let (code, out, err) = show(&d.join("no-data"));
+    assert_eq!(code, Some(0), "{err}");
+    assert!(out.contains(&v5.id) && err.is_empty(), "{out}{err}");
+    // The catalogue read is the installed one, not the source tree's (edge degree
+    // 20): an edge of type 4 is beyond its edge degree 6.
+    let (code, out, err) = run(&d.join("no-data"), &["lookup", "--edge", "4", "--pairing", "0-1,2-3,4-5,6-7"]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(out.contains("beyond the catalogue's edge degree 6"), "{out}");
+    // Installed into the user's data folder (the default of `--to`), it comes first.
+    let data = d.join("data");
+    // (Another catalogue: vertex degree 4 only, so without the entry shown.)
+    let bounds = Bounds { vertex_degree: 4, edge_degree: 4, crossing_type: 2, ..Bounds::default() };
+    let other = catalog::build::enumerate(&Config { bounds, part: None, force: true, method: Default::default() }, &|_, _| {}).unwrap();
+    let other_src = d.join("other");
+    shards::split(&other, &other_src).unwrap();
+    let (code, _, err) = cli_support::reebcat_env(&["catalog", "install", s(&other_src)], &[("XDG_DATA_HOME", &data)]);
+    assert_eq!(code, 0, "{err}");
+    assert!(data.join("reebcat/catalogue/index/index.json").is_file());
+    let (code, _, err) = show(&data);
+    assert!(code == Some(2) && err.contains("no entry") && err.contains("reebcat/catalogue"), "{err}");
+    // A tampered shard installs nothing; a folder of the user's is not replaced.
+    let shard = src.join("edges.json.gz");
+    let mut bytes = std::fs::read(&shard).unwrap();
+    let last = bytes.len() - 1;
+    bytes[last] ^= 1;
+    std::fs::write(&shard, &bytes).unwrap();
+    let before = std::fs::read(share.join("index/index.json")).unwrap();
+    let (code, _, err) = reebcat(&["catalog", "install", s(&src), "--to", s(&share)]);
+    assert!(code == 2 && err.contains("edges.json.gz") && err.contains("SHA-256"), "{err}");
+    assert_eq!(std::fs::read(share.join("index/index.json")).unwrap(), before);
+    let mine = d.join("mine");
+    std::fs::create_dir_all(&mine).unwrap();
+    std::fs::write(mine.join("notes.txt"), "mine").unwrap();
+    let (code, _, err) = reebcat(&["catalog", "install", s(&other_src), "--to", s(&mine)]);
+    assert!(code == 2 && err.contains("notes.txt"), "{err}");
+    assert!(mine.join("notes.txt").is_file());
+}

@@ -90,6 +90,18 @@ enum CatalogCommand {
         #[arg(long)]
         check: bool,
     },
+    /// Install a split catalogue (e.g. the published catalog/v2/split of a clone)
+    /// where every reebcat finds it without --catalog: copied into the user's
+    /// data folder (~/.local/share/reebcat/catalogue) or --to DIR, every shard
+    /// checked, with its index built there (docs/CATALOG.md, "Finding the
+    /// catalogue").
+    Install {
+        /// The split catalogue's folder (or its manifest).
+        src: PathBuf,
+        /// Where to install it [default: the user's data folder].
+        #[arg(long)]
+        to: Option<PathBuf>,
+    },
     /// Print a catalogue file's schema version, bounds and summary table (schema 1
     /// files too); of a split catalogue from its manifest alone.
     Summary {
@@ -372,6 +384,23 @@ pub fn run_catalog(a: CatalogArgs) -> Result<i32> {
                 if check { "checked: the shards give exactly" } else { "wrote" },
                 folder.display(),
                 im.tables.len(),
+                im.content_sha256,
+                start.elapsed().as_secs_f64()
+            );
+        }
+        CatalogCommand::Install { src, to } => {
+            let start = std::time::Instant::now();
+            let dest = match to {
+                Some(d) => d,
+                None => catalog::locate::user_data_dir().map(|d| d.join(catalog::locate::DATA_FOLDER)).ok_or_else(|| {
+                    Error::Input("no user data folder (neither XDG_DATA_HOME nor HOME is an absolute path); give --to DIR".into())
+                })?,
+            };
+            let im = catalog::indexed::install(&src, &dest)?;
+            let entries: u64 = im.tables.iter().map(|t| t.entries).sum();
+            outln!(
+                "installed {} ({entries} entries, content SHA-256 {}, with its index) in {:.1} s",
+                dest.display(),
                 im.content_sha256,
                 start.elapsed().as_secs_f64()
             );

@@ -38,7 +38,7 @@ use std::path::{Path, PathBuf};
 use serde::{Deserialize, Serialize};
 
 pub use table::Table;
-pub use write::{build, check, split};
+pub use write::{build, check, install, split};
 
 use super::shards::{self, Opened, Shard};
 use crate::error::{Error, Result};

@@ -102,6 +102,44 @@ pub fn split(cat: &Catalogue, dir: &Path) -> Result<Manifest> {
     })
 }
 
+/// Copies the split catalogue at `src` (its folder or manifest) into the folder
+/// `dest` with its index, as one ([`crate::io::write_dir_atomic`]): the
+/// manifest's bytes as they are, every shard read with the checks of a load
+/// (inside its folder, of the manifest's size and SHA-256), then the index built
+/// from the copy with every check of a full load, the content hash included. A
+/// `dest` holding anything but a split catalogue's files is refused
+/// ([`shards::check_replaceable`]), and a failure leaves it as it was. What
+/// `reebcat catalog install` runs (docs/CATALOG.md, "Finding the catalogue").
+pub fn install(src: &Path, dest: &Path) -> Result<IndexManifest> {
+    let opened = shards::open(src)?;
+    let manifest = opened.name();
+    shards::check_replaceable(dest)?;
+    let src_manifest = std::fs::read(&opened.file).map_err(|e| Error::io(&opened.file, e))?;
+    crate::io::write_dir_atomic(dest, |fresh| {
+        let copied = fresh.join(MANIFEST_FILE);
+        std::fs::write(&copied, &src_manifest).map_err(|e| Error::io(&copied, e))?;
+        for s in &opened.manifest.shards {
+            let (bytes, _) = shards::shard_bytes(&opened.dir, s, &manifest)?;
+            let to = fresh.join(&s.file);
+            if let Some(parent) = to.parent() {
+                std::fs::create_dir_all(parent).map_err(|e| Error::io(parent, e))?;
+            }
+            std::fs::write(&to, &bytes).map_err(|e| Error::io(&to, e))?;
+        }
+        // The copy is opened again: the index records the copy's manifest and shards.
+        let copy = shards::open(fresh)?;
+        if copy.sha256 != opened.sha256 {
+            return Err(Error::Catalog(format!("{}: changed while it was copied; run the install again", opened.file.display())));
+        }
+        let folder = super::folder(fresh);
+        std::fs::create_dir(&folder).map_err(|e| Error::io(&folder, e))?;
+        write_index(&copy, &mut |file, bytes| crate::io::write_atomic(&folder.join(file), bytes))
+    })
+}
+
+/// The manifest's file name in a split catalogue's folder.
+const MANIFEST_FILE: &str = "manifest.json";
+
 /// Refuses to replace an index folder holding anything but an index's files
 /// (`index.json`, `*.idx`).
 fn check_replaceable(folder: &Path) -> Result<()> {
