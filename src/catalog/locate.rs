@@ -43,7 +43,9 @@ pub fn user_data_dir() -> Option<PathBuf> {
 pub fn candidates() -> Vec<PathBuf> {
     let mut v = Vec::new();
     v.extend(user_data_dir().map(|d| d.join(DATA_FOLDER)));
-    v.push(PathBuf::from(PUBLISHED));
+    // Absolute, so that what a reader reports as its catalogue names one folder
+    // whatever the working directory later is.
+    v.push(std::env::current_dir().map(|d| d.join(PUBLISHED)).unwrap_or_else(|_| PathBuf::from(PUBLISHED)));
     if let Ok(exe) = std::env::current_exe() {
         if let Some(bin) = exe.parent() {
             v.extend(bin.parent().map(|prefix| prefix.join("share").join(DATA_FOLDER)));
