@@ -31,6 +31,11 @@ use super::model::{Bounds, Catalogue, Certificates, Entry, Generator, Kind};
 use super::summary::{site_counts, SiteCount};
 use crate::error::{Error, Result};
 
+/// The folder of the split form's derived index, beside the manifest (its files:
+/// `catalog::indexed`). Named here, with the rest of the folder's layout, so that
+/// the split form's rules need not import the index, which imports them.
+pub const INDEX_DIR: &str = "index";
+
 /// The `format` of a manifest.
 pub const MANIFEST_FORMAT: &str = "reebcat catalogue manifest";
 
@@ -160,7 +165,7 @@ pub(crate) fn check_replaceable(dir: &Path) -> Result<()> {
         .collect::<std::io::Result<_>>()
         .map_err(|e| Error::io(dir, e))?;
     let foreign = |n: &&String| {
-        n.as_str() != "manifest.json" && !n.ends_with(".json.gz") && n.as_str() != super::indexed::INDEX_DIR
+        n.as_str() != "manifest.json" && !n.ends_with(".json.gz") && n.as_str() != INDEX_DIR
     };
     let is_split = names.is_empty() || names.iter().any(|n| n == "manifest.json");
     match names.iter().find(foreign) {

@@ -44,7 +44,7 @@ use super::shards::{self, Opened, Shard};
 use crate::error::{Error, Result};
 
 /// The index's folder inside a split catalogue's folder.
-pub const INDEX_DIR: &str = "index";
+pub use super::shards::INDEX_DIR;
 /// The index manifest's file name inside [`INDEX_DIR`].
 pub const INDEX_MANIFEST: &str = "index.json";
 /// The `format` of an index manifest.
