@@ -367,6 +367,9 @@ pub struct Probe {
     base_const: Option<[Rational; 3]>,
     /// Unperturbed offsets, for the fast path.
     offsets_const: Vec<[Rational; 2]>,
+    /// `f64` approximations of `offsets_const` with their error half-widths,
+    /// for the floating-point filter on the offsets.
+    offsets_approx: Vec<([f64; 2], [f64; 2])>,
     approx: Point,
     /// Half-widths `δ` with the exact unperturbed base within `approx ± δ` (checked
     /// exactly once per probe), enabling a floating-point filter; `None` if unchecked.
@@ -440,6 +443,7 @@ impl Probe {
             offsets: Vec::new(),
             base_const,
             offsets_const: Vec::new(),
+            offsets_approx: Vec::new(),
             approx,
             filter,
             label,
@@ -528,8 +532,9 @@ impl Probe {
     /// This probe moved by the next, infinitesimally smaller offset: `q + ε^(k) u`.
     pub fn offset(&self, u: SymVec) -> Probe {
         let mut p = self.clone();
-        p.offsets_const
-            .push([u.x.constant_term(), u.y.constant_term()]);
+        let uc = [u.x.constant_term(), u.y.constant_term()];
+        p.offsets_approx.push(approx_with_error(&uc));
+        p.offsets_const.push(uc);
         p.offsets.push(u);
         p
     }
@@ -714,12 +719,21 @@ impl Probe {
         if base != Sign::Zero {
             return base;
         }
-        for (u, uc) in self.offsets.iter().zip(&self.offsets_const) {
+        let v = exact.values();
+        for ((u, uc), (ua, ud)) in self.offsets.iter().zip(&self.offsets_const).zip(&self.offsets_approx) {
+            if let Some(s) = filtered_cross(v[x as usize], v[y as usize], *ua, *ud) {
+                return s;
+            }
             let (ex, ey) = (exact.exact(x), exact.exact(y));
             let c = (&ey[0] - &ex[0]) * &uc[1] - (&ey[1] - &ex[1]) * &uc[0];
             let mut s = dyadic::sign_of(&c);
             if s == Sign::Zero {
                 let d = SymVec::from_to(exact, x, y);
+                // An offset along the line itself (the common case at a vertex
+                // base) has cross product zero identically: no expansion needed.
+                if d == *u || d == u.neg() {
+                    continue;
+                }
                 s = d.cross_sign(u);
             }
             if s != Sign::Zero {
@@ -812,10 +826,15 @@ fn certify_approx(c: &[Rational; 3], approx: Point) -> Option<[f64; 2]> {
 /// The sign of `orient2d(x, y, q)` for the unperturbed base `q` by floating point,
 /// when an error bound proves it; `None` otherwise.
 fn filtered_orient(x: Point, y: Point, q: Point, delta: [f64; 2]) -> Option<Sign> {
-    let (dx, dy) = (y[0] - x[0], y[1] - x[1]);
-    let (tx, ty) = (q[0] - x[0], q[1] - x[1]);
+    filtered_cross_sign(y[0] - x[0], y[1] - x[1], q[0] - x[0], q[1] - x[1], delta)
+}
+
+/// The sign of `d × t` for `d = (dx, dy)` and `t = (tx, ty)` each computed by one
+/// rounded subtraction (relative error 2^-53) from exact data, the exact `t`
+/// uncertain by `δ` besides, when floating point proves it.
+fn filtered_cross_sign(dx: f64, dy: f64, tx: f64, ty: f64, delta: [f64; 2]) -> Option<Sign> {
     let d = dx * ty - dy * tx;
-    // |true − computed| ≤ |dx|δy + |dy|δx (the base's uncertainty) plus the
+    // |true − computed| ≤ |dx|δy + |dy|δx (the uncertainty of t) plus the
     // rounding of this evaluation (a few ulps of the terms; 1e-15 is generous),
     // plus 2^-1000 for products that underflow (each loses at most 2^-1075
     // absolutely, which no relative bound covers: tiny maps must not get a sign
@@ -834,6 +853,21 @@ fn filtered_orient(x: Point, y: Point, q: Point, delta: [f64; 2]) -> Option<Sign
     } else {
         None
     }
+}
+
+/// `(u, δ)` with the exact `uc` within `u ± δ`: `to_f64` of a rational is within
+/// a few ulps (2^-50 relative is generous) or, near underflow, 2^-1060 absolute;
+/// a value that does not convert gets an infinite width (the filter declines).
+fn approx_with_error(uc: &[Rational; 2]) -> ([f64; 2], [f64; 2]) {
+    let u = [to_f64(&uc[0]), to_f64(&uc[1])];
+    let width = |x: f64| if x.is_finite() { x.abs() * 2f64.powi(-50) + 2f64.powi(-1060) } else { f64::INFINITY };
+    (u, [width(u[0]), width(u[1])])
+}
+
+/// The sign of the unperturbed `(F(y) − F(x)) × u` when floating point proves it,
+/// the exact `u` within `u ± δ`.
+fn filtered_cross(x: Point, y: Point, u: [f64; 2], delta: [f64; 2]) -> Option<Sign> {
+    filtered_cross_sign(y[0] - x[0], y[1] - x[1], u[0], u[1], delta)
 }
 
 /// Exact sign of `orient2d` of three vertex images computed by the polynomial
@@ -1222,6 +1256,55 @@ mod tests {
             }
         }
         assert!(checked > 20, "only {checked} crossings");
+    }
+
+    /// [`Probe::orient`] with its offset filter and shortcuts against the
+    /// definition: the base's sign, then each offset's full symbolic cross
+    /// product in turn. Vertex and crossing bases, offsets along edges and turned
+    /// from them, on tie-rich integer maps and on float maps.
+    #[test]
+    fn offset_signs_are_the_symbolic_cross_products() {
+        let mut checked = 0;
+        for (seed, range) in [(1u64, 3u64), (2, 4), (3, 1 << 40)] {
+            let map = crate::generate::random_integer_map(7, seed, range);
+            let values: Vec<Point> = if range > 100 {
+                map.values().iter().map(|p| [p[0] / 3.0, p[1] * 1e-7]).collect()
+            } else {
+                map.values().to_vec()
+            };
+            let ex = ExactMap::new(&BivariateMap::new(values).unwrap());
+            let mut bases = vec![];
+            for v in 0..7 {
+                bases.push((Probe::vertex(&ex, v), v));
+            }
+            for (a, b, c, d) in [(0, 1, 2, 3), (0, 4, 1, 5), (2, 6, 3, 5)] {
+                if let Ok(p) = Probe::crossing(&ex, a, b, c, d) {
+                    bases.push((p, a));
+                }
+            }
+            for (base, v) in &bases {
+                for w in (0..7).filter(|w| w != v) {
+                    let u = SymVec::from_to(&ex, *v, w);
+                    for probe in [
+                        base.offset(u.clone()),
+                        base.offset(u.clone()).offset(u.perp_ccw()),
+                        base.offset(u.neg()).offset(u.perp_cw()),
+                    ] {
+                        for (x, y) in (0..7).flat_map(|x| (0..7).map(move |y| (x, y))).filter(|(x, y)| x != y) {
+                            let mut want = base.orient(&ex, x, y);
+                            for o in probe.offsets() {
+                                if want == Sign::Zero {
+                                    want = SymVec::from_to(&ex, x, y).cross_sign(o);
+                                }
+                            }
+                            assert_eq!(probe.orient(&ex, x, y), want, "seed {seed}: {} against {x}-{y}", probe.label());
+                            checked += 1;
+                        }
+                    }
+                }
+            }
+        }
+        assert!(checked > 5000, "{checked}");
     }
 
     #[test]

@@ -54,9 +54,12 @@ enum MeshCommand {
         #[arg(long, default_value_t = 0)]
         seed: u64,
         /// Adds a map as fields `f`, `g`: random integers (`int`, many ties), random
-        /// floats, or (boxes) the smooth `f = x + y·z`, `g = sin x + y`.
+        /// floats, or (boxes) the smooth `f = x + y·z`, `g = sin x + y`, or `atoms`.
         #[arg(long)]
         map: Option<MapArg>,
+        /// Number of Gaussian atoms of `--map atoms`.
+        #[arg(long, default_value_t = 10)]
+        atoms: usize,
         /// Largest integer value of an `int` map.
         #[arg(long, default_value_t = 3)]
         map_max: u32,
@@ -91,6 +94,9 @@ enum MapArg {
     /// `f = x + y·z`, `g = sin x + y` at the vertex positions (a box's grid points;
     /// the smooth map of issue 12).
     Smooth,
+    /// `f = ln s`, `g = ln ρ` of a density `ρ` of `--atoms` Gaussian atoms placed by
+    /// the seed, `s = |∇ρ|/ρ^{4/3}` its reduced gradient (like the ethane-diol data).
+    Atoms,
 }
 
 /// Runs a `mesh` subcommand.
@@ -110,6 +116,7 @@ pub fn run(args: MeshArgs) -> Result<()> {
             dims,
             seed,
             map,
+            atoms,
             map_max,
             format,
             out,
@@ -132,13 +139,19 @@ pub fn run(args: MeshArgs) -> Result<()> {
                         out.display()
                     )));
                 }
+                let positions = |name: &str| {
+                    mesh.positions.as_ref().ok_or_else(|| {
+                        Error::Input(format!("--map {name} needs vertex positions, which a generated {kind:?} has not"))
+                    })
+                };
                 let (f, g) = match m {
                     MapArg::Smooth => {
-                        let pos = mesh.positions.as_ref().ok_or_else(|| {
-                            Error::Input(format!("--map smooth needs vertex positions, which a generated {kind:?} has not"))
-                        })?;
+                        let pos = positions("smooth")?;
                         (pos.iter().map(|p| p[0] + p[1] * p[2]).collect(), pos.iter().map(|p| p[0].sin() + p[1]).collect())
                     }
+                    MapArg::Atoms => generate::atoms_map(positions("atoms")?, atoms, seed).ok_or_else(|| {
+                        Error::Input("--map atoms: a density gradient vanished at a grid point; try another --seed".into())
+                    })?,
                     MapArg::Int => generate::random_map(mesh.complex.n_vertices(), MapKind::Int { max: map_max }, seed),
                     MapArg::Float => generate::random_map(mesh.complex.n_vertices(), MapKind::Float, seed),
                 };

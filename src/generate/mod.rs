@@ -21,7 +21,7 @@ pub mod simplex;
 pub use bistellar::{cut_vertex_star, random_sphere, random_walk, Walk};
 pub use bundle::sphere_bundle;
 pub use grid::{freudenthal_box, freudenthal_solid_torus};
-pub use maps::{random_integer_map, random_map, MapKind};
+pub use maps::{atoms_map, random_integer_map, random_map, MapKind};
 pub use rng::{Rng, SplitMix64};
 pub use simplex::boundary_4simplex;
 
