@@ -140,7 +140,7 @@ fn lookup_of_an_edge_type_without_a_pairing_lists_its_classes() {
             .map(|e| e["id"].as_str().unwrap().to_string())
             .collect();
         let want: Vec<String> =
-            index.catalogue().entries.iter().filter(|e| e.kind == Kind::Edge && e.k == Some(k)).map(|e| e.id.clone()).collect();
+            index.entries().unwrap().into_iter().filter(|e| e.kind == Kind::Edge && e.k == Some(k)).map(|e| e.id.clone()).collect();
         assert!(!want.is_empty() && got == want, "k = {k}: {got:?}");
     }
 }

@@ -1,6 +1,6 @@
-//! The split form's shard reader on arbitrary bytes whose hash the record
-//! matches (so they reach the inflater, bounded to 64 times their size), and on
-//! the same bytes gzip'd (so they reach the JSON parser and the kind checks): an
+//! The split form's shard reader past the file and its hash, on arbitrary bytes
+//! (the inflater, bounded to 64 times their size) and on the same bytes gzip'd
+//! (the streaming JSON parser, the kind, structure and derived-field checks): an
 //! error, never a panic, no unbounded allocation.
 #![no_main]
 
@@ -18,6 +18,7 @@ fn record(bytes: &[u8], kind: Kind, degree: Option<u32>) -> Shard {
         entries: 1,
         bytes: bytes.len() as u64,
         sha256: reebcat::catalog::json::sha256_hex(bytes),
+        sites: Vec::new(),
     }
 }
 

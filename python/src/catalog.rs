@@ -135,7 +135,8 @@ impl From<&reebcat::catalog::Entry> for Entry {
     }
 }
 
-/// A loaded catalogue (JSON, binary or split form) with its lookup index.
+/// A catalogue with its lookup index: the split form (a folder with
+/// manifest.json, read through its index), or a single file (JSON or binary).
 #[pyclass(module = "reebcat", frozen)]
 pub struct Catalog {
     pub index: Arc<Index>,
@@ -144,18 +145,24 @@ pub struct Catalog {
 
 #[pymethods]
 impl Catalog {
-    /// Loads and indexes a catalogue file (JSON, or the binary form), with all
-    /// the library's checks (schema, content hash). Ctrl-C returns at once (the
-    /// split form's degree-9 shard takes tens of seconds; the load, which polls
-    /// nothing, finishes on its worker thread and is dropped).
+    /// Opens a catalogue with all the library's checks: a split catalogue's folder
+    /// (or manifest), answered through its index (the published catalog/v2/split
+    /// after `reebcat catalog index catalog/v2/split`; without an index each shard
+    /// a query needs is loaded whole), or a single file (JSON or binary), loaded
+    /// whole. Without a path, the default catalogue of the CLI: $REEBCAT_CATALOG,
+    /// else the published one (the user's data folder, the working directory, the
+    /// source tree the module was built from). Ctrl-C returns at once (the load,
+    /// which polls nothing, finishes on its worker thread and is dropped).
     #[staticmethod]
-    fn load(py: Python<'_>, path: PathBuf) -> PyResult<Catalog> {
+    #[pyo3(signature = (path=None))]
+    fn load(py: Python<'_>, path: Option<PathBuf>) -> PyResult<Catalog> {
+        let path = reebcat::catalog::locate::find(path.as_deref()).map_err(err)?;
         let shown = path.display().to_string();
         let index = interruptible(py, move |_| Index::load(&path))?;
         Ok(Catalog { index: Arc::new(index), path: shown })
     }
 
-    /// The file it was loaded from.
+    /// The file or folder it was loaded from.
     #[getter]
     fn path(&self) -> &str {
         &self.path
@@ -164,13 +171,13 @@ impl Catalog {
     /// The schema version of the file.
     #[getter]
     fn schema_version(&self) -> u32 {
-        self.index.catalogue().schema_version
+        self.index.header().schema_version
     }
 
     /// The enumeration bounds: {'vertex_degree', 'edge_degree', 'crossing_type'}.
     #[getter]
     fn bounds<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let b = self.index.catalogue().bounds;
+        let b = self.index.bounds();
         let d = PyDict::new(py);
         d.set_item("vertex_degree", b.vertex_degree)?;
         d.set_item("edge_degree", b.edge_degree)?;
@@ -178,23 +185,26 @@ impl Catalog {
         Ok(d)
     }
 
-    /// Every entry, in catalogue order.
+    /// Every entry, in catalogue order. Of a split catalogue this reads every
+    /// shard (the published one has 697,158 entries; Ctrl-C returns at once);
+    /// `entry` and `lookup` read only what they need.
     #[getter]
-    fn entries(&self) -> Vec<Entry> {
-        self.index.catalogue().entries.iter().map(Entry::from).collect()
+    fn entries(&self, py: Python<'_>) -> PyResult<Vec<Entry>> {
+        let ix = Arc::clone(&self.index);
+        interruptible(py, move |_| Ok(ix.entries()?.into_iter().map(Entry::from).collect()))
     }
 
     /// The entry with this id, or None.
-    fn entry(&self, id: &str) -> Option<Entry> {
-        self.index.entry(id).map(Entry::from)
+    fn entry(&self, id: &str) -> PyResult<Option<Entry>> {
+        Ok(self.index.entry(id).map_err(err)?.map(Entry::from))
     }
 
     fn __len__(&self) -> usize {
-        self.index.catalogue().entries.len()
+        self.index.len() as usize
     }
 
     fn __repr__(&self) -> String {
-        format!("Catalog({:?}, {} entries)", self.path, self.index.catalogue().entries.len())
+        format!("Catalog({:?}, {} entries)", self.path, self.index.len())
     }
 
     /// The entries of a signature graph, a vertex star or an edge (as

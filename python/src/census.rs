@@ -243,16 +243,19 @@ impl Census {
 }
 
 /// The classify outcome as record fields: (outcome, entry, class id, entries).
-fn outcome_fields(o: &Outcome, index: Option<&Index>) -> (String, Option<String>, Option<String>, Vec<String>) {
+fn outcome_fields(o: &Outcome, index: Option<&Index>) -> PyResult<(String, Option<String>, Option<String>, Vec<String>)> {
     let (entry, class, entries) = match o {
         Outcome::Found(id) => {
-            let class = index.and_then(|ix| ix.entry(id)).map(|e| e.class.clone());
+            let class = match index {
+                Some(ix) => ix.entry(id).map_err(err)?.map(|e| e.class.clone()),
+                None => None,
+            };
             (Some(id.clone()), class, vec![id.clone()])
         }
         Outcome::KnownClass { class, entries } => (None, Some(class.clone()), entries.clone()),
         _ => (None, None, Vec::new()),
     };
-    (o.name().to_string(), entry, class, entries)
+    Ok((o.name().to_string(), entry, class, entries))
 }
 
 /// classify(points, tetrahedra, f, g, *, catalog=None) -> Census
@@ -279,8 +282,8 @@ pub fn classify(
         .items
         .iter()
         .map(|it| {
-            let (outcome, entry, class_id, entries) = outcome_fields(&it.outcome, index.as_deref());
-            Record {
+            let (outcome, entry, class_id, entries) = outcome_fields(&it.outcome, index.as_deref())?;
+            Ok(Record {
                 kind: it.kind.as_str().to_string(),
                 name: it.simplex.clone(),
                 params: it.params.clone(),
@@ -292,9 +295,9 @@ pub fn classify(
                 entries,
                 boundary_signature: it.boundary_signature.clone(),
                 vertices: it.vertices.clone(),
-            }
+            })
         })
-        .collect();
+        .collect::<PyResult<Vec<_>>>()?;
     Ok(Census {
         records,
         boundary_simplices: census.boundary_simplices,

@@ -38,7 +38,7 @@ enum MeshCommand {
     Generate {
         /// What to generate.
         kind: Kind,
-        /// Target vertex count (sphere: random 1-4/2-3/3-2/4-1 moves until reached).
+        /// Target vertex count (sphere, ball: random 1-4/2-3/3-2/4-1 moves until reached; a ball has one vertex less).
         #[arg(long)]
         vertices: Option<usize>,
         /// Number of random bistellar moves (any closed kind; default for sphere: 10 per vertex).
@@ -54,9 +54,12 @@ enum MeshCommand {
         #[arg(long, default_value_t = 0)]
         seed: u64,
         /// Adds a map as fields `f`, `g`: random integers (`int`, many ties), random
-        /// floats, or (boxes) the smooth `f = x + y·z`, `g = sin x + y`.
+        /// floats, or (boxes) the smooth `f = x + y·z`, `g = sin x + y`, or `atoms`.
         #[arg(long)]
         map: Option<MapArg>,
+        /// Number of Gaussian atoms of `--map atoms`.
+        #[arg(long, default_value_t = 10)]
+        atoms: usize,
         /// Largest integer value of an `int` map.
         #[arg(long, default_value_t = 3)]
         map_max: u32,
@@ -82,6 +85,9 @@ enum Kind {
     Simplex,
     /// A Freudenthal-triangulated box (has boundary).
     Grid,
+    /// A 3-ball: a random 3-sphere (as `sphere`) with the open star of vertex 0 cut
+    /// out, whose link becomes the boundary.
+    Ball,
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -91,6 +97,9 @@ enum MapArg {
     /// `f = x + y·z`, `g = sin x + y` at the vertex positions (a box's grid points;
     /// the smooth map of issue 12).
     Smooth,
+    /// `f = ln s`, `g = ln ρ` of a density `ρ` of `--atoms` Gaussian atoms placed by
+    /// the seed, `s = |∇ρ|/ρ^{4/3}` its reduced gradient (like the ethane-diol data).
+    Atoms,
 }
 
 /// Runs a `mesh` subcommand.
@@ -110,6 +119,7 @@ pub fn run(args: MeshArgs) -> Result<()> {
             dims,
             seed,
             map,
+            atoms,
             map_max,
             format,
             out,
@@ -132,13 +142,19 @@ pub fn run(args: MeshArgs) -> Result<()> {
                         out.display()
                     )));
                 }
+                let positions = |name: &str| {
+                    mesh.positions.as_ref().ok_or_else(|| {
+                        Error::Input(format!("--map {name} needs vertex positions, which a generated {kind:?} has not"))
+                    })
+                };
                 let (f, g) = match m {
                     MapArg::Smooth => {
-                        let pos = mesh.positions.as_ref().ok_or_else(|| {
-                            Error::Input(format!("--map smooth needs vertex positions, which a generated {kind:?} has not"))
-                        })?;
+                        let pos = positions("smooth")?;
                         (pos.iter().map(|p| p[0] + p[1] * p[2]).collect(), pos.iter().map(|p| p[0].sin() + p[1]).collect())
                     }
+                    MapArg::Atoms => generate::atoms_map(positions("atoms")?, atoms, seed).ok_or_else(|| {
+                        Error::Input("--map atoms: a density gradient vanished at a grid point; try another --seed".into())
+                    })?,
                     MapArg::Int => generate::random_map(mesh.complex.n_vertices(), MapKind::Int { max: map_max }, seed),
                     MapArg::Float => generate::random_map(mesh.complex.n_vertices(), MapKind::Float, seed),
                 };
@@ -190,6 +206,11 @@ fn build(
                 target,
                 moves.unwrap_or(target.saturating_mul(10)),
             )
+        }
+        Kind::Ball => {
+            let target = vertices.unwrap_or(20);
+            let sphere = walk(generate::boundary_4simplex(), target, moves.unwrap_or(target.saturating_mul(10)))?;
+            generate::cut_vertex_star(&sphere, 0)
         }
         Kind::Simplex => walk(
             generate::boundary_4simplex(),
