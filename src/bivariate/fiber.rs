@@ -361,14 +361,6 @@ pub fn fiber_unculled(mesh: &BivariateMesh, probe: &Probe) -> Fiber {
     fiber_impl(mesh, probe, |_| true, false)
 }
 
-/// The fiber over `probe` from the tetrahedra `candidates` (increasing, without
-/// repeats), which must include every tetrahedron whose image may contain the
-/// probe (e.g. those a grid of bounding boxes gives for it): output-sensitive
-/// fibers for callers that locate tetrahedra themselves.
-pub fn fiber_among(mesh: &BivariateMesh, probe: &Probe, candidates: &[u32]) -> Fiber {
-    fiber_from(mesh, probe, candidates.iter().copied(), true)
-}
-
 fn fiber_impl(
     mesh: &BivariateMesh,
     probe: &Probe,
@@ -442,7 +434,8 @@ pub struct BaseStar {
 
 impl BaseStar {
     /// The star of `base` among `candidates` (increasing; at least every
-    /// tetrahedron whose image may contain the base, as for [`fiber_among`]).
+    /// tetrahedron whose image may contain the base, e.g. those a grid of image
+    /// boxes gives for it).
     pub fn new(mesh: &BivariateMesh, base: &Probe, candidates: &[u32]) -> BaseStar {
         let mut act = TetActivity::new(mesh, base.clone());
         let mut tets = Vec::new();
@@ -468,7 +461,7 @@ impl BaseStar {
 }
 
 /// The fiber over `probe`, which must be the probe `star` was built from with
-/// offsets added ([`Probe::offset`]): the same fiber as [`fiber_among`] over
+/// offsets added ([`Probe::offset`]): the same fiber as [`fiber`] restricted to
 /// the star's candidates, the tetrahedra with an edge line through the base
 /// evaluated anew (with the star's signs for their other lines), the others
 /// taken from the star.
