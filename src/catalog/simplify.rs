@@ -160,10 +160,34 @@ pub fn remove_sheet(sig: &RawSignature, region: usize, node: usize) -> Option<Re
     })
 }
 
+/// Removes several regular nodes `(region, node)` of `sig` at once (each at most
+/// once): what removing one *global* sheet does at a point where that sheet shows
+/// as several regular nodes, for instance the two ends of a chain through a
+/// passing node (proofs/simplification.md, "Several nodes of one sheet"). With one
+/// node it is [`remove_sheet`]. `None` if a node does not exist or is repeated.
+/// A remaining graph is in canonical form.
+pub fn remove_sheets(sig: &RawSignature, nodes: &[(usize, usize)]) -> Option<Removal> {
+    remove_nodes_as_built(sig, nodes).map(|r| match r {
+        Removal::Graph(g) => Removal::Graph(g.canonical()),
+        other => other,
+    })
+}
+
 /// [`remove_sheet`] with a remaining graph as the removal builds it, not canonical.
 fn remove_sheet_as_built(sig: &RawSignature, region: usize, node: usize) -> Option<Removal> {
+    remove_nodes_as_built(sig, &[(region, node)])
+}
+
+/// [`remove_sheets`] with a remaining graph as the removal builds it.
+fn remove_nodes_as_built(sig: &RawSignature, nodes: &[(usize, usize)]) -> Option<Removal> {
     let m = sig.m();
-    if region >= m || node >= sig.regular[region].nodes() as usize {
+    let mut sorted = nodes.to_vec();
+    sorted.sort_unstable();
+    sorted.dedup();
+    if sorted.is_empty()
+        || sorted.len() != nodes.len()
+        || sorted.iter().any(|&(region, node)| region >= m || node >= sig.regular[region].nodes() as usize)
+    {
         return None;
     }
     let mut w = Work {
@@ -184,13 +208,16 @@ fn remove_sheet_as_built(sig: &RawSignature, region: usize, node: usize) -> Opti
             .map(|j| Region { label: j.label, nodes: j.nodes, singular: Some(j.singular), touched: false })
             .collect(),
     };
-    w.reg[region].remove(node);
-    let before = (region + m - 1) % m;
-    w.jac[before].touched = true;
-    w.jac[region].touched = true;
-    w.drop_isolated(before);
-    if region != before {
-        w.drop_isolated(region);
+    // Highest index first, so that the lower indices of a region stay valid.
+    for &(region, node) in sorted.iter().rev() {
+        w.reg[region].remove(node);
+        w.jac[(region + m - 1) % m].touched = true;
+        w.jac[region].touched = true;
+    }
+    for j in 0..m {
+        if w.jac[j].touched {
+            w.drop_isolated(j);
+        }
     }
     // Merge touched regions that have become regular; merging keeps the partner
     // counts of the other regions, so each region is tested once.
