@@ -59,7 +59,7 @@ struct Region {
     nodes: u32,
     /// `None` once the singular node has been deleted.
     singular: Option<u32>,
-    /// Lost a partner through the removal.
+    /// Its singular node lost a partner through the removal.
     touched: bool,
 }
 
@@ -163,7 +163,7 @@ pub fn remove_sheet(sig: &RawSignature, region: usize, node: usize) -> Option<Re
 /// Removes several regular nodes `(region, node)` of `sig` at once (each at most
 /// once): what removing one *global* sheet does at a point where that sheet shows
 /// as several regular nodes, for instance the two ends of a chain through a
-/// passing node (proofs/simplification.md, "Several nodes of one sheet"). With one
+/// passing node (proofs/global-simplification.md, "Several nodes of one sheet"). With one
 /// node it is [`remove_sheet`]. `None` if a node does not exist or is repeated.
 /// A remaining graph is in canonical form.
 pub fn remove_sheets(sig: &RawSignature, nodes: &[(usize, usize)]) -> Option<Removal> {
@@ -208,16 +208,25 @@ fn remove_nodes_as_built(sig: &RawSignature, nodes: &[(usize, usize)]) -> Option
             .map(|j| Region { label: j.label, nodes: j.nodes, singular: Some(j.singular), touched: false })
             .collect(),
     };
+    // A region is touched when its singular node loses a partner; one that only
+    // loses a passing node (the other end of the chain is removed too, or the
+    // passing node is left with one partner and the region cannot become regular)
+    // keeps its Jacobi crossing. With one node removed this is the rule above.
+    let mut lost = vec![false; m];
+    for &(region, node) in &sorted {
+        let before = (region + m - 1) % m;
+        let r = &sig.regular[region];
+        w.jac[before].touched |= r.left[node] == sig.jacobi[before].singular;
+        w.jac[region].touched |= r.right[node] == sig.jacobi[region].singular;
+        lost[before] = true;
+        lost[region] = true;
+    }
     // Highest index first, so that the lower indices of a region stay valid.
     for &(region, node) in sorted.iter().rev() {
         w.reg[region].remove(node);
-        w.jac[(region + m - 1) % m].touched = true;
-        w.jac[region].touched = true;
     }
-    for j in 0..m {
-        if w.jac[j].touched {
-            w.drop_isolated(j);
-        }
+    for j in (0..m).filter(|&j| lost[j]) {
+        w.drop_isolated(j);
     }
     // Merge touched regions that have become regular; merging keeps the partner
     // counts of the other regions, so each region is tested once.

@@ -3,6 +3,7 @@
 use std::path::PathBuf;
 
 use clap::Args;
+use reebcat::reeb_space::simplify::{simplification_json, simplify, Goal, Measure};
 use reebcat::reeb_space::{reeb_space_by, to_json, Method};
 use reebcat::{Error, Result};
 
@@ -39,6 +40,25 @@ pub struct ReebSpaceArgs {
     /// image (THEORY §9.3: the reference, quadratic).
     #[arg(long, value_enum, default_value = "traverse")]
     method: MethodArg,
+    /// Simplify through the catalogue's transitions (THEORY §9.4): remove sheets whose
+    /// MEASURE is below THRESHOLD, least first, where every singular point and Jacobi
+    /// curve on their boundary permits it; e.g. `area:0.01` or `area:1/3` (exact).
+    /// Every output is then the simplified Reeb space.
+    #[arg(long, value_name = "MEASURE:THRESHOLD", conflicts_with = "sheets")]
+    simplify: Option<String>,
+    /// Simplify until N sheets are left (the N largest by area, as far as removals
+    /// are permitted).
+    #[arg(long, value_name = "N")]
+    sheets: Option<usize>,
+    /// Write the simplification hierarchy (every removal with its measure and what it
+    /// did at each singular point, and the sheets that could not be removed) as JSON
+    /// to FILE (`-`: standard output).
+    #[arg(long, value_name = "FILE")]
+    hierarchy: Option<PathBuf>,
+    /// Write the plot of sheets left against the threshold as SVG to FILE (`-`:
+    /// standard output).
+    #[arg(long, value_name = "FILE.svg")]
+    plot: Option<PathBuf>,
     /// No progress on standard error, and no note of the files written.
     #[arg(long, short)]
     quiet: bool,
@@ -59,10 +79,18 @@ pub fn run(a: ReebSpaceArgs) -> Result<i32> {
             return Err(Error::Input(format!("--vtu {}: give a file name ending in .vtu", p.display())));
         }
     }
-    let targets = [a.out.as_deref(), a.dot.as_deref(), a.svg.as_deref(), a.vtu.as_deref()];
+    let goal = match (&a.simplify, a.sheets) {
+        (Some(t), _) => Some(Goal::parse(t)?),
+        (None, Some(n)) => Some(Goal::Keep { measure: Measure::Area, sheets: n }),
+        (None, None) => None,
+    };
+    if goal.is_none() && (a.hierarchy.is_some() || a.plot.is_some()) {
+        return Err(Error::Input("--hierarchy and --plot need --simplify or --sheets".into()));
+    }
+    let targets = [a.out.as_deref(), a.dot.as_deref(), a.svg.as_deref(), a.vtu.as_deref(), a.hierarchy.as_deref(), a.plot.as_deref()];
     let on_stdout = targets.iter().flatten().filter(|p| is_stdout(p)).count() + usize::from(a.json);
     if on_stdout > 1 {
-        return Err(Error::Input("only one of --json, --out -, --dot - and --svg - can use standard output".into()));
+        return Err(Error::Input("only one of --json and the outputs given as - can use standard output".into()));
     }
     let to_stdout = on_stdout == 1;
     // Every file target is checked before anything is computed or written.
@@ -79,19 +107,44 @@ pub fn run(a: ReebSpaceArgs) -> Result<i32> {
     if !a.quiet {
         eprintln!("reeb-space: sheets by {} ({} edges)", method.name(), data.complex.n_edges());
     }
-    let rs = reeb_space_by(&data.complex, &map, &census, method)?;
-    let mut v = to_json(&rs);
+    let computed = reeb_space_by(&data.complex, &map, &census, method)?;
+    let simplified = match &goal {
+        Some(goal) => {
+            let cat = match cat_path.as_deref() {
+                Some(p) => out::load_index(Some(p), true)?.1,
+                None => return Err(Error::Input("--simplify needs the catalogue: its transitions decide every removal (--catalog DIR)".into())),
+            };
+            if !a.quiet {
+                eprintln!("reeb-space: simplifying {} sheets ({})", computed.sheets.len(), goal.describe());
+            }
+            Some(simplify(&computed, &cat, goal)?)
+        }
+        None => None,
+    };
+    let rs = simplified.as_ref().map_or(&computed, |s| &s.reeb);
+    let mut v = to_json(rs);
+    if let Some(s) = &simplified {
+        v["simplification"] = simplification_json(s, &computed);
+    }
+    let hierarchy = match (&a.hierarchy, &simplified) {
+        (Some(_), Some(s)) => Some(serde_json::to_string_pretty(&simplification_json(s, &computed)).map_err(|e| Error::Internal(e.to_string()))? + "\n"),
+        _ => None,
+    };
+    let plot = match (&a.plot, &simplified) {
+        (Some(_), Some(s)) => Some(reebcat::export::simplification_svg::hierarchy_svg(s, computed.sheets.len(), 640.0)),
+        _ => None,
+    };
     v["catalogue"] = serde_json::json!(cat_path.as_ref().map(|p| p.display().to_string()));
     v["ties_broken_symbolically"] =
         serde_json::json!(ties.iter().map(|(w, n)| serde_json::json!({"what": w, "count": n})).collect::<Vec<_>>());
     let text = serde_json::to_string_pretty(&v).map_err(|e| Error::Internal(e.to_string()))? + "\n";
     let disagree: Vec<&reebcat::reeb_space::SingularPoint> =
         rs.points.iter().filter(|p| p.local_signature != p.item.signature).collect();
-    let dot = a.dot.as_ref().map(|_| reebcat::export::reeb_space_dot(&rs));
-    let svg = a.svg.as_ref().map(|_| reebcat::export::reeb_space_svg::reeb_space_svg(&rs, 900.0));
+    let dot = a.dot.as_ref().map(|_| reebcat::export::reeb_space_dot(rs));
+    let svg = a.svg.as_ref().map(|_| reebcat::export::reeb_space_svg::reeb_space_svg(rs, 900.0));
     let vtu = match &a.vtu {
         Some(_) => Some(reebcat::io::format_vtu_grid(
-            &reebcat::export::reeb_space_vtu::range_grid(&rs),
+            &reebcat::export::reeb_space_vtu::range_grid(rs),
             reebcat::io::VtuEncoding::AppendedRaw,
         )?),
         None => None,
@@ -101,6 +154,8 @@ pub fn run(a: ReebSpaceArgs) -> Result<i32> {
         (a.out.as_deref(), Some(text.as_bytes())),
         (a.dot.as_deref(), dot.as_deref().map(str::as_bytes)),
         (a.svg.as_deref(), svg.as_deref().map(str::as_bytes)),
+        (a.hierarchy.as_deref(), hierarchy.as_deref().map(str::as_bytes)),
+        (a.plot.as_deref(), plot.as_deref().map(str::as_bytes)),
     ]
     .into_iter()
     .filter_map(|(p, b)| Some((p?, b?)))
@@ -141,6 +196,17 @@ pub fn run(a: ReebSpaceArgs) -> Result<i32> {
             rs.points.len(),
             s.separated_crossings
         );
+        if let Some(s) = &simplified {
+            outln!(
+                "simplified ({}): {} of {} sheets removed and {} merged across vanished curves, {} below the goal could not be; {} walks recomputed from the simplified complex, all equal to the transitions' results",
+                s.goal.describe(),
+                s.steps.len(),
+                computed.sheets.len(),
+                s.steps.iter().map(|t| t.merges.len()).sum::<usize>(),
+                s.blocked.len(),
+                s.checked
+            );
+        }
         for p in &rs.points {
             outln!("  P{:<4} {:<28} {:<40} {}", p.id, p.item.simplex, p.item.outcome.describe(), p.item.signature);
         }

@@ -11,6 +11,7 @@
 
 pub mod census_vtu;
 pub mod reeb_space_svg;
+pub mod simplification_svg;
 pub mod reeb_space_vtu;
 
 use petgraph::dot::{Config, Dot};

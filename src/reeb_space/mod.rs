@@ -28,6 +28,7 @@
 
 pub mod arrangement;
 pub mod sheets;
+pub mod simplify;
 pub mod tet_grid;
 pub mod traverse;
 pub mod walk;
@@ -90,6 +91,10 @@ pub struct JacobiCurve {
     pub arcs: usize,
     /// The sheets attached along it, increasing.
     pub sheets: Vec<u32>,
+    /// The sheets attached on each side of it, with multiplicity, increasing: the
+    /// two regular regions of its edge neighbourhood (a definite curve has one
+    /// side empty).
+    pub sides: [Vec<u32>; 2],
     /// The singular points at its ends (empty: a closed curve).
     pub ends: Vec<u32>,
     /// The catalogue outcomes of its edges as `classify` names them (an edge's
@@ -111,6 +116,8 @@ pub struct SingularPoint {
     pub local_signature: String,
     /// The Jacobi curves that end at it, increasing.
     pub curves: Vec<u32>,
+    /// The Jacobi curve along each Jacobi region `J_t` of its walk.
+    pub ray_curves: Vec<u32>,
 }
 
 /// Sizes of the computation.
@@ -318,6 +325,7 @@ fn assemble(
     }
     let edge_of = |a: u32, b: u32| cx.edge_id(a, b).map(|e| e as u32);
     let mut points = Vec::new();
+    let mut point_rays: Vec<Vec<u32>> = Vec::new();
     let mut point_of_node: HashMap<u32, u32> = HashMap::new();
     let mut edge_items: HashMap<u32, &Item> = HashMap::new();
     for it in &census.items {
@@ -342,17 +350,23 @@ fn assemble(
             _ => return Err(Error::Internal(format!("{}: unexpected simplex", it.simplex))),
         };
         let sectors = sides.sectors(mesh, node)?;
+        let edges = sectors.edges.clone();
         let w = walk::walk(cx, &walk::node_star(cx, arr, node), &sectors, &label)?
             .ok_or_else(|| Error::Internal(format!("{}: classified as singular, but no Jacobi edge leaves its image", it.simplex)))?;
         if it.kind == Kind::Vertex && edge_like(&w.graph) {
             continue;
         }
         let local_signature = w.graph.canonical().to_text();
+        let ray_half_edges = w.rays.iter().map(|&r| ray_half_edge(arr, node, &edges, r as usize)).collect::<Result<Vec<u32>>>()?;
         point_of_node.insert(node, points.len() as u32);
-        points.push(SingularPoint { id: points.len() as u32, item: it.clone(), walk: w, local_signature, curves: Vec::new() });
+        points.push(SingularPoint { id: points.len() as u32, item: it.clone(), walk: w, local_signature, curves: Vec::new(), ray_curves: Vec::new() });
+        point_rays.push(ray_half_edges);
     }
 
-    let mut curves = jacobi_curves(mesh, sides, &label, &point_of_node)?;
+    let (mut curves, curve_of_arc) = jacobi_curves(mesh, sides, &label, &point_of_node)?;
+    for (p, rays) in points.iter_mut().zip(&point_rays) {
+        p.ray_curves = rays.iter().map(|&h| curve_of_arc[h as usize / 2]).collect();
+    }
     for c in &mut curves {
         let names: BTreeSet<String> = c.edges.iter().filter_map(|e| edge_items.get(e)).map(|it| outcome_name(&it.outcome)).collect();
         c.entries = names.into_iter().collect();
@@ -437,7 +451,7 @@ fn range_picture(
 /// Whether a vertex's signature graph is that of an edge of the same type: two
 /// Jacobi regions of one label `k`, equal to the edge class with the same
 /// regular counts (`crate::enumerate::edge::edge_signature`).
-fn edge_like(g: &RawSignature) -> bool {
+pub(crate) fn edge_like(g: &RawSignature) -> bool {
     if g.m() != 2 || g.jacobi[0].label != g.jacobi[1].label || g.jacobi[0].label >= crate::jacobi::BOUNDARY_LABEL {
         return false;
     }
@@ -540,10 +554,11 @@ fn jacobi_curves(
     sides: &dyn Sides,
     label: &dyn Fn(u32) -> Option<u8>,
     point_of_node: &HashMap<u32, u32>,
-) -> Result<Vec<JacobiCurve>> {
+) -> Result<(Vec<JacobiCurve>, Vec<u32>)> {
     let cx = mesh.complex();
     let arr = sides.arr();
     let n_arcs = arr.half_edges.len() / 2;
+    let mut curve_of_arc = vec![u32::MAX; n_arcs];
     let mut uf = UnionFind::new(n_arcs);
     let is_jacobi = |arc: usize| label(arr.half_edges[2 * arc].edge).is_some();
     // Arcs of one edge are consecutive, a → b.
@@ -584,16 +599,23 @@ fn jacobi_curves(
         let mut sheets = BTreeSet::new();
         let mut ends = BTreeSet::new();
         let mut labels = BTreeSet::new();
-        for &a in arcs {
+        let mut curve_sides: [Vec<u32>; 2] = [Vec::new(), Vec::new()];
+        for (i, &a) in arcs.iter().enumerate() {
+            curve_of_arc[a] = curves.len() as u32;
             let h = 2 * a;
             let e = arr.half_edges[h].edge;
             edges.insert(e);
             labels.insert(label(e).unwrap_or(0));
             let [x, y] = cx.edges()[e as usize];
-            for side in [h as u32, h as u32 + 1] {
+            for (k, side) in [h as u32, h as u32 + 1].into_iter().enumerate() {
                 for (c, comp) in sides.comps(side).iter().enumerate() {
                     if comp.touches(tris, x, y) {
                         sheets.insert(sides.sheet(side, c));
+                        // The attachments are the same all along the curve (it
+                        // meets no 0-sheet); its first arc gives them.
+                        if i == 0 {
+                            curve_sides[k].push(sides.sheet(side, c));
+                        }
                     }
                 }
             }
@@ -612,11 +634,28 @@ fn jacobi_curves(
             edges: edges.into_iter().collect(),
             arcs: arcs.len(),
             sheets: sheets.into_iter().collect(),
+            sides: curve_sides.map(|mut v| {
+                v.sort_unstable();
+                v
+            }),
             ends: ends.into_iter().collect(),
             entries: Vec::new(),
         });
     }
-    Ok(curves)
+    Ok((curves, curve_of_arc))
+}
+
+/// The half-edge leaving `node` along ray `r` of its sectors (whose rays run
+/// along `edges`): at a vertex image the arrangement's half-edge along that edge
+/// (the traversal's sectors list every edge, the arrangement only its Jacobi and
+/// connector edges); at a crossing the sectors are the rotation itself.
+fn ray_half_edge(arr: &Arrangement, node: u32, edges: &[u32], r: usize) -> Result<u32> {
+    let rot = &arr.rotation[node as usize];
+    match arr.nodes[node as usize] {
+        Node::Vertex(_) => rot.iter().copied().find(|&h| arr.half_edges[h as usize].edge == edges[r]),
+        Node::Crossing { .. } => rot.get(r).copied(),
+    }
+    .ok_or_else(|| Error::Internal(format!("node {node}: no half-edge along ray {r}")))
 }
 
 fn s_method(m: Method) -> &'static str {
@@ -627,7 +666,7 @@ fn s_method(m: Method) -> &'static str {
 }
 
 /// An outcome as one word: the entry id, `class:<id>`, or its name.
-fn outcome_name(o: &crate::classify::Outcome) -> String {
+pub(crate) fn outcome_name(o: &crate::classify::Outcome) -> String {
     match o {
         crate::classify::Outcome::Found(id) => id.clone(),
         crate::classify::Outcome::KnownClass { class, .. } => format!("class:{class}"),
@@ -636,7 +675,7 @@ fn outcome_name(o: &crate::classify::Outcome) -> String {
 }
 
 /// The exact area as a decimal with 12 significant digits and as a fraction.
-fn area_json(q: &Rational) -> Value {
+pub(crate) fn area_json(q: &Rational) -> Value {
     json!({"decimal": q.to_f64().map(|x| format!("{x:.12e}")), "exact": q.to_string()})
 }
 

@@ -37,6 +37,8 @@ pub struct WalkRegion {
 pub struct Walk {
     pub graph: RawSignature,
     pub regions: Vec<WalkRegion>,
+    /// The ray (index into the sectors' `edges`) of each Jacobi region `J_t`.
+    pub rays: Vec<u32>,
 }
 
 /// The sectors round a node, counterclockwise: ray `i` runs along edge
@@ -213,5 +215,5 @@ pub fn walk(
         regions.push(WalkRegion { label: Some(lab), sheets: passing });
     }
     graph.validate().map_err(|e| Error::Internal(format!("walk round {n}: {e}")))?;
-    Ok(Some(Walk { graph, regions }))
+    Ok(Some(Walk { graph, regions, rays: jac.iter().map(|&j| j as u32).collect() }))
 }

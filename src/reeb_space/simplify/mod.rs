@@ -1,0 +1,686 @@
+//! Simplifying a Reeb space through the catalogue's transitions (THEORY §9.4).
+//!
+//! One step removes the least important 2-sheet `S` below the goal whose
+//! removal is *permitted* everywhere on its boundary:
+//! * at every singular point whose walk shows `S`, the catalogue's rule of
+//!   THEORY §5 ([`crate::catalog::simplify::remove_sheets`], every node of `S` at
+//!   once) must leave an entry of the catalogue, a regular point, or nothing (the
+//!   point belonged to `S` alone);
+//! * along every Jacobi curve `S` is attached to, the same rule on the curve's
+//!   edge neighbourhood must leave an edge entry, a regular sheet (the curve
+//!   vanishes, and the two sheets across it merge), or nothing.
+//!
+//! A removal that is not permitted somewhere leaves `S` in place, and
+//! [`Blocked`] says where and why; it is tried again once a later removal
+//! changes a point or curve it meets.
+//!
+//! **Checked after every step** ([`recompute`]): the walk of every singular point
+//! the step touched is recomputed from the simplified complex itself — its
+//! original walk, with the nodes of removed sheets deleted, the Jacobi regions
+//! of vanished curves dissolved and the sheets named by the merges that the
+//! *curves* decided — and its canonical graph must be the one the point's
+//! transition gave. The two agree only if the local rule and the global gluing
+//! do (proofs/global-simplification.md, "Local and global removal"). A disagreement is
+//! an error, not a result.
+//!
+//! Marked kinds (a point or curve whose fibers reach `∂M`) have no decided
+//! transitions in this catalogue; a sheet meeting one is blocked there.
+//!
+//! Complexity: a heap of sheets by measure; a step costs the walks of the
+//! points on the sheet's boundary, one removal and one lookup each, plus the
+//! merges (smaller sets into larger).
+
+pub mod measure;
+pub mod recompute;
+
+use std::cmp::Reverse;
+use std::collections::{BTreeSet, BinaryHeap};
+
+use crate::bivariate::exact::Rational;
+use crate::catalog::lookup::Index;
+use crate::catalog::simplify::{remove_sheets, Removal};
+use crate::error::{Error, Result};
+use crate::jacobi::BOUNDARY_LABEL;
+use crate::signature::RawSignature;
+use crate::union_find::UnionFind;
+
+use super::{Fibers, ReebSpace};
+pub use measure::{Goal, Measure};
+use recompute::{project, Projected};
+
+/// What a removal does at one singular point.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum PointChange {
+    /// It stays singular, now with this entry's neighbourhood (every entry id
+    /// with the result's canonical graph, of any kind).
+    Entry(Vec<String>),
+    /// Its neighbourhood became that of a point on a Jacobi curve (an edge
+    /// entry; a vertex the curve passes, or a crossing one of whose edges became
+    /// regular): it is no 0-sheet any more, and its two curves join.
+    Passage(Vec<String>),
+    /// It became a regular point of one sheet.
+    Regular,
+    /// Nothing is left there: every sheet through it was removed.
+    Gone,
+}
+
+/// One step of the hierarchy.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Step {
+    /// The sheet removed: the least input id among the sheets merged into it.
+    pub sheet: u32,
+    /// Its measure when it was removed.
+    pub measure: Rational,
+    /// The singular points on its boundary (input ids), what each was and became.
+    pub points: Vec<(u32, String, PointChange)>,
+    /// The Jacobi curves (input ids) that vanished.
+    pub curves: Vec<u32>,
+    /// The pairs of sheets (least input ids) merged across them.
+    pub merges: Vec<[u32; 2]>,
+    /// Sheets left after the step.
+    pub sheets_left: usize,
+}
+
+/// A sheet below the goal whose removal is not permitted (at the end).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Blocked {
+    pub sheet: u32,
+    pub measure: Rational,
+    /// Where and why, one line each.
+    pub reasons: Vec<String>,
+}
+
+/// The result: the hierarchy of removals and the simplified Reeb space.
+#[derive(Clone, Debug)]
+pub struct Simplification {
+    pub goal: Goal,
+    pub steps: Vec<Step>,
+    pub blocked: Vec<Blocked>,
+    /// How many point walks were recomputed from the complex and compared.
+    pub checked: usize,
+    /// The simplified Reeb space, in the same form as the input (ids renumbered;
+    /// [`Simplified::sheet_of`] maps input sheets to its sheets).
+    pub reeb: ReebSpace,
+    pub map: Simplified,
+}
+
+/// How the input's cells map to the simplified Reeb space's.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Simplified {
+    /// Per input sheet: its sheet in the simplified space, `None` if removed.
+    pub sheet_of: Vec<Option<u32>>,
+    /// Per input sheet removed: the simplified sheet its domain region goes to
+    /// (the largest neighbour by the measure when it was removed, as TTK gives a
+    /// removed sheet's tetrahedra to its largest neighbour), `None` when it had
+    /// no neighbour left (a whole component removed).
+    pub absorbed_by: Vec<Option<u32>>,
+    /// Per input curve: its curve in the simplified space, `None` if it vanished.
+    pub curve_of: Vec<Option<u32>>,
+    /// Per input point: its point in the simplified space, `None` if it is none.
+    pub point_of: Vec<Option<u32>>,
+}
+
+/// The complex while sheets are removed. Sheets, curves and points keep their
+/// input ids; merged sheets (curves) are classes of a union-find.
+struct State<'a> {
+    rs: &'a ReebSpace,
+    sheets: UnionFind,
+    /// Per sheet class root: removed.
+    removed: Vec<bool>,
+    /// Per sheet class root: its measure.
+    measure: Vec<Rational>,
+    /// Per sheet class root: the points and curves whose neighbourhood shows it.
+    points_of: Vec<BTreeSet<u32>>,
+    curves_of: Vec<BTreeSet<u32>>,
+    /// Per class root: the least input id (the name in the output).
+    least: Vec<u32>,
+    /// Per class root: a sheet meets `∂M` (marked neighbourhoods).
+    arcs: Vec<bool>,
+    curves: UnionFind,
+    curve_alive: Vec<bool>,
+    /// Per curve class root: attached sheets per side (input ids, resolved on use).
+    sides: Vec<[Vec<u32>; 2]>,
+    point_alive: Vec<bool>,
+    /// Per point: its walk in the current complex (labels: input sheet ids).
+    walks: Vec<super::walk::Walk>,
+    ray_curves: Vec<Vec<u32>>,
+    outcome: Vec<String>,
+    alive_sheets: usize,
+    /// Per sheet class root: the neighbourhood changed since it was blocked.
+    version: Vec<u32>,
+}
+
+/// What a permitted removal will do.
+struct Plan {
+    points: Vec<(u32, PointChange, Option<RawSignature>)>,
+    curves: Vec<(u32, CurveChange)>,
+}
+
+enum CurveChange {
+    Stays([Vec<u32>; 2]),
+    /// Vanishes; the two sheets across it (roots) merge.
+    Merges(u32, u32),
+    Gone,
+}
+
+/// Simplifies `rs` toward `goal`, naming every new neighbourhood in `cat`.
+pub fn simplify(rs: &ReebSpace, cat: &Index, goal: &Goal) -> Result<Simplification> {
+    let mut st = State::new(rs, goal)?;
+    let mut heap: BinaryHeap<Reverse<(Rational, u32, u32)>> = BinaryHeap::new();
+    for s in 0..rs.sheets.len() as u32 {
+        heap.push(Reverse((st.measure[s as usize].clone(), s, 0)));
+    }
+    let mut steps = Vec::new();
+    let mut blocked: Vec<Option<Blocked>> = vec![None; rs.sheets.len()];
+    let mut checked = 0;
+    while let Some(Reverse((m, s, v))) = heap.pop() {
+        if st.sheets.find(s) != s || st.removed[s as usize] || v != st.version[s as usize] || m != st.measure[s as usize] {
+            continue;
+        }
+        if !goal.wants(&m, st.alive_sheets) {
+            // The heap is in measure order and the sheets left only get fewer:
+            // nothing after this is wanted either.
+            break;
+        }
+        match st.plan(s, cat)? {
+            Err(reasons) => blocked[s as usize] = Some(Blocked { sheet: st.least[s as usize], measure: m, reasons }),
+            Ok(plan) => {
+                blocked[s as usize] = None;
+                let (step, touched, check) = st.apply(s, m, plan)?;
+                checked += check;
+                for r in touched {
+                    let r = st.sheets.find(r);
+                    if !st.removed[r as usize] {
+                        st.version[r as usize] += 1;
+                        blocked[r as usize] = None;
+                        heap.push(Reverse((st.measure[r as usize].clone(), r, st.version[r as usize])));
+                    }
+                }
+                steps.push(step);
+            }
+        }
+    }
+    // Every point is recomputed once more from the input walks, at the end.
+    checked += st.check_all()?;
+    let (reeb, map) = st.output();
+    let mut blocked: Vec<Blocked> = blocked.into_iter().flatten().collect();
+    blocked.sort_by(|a, b| (&a.measure, a.sheet).cmp(&(&b.measure, b.sheet)));
+    Ok(Simplification { goal: goal.clone(), steps, blocked, checked, reeb, map })
+}
+
+impl<'a> State<'a> {
+    fn new(rs: &'a ReebSpace, goal: &Goal) -> Result<State<'a>> {
+        let n = rs.sheets.len();
+        let measure = rs.sheets.iter().map(|s| goal.measure().of(s)).collect::<Result<Vec<_>>>()?;
+        let mut points_of = vec![BTreeSet::new(); n];
+        let mut curves_of = vec![BTreeSet::new(); n];
+        for p in &rs.points {
+            for r in p.walk.regions.iter() {
+                for &s in &r.sheets {
+                    points_of[s as usize].insert(p.id);
+                }
+            }
+        }
+        for c in &rs.curves {
+            for &s in c.sides.iter().flatten() {
+                curves_of[s as usize].insert(c.id);
+            }
+        }
+        Ok(State {
+            rs,
+            sheets: UnionFind::new(n),
+            removed: vec![false; n],
+            measure,
+            points_of,
+            curves_of,
+            least: (0..n as u32).collect(),
+            arcs: rs.sheets.iter().map(|s| s.fibers == Fibers::Arcs).collect(),
+            curves: UnionFind::new(rs.curves.len()),
+            curve_alive: vec![true; rs.curves.len()],
+            sides: rs.curves.iter().map(|c| c.sides.clone()).collect(),
+            point_alive: vec![true; rs.points.len()],
+            walks: rs.points.iter().map(|p| p.walk.clone()).collect(),
+            ray_curves: rs.points.iter().map(|p| p.ray_curves.clone()).collect(),
+            outcome: rs.points.iter().map(|p| super::outcome_name(&p.item.outcome)).collect(),
+            alive_sheets: n,
+            version: vec![0; n],
+        })
+    }
+
+    /// The plan of removing sheet class `s`, or why it is not permitted.
+    fn plan(&mut self, s: u32, cat: &Index) -> Result<std::result::Result<Plan, Vec<String>>> {
+        let mut reasons = Vec::new();
+        let mut plan = Plan { points: Vec::new(), curves: Vec::new() };
+        for p in self.points_of[s as usize].clone() {
+            if !self.point_alive[p as usize] {
+                continue;
+            }
+            let item = &self.rs.points[p as usize].item;
+            let at = format!("P{p} ({}, {})", item.simplex, self.outcome[p as usize]);
+            let w = &self.walks[p as usize];
+            let mut nodes = Vec::new();
+            let mut marked = item.kind.is_marked();
+            for (t, r) in w.regions.iter().step_by(2).enumerate() {
+                for (k, &x) in r.sheets.iter().enumerate() {
+                    let root = self.sheets.find(x);
+                    marked |= self.arcs[root as usize];
+                    if root == s {
+                        nodes.push((t, k));
+                    }
+                }
+            }
+            if nodes.is_empty() {
+                continue;
+            }
+            if marked {
+                reasons.push(format!("{at}: its fibers reach the boundary, and {}", crate::catalog::simplify::MARKED_NOT_DECIDED));
+                continue;
+            }
+            let removal = remove_sheets(&w.graph, &nodes)
+                .ok_or_else(|| Error::Internal(format!("{at}: the sheet's nodes {nodes:?} are not in its walk")))?;
+            match removal {
+                Removal::Graph(g) => {
+                    let ids = entries_of(cat, &g)?;
+                    if ids.is_empty() {
+                        reasons.push(format!("{at}: the removal leaves {}, which is no entry", g.to_text()));
+                    } else if super::edge_like(&g) {
+                        plan.points.push((p, PointChange::Passage(ids), Some(g)));
+                    } else {
+                        plan.points.push((p, PointChange::Entry(ids), Some(g)));
+                    }
+                }
+                Removal::Sheets(1) => plan.points.push((p, PointChange::Regular, None)),
+                Removal::Sheets(0) => plan.points.push((p, PointChange::Gone, None)),
+                Removal::Sheets(c) => reasons.push(format!("{at}: the removal leaves {c} sheets through one point")),
+                Removal::NotLocal => reasons.push(format!("{at}: a Jacobi region loses its singular point without becoming regular")),
+            }
+        }
+        for c in self.curves_of[s as usize].clone() {
+            let c = self.curves.find(c);
+            if !self.curve_alive[c as usize] || plan.curves.iter().any(|(x, _)| *x == c) {
+                continue;
+            }
+            let label = self.rs.curves[c as usize].label;
+            let at = format!("curve {c} ({})", crate::jacobi::label_text(label));
+            let sides: [Vec<u32>; 2] = self.sides[c as usize].clone().map(|v| v.into_iter().map(|x| self.sheets.find(x)).collect());
+            let gone: [usize; 2] = [0, 1].map(|i| sides[i].iter().filter(|&&x| x == s).count());
+            if gone == [0, 0] {
+                continue;
+            }
+            if label >= BOUNDARY_LABEL || sides.iter().flatten().any(|&x| self.arcs[x as usize]) {
+                reasons.push(format!("{at}: it lies on or reaches the boundary, and {}", crate::catalog::simplify::MARKED_NOT_DECIDED));
+                continue;
+            }
+            let graph = crate::enumerate::edge::edge_signature(label, sides[0].len() as u32, sides[1].len() as u32);
+            let nodes: Vec<(usize, usize)> = (0..2).flat_map(|i| (0..gone[i]).map(move |k| (i, k))).collect();
+            let left: [Vec<u32>; 2] = sides.clone().map(|v| v.into_iter().filter(|&x| x != s).collect());
+            match remove_sheets(&graph, &nodes).ok_or_else(|| Error::Internal(format!("{at}: no such nodes")))? {
+                Removal::Graph(g) => {
+                    if entries_of(cat, &g)?.is_empty() {
+                        reasons.push(format!("{at}: the removal leaves {}, which is no edge entry", g.to_text()));
+                    } else {
+                        plan.curves.push((c, CurveChange::Stays(left)));
+                    }
+                }
+                Removal::Sheets(1) => plan.curves.push((c, CurveChange::Merges(left[0][0], left[1][0]))),
+                Removal::Sheets(0) => plan.curves.push((c, CurveChange::Gone)),
+                Removal::Sheets(n) => reasons.push(format!("{at}: the removal leaves {n} sheets")),
+                Removal::NotLocal => reasons.push(format!("{at}: it loses its singular point without becoming regular")),
+            }
+        }
+        Ok(if reasons.is_empty() { Ok(plan) } else { Err(reasons) })
+    }
+
+    /// Applies a permitted plan; returns the step, the sheets whose neighbourhood
+    /// changed, and how many walks were recomputed and compared.
+    fn apply(&mut self, s: u32, m: Rational, plan: Plan) -> Result<(Step, Vec<u32>, usize)> {
+        self.removed[s as usize] = true;
+        self.alive_sheets -= 1;
+        let mut touched: BTreeSet<u32> = BTreeSet::new();
+        let mut step = Step { sheet: self.least[s as usize], measure: m, points: Vec::new(), curves: Vec::new(), merges: Vec::new(), sheets_left: 0 };
+        for (c, change) in plan.curves {
+            match change {
+                CurveChange::Stays(sides) => self.sides[c as usize] = sides,
+                CurveChange::Gone => {
+                    self.curve_alive[c as usize] = false;
+                    step.curves.push(c);
+                }
+                CurveChange::Merges(a, b) => {
+                    self.curve_alive[c as usize] = false;
+                    step.curves.push(c);
+                    let (a, b) = (self.sheets.find(a), self.sheets.find(b));
+                    if a != b {
+                        step.merges.push([self.least[a as usize], self.least[b as usize]]);
+                        self.merge_sheets(a, b);
+                    }
+                }
+            }
+        }
+        for &(p, ref change, _) in &plan.points {
+            if let PointChange::Passage(_) = change {
+                let rays = &self.ray_curves[p as usize];
+                let ends: Vec<u32> = rays.iter().map(|&c| self.curves.find(c)).filter(|&c| self.curve_alive[c as usize]).collect();
+                let [a, b] = ends[..] else {
+                    return Err(Error::Internal(format!("P{p}: a passage with {} Jacobi regions", ends.len())));
+                };
+                let key = |st: &mut State, c: u32| -> Vec<u32> {
+                    let mut v: Vec<u32> = st.sides[c as usize].iter().flatten().map(|&x| st.sheets.find(x)).collect();
+                    v.sort_unstable();
+                    v
+                };
+                if key(self, a) != key(self, b) {
+                    return Err(Error::Internal(format!("P{p} became a passage, but its two curves carry different sheets")));
+                }
+                if a != b {
+                    // Both carry the same sheets (checked above): the root keeps its sides.
+                    let r = self.curves.union_roots(a, b);
+                    self.curve_alive[r as usize] = self.curve_alive[a as usize] && self.curve_alive[b as usize];
+                }
+            }
+        }
+        let mut checked = 0;
+        for (p, change, graph) in plan.points {
+            for r in &self.walks[p as usize].regions {
+                touched.extend(r.sheets.iter().copied());
+            }
+            let from = self.outcome[p as usize].clone();
+            let recomputed = self.recompute(p)?;
+            checked += 1;
+            let agree = match (&change, &recomputed, &graph) {
+                (PointChange::Entry(_) | PointChange::Passage(_), Projected::Walk(w, _), Some(g)) => w.graph.canonical() == *g,
+                (PointChange::Regular, Projected::Cycles(1), _) | (PointChange::Gone, Projected::Cycles(0), _) => true,
+                _ => false,
+            };
+            if !agree {
+                return Err(Error::Internal(format!(
+                    "removing sheet {}: at P{p} the catalogue's transition gives {change:?}, the simplified complex {}",
+                    self.least[s as usize],
+                    recomputed.describe()
+                )));
+            }
+            match (&change, recomputed) {
+                (PointChange::Entry(ids), Projected::Walk(w, rays)) => {
+                    self.outcome[p as usize] = ids[0].clone();
+                    self.walks[p as usize] = w;
+                    self.ray_curves[p as usize] = rays;
+                }
+                _ => self.point_alive[p as usize] = false,
+            }
+            step.points.push((p, from, change));
+        }
+        for c in self.curves_of[s as usize].clone() {
+            let c = self.curves.find(c);
+            for &x in self.sides[c as usize].iter().flatten() {
+                touched.insert(x);
+            }
+        }
+        step.sheets_left = self.alive_sheets;
+        Ok((step, touched.into_iter().collect(), checked))
+    }
+
+    fn merge_sheets(&mut self, a: u32, b: u32) {
+        let r = self.sheets.union_roots(a, b);
+        let o = if r == a { b } else { a };
+        let (ro, oo) = (r as usize, o as usize);
+        let om = std::mem::replace(&mut self.measure[oo], Rational::from_integer(0.into()));
+        self.measure[ro] += om;
+        let (op, oc) = (std::mem::take(&mut self.points_of[oo]), std::mem::take(&mut self.curves_of[oo]));
+        self.points_of[ro].extend(op);
+        self.curves_of[ro].extend(oc);
+        self.least[ro] = self.least[ro].min(self.least[oo]);
+        self.arcs[ro] |= self.arcs[oo];
+        self.alive_sheets -= 1;
+    }
+
+    /// Point `p`'s walk recomputed from the complex (its input walk and the
+    /// current sheets and curves).
+    fn recompute(&mut self, p: u32) -> Result<Projected> {
+        let pt = &self.rs.points[p as usize];
+        let (sheets, removed, curves, alive) = (&mut self.sheets, &self.removed, &mut self.curves, &self.curve_alive);
+        project(
+            &pt.walk,
+            &pt.ray_curves,
+            &mut |x| {
+                let r = sheets.find(x);
+                (!removed[r as usize]).then_some(r)
+            },
+            &mut |c| {
+                let r = curves.find(c);
+                alive[r as usize].then_some(r)
+            },
+        )
+        .map_err(|e| Error::Internal(format!("P{p}: {e}")))
+    }
+
+    /// Every point still singular recomputed from the complex and compared with
+    /// the walk its transitions left.
+    fn check_all(&mut self) -> Result<usize> {
+        let mut n = 0;
+        for p in 0..self.rs.points.len() as u32 {
+            let rec = self.recompute(p)?;
+            let ok = match (&rec, self.point_alive[p as usize]) {
+                (Projected::Walk(w, _), true) => w.graph.canonical() == self.walks[p as usize].graph.canonical(),
+                (Projected::Cycles(_), false) => true,
+                // A point that became a passage keeps Jacobi regions.
+                (Projected::Walk(..), false) => true,
+                (Projected::Cycles(_), true) => false,
+            };
+            if !ok {
+                return Err(Error::Internal(format!("P{p}: the simplified complex reads {}, the transitions left another walk", rec.describe())));
+            }
+            n += 1;
+        }
+        Ok(n)
+    }
+
+    /// The simplified Reeb space and the map from the input's cells.
+    fn output(mut self) -> (ReebSpace, Simplified) {
+        let rs = self.rs;
+        let n = rs.sheets.len();
+        let mut map = Simplified { sheet_of: vec![None; n], absorbed_by: vec![None; n], curve_of: vec![None; rs.curves.len()], point_of: vec![None; rs.points.len()] };
+        let roots: Vec<u32> = (0..n as u32).map(|s| self.sheets.find(s)).collect();
+        // Simplified sheets in order of their least input id.
+        let mut new_id = vec![u32::MAX; n];
+        let mut sheets: Vec<super::Sheet> = Vec::new();
+        for s in 0..n {
+            let r = roots[s] as usize;
+            if self.removed[r] {
+                continue;
+            }
+            if new_id[r] == u32::MAX {
+                new_id[r] = sheets.len() as u32;
+                let mut sh = rs.sheets[s].clone();
+                sh.id = new_id[r];
+                sh.faces = 0;
+                sh.area = Rational::from_integer(0.into());
+                sh.tets = rs.sheets[s].tets.as_ref().map(|_| Vec::new());
+                sheets.push(sh);
+            }
+            let out = &mut sheets[new_id[r] as usize];
+            out.faces += rs.sheets[s].faces;
+            out.area += &rs.sheets[s].area;
+            if rs.sheets[s].fibers == Fibers::Arcs {
+                out.fibers = Fibers::Arcs;
+            }
+            if let (Some(t), Some(add)) = (out.tets.as_mut(), rs.sheets[s].tets.as_ref()) {
+                t.extend(add);
+            }
+            map.sheet_of[s] = Some(new_id[r]);
+        }
+        for sh in &mut sheets {
+            if let Some(t) = sh.tets.as_mut() {
+                t.sort_unstable();
+                t.dedup();
+            }
+        }
+        let live = |x: u32, roots: &[u32], removed: &[bool], new_id: &[u32]| -> Option<u32> {
+            let r = roots[x as usize] as usize;
+            (!removed[r]).then(|| new_id[r])
+        };
+        // A removed sheet's domain region goes to its largest live neighbour.
+        for s in 0..n {
+            if map.sheet_of[s].is_some() {
+                continue;
+            }
+            let neighbours = rs.points.iter().filter(|p| p.walk.regions.iter().any(|r| r.sheets.contains(&(s as u32)))).flat_map(|p| p.walk.regions.iter().flat_map(|r| r.sheets.iter().copied()));
+            let along = rs.curves.iter().filter(|c| c.sheets.contains(&(s as u32))).flat_map(|c| c.sheets.iter().copied());
+            map.absorbed_by[s] = neighbours
+                .chain(along)
+                .filter_map(|x| live(x, &roots, &self.removed, &new_id))
+                .max_by(|a, b| (&sheets[*a as usize].area, Reverse(*a)).cmp(&(&sheets[*b as usize].area, Reverse(*b))));
+        }
+        // Curves: live classes, in order of their least input id.
+        let mut curves: Vec<super::JacobiCurve> = Vec::new();
+        let mut curve_new = vec![u32::MAX; rs.curves.len()];
+        for c in 0..rs.curves.len() {
+            let r = self.curves.find(c as u32) as usize;
+            if !self.curve_alive[r] {
+                continue;
+            }
+            if curve_new[r] == u32::MAX {
+                curve_new[r] = curves.len() as u32;
+                let sides = self.sides[r].clone().map(|v| {
+                    let mut v: Vec<u32> = v.into_iter().filter_map(|x| live(x, &roots, &self.removed, &new_id)).collect();
+                    v.sort_unstable();
+                    v
+                });
+                let mut all: Vec<u32> = sides.iter().flatten().copied().collect();
+                all.sort_unstable();
+                all.dedup();
+                curves.push(super::JacobiCurve { id: curve_new[r], label: rs.curves[c].label, edges: Vec::new(), arcs: 0, sheets: all, sides, ends: Vec::new(), entries: Vec::new() });
+            }
+            let out = &mut curves[curve_new[r] as usize];
+            out.edges.extend(&rs.curves[c].edges);
+            out.arcs += rs.curves[c].arcs;
+            out.entries.extend(rs.curves[c].entries.iter().cloned());
+            map.curve_of[c] = Some(curve_new[r]);
+        }
+        // Points still singular.
+        let mut points: Vec<super::SingularPoint> = Vec::new();
+        for p in 0..rs.points.len() {
+            if !self.point_alive[p] {
+                continue;
+            }
+            let mut pt = rs.points[p].clone();
+            pt.id = points.len() as u32;
+            let mut walk = self.walks[p].clone();
+            for r in &mut walk.regions {
+                for x in &mut r.sheets {
+                    *x = live(*x, &roots, &self.removed, &new_id).unwrap_or(u32::MAX);
+                }
+            }
+            pt.ray_curves = self.ray_curves[p].iter().map(|&c| curve_new[self.curves.find(c) as usize]).collect();
+            pt.local_signature = walk.graph.canonical().to_text();
+            if self.outcome[p] != super::outcome_name(&pt.item.outcome) {
+                pt.item.outcome = crate::classify::Outcome::Found(self.outcome[p].clone());
+                pt.item.signature = pt.local_signature.clone();
+            }
+            pt.walk = walk;
+            pt.curves = pt.ray_curves.clone();
+            pt.curves.sort_unstable();
+            pt.curves.dedup();
+            map.point_of[p] = Some(pt.id);
+            points.push(pt);
+        }
+        for c in &mut curves {
+            c.edges.sort_unstable();
+            c.edges.dedup();
+            c.entries.sort();
+            c.entries.dedup();
+        }
+        for pt in &points {
+            for &c in &pt.curves {
+                curves[c as usize].ends.push(pt.id);
+            }
+        }
+        for c in &mut curves {
+            c.ends.sort_unstable();
+            c.ends.dedup();
+        }
+        let mut range = rs.range.clone();
+        range.faces = range
+            .faces
+            .into_iter()
+            .filter_map(|(poly, ids)| {
+                let ids: Vec<u32> = ids.into_iter().filter_map(|x| live(x, &roots, &self.removed, &new_id)).collect();
+                (!ids.is_empty()).then_some((poly, ids))
+            })
+            .collect();
+        range.arcs = range
+            .arcs
+            .into_iter()
+            .filter_map(|(a, b, l, c)| {
+                if c == u32::MAX {
+                    return None;
+                }
+                let r = self.curves.find(c) as usize;
+                self.curve_alive[r].then(|| (a, b, l, curve_new[r]))
+            })
+            .collect();
+        range.points = (0..rs.points.len()).filter(|&p| self.point_alive[p]).map(|p| rs.range.points[p]).collect();
+        let mut stats = rs.stats.clone();
+        stats.jacobi_edges = curves.iter().map(|c| c.edges.len()).sum();
+        (ReebSpace { sheets, curves, points, stats, range }, map)
+    }
+}
+
+/// Every entry whose canonical graph is `g` (canonical), or the edge-class
+/// theorem's entry beyond the file's edge bound.
+fn entries_of(cat: &Index, g: &RawSignature) -> Result<Vec<String>> {
+    let ids: Vec<String> = cat.by_canonical(g)?.into_iter().map(|e| e.id.clone()).collect();
+    if !ids.is_empty() || g.m() != 2 || g.jacobi[0].label != g.jacobi[1].label {
+        return Ok(ids);
+    }
+    Ok(cat.theorem_edge_entry(u32::from(g.jacobi[0].label), g)?.into_iter().map(|e| e.id).collect())
+}
+
+impl PointChange {
+    /// One word: the first result entry's id, `passage:<id>`, `regular` or `gone`.
+    pub fn name(&self) -> String {
+        match self {
+            PointChange::Entry(ids) => ids[0].clone(),
+            PointChange::Passage(ids) => format!("passage:{}", ids[0]),
+            PointChange::Regular => "regular".into(),
+            PointChange::Gone => "gone".into(),
+        }
+    }
+}
+
+/// The hierarchy as JSON (docs/REEB_SPACE.md, "Simplification"): the goal, every
+/// step in order, the sheets left in place with their reasons, and the maps from
+/// the input Reeb space's ids (`input`) to the simplified one's.
+pub fn simplification_json(s: &Simplification, input: &ReebSpace) -> serde_json::Value {
+    use serde_json::json;
+    let steps: Vec<serde_json::Value> = s
+        .steps
+        .iter()
+        .map(|t| {
+            json!({
+                "sheet": t.sheet,
+                "measure": super::area_json(&t.measure),
+                "points": t.points.iter().map(|(p, from, to)| json!({"point": p, "from": from, "to": to.name()})).collect::<Vec<_>>(),
+                "curves_vanished": t.curves,
+                "merges": t.merges,
+                "sheets_left": t.sheets_left,
+            })
+        })
+        .collect();
+    let blocked: Vec<serde_json::Value> = s
+        .blocked
+        .iter()
+        .map(|b| json!({"sheet": b.sheet, "measure": super::area_json(&b.measure), "reasons": b.reasons}))
+        .collect();
+    json!({
+        "goal": s.goal.describe(),
+        "measure": s.goal.measure().name(),
+        "input": {"sheets": input.sheets.len(), "curves": input.curves.len(), "points": input.points.len()},
+        "output": {"sheets": s.reeb.sheets.len(), "curves": s.reeb.curves.len(), "points": s.reeb.points.len()},
+        "recomputed_walks": s.checked,
+        "steps": steps,
+        "blocked": blocked,
+        "sheet_of": s.map.sheet_of,
+        "absorbed_by": s.map.absorbed_by,
+        "curve_of": s.map.curve_of,
+        "point_of": s.map.point_of,
+    })
+}
