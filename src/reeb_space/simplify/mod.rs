@@ -185,6 +185,13 @@ pub fn simplify(rs: &ReebSpace, cat: &Index, goal: &Goal) -> Result<Simplificati
         match st.plan(s, cat)? {
             Err(reasons) => blocked[s as usize] = Some(Blocked { sheet: st.least[s as usize], measure: m, reasons }),
             Ok(plan) => {
+                if let Goal::Keep { sheets, .. } = goal {
+                    // Merges across vanished curves also take sheets away: a
+                    // removal that would leave fewer than asked for is skipped.
+                    if st.alive_sheets < sheets + 1 + st.merges_of(&plan) {
+                        continue;
+                    }
+                }
                 blocked[s as usize] = None;
                 let (step, touched, check) = st.apply(s, m, plan)?;
                 checked += check;
@@ -206,6 +213,39 @@ pub fn simplify(rs: &ReebSpace, cat: &Index, goal: &Goal) -> Result<Simplificati
     let mut blocked: Vec<Blocked> = blocked.into_iter().flatten().collect();
     blocked.sort_by(|a, b| (&a.measure, a.sheet).cmp(&(&b.measure, b.sheet)));
     Ok(Simplification { goal: goal.clone(), steps, blocked, checked, reeb, map })
+}
+
+/// Tries to remove the sheets `order` (input ids) one after the other, each once
+/// (a sheet merged into an earlier one, or removed with it, is skipped): the
+/// hierarchy of a given order, with the same checks as [`simplify`]. Removals of
+/// sheets whose boundaries share no point or curve commute (THEORY §9.4
+/// **[check]**; tests/simplification.rs).
+pub fn remove_in_order(rs: &ReebSpace, cat: &Index, order: &[u32]) -> Result<Simplification> {
+    let goal = Goal::Keep { measure: Measure::Area, sheets: 0 };
+    let mut st = State::new(rs, &goal)?;
+    let (mut steps, mut blocked, mut checked) = (Vec::new(), Vec::new(), 0);
+    let mut tried = vec![false; rs.sheets.len()];
+    for &s in order {
+        if s as usize >= rs.sheets.len() {
+            return Err(Error::Input(format!("sheet {s}: the Reeb space has {} sheets", rs.sheets.len())));
+        }
+        let r = st.sheets.find(s);
+        if st.removed[r as usize] || std::mem::replace(&mut tried[s as usize], true) {
+            continue;
+        }
+        let m = st.measure[r as usize].clone();
+        match st.plan(r, cat)? {
+            Err(reasons) => blocked.push(Blocked { sheet: st.least[r as usize], measure: m, reasons }),
+            Ok(plan) => {
+                let (step, _, check) = st.apply(r, m, plan)?;
+                checked += check;
+                steps.push(step);
+            }
+        }
+    }
+    checked += st.check_all()?;
+    let (reeb, map) = st.output();
+    Ok(Simplification { goal, steps, blocked, checked, reeb, map })
 }
 
 impl<'a> State<'a> {
@@ -416,6 +456,30 @@ impl<'a> State<'a> {
         }
         step.sheets_left = self.alive_sheets;
         Ok((step, touched.into_iter().collect(), checked))
+    }
+
+    /// How many sheets the plan's merges join away (a chain of merges counts
+    /// each link).
+    fn merges_of(&mut self, plan: &Plan) -> usize {
+        let mut joined: Vec<(u32, u32)> = Vec::new();
+        let mut root = std::collections::HashMap::new();
+        fn find(root: &mut std::collections::HashMap<u32, u32>, mut x: u32) -> u32 {
+            while let Some(&y) = root.get(&x) {
+                x = y;
+            }
+            x
+        }
+        for (_, change) in &plan.curves {
+            if let CurveChange::Merges(a, b) = *change {
+                let (a, b) = (self.sheets.find(a), self.sheets.find(b));
+                let (a, b) = (find(&mut root, a), find(&mut root, b));
+                if a != b {
+                    root.insert(a, b);
+                    joined.push((a, b));
+                }
+            }
+        }
+        joined.len()
     }
 
     fn merge_sheets(&mut self, a: u32, b: u32) {
