@@ -96,18 +96,22 @@ def _mesh_args(what, args):
     return args
 
 
-def reeb_space(*args, catalog=None):
-    """reeb_space(points, tetrahedra, f, g, *, catalog=None) -> dict
-    reeb_space(mesh, f_name, g_name, *, catalog=None) -> dict
+def reeb_space(*args, catalog=None, simplify=None, sheets=None):
+    """reeb_space(points, tetrahedra, f, g, *, catalog=None, simplify=None, sheets=None) -> dict
+    reeb_space(mesh, f_name, g_name, *, catalog=None, simplify=None, sheets=None) -> dict
 
     The Reeb space of a mesh with a bivariate map, as ``reebcat reeb-space --json``
     (docs/REEB_SPACE.md): ``sheets`` (exact areas as ``{"exact": "p/q", "decimal":
     ...}``), ``curves``, ``points`` (each with its census item and catalogue outcome),
-    ``stats`` and ``totals``. The arrays as for :func:`classify`.
+    ``stats`` and ``totals``. The arrays as for :func:`classify`. With
+    ``simplify="area:0.01"`` (sheets of smaller exact area removed) or ``sheets=N``
+    (keep N), the Reeb space simplified through the catalogue's transitions, with
+    its ``simplification`` (the hierarchy), as ``reeb-space --simplify``; that needs
+    a ``catalog``.
     """
     import json
 
-    return json.loads(_reeb_space(*_mesh_args("reeb_space", args), catalog=catalog))
+    return json.loads(_reeb_space(*_mesh_args("reeb_space", args), catalog=catalog, simplify=simplify, sheets=sheets))
 
 
 def classify(*args, catalog=None):

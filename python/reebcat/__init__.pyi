@@ -260,10 +260,13 @@ def classify(*args: Any, catalog: Optional[Catalog] = None) -> Census:
     bivariate map (``reebcat classify``). Vertex ids must have an integer dtype, the
     fields real values that convert to float64 exactly. Ctrl-C stops it."""
 
-def reeb_space(*args: Any, catalog: Optional[Catalog] = None) -> Dict[str, Any]:
-    """reeb_space(points, tetrahedra, f, g, *, catalog=None), or a MeshData or meshio.Mesh
-    with two field names: the Reeb space as the dict of ``reebcat reeb-space --json``.
-    Ctrl-C stops it."""
+def reeb_space(
+    *args: Any, catalog: Optional[Catalog] = None, simplify: Optional[str] = None, sheets: Optional[int] = None
+) -> Dict[str, Any]:
+    """reeb_space(points, tetrahedra, f, g, *, catalog=None, simplify=None, sheets=None), or a
+    MeshData or meshio.Mesh with two field names: the Reeb space as the dict of ``reebcat
+    reeb-space --json``; with ``simplify="area:T"`` or ``sheets=N`` simplified through the
+    catalogue's transitions (needs ``catalog``). Ctrl-C stops it."""
 
 def _reeb_space(
     points: npt.ArrayLike,
@@ -272,6 +275,8 @@ def _reeb_space(
     g: npt.ArrayLike,
     *,
     catalog: Optional[Catalog] = None,
+    simplify: Optional[str] = None,
+    sheets: Optional[int] = None,
 ) -> str:
     """The JSON text behind :func:`reeb_space`."""
 

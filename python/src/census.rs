@@ -307,13 +307,17 @@ pub fn classify(
     })
 }
 
-/// _reeb_space(points, tetrahedra, f, g, *, catalog=None) -> str
+/// _reeb_space(points, tetrahedra, f, g, *, catalog=None, simplify=None, sheets=None) -> str
 ///
 /// The Reeb space of the map as the JSON text of `reebcat reeb-space --json`
 /// without its `catalogue` and `ties_broken_symbolically` keys (the Python layer
-/// parses it); the arrays as for `classify`. Ctrl-C stops it.
+/// parses it); the arrays as for `classify`. With `simplify` (`"area:0.01"`) or
+/// `sheets` (keep N), the simplified Reeb space with its `simplification`, as
+/// `reeb-space --simplify` / `--sheets` (THEORY §9.4); that needs the catalogue.
+/// Ctrl-C stops it.
 #[pyfunction]
-#[pyo3(signature = (points, tetrahedra, f, g, *, catalog=None))]
+#[pyo3(signature = (points, tetrahedra, f, g, *, catalog=None, simplify=None, sheets=None))]
+#[allow(clippy::too_many_arguments)]
 pub fn _reeb_space(
     py: Python<'_>,
     points: &Bound<'_, PyAny>,
@@ -321,11 +325,31 @@ pub fn _reeb_space(
     f: &Bound<'_, PyAny>,
     g: &Bound<'_, PyAny>,
     catalog: Option<&Catalog>,
+    simplify: Option<&str>,
+    sheets: Option<usize>,
 ) -> PyResult<String> {
+    use reebcat::reeb_space::simplify::{simplification_json, Goal, Measure};
+    let goal = match (simplify, sheets) {
+        (Some(_), Some(_)) => return Err(err(reebcat::Error::Input("give simplify or sheets, not both".into()))),
+        (Some(t), None) => Some(Goal::parse(t).map_err(err)?),
+        (None, Some(n)) => Some(Goal::Keep { measure: Measure::Area, sheets: n }),
+        (None, None) => None,
+    };
+    if goal.is_some() && catalog.is_none() {
+        return Err(err(reebcat::Error::Input("simplifying needs the catalogue: its transitions decide every removal (catalog=Catalog.load(...))".into())));
+    }
     let MeshArgs { n_vertices, tets, f, g, index } = mesh_args(points, tetrahedra, f, g, catalog)?;
     interruptible(py, move |cancel| {
         let rs = reebcat::reeb_space::reeb_space_arrays(n_vertices, &tets, &f, &g, index.as_deref(), cancel)?;
-        Ok(reebcat::reeb_space::to_json(&rs).to_string())
+        match (goal, index.as_deref()) {
+            (Some(goal), Some(cat)) => {
+                let s = reebcat::reeb_space::simplify::simplify(&rs, cat, &goal)?;
+                let mut v = reebcat::reeb_space::to_json(&s.reeb);
+                v["simplification"] = simplification_json(&s, &rs);
+                Ok(v.to_string())
+            }
+            _ => Ok(reebcat::reeb_space::to_json(&rs).to_string()),
+        }
     })
 }
 

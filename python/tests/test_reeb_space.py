@@ -41,3 +41,46 @@ def test_a_meshio_mesh_stands_for_the_arrays():
     f, g = x + 0.5 * y * z, np.cos(x) + y
     mesh = meshio.Mesh(points, [("tetra", tets)], point_data={"f": f, "g": g})
     assert reebcat.reeb_space(mesh, "f", "g") == reebcat.reeb_space(points, tets, f, g)
+
+
+def test_the_simplified_reeb_space_is_the_clis(tmp_path):
+    """`simplify=` gives the object `reeb-space --simplify` prints, and its hierarchy
+    conserves the exact range area (the removed sheets' measures plus the sheets left
+    add up to the input's total, summed here with Python's fractions). On the closed
+    fixture T3 with a random map (sheets are removed) and on a box (whose sheets all
+    reach the boundary, where no transitions are decided: every one is blocked, with
+    its reasons)."""
+    from fractions import Fraction
+
+    catalog = reebcat.Catalog.load("catalog/v2/split")
+    t3 = reebcat.read_mesh("fixtures/meshes/T3.tet")
+    rng = np.random.default_rng(3)
+    box, box_tets = kuhn_box(4, 3, 3)
+    x, y, z = box.T
+    cases = [
+        (np.zeros((t3.n_vertices, 3)), np.asarray(t3.tetrahedra), rng.random(t3.n_vertices), rng.random(t3.n_vertices)),
+        (box, box_tets, x + 0.37 * y * z - 0.2 * np.cos(2.1 * z), np.sin(0.8 * x) + y + 0.21 * z * x),
+    ]
+    removed_somewhere = 0
+    for i, (points, tets, f, g) in enumerate(cases):
+        full = reebcat.reeb_space(points, tets, f, g, catalog=catalog)
+        areas = sorted(Fraction(s["area"]["exact"]) for s in full["sheets"])
+        threshold = areas[len(areas) // 2]
+        rs = reebcat.reeb_space(points, tets, f, g, catalog=catalog, simplify=f"area:{threshold}")
+        path = tmp_path / f"mesh{i}.vtk"
+        write_vtk(path, points, tets, {"f": f, "g": g})
+        p = cli("reeb-space", path, "--fields", "f,g", "--catalog", "catalog/v2/split", "--simplify", f"area:{threshold}", "--json", "-q")
+        js = json.loads(p.stdout)
+        for key in ("sheets", "curves", "points", "totals", "simplification"):
+            assert rs[key] == js[key], key
+        s = rs["simplification"]
+        assert s["input"]["sheets"] == len(full["sheets"])
+        total = sum(Fraction(x["area"]["exact"]) for x in full["sheets"])
+        left = sum(Fraction(x["area"]["exact"]) for x in rs["sheets"])
+        removed = sum(Fraction(t["measure"]["exact"]) for t in s["steps"])
+        assert left + removed == total
+        assert all(Fraction(t["measure"]["exact"]) < threshold for t in s["steps"])
+        assert all(Fraction(b["measure"]["exact"]) < threshold and b["reasons"] for b in s["blocked"])
+        assert len(s["steps"]) + len(s["blocked"]) <= sum(a < threshold for a in areas)
+        removed_somewhere += len(s["steps"])
+    assert removed_somewhere > 0
