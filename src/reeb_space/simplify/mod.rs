@@ -209,9 +209,15 @@ pub fn simplify(rs: &ReebSpace, cat: &Index, goal: &Goal) -> Result<Simplificati
     }
     // Every point is recomputed once more from the input walks, at the end.
     checked += st.check_all()?;
-    let (reeb, map) = st.output();
-    let mut blocked: Vec<Blocked> = blocked.into_iter().flatten().collect();
+    // A sheet blocked once and merged or removed later is no longer blocked.
+    let mut blocked: Vec<Blocked> = blocked
+        .into_iter()
+        .enumerate()
+        .filter(|&(s, _)| st.sheets.find(s as u32) == s as u32 && !st.removed[s])
+        .filter_map(|(_, b)| b)
+        .collect();
     blocked.sort_by(|a, b| (&a.measure, a.sheet).cmp(&(&b.measure, b.sheet)));
+    let (reeb, map) = st.output();
     Ok(Simplification { goal: goal.clone(), steps, blocked, checked, reeb, map })
 }
 
