@@ -352,7 +352,7 @@ fn assemble(
         points.push(SingularPoint { id: points.len() as u32, item: it.clone(), walk: w, local_signature, curves: Vec::new() });
     }
 
-    let mut curves = jacobi_curves(mesh, sides, &label, &point_of_node)?;
+    let (mut curves, curve_of_arc) = jacobi_curves(mesh, sides, &label, &point_of_node)?;
     for c in &mut curves {
         let names: BTreeSet<String> = c.edges.iter().filter_map(|e| edge_items.get(e)).map(|it| outcome_name(&it.outcome)).collect();
         c.entries = names.into_iter().collect();
@@ -378,7 +378,7 @@ fn assemble(
         separated_crossings: census.separated_crossings,
         method,
     };
-    let range = range_picture(mesh, sides, &curves, &points, &point_of_node, &label);
+    let range = range_picture(mesh, sides, &curve_of_arc, &points, &point_of_node, &label);
     Ok(ReebSpace { sheets, curves, points, stats, range })
 }
 
@@ -396,7 +396,7 @@ pub fn jacobi_labels(mesh: &BivariateMesh) -> Result<Vec<Option<u8>>> {
 fn range_picture(
     mesh: &BivariateMesh,
     sides: &dyn Sides,
-    curves: &[JacobiCurve],
+    curve_of_arc: &[u32],
     points: &[SingularPoint],
     point_of_node: &HashMap<u32, u32>,
     label: &dyn Fn(u32) -> Option<u8>,
@@ -413,17 +413,11 @@ fn range_picture(
         let polygon = arr.face_cycle(arr.half_edges[h as usize].face).iter().map(|&x| at(arr.half_edges[x as usize].origin)).collect();
         pic.faces.push((polygon, (0..comps.len()).map(|c| sides.sheet(h, c)).collect()));
     }
-    let mut curve_of_edge: HashMap<u32, u32> = HashMap::new();
-    for c in curves {
-        for &e in &c.edges {
-            curve_of_edge.insert(e, c.id);
-        }
-    }
     for arc in 0..arr.half_edges.len() / 2 {
         let h = &arr.half_edges[2 * arc];
         if let Some(l) = label(h.edge) {
             let end = arr.half_edges[2 * arc + 1].origin;
-            pic.arcs.push((at(h.origin), at(end), l, curve_of_edge.get(&h.edge).copied().unwrap_or(u32::MAX)));
+            pic.arcs.push((at(h.origin), at(end), l, curve_of_arc[arc]));
         }
     }
     let mut node_of_point = vec![0u32; points.len()];
@@ -534,13 +528,15 @@ fn sheet_records(mesh: &BivariateMesh, sides: &dyn Sides) -> Vec<Sheet> {
 }
 
 /// The Jacobi curves: arcs of Jacobi edges chained through every node that is no
-/// singular point (module doc).
+/// singular point (module doc); and the curve of every arc of the arrangement
+/// (`u32::MAX` off the Jacobi edges) — per arc, not per edge, since a singular
+/// crossing on an edge ends one curve and starts another on the same edge.
 fn jacobi_curves(
     mesh: &BivariateMesh,
     sides: &dyn Sides,
     label: &dyn Fn(u32) -> Option<u8>,
     point_of_node: &HashMap<u32, u32>,
-) -> Result<Vec<JacobiCurve>> {
+) -> Result<(Vec<JacobiCurve>, Vec<u32>)> {
     let cx = mesh.complex();
     let arr = sides.arr();
     let n_arcs = arr.half_edges.len() / 2;
@@ -579,7 +575,11 @@ fn jacobi_curves(
         by_class.entry(class[a]).or_default().push(a);
     }
     let mut curves = Vec::new();
+    let mut curve_of_arc = vec![u32::MAX; n_arcs];
     for arcs in by_class.values() {
+        for &a in arcs {
+            curve_of_arc[a] = curves.len() as u32;
+        }
         let mut edges = BTreeSet::new();
         let mut sheets = BTreeSet::new();
         let mut ends = BTreeSet::new();
@@ -616,7 +616,7 @@ fn jacobi_curves(
             entries: Vec::new(),
         });
     }
-    Ok(curves)
+    Ok((curves, curve_of_arc))
 }
 
 fn s_method(m: Method) -> &'static str {
