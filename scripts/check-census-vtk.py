@@ -7,7 +7,6 @@ import sys
 import tempfile
 from pathlib import Path
 
-import numpy as np
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
@@ -28,13 +27,20 @@ def read(path):
     return r.GetOutput()
 
 
-def strings(grid, name):
-    raw = bytes(vtk_to_numpy(grid.GetFieldData().GetArray(name)).astype(np.uint8))
-    return [s.decode() for s in raw.split(b"\0")[:-1]]
+def names(grid, array):
+    """The names of the codes of `array`: the field-data annotations `<array>=<name>`."""
+    fd = grid.GetFieldData()
+    coded = {}
+    for i in range(fd.GetNumberOfArrays()):
+        key = fd.GetArrayName(i)
+        if key.startswith(array + "="):
+            coded[int(vtk_to_numpy(fd.GetArray(i))[0])] = key.split("=", 1)[1]
+    assert sorted(coded) == list(range(len(coded))), coded
+    return [coded[c] for c in range(len(coded))]
 
 
 def decode(grid, data, name):
-    table = strings(grid, f"{name}_names")
+    table = names(grid, name)
     return [table[c] if c >= 0 else None for c in vtk_to_numpy(data.GetArray(name))]
 
 

@@ -104,10 +104,12 @@ fn fiber_surface_writes_closed_obj_and_vtk() {
         } else {
             let start = text
                 .lines()
-                .position(|l| l.starts_with("POLYGONS"))
+                .position(|l| l.starts_with("CELLS "))
                 .unwrap();
+            let n: usize = text.lines().nth(start).unwrap().split_whitespace().nth(1).unwrap().parse().unwrap();
             text.lines()
                 .skip(start + 1)
+                .take(n)
                 .map(|l| {
                     l.split_whitespace()
                         .skip(1)

@@ -9,7 +9,7 @@ use std::collections::{BTreeSet, HashMap};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use reebcat::io::{format_vtu_grid, parse_vtu_grid, read_mesh, read_vtu_grid, string_table, DataArray, VtkType, VtuEncoding, VtuGrid};
+use reebcat::io::{annotations, format_vtu_grid, parse_vtu_grid, read_mesh, read_vtu_grid, DataArray, VtkType, VtuEncoding, VtuGrid};
 use serde_json::Value;
 use sha2::{Digest, Sha256};
 
@@ -69,10 +69,10 @@ fn vtu_census(mesh: &Path, map: &[&str], dir: &Path) -> (VtuGrid, VtuGrid, Strin
     (mesh, jacobi, stdout)
 }
 
-/// The strings of coded array `name` of `arrays`, through the table `{name}_names`
-/// of the grid's field data (`None` for −1).
+/// The strings of coded array `name` of `arrays`, through the annotations
+/// `{name}=<string>` of the grid's field data (`None` for −1).
 fn decoded(grid: &VtuGrid, arrays: &[DataArray], name: &str) -> Vec<Option<String>> {
-    let table = grid.strings(&format!("{name}_names"), "grid").unwrap();
+    let table = grid.names(name, "grid").unwrap();
     let a = arrays.iter().find(|a| a.name == name).unwrap_or_else(|| panic!("no array {name}"));
     assert_eq!(a.ty, VtkType::Int32, "{name}");
     a.values.iter().map(|&c| (c >= 0.0).then(|| table[c as usize].clone())).collect()
@@ -235,16 +235,16 @@ fn check(js: &Value, mesh: &VtuGrid, jacobi: &VtuGrid, tets: &[[u32; 4]]) {
         items.iter().filter_map(f).collect::<BTreeSet<_>>().into_iter().collect()
     };
     let tables = [
-        ("entry_names", distinct(&|it| it["outcome"]["entry"].as_str().map(String::from))),
-        ("class_names", distinct(&|it| it["boundary_signature"].as_str().or(it["signature"].as_str()).map(class_of_signature))),
-        ("jacobi_type_names", distinct(&|it| it["jacobi_type"].as_str().map(String::from))),
+        ("entry", distinct(&|it| it["outcome"]["entry"].as_str().map(String::from))),
+        ("class", distinct(&|it| it["boundary_signature"].as_str().or(it["signature"].as_str()).map(class_of_signature))),
+        ("jacobi_type", distinct(&|it| it["jacobi_type"].as_str().map(String::from))),
     ];
     for (name, want) in tables {
-        assert_eq!(mesh.strings(name, "mesh").unwrap(), want, "{name}");
-        assert_eq!(jacobi.strings(name, "jacobi").unwrap(), want, "{name}");
+        assert_eq!(mesh.names(name, "mesh").unwrap(), want, "{name}");
+        assert_eq!(jacobi.names(name, "jacobi").unwrap(), want, "{name}");
     }
-    assert_eq!(mesh.strings("kind_names", "m").unwrap(), ["interior", "vertex", "boundary"]);
-    assert_eq!(jacobi.strings("kind_names", "j").unwrap(), ["edge", "crossing"]);
+    assert_eq!(mesh.names("kind", "m").unwrap(), ["interior", "vertex", "boundary"]);
+    assert_eq!(jacobi.names("kind", "j").unwrap(), ["edge", "crossing"]);
 }
 
 /// The catalogue's class of every entry, from the JSON file.
@@ -260,7 +260,7 @@ fn catalogue_classes() -> HashMap<String, String> {
 
 /// The grid survives every encoding of the writer exactly.
 fn round_trips(grid: &VtuGrid) {
-    for enc in [VtuEncoding::Ascii, VtuEncoding::Base64, VtuEncoding::Base64Zlib, VtuEncoding::AppendedRaw] {
+    for enc in [VtuEncoding::Ascii, VtuEncoding::Base64, VtuEncoding::Base64Zlib, VtuEncoding::AppendedRaw, VtuEncoding::AppendedZlib] {
         let bytes = format_vtu_grid(grid, enc).unwrap();
         assert_eq!(&parse_vtu_grid(&bytes, "x.vtu").unwrap(), grid, "{enc:?}");
     }
@@ -395,9 +395,23 @@ fn the_grid_writer_refuses_values_its_types_cannot_hold() {
     ] {
         g.point_data.push(DataArray::scalars(ty.name(), ty, vec![lo, hi]));
     }
-    g.field_data.push(string_table("t", &["a b".into(), String::new(), "é".into()]));
+    g.field_data.extend(annotations("k", &["a".into(), "é(2,b3)".into(), "S-0f".into()]));
     round_trips(&g);
-    assert_eq!(g.strings("t", "g").unwrap(), ["a b", "", "é"]);
+    assert_eq!(g.names("k", "g").unwrap(), ["a", "é(2,b3)", "S-0f"]);
+    // A name VTK cannot hold in an array name is refused by the writer.
+    let mut bad = grid(DataArray::int32("k", &[0, 1]));
+    bad.field_data.extend(annotations("k", &["a b".into()]));
+    let e = format_vtu_grid(&bad, VtuEncoding::AppendedZlib).unwrap_err().to_string();
+    assert!(e.contains("'k=a b' cannot be written"), "{e}");
+    // An array larger than one compressed block (32 KiB) is split into several,
+    // each inflated on its own, and reads back.
+    let big: Vec<f64> = (0..20_000).map(|i| f64::from(i * 7919 % 100_003)).collect();
+    let mut g = grid(DataArray::int32("k", &[0, 1]));
+    g.field_data.push(DataArray::scalars("big", VtkType::Float64, big));
+    let bytes = format_vtu_grid(&g, VtuEncoding::AppendedZlib).unwrap();
+    let blocks = u64::from_le_bytes(appended(&bytes, "big")[..8].try_into().unwrap());
+    assert_eq!(blocks, 5, "160,000 bytes in blocks of 32,768");
+    round_trips(&g);
 }
 
 #[test]
@@ -408,7 +422,7 @@ fn grid_reader_errors_name_the_file_line_and_array() {
                 points: vec![[0.0; 3]; 2],
                 cells: vec![(3, vec![0, 1]), (1, vec![1])],
                 cell_data: vec![DataArray::int32("kind", &[0, 1])],
-                field_data: vec![string_table("kind_names", &["edge".into(), "crossing".into()])],
+                field_data: vec![legacy_table("kind_names", &["edge", "crossing"])],
                 ..VtuGrid::default()
             },
             VtuEncoding::Ascii,
@@ -426,13 +440,38 @@ fn grid_reader_errors_name_the_file_line_and_array() {
     assert!(good.contains(offsets));
     let e = parse_vtu_grid(good.replace(offsets, &offsets.replace("2 3", "2 2")).as_bytes(), "j.vtu").unwrap_err().to_string();
     assert!(e.contains("offsets: cell 1 ends at 2, not after the previous cell's end 2"), "{e}");
-    let e = g.strings("missing", "j.vtu").unwrap_err().to_string();
-    assert!(e.contains("j.vtu: no field-data array 'missing' (arrays: kind_names)"), "{e}");
+    // The table of a file of an earlier version still names the codes.
+    assert_eq!(g.names("kind", "j.vtu").unwrap(), ["edge", "crossing"]);
+    assert_eq!(g.names("missing", "j.vtu").unwrap(), Vec::<String>::new());
     let mut bad = g.clone();
     bad.field_data[0].values.pop();
-    let e = bad.strings("kind_names", "j.vtu").unwrap_err().to_string();
+    let e = bad.names("kind", "j.vtu").unwrap_err().to_string();
     assert!(e.contains("does not end with a 0 byte"), "{e}");
+    // Annotations must code 0, 1, … once each, one Int32 each.
+    let mut two = g.clone();
+    two.field_data = vec![DataArray::int32("kind=edge", &[0]), DataArray::int32("kind=crossing", &[0])];
+    let e = two.names("kind", "j.vtu").unwrap_err().to_string();
+    assert!(e.contains("j.vtu: the annotations of 'kind': 'kind=edge' holds code 0; the 2 codes must be 0 to 1 once each"), "{e}");
+    two.field_data[1] = DataArray::scalars("kind=crossing", VtkType::Float64, vec![1.0]);
+    let e = two.names("kind", "j.vtu").unwrap_err().to_string();
+    assert!(e.contains("'kind=crossing' must hold one non-negative Int32 code"), "{e}");
     // The mesh reader still refuses cells other than tetrahedra.
     let e = reebcat::io::parse_vtu(good.as_bytes(), "j.vtu").unwrap_err().to_string();
     assert!(e.contains("cell 0 has VTK type 3 (line); only tetrahedra (type 10) are supported"), "{e}");
+}
+
+/// A string table as files of earlier versions wrote it: UInt8 bytes, each string
+/// followed by a 0.
+fn legacy_table(name: &str, strings: &[&str]) -> DataArray {
+    DataArray::scalars(name, VtkType::UInt8, strings.iter().flat_map(|s| s.bytes().chain([0]).map(f64::from)).collect())
+}
+
+/// The raw appended bytes of array `name` of a document written with an
+/// appended encoding, from its `offset` (read here, not by the crate's reader).
+fn appended<'a>(doc: &'a [u8], name: &str) -> &'a [u8] {
+    let text = String::from_utf8_lossy(doc);
+    let at = text.find(&format!("Name=\"{name}\"")).unwrap();
+    let off: usize = text[at..].split("offset=\"").nth(1).unwrap().split('"').next().unwrap().parse().unwrap();
+    let start = doc.windows(2).position(|w| w == b"\n_").unwrap() + 2;
+    &doc[start + off..]
 }

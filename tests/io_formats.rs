@@ -73,6 +73,7 @@ fn round_trips_through_our_writers() {
         VtuEncoding::Base64,
         VtuEncoding::Base64Zlib,
         VtuEncoding::AppendedRaw,
+        VtuEncoding::AppendedZlib,
     ] {
         let bytes = format_vtu(&r, enc).unwrap();
         same_mesh(

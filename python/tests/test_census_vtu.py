@@ -18,15 +18,16 @@ def col(a):
     return np.asarray(a).ravel()
 
 
-def strings(mesh, name):
-    """A string table of the field data: UInt8 bytes, each string ended by a 0."""
-    raw = bytes(col(mesh.field_data[name]).astype(np.uint8))
-    assert raw.endswith(b"\0") or not raw
-    return [s.decode() for s in raw.split(b"\0")[:-1]]
+def names(mesh, array):
+    """The names of the codes of `array`: the field-data annotations
+    `<array>=<name>`, each holding its code (0, 1, … once each)."""
+    coded = {int(col(v)[0]): k.split("=", 1)[1] for k, v in mesh.field_data.items() if k.startswith(array + "=")}
+    assert sorted(coded) == list(range(len(coded))), coded
+    return [coded[c] for c in range(len(coded))]
 
 
 def decode(mesh, name, codes):
-    table = strings(mesh, f"{name}_names")
+    table = names(mesh, name)
     return [table[c] if c >= 0 else None for c in col(codes)]
 
 
@@ -113,9 +114,14 @@ def test_census_vtu_reads_with_meshio_as_the_json_says(tmp_path):
 
     # Tables: the census's distinct strings, sorted, the same in both files.
     for name, values in [
-        ("entry_names", {it["outcome"].get("entry") for it in items} - {None}),
-        ("class_names", {class_id(it.get("boundary_signature") or it["signature"]) for it in items} - {None}),
-        ("jacobi_type_names", {it["jacobi_type"] for it in items}),
+        ("entry", {it["outcome"].get("entry") for it in items} - {None}),
+        ("class", {class_id(it.get("boundary_signature") or it["signature"]) for it in items} - {None}),
+        ("jacobi_type", {it["jacobi_type"] for it in items}),
     ]:
-        assert strings(m, name) == strings(j, name) == sorted(values)
-    assert strings(m, "outcome_names") == ["found", "known_class", "new", "missing", "unchecked", "uncatalogued"]
+        assert names(m, name) == names(j, name) == sorted(values)
+    assert names(m, "outcome") == ["found", "known_class", "new", "missing", "unchecked", "uncatalogued"]
+    assert names(m, "kind") == ["interior", "vertex", "boundary"] and names(j, "kind") == ["edge", "crossing"]
+    # Written as VTK writes by default: binary appended, zlib compressed.
+    for path in (out, tmp_path / "census.jacobi.vtu"):
+        head = path.read_bytes()[:400]
+        assert b'compressor="vtkZLibDataCompressor"' in head and b'header_type="UInt64"' in head

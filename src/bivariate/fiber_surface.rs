@@ -334,26 +334,29 @@ impl Surface {
         }
         s
     }
-    /// Legacy VTK ASCII polydata text.
+    /// Legacy VTK ASCII text: an unstructured grid of triangles (VTK cell type
+    /// 5). An unstructured grid rather than polydata because it is the legacy
+    /// dataset every reader takes — VTK, ParaView and meshio, which refuses
+    /// `POLYDATA` — and the triangles are the same.
     pub fn to_vtk(&self, positions: &[[f64; 3]], title: &str) -> String {
         let mut s = String::new();
         let title: String = title.chars().filter(|c| *c != '\n').take(255).collect();
         let _ = writeln!(
             s,
-            "# vtk DataFile Version 3.0\n{title}\nASCII\nDATASET POLYDATA"
+            "# vtk DataFile Version 3.0\n{title}\nASCII\nDATASET UNSTRUCTURED_GRID"
         );
         let _ = writeln!(s, "POINTS {} double", positions.len());
         for p in positions {
             let _ = writeln!(s, "{} {} {}", p[0], p[1], p[2]);
         }
-        let _ = writeln!(
-            s,
-            "POLYGONS {} {}",
-            self.triangles.len(),
-            4 * self.triangles.len()
-        );
+        let n = self.triangles.len();
+        let _ = writeln!(s, "CELLS {n} {}", 4 * n);
         for t in &self.triangles {
             let _ = writeln!(s, "3 {} {} {}", t[0], t[1], t[2]);
+        }
+        let _ = writeln!(s, "CELL_TYPES {n}");
+        for _ in &self.triangles {
+            s.push_str("5\n");
         }
         s
     }

@@ -20,7 +20,7 @@ pub struct FiberSurfaceArgs {
     /// The closed control polygon, e.g. "0,0 1,0 1,1".
     #[arg(long)]
     pub polygon: String,
-    /// Output file: `.obj` (Wavefront) or `.vtk` (legacy VTK polydata); `-` for
+    /// Output file: `.obj` (Wavefront) or `.vtk` (legacy VTK, triangles); `-` for
     /// standard output (with --format).
     #[arg(long)]
     pub out: PathBuf,

@@ -92,7 +92,7 @@ pub fn run(a: ReebSpaceArgs) -> Result<i32> {
     let vtu = match &a.vtu {
         Some(_) => Some(reebcat::io::format_vtu_grid(
             &reebcat::export::reeb_space_vtu::range_grid(&rs),
-            reebcat::io::VtuEncoding::AppendedRaw,
+            reebcat::io::VtuEncoding::AppendedZlib,
         )?),
         None => None,
     };

@@ -15,10 +15,11 @@
 //! the one on the crossing's first edge. Their positions are rounded (`f64`
 //! arithmetic on the images); nothing the census decides depends on them.
 //!
-//! Strings are coded: each coded array holds an index into a string table in the
-//! file's field data (`<name>_names`, see [`crate::io::string_table`]), −1 for
-//! none. The tables of entries, classes and Jacobi types are the sorted distinct
-//! strings of the whole census, the same in both files.
+//! Strings are coded: each coded array holds an index into the names its
+//! field-data annotations give (`<name>=<string>` holding the index, see
+//! [`crate::io::annotations`]), −1 for none. The names of entries, classes and
+//! Jacobi types are the sorted distinct strings of the whole census, the same in
+//! both files.
 
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
@@ -27,7 +28,7 @@ use crate::catalog::build::class_id_of_text;
 use crate::catalog::Kind;
 use crate::classify::{Census, Item, Outcome};
 use crate::error::{Error, Result};
-use crate::io::{format_vtu_grid, string_table, write_atomic_all, DataArray, VtkType, VtuEncoding, VtuGrid};
+use crate::io::{annotations, format_vtu_grid, write_atomic_all, DataArray, VtkType, VtuEncoding, VtuGrid};
 use crate::map::BivariateMap;
 use crate::mesh::Complex;
 
@@ -141,13 +142,14 @@ impl Tables {
     /// The field data of a file whose `kind` codes are named by `kinds`.
     fn field_data(&self, kinds: &[&str]) -> Vec<DataArray> {
         let own = |v: &[&str]| v.iter().map(|s| s.to_string()).collect::<Vec<_>>();
-        vec![
-            string_table("kind_names", &own(kinds)),
-            string_table("outcome_names", &own(&OUTCOMES)),
-            string_table("jacobi_type_names", &self.jacobi_types.0),
-            string_table("entry_names", &self.entries.0),
-            string_table("class_names", &self.classes.0),
+        [
+            annotations("kind", &own(kinds)),
+            annotations("outcome", &own(&OUTCOMES)),
+            annotations("jacobi_type", &self.jacobi_types.0),
+            annotations("entry", &self.entries.0),
+            annotations("class", &self.classes.0),
         ]
+        .concat()
     }
 }
 
@@ -311,7 +313,8 @@ pub fn census_grids(cx: &Complex, positions: Option<&[[f64; 3]]>, map: &Bivariat
     Ok(CensusGrids { mesh, jacobi })
 }
 
-/// Writes the grids as ASCII `.vtu` files to `out` and [`jacobi_path`]`(out)`,
+/// Writes the grids as `.vtu` files (binary appended, zlib compressed) to `out` and
+/// [`jacobi_path`]`(out)`,
 /// atomically and together ([`write_atomic_all`]): both are formatted and both
 /// temporary files written before either target is replaced, so a refused
 /// target, a full disk or a signal never leaves one file of this run beside one of
@@ -319,8 +322,8 @@ pub fn census_grids(cx: &Complex, positions: Option<&[[f64; 3]]>, map: &Bivariat
 pub fn write_census_vtu(out: &Path, grids: &CensusGrids) -> Result<[PathBuf; 2]> {
     let paths = [out.to_path_buf(), jacobi_path(out)];
     let bytes = [
-        format_vtu_grid(&grids.mesh, VtuEncoding::Ascii)?,
-        format_vtu_grid(&grids.jacobi, VtuEncoding::Ascii)?,
+        format_vtu_grid(&grids.mesh, VtuEncoding::AppendedZlib)?,
+        format_vtu_grid(&grids.jacobi, VtuEncoding::AppendedZlib)?,
     ];
     write_atomic_all(&[(&paths[0], &bytes[0]), (&paths[1], &bytes[1])])?;
     Ok(paths)

@@ -4,11 +4,15 @@
 //! singular point, in the plane `z = 0` (`f`, `g` as `x`, `y`). Cell arrays, `-1`
 //! where they do not apply: `SheetId`, `CurveId`, `JacobiLabel` (`k`, or `128 + j`
 //! for an edge of `∂M`), `PointId`, and `Part` (0 sheet, 1 Jacobi arc, 2 singular
-//! point) whose names are the field-data string table `PartNames`. Colour by
+//! point) whose names are field-data annotations (`Part=sheet`, `Part=jacobi_arc`,
+//! `Part=singular_point`, [`crate::io::annotations`]). Colour by
 //! `SheetId` and threshold `Part` to see the sheets under the curves.
 
-use crate::io::{string_table, DataArray, VtuGrid};
+use crate::io::{annotations, DataArray, VtuGrid};
 use crate::reeb_space::ReebSpace;
+
+/// The names of the `Part` codes, written as the annotations `Part=sheet`, … .
+pub const PARTS: [&str; 3] = ["sheet", "jacobi_arc", "singular_point"];
 
 /// The grid of the range picture.
 pub fn range_grid(rs: &ReebSpace) -> VtuGrid {
@@ -55,6 +59,6 @@ pub fn range_grid(rs: &ReebSpace) -> VtuGrid {
         DataArray::int32("PointId", &point),
         DataArray::int32("Part", &part),
     ];
-    g.field_data = vec![string_table("PartNames", &["sheet".into(), "jacobi arc".into(), "singular point".into()])];
+    g.field_data = annotations("Part", &PARTS.map(String::from));
     g
 }

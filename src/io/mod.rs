@@ -18,7 +18,7 @@ pub use tet::{format_tet, parse_tet, read_tet, write_tet};
 pub use vtk::{format_vtk, parse_vtk, read_vtk, write_vtk};
 pub use vtu::{parse_vtu, read_vtu, VtuEncoding};
 pub use vtu_grid::{
-    format_vtu, format_vtu_grid, parse_vtu_grid, read_vtu_grid, string_table, write_vtu, write_vtu_grid, DataArray,
+    annotations, format_vtu, format_vtu_grid, parse_vtu_grid, read_vtu_grid, write_vtu, write_vtu_grid, DataArray,
     VtkType, VtuGrid,
 };
 
@@ -108,13 +108,15 @@ pub fn read_mesh_as(path: &Path, format: Format) -> Result<MeshData> {
 }
 
 /// Writes a mesh in `format` (atomically). `.rsd` needs the fields `f` and `g`;
-/// `.tet` keeps no fields; VTK formats keep every field (`.vtu` as ASCII).
+/// `.tet` keeps no fields; VTK formats keep every field (`.vtu` binary appended
+/// and zlib compressed, as VTK writes it: a tenth of the ASCII size or less, read
+/// by VTK, ParaView and meshio alike).
 pub fn write_mesh(path: &Path, mesh: &MeshData, format: Format) -> Result<()> {
     match format {
         Format::Tet => write_tet(path, &mesh.complex, &mesh.name),
         Format::Rsd => write_rsd(path, mesh, mesh.field("f")?, mesh.field("g")?),
         Format::Vtk => write_vtk(path, mesh),
-        Format::Vtu => write_vtu(path, mesh, VtuEncoding::Ascii),
+        Format::Vtu => write_vtu(path, mesh, VtuEncoding::AppendedZlib),
     }
 }
 
@@ -124,7 +126,7 @@ pub fn format_mesh(mesh: &MeshData, format: Format) -> Result<Vec<u8>> {
         Format::Tet => format_tet(&mesh.complex, &mesh.name).into_bytes(),
         Format::Rsd => format_rsd(mesh, mesh.field("f")?, mesh.field("g")?)?.into_bytes(),
         Format::Vtk => format_vtk(mesh)?.into_bytes(),
-        Format::Vtu => format_vtu(mesh, VtuEncoding::Ascii)?,
+        Format::Vtu => format_vtu(mesh, VtuEncoding::AppendedZlib)?,
     })
 }
 

@@ -8,7 +8,8 @@
 //! (raw `AppendedData` after the `_` marker), little- or big-endian
 //! (`byte_order`). Point-data arrays become fields (component `k` of a
 //! multi-component array `v` is the field `v[k]`); cell data is ignored.
-//! Write ([`super::vtu_grid`]): ASCII, base64, base64 + zlib, or appended raw.
+//! Write ([`super::vtu_grid`]): ASCII, base64, base64 + zlib, appended raw, or
+//! appended zlib (what the commands write).
 //!
 //! The XML is read by a small scanner that knows only what VTK writes (elements,
 //! attributes, comments, processing instructions): enough for `.vtu` files, and
@@ -36,6 +37,11 @@ pub enum VtuEncoding {
     Base64Zlib,
     /// `format="appended"` into a raw `AppendedData` section.
     AppendedRaw,
+    /// `format="appended"` into a raw `AppendedData` section, each array zlib
+    /// compressed in blocks (`compressor="vtkZLibDataCompressor"`): what VTK and
+    /// ParaView write by default, and what every reebcat command writes — the
+    /// smallest file that VTK, ParaView and meshio all read.
+    AppendedZlib,
 }
 
 /// Reads a `.vtu` file.

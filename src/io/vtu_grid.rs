@@ -9,10 +9,15 @@
 //! refuses a value its array's type cannot hold exactly, so a grid written and
 //! read back is the same grid.
 //!
-//! Strings (the lookup tables of integer-coded arrays) are `UInt8` field-data arrays
-//! holding each string's UTF-8 bytes followed by a 0 byte ([`string_table`],
-//! [`VtuGrid::strings`]): VTK's own `type="String"` arrays are refused by meshio's
-//! reader (it knows numeric types only), UInt8 arrays are read by both.
+//! Category names (what the codes of an integer array mean) are *annotations*:
+//! one one-tuple `Int32` field-data array per name, called `<array>=<name>` and
+//! holding the code ([`annotations`], [`VtuGrid::names`]), e.g. `outcome=found`
+//! holding 0. ParaView lists them by name beside the coded array (Information
+//! panel), meshio returns them in `field_data`, and no reader meets an array type
+//! it does not know: VTK's own `type="String"` arrays, the other way ParaView shows
+//! names, make meshio's reader refuse the whole file (`Illegal data type
+//! 'String'`). Files of earlier versions held a `<array>_names` table of UInt8
+//! bytes, each name followed by a 0; [`VtuGrid::names`] still reads those.
 
 use std::fmt::Write as _;
 use std::io::Write as _;
@@ -147,11 +152,12 @@ impl DataArray {
     }
 }
 
-/// A table of strings as a field-data array (see the module doc): each string's
-/// bytes and a 0. A string must not contain the 0 byte.
-pub fn string_table(name: &str, strings: &[String]) -> DataArray {
-    let values = strings.iter().flat_map(|s| s.bytes().chain([0]).map(f64::from)).collect();
-    DataArray::scalars(name, VtkType::UInt8, values)
+/// The names of the codes `0, 1, …` of the integer array `array`, as field-data
+/// annotations (see the module doc): `<array>=<name>` holding the code. A name
+/// must be a valid array-name suffix (no whitespace, `"`, `<` or `&`: the writer
+/// refuses it) and the names distinct.
+pub fn annotations(array: &str, names: &[String]) -> Vec<DataArray> {
+    names.iter().enumerate().map(|(code, name)| DataArray::int32(&format!("{array}={name}"), &[code as i32])).collect()
 }
 
 /// A VTK XML unstructured grid with one piece.
@@ -196,8 +202,39 @@ impl VtuGrid {
         named(&self.field_data, name, file, "field-data")
     }
 
-    /// The strings of the field-data table `name` (see [`string_table`]).
-    pub fn strings(&self, name: &str, file: &str) -> Result<Vec<String>> {
+    /// The names of the codes of the integer array `array`, indexed by code: from
+    /// its annotations (`<array>=<name>`, see [`annotations`]), or in a file of an
+    /// earlier version from its UInt8 table `<array>_names`; none when the file
+    /// names no code. Refused: annotations that are not one `Int32` code each, or
+    /// whose codes are not `0, 1, …` once each.
+    pub fn names(&self, array: &str, file: &str) -> Result<Vec<String>> {
+        let prefix = format!("{array}=");
+        let bad = |m: String| Error::Input(format!("{file}: the annotations of '{array}': {m}"));
+        let mut coded: Vec<(usize, String)> = Vec::new();
+        for a in self.field_data.iter().filter(|a| a.name.starts_with(&prefix)) {
+            let code = match (a.ty, a.values.as_slice()) {
+                (VtkType::Int32, &[c]) if c >= 0.0 => c as usize,
+                _ => return Err(bad(format!("'{}' must hold one non-negative Int32 code", a.name))),
+            };
+            coded.push((code, a.name[prefix.len()..].to_string()));
+        }
+        if coded.is_empty() {
+            let legacy = format!("{array}_names");
+            return match self.field_data.iter().any(|a| a.name == legacy) {
+                true => self.legacy_table(&legacy, file),
+                false => Ok(Vec::new()),
+            };
+        }
+        coded.sort();
+        if let Some((c, name)) = coded.iter().enumerate().find(|(i, (c, _))| c != i).map(|(_, x)| x) {
+            return Err(bad(format!("'{array}={name}' holds code {c}; the {} codes must be 0 to {} once each", coded.len(), coded.len() - 1)));
+        }
+        Ok(coded.into_iter().map(|(_, n)| n).collect())
+    }
+
+    /// The strings of the UInt8 field-data table `name` of files written before
+    /// annotations: each string's bytes and a 0.
+    fn legacy_table(&self, name: &str, file: &str) -> Result<Vec<String>> {
         let a = self.field_array(name, file)?;
         let bad = |m: &str| Error::Input(format!("{file}: field-data array '{name}' is not a string table: {m}"));
         if a.ty != VtkType::UInt8 || a.components != 1 {
@@ -326,14 +363,15 @@ pub fn format_vtu_grid(grid: &VtuGrid, enc: VtuEncoding) -> Result<Vec<u8>> {
     let types: Vec<f64> = grid.cells.iter().map(|(t, _)| f64::from(*t)).collect();
 
     let mut w = Writer { enc, s: String::new(), appended: Vec::new() };
-    let comp = if enc == VtuEncoding::Base64Zlib { " compressor=\"vtkZLibDataCompressor\"" } else { "" };
+    let zlib = matches!(enc, VtuEncoding::Base64Zlib | VtuEncoding::AppendedZlib);
+    let comp = if zlib { " compressor=\"vtkZLibDataCompressor\"" } else { "" };
     let _ = writeln!(w.s, "<?xml version=\"1.0\"?>");
     let _ = writeln!(w.s, "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\"{comp}>");
     w.s.push_str("<UnstructuredGrid>\n");
     if !grid.field_data.is_empty() {
         w.s.push_str("<FieldData>\n");
         for a in &grid.field_data {
-            w.array(a, true);
+            w.array(a, true)?;
         }
         w.s.push_str("</FieldData>\n");
     }
@@ -342,20 +380,20 @@ pub fn format_vtu_grid(grid: &VtuGrid, enc: VtuEncoding) -> Result<Vec<u8>> {
         if !arrays.is_empty() {
             let _ = writeln!(w.s, "<{tag}>");
             for a in arrays {
-                w.array(a, false);
+                w.array(a, false)?;
             }
             let _ = writeln!(w.s, "</{tag}>");
         }
     }
     w.s.push_str("<Points>\n");
-    w.array(&pts, false);
+    w.array(&pts, false)?;
     w.s.push_str("</Points>\n<Cells>\n");
-    w.array(&DataArray::scalars("connectivity", VtkType::Int64, conn), false);
-    w.array(&DataArray::scalars("offsets", VtkType::Int64, offs), false);
-    w.array(&DataArray::scalars("types", VtkType::UInt8, types), false);
+    w.array(&DataArray::scalars("connectivity", VtkType::Int64, conn), false)?;
+    w.array(&DataArray::scalars("offsets", VtkType::Int64, offs), false)?;
+    w.array(&DataArray::scalars("types", VtkType::UInt8, types), false)?;
     w.s.push_str("</Cells>\n</Piece>\n</UnstructuredGrid>\n");
     let mut out = w.s.into_bytes();
-    if enc == VtuEncoding::AppendedRaw {
+    if matches!(enc, VtuEncoding::AppendedRaw | VtuEncoding::AppendedZlib) {
         out.extend_from_slice(b"<AppendedData encoding=\"raw\">\n_");
         out.extend_from_slice(&w.appended);
         out.extend_from_slice(b"\n</AppendedData>\n");
@@ -379,7 +417,7 @@ struct Writer {
 impl Writer {
     /// One `DataArray` element (checked by [`check_array`]); field data also says
     /// its `NumberOfTuples`, which VTK requires there.
-    fn array(&mut self, a: &DataArray, tuples: bool) {
+    fn array(&mut self, a: &DataArray, tuples: bool) -> Result<()> {
         let s = &mut self.s;
         let _ = write!(
             s,
@@ -408,26 +446,44 @@ impl Writer {
                 let _ = write!(s, " format=\"binary\">\n{}\n</DataArray>\n", b64.encode(&block));
             }
             VtuEncoding::Base64Zlib => {
-                let mut z = flate2::write::ZlibEncoder::new(Vec::new(), flate2::Compression::default());
-                // Writing to a Vec cannot fail.
-                let _ = z.write_all(&bytes);
-                let comp = z.finish().unwrap_or_default();
-                let nb: u64 = if bytes.is_empty() { 0 } else { 1 };
-                let header: Vec<u8> = [nb, bytes.len() as u64, bytes.len() as u64, comp.len() as u64]
-                    [..3 + nb as usize]
-                    .iter()
-                    .flat_map(|x| x.to_le_bytes())
-                    .collect();
-                let body = if nb == 0 { String::new() } else { b64.encode(&comp) };
-                let _ = write!(s, " format=\"binary\">\n{}{}\n</DataArray>\n", b64.encode(&header), body);
+                // VTK encodes the header and the compressed blocks separately.
+                let (header, body) = zlib_blocks(&bytes)?;
+                let _ = write!(s, " format=\"binary\">\n{}{}\n</DataArray>\n", b64.encode(&header), b64.encode(&body));
             }
             VtuEncoding::AppendedRaw => {
                 let _ = writeln!(s, " format=\"appended\" offset=\"{}\"/>", self.appended.len());
                 self.appended.extend_from_slice(&(bytes.len() as u64).to_le_bytes());
                 self.appended.extend_from_slice(&bytes);
             }
+            VtuEncoding::AppendedZlib => {
+                let _ = writeln!(s, " format=\"appended\" offset=\"{}\"/>", self.appended.len());
+                let (header, body) = zlib_blocks(&bytes)?;
+                self.appended.extend_from_slice(&header);
+                self.appended.extend_from_slice(&body);
+            }
         }
+        Ok(())
     }
+}
+
+/// The uncompressed size of a block of VTK's compressed layout (VTK's default).
+const ZLIB_BLOCK: usize = 1 << 15;
+
+/// `bytes` in VTK's compressed layout with a `UInt64` header: the header
+/// `[number of blocks, block size, size of the last block, compressed size of each
+/// block…]` and the blocks, each compressed on its own by zlib (so a reader may
+/// inflate them independently). An empty array has no block.
+fn zlib_blocks(bytes: &[u8]) -> Result<(Vec<u8>, Vec<u8>)> {
+    let blocks: Vec<&[u8]> = bytes.chunks(ZLIB_BLOCK).collect();
+    let mut header = vec![blocks.len() as u64, ZLIB_BLOCK as u64, blocks.last().map_or(0, |b| b.len() as u64)];
+    let mut body = Vec::new();
+    for b in &blocks {
+        let mut z = flate2::write::ZlibEncoder::new(Vec::new(), flate2::Compression::default());
+        let comp = z.write_all(b).and_then(|()| z.finish()).map_err(|e| Error::Internal(format!("zlib: {e}")))?;
+        header.push(comp.len() as u64);
+        body.extend_from_slice(&comp);
+    }
+    Ok((header.iter().flat_map(|x| x.to_le_bytes()).collect(), body))
 }
 
 /// Formats a mesh as a `.vtu` document with every field as point data
