@@ -170,22 +170,18 @@ fn js_string(s: &str) -> String {
     o
 }
 
-const KINDS: [Kind; 5] = [Kind::Edge, Kind::Crossing, Kind::Vertex, Kind::EdgeBoundary, Kind::CrossingBoundary];
-
-/// The groups of entries by (kind, degree), kinds in the order edge, crossing,
-/// vertex, degrees numerically; entries in file order within a group.
+/// The groups of entries by (kind, degree): every kind its own group, in the
+/// order of [`Kind`] (the catalogue's entry order: edge, crossing, vertex, then the
+/// kinds of meshes with boundary), degrees numerically; entries in file order
+/// within a group. Grouping by the kind itself, not by a list of known kinds,
+/// so that a kind added later gets its own menu item rather than another's.
 fn groups(cat: &Catalogue) -> Vec<(Kind, String, Vec<&Entry>)> {
-    let mut by: BTreeMap<(usize, String), Vec<&Entry>> = BTreeMap::new();
+    let mut by: BTreeMap<(Kind, String), Vec<&Entry>> = BTreeMap::new();
     for e in &cat.entries {
-        let k = KINDS.iter().position(|&k| k == e.kind).unwrap_or(0);
-        by.entry((k, degree_of(e))).or_default().push(e);
+        by.entry((e.kind, degree_of(e))).or_default().push(e);
     }
-    let mut v: Vec<(Kind, String, Vec<&Entry>)> = by.into_iter().map(|((k, d), es)| (KINDS[k], d, es)).collect();
-    v.sort_by(|a, b| {
-        let ka = KINDS.iter().position(|&k| k == a.0);
-        let kb = KINDS.iter().position(|&k| k == b.0);
-        ka.cmp(&kb).then_with(|| natural_cmp(&a.1, &b.1))
-    });
+    let mut v: Vec<(Kind, String, Vec<&Entry>)> = by.into_iter().map(|((k, d), es)| (k, d, es)).collect();
+    v.sort_by(|a, b| a.0.cmp(&b.0).then_with(|| natural_cmp(&a.1, &b.1)));
     v
 }
 
