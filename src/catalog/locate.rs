@@ -69,9 +69,12 @@ pub fn how_to_get() -> String {
         .map(|d| d.join(DATA_FOLDER).display().to_string())
         .unwrap_or_else(|| format!("$XDG_DATA_HOME/{DATA_FOLDER}"));
     format!(
-        "the published catalogue is the folder {PUBLISHED} of the reebcat repository: run reebcat from a clone \
-         (a binary built or installed from it finds it), or copy that folder to {data}, or set {CATALOG_ENV} \
-         or give --catalog to name it; then build its index once with `reebcat catalog index FOLDER` (docs/CATALOG.md)"
+        "the catalogue is not part of the reebcat package: it is the folder {PUBLISHED} of the reebcat repository. \
+         Get it by cloning the repository (a binary run in the clone, or built or installed from it, finds it), \
+         then `reebcat catalog install CLONE/{PUBLISHED}` copies it, checked and indexed, to {data}, where every \
+         reebcat finds it; or set {CATALOG_ENV} or give --catalog to name a catalogue; or build it from nothing \
+         with `reebcat enumerate` (scripts/regenerate-catalog and scripts/regenerate-degree-9 in the repository). \
+         docs/CATALOG.md, \"Finding the catalogue\", has the details"
     )
 }
 
