@@ -118,8 +118,9 @@ fn a_census_pair_is_replaced_together_or_not_at_all() {
         std::fs::remove_file(t).unwrap();
     }
     write_census_vtu(&out, &grids).unwrap();
-    assert!(std::fs::read_to_string(&out).unwrap().contains("VTKFile"));
-    assert!(std::fs::read_to_string(jacobi_path(&out)).unwrap().contains("VTKFile"));
+    // Binary appended data: the files are read as bytes, each a grid that reads back.
+    assert_eq!(reebcat::io::read_vtu_grid(&out).unwrap(), grids.mesh);
+    assert_eq!(reebcat::io::read_vtu_grid(&jacobi_path(&out)).unwrap(), grids.jacobi);
     let left: Vec<_> = std::fs::read_dir(&d).unwrap().filter(|e| e.as_ref().unwrap().file_name().to_string_lossy().ends_with(".tmp")).collect();
     assert!(left.is_empty(), "{left:?}");
 }
