@@ -65,17 +65,30 @@ fn shell_words(line: &str) -> (Vec<String>, Option<String>) {
     (words, None)
 }
 
-/// The tour: every `reebcat …` line of the README's ```` ```sh ```` blocks.
+/// The tour: every `reebcat …` line of the README's ```` ```sh ```` blocks, a
+/// line ending in `\` continued on the next as the shell does.
 fn tour(readme: &str) -> Vec<TourCommand> {
     let mut out = Vec::new();
     let mut in_sh = false;
+    let mut pending = String::new();
     for line in readme.lines() {
         let t = line.trim();
         if t.starts_with("```") {
             in_sh = !in_sh && t == "```sh";
+            pending.clear();
             continue;
         }
-        if !in_sh || !t.starts_with("reebcat ") {
+        if !in_sh {
+            continue;
+        }
+        if let Some(head) = t.strip_suffix('\\') {
+            pending.push_str(head.trim_end());
+            pending.push(' ');
+            continue;
+        }
+        let joined = std::mem::take(&mut pending) + t;
+        let t = joined.as_str();
+        if !t.starts_with("reebcat ") {
             continue;
         }
         let (words, comment) = shell_words(t);
@@ -226,6 +239,10 @@ fn the_tour_reader_splits_words_markers_and_outputs() {
     assert_eq!(outputs(&cmds[0].words), ["o.json"]);
     assert_eq!(outputs(&cmds[1].words), ["e.svg"]);
     assert_eq!(outputs(&["reebcat".into(), "--out".into(), "-".into()]), Vec::<String>::new());
+    // A continued line is one command.
+    let cont = tour("```sh\nreebcat c --a 1 \\\n    --svg s.svg\n```\n");
+    assert_eq!(cont.len(), 1);
+    assert_eq!(cont[0].words, ["reebcat", "c", "--a", "1", "--svg", "s.svg"]);
 }
 
 #[test]
