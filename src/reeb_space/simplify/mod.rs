@@ -127,6 +127,8 @@ struct State<'a> {
     sheets: UnionFind,
     /// Per sheet class root: removed.
     removed: Vec<bool>,
+    /// What `measure` measures.
+    by: Measure,
     /// Per sheet class root: its measure.
     measure: Vec<Rational>,
     /// Per sheet class root: the points and curves whose neighbourhood shows it.
@@ -276,6 +278,7 @@ impl<'a> State<'a> {
             rs,
             sheets: UnionFind::new(n),
             removed: vec![false; n],
+            by: goal.measure(),
             measure,
             points_of,
             curves_of,
@@ -562,13 +565,16 @@ impl<'a> State<'a> {
                 let mut sh = rs.sheets[s].clone();
                 sh.id = new_id[r];
                 sh.faces = 0;
-                sh.area = Rational::from_integer(0.into());
+                // The class's measure is its area, summed as the merges went
+                // (summing the members' exact areas again costs as much).
+                sh.area = match self.by {
+                    Measure::Area => self.measure[r].clone(),
+                };
                 sh.tets = rs.sheets[s].tets.as_ref().map(|_| Vec::new());
                 sheets.push(sh);
             }
             let out = &mut sheets[new_id[r] as usize];
             out.faces += rs.sheets[s].faces;
-            out.area += &rs.sheets[s].area;
             if rs.sheets[s].fibers == Fibers::Arcs {
                 out.fibers = Fibers::Arcs;
             }
@@ -587,16 +593,31 @@ impl<'a> State<'a> {
             let r = roots[x as usize] as usize;
             (!removed[r]).then(|| new_id[r])
         };
-        // A removed sheet's domain region goes to its largest live neighbour.
+        // A removed sheet's domain region goes to its largest live neighbour: the
+        // sheets on the input walks and curves it is on.
+        let mut near: Vec<Vec<u32>> = vec![Vec::new(); n];
+        for p in &rs.points {
+            let all: Vec<u32> = p.walk.regions.iter().flat_map(|r| r.sheets.iter().copied()).collect();
+            for &s in &all {
+                if map.sheet_of[s as usize].is_none() {
+                    near[s as usize].extend(&all);
+                }
+            }
+        }
+        for c in &rs.curves {
+            for &s in &c.sheets {
+                if map.sheet_of[s as usize].is_none() {
+                    near[s as usize].extend(&c.sheets);
+                }
+            }
+        }
         for s in 0..n {
             if map.sheet_of[s].is_some() {
                 continue;
             }
-            let neighbours = rs.points.iter().filter(|p| p.walk.regions.iter().any(|r| r.sheets.contains(&(s as u32)))).flat_map(|p| p.walk.regions.iter().flat_map(|r| r.sheets.iter().copied()));
-            let along = rs.curves.iter().filter(|c| c.sheets.contains(&(s as u32))).flat_map(|c| c.sheets.iter().copied());
-            map.absorbed_by[s] = neighbours
-                .chain(along)
-                .filter_map(|x| live(x, &roots, &self.removed, &new_id))
+            map.absorbed_by[s] = near[s]
+                .iter()
+                .filter_map(|&x| live(x, &roots, &self.removed, &new_id))
                 .max_by(|a, b| (&sheets[*a as usize].area, Reverse(*a)).cmp(&(&sheets[*b as usize].area, Reverse(*b))));
         }
         // Curves: live classes, in order of their least input id.
