@@ -12,7 +12,9 @@ fn main() {
     };
     println!("load {:.1} s ({} entries)", t.elapsed().as_secs_f64(), cat.entries.len());
     let t = Instant::now();
-    reebcat::catalog::simplify::add_transitions(&mut cat.entries);
+    if let Err(e) = reebcat::catalog::simplify::add_transitions(&mut cat.entries) {
+        panic!("{path}: {e}");
+    }
     println!("transitions {:.1} s", t.elapsed().as_secs_f64());
     let t = Instant::now();
     let h = reebcat::catalog::json::content_hash(&cat);

@@ -216,7 +216,25 @@ fn ids_names_and_representatives_of_boundary_entries() {
         assert_eq!(e.class, build::class_id_of_text(&e.signature.text));
         assert_ne!(e.class, build::class_id(&e.signature.graph));
         assert!(classes.insert(e.class.clone()));
-        assert!(e.transitions.is_empty());
+        // One transition per sheet of the canonical marked graph, by the marked
+        // rule (proofs/simplification.md), each result a marked entry or, with no
+        // arc left, a closed one.
+        let sheets: u32 = e.signature.graph.regular.iter().map(|r| r.nodes()).sum();
+        assert_eq!(e.transitions.len(), sheets as usize, "{}", e.id);
+        let mk = reebcat::signature::MarkedSignature::from_text(&e.signature.text).unwrap();
+        for t in &e.transitions {
+            let removal = reebcat::catalog::simplify::remove_sheets_marked(&mk, &[(t.region as usize, t.node as usize)]).unwrap();
+            assert_eq!(t.regular, removal.is_regular(), "{} R{}.{}", e.id, t.region, t.node);
+            for id in &t.result {
+                let r = cat.entries.iter().find(|x| &x.id == id).unwrap();
+                let reebcat::catalog::simplify::MarkedRemoval::Graph(g) = &removal else { panic!("{}: {removal:?}", e.id) };
+                if r.kind.is_marked() {
+                    assert_eq!(r.signature.text, g.to_text(), "{} R{}.{}", e.id, t.region, t.node);
+                } else {
+                    assert!(!g.has_arcs() && r.signature.graph == g.graph.canonical(), "{}", e.id);
+                }
+            }
+        }
         // The representative is a partial pairing with a point to ∂M giving the entry.
         let points = 2 * (e.k.unwrap() + e.m.unwrap_or(0)) as usize;
         let o = build::partner_of_pairs(&e.representative.pairing, points).unwrap();

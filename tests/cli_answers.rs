@@ -1,5 +1,5 @@
 //! Issue 27, items 11, 13 and 15: what the CLI answers about entries and bounds.
-//! `simplify` on a boundary entry says "not decided" as `show` does; `show` names
+//! `simplify` on a boundary entry answers by the marked rule as `show` does; `show` names
 //! an edge of `∂M` by its type `b<j>`, not by its label's byte; `enumerate`
 //! refuses bounds whose vertex entries would name edge entries the file lacks.
 
@@ -26,28 +26,41 @@ fn boundary_catalogue(d: &Path) -> (Catalogue, PathBuf) {
 }
 
 /// Item 11: `simplify EB2-… --sheet R0.0` said "permitted" (the removal rule run on
-/// the graph without its marks), while `show` and the docs say removals from a
-/// marked graph are not decided.
+/// the graph without its marks). Since the marked rule is decided
+/// (proofs/simplification.md), `simplify` answers with it: what the entry's
+/// stored transition says, which `show` prints too.
 #[test]
-fn simplify_of_a_boundary_entry_is_not_decided() {
+fn simplify_of_a_boundary_entry_answers_by_the_marked_rule() {
     let d = scratch("answers", "simplify");
     let (cat, p) = boundary_catalogue(&d);
     let marked: Vec<_> = cat.entries.iter().filter(|e| e.kind.is_marked() && e.sheets.iter().any(|&x| x > 0)).collect();
     assert!(marked.iter().any(|e| e.kind == Kind::EdgeBoundary) && marked.iter().any(|e| e.kind == Kind::BoundaryEdge));
+    let (mut permitted, mut refused) = (0, 0);
     for e in marked {
-        let i = e.signature.graph.regular.iter().position(|r| r.nodes() > 0).unwrap();
-        let sheet = format!("R{i}.0");
-        let (code, out, err) = reebcat(&["simplify", &e.id, "--sheet", &sheet, "--catalog", s(&p)]);
-        assert_eq!(code, 0, "{err}");
-        assert!(out.contains("not decided") && !out.contains("permitted"), "{}: {out}", e.id);
-        let (code, out, _) = reebcat(&["simplify", &e.id, "--sheet", &sheet, "--catalog", s(&p), "--json"]);
-        assert_eq!(code, 0);
-        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
-        assert_eq!(v["permitted"], serde_json::Value::Null, "{out}");
-        assert_eq!(v["result"], "not decided");
+        assert!(!e.transitions.is_empty(), "{}", e.id);
         let (_, shown, _) = reebcat(&["show", &e.id, "--catalog", s(&p)]);
-        assert!(shown.contains("not decided"), "{shown}");
+        assert!(!shown.contains("not decided"), "{shown}");
+        for t in &e.transitions {
+            let sheet = format!("R{}.{}", t.region, t.node);
+            let (code, out, err) = reebcat(&["simplify", &e.id, "--sheet", &sheet, "--catalog", s(&p), "--json"]);
+            assert_eq!(code, 0, "{err}");
+            let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+            // The command's answer is the catalogue's transition (marks and all).
+            assert_eq!(v["permitted"], t.permitted(), "{} {sheet}: {out}", e.id);
+            let ids: Vec<&str> = v["entries"].as_array().unwrap().iter().map(|x| x.as_str().unwrap()).collect();
+            assert_eq!(ids, t.result, "{} {sheet}: {out}", e.id);
+            assert_eq!(v["result"] == "regular sheet", t.regular, "{} {sheet}: {out}", e.id);
+            let (_, text, _) = reebcat(&["simplify", &e.id, "--sheet", &sheet, "--catalog", s(&p)]);
+            assert!(!text.contains("not decided") && text.contains("permitted"), "{text}");
+            assert!(shown.contains(&format!("remove {sheet}: ")), "{shown}");
+            if t.permitted() {
+                permitted += 1;
+            } else {
+                refused += 1;
+            }
+        }
     }
+    assert!(permitted > 0 && refused > 0, "{permitted} permitted, {refused} not");
     // A sheet the entry lacks is still an input error.
     let e = cat.entries.iter().find(|e| e.kind == Kind::EdgeBoundary).unwrap();
     let (code, _, err) = reebcat(&["simplify", &e.id, "--sheet", "R9.9", "--catalog", s(&p)]);

@@ -92,9 +92,7 @@ pub fn entry_text(e: &Entry) -> String {
     }
     let _ = writeln!(s, "sheets: {}", sheet_names(sig).join(" "));
     let _ = writeln!(s, "transitions (reebcat simplify {} --sheet R<i>.<x>):", e.id);
-    if e.kind.is_marked() {
-        let _ = writeln!(s, "  none ({})", super::simplify::MARKED_NOT_DECIDED);
-    } else if e.transitions.is_empty() {
+    if e.transitions.is_empty() {
         let _ = writeln!(s, "  none (no sheets)");
     }
     for t in &e.transitions {

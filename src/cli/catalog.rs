@@ -80,6 +80,25 @@ enum CatalogCommand {
         #[arg(long)]
         out: PathBuf,
     },
+    /// Recompute every entry's transitions and the conventions with this
+    /// reebcat's removal rule (THEORY §5, §9.4; proofs/simplification.md) and write
+    /// the catalogue again, entries, bounds and certificates unchanged: a JSON
+    /// file (with --binary also its .bin), or with --split the split form and its
+    /// index into the folder OUT. What a change of the rule needs, without
+    /// re-running the enumeration; prints what changed per kind.
+    Transitions {
+        /// The catalogue (JSON, binary or a split catalogue).
+        file: PathBuf,
+        /// Output: a JSON file, or with --split a folder.
+        #[arg(long)]
+        out: PathBuf,
+        /// Also write the binary form (.bin) beside a JSON OUT.
+        #[arg(long, conflicts_with = "split")]
+        binary: bool,
+        /// Write the split form into the folder OUT.
+        #[arg(long)]
+        split: bool,
+    },
     /// Build the index of a split catalogue (DIR/index: per shard its entries by
     /// id and by signature, so that lookups read kilobytes, not shards;
     /// docs/CATALOG.md, "Index"), checking every shard as a full load does.
@@ -259,6 +278,39 @@ fn load(path: &Path) -> Result<Catalogue> {
     catalog::load(path)
 }
 
+/// Per kind: entries, transitions, permitted ones, regular ones, and entries
+/// whose transitions differ from `before` (as they were loaded), to standard error
+/// when the catalogue goes to standard output.
+fn print_transition_table(cat: &Catalogue, before: &[Vec<catalog::Transition>], piped: bool) -> Result<()> {
+    let mut rows: std::collections::BTreeMap<Kind, [u64; 5]> = std::collections::BTreeMap::new();
+    for (e, old) in cat.entries.iter().zip(before) {
+        let r = rows.entry(e.kind).or_default();
+        r[0] += 1;
+        r[1] += e.transitions.len() as u64;
+        r[2] += e.transitions.iter().filter(|t| t.permitted()).count() as u64;
+        r[3] += e.transitions.iter().filter(|t| t.regular).count() as u64;
+        r[4] += u64::from(e.transitions != *old);
+    }
+    let mut table = format!(
+        "{:<18} {:>9} {:>11} {:>11} {:>9} {:>9} {:>9}\n",
+        "kind", "entries", "transitions", "permitted", "%", "regular", "changed"
+    );
+    for (kind, r) in rows {
+        let pct = if r[1] == 0 { 0.0 } else { 100.0 * r[2] as f64 / r[1] as f64 };
+        table += &format!(
+            "{:<18} {:>9} {:>11} {:>11} {:>8.1}% {:>9} {:>9}\n",
+            kind.as_str(),
+            r[0],
+            r[1],
+            r[2],
+            pct,
+            r[3],
+            r[4]
+        );
+    }
+    report(piped, table.trim_end())
+}
+
 /// The catalogue's header as JSON: schema, generator, bounds, entries, part.
 fn header_json(file: &Path, h: &catalog::Header) -> serde_json::Value {
     let b = &h.bounds;
@@ -369,6 +421,25 @@ pub fn run_catalog(a: CatalogArgs) -> Result<i32> {
                 catalog::json::save(&out, &cat)?;
                 outln!("wrote {} ({} entries)", out.display(), cat.entries.len());
             }
+        }
+        CatalogCommand::Transitions { file, out, binary, split } => {
+            let start = std::time::Instant::now();
+            let mut cat = load(&file)?;
+            let before: Vec<Vec<catalog::Transition>> = cat.entries.iter().map(|e| e.transitions.clone()).collect();
+            catalog::simplify::add_transitions(&mut cat.entries)?;
+            cat.conventions = catalog::build::conventions_for(&cat.bounds);
+            catalog::json::seal(&mut cat);
+            print_transition_table(&cat, &before, is_stdout(&out))?;
+            if split {
+                print_split(&catalog::indexed::split(&cat, &out)?, &out)?;
+            } else {
+                super::out::write_catalogue_files(&out, binary, &cat)?;
+                note(is_stdout(&out), &format!("wrote {} ({} entries)", out.display(), cat.entries.len()))?;
+            }
+            note(
+                is_stdout(&out),
+                &format!("content SHA-256 {} ({:.1} s)", cat.content_sha256, start.elapsed().as_secs_f64()),
+            )?;
         }
         CatalogCommand::Split { file, out } => {
             let cat = load(&file)?;
@@ -692,6 +763,93 @@ fn entry_of<'a>(index: &'a Index, id: &str, path: &Path) -> Result<&'a Entry> {
     })
 }
 
+/// What removing one sheet of an entry gives, for `reebcat simplify`.
+struct Outcome<'a> {
+    permitted: bool,
+    /// The JSON `result`: "regular sheet", "entries", "not in the catalogue", …
+    what: &'static str,
+    /// The text after "minus R<i>.<x>: " (without the verdict).
+    text: String,
+    /// Sheets left when no Jacobi region is.
+    sheets: Option<u32>,
+    /// The resulting signature (marked text for a marked entry).
+    graph: Option<String>,
+    found: Vec<&'a Entry>,
+}
+
+/// [`Outcome`] of an entry of a closed kind (THEORY §5).
+fn closed_outcome<'a>(index: &'a Index, removal: Removal) -> Result<Outcome<'a>> {
+    let plain = |permitted, what, text: &str, sheets| Outcome {
+        permitted,
+        what,
+        text: text.to_string(),
+        sheets,
+        graph: None,
+        found: vec![],
+    };
+    Ok(match removal {
+        Removal::Sheets(1) => plain(true, "regular sheet", "a regular sheet", Some(1)),
+        Removal::Sheets(c) => plain(false, "sheets without a Jacobi region", &format!("{c} sheets and no Jacobi region"), Some(c)),
+        Removal::NotLocal => plain(
+            false,
+            "a Jacobi region loses its singular point but stays singular",
+            "a Jacobi region loses its singular point but stays singular",
+            None,
+        ),
+        Removal::Graph(g) => {
+            let found = index.by_canonical(&g)?;
+            let what = if found.is_empty() { "not in the catalogue" } else { "entries" };
+            let text = g.to_text();
+            Outcome { permitted: !found.is_empty(), what, text: text.clone(), sheets: None, graph: Some(text), found }
+        }
+    })
+}
+
+/// [`Outcome`] of an entry of a marked kind (proofs/simplification.md): the
+/// removal with marks, a result looked up with its marks.
+fn marked_outcome<'a>(index: &'a Index, e: &Entry, i: usize, x: usize) -> Result<Outcome<'a>> {
+    use catalog::simplify::MarkedRemoval;
+    let mk = reebcat::signature::MarkedSignature::from_text(&e.signature.text)
+        .map_err(|m| Error::Catalog(format!("entry {}: marked signature: {m}", e.id)))?;
+    let removal = catalog::simplify::remove_sheets_marked(&mk, &[(i, x)])
+        .ok_or_else(|| Error::Catalog(format!("entry {}: its marked signature is not a valid marked graph", e.id)))?;
+    let plain = |permitted, what, text: String, sheets| Outcome { permitted, what, text, sheets, graph: None, found: vec![] };
+    Ok(match removal {
+        MarkedRemoval::Sheets { circles, arcs } if circles + arcs == 1 => {
+            let kind = if arcs == 1 { "an arc sheet, its fibers ending on the boundary" } else { "a circle sheet" };
+            plain(true, "regular sheet", format!("a regular sheet ({kind})"), Some(1))
+        }
+        MarkedRemoval::Sheets { circles, arcs } => plain(
+            false,
+            "sheets without a Jacobi region",
+            format!("{} sheets ({circles} of circles, {arcs} of arcs) and no Jacobi region", circles + arcs),
+            Some(circles + arcs),
+        ),
+        MarkedRemoval::LostSingular { region } => plain(
+            false,
+            "a Jacobi region loses its singular point but stays singular",
+            format!("J{region} loses its singular point but stays singular"),
+            None,
+        ),
+        MarkedRemoval::CutPassing { region } => plain(
+            false,
+            "a passing component keeps a sheet on one side only",
+            format!("a component passing J{region} keeps a sheet on one side only (the sheet runs on through it: remove it whole)"),
+            None,
+        ),
+        MarkedRemoval::Graph(g) => {
+            let text = g.to_text();
+            let mut found = index.by_marked_canonical(&text)?;
+            if !g.has_arcs() {
+                // No arc is left: the closed entries of that graph.
+                found.extend(index.by_canonical(&g.graph.canonical())?);
+            }
+            let what = if found.is_empty() { "not in the catalogue" } else { "entries" };
+            Outcome { permitted: !found.is_empty(), what, text: text.clone(), sheets: None, graph: Some(text), found }
+        }
+    })
+}
+
 /// Runs `reebcat simplify`.
 pub fn run_simplify(a: SimplifyArgs) -> Result<i32> {
     let (path, index) = load_index(a.catalog.as_deref(), false)?;
@@ -706,77 +864,25 @@ pub fn run_simplify(a: SimplifyArgs) -> Result<i32> {
         ))
     })?;
     let sheet = format!("R{i}.{x}");
-    if e.kind.is_marked() {
-        return simplify_not_decided(e, &sheet, a.json);
-    }
-    // (permitted, what, resulting signature, entries)
-    let (permitted, what, graph, found): (bool, &str, Option<String>, Vec<&Entry>) = match &removal {
-        Removal::Sheets(1) => (true, "regular sheet", None, vec![]),
-        Removal::Sheets(_) => (false, "sheets without a Jacobi region", None, vec![]),
-        Removal::NotLocal => (false, "a Jacobi region loses its singular point but stays singular", None, vec![]),
-        Removal::Graph(g) => {
-            let found = index.by_canonical(g)?;
-            let what = if found.is_empty() { "not in the catalogue" } else { "entries" };
-            (!found.is_empty(), what, Some(g.to_text()), found)
-        }
-    };
+    let o = if e.kind.is_marked() { marked_outcome(&index, e, i, x)? } else { closed_outcome(&index, removal)? };
     if a.json {
         let v = serde_json::json!({
             "entry": e.id,
             "sheet": sheet,
-            "permitted": permitted,
-            "result": what,
-            "sheets": match removal { Removal::Sheets(c) => Some(c), _ => None },
-            "signature": graph,
-            "entries": found.iter().map(|f| f.id.as_str()).collect::<Vec<_>>(),
+            "permitted": o.permitted,
+            "result": o.what,
+            "sheets": o.sheets,
+            "signature": o.graph,
+            "entries": o.found.iter().map(|f| f.id.as_str()).collect::<Vec<_>>(),
         });
         outln!("{}", to_json_text(&v)?);
         return Ok(0);
     }
-    match removal {
-        Removal::Sheets(1) => outln!("{} minus {sheet}: a regular sheet (permitted)", e.id),
-        Removal::Sheets(c) => outln!(
-            "{} minus {sheet}: {c} sheets and no Jacobi region: not permitted",
-            e.id
-        ),
-        Removal::NotLocal => outln!(
-            "{} minus {sheet}: a Jacobi region loses its singular point but stays singular: not permitted",
-            e.id
-        ),
-        Removal::Graph(_) => {
-            let g = graph.unwrap_or_default();
-            if found.is_empty() {
-                outln!("{} minus {sheet}: {g} is not in the catalogue: not permitted", e.id);
-            } else {
-                outln!("{} minus {sheet}: {g} (permitted)", e.id);
-                for f in found {
-                    print_entry(f)?;
-                }
-            }
-        }
-    }
-    Ok(0)
-}
-
-/// `simplify` of an entry of a marked kind: the sheet exists, but whether its
-/// removal is permitted is not decided ([`catalog::simplify::MARKED_NOT_DECIDED`];
-/// removing it from the graph without marks would answer for another class).
-fn simplify_not_decided(e: &Entry, sheet: &str, json: bool) -> Result<i32> {
-    let why = catalog::simplify::MARKED_NOT_DECIDED;
-    if json {
-        let v = serde_json::json!({
-            "entry": e.id,
-            "sheet": sheet,
-            "permitted": null,
-            "result": "not decided",
-            "why": why,
-            "sheets": null,
-            "signature": null,
-            "entries": [],
-        });
-        outln!("{}", to_json_text(&v)?);
-    } else {
-        outln!("{} minus {sheet}: not decided ({why})", e.id);
+    let verdict = if o.permitted { "(permitted)" } else { ": not permitted" };
+    let what = if o.graph.is_some() && !o.permitted { format!("{} is not in the catalogue", o.text) } else { o.text.clone() };
+    outln!("{} minus {sheet}: {what}{}{verdict}", e.id, if o.permitted { " " } else { "" });
+    for f in o.found {
+        print_entry(f)?;
     }
     Ok(0)
 }
