@@ -31,7 +31,7 @@ fn published_marked_entries_obey_lemma_s1() {
 /// The published shards of the marked kinds carry the transitions the rule gives
 /// now. `catalog verify` recomputes all of them over the whole split form; this
 /// test loads the shards up to degree 7 (8 for the closed vertices), recomputes,
-/// and compares each stored transition with the recomputed one, results restricted
+/// and compares each stored transition (closed kinds too) with the recomputed one, results restricted
 /// to the loaded shards (a result in an unloaded shard cannot be found here).
 #[test]
 fn published_marked_transitions_are_the_rules() {
@@ -44,17 +44,15 @@ fn published_marked_transitions_are_the_rules() {
     let loaded = |id: &String| reebcat::catalog::lookup::site_of_id(id).is_some_and(|(k, d)| want(k, d));
     let (mut checked, mut permitted) = (0, 0);
     for (a, b) in cat.entries.iter().zip(&entries) {
-        if !a.kind.is_marked() {
-            assert_eq!(a.transitions, b.transitions, "{}: closed transitions changed", a.id);
-            continue;
-        }
         assert_eq!(a.transitions.len(), b.transitions.len(), "{}", a.id);
         for (x, y) in a.transitions.iter().zip(&b.transitions) {
             let stored: Vec<&String> = x.result.iter().filter(|id| loaded(id)).collect();
             assert_eq!(stored, y.result.iter().collect::<Vec<_>>(), "{}: R{}.{}", a.id, x.region, x.node);
             assert_eq!((x.region, x.node, x.regular), (y.region, y.node, y.regular), "{}", a.id);
-            permitted += usize::from(x.permitted());
-            checked += 1;
+            if a.kind.is_marked() {
+                permitted += usize::from(x.permitted());
+                checked += 1;
+            }
         }
     }
     assert!(checked > 10000 && permitted > 1000, "{checked} transitions, {permitted} permitted");

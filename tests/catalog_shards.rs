@@ -3,7 +3,7 @@
 //! exactly the selected shards, and `catalog extend` joins a higher vertex degree.
 
 use reebcat::catalog::build::{enumerate as run, extend};
-use reebcat::catalog::{load, shards, Bounds, Catalogue, Kind};
+use reebcat::catalog::{load, shards, Bounds, Catalogue, Entry, Kind};
 use reebcat::enumerate::Config;
 
 fn catalogue(vertex_degree: u32, edge_degree: u32, crossing_type: u32) -> Catalogue {
@@ -90,7 +90,17 @@ fn extend_joins_the_kinds_of_the_boundary_as_one_run_would() {
     let single = cat(bounds(6, 6, 3, 6, 6, 6, 5));
     assert_eq!(joined, single);
     for e in &base.entries {
-        assert_eq!(joined.entries.iter().find(|x| x.id == e.id), Some(e), "{}", e.id);
+        let x = joined.entries.iter().find(|x| x.id == e.id).unwrap_or_else(|| panic!("{}", e.id));
+        if e.kind.is_marked() {
+            // A marked entry's transitions may gain results among the new kinds
+            // (proofs/simplification.md: results of every kind); all else is kept.
+            assert_eq!(Entry { transitions: vec![], ..x.clone() }, Entry { transitions: vec![], ..e.clone() }, "{}", e.id);
+            for (a, b) in e.transitions.iter().zip(&x.transitions) {
+                assert!(a.result.iter().all(|id| b.result.contains(id)) && a.regular == b.regular, "{}", e.id);
+            }
+        } else {
+            assert_eq!(x, e, "{}", e.id);
+        }
     }
     // Nothing beyond the base: refused.
     assert!(extend(&single, &new).is_err());
