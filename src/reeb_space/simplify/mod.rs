@@ -23,8 +23,9 @@
 //! do (proofs/global-simplification.md, "Local and global removal"). A disagreement is
 //! an error, not a result.
 //!
-//! Marked kinds (a point or curve whose fibers reach `∂M`) have no decided
-//! transitions in this catalogue; a sheet meeting one is blocked there.
+//! Marked kinds (a point or curve whose fibers reach `∂M`, or on `∂M`) go by
+//! the marked rule ([`crate::catalog::simplify::remove_sheets_marked`],
+//! proofs/simplification.md), their walks marked from the sheets' fibers.
 //!
 //! Complexity: a heap of sheets by measure; a step costs the walks of the
 //! points on the sheet's boundary, one removal and one lookup each, plus the
@@ -38,10 +39,10 @@ use std::collections::{BTreeSet, BinaryHeap};
 
 use crate::bivariate::exact::Rational;
 use crate::catalog::lookup::Index;
-use crate::catalog::simplify::{remove_sheets, Removal};
+use crate::catalog::simplify::{remove_sheets, remove_sheets_marked, MarkedRemoval, Removal};
 use crate::error::{Error, Result};
 use crate::jacobi::BOUNDARY_LABEL;
-use crate::signature::RawSignature;
+use crate::signature::{MarkedSignature, RawSignature};
 use crate::union_find::UnionFind;
 
 use super::{Fibers, ReebSpace};
@@ -154,8 +155,15 @@ struct State<'a> {
 
 /// What a permitted removal will do.
 struct Plan {
-    points: Vec<(u32, PointChange, Option<RawSignature>)>,
+    points: Vec<(u32, PointChange, Option<Expect>)>,
     curves: Vec<(u32, CurveChange)>,
+}
+
+/// The canonical graph a point's transition leaves, to compare with the
+/// recomputed walk.
+enum Expect {
+    Plain(RawSignature),
+    Marked(MarkedSignature),
 }
 
 enum CurveChange {
@@ -306,7 +314,7 @@ impl<'a> State<'a> {
             }
             let item = &self.rs.points[p as usize].item;
             let at = format!("P{p} ({}, {})", item.simplex, self.outcome[p as usize]);
-            let w = &self.walks[p as usize];
+            let w = &self.walks[p as usize].clone();
             let mut nodes = Vec::new();
             let mut marked = item.kind.is_marked();
             for (t, r) in w.regions.iter().step_by(2).enumerate() {
@@ -321,27 +329,19 @@ impl<'a> State<'a> {
             if nodes.is_empty() {
                 continue;
             }
-            if marked {
-                reasons.push(format!("{at}: its fibers reach the boundary, and {}", crate::catalog::simplify::MARKED_NOT_DECIDED));
-                continue;
-            }
-            let removal = remove_sheets(&w.graph, &nodes)
-                .ok_or_else(|| Error::Internal(format!("{at}: the sheet's nodes {nodes:?} are not in its walk")))?;
-            match removal {
-                Removal::Graph(g) => {
-                    let ids = entries_of(cat, &g)?;
-                    if ids.is_empty() {
-                        reasons.push(format!("{at}: the removal leaves {}, which is no entry", g.to_text()));
-                    } else if super::edge_like(&g) {
-                        plan.points.push((p, PointChange::Passage(ids), Some(g)));
-                    } else {
-                        plan.points.push((p, PointChange::Entry(ids), Some(g)));
-                    }
-                }
-                Removal::Sheets(1) => plan.points.push((p, PointChange::Regular, None)),
-                Removal::Sheets(0) => plan.points.push((p, PointChange::Gone, None)),
-                Removal::Sheets(c) => reasons.push(format!("{at}: the removal leaves {c} sheets through one point")),
-                Removal::NotLocal => reasons.push(format!("{at}: a Jacobi region loses its singular point without becoming regular")),
+            let outcome = if marked {
+                let sig = self.marked_walk(w).map_err(|e| Error::Internal(format!("{at}: {e}")))?;
+                let removal = remove_sheets_marked(&sig, &nodes)
+                    .ok_or_else(|| Error::Internal(format!("{at}: the sheet's nodes {nodes:?} are not in its marked walk")))?;
+                marked_outcome(cat, removal)?
+            } else {
+                let removal = remove_sheets(&w.graph, &nodes)
+                    .ok_or_else(|| Error::Internal(format!("{at}: the sheet's nodes {nodes:?} are not in its walk")))?;
+                plain_outcome(cat, removal)?
+            };
+            match outcome {
+                Ok((change, expect)) => plan.points.push((p, change, expect)),
+                Err(why) => reasons.push(format!("{at}: {why}")),
             }
         }
         for c in self.curves_of[s as usize].clone() {
@@ -356,25 +356,38 @@ impl<'a> State<'a> {
             if gone == [0, 0] {
                 continue;
             }
-            if label >= BOUNDARY_LABEL || sides.iter().flatten().any(|&x| self.arcs[x as usize]) {
-                reasons.push(format!("{at}: it lies on or reaches the boundary, and {}", crate::catalog::simplify::MARKED_NOT_DECIDED));
-                continue;
-            }
             let graph = crate::enumerate::edge::edge_signature(label, sides[0].len() as u32, sides[1].len() as u32);
             let nodes: Vec<(usize, usize)> = (0..2).flat_map(|i| (0..gone[i]).map(move |k| (i, k))).collect();
             let left: [Vec<u32>; 2] = sides.clone().map(|v| v.into_iter().filter(|&x| x != s).collect());
-            match remove_sheets(&graph, &nodes).ok_or_else(|| Error::Internal(format!("{at}: no such nodes")))? {
-                Removal::Graph(g) => {
-                    if entries_of(cat, &g)?.is_empty() {
-                        reasons.push(format!("{at}: the removal leaves {}, which is no edge entry", g.to_text()));
-                    } else {
-                        plan.curves.push((c, CurveChange::Stays(left)));
-                    }
-                }
-                Removal::Sheets(1) => plan.curves.push((c, CurveChange::Merges(left[0][0], left[1][0]))),
-                Removal::Sheets(0) => plan.curves.push((c, CurveChange::Gone)),
-                Removal::Sheets(n) => reasons.push(format!("{at}: the removal leaves {n} sheets")),
-                Removal::NotLocal => reasons.push(format!("{at}: it loses its singular point without becoming regular")),
+            let marked = label >= BOUNDARY_LABEL || sides.iter().flatten().any(|&x| self.arcs[x as usize]);
+            let outcome = if marked {
+                // The sheet's nodes first in each side, as `nodes` names them.
+                let ordered: [Vec<u32>; 2] = [0, 1].map(|i| {
+                    let mut v = sides[i].clone();
+                    v.sort_by_key(|&x| x != s);
+                    v
+                });
+                let walk = super::walk::Walk {
+                    graph: graph.clone(),
+                    regions: vec![
+                        super::walk::WalkRegion { label: None, sheets: ordered[0].clone() },
+                        super::walk::WalkRegion { label: Some(label), sheets: Vec::new() },
+                        super::walk::WalkRegion { label: None, sheets: ordered[1].clone() },
+                        super::walk::WalkRegion { label: Some(label), sheets: Vec::new() },
+                    ],
+                    rays: vec![0, 1],
+                };
+                let sig = self.marked_walk(&walk).map_err(|e| Error::Internal(format!("{at}: {e}")))?;
+                let removal = remove_sheets_marked(&sig, &nodes).ok_or_else(|| Error::Internal(format!("{at}: no such nodes")))?;
+                marked_outcome(cat, removal)?
+            } else {
+                plain_outcome(cat, remove_sheets(&graph, &nodes).ok_or_else(|| Error::Internal(format!("{at}: no such nodes")))?)?
+            };
+            match outcome {
+                Ok((PointChange::Entry(_) | PointChange::Passage(_), _)) => plan.curves.push((c, CurveChange::Stays(left))),
+                Ok((PointChange::Regular, _)) => plan.curves.push((c, CurveChange::Merges(left[0][0], left[1][0]))),
+                Ok((PointChange::Gone, _)) => plan.curves.push((c, CurveChange::Gone)),
+                Err(why) => reasons.push(format!("{at}: {why}")),
             }
         }
         Ok(if reasons.is_empty() { Ok(plan) } else { Err(reasons) })
@@ -436,7 +449,10 @@ impl<'a> State<'a> {
             let recomputed = self.recompute(p)?;
             checked += 1;
             let agree = match (&change, &recomputed, &graph) {
-                (PointChange::Entry(_) | PointChange::Passage(_), Projected::Walk(w, _), Some(g)) => w.graph.canonical() == *g,
+                (PointChange::Entry(_) | PointChange::Passage(_), Projected::Walk(w, _), Some(Expect::Plain(g))) => w.graph.canonical() == *g,
+                (PointChange::Entry(_) | PointChange::Passage(_), Projected::Walk(w, _), Some(Expect::Marked(g))) => {
+                    self.marked_walk(w).and_then(|m| m.canonical()).is_ok_and(|m| m == *g)
+                }
                 (PointChange::Regular, Projected::Cycles(1), _) | (PointChange::Gone, Projected::Cycles(0), _) => true,
                 _ => false,
             };
@@ -489,6 +505,29 @@ impl<'a> State<'a> {
             }
         }
         joined.len()
+    }
+
+    /// A walk with its marks: a regular or passing node is an arc when its sheet's
+    /// fibers are; a singular node of a fold of `∂M` is an arc, one of an interior
+    /// label when its partners are (proofs/simplification.md, Lemma S1).
+    fn marked_walk(&mut self, w: &super::walk::Walk) -> std::result::Result<MarkedSignature, String> {
+        let g = &w.graph;
+        let m = g.m();
+        let arc = |st: &mut State, x: u32| st.arcs[st.sheets.find(x) as usize];
+        let regular_arcs: Vec<Vec<bool>> = (0..m).map(|t| w.regions[2 * t].sheets.iter().map(|&x| arc(self, x)).collect()).collect();
+        let mut jacobi_arcs = Vec::with_capacity(m);
+        for t in 0..m {
+            let j = &g.jacobi[t];
+            let next = (t + 1) % m;
+            let partner_arc = (0..g.regular[t].right.len()).any(|k| g.regular[t].right[k] == j.singular && regular_arcs[t][k])
+                || (0..g.regular[next].left.len()).any(|k| g.regular[next].left[k] == j.singular && regular_arcs[next][k]);
+            let mut marks = vec![j.label >= BOUNDARY_LABEL || partner_arc];
+            marks.extend(w.regions[2 * t + 1].sheets.iter().map(|&x| arc(self, x)));
+            jacobi_arcs.push(marks);
+        }
+        let sig = MarkedSignature { graph: g.clone(), regular_arcs, jacobi_arcs };
+        sig.validate()?;
+        Ok(sig)
     }
 
     fn merge_sheets(&mut self, a: u32, b: u32) {
@@ -713,6 +752,61 @@ impl<'a> State<'a> {
         stats.jacobi_edges = curves.iter().map(|c| c.edges.len()).sum();
         (ReebSpace { sheets, curves, points, stats, range }, map)
     }
+}
+
+/// What a removal by the unmarked rule means: the point's change and the graph
+/// to expect, or why it is not permitted.
+type Outcome = std::result::Result<(PointChange, Option<Expect>), String>;
+
+fn plain_outcome(cat: &Index, removal: Removal) -> Result<Outcome> {
+    Ok(match removal {
+        Removal::Graph(g) => {
+            let ids = entries_of(cat, &g)?;
+            if ids.is_empty() {
+                Err(format!("the removal leaves {}, which is no entry", g.to_text()))
+            } else if super::edge_like(&g) {
+                Ok((PointChange::Passage(ids), Some(Expect::Plain(g))))
+            } else {
+                Ok((PointChange::Entry(ids), Some(Expect::Plain(g))))
+            }
+        }
+        Removal::Sheets(1) => Ok((PointChange::Regular, None)),
+        Removal::Sheets(0) => Ok((PointChange::Gone, None)),
+        Removal::Sheets(c) => Err(format!("the removal leaves {c} sheets through one point")),
+        Removal::NotLocal => Err("a Jacobi region loses its singular point without becoming regular".into()),
+    })
+}
+
+/// [`plain_outcome`] for a marked graph (THEORY §9.1; proofs/simplification.md):
+/// results are looked up with their marks; a result without arcs is an unmarked
+/// entry's graph.
+fn marked_outcome(cat: &Index, removal: MarkedRemoval) -> Result<Outcome> {
+    Ok(match removal {
+        MarkedRemoval::Graph(g) => {
+            let ids: Vec<String> = if g.has_arcs() {
+                cat.by_marked_canonical(&g.to_text())?.into_iter().map(|e| e.id.clone()).collect()
+            } else {
+                entries_of(cat, &g.graph.canonical())?
+            };
+            let edge = ids.iter().any(|id| {
+                matches!(crate::catalog::lookup::site_of_id(id), Some((crate::catalog::Kind::Edge | crate::catalog::Kind::EdgeBoundary | crate::catalog::Kind::BoundaryEdge, _)))
+            });
+            if ids.is_empty() {
+                Err(format!("the removal leaves {}, which is no entry", g.to_text()))
+            } else if edge && g.graph.m() == 2 {
+                Ok((PointChange::Passage(ids), Some(Expect::Marked(g))))
+            } else {
+                Ok((PointChange::Entry(ids), Some(Expect::Marked(g))))
+            }
+        }
+        MarkedRemoval::Sheets { circles, arcs } => match circles + arcs {
+            1 => Ok((PointChange::Regular, None)),
+            0 => Ok((PointChange::Gone, None)),
+            c => Err(format!("the removal leaves {c} sheets through one point")),
+        },
+        MarkedRemoval::LostSingular { region } => Err(format!("Jacobi region {region} loses its singular point without becoming regular")),
+        other => Err(format!("the removal is no neighbourhood: {other:?}")),
+    })
 }
 
 /// Every entry whose canonical graph is `g` (canonical), or the edge-class
