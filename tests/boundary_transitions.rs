@@ -1,6 +1,6 @@
 //! Issue 25, item 3: the removal rule with marks (proofs/simplification.md):
-//! Lemma S1 on the published marked entries, and the published transitions of
-//! the marked kinds against recomputed ones. (The geometric check of realised
+//! Lemma S1 on the published marked entries, the published transitions against
+//! recomputed ones, and the rule with all-circle marks against the closed rule. (The geometric check of realised
 //! removals is not here yet: proofs/simplification.md, "Checked against
 //! geometry", says why.)
 
@@ -56,4 +56,37 @@ fn published_marked_transitions_are_the_rules() {
         }
     }
     assert!(checked > 10000 && permitted > 1000, "{checked} transitions, {permitted} permitted");
+}
+
+/// With every node a circle, the marked rule is the unmarked one
+/// (proofs/simplification.md, "Decided"): on every sheet of every closed entry
+/// of the published shards up to vertex degree 6, removed alone.
+#[test]
+fn all_circle_marks_give_the_closed_rule_on_published_entries() {
+    use reebcat::catalog::simplify::{remove_sheet, remove_sheets_marked, MarkedRemoval, Removal};
+    use reebcat::catalog::Kind;
+    let dir = std::path::Path::new("catalog/v2/split");
+    let want = |k: Kind, d: Option<u32>| !k.is_marked() && d.is_none_or(|d| d <= 6);
+    let (cat, _) = reebcat::catalog::shards::load(dir, &want).unwrap();
+    let mut checked = 0;
+    for e in &cat.entries {
+        let g = &e.signature.graph;
+        let sig = MarkedSignature::circles(g.clone());
+        for (i, r) in g.regular.iter().enumerate() {
+            for x in 0..r.nodes() as usize {
+                let plain = remove_sheet(g, i, x).unwrap();
+                let marked = remove_sheets_marked(&sig, &[(i, x)]).unwrap();
+                let same = match (&plain, &marked) {
+                    (Removal::Graph(a), MarkedRemoval::Graph(b)) => *a == b.graph.canonical() && !b.has_arcs(),
+                    (Removal::Sheets(c), MarkedRemoval::Sheets { circles, arcs: 0 }) => c == circles,
+                    (Removal::NotLocal, MarkedRemoval::LostSingular { .. }) => true,
+                    (Removal::Graph(a), MarkedRemoval::CutPassing { .. }) => a.check_passing_nodes().is_err(),
+                    _ => false,
+                };
+                assert!(same, "{} R{i}.{x}: {plain:?} against {marked:?}", e.id);
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked > 1000, "{checked}");
 }
