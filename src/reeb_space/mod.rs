@@ -91,10 +91,10 @@ pub struct JacobiCurve {
     pub arcs: usize,
     /// The sheets attached along it, increasing.
     pub sheets: Vec<u32>,
-    /// The sheets attached on each side of it, with multiplicity, increasing: the
-    /// two regular regions of its edge neighbourhood (a definite curve has one
-    /// side empty).
-    pub sides: [Vec<u32>; 2],
+    /// The sheets attached on each side of it, with multiplicity, increasing, each
+    /// with whether its fiber component there is an arc: the two regular regions
+    /// of its edge neighbourhood (a definite curve has one side empty).
+    pub sides: [Vec<(u32, bool)>; 2],
     /// The singular points at its ends (empty: a closed curve).
     pub ends: Vec<u32>,
     /// The catalogue outcomes of its edges as `classify` names them (an edge's
@@ -598,7 +598,7 @@ fn jacobi_curves(
         let mut sheets = BTreeSet::new();
         let mut ends = BTreeSet::new();
         let mut labels = BTreeSet::new();
-        let mut curve_sides: [Vec<u32>; 2] = [Vec::new(), Vec::new()];
+        let mut curve_sides: [Vec<(u32, bool)>; 2] = [Vec::new(), Vec::new()];
         for (i, &a) in arcs.iter().enumerate() {
             let h = 2 * a;
             let e = arr.half_edges[h].edge;
@@ -612,7 +612,7 @@ fn jacobi_curves(
                         // The attachments are the same all along the curve (it
                         // meets no 0-sheet); its first arc gives them.
                         if i == 0 {
-                            curve_sides[k].push(sides.sheet(side, c));
+                            curve_sides[k].push((sides.sheet(side, c), comp.arc));
                         }
                     }
                 }

@@ -29,6 +29,10 @@ pub struct WalkRegion {
     /// The sheet of each node, in node order (for a Jacobi region: the sheets
     /// passing it; its singular node is no sheet).
     pub sheets: Vec<u32>,
+    /// Whether each of those nodes' fiber component is an arc (ends on `∂M`):
+    /// the marks of THEORY §9.1, per node, since one global sheet may pass from
+    /// circles to arcs across a fold of `∂M` (proofs/simplification.md).
+    pub arcs: Vec<bool>,
 }
 
 /// The walk round a node: its signature graph (as read, not canonicalised) and
@@ -167,6 +171,7 @@ pub fn walk(
         let mut left = Vec::new();
         let mut right = Vec::new();
         let mut sheet_ids = Vec::new();
+        let mut arcs = Vec::new();
         let mut roots = Vec::new();
         let (pairs_l, _, touch_l) = &jacobi_nodes[(t + m - 1) % m];
         let (pairs_r, touch_r, _) = &jacobi_nodes[t];
@@ -197,10 +202,11 @@ pub fn walk(
                 .as_ref()
                 .ok_or_else(|| Error::Internal(format!("walk round {n}: no sheets left of a Jacobi ray")))?;
             sheet_ids.push(known[near[start % d][k]]);
+            arcs.push(s.fibers[start % d][near[start % d][k]].arc);
             roots.push(root);
         }
         graph.regular.push(RegularRegion { left, right });
-        regions.push(WalkRegion { label: None, sheets: sheet_ids.clone() });
+        regions.push(WalkRegion { label: None, sheets: sheet_ids.clone(), arcs });
         let lab = label(s.edges[jac[t]]).unwrap_or(0);
         // A passing node's sheet is its region node's.
         let passing: Vec<u32> = pairs_r
@@ -212,7 +218,8 @@ pub fn walk(
             .collect::<Option<_>>()
             .ok_or_else(|| Error::Internal(format!("walk round {n}: a passing component belongs to no region node")))?;
         graph.jacobi.push(JacobiRegion { label: lab, nodes: 1 + passing.len() as u32, singular: 0 });
-        regions.push(WalkRegion { label: Some(lab), sheets: passing });
+        let passing_arcs = pairs_r.iter().map(|&(r, _)| s.fibers[last][near[last][r]].arc).collect();
+        regions.push(WalkRegion { label: Some(lab), sheets: passing, arcs: passing_arcs });
     }
     graph.validate().map_err(|e| Error::Internal(format!("walk round {n}: {e}")))?;
     Ok(Some(Walk { graph, regions, rays: jac.iter().map(|&j| j as u32).collect() }))

@@ -137,12 +137,10 @@ struct State<'a> {
     curves_of: Vec<BTreeSet<u32>>,
     /// Per class root: the least input id (the name in the output).
     least: Vec<u32>,
-    /// Per class root: a sheet meets `∂M` (marked neighbourhoods).
-    arcs: Vec<bool>,
     curves: UnionFind,
     curve_alive: Vec<bool>,
     /// Per curve class root: attached sheets per side (input ids, resolved on use).
-    sides: Vec<[Vec<u32>; 2]>,
+    sides: Vec<[Vec<(u32, bool)>; 2]>,
     point_alive: Vec<bool>,
     /// Per point: its walk in the current complex (labels: input sheet ids).
     walks: Vec<super::walk::Walk>,
@@ -167,7 +165,7 @@ enum Expect {
 }
 
 enum CurveChange {
-    Stays([Vec<u32>; 2]),
+    Stays([Vec<(u32, bool)>; 2]),
     /// Vanishes; the two sheets across it (roots) merge.
     Merges(u32, u32),
     Gone,
@@ -278,7 +276,7 @@ impl<'a> State<'a> {
             }
         }
         for c in &rs.curves {
-            for &s in c.sides.iter().flatten() {
+            for &(s, _) in c.sides.iter().flatten() {
                 curves_of[s as usize].insert(c.id);
             }
         }
@@ -291,7 +289,6 @@ impl<'a> State<'a> {
             points_of,
             curves_of,
             least: (0..n as u32).collect(),
-            arcs: rs.sheets.iter().map(|s| s.fibers == Fibers::Arcs).collect(),
             curves: UnionFind::new(rs.curves.len()),
             curve_alive: vec![true; rs.curves.len()],
             sides: rs.curves.iter().map(|c| c.sides.clone()).collect(),
@@ -317,10 +314,10 @@ impl<'a> State<'a> {
             let w = &self.walks[p as usize].clone();
             let mut nodes = Vec::new();
             let mut marked = item.kind.is_marked();
+            marked |= w.regions.iter().any(|r| r.arcs.iter().any(|&a| a));
             for (t, r) in w.regions.iter().step_by(2).enumerate() {
                 for (k, &x) in r.sheets.iter().enumerate() {
                     let root = self.sheets.find(x);
-                    marked |= self.arcs[root as usize];
                     if root == s {
                         nodes.push((t, k));
                     }
@@ -351,30 +348,27 @@ impl<'a> State<'a> {
             }
             let label = self.rs.curves[c as usize].label;
             let at = format!("curve {c} ({})", crate::jacobi::label_text(label));
-            let sides: [Vec<u32>; 2] = self.sides[c as usize].clone().map(|v| v.into_iter().map(|x| self.sheets.find(x)).collect());
-            let gone: [usize; 2] = [0, 1].map(|i| sides[i].iter().filter(|&&x| x == s).count());
+            let sides: [Vec<(u32, bool)>; 2] = self.sides[c as usize].clone().map(|v| v.into_iter().map(|(x, a)| (self.sheets.find(x), a)).collect());
+            let gone: [usize; 2] = [0, 1].map(|i| sides[i].iter().filter(|&&(x, _)| x == s).count());
             if gone == [0, 0] {
                 continue;
             }
             let graph = crate::enumerate::edge::edge_signature(label, sides[0].len() as u32, sides[1].len() as u32);
             let nodes: Vec<(usize, usize)> = (0..2).flat_map(|i| (0..gone[i]).map(move |k| (i, k))).collect();
-            let left: [Vec<u32>; 2] = sides.clone().map(|v| v.into_iter().filter(|&x| x != s).collect());
-            let marked = label >= BOUNDARY_LABEL || sides.iter().flatten().any(|&x| self.arcs[x as usize]);
+            let left: [Vec<(u32, bool)>; 2] = sides.clone().map(|v| v.into_iter().filter(|&(x, _)| x != s).collect());
+            let marked = label >= BOUNDARY_LABEL || sides.iter().flatten().any(|&(_, a)| a);
             let outcome = if marked {
                 // The sheet's nodes first in each side, as `nodes` names them.
-                let ordered: [Vec<u32>; 2] = [0, 1].map(|i| {
+                let ordered: [Vec<(u32, bool)>; 2] = [0, 1].map(|i| {
                     let mut v = sides[i].clone();
-                    v.sort_by_key(|&x| x != s);
+                    v.sort_by_key(|&(x, _)| x != s);
                     v
                 });
+                let region = |v: &[(u32, bool)]| super::walk::WalkRegion { label: None, sheets: v.iter().map(|p| p.0).collect(), arcs: v.iter().map(|p| p.1).collect() };
+                let jacobi = super::walk::WalkRegion { label: Some(label), sheets: Vec::new(), arcs: Vec::new() };
                 let walk = super::walk::Walk {
                     graph: graph.clone(),
-                    regions: vec![
-                        super::walk::WalkRegion { label: None, sheets: ordered[0].clone() },
-                        super::walk::WalkRegion { label: Some(label), sheets: Vec::new() },
-                        super::walk::WalkRegion { label: None, sheets: ordered[1].clone() },
-                        super::walk::WalkRegion { label: Some(label), sheets: Vec::new() },
-                    ],
+                    regions: vec![region(&ordered[0]), jacobi.clone(), region(&ordered[1]), jacobi],
                     rays: vec![0, 1],
                 };
                 let sig = self.marked_walk(&walk).map_err(|e| Error::Internal(format!("{at}: {e}")))?;
@@ -385,7 +379,7 @@ impl<'a> State<'a> {
             };
             match outcome {
                 Ok((PointChange::Entry(_) | PointChange::Passage(_), _)) => plan.curves.push((c, CurveChange::Stays(left))),
-                Ok((PointChange::Regular, _)) => plan.curves.push((c, CurveChange::Merges(left[0][0], left[1][0]))),
+                Ok((PointChange::Regular, _)) => plan.curves.push((c, CurveChange::Merges(left[0][0].0, left[1][0].0))),
                 Ok((PointChange::Gone, _)) => plan.curves.push((c, CurveChange::Gone)),
                 Err(why) => reasons.push(format!("{at}: {why}")),
             }
@@ -426,7 +420,7 @@ impl<'a> State<'a> {
                     return Err(Error::Internal(format!("P{p}: a passage with {} Jacobi regions", ends.len())));
                 };
                 let key = |st: &mut State, c: u32| -> Vec<u32> {
-                    let mut v: Vec<u32> = st.sides[c as usize].iter().flatten().map(|&x| st.sheets.find(x)).collect();
+                    let mut v: Vec<u32> = st.sides[c as usize].iter().flatten().map(|&(x, _)| st.sheets.find(x)).collect();
                     v.sort_unstable();
                     v
                 };
@@ -475,7 +469,7 @@ impl<'a> State<'a> {
         }
         for c in self.curves_of[s as usize].clone() {
             let c = self.curves.find(c);
-            for &x in self.sides[c as usize].iter().flatten() {
+            for &(x, _) in self.sides[c as usize].iter().flatten() {
                 touched.insert(x);
             }
         }
@@ -507,14 +501,13 @@ impl<'a> State<'a> {
         joined.len()
     }
 
-    /// A walk with its marks: a regular or passing node is an arc when its sheet's
-    /// fibers are; a singular node of a fold of `∂M` is an arc, one of an interior
+    /// A walk with its marks: a regular or passing node's is its fiber
+    /// component's, as the walk read it; a singular node of a fold of `∂M` is an arc, one of an interior
     /// label when its partners are (proofs/simplification.md, Lemma S1).
-    fn marked_walk(&mut self, w: &super::walk::Walk) -> std::result::Result<MarkedSignature, String> {
+    fn marked_walk(&self, w: &super::walk::Walk) -> std::result::Result<MarkedSignature, String> {
         let g = &w.graph;
         let m = g.m();
-        let arc = |st: &mut State, x: u32| st.arcs[st.sheets.find(x) as usize];
-        let regular_arcs: Vec<Vec<bool>> = (0..m).map(|t| w.regions[2 * t].sheets.iter().map(|&x| arc(self, x)).collect()).collect();
+        let regular_arcs: Vec<Vec<bool>> = (0..m).map(|t| w.regions[2 * t].arcs.clone()).collect();
         let mut jacobi_arcs = Vec::with_capacity(m);
         for t in 0..m {
             let j = &g.jacobi[t];
@@ -522,7 +515,7 @@ impl<'a> State<'a> {
             let partner_arc = (0..g.regular[t].right.len()).any(|k| g.regular[t].right[k] == j.singular && regular_arcs[t][k])
                 || (0..g.regular[next].left.len()).any(|k| g.regular[next].left[k] == j.singular && regular_arcs[next][k]);
             let mut marks = vec![j.label >= BOUNDARY_LABEL || partner_arc];
-            marks.extend(w.regions[2 * t + 1].sheets.iter().map(|&x| arc(self, x)));
+            marks.extend(w.regions[2 * t + 1].arcs.iter().copied());
             jacobi_arcs.push(marks);
         }
         let sig = MarkedSignature { graph: g.clone(), regular_arcs, jacobi_arcs };
@@ -540,7 +533,6 @@ impl<'a> State<'a> {
         self.points_of[ro].extend(op);
         self.curves_of[ro].extend(oc);
         self.least[ro] = self.least[ro].min(self.least[oo]);
-        self.arcs[ro] |= self.arcs[oo];
         self.alive_sheets -= 1;
     }
 
@@ -670,11 +662,11 @@ impl<'a> State<'a> {
             if curve_new[r] == u32::MAX {
                 curve_new[r] = curves.len() as u32;
                 let sides = self.sides[r].clone().map(|v| {
-                    let mut v: Vec<u32> = v.into_iter().filter_map(|x| live(x, &roots, &self.removed, &new_id)).collect();
+                    let mut v: Vec<(u32, bool)> = v.into_iter().filter_map(|(x, a)| live(x, &roots, &self.removed, &new_id).map(|y| (y, a))).collect();
                     v.sort_unstable();
                     v
                 });
-                let mut all: Vec<u32> = sides.iter().flatten().copied().collect();
+                let mut all: Vec<u32> = sides.iter().flatten().map(|p| p.0).collect();
                 all.sort_unstable();
                 all.dedup();
                 curves.push(super::JacobiCurve { id: curve_new[r], label: rs.curves[c].label, edges: Vec::new(), arcs: 0, sheets: all, sides, ends: Vec::new(), entries: Vec::new() });

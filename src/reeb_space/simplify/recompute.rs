@@ -54,6 +54,7 @@ pub fn project(
         return Err(format!("J{t}'s singular node is not its first"));
     }
     let reg: Vec<Vec<Option<u32>>> = (0..m).map(|t| w.regions[2 * t].sheets.iter().map(|&x| live_sheet(x)).collect()).collect();
+    let reg_arcs = |t: usize, k: usize| w.regions[2 * t].arcs.get(k).copied().unwrap_or(false);
     // Node k ≥ 1 of J_t is passing node k − 1 of its region record.
     let pass: Vec<Vec<Option<u32>>> = (0..m).map(|t| w.regions[2 * t + 1].sheets.iter().map(|&x| live_sheet(x)).collect()).collect();
     let curve: Vec<Option<u32>> = ray_curves.iter().map(|&c| live_curve(c)).collect();
@@ -80,11 +81,16 @@ pub fn project(
     };
     let kept: Vec<usize> = (0..m).filter(|&t| curve[t].is_some()).collect();
     let live_total: usize = reg.iter().map(|r| r.iter().flatten().count()).sum();
-    let same = |a: Option<u32>, b: Option<u32>, t: usize| -> Result<(), String> {
-        if a == b {
-            Ok(())
-        } else {
+    // The nodes of one chain are one sheet, and one fiber component followed
+    // across the regions dissolved: one mark.
+    let same = |(t, k): (usize, usize), (t2, k2): (usize, usize)| -> Result<(), String> {
+        let (a, b) = (reg[t][k], reg[t2][k2]);
+        if a != b {
             Err(format!("a chain through R{t} carries sheets {a:?} and {b:?}, which no merge joined"))
+        } else if reg_arcs(t, k) != reg_arcs(t2, k2) {
+            Err(format!("a chain through R{t} joins a circle and an arc"))
+        } else {
+            Ok(())
         }
     };
     if kept.is_empty() {
@@ -100,7 +106,7 @@ pub fn project(
                 while !seen[t][k] {
                     seen[t][k] = true;
                     let k2 = across(t, k)?;
-                    same(reg[t][k], reg[next_t(t)][k2], t)?;
+                    same((t, k), (next_t(t), k2))?;
                     (t, k) = (next_t(t), k2);
                 }
                 if (t, k) != (t0, k0) {
@@ -117,18 +123,19 @@ pub fn project(
     for &t in &kept {
         let mut map = vec![u32::MAX; g.jacobi[t].nodes as usize];
         map[0] = 0;
-        let mut sheets = Vec::new();
+        let (mut sheets, mut arcs) = (Vec::new(), Vec::new());
         for k in 1..map.len() {
             if let Some(s) = pass[t][k - 1] {
                 map[k] = 1 + sheets.len() as u32;
                 sheets.push(s);
+                arcs.push(w.regions[2 * t + 1].arcs.get(k - 1).copied().unwrap_or(false));
             }
         }
         if before(t, 0).len() + after(t, 0).len() == 0 {
             return Err(format!("the curve of J{t} is live, but no sheet meets its singular node here"));
         }
         jacobi.push(JacobiRegion { label: g.jacobi[t].label, nodes: 1 + sheets.len() as u32, singular: 0 });
-        passing_sheets.push(sheets);
+        passing_sheets.push((sheets, arcs));
         renamed[t] = map;
     }
     let mut regular = Vec::with_capacity(kept.len());
@@ -138,14 +145,14 @@ pub fn project(
         let a = kept[(i + kept.len() - 1) % kept.len()];
         let start = next_t(a);
         let mut region = RegularRegion { left: Vec::new(), right: Vec::new() };
-        let mut sheets = Vec::new();
+        let (mut sheets, mut arcs) = (Vec::new(), Vec::new());
         for k0 in 0..reg[start].len() {
             let Some(s) = reg[start][k0] else { continue };
             let (mut t, mut k) = (start, k0);
             covered += 1;
             while t != b {
                 let k2 = across(t, k)?;
-                same(reg[t][k], reg[next_t(t)][k2], t)?;
+                same((t, k), (next_t(t), k2))?;
                 (t, k) = (next_t(t), k2);
                 covered += 1;
             }
@@ -155,9 +162,10 @@ pub fn project(
             region.left.push(rename(a, g.regular[start].left[k0])?);
             region.right.push(rename(b, g.regular[b].right[k])?);
             sheets.push(s);
+            arcs.push(reg_arcs(start, k0));
         }
         regular.push(region);
-        regular_sheets.push(sheets);
+        regular_sheets.push((sheets, arcs));
     }
     if covered != live_total {
         return Err(format!("{covered} of {live_total} live regular nodes lie on chains between the remaining Jacobi regions"));
@@ -166,8 +174,9 @@ pub fn project(
     graph.validate().map_err(|e| format!("the recomputed walk is no signature graph: {e}"))?;
     let mut regions = Vec::with_capacity(2 * kept.len());
     for (i, &t) in kept.iter().enumerate() {
-        regions.push(WalkRegion { label: None, sheets: regular_sheets[i].clone() });
-        regions.push(WalkRegion { label: Some(g.jacobi[t].label), sheets: passing_sheets[i].clone() });
+        let ((rs, ra), (ps, pa)) = (regular_sheets[i].clone(), passing_sheets[i].clone());
+        regions.push(WalkRegion { label: None, sheets: rs, arcs: ra });
+        regions.push(WalkRegion { label: Some(g.jacobi[t].label), sheets: ps, arcs: pa });
     }
     let rays = kept.iter().map(|&t| w.rays[t]).collect();
     let curves = kept.iter().map(|&t| curve[t].unwrap_or(u32::MAX)).collect();
