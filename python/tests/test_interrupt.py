@@ -13,10 +13,15 @@ import pytest
 
 CHILD = textwrap.dedent(
     """
+    import signal
     import sys
     import numpy as np
     import reebcat
 
+    # A runner that starts this suite in the background (`cmd &` without job
+    # control) leaves SIGINT ignored, and Python then installs no handler of its
+    # own: restore the one an interactive user has.
+    signal.signal(signal.SIGINT, signal.default_int_handler)
     what = sys.argv[1]
     rng = np.random.default_rng(1)
     if what == "read_mesh":
