@@ -45,7 +45,7 @@ fn a_flag_set_before_the_start_stops_every_computation() {
     let c = Cancel::new();
     c.cancel();
     assert!(matches!(classify_arrays(n, &tets, &f, &g, None, &c), Err(Error::Cancelled)));
-    assert!(matches!(reeb_space_arrays(n, &tets, &f, &g, None, &c), Err(Error::Cancelled)));
+    assert!(matches!(reeb_space_arrays(n, &tets, &f, &g, None, None, &c), Err(Error::Cancelled)));
     let values: Vec<f64> = (0..1000).map(|i| ((i * 7919) % 1000) as f64).collect();
     let grid = Grid::new(10, 10, 10).unwrap();
     let order = VertexOrder::new(&values).unwrap();
@@ -69,7 +69,7 @@ fn a_flag_set_while_classify_runs_stops_it_within_a_second() {
 #[test]
 fn a_flag_set_while_the_reeb_space_is_computed_stops_it_within_a_second() {
     let (n, tets, f, g) = arrays(5);
-    let (r, took) = cancelled_after(Duration::from_millis(1500), |c| reeb_space_arrays(n, &tets, &f, &g, None, c));
+    let (r, took) = cancelled_after(Duration::from_millis(1500), |c| reeb_space_arrays(n, &tets, &f, &g, None, None, c));
     assert!(matches!(r, Err(Error::Cancelled)), "the Reeb space finished before the flag: make the box larger");
     assert!(took < Duration::from_secs(1), "reeb_space took {took:?} to stop");
 }

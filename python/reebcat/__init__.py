@@ -96,9 +96,9 @@ def _mesh_args(what, args):
     return args
 
 
-def reeb_space(*args, catalog=None, simplify=None, sheets=None):
-    """reeb_space(points, tetrahedra, f, g, *, catalog=None, simplify=None, sheets=None) -> dict
-    reeb_space(mesh, f_name, g_name, *, catalog=None, simplify=None, sheets=None) -> dict
+def reeb_space(*args, catalog=None, simplify=None, sheets=None, segmentation=False):
+    """reeb_space(points, tetrahedra, f, g, *, catalog=None, simplify=None, sheets=None, segmentation=False) -> dict
+    reeb_space(mesh, f_name, g_name, *, catalog=None, simplify=None, sheets=None, segmentation=False) -> dict
 
     The Reeb space of a mesh with a bivariate map, as ``reebcat reeb-space --json``
     (docs/REEB_SPACE.md): ``sheets`` (exact areas as ``{"exact": "p/q", "decimal":
@@ -107,11 +107,16 @@ def reeb_space(*args, catalog=None, simplify=None, sheets=None):
     ``simplify="area:0.01"`` (sheets of smaller exact area removed) or ``sheets=N``
     (keep N), the Reeb space simplified through the catalogue's transitions, with
     its ``simplification`` (the hierarchy), as ``reeb-space --simplify``; that needs
-    a ``catalog``.
+    a ``catalog``. With ``segmentation=True`` (or ``simplify="volume:T"``) ``points``
+    must be the (n, 3) vertex positions: every sheet gets its exact ``volume`` and
+    ``segmentation`` its counts and ``tet_sheet``, per tetrahedron its sheet (``-1``
+    cut into pieces or without a sheet, ``-2`` flat), as ``reeb-space --segmentation``.
     """
     import json
 
-    return json.loads(_reeb_space(*_mesh_args("reeb_space", args), catalog=catalog, simplify=simplify, sheets=sheets))
+    return json.loads(
+        _reeb_space(*_mesh_args("reeb_space", args), catalog=catalog, simplify=simplify, sheets=sheets, segmentation=segmentation)
+    )
 
 
 def classify(*args, catalog=None):

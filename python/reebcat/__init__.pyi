@@ -261,12 +261,18 @@ def classify(*args: Any, catalog: Optional[Catalog] = None) -> Census:
     fields real values that convert to float64 exactly. Ctrl-C stops it."""
 
 def reeb_space(
-    *args: Any, catalog: Optional[Catalog] = None, simplify: Optional[str] = None, sheets: Optional[int] = None
+    *args: Any,
+    catalog: Optional[Catalog] = None,
+    simplify: Optional[str] = None,
+    sheets: Optional[int] = None,
+    segmentation: bool = False,
 ) -> Dict[str, Any]:
-    """reeb_space(points, tetrahedra, f, g, *, catalog=None, simplify=None, sheets=None), or a
-    MeshData or meshio.Mesh with two field names: the Reeb space as the dict of ``reebcat
-    reeb-space --json``; with ``simplify="area:T"`` or ``sheets=N`` simplified through the
-    catalogue's transitions (needs ``catalog``). Ctrl-C stops it."""
+    """reeb_space(points, tetrahedra, f, g, *, catalog=None, simplify=None, sheets=None,
+    segmentation=False), or a MeshData or meshio.Mesh with two field names: the Reeb space
+    as the dict of ``reebcat reeb-space --json``; with ``simplify="area:T"`` (or
+    ``"volume:T"``) or ``sheets=N`` simplified through the catalogue's transitions (needs
+    ``catalog``); with ``segmentation=True`` (``points`` the (n, 3) positions) the sheets'
+    exact volumes and the domain segmentation's ``tet_sheet``. Ctrl-C stops it."""
 
 def _reeb_space(
     points: npt.ArrayLike,
@@ -277,6 +283,7 @@ def _reeb_space(
     catalog: Optional[Catalog] = None,
     simplify: Optional[str] = None,
     sheets: Optional[int] = None,
+    segmentation: bool = False,
 ) -> str:
     """The JSON text behind :func:`reeb_space`."""
 

@@ -51,6 +51,20 @@ pub fn vertex_count(points: &Bound<'_, PyAny>) -> PyResult<usize> {
     a.shape().first().copied().ok_or_else(|| input("points: expected an array with one row per vertex".into()))
 }
 
+/// The vertices' positions: `points` as an (n, 3) array of real numbers, each
+/// converted exactly as the fields are.
+pub fn positions(points: &Bound<'_, PyAny>, n_vertices: usize) -> PyResult<Vec<[f64; 3]>> {
+    let a = ndarray(points, "points")?;
+    if a.shape() != [n_vertices, 3] {
+        return Err(input(format!("points: the domain segmentation needs the positions, an array of shape ({n_vertices}, 3); got shape {:?}", a.shape())));
+    }
+    let flat = real_values(&a, "points", &|i| format!("vertex {}, coordinate {}", i / 3, i % 3))?;
+    if let Some(i) = flat.iter().position(|x| !x.is_finite()) {
+        return Err(input(format!("points: vertex {}, coordinate {} is not finite ({})", i / 3, i % 3, flat[i])));
+    }
+    Ok(flat.chunks(3).map(|c| [c[0], c[1], c[2]]).collect())
+}
+
 /// The most tetrahedra a 3-manifold (with boundary) on `n` vertices can have:
 /// each triangle bounds at most two, and a tetrahedron has four, so at most
 /// `2·C(n, 3)/4 = n(n−1)(n−2)/12`.

@@ -307,16 +307,20 @@ pub fn classify(
     })
 }
 
-/// _reeb_space(points, tetrahedra, f, g, *, catalog=None, simplify=None, sheets=None) -> str
+/// _reeb_space(points, tetrahedra, f, g, *, catalog=None, simplify=None, sheets=None, segmentation=False) -> str
 ///
 /// The Reeb space of the map as the JSON text of `reebcat reeb-space --json`
 /// without its `catalogue` and `ties_broken_symbolically` keys (the Python layer
 /// parses it); the arrays as for `classify`. With `simplify` (`"area:0.01"`) or
 /// `sheets` (keep N), the simplified Reeb space with its `simplification`, as
 /// `reeb-space --simplify` / `--sheets` (THEORY §9.4); that needs the catalogue.
+/// With `segmentation` (or the volume measure) `points` must be the vertices'
+/// positions, an (n, 3) array: the sheets get their exact volumes and the JSON
+/// its `segmentation`, plus `tet_sheet` (per tetrahedron its sheet, `-1` cut into
+/// pieces or without a sheet, `-2` flat) as `reeb-space --segmentation`.
 /// Ctrl-C stops it.
 #[pyfunction]
-#[pyo3(signature = (points, tetrahedra, f, g, *, catalog=None, simplify=None, sheets=None))]
+#[pyo3(signature = (points, tetrahedra, f, g, *, catalog=None, simplify=None, sheets=None, segmentation=false))]
 #[allow(clippy::too_many_arguments)]
 pub fn _reeb_space(
     py: Python<'_>,
@@ -327,6 +331,7 @@ pub fn _reeb_space(
     catalog: Option<&Catalog>,
     simplify: Option<&str>,
     sheets: Option<usize>,
+    segmentation: bool,
 ) -> PyResult<String> {
     use reebcat::reeb_space::simplify::{simplification_json, Goal, Measure};
     let goal = match (simplify, sheets) {
@@ -338,17 +343,35 @@ pub fn _reeb_space(
     if goal.is_some() && catalog.is_none() {
         return Err(err(reebcat::Error::Input("simplifying needs the catalogue: its transitions decide every removal (catalog=Catalog.load(...))".into())));
     }
+    let segment = segmentation || goal.as_ref().is_some_and(|g| g.measure() == Measure::Volume);
     let MeshArgs { n_vertices, tets, f, g, index } = mesh_args(points, tetrahedra, f, g, catalog)?;
+    let positions = if segment { Some(crate::arrays::positions(points, n_vertices)?) } else { None };
     interruptible(py, move |cancel| {
-        let rs = reebcat::reeb_space::reeb_space_arrays(n_vertices, &tets, &f, &g, index.as_deref(), cancel)?;
+        let rs = reebcat::reeb_space::reeb_space_arrays(n_vertices, &tets, &f, &g, positions.as_deref(), index.as_deref(), cancel)?;
+        let with_labels = |out: &reebcat::reeb_space::ReebSpace, mut v: serde_json::Value| {
+            if let Some(seg) = &out.segmentation {
+                use reebcat::reeb_space::segmentation::TetLabel;
+                let labels: Vec<i64> = seg
+                    .tets
+                    .iter()
+                    .map(|l| match l {
+                        TetLabel::Sheet(s) => i64::from(*s),
+                        TetLabel::Flat => -2,
+                        _ => -1,
+                    })
+                    .collect();
+                v["segmentation"]["tet_sheet"] = serde_json::json!(labels);
+            }
+            v
+        };
         match (goal, index.as_deref()) {
             (Some(goal), Some(cat)) => {
                 let s = reebcat::reeb_space::simplify::simplify(&rs, cat, &goal)?;
-                let mut v = reebcat::reeb_space::to_json(&s.reeb);
+                let mut v = with_labels(&s.reeb, reebcat::reeb_space::to_json(&s.reeb));
                 v["simplification"] = simplification_json(&s, &rs);
                 Ok(v.to_string())
             }
-            _ => Ok(reebcat::reeb_space::to_json(&rs).to_string()),
+            _ => Ok(with_labels(&rs, reebcat::reeb_space::to_json(&rs)).to_string()),
         }
     })
 }

@@ -84,3 +84,46 @@ def test_the_simplified_reeb_space_is_the_clis(tmp_path):
         assert len(s["steps"]) + len(s["blocked"]) <= sum(a < threshold for a in areas)
         removed_somewhere += len(s["steps"])
     assert removed_somewhere > 0
+
+
+def test_the_segmentation_is_the_clis_and_fills_the_box(tmp_path):
+    """segmentation=True gives the CLI's volumes; the volumes, summed here, are the
+    box's (computed here from the tetrahedra with numpy), and every tetrahedron the
+    segmentation gives a sheet to lies in that sheet's domain."""
+    from fractions import Fraction
+
+    points, tets = kuhn_box(3, 2, 2)
+    x, y, z = points.T
+    f, g = x + 0.37 * y * z, np.sin(0.8 * x) + y + 0.21 * z
+    rs = reebcat.reeb_space(points, tets, f, g, segmentation=True)
+    path = tmp_path / "mesh.vtk"
+    write_vtk(path, points, tets, {"f": f, "g": g})
+    seg_file = tmp_path / "seg.vtu"
+    p = cli("reeb-space", path, "--fields", "f,g", "--json", "-q", "--segmentation", seg_file)
+    js = json.loads(p.stdout)
+    assert [s["volume"] for s in rs["sheets"]] == [s["volume"] for s in js["sheets"]]
+    total = sum(Fraction(s["volume"]["exact"]) for s in rs["sheets"])
+    seg = rs["segmentation"]
+    total += Fraction(seg["flat_volume"]["exact"]) + Fraction(seg["unnamed_volume"]["exact"])
+    a, b, c, d = (points[tets[:, k]] for k in range(4))
+    box = np.abs(np.einsum("ij,ij->i", b - a, np.cross(c - a, d - a))).sum() / 6
+    assert abs(float(total) - box) < 1e-9 * box
+    labels = np.array(seg["tet_sheet"])
+    assert len(labels) == len(tets) and labels.max() < len(rs["sheets"])
+    assert (labels == -1).sum() >= seg["cut_tetrahedra"]
+    import meshio
+
+    grid = meshio.read(seg_file)
+    ids = np.concatenate([grid.cell_data["SheetId"][k] for k in range(len(grid.cells))])
+    assert set(ids.ravel().tolist()) - {-1, -2} <= set(range(len(rs["sheets"])))
+
+
+def test_the_segmentation_needs_positions():
+    points, tets = kuhn_box(2, 1, 1)
+    x, y, z = points.T
+    try:
+        reebcat.reeb_space(points[:, :2], tets, x + y * z, y, segmentation=True)
+    except reebcat.ReebcatError as e:
+        assert "shape" in str(e)
+    else:
+        raise AssertionError("2-D points were accepted for the segmentation")

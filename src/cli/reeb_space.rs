@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use clap::Args;
 use reebcat::reeb_space::simplify::{simplification_json, simplify, Goal, Measure};
-use reebcat::reeb_space::{reeb_space_by, to_json, Method};
+use reebcat::reeb_space::{reeb_space_with, to_json, Method, Options};
 use reebcat::{Error, Result};
 
 use super::classify::census_against;
@@ -35,6 +35,12 @@ pub struct ReebSpaceArgs {
     /// points as vertices with `PointId` (docs/REEB_SPACE.md).
     #[arg(long, value_name = "FILE.vtu")]
     vtu: Option<PathBuf>,
+    /// Write the domain segmentation for ParaView to FILE.vtu: every tetrahedron, or
+    /// every piece of one cut by a Jacobi curve's fiber surface, with the `SheetId` of
+    /// the region holding it (exact; docs/REEB_SPACE.md). Also gives every sheet its
+    /// exact volume in the JSON.
+    #[arg(long, value_name = "FILE.vtu")]
+    segmentation: Option<PathBuf>,
     /// How the sheets are found: `traverse` arranges the Jacobi edges only and carries
     /// fiber components across regular crossings; `definition` arranges every edge
     /// image (THEORY §9.3: the reference, quadratic).
@@ -74,9 +80,11 @@ enum MethodArg {
 /// Runs `reebcat reeb-space`; exits 1 when the Reeb space read round a singular
 /// point disagrees with the signature `classify` names there (local = global).
 pub fn run(a: ReebSpaceArgs) -> Result<i32> {
-    if let Some(p) = a.vtu.as_deref() {
-        if is_stdout(p) || !p.extension().is_some_and(|e| e.eq_ignore_ascii_case("vtu")) {
-            return Err(Error::Input(format!("--vtu {}: give a file name ending in .vtu", p.display())));
+    for (flag, p) in [("--vtu", a.vtu.as_deref()), ("--segmentation", a.segmentation.as_deref())] {
+        if let Some(p) = p {
+            if is_stdout(p) || !p.extension().is_some_and(|e| e.eq_ignore_ascii_case("vtu")) {
+                return Err(Error::Input(format!("{flag} {}: give a file name ending in .vtu", p.display())));
+            }
         }
     }
     let goal = match (&a.simplify, a.sheets) {
@@ -87,7 +95,7 @@ pub fn run(a: ReebSpaceArgs) -> Result<i32> {
     if goal.is_none() && (a.hierarchy.is_some() || a.plot.is_some()) {
         return Err(Error::Input("--hierarchy and --plot need --simplify or --sheets".into()));
     }
-    let targets = [a.out.as_deref(), a.dot.as_deref(), a.svg.as_deref(), a.vtu.as_deref(), a.hierarchy.as_deref(), a.plot.as_deref()];
+    let targets = [a.out.as_deref(), a.dot.as_deref(), a.svg.as_deref(), a.vtu.as_deref(), a.segmentation.as_deref(), a.hierarchy.as_deref(), a.plot.as_deref()];
     let on_stdout = targets.iter().flatten().filter(|p| is_stdout(p)).count() + usize::from(a.json);
     if on_stdout > 1 {
         return Err(Error::Input("only one of --json and the outputs given as - can use standard output".into()));
@@ -107,7 +115,18 @@ pub fn run(a: ReebSpaceArgs) -> Result<i32> {
     if !a.quiet {
         eprintln!("reeb-space: sheets by {} ({} edges)", method.name(), data.complex.n_edges());
     }
-    let computed = reeb_space_by(&data.complex, &map, &census, method)?;
+    let segment = a.segmentation.is_some() || goal.as_ref().is_some_and(|g| g.measure() == Measure::Volume);
+    let positions = match (segment, data.positions.as_deref()) {
+        (false, _) => None,
+        (true, Some(p)) => Some(p),
+        (true, None) => {
+            return Err(Error::Input(format!(
+                "{}: the domain segmentation (--segmentation, the volume measure) needs the vertices' positions, which this file has not",
+                a.input.mesh.display()
+            )))
+        }
+    };
+    let computed = reeb_space_with(&data.complex, &map, &census, method, &Options { segmentation: positions })?;
     let simplified = match &goal {
         Some(goal) => {
             let cat = match cat_path.as_deref() {
@@ -149,8 +168,16 @@ pub fn run(a: ReebSpaceArgs) -> Result<i32> {
         )?),
         None => None,
     };
+    let seg_vtu = match (&a.segmentation, &rs.segmentation, positions) {
+        (Some(_), Some(seg), Some(pos)) => Some(reebcat::io::format_vtu_grid(
+            &reebcat::export::segmentation_vtu::segmentation_grid(seg, &data.complex, pos),
+            reebcat::io::VtuEncoding::AppendedZlib,
+        )?),
+        _ => None,
+    };
     let outputs: Vec<(&std::path::Path, &[u8])> = [
         (a.vtu.as_deref(), vtu.as_deref()),
+        (a.segmentation.as_deref(), seg_vtu.as_deref()),
         (a.out.as_deref(), Some(text.as_bytes())),
         (a.dot.as_deref(), dot.as_deref().map(str::as_bytes)),
         (a.svg.as_deref(), svg.as_deref().map(str::as_bytes)),

@@ -13,6 +13,7 @@ pub mod census_vtu;
 pub mod reeb_space_svg;
 pub mod simplification_svg;
 pub mod reeb_space_vtu;
+pub mod segmentation_vtu;
 
 use petgraph::dot::{Config, Dot};
 use petgraph::graph::{NodeIndex, UnGraph};

@@ -27,6 +27,7 @@
 //! O(F · T), in parallel; the walks O(Σ deg) fibers already computed.
 
 pub mod arrangement;
+pub mod segmentation;
 pub mod sheets;
 pub mod simplify;
 pub mod tet_grid;
@@ -77,6 +78,9 @@ pub struct Sheet {
     /// (`None` from [`Method::Traverse`], which sees the fibers over the faces of
     /// the Jacobi arrangement's sides only).
     pub tets: Option<Vec<u32>>,
+    /// The exact volume of its domain region, when the segmentation was computed
+    /// ([`segmentation`]).
+    pub volume: Option<Rational>,
 }
 
 /// A Jacobi curve (1-sheet).
@@ -148,6 +152,8 @@ pub struct ReebSpace {
     pub stats: Stats,
     /// The picture in the range, for drawing.
     pub range: RangePicture,
+    /// The domain segmentation, when asked for ([`Options::segmentation`]).
+    pub segmentation: Option<segmentation::Segmentation>,
 }
 
 /// The Reeb space drawn in the range plane, in `f64` (output only, never for a
@@ -171,19 +177,26 @@ pub fn reeb_space_in(cx: &Complex, map: &BivariateMap, cat: Option<&Index>) -> R
 
 /// [`reeb_space_in`] from raw arrays (the Python package): vertex count,
 /// tetrahedra as vertex ids, the map's components; checked as
-/// [`crate::classify::classify_arrays`] checks them. Stops with
+/// [`crate::classify::classify_arrays`] checks them; with `positions`, the
+/// domain segmentation too ([`Options::segmentation`]). Stops with
 /// [`Error::Cancelled`] once `cancel` is set.
 pub fn reeb_space_arrays(
     n_vertices: usize,
     tets: &[[i64; 4]],
     f: &[f64],
     g: &[f64],
+    positions: Option<&[[f64; 3]]>,
     cat: Option<&Index>,
     cancel: &Cancel,
 ) -> Result<ReebSpace> {
     let (cx, map) = crate::classify::mesh_from_arrays(n_vertices, tets, f, g)?;
+    if let Some(p) = positions {
+        if let Some(v) = p.iter().position(|x| x.iter().any(|c| !c.is_finite())) {
+            return Err(Error::Input(format!("points: vertex {v} has a coordinate that is not finite ({:?})", p[v])));
+        }
+    }
     let census = classify_with(&cx, &map, cat, &Hooks { cancel, ..Hooks::none() })?;
-    build(&cx, &map, &census, Method::Traverse, cancel)
+    build(&cx, &map, &census, Method::Traverse, &Options { segmentation: positions }, cancel)
 }
 
 /// Computes the Reeb space of `map` on `cx`; its singular points are the items of
@@ -215,7 +228,7 @@ impl Method {
 /// What the assembly needs of a method: an arrangement whose every half-edge
 /// knows the fiber components over the face on its left and their sheets, and
 /// the sectors round any node.
-trait Sides {
+trait Sides: Sync {
     fn arr(&self) -> &Arrangement;
     fn comps(&self, h: u32) -> &[Component];
     fn sheet(&self, h: u32, c: usize) -> u32;
@@ -224,6 +237,8 @@ trait Sides {
     /// Whether every face of the all-edges arrangement is seen, so that the
     /// tetrahedra of each sheet are all listed.
     fn whole_domain(&self) -> bool;
+    /// The half-edges `h` whose sample `left_of(h)` has the fiber `comps(h)`.
+    fn samples(&self) -> Vec<u32>;
 }
 
 /// The definition's data: the all-edges arrangement, fibers per face, sheets.
@@ -252,6 +267,9 @@ impl Sides for Definition {
     fn whole_domain(&self) -> bool {
         true
     }
+    fn samples(&self) -> Vec<u32> {
+        self.arr.face_start.clone()
+    }
 }
 
 impl Sides for traverse::Traversal {
@@ -273,16 +291,32 @@ impl Sides for traverse::Traversal {
     fn whole_domain(&self) -> bool {
         false
     }
+    fn samples(&self) -> Vec<u32> {
+        (0..self.arr.half_edges.len() as u32).collect()
+    }
 }
 
 /// [`reeb_space`] by the given method.
 pub fn reeb_space_by(cx: &Complex, map: &BivariateMap, census: &Census, method: Method) -> Result<ReebSpace> {
-    build(cx, map, census, method, Cancel::never())
+    build(cx, map, census, method, &Options::default(), Cancel::never())
+}
+
+/// What to compute beyond the sheets, curves and points.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Options<'a> {
+    /// The domain segmentation ([`segmentation`]) and every sheet's volume, from
+    /// the vertices' positions.
+    pub segmentation: Option<&'a [[f64; 3]]>,
+}
+
+/// [`reeb_space_by`] with [`Options`].
+pub fn reeb_space_with(cx: &Complex, map: &BivariateMap, census: &Census, method: Method, opts: &Options) -> Result<ReebSpace> {
+    build(cx, map, census, method, opts, Cancel::never())
 }
 
 /// [`reeb_space_by`], polling `cancel` in the arrangement, the traversal and per
 /// singular point.
-fn build(cx: &Complex, map: &BivariateMap, census: &Census, method: Method, cancel: &Cancel) -> Result<ReebSpace> {
+fn build(cx: &Complex, map: &BivariateMap, census: &Census, method: Method, opts: &Options, cancel: &Cancel) -> Result<ReebSpace> {
     let mesh = BivariateMesh::new(cx, map)?;
     let labels = jacobi_labels(&mesh)?;
     let label = |e: u32| labels[e as usize];
@@ -293,11 +327,11 @@ fn build(cx: &Complex, map: &BivariateMap, census: &Census, method: Method, canc
             let fibers = face_fibers(&mesh, &arr)?;
             cancel.check()?;
             let glued = glue(&mesh, &arr, &fibers)?;
-            assemble(&mesh, &Definition { arr, fibers, glued }, &labels, census, method, cancel)
+            assemble(&mesh, &Definition { arr, fibers, glued }, &labels, census, method, opts, cancel)
         }
         Method::Traverse => {
             let tr = traverse::traverse(&mesh, &label, cancel)?;
-            assemble(&mesh, &tr, &labels, census, method, cancel)
+            assemble(&mesh, &tr, &labels, census, method, opts, cancel)
         }
     }
 }
@@ -309,12 +343,13 @@ fn assemble(
     labels: &[Option<u8>],
     census: &Census,
     method: Method,
+    opts: &Options,
     cancel: &Cancel,
 ) -> Result<ReebSpace> {
     let cx = mesh.complex();
     let arr = sides.arr();
     let label = |e: u32| labels[e as usize];
-    let sheets = sheet_records(mesh, sides);
+    let mut sheets = sheet_records(mesh, sides);
 
     // Singular points: the census items at vertices and crossings.
     let mut crossing_node: HashMap<[u32; 2], u32> = HashMap::new();
@@ -393,7 +428,18 @@ fn assemble(
         method,
     };
     let range = range_picture(mesh, sides, &curve_of_arc, &points, &point_of_node, &label);
-    Ok(ReebSpace { sheets, curves, points, stats, range })
+    let segmentation = match opts.segmentation {
+        Some(positions) => {
+            cancel.check()?;
+            let seg = segmentation::segment(mesh, sides, &|i| curve_of_arc[i] != u32::MAX, positions)?;
+            for (s, v) in sheets.iter_mut().zip(&seg.volume) {
+                s.volume = Some(v.clone());
+            }
+            Some(seg)
+        }
+        None => None,
+    };
+    Ok(ReebSpace { sheets, curves, points, stats, range, segmentation })
 }
 
 /// The Jacobi label of every edge (`None`: regular): `k` of an interior edge,
@@ -469,7 +515,7 @@ fn sheet_records(mesh: &BivariateMesh, sides: &dyn Sides) -> Vec<Sheet> {
     let arr = sides.arr();
     let n_sheets = sides.n_sheets();
     let mut out: Vec<Sheet> = (0..n_sheets as u32)
-        .map(|id| Sheet { id, faces: 0, area: Rational::zero(), fibers: Fibers::Circles, tets: None })
+        .map(|id| Sheet { id, faces: 0, area: Rational::zero(), fibers: Fibers::Circles, tets: None, volume: None })
         .collect();
     let mut tets: Vec<BTreeSet<u32>> = vec![BTreeSet::new(); n_sheets];
     for &h in &arr.face_start {
@@ -690,6 +736,7 @@ pub fn to_json(rs: &ReebSpace) -> Value {
                 "area": area_json(&s.area),
                 "fibers": match s.fibers { Fibers::Circles => "circles", Fibers::Arcs => "arcs" },
                 "tetrahedra": s.tets,
+                "volume": s.volume.as_ref().map(area_json),
             })
         })
         .collect();
@@ -732,6 +779,17 @@ pub fn to_json(rs: &ReebSpace) -> Value {
         .collect();
     let s = &rs.stats;
     let agree = rs.points.iter().filter(|p| p.local_signature == p.item.signature).count();
+    let segmentation = rs.segmentation.as_ref().map(|g| {
+        json!({
+            "cut_tetrahedra": g.cut_tets(),
+            "pieces": g.pieces.len(),
+            "fiber_surface_tetrahedra": g.fiber_surface_tets,
+            "flat_tetrahedra": g.tets.iter().filter(|l| matches!(l, segmentation::TetLabel::Flat)).count(),
+            "flat_volume": area_json(&g.flat_volume),
+            "unnamed": g.unnamed,
+            "unnamed_volume": area_json(&g.unnamed_volume),
+        })
+    });
     json!({
         "method": s_method(rs.stats.method),
         "stats": {
@@ -746,6 +804,7 @@ pub fn to_json(rs: &ReebSpace) -> Value {
             "points": rs.points.len(),
             "local_equals_global": agree,
         },
+        "segmentation": segmentation,
         "sheets": sheets,
         "curves": curves,
         "points": points,

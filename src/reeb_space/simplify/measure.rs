@@ -21,6 +21,9 @@ pub enum Measure {
     /// The exact area of the range region it covers, faces counted with
     /// multiplicity.
     Area,
+    /// The exact volume of its domain region (the segmentation's,
+    /// [`crate::reeb_space::segmentation`]).
+    Volume,
 }
 
 impl Measure {
@@ -28,6 +31,7 @@ impl Measure {
     pub fn name(self) -> &'static str {
         match self {
             Measure::Area => "area",
+            Measure::Volume => "volume",
         }
     }
 
@@ -35,16 +39,17 @@ impl Measure {
     pub fn of(self, s: &Sheet) -> Result<Rational> {
         match self {
             Measure::Area => Ok(s.area.clone()),
+            Measure::Volume => s.volume.clone().ok_or_else(|| {
+                Error::Input("the volume measure needs the domain segmentation (the mesh's vertex positions; reeb-space computes it for --simplify volume:T)".into())
+            }),
         }
     }
 
     fn parse(text: &str) -> Result<Measure> {
         match text {
             "area" => Ok(Measure::Area),
-            "volume" | "hypervolume" => Err(Error::Input(format!(
-                "measure '{text}': the domain volume of a sheet's preimage is not computed yet (docs/REEB_SPACE.md, \"Not yet\"); use area"
-            ))),
-            _ => Err(Error::Input(format!("measure '{text}': expected area"))),
+            "volume" => Ok(Measure::Volume),
+            _ => Err(Error::Input(format!("measure '{text}': expected area or volume"))),
         }
     }
 }

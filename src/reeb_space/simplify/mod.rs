@@ -600,12 +600,16 @@ impl<'a> State<'a> {
                 // (summing the members' exact areas again costs as much).
                 sh.area = match self.by {
                     Measure::Area => self.measure[r].clone(),
+                    Measure::Volume => Rational::from_integer(0.into()),
                 };
                 sh.tets = rs.sheets[s].tets.as_ref().map(|_| Vec::new());
                 sheets.push(sh);
             }
             let out = &mut sheets[new_id[r] as usize];
             out.faces += rs.sheets[s].faces;
+            if self.by != Measure::Area {
+                out.area += &rs.sheets[s].area;
+            }
             if rs.sheets[s].fibers == Fibers::Arcs {
                 out.fibers = Fibers::Arcs;
             }
@@ -742,7 +746,18 @@ impl<'a> State<'a> {
         range.points = (0..rs.points.len()).filter(|&p| self.point_alive[p]).map(|p| rs.range.points[p]).collect();
         let mut stats = rs.stats.clone();
         stats.jacobi_edges = curves.iter().map(|c| c.edges.len()).sum();
-        (ReebSpace { sheets, curves, points, stats, range }, map)
+        // The domain segmentation relabelled: a removed sheet's region goes where
+        // `absorbed_by` says, so every output sheet's volume is its region's.
+        let segmentation = rs.segmentation.as_ref().map(|seg| {
+            let to = |s: u32| map.sheet_of[s as usize].or(map.absorbed_by[s as usize]);
+            seg.relabelled(&to, sheets.len())
+        });
+        if let Some(seg) = &segmentation {
+            for (sh, v) in sheets.iter_mut().zip(&seg.volume) {
+                sh.volume = Some(v.clone());
+            }
+        }
+        (ReebSpace { sheets, curves, points, stats, range, segmentation }, map)
     }
 }
 
