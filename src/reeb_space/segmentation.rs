@@ -263,7 +263,8 @@ pub(super) fn segment(mesh: &BivariateMesh, sides: &dyn Sides, cut_arc: &(dyn Fn
                 vec![(first[u as usize], img.clone())]
             } else {
                 let l = &locals[lu as usize];
-                l.cells.iter().enumerate().filter_map(|(i, c)| clip_convex(&c.poly, &img).map(|q| (first[u as usize] + i as u32, q))).collect()
+                let sides = side_lines(&img);
+                l.cells.iter().enumerate().filter_map(|(i, c)| clip_by(&c.poly, &sides).map(|q| (first[u as usize] + i as u32, q))).collect()
             };
             let mut out = Vec::new();
             for (cu, q) in mine {
@@ -363,7 +364,7 @@ pub(super) fn segment(mesh: &BivariateMesh, sides: &dyn Sides, cut_arc: &(dyn Fn
         .map(|l| -> Result<Vec<Piece>> {
             let t = l.tet;
             let vol = tet_volume(positions, cx.tets()[t as usize]);
-            let solid = Solid::new(mesh, positions, t, &vol);
+            let solid = Solid::new(mesh, positions, t, l.hull.clone(), &vol);
             let mut sum = Rational::zero();
             let mut out: Vec<Piece> = Vec::new();
             for (i, c) in l.cells.iter().enumerate() {
@@ -525,13 +526,16 @@ struct Cell {
 /// A cut tetrahedron: its lines and cells.
 struct Local {
     tet: u32,
+    /// `w` and the hull of its image ([`hull`]), for [`Solid`].
+    hull: (P2, Vec<(P2, usize)>),
     lines: Vec<Line>,
     cells: Vec<Cell>,
 }
 
 impl Local {
     fn new(mesh: &BivariateMesh, arr: &Arrangement, tet: u32, arcs: &[usize]) -> Option<Local> {
-        let img = image(mesh, tet);
+        let hull = hull(mesh, tet)?;
+        let img: Vec<P2> = hull.1.iter().map(|(p, _)| p.clone()).collect();
         if !area2(&img).is_positive() {
             return None;
         }
@@ -569,7 +573,7 @@ impl Local {
             lines[k].cuts.push(if u0 <= u1 { [u0, u1] } else { [u1, u0] });
         }
         let cells = split_all(img.into_iter().map(Pt::new).collect(), &lines).into_iter().map(|(signs, poly)| Cell { poly, signs }).collect();
-        Some(Local { tet, lines, cells })
+        Some(Local { tet, hull, lines, cells })
     }
 
     /// Pairs of cells that are one piece: on either side of one line (their
@@ -728,23 +732,19 @@ fn split(p: &[Pt], l: &Line) -> [Option<Vec<Pt>>; 2] {
     [Some(pos), Some(neg)]
 }
 
-/// `p ∩ q` for convex `p` and counterclockwise convex `q`, if of positive area.
-fn clip_convex(p: &[Pt], q: &[Pt]) -> Option<Vec<Pt>> {
-    let mut cur = p.to_vec();
-    for i in 0..q.len() {
-        // Left of a → b is s > 0.
-        let l = Line::through(&q[i].e, &q[(i + 1) % q.len()].e);
-        cur = split(&cur, &l)[0].take()?;
-    }
-    Some(cur)
+/// The lines of the sides of a counterclockwise convex polygon: its inside is
+/// `s > 0` of every one.
+fn side_lines(q: &[Pt]) -> Vec<Line> {
+    (0..q.len()).map(|i| Line::through(&q[i].e, &q[(i + 1) % q.len()].e)).collect()
 }
 
-/// The image of tetrahedron `t`: its vertices' convex hull, counterclockwise.
-fn image(mesh: &BivariateMesh, t: u32) -> Vec<P2> {
-    match hull(mesh, t) {
-        Some((_, cycle)) => cycle.into_iter().map(|(p, _)| p).collect(),
-        None => Vec::new(),
+/// `p` cut to the inside (`s > 0`) of every line, if of positive area.
+fn clip_by(p: &[Pt], lines: &[Line]) -> Option<Vec<Pt>> {
+    let mut cur = p.to_vec();
+    for l in lines {
+        cur = split(&cur, l)[0].take()?;
     }
+    Some(cur)
 }
 
 /// The hull of `F(t)` with the tetrahedron's vertex index (0..4) of each corner,
@@ -793,6 +793,8 @@ fn hull(mesh: &BivariateMesh, t: u32) -> Option<(P2, Vec<(P2, usize)>)> {
 struct Solid {
     w: P2,
     cycle: Vec<(P2, usize)>,
+    /// Per fan triangle `(w, cycle[m], cycle[m + 1])`, its side lines.
+    fans: Vec<Vec<Line>>,
     /// `H = 3 vol / area`, the density at `w`.
     peak: Rational,
     /// The tetrahedron's vertices' positions and images.
@@ -802,16 +804,22 @@ struct Solid {
 }
 
 impl Solid {
-    fn new(mesh: &BivariateMesh, positions: &[[f64; 3]], t: u32, vol: &Rational) -> Option<Solid> {
-        let (w, cycle) = hull(mesh, t)?;
+    fn new(mesh: &BivariateMesh, positions: &[[f64; 3]], t: u32, (w, cycle): (P2, Vec<(P2, usize)>), vol: &Rational) -> Option<Solid> {
         let area = area2(&cycle.iter().map(|(q, _)| q.clone()).collect::<Vec<_>>()) / Rational::from_integer(2.into());
         if !area.is_positive() {
             return None;
         }
         let vs = mesh.complex().tets()[t as usize];
+        let fans = (0..cycle.len())
+            .map(|m| {
+                let (x, y) = (&cycle[m].0, &cycle[(m + 1) % cycle.len()].0);
+                side_lines(&[Pt::new(w.clone()), Pt::new(x.clone()), Pt::new(y.clone())])
+            })
+            .collect();
         Some(Solid {
             w,
             cycle,
+            fans,
             peak: Rational::from_integer(3.into()) * vol / area,
             x: vs.map(|v| positions[v as usize]),
             fimg: vs.map(|v| mesh.values()[v as usize]),
@@ -826,12 +834,11 @@ impl Solid {
         let two = Rational::from_integer(2.into());
         for m in 0..self.cycle.len() {
             let ((x, i), (y, j)) = (&self.cycle[m], &self.cycle[(m + 1) % self.cycle.len()]);
-            let fan = vec![Pt::new(self.w.clone()), Pt::new(x.clone()), Pt::new(y.clone())];
             let full = orient(&self.w, x, y);
             if !full.is_positive() {
                 continue;
             }
-            let Some(q) = clip_convex(c, &fan) else { continue };
+            let Some(q) = clip_by(c, &self.fans[m]) else { continue };
             let q: Vec<P2> = q.into_iter().map(|p| p.e).collect();
             // ρ(p) = H · orient(p, x, y) / orient(w, x, y): zero on the hull edge xy.
             let rho = |p: &P2| &self.peak * orient(p, x, y) / &full;
